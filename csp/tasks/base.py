@@ -1,0 +1,275 @@
+"""The Task contract every benchmark family implements, its data models and the task registry."""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+from abc import ABC, abstractmethod
+from enum import StrEnum
+from typing import Any, ClassVar, Generic, TypeVar
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class Scoring(StrEnum):
+    """How strictly a plan is judged.
+
+    `strict` fails a plan at its first illegal action. `paper` reproduces the leniencies of the
+    published checkers (per task, documented in the task module) so numbers compare with the
+    paper's tables.
+    """
+
+    STRICT = "strict"
+    PAPER = "paper"
+
+
+class Verdict(BaseModel):
+    """The judgement of one answer: valid or the first violated rule, with metrics."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    valid: bool
+    code: str = Field(description="machine-readable rule name, 'ok' when valid")
+    message: str = ""
+    step: int | None = Field(default=None, description="0-based step of the violation, if any")
+    metrics: dict[str, float] = Field(default_factory=dict)
+
+    @classmethod
+    def ok(cls, message: str = "valid plan", **metrics: float) -> Verdict:
+        return cls(valid=True, code="ok", message=message, metrics=metrics)
+
+    @classmethod
+    def fail(cls, code: str, message: str, step: int | None = None, **metrics: float) -> Verdict:
+        return cls(valid=False, code=code, message=message, step=step, metrics=metrics)
+
+
+class Reference(BaseModel):
+    """A stored reference solution: the plan, its cost, a lower bound and how it was proved."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    answer: str = Field(description="the plan as answer text the validator accepts")
+    cost: float
+    lower_bound: float
+    bound_method: str = Field(description="how the lower bound was obtained")
+    proven: bool = Field(description="true when cost == lower_bound (the plan is optimal)")
+    solver: str
+    seconds: float = Field(description="wall seconds the solver took")
+
+
+class Instance(BaseModel):
+    """Fields every instance has; task modules subclass it with their own fields."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    task: str
+    id: str
+    tier: int
+    seed: int
+    reference: Reference | None = None
+
+    def content_key(self) -> str:
+        """A canonical text of the problem alone (no id, seed or reference), for distinctness."""
+        data = self.model_dump(mode="json", exclude={"id", "seed", "tier", "reference"})
+        return repr(sorted(data.items()))
+
+
+class Plan(BaseModel):
+    """A parsed answer; task modules subclass it."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+class ParseError(BaseModel):
+    """A parse failure, returned (never raised) so malformed text becomes a verdict."""
+
+    code: str = "malformed"
+    message: str
+
+
+class TierParams(BaseModel):
+    """One tier of a task spec: free-form parameters the task module validates itself."""
+
+    model_config = ConfigDict(extra="allow")
+
+
+class SplitSpec(BaseModel):
+    """A split of the instance set (test is frozen on disk; train/dev come from their own seeds)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    seed: int
+    per_tier: int
+
+
+class TaskSpec(BaseModel):
+    """The task spec YAML `tasks/<task>.yaml`: tiers, counts, seeds and limits."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    task: str
+    description: str = ""
+    per_tier: int = Field(gt=0)
+    seed: int
+    tiers: list[dict[str, Any]] = Field(min_length=1)
+    limits: dict[str, Any] = Field(default_factory=dict)
+    splits: dict[str, SplitSpec] = Field(default_factory=dict)
+    max_attempts_per_instance: int = 1000
+
+    def split(self, name: str) -> SplitSpec:
+        """Seed and count of a split; `test` is the frozen default split."""
+        if name == "test":
+            return SplitSpec(seed=self.seed, per_tier=self.per_tier)
+        if name not in self.splits:
+            raise KeyError(f"task {self.task!r} has no split {name!r}; known: test, {', '.join(self.splits)}")
+        return self.splits[name]
+
+
+class RejectedInstance(Exception):
+    """Raised by a generator for a draw that must not become an instance (unsolvable, degenerate)."""
+
+
+class IllegalAction(Exception):
+    """Raised by `Task.apply_step` when a step is illegal in the given state."""
+
+    def __init__(self, code: str, message: str):
+        super().__init__(message)
+        self.code = code
+        self.message = message
+
+
+class Action(BaseModel):
+    """One robot's action in the incremental interface (SayCan, HMAS-2)."""
+
+    model_config = ConfigDict(frozen=True)
+
+    text: str = Field(description="the action as it appears in the task's answer format")
+    robot: str = Field(default="robot", description="the robot that acts")
+    data: Any = Field(default=None, description="task-specific structured form of the action")
+
+
+I = TypeVar("I", bound=Instance)
+P = TypeVar("P", bound=Plan)
+
+
+class Task(ABC, Generic[I, P]):
+    """A benchmark family: six questions (models, generate, prompt, parse, validate, solve)."""
+
+    name: ClassVar[str]
+    instance_model: ClassVar[type[Instance]]
+    plan_model: ClassVar[type[Plan]]
+    multi_robot: ClassVar[bool] = False
+
+    # -- the six questions -------------------------------------------------------------
+    @abstractmethod
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> I:
+        """Draw one instance of `tier` (1-based) from `seed`; raise RejectedInstance to skip it."""
+
+    @abstractmethod
+    def prompt(self, instance: I) -> str:
+        """The question text given to every method."""
+
+    @abstractmethod
+    def parse(self, text: str) -> P | ParseError:
+        """Parse answer text into a plan; never raises."""
+
+    @abstractmethod
+    def validate(self, instance: I, plan: P, scoring: Scoring = Scoring.STRICT) -> Verdict:
+        """Judge a parsed plan; never raises. A valid verdict carries metrics['cost']."""
+
+    @abstractmethod
+    def solve(self, instance: I, budget_s: float | None = None) -> Reference:
+        """The reference solver: optimal with proof where tractable, else best-known with a bound."""
+
+    @abstractmethod
+    def format_answer(self, instance: I, plan: P) -> str:
+        """Render a plan in the task's answer format (text `parse` reads back)."""
+
+    # -- incremental interface for step-wise methods (SayCan, HMAS-2) ------------------------
+    def initial_state(self, instance: I) -> Any:
+        raise NotImplementedError(f"{self.name} has no incremental interface")
+
+    def legal_actions(self, instance: I, state: Any) -> list[Action]:
+        """Every single-robot action legal in `state`."""
+        raise NotImplementedError(f"{self.name} has no incremental interface")
+
+    def apply_step(self, instance: I, state: Any, actions: list[Action]) -> Any:
+        """The state after one joint step; raises IllegalAction if the step is illegal."""
+        raise NotImplementedError(f"{self.name} has no incremental interface")
+
+    def is_goal(self, instance: I, state: Any) -> bool:
+        raise NotImplementedError(f"{self.name} has no incremental interface")
+
+    def distance_to_goal(self, instance: I, state: Any) -> float:
+        """A cheap estimate of remaining cost (lower is closer), used to judge progress."""
+        raise NotImplementedError(f"{self.name} has no incremental interface")
+
+    def assemble(self, instance: I, steps: list[list[Action]]) -> str:
+        """Answer text for a plan built step by step from chosen actions."""
+        raise NotImplementedError(f"{self.name} has no incremental interface")
+
+    def describe_state(self, instance: I, state: Any) -> str:
+        """A short text of the current state for step-wise prompts."""
+        return repr(state)
+
+    # -- shared behaviour ------------------------------------------------------------------
+    def check(self, instance: I, text: str, scoring: Scoring = Scoring.STRICT) -> Verdict:
+        """Parse and validate answer text, adding the cost ratio to the stored reference."""
+        try:
+            plan = self.parse(text if isinstance(text, str) else str(text))
+            if isinstance(plan, ParseError):
+                return Verdict.fail(plan.code, plan.message)
+            verdict = self.validate(instance, plan, Scoring(scoring))
+        except Exception as exc:  # a validator bug must not crash an evaluation; report it loudly
+            return Verdict.fail("validator_error", f"{type(exc).__name__}: {exc}")
+        ref = instance.reference
+        if verdict.valid and ref is not None and "cost" in verdict.metrics:
+            verdict.metrics["reference_cost"] = ref.cost
+            if ref.cost > 0:
+                verdict.metrics["ratio"] = verdict.metrics["cost"] / ref.cost
+        return verdict
+
+    def load_instance(self, data: dict[str, Any]) -> I:
+        return self.instance_model.model_validate(data)  # type: ignore[return-value]
+
+
+# -- registry ------------------------------------------------------------------------------
+_REGISTRY: dict[str, type[Task]] = {}
+_DISCOVERED = False
+
+
+def register(cls: type[Task]) -> type[Task]:
+    """Class decorator: make a task available by its `name`."""
+    _REGISTRY[cls.name] = cls
+    return cls
+
+
+def _discover() -> None:
+    # Importing every module of the package registers its tasks, so adding a task touches one module.
+    global _DISCOVERED
+    if _DISCOVERED:
+        return
+    import csp.tasks as package
+
+    for info in pkgutil.iter_modules(package.__path__):
+        if info.name not in {"base", "store", "cli", "__main__"} and not info.name.startswith("_"):
+            importlib.import_module(f"csp.tasks.{info.name}")
+    _DISCOVERED = True
+
+
+def task_names() -> list[str]:
+    _discover()
+    return sorted(_REGISTRY)
+
+
+class UnknownTask(KeyError):
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+def get_task(name: str) -> Task:
+    """The task instance registered under `name`."""
+    _discover()
+    if name not in _REGISTRY:
+        raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(sorted(_REGISTRY))}")
+    return _REGISTRY[name]()

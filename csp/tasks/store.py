@@ -1,0 +1,140 @@
+"""Reading task specs and frozen instances from `tasks/`, and regenerating them deterministically."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
+
+
+class SpecError(ValueError):
+    """A task spec or instance file that cannot be read; the message is one line for the user."""
+
+
+def tasks_root() -> Path:
+    """The `tasks/` folder: `$CSP_TASKS_DIR`, else the one beside the package."""
+    env = os.environ.get("CSP_TASKS_DIR")
+    return Path(env) if env else Path(__file__).resolve().parents[2] / "tasks"
+
+
+def spec_path(task: str) -> Path:
+    return tasks_root() / f"{task}.yaml"
+
+
+def instances_dir(task: str, split: str = "test") -> Path:
+    sub = "instances" if split == "test" else split
+    return tasks_root() / task / sub
+
+
+def load_spec(task: str, path: Path | None = None) -> TaskSpec:
+    """Parse and validate `tasks/<task>.yaml`."""
+    path = path or spec_path(task)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError as exc:
+        raise SpecError(f"task spec not found: {path}") from exc
+    except yaml.YAMLError as exc:
+        raise SpecError(f"malformed task spec {path}: {str(exc).splitlines()[0]}") from exc
+    if not isinstance(data, dict):
+        raise SpecError(f"malformed task spec {path}: expected a mapping at the top level")
+    try:
+        return TaskSpec.model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        raise SpecError(f"malformed task spec {path}: {'.'.join(map(str, first['loc']))}: {first['msg']}") from exc
+
+
+def dump_yaml(data: dict[str, Any]) -> str:
+    """Deterministic YAML for instance files (key order kept, so regeneration is byte-identical)."""
+    return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
+
+
+def instance_to_yaml(instance: Instance) -> str:
+    return dump_yaml(instance.model_dump(mode="json", exclude_none=False))
+
+
+def read_instance(task: Task, path: Path) -> Instance:
+    """Load one instance file, with a one-line error for unreadable files."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+        return task.load_instance(data)
+    except FileNotFoundError as exc:
+        raise SpecError(f"instance file not found: {path}") from exc
+    except (yaml.YAMLError, ValidationError, TypeError) as exc:
+        raise SpecError(f"unreadable instance {path}: {str(exc).splitlines()[0]}") from exc
+
+
+def write_instance(instance: Instance, directory: Path) -> Path:
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / f"{instance.id}.yaml"
+    path.write_text(instance_to_yaml(instance))
+    return path
+
+
+def load_instances(task_name: str, split: str = "test") -> list[Instance]:
+    """All frozen instances of a task split, in id order (tier, then index)."""
+    task = get_task(task_name)
+    directory = instances_dir(task_name, split)
+    if not directory.is_dir():
+        if split == "published":
+            raise SpecError(
+                f"no published instances for {task_name}; import them with "
+                f"`python -m csp.tasks import-published PATH/TO/dataset_gather`"
+            )
+        if split != "test":
+            return list(generate_instances(task, load_spec(task_name), split))
+        raise SpecError(f"no instances for task {task_name!r} in {directory}; run `python -m csp.tasks generate {task_name}`")
+    instances = [read_instance(task, p) for p in sorted(directory.glob("*.yaml"))]
+    return sorted(instances, key=lambda inst: (inst.tier, inst.id))
+
+
+def find_instance(task_name: str, ref: str, split: str = "test") -> Instance:
+    """An instance by YAML path or by id."""
+    task = get_task(task_name)
+    path = Path(ref)
+    if path.suffix in {".yaml", ".yml"} or path.exists():
+        return read_instance(task, path)
+    for candidate in (instances_dir(task_name, split) / f"{ref}.yaml",):
+        if candidate.exists():
+            return read_instance(task, candidate)
+    raise SpecError(f"no instance {ref!r} for task {task_name!r} (give an id such as t1_00 or a YAML path)")
+
+
+def instance_id(tier: int, index: int, split: str = "test") -> str:
+    prefix = "" if split == "test" else f"{split}_"
+    return f"{prefix}t{tier}_{index:02d}"
+
+
+def generate_instances(task: Task, spec: TaskSpec, split: str = "test") -> Iterator[Instance]:
+    """Every instance of a split: per tier, seeds counted up from the split seed, rejecting
+    draws the generator refuses and draws equal to an earlier one (also across splits for
+    train/dev, which must never repeat a test instance)."""
+    split_spec = spec.split(split)
+    seen: set[str] = set()
+    if split != "test":
+        seen |= {inst.content_key() for inst in generate_instances(task, spec, "test")}
+    for tier in range(1, len(spec.tiers) + 1):
+        seed = split_spec.seed + tier * 100_000
+        for index in range(split_spec.per_tier):
+            for _attempt in range(spec.max_attempts_per_instance):
+                seed += 1
+                try:
+                    inst = task.generate(spec, tier, seed, instance_id(tier, index, split))
+                except RejectedInstance:
+                    continue
+                key = inst.content_key()
+                if key in seen:
+                    continue
+                seen.add(key)
+                yield inst
+                break
+            else:
+                raise SpecError(
+                    f"{task.name} tier {tier}: no acceptable instance after {spec.max_attempts_per_instance} draws"
+                )
