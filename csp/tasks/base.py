@@ -148,11 +148,11 @@ class Action(BaseModel):
     data: Any = Field(default=None, description="task-specific structured form of the action")
 
 
-I = TypeVar("I", bound=Instance)
-P = TypeVar("P", bound=Plan)
+InstanceT = TypeVar("InstanceT", bound=Instance)
+PlanT = TypeVar("PlanT", bound=Plan)
 
 
-class Task(ABC, Generic[I, P]):
+class Task(ABC, Generic[InstanceT, PlanT]):
     """A benchmark family: six questions (models, generate, prompt, parse, validate, solve)."""
 
     name: ClassVar[str]
@@ -162,58 +162,58 @@ class Task(ABC, Generic[I, P]):
 
     # -- the six questions -------------------------------------------------------------
     @abstractmethod
-    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> I:
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> InstanceT:
         """Draw one instance of `tier` (1-based) from `seed`; raise RejectedInstance to skip it."""
 
     @abstractmethod
-    def prompt(self, instance: I) -> str:
+    def prompt(self, instance: InstanceT) -> str:
         """The question text given to every method."""
 
     @abstractmethod
-    def parse(self, text: str) -> P | ParseError:
+    def parse(self, text: str) -> PlanT | ParseError:
         """Parse answer text into a plan; never raises."""
 
     @abstractmethod
-    def validate(self, instance: I, plan: P, scoring: Scoring = Scoring.STRICT) -> Verdict:
+    def validate(self, instance: InstanceT, plan: PlanT, scoring: Scoring = Scoring.STRICT) -> Verdict:
         """Judge a parsed plan; never raises. A valid verdict carries metrics['cost']."""
 
     @abstractmethod
-    def solve(self, instance: I, budget_s: float | None = None) -> Reference:
+    def solve(self, instance: InstanceT, budget_s: float | None = None) -> Reference:
         """The reference solver: optimal with proof where tractable, else best-known with a bound."""
 
     @abstractmethod
-    def format_answer(self, instance: I, plan: P) -> str:
+    def format_answer(self, instance: InstanceT, plan: PlanT) -> str:
         """Render a plan in the task's answer format (text `parse` reads back)."""
 
     # -- incremental interface for step-wise methods (SayCan, HMAS-2) ------------------------
-    def initial_state(self, instance: I) -> Any:
+    def initial_state(self, instance: InstanceT) -> Any:
         raise NotImplementedError(f"{self.name} has no incremental interface")
 
-    def legal_actions(self, instance: I, state: Any) -> list[Action]:
+    def legal_actions(self, instance: InstanceT, state: Any) -> list[Action]:
         """Every single-robot action legal in `state`."""
         raise NotImplementedError(f"{self.name} has no incremental interface")
 
-    def apply_step(self, instance: I, state: Any, actions: list[Action]) -> Any:
+    def apply_step(self, instance: InstanceT, state: Any, actions: list[Action]) -> Any:
         """The state after one joint step; raises IllegalAction if the step is illegal."""
         raise NotImplementedError(f"{self.name} has no incremental interface")
 
-    def is_goal(self, instance: I, state: Any) -> bool:
+    def is_goal(self, instance: InstanceT, state: Any) -> bool:
         raise NotImplementedError(f"{self.name} has no incremental interface")
 
-    def distance_to_goal(self, instance: I, state: Any) -> float:
+    def distance_to_goal(self, instance: InstanceT, state: Any) -> float:
         """A cheap estimate of remaining cost (lower is closer), used to judge progress."""
         raise NotImplementedError(f"{self.name} has no incremental interface")
 
-    def assemble(self, instance: I, steps: list[list[Action]]) -> str:
+    def assemble(self, instance: InstanceT, steps: list[list[Action]]) -> str:
         """Answer text for a plan built step by step from chosen actions."""
         raise NotImplementedError(f"{self.name} has no incremental interface")
 
-    def describe_state(self, instance: I, state: Any) -> str:
+    def describe_state(self, instance: InstanceT, state: Any) -> str:
         """A short text of the current state for step-wise prompts."""
         return repr(state)
 
     # -- shared behaviour ------------------------------------------------------------------
-    def check(self, instance: I, text: str, scoring: Scoring = Scoring.STRICT) -> Verdict:
+    def check(self, instance: InstanceT, text: str, scoring: Scoring = Scoring.STRICT) -> Verdict:
         """Parse and validate answer text, adding the cost ratio to the stored reference."""
         try:
             plan = self.parse(text if isinstance(text, str) else str(text))
@@ -229,7 +229,7 @@ class Task(ABC, Generic[I, P]):
                 verdict.metrics["ratio"] = verdict.metrics["cost"] / ref.cost
         return verdict
 
-    def load_instance(self, data: dict[str, Any]) -> I:
+    def load_instance(self, data: dict[str, Any]) -> InstanceT:
         return self.instance_model.model_validate(data)  # type: ignore[return-value]
 
 

@@ -1,0 +1,1 @@
+"""Benchmarks that print figures: one module per topic, each with `main(argv) -> int`."""
