@@ -1,0 +1,12 @@
+task: gridworld
+id: t1_08
+tier: 1
+seed: 5100012
+reference: {answer: '["C2,3", "C2,2", "C2,1", "C2,2", "C3,2", "C4,2", "C4,3", "C4,4"]', cost: 7.0, lower_bound: 7.0,
+  bound_method: 'exact: BFS distances + subset DP over goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp,
+  seconds: 0.00019689200001948848}
+rows: 4
+cols: 4
+obstacles: ['C1,2', 'C2,4', 'C3,3', 'C3,4', 'C4,1']
+goals: ['C2,1', 'C2,2', 'C4,3', 'C4,4']
+start: C2,3

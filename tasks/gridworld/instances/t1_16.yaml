@@ -1,0 +1,12 @@
+task: gridworld
+id: t1_16
+tier: 1
+seed: 5100022
+reference: {answer: '["C3,1", "C3,2", "C4,2", "C4,3", "C4,4", "C4,3", "C4,2", "C3,2", "C2,2", "C1,2",
+    "C1,3"]', cost: 10.0, lower_bound: 10.0, bound_method: 'exact: BFS distances + subset DP over goals
+    (Held-Karp, open path)', proven: true, solver: bfs+held-karp, seconds: 0.00020870499997727165}
+rows: 4
+cols: 4
+obstacles: ['C1,1', 'C1,4', 'C2,4', 'C3,3', 'C3,4']
+goals: ['C1,2', 'C1,3', 'C3,2', 'C4,4']
+start: C3,1

@@ -1,0 +1,12 @@
+task: gridworld
+id: t2_01
+tier: 2
+seed: 5200002
+reference: {answer: '["C4,3", "C4,4", "C3,4", "C3,5", "C2,5", "C1,5", "C1,4", "C1,3", "C1,2", "C2,2",
+    "C3,2", "C3,1"]', cost: 11.0, lower_bound: 11.0, bound_method: 'exact: BFS distances + subset DP over
+    goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp, seconds: 0.00023432700004377693}
+rows: 4
+cols: 5
+obstacles: ['C1,1', 'C2,1', 'C2,4', 'C3,3', 'C4,2']
+goals: ['C1,2', 'C1,4', 'C3,1', 'C3,2']
+start: C4,3

@@ -1,0 +1,13 @@
+task: gridworld
+id: t4_06
+tier: 4
+seed: 5400020
+reference: {answer: '["C1,5", "C1,4", "C2,4", "C3,4", "C4,4", "C4,5", "C5,5", "C4,5", "C4,4", "C4,3",
+    "C5,3", "C4,3", "C4,2", "C3,2", "C2,2", "C1,2"]', cost: 15.0, lower_bound: 15.0, bound_method: 'exact:
+    BFS distances + subset DP over goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp,
+  seconds: 0.0005046570000217798}
+rows: 5
+cols: 5
+obstacles: ['C1,3', 'C2,3', 'C3,3', 'C3,5', 'C4,1', 'C5,1', 'C5,2', 'C5,4']
+goals: ['C1,2', 'C2,4', 'C3,2', 'C3,4', 'C5,3', 'C5,5']
+start: C1,5

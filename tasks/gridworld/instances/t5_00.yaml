@@ -1,0 +1,12 @@
+task: gridworld
+id: t5_00
+tier: 5
+seed: 5500002
+reference: {answer: '["C5,5", "C5,4", "C5,3", "C5,2", "C4,2", "C3,2", "C3,3", "C3,4", "C2,4", "C2,3",
+    "C2,4", "C2,5", "C2,6", "C3,6"]', cost: 13.0, lower_bound: 13.0, bound_method: 'exact: BFS distances
+    + subset DP over goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp, seconds: 0.0009669979999671341}
+rows: 5
+cols: 6
+obstacles: ['C1,2', 'C1,4', 'C1,5', 'C2,2', 'C3,1', 'C3,5', 'C4,1', 'C4,3', 'C4,4', 'C5,1']
+goals: ['C2,3', 'C2,4', 'C3,2', 'C3,4', 'C3,6', 'C5,2', 'C5,3']
+start: C5,5

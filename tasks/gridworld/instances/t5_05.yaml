@@ -1,0 +1,13 @@
+task: gridworld
+id: t5_05
+tier: 5
+seed: 5500013
+reference: {answer: '["C2,1", "C2,2", "C1,2", "C2,2", "C2,3", "C2,4", "C2,5", "C2,6", "C1,6", "C1,5",
+    "C2,5", "C3,5", "C3,4", "C3,3", "C4,3", "C4,2", "C5,2", "C5,1"]', cost: 17.0, lower_bound: 17.0, bound_method: 'exact:
+    BFS distances + subset DP over goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp,
+  seconds: 0.000887205999958951}
+rows: 5
+cols: 6
+obstacles: ['C1,1', 'C1,3', 'C3,1', 'C3,2', 'C3,6', 'C4,1', 'C4,5', 'C5,3', 'C5,4', 'C5,5']
+goals: ['C1,2', 'C1,6', 'C2,2', 'C2,6', 'C3,5', 'C4,3', 'C5,1']
+start: C2,1

@@ -1,0 +1,13 @@
+task: gridworld
+id: t6_10
+tier: 6
+seed: 5600016
+reference: {answer: '["C3,4", "C3,3", "C3,2", "C4,2", "C4,1", "C3,1", "C2,1", "C2,2", "C2,3", "C1,3",
+    "C2,3", "C3,3", "C3,4", "C3,5", "C4,5", "C5,5", "C5,4", "C5,3"]', cost: 17.0, lower_bound: 17.0, bound_method: 'exact:
+    BFS distances + subset DP over goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp,
+  seconds: 0.0009078770000314762}
+rows: 6
+cols: 6
+obstacles: ['C1,4', 'C2,4', 'C3,6', 'C4,3', 'C4,4', 'C4,6', 'C5,2', 'C5,6', 'C6,3', 'C6,4']
+goals: ['C1,3', 'C2,3', 'C3,1', 'C3,3', 'C4,1', 'C4,2', 'C5,3']
+start: C3,4

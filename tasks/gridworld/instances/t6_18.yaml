@@ -1,0 +1,13 @@
+task: gridworld
+id: t6_18
+tier: 6
+seed: 5600034
+reference: {answer: '["C6,2", "C6,3", "C6,4", "C6,3", "C5,3", "C5,2", "C5,1", "C5,2", "C4,2", "C4,3",
+    "C3,3", "C2,3", "C1,3", "C2,3", "C2,4", "C2,5", "C1,5", "C1,6"]', cost: 17.0, lower_bound: 17.0, bound_method: 'exact:
+    BFS distances + subset DP over goals (Held-Karp, open path)', proven: true, solver: bfs+held-karp,
+  seconds: 0.0009027110000374705}
+rows: 6
+cols: 6
+obstacles: ['C1,2', 'C1,4', 'C2,6', 'C3,1', 'C3,4', 'C3,6', 'C4,1', 'C4,4', 'C5,4', 'C6,6']
+goals: ['C1,3', 'C1,6', 'C2,3', 'C4,3', 'C5,1', 'C5,2', 'C6,4']
+start: C6,2
