@@ -1,0 +1,283 @@
+"""Blocksworld: restack lettered blocks on a fixed set of stacks into alphabetical goal towers.
+
+Answer: one line per move, `Move X from S to D` (S, D stack numbers; the prefix `stack` is
+optional). Strict and paper scoring agree. Verdict codes, checked in this order per move:
+
+- `malformed`: no move lines, or a line that starts with "move" but is not a move.
+- `unknown_block`: X is not a block of the instance.
+- `unknown_stack`: S or D is not a stack number of the instance (e.g. `table`).
+- `same_stack`: S equals D.
+- `wrong_source`: X is not on stack S.
+- `not_top_block`: X is on stack S but under another block.
+- `goal_not_reached`: after the last move a stack differs from the goal (empty stacks ignored).
+"""
+
+from __future__ import annotations
+
+import random
+import re
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict
+
+from csp.solvers import blocksworld_search as search
+from csp.tasks.base import (
+    Action,
+    IllegalAction,
+    Instance,
+    ParseError,
+    Plan,
+    Reference,
+    RejectedInstance,
+    Scoring,
+    Task,
+    TaskSpec,
+    Verdict,
+    register,
+)
+from csp.tasks.parsing import extract_answer
+
+Stacks = tuple[tuple[str, ...], ...]
+
+_MOVE = re.compile(
+    r"move\s+(?:block\s+)?(?P<block>[^\s,;]+)\s+from\s+(?:stack\s*)?(?P<src>[^\s,;]+)\s+"
+    r"to\s+(?:stack\s*)?(?P<dst>[^\s,;]+?)(?=[\s,;.]|$)",
+    re.IGNORECASE,
+)
+_LINE_START = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\b", re.IGNORECASE)
+_DEFAULT_OFFLINE_S = 600.0
+
+
+class BlocksworldInstance(Instance):
+    """Stacks listed bottom to top; `goal` names the goal stacks, later initial stacks end empty."""
+
+    initial: list[list[str]]
+    goal: list[list[str]]
+
+    @property
+    def n_stacks(self) -> int:
+        return len(self.initial)
+
+    def blocks(self) -> list[str]:
+        return sorted(b for stack in self.initial for b in stack)
+
+    def goal_stacks(self) -> Stacks:
+        """The goal padded with empty stacks to the number of initial stacks."""
+        return tuple(tuple(self.goal[s]) if s < len(self.goal) else () for s in range(self.n_stacks))
+
+
+class BlockMove(BaseModel):
+    """One move as written: tokens are resolved (and judged) by the validator."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    block: str
+    source: str
+    dest: str
+
+
+class BlocksworldPlan(Plan):
+    moves: list[BlockMove]
+
+
+def _stack_index(token: str, n_stacks: int) -> int | None:
+    """0-based stack index of a stack token such as `2` or `stack2`, or None if not a stack."""
+    body = token.strip().lower().removeprefix("stack").strip()
+    if not body.isdigit():
+        return None
+    k = int(body)
+    return k - 1 if 1 <= k <= n_stacks else None
+
+
+def apply_move(state: Stacks, move: BlockMove, blocks: set[str]) -> Stacks:
+    """The state after one move; raises IllegalAction with the rule it breaks."""
+    n = len(state)
+    if move.block not in blocks:
+        raise IllegalAction("unknown_block", f"block {move.block!r} is not in this world")
+    src, dst = _stack_index(move.source, n), _stack_index(move.dest, n)
+    for token, index in ((move.source, src), (move.dest, dst)):
+        if index is None:
+            raise IllegalAction("unknown_stack", f"{token!r} is not a stack (stacks are 1..{n})")
+    assert src is not None and dst is not None
+    if src == dst:
+        raise IllegalAction("same_stack", f"source and destination are both stack{src + 1}")
+    stack = state[src]
+    if move.block not in stack:
+        where = next(k + 1 for k, s in enumerate(state) if move.block in s)
+        raise IllegalAction("wrong_source", f"block {move.block} is on stack{where}, not stack{src + 1}")
+    if stack[-1] != move.block:
+        raise IllegalAction("not_top_block", f"block {move.block} is under {stack[-1]} on stack{src + 1}")
+    new = list(state)
+    new[src] = stack[:-1]
+    new[dst] = state[dst] + (move.block,)
+    return tuple(new)
+
+
+def _show(stacks: Stacks | list[list[str]]) -> str:
+    return "\n".join(f"stack{k + 1}: {' '.join(s) if s else '(empty)'}" for k, s in enumerate(stacks))
+
+
+def _to_ints(stacks: Stacks | list[list[str]]) -> tuple[tuple[int, ...], ...]:
+    return tuple(tuple(ord(b) - ord("A") for b in s) for s in stacks)
+
+
+def _move_text(block: str, src: int, dst: int) -> str:
+    return f"Move {block} from {src} to {dst}"
+
+
+@register
+class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
+    """The Blocksworld family: generator, prompt, parser, validator and optimal reference solver."""
+
+    name = "blocksworld"
+    instance_model = BlocksworldInstance
+    plan_model = BlocksworldPlan
+
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BlocksworldInstance:
+        """Blocks in random order on uniform initial stacks; alphabetical towers on uniform goal stacks."""
+        params = spec.tiers[tier - 1]
+        n_blocks, n_stacks = int(params["blocks"]), int(params["stacks"])
+        n_goal = int(spec.limits.get("goal_stacks", 3))
+        if not (1 <= n_blocks <= 26 and n_goal >= 1 and n_stacks >= max(n_goal, 3)):
+            raise ValueError(f"blocksworld tier {tier}: need 1..26 blocks and at least max(3, goal stacks) stacks")
+        rng = random.Random(seed)
+        letters = [chr(ord("A") + i) for i in range(n_blocks)]
+        order = letters[:]
+        rng.shuffle(order)
+        initial: list[list[str]] = [[] for _ in range(n_stacks)]
+        for b in order:
+            initial[rng.randrange(n_stacks)].append(b)
+        goal: list[list[str]] = [[] for _ in range(n_goal)]
+        for b in letters:
+            goal[rng.randrange(n_goal)].append(b)
+        inst = BlocksworldInstance(task=self.name, id=instance_id, tier=tier, seed=seed, initial=initial, goal=goal)
+        if tuple(map(tuple, initial)) == inst.goal_stacks():
+            raise RejectedInstance("initial state already is the goal")
+        return inst
+
+    def prompt(self, instance: BlocksworldInstance) -> str:
+        n = instance.n_stacks
+        empty_rule = ""
+        if n > len(instance.goal):
+            extra = ", ".join(f"stack{k + 1}" for k in range(len(instance.goal), n))
+            empty_rule = f" {extra} must be empty at the end."
+        return (
+            f"Blocksworld task. There are {n} stacks, each listed from bottom to top.\n\n"
+            f"Initial state:\n{_show(instance.initial)}\n\n"
+            f"Goal state:\n{_show(instance.goal_stacks())}\n\n"
+            "Rules: a move takes the top block of one stack and puts it on top of another stack. "
+            "Only the top block of a stack can move. There is no table and no new stack can be made: "
+            f"blocks are always on stacks 1 to {n}.{empty_rule} Reach the goal state with as few moves "
+            "as possible.\n\n"
+            "Answer format: one move per line, `Move X from S to D`, where X is a block and S and D are "
+            "stack numbers. For example, in a different world with stack1: A B, stack2: (empty), "
+            "stack3: C, this answer is legal and ends with stack1: A C, stack2: B, stack3: (empty):\n"
+            "<<<\nMove B from 1 to 2\nMove C from 3 to 1\n>>>\n\n"
+            "Wrap your final answer in <<< and >>>."
+        )
+
+    def parse(self, text: str) -> BlocksworldPlan | ParseError:
+        try:
+            body = extract_answer(text)
+        except Exception as exc:  # a parser must turn any input into a verdict
+            return ParseError(message=f"unreadable answer: {exc}")
+        moves: list[BlockMove] = []
+        for line in body.splitlines():
+            if not _LINE_START.search(line):
+                continue  # prose between moves
+            found = list(_MOVE.finditer(line))
+            if not found:
+                return ParseError(message=f"not a move of the form 'Move X from S to D': {line.strip()[:80]!r}")
+            moves += [BlockMove(block=m["block"].upper(), source=m["src"], dest=m["dst"]) for m in found]
+        if not moves:
+            return ParseError(message="no moves found; expected lines 'Move X from S to D'")
+        return BlocksworldPlan(moves=moves)
+
+    def validate(self, instance: BlocksworldInstance, plan: BlocksworldPlan,
+                 scoring: Scoring = Scoring.STRICT) -> Verdict:
+        # The published checker is as strict as ours, so both scorings share one rule set.
+        del scoring
+        state: Stacks = tuple(tuple(s) for s in instance.initial)
+        blocks = set(instance.blocks())
+        for step, move in enumerate(plan.moves):
+            try:
+                state = apply_move(state, move, blocks)
+            except IllegalAction as err:
+                return Verdict.fail(err.code, f"move {step + 1} ({_move_text(move.block, move.source, move.dest)}): "
+                                    f"{err.message}", step=step)
+        goal = instance.goal_stacks()
+        for k, (have, want) in enumerate(zip(state, goal, strict=True)):
+            if have != want:
+                return Verdict.fail(
+                    "goal_not_reached",
+                    f"after {len(plan.moves)} moves stack{k + 1} is {' '.join(have) or '(empty)'}, "
+                    f"the goal is {' '.join(want) or '(empty)'}",
+                    step=len(plan.moves) - 1 if plan.moves else None,
+                )
+        return Verdict.ok(f"goal reached in {len(plan.moves)} moves", cost=float(len(plan.moves)))
+
+    def solve(self, instance: BlocksworldInstance, budget_s: float | None = None) -> Reference:
+        budget = _DEFAULT_OFFLINE_S if budget_s is None else budget_s
+        result = search.solve(_to_ints(instance.initial), _to_ints(instance.goal_stacks()), time_limit=budget)
+        assert result.moves is not None and result.cost is not None
+        answer = "\n".join(_move_text(chr(ord("A") + b), s + 1, d + 1) for b, s, d in result.moves)
+        method = ("A* with an admissible bound (misplaced blocks, forced second moves, precedence "
+                  "deadlock cycles): no open node below the plan length" if result.proven else
+                  "admissible bound: least f-value left open by A* (misplaced blocks, forced second "
+                  "moves, precedence deadlock cycles)")
+        return Reference(answer=answer, cost=float(result.cost), lower_bound=float(result.lower_bound),
+                         bound_method=method, proven=result.proven, solver="blocksworld_search.astar",
+                         seconds=round(result.seconds, 3))
+
+    def format_answer(self, instance: BlocksworldInstance, plan: BlocksworldPlan) -> str:
+        lines = []
+        for m in plan.moves:
+            src = _stack_index(m.source, instance.n_stacks)
+            dst = _stack_index(m.dest, instance.n_stacks)
+            lines.append(_move_text(m.block, src + 1 if src is not None else m.source,
+                                    dst + 1 if dst is not None else m.dest))
+        return "\n".join(lines)
+
+    # -- incremental interface -------------------------------------------------------------
+    def initial_state(self, instance: BlocksworldInstance) -> Stacks:
+        return tuple(tuple(s) for s in instance.initial)
+
+    def legal_actions(self, instance: BlocksworldInstance, state: Stacks) -> list[Action]:
+        actions = []
+        for s, stack in enumerate(state):
+            if not stack:
+                continue
+            for d in range(len(state)):
+                if d != s:
+                    actions.append(Action(text=_move_text(stack[-1], s + 1, d + 1), data=(stack[-1], s + 1, d + 1)))
+        return actions
+
+    def apply_step(self, instance: BlocksworldInstance, state: Stacks, actions: list[Action]) -> Stacks:
+        if len(actions) != 1:
+            raise IllegalAction("malformed", f"one move per step, got {len(actions)}")
+        move = _action_move(actions[0])
+        if move is None:
+            raise IllegalAction("malformed", f"not a move of the form 'Move X from S to D': {actions[0].text!r}")
+        return apply_move(state, move, set(instance.blocks()))
+
+    def is_goal(self, instance: BlocksworldInstance, state: Stacks) -> bool:
+        return tuple(state) == instance.goal_stacks()
+
+    def distance_to_goal(self, instance: BlocksworldInstance, state: Stacks) -> float:
+        return float(search.lower_bound(_to_ints(state), _to_ints(instance.goal_stacks())))
+
+    def assemble(self, instance: BlocksworldInstance, steps: list[list[Action]]) -> str:
+        return "\n".join(a.text for step in steps for a in step)
+
+    def describe_state(self, instance: BlocksworldInstance, state: Stacks) -> str:
+        return _show(state)
+
+
+def _action_move(action: Action) -> BlockMove | None:
+    data: Any = action.data
+    if isinstance(data, tuple | list) and len(data) == 3:
+        return BlockMove(block=str(data[0]), source=str(data[1]), dest=str(data[2]))
+    found = _MOVE.search(action.text)
+    if found is None:
+        return None
+    return BlockMove(block=found["block"].upper(), source=found["src"], dest=found["dst"])

@@ -1,0 +1,27 @@
+task: blocksworld
+id: t1_00
+tier: 1
+seed: 120251
+reference: {answer: 'Move B from 3 to 1
+
+    Move C from 3 to 1
+
+    Move A from 3 to 2
+
+    Move E from 3 to 1
+
+    Move A from 2 to 1
+
+    Move D from 3 to 2
+
+    Move A from 1 to 3', cost: 7.0, lower_bound: 7.0, bound_method: 'A* with an admissible bound (misplaced
+    blocks, forced second moves, precedence deadlock cycles): no open node below the plan length', proven: true,
+  solver: blocksworld_search.astar, seconds: 0.0}
+initial:
+- []
+- []
+- [D, E, A, C, B]
+goal:
+- [B, C, E]
+- [D]
+- [A]

@@ -1,0 +1,39 @@
+task: blocksworld
+id: t5_09
+tier: 5
+seed: 520260
+reference: {answer: 'Move B from 2 to 3
+
+    Move E from 1 to 2
+
+    Move D from 1 to 2
+
+    Move B from 3 to 2
+
+    Move A from 3 to 1
+
+    Move F from 3 to 2
+
+    Move C from 3 to 1
+
+    Move F from 2 to 1
+
+    Move G from 3 to 1
+
+    Move B from 2 to 3
+
+    Move D from 2 to 3
+
+    Move E from 2 to 3
+
+    Move G from 1 to 3', cost: 13.0, lower_bound: 13.0, bound_method: 'A* with an admissible bound (misplaced
+    blocks, forced second moves, precedence deadlock cycles): no open node below the plan length', proven: true,
+  solver: blocksworld_search.astar, seconds: 0.014}
+initial:
+- [D, E]
+- [B]
+- [G, C, F, A]
+goal:
+- [A, C, F]
+- []
+- [B, D, E, G]

@@ -1,0 +1,51 @@
+task: blocksworld
+id: t9_06
+tier: 9
+seed: 920257
+reference: {answer: 'Move G from 3 to 1
+
+    Move D from 2 to 1
+
+    Move A from 2 to 3
+
+    Move D from 1 to 3
+
+    Move C from 2 to 3
+
+    Move H from 2 to 1
+
+    Move B from 2 to 3
+
+    Move H from 1 to 3
+
+    Move G from 1 to 2
+
+    Move H from 3 to 2
+
+    Move F from 1 to 2
+
+    Move I from 1 to 2
+
+    Move E from 1 to 2
+
+    Move B from 3 to 1
+
+    Move C from 3 to 1
+
+    Move D from 3 to 1
+
+    Move E from 2 to 1
+
+    Move I from 2 to 3
+
+    Move F from 2 to 1', cost: 19.0, lower_bound: 19.0, bound_method: 'A* with an admissible bound (misplaced
+    blocks, forced second moves, precedence deadlock cycles): no open node below the plan length', proven: true,
+  solver: blocksworld_search.astar, seconds: 0.176}
+initial:
+- [E, I, F]
+- [B, H, C, A, D]
+- [G]
+goal:
+- [B, C, D, E, F]
+- [G, H]
+- [A, I]
