@@ -99,6 +99,8 @@ def main(argv: list[str] | None = None) -> int:
         return _error(str(exc), EXIT_BAD_INPUT)
     except KeyboardInterrupt:
         return _error("interrupted", 130)
+    except ImportError as exc:  # a task module that does not import (tasks are discovered by importing all)
+        return _error(f"a task module failed to import: {_first_line(exc)}", EXIT_INTERNAL)
     except Exception as exc:
         if os.environ.get("CSP_DEBUG"):
             raise

@@ -274,7 +274,9 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
         if len(actions) != 1:
             raise IllegalAction("one_move_per_step", f"the robot makes exactly one move per step, got {len(actions)}")
         target = str(actions[0].data if actions[0].data is not None else actions[0].text)
-        verdict = self.validate(instance, GridworldPlan(cells=[state[0], target]))
+        # Judge the single move with the same rules as a whole plan, as if it began at the current cell.
+        here = instance.model_copy(update={"start": state[0]})
+        verdict = self.validate(here, GridworldPlan(cells=[state[0], target]))
         if not verdict.valid and verdict.code != "goals_missed":
             raise IllegalAction(verdict.code, verdict.message)
         visited = set(state[1]) | ({target} & set(instance.goals))
