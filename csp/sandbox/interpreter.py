@@ -1,0 +1,101 @@
+"""DSPy's CodeInterpreter protocol and a `python` tool, both backed by the sandbox."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from typing import Any
+
+import dspy
+from dspy.primitives.code_interpreter import CodeExecutionError, CodeInterpreterError, FinalOutput
+
+from csp.sandbox.models import SandboxConfig
+from csp.sandbox.runner import run
+
+_SUBMIT = "\x00csp-submit\x00"
+
+# Each execute() is a fresh program that replays the earlier successful cells with their output
+# discarded: state persists as DSPy expects, at the price of re-running earlier work.
+_DRIVER = """\
+import contextlib as _c, io as _io, json as _j, sys as _s
+def SUBMIT(*args, **kwargs):
+    value = kwargs if kwargs else (args[0] if len(args) == 1 else list(args))
+    _s.stdout.write({marker!r} + _j.dumps(value) + "\\n")
+    _s.stdout.flush()
+    raise SystemExit(0)
+for _k, _v in _j.loads({variables!r}).items():
+    globals()[_k] = _v
+_cells = _j.loads({cells!r})
+with _c.redirect_stdout(_io.StringIO()):
+    for _n, _cell in enumerate(_cells[:-1]):
+        exec(compile(_cell, f"<cell {{_n}}>", "exec"), globals())
+exec(compile(_cells[-1], f"<cell {{len(_cells) - 1}}>", "exec"), globals())
+"""
+
+
+class SandboxInterpreter:
+    """A `dspy.primitives.CodeInterpreter` whose every cell runs in `csp.sandbox` (host tools unsupported)."""
+
+    def __init__(self, tools: dict[str, Callable[..., Any]] | None = None, config: SandboxConfig | None = None):
+        self._tools = dict(tools or {})
+        self.config = config or SandboxConfig()
+        self._cells: list[str] = []
+        self._variables: dict[str, Any] = {}
+        self._started = False
+
+    @property
+    def tools(self) -> dict[str, Callable[..., Any]]:
+        return self._tools
+
+    def start(self) -> None:
+        if self._tools:
+            raise CodeInterpreterError("host tools cannot be called from inside the csp sandbox")
+        self._started = True
+
+    def execute(self, code: str, variables: dict[str, Any] | None = None) -> Any:
+        if not self._started:
+            self.start()
+        compile(code, "<cell>", "exec")  # SyntaxError surfaces as DSPy expects, without a run
+        merged = {**self._variables, **(variables or {})}
+        try:
+            variables_json = json.dumps(merged)
+        except TypeError as error:
+            raise CodeInterpreterError(f"variables must be JSON-serialisable: {error}") from None
+        program = _DRIVER.format(marker=_SUBMIT, variables=variables_json, cells=json.dumps([*self._cells, code]))
+        cfg = self.config
+        result = run(program, timeout_s=cfg.timeout_s, memory_mb=cfg.memory_mb, cpu_s=cfg.cpu_s, config=cfg)
+        if result.killed_reason == "start":
+            raise CodeInterpreterError(result.stderr)
+        if not result.ok:
+            detail = result.stderr.strip()[-4000:] or f"killed: {result.killed_reason}"
+            raise CodeExecutionError(f"{detail} (exit {result.exit_code}, {result.killed_reason or 'error'})")
+        self._cells.append(code)
+        self._variables = merged
+        stdout, _, submitted = result.stdout.partition(_SUBMIT)
+        if submitted:
+            return FinalOutput(json.loads(submitted.splitlines()[0]))
+        return stdout or None
+
+    def shutdown(self) -> None:
+        self._cells.clear()
+        self._variables.clear()
+        self._started = False
+
+
+def python_tool(config: SandboxConfig | None = None) -> dspy.Tool:
+    """A `dspy.Tool` named `python`: runs a whole program in a fresh sandbox and returns what it printed."""
+    cfg = config or SandboxConfig()
+
+    def python(code: str) -> str:
+        """Run a self-contained Python 3 program and return its stdout, stderr and exit status."""
+        result = run(code, timeout_s=cfg.timeout_s, memory_mb=cfg.memory_mb, cpu_s=cfg.cpu_s, config=cfg)
+        parts = [result.stdout]
+        if result.stderr:
+            parts.append(f"[stderr]\n{result.stderr}")
+        if not result.ok:
+            parts.append(f"[exit {result.exit_code}; {result.killed_reason or 'error'}]")
+        return "\n".join(p for p in parts if p) or "[no output]"
+
+    return dspy.Tool(python, name="python", desc="Run a self-contained Python 3 program in a sandbox "
+                     "(numpy, scipy, networkx, shapely, ortools available; no network; "
+                     f"{cfg.timeout_s:g} s limit) and return what it printed.")

@@ -1,0 +1,51 @@
+"""Typed boundary of the sandbox: what a run is asked to do and what it reports."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, Field
+
+Isolation = Literal["bwrap", "unshare", "subprocess"]
+
+
+class SandboxConfig(BaseModel):
+    """Limits for one run; defaults follow the paper (50 s wall clock)."""
+
+    timeout_s: float = Field(50.0, gt=0)
+    memory_mb: int = Field(2048, gt=0, description="address-space limit of every process")
+    cpu_s: float | None = Field(None, gt=0, description="CPU-time limit; None means timeout_s + 1")
+    max_processes: int = Field(64, gt=0)
+    max_open_files: int = Field(256, gt=0)
+    max_file_mb: int = Field(64, gt=0, description="largest single file the program may write")
+    disk_mb: int = Field(256, gt=0, description="size of the private writable /tmp (bwrap only)")
+    output_cap_bytes: int = Field(1 << 20, gt=0, description="kept bytes of stdout and of stderr")
+    max_output_mb: int = Field(64, gt=0, description="total output after which the run is killed")
+
+    def cpu_limit(self) -> int:
+        """Whole seconds of CPU the program gets (rlimits are integral)."""
+        seconds = self.cpu_s if self.cpu_s is not None else self.timeout_s + 1
+        return max(1, int(-(-seconds // 1)))
+
+
+class Execution(BaseModel):
+    """Outcome of one sandboxed program."""
+
+    stdout: str
+    stderr: str
+    exit_code: int | None = Field(description="exit status; 128+N when killed by signal N under bwrap/unshare")
+    timed_out: bool = False
+    killed_reason: str | None = Field(
+        None, description="None, 'timeout', 'cpu', 'memory', 'output', 'signal:N' or 'start'"
+    )
+    wall_s: float
+    cpu_s: float
+    peak_memory_mb: float
+    stdout_truncated: bool = False
+    stderr_truncated: bool = False
+    isolation: Isolation
+
+    @property
+    def ok(self) -> bool:
+        """True when the program ran to completion with exit status 0."""
+        return self.exit_code == 0 and self.killed_reason is None

@@ -1,0 +1,162 @@
+"""Run one program in the sandbox: spawn, stream output without deadlock, enforce time, reap, classify."""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import selectors
+import shutil
+import signal
+import subprocess
+import time
+
+from csp.sandbox.capture import BoundedBuffer
+from csp.sandbox.isolation import _memfd, build, isolation_mode
+from csp.sandbox.models import Execution, SandboxConfig
+from csp.sandbox.slots import POOL
+
+_DRAIN_S = 0.5  # how long pipes may stay open after the program exits (fallbacks: orphans holding them)
+
+
+def set_concurrency(n: int) -> None:
+    """Bound the number of programs running at once across all threads (default: CPU count)."""
+    POOL.resize(n)
+
+
+def concurrency() -> int:
+    """Current bound on simultaneous programs."""
+    return POOL.capacity
+
+
+def run(
+    code: str,
+    *,
+    timeout_s: float = 50,
+    memory_mb: int = 2048,
+    cpu_s: float | None = None,
+    stdin: str | None = None,
+    files: dict[str, str] | None = None,
+    config: SandboxConfig | None = None,
+) -> Execution:
+    """Run Python `code` as `main.py` in a fresh sandbox; thread-safe, blocks for a free slot."""
+    cfg = (config or SandboxConfig()).model_copy(
+        update={"timeout_s": timeout_s, "memory_mb": memory_mb, "cpu_s": cpu_s}
+    )
+    SandboxConfig.model_validate(cfg.model_dump())
+    all_files = {**(files or {}), "main.py": code}
+    mode = isolation_mode()
+    with POOL.slot() as slot:
+        return _run(mode, cfg, all_files, stdin, slot)
+
+
+async def run_async(code: str, **kwargs) -> Execution:
+    """`run` for asyncio callers: the blocking work happens on a worker thread."""
+    return await asyncio.to_thread(run, code, **kwargs)
+
+
+def _kill(pid: int) -> None:
+    try:
+        os.killpg(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+
+
+def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None, slot: int) -> Execution:
+    launch = build(mode, cfg, files, slot)
+    stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else subprocess.DEVNULL
+    start = time.monotonic()
+    try:
+        proc = subprocess.Popen(
+            launch.argv, stdin=stdin_fd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=launch.env,
+            cwd=launch.cwd, pass_fds=launch.pass_fds, start_new_session=True,
+        )
+    except OSError as error:
+        _cleanup(launch, stdin_fd)
+        return Execution(stdout="", stderr=f"sandbox failed to start: {error}", exit_code=None,
+                         killed_reason="start", wall_s=0.0, cpu_s=0.0, peak_memory_mb=0.0, isolation=mode)
+    _cleanup_fds(launch, stdin_fd)
+    try:
+        out, err, killed = _supervise(proc, cfg, start)
+    finally:
+        _kill(proc.pid)  # anything left in the group dies before the pid is reaped (so it cannot be reused)
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        proc.stdout.close()
+        proc.stderr.close()
+        _cleanup(launch, None)
+    wall = time.monotonic() - start
+    cpu = usage.ru_utime + usage.ru_stime
+    stderr = err.text("stderr")
+    return Execution(
+        stdout=out.text("stdout"), stderr=stderr, exit_code=proc.returncode, timed_out=killed == "timeout",
+        killed_reason=killed or _reason(proc.returncode, cpu, cfg, stderr, mode), wall_s=wall, cpu_s=cpu,
+        peak_memory_mb=usage.ru_maxrss / 1024, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
+        isolation=mode,
+    )
+
+
+def _supervise(proc: subprocess.Popen, cfg: SandboxConfig, start: float):
+    """Read both pipes and watch the process until it exits or a limit trips; returns captures and kill reason."""
+    out, err = BoundedBuffer(cfg.output_cap_bytes), BoundedBuffer(cfg.output_cap_bytes)
+    buffers = {proc.stdout.fileno(): out, proc.stderr.fileno(): err}
+    pidfd = os.pidfd_open(proc.pid)
+    sel = selectors.DefaultSelector()
+    for fd in buffers:
+        sel.register(fd, selectors.EVENT_READ)
+    sel.register(pidfd, selectors.EVENT_READ)
+    deadline = start + cfg.timeout_s
+    max_output = cfg.max_output_mb << 20
+    killed: str | None = None
+    try:
+        while sel.get_map():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                if pidfd in sel.get_map():
+                    killed = "timeout"
+                break
+            for key, _ in sel.select(remaining):
+                if key.fd == pidfd:
+                    sel.unregister(pidfd)
+                    deadline = min(deadline, time.monotonic() + _DRAIN_S)
+                    continue
+                chunk = os.read(key.fd, 1 << 16)
+                if not chunk:
+                    sel.unregister(key.fd)
+                    continue
+                buffers[key.fd].feed(chunk)
+                if out.total + err.total > max_output:
+                    killed = "output"
+                    return out, err, killed
+    finally:
+        sel.close()
+        os.close(pidfd)
+    return out, err, killed
+
+
+def _reason(code: int, cpu: float, cfg: SandboxConfig, stderr: str, mode) -> str | None:
+    """Why a program that we did not kill ended badly, when the evidence says so."""
+    if code == 0:
+        return None
+    signum = -code if code < 0 else code - 128 if mode != "subprocess" and 128 < code <= 128 + 64 else 0
+    if signum in (signal.SIGXCPU, signal.SIGKILL) and cpu >= cfg.cpu_limit() - 0.1:
+        return "cpu"
+    tail = stderr[-2000:]
+    if "MemoryError" in tail or "Cannot allocate memory" in tail:
+        return "memory"
+    if "BlockingIOError" in tail and "Resource temporarily unavailable" in tail:
+        return "processes"
+    return f"signal:{signum}" if signum else None
+
+
+def _cleanup_fds(launch, stdin_fd) -> None:
+    for fd in launch.pass_fds:
+        os.close(fd)
+    launch.pass_fds = []
+    if isinstance(stdin_fd, int) and stdin_fd >= 0:
+        os.close(stdin_fd)
+
+
+def _cleanup(launch, stdin_fd) -> None:
+    _cleanup_fds(launch, stdin_fd)
+    if launch.host_dir:
+        shutil.rmtree(launch.host_dir, ignore_errors=True)
