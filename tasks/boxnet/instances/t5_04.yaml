@@ -1,0 +1,18 @@
+task: boxnet
+id: t5_04
+tier: 5
+seed: 1500005
+reference: {answer: '[{"Agent[1.5, 1.5]": "move(box_blue, target_blue)", "Agent[1.5, 2.5]": "move(box_red,
+    square[0.5, 2.5])"}, {"Agent[0.5, 2.5]": "move(box_red, target_red)", "Agent[1.5, 1.5]": "move(box_green,
+    target_green)"}]', cost: 2.0, lower_bound: 2.0, bound_method: 'max over boxes of (Manhattan distance
+    + 1), met by a greedy plan', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 2
+cols: 3
+boxes:
+  blue: [1.5, 1.5]
+  red: [1.5, 2.5]
+  green: [1.5, 1.5]
+targets:
+  blue: [1.5, 1.5]
+  red: [0.5, 2.5]
+  green: [1.5, 1.5]

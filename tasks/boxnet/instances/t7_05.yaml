@@ -1,0 +1,22 @@
+task: boxnet
+id: t7_05
+tier: 7
+seed: 1700006
+reference: {answer: '[{"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])", "Agent[1.5, 3.5]": "move(box_green,
+    square[1.5, 2.5])", "Agent[3.5, 3.5]": "move(box_red, square[2.5, 3.5])"}, {"Agent[1.5, 0.5]": "move(box_blue,
+    square[1.5, 1.5])", "Agent[1.5, 2.5]": "move(box_green, square[1.5, 1.5])", "Agent[2.5, 3.5]": "move(box_red,
+    square[1.5, 3.5])"}, {"Agent[1.5, 1.5]": "move(box_blue, square[1.5, 2.5])", "Agent[1.5, 3.5]": "move(box_red,
+    square[0.5, 3.5])"}, {"Agent[0.5, 3.5]": "move(box_red, square[0.5, 2.5])", "Agent[1.5, 1.5]": "move(box_green,
+    target_green)", "Agent[1.5, 2.5]": "move(box_blue, target_blue)"}, {"Agent[0.5, 2.5]": "move(box_red,
+    target_red)"}]', cost: 5.0, lower_bound: 5.0, bound_method: 'max over boxes of (Manhattan distance
+    + 1), met by a greedy plan', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 4
+cols: 4
+boxes:
+  blue: [0.5, 0.5]
+  red: [3.5, 3.5]
+  green: [1.5, 3.5]
+targets:
+  blue: [1.5, 2.5]
+  red: [0.5, 2.5]
+  green: [1.5, 1.5]

@@ -1,0 +1,15 @@
+task: boxnet_v2
+id: t1_06
+tier: 1
+seed: 2100007
+reference: {answer: '[{"box1": "C4,2", "box2": "C4,1", "box3": "C1,3", "box4": "C2,5"}, {"box1": "C4,3",
+    "box2": "C3,1", "box3": "C1,4", "box4": "C3,5"}, {"box1": "C4,4", "box2": "C2,1", "box3": "C1,5",
+    "box4": "C4,5"}, {"box1": "C4,5", "box2": "C1,1", "box3": "C1,6", "box4": "C4,6"}, {"box1": "C4,6",
+    "box2": "C1,2", "box3": "C1,6", "box4": "C4,6"}, {"box1": "C4,7", "box2": "C1,3", "box3": "C1,6",
+    "box4": "C4,6"}, {"box1": "C4,8", "box2": "C1,4", "box3": "C1,6", "box4": "C4,6"}]', cost: 7.0, lower_bound: 7.0,
+  bound_method: 'max over boxes of Manhattan distance, met by a greedy plan (states = steps + 1)', proven: true,
+  solver: greedy+bound, seconds: 0.0001}
+rows: 4
+cols: 8
+initial: {box1: 'C4,2', box2: 'C4,1', box3: 'C1,3', box4: 'C2,5'}
+goal: {box1: 'C4,8', box2: 'C1,4', box3: 'C1,6', box4: 'C4,6'}

@@ -1,0 +1,15 @@
+task: boxnet_v2
+id: t1_07
+tier: 1
+seed: 2100008
+reference: {answer: '[{"box1": "C3,6", "box2": "C3,5", "box3": "C2,4", "box4": "C1,1", "box5": "C1,6"},
+    {"box1": "C2,6", "box2": "C2,5", "box3": "C2,5", "box4": "C1,2", "box5": "C2,6"}, {"box1": "C1,6",
+    "box2": "C1,5", "box3": "C2,5", "box4": "C1,3", "box5": "C2,6"}, {"box1": "C1,5", "box2": "C1,6",
+    "box3": "C2,6", "box4": "C1,4", "box5": "C3,6"}, {"box1": "C1,5", "box2": "C1,7", "box3": "C2,7",
+    "box4": "C1,4", "box5": "C3,5"}, {"box1": "C1,5", "box2": "C1,8", "box3": "C2,7", "box4": "C1,4",
+    "box5": "C3,5"}]', cost: 6.0, lower_bound: 6.0, bound_method: 'max over boxes of Manhattan distance,
+    met by a greedy plan (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 4
+cols: 8
+initial: {box1: 'C3,6', box2: 'C3,5', box3: 'C2,4', box4: 'C1,1', box5: 'C1,6'}
+goal: {box1: 'C1,5', box2: 'C1,8', box3: 'C2,7', box4: 'C1,4', box5: 'C3,5'}

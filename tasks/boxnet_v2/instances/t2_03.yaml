@@ -1,0 +1,16 @@
+task: boxnet_v2
+id: t2_03
+tier: 2
+seed: 2200004
+reference: {answer: '[{"box1": "C3,2", "box2": "C2,1", "box3": "C2,4", "box4": "C1,3", "box5": "C4,5",
+    "box6": "C3,6"}, {"box1": "C4,2", "box2": "C3,1", "box3": "C2,5", "box4": "C2,3", "box5": "C3,5",
+    "box6": "C2,6"}, {"box1": "C4,3", "box2": "C3,1", "box3": "C2,6", "box4": "C2,2", "box5": "C3,6",
+    "box6": "C2,5"}, {"box1": "C4,4", "box2": "C3,1", "box3": "C2,6", "box4": "C2,2", "box5": "C3,6",
+    "box6": "C2,5"}, {"box1": "C4,5", "box2": "C3,1", "box3": "C2,6", "box4": "C2,2", "box5": "C3,6",
+    "box6": "C2,5"}, {"box1": "C4,6", "box2": "C3,1", "box3": "C2,6", "box4": "C2,2", "box5": "C3,6",
+    "box6": "C2,5"}]', cost: 6.0, lower_bound: 6.0, bound_method: 'max over boxes of Manhattan distance,
+    met by a greedy plan (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 4
+cols: 6
+initial: {box1: 'C3,2', box2: 'C2,1', box3: 'C2,4', box4: 'C1,3', box5: 'C4,5', box6: 'C3,6'}
+goal: {box1: 'C4,6', box2: 'C3,1', box3: 'C2,6', box4: 'C2,2', box5: 'C3,6', box6: 'C2,5'}

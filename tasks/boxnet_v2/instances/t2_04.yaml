@@ -1,0 +1,14 @@
+task: boxnet_v2
+id: t2_04
+tier: 2
+seed: 2200005
+reference: {answer: '[{"box1": "C4,5", "box2": "C3,5", "box3": "C3,3", "box4": "C2,2", "box5": "C2,5",
+    "box6": "C1,3"}, {"box1": "C4,4", "box2": "C3,4", "box3": "C4,3", "box4": "C2,3", "box5": "C3,5",
+    "box6": "C2,3"}, {"box1": "C4,4", "box2": "C3,3", "box3": "C4,2", "box4": "C2,4", "box5": "C4,5",
+    "box6": "C2,3"}, {"box1": "C4,4", "box2": "C3,3", "box3": "C4,1", "box4": "C2,5", "box5": "C4,6",
+    "box6": "C2,3"}]', cost: 4.0, lower_bound: 4.0, bound_method: 'max over boxes of Manhattan distance,
+    met by a greedy plan (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 4
+cols: 6
+initial: {box1: 'C4,5', box2: 'C3,5', box3: 'C3,3', box4: 'C2,2', box5: 'C2,5', box6: 'C1,3'}
+goal: {box1: 'C4,4', box2: 'C3,3', box3: 'C4,1', box4: 'C2,5', box5: 'C4,6', box6: 'C2,3'}

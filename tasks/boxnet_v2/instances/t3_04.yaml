@@ -1,0 +1,16 @@
+task: boxnet_v2
+id: t3_04
+tier: 3
+seed: 2300005
+reference: {answer: '[{"box1": "C3,1", "box2": "C2,5", "box3": "C2,4", "box4": "C1,1", "box5": "C1,4"},
+    {"box1": "C3,2", "box2": "C3,5", "box3": "C3,4", "box4": "C2,1", "box5": "C2,4"}, {"box1": "C3,3",
+    "box2": "C3,4", "box3": "C3,3", "box4": "C3,1", "box5": "C2,5"}, {"box1": "C3,3", "box2": "C3,4",
+    "box3": "C3,2", "box4": "C3,2", "box5": "C2,5"}, {"box1": "C3,3", "box2": "C3,4", "box3": "C3,2",
+    "box4": "C3,3", "box5": "C2,5"}, {"box1": "C3,3", "box2": "C3,4", "box3": "C3,1", "box4": "C3,4",
+    "box5": "C2,5"}, {"box1": "C3,3", "box2": "C3,4", "box3": "C3,1", "box4": "C3,5", "box5": "C2,5"}]',
+  cost: 7.0, lower_bound: 7.0, bound_method: 'max over boxes of Manhattan distance, met by a greedy plan
+    (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 3
+cols: 6
+initial: {box1: 'C3,1', box2: 'C2,5', box3: 'C2,4', box4: 'C1,1', box5: 'C1,4'}
+goal: {box1: 'C3,3', box2: 'C3,4', box3: 'C3,1', box4: 'C3,5', box5: 'C2,5'}

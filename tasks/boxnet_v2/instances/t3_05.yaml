@@ -1,0 +1,17 @@
+task: boxnet_v2
+id: t3_05
+tier: 3
+seed: 2300006
+reference: {answer: '[{"box1": "C3,6", "box2": "C3,1", "box3": "C3,2", "box4": "C2,3", "box5": "C1,6"},
+    {"box1": "C2,6", "box2": "C2,1", "box3": "C2,2", "box4": "C3,3", "box5": "C1,5"}, {"box1": "C2,6",
+    "box2": "C1,1", "box3": "C2,1", "box4": "C3,2", "box5": "C1,4"}, {"box1": "C2,6", "box2": "C1,2",
+    "box3": "C2,1", "box4": "C3,2", "box5": "C1,3"}, {"box1": "C2,6", "box2": "C1,3", "box3": "C2,1",
+    "box4": "C3,2", "box5": "C1,2"}, {"box1": "C2,6", "box2": "C1,4", "box3": "C2,1", "box4": "C3,2",
+    "box5": "C1,2"}, {"box1": "C2,6", "box2": "C1,5", "box3": "C2,1", "box4": "C3,2", "box5": "C1,2"},
+    {"box1": "C2,6", "box2": "C1,6", "box3": "C2,1", "box4": "C3,2", "box5": "C1,2"}]', cost: 8.0, lower_bound: 8.0,
+  bound_method: 'max over boxes of Manhattan distance, met by a greedy plan (states = steps + 1)', proven: true,
+  solver: greedy+bound, seconds: 0.0002}
+rows: 3
+cols: 6
+initial: {box1: 'C3,6', box2: 'C3,1', box3: 'C3,2', box4: 'C2,3', box5: 'C1,6'}
+goal: {box1: 'C2,6', box2: 'C1,6', box3: 'C2,1', box4: 'C3,2', box5: 'C1,2'}

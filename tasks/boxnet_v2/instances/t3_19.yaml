@@ -1,0 +1,16 @@
+task: boxnet_v2
+id: t3_19
+tier: 3
+seed: 2300020
+reference: {answer: '[{"box1": "C3,1", "box2": "C3,3", "box3": "C1,2", "box4": "C2,2", "box5": "C3,4",
+    "box6": "C1,3"}, {"box1": "C2,1", "box2": "C2,3", "box3": "C1,3", "box4": "C3,2", "box5": "C2,4",
+    "box6": "C2,3"}, {"box1": "C2,2", "box2": "C1,3", "box3": "C1,3", "box4": "C3,3", "box5": "C1,4",
+    "box6": "C2,3"}, {"box1": "C2,2", "box2": "C1,4", "box3": "C1,3", "box4": "C3,4", "box5": "C1,3",
+    "box6": "C3,3"}, {"box1": "C2,2", "box2": "C1,4", "box3": "C1,3", "box4": "C3,5", "box5": "C1,2",
+    "box6": "C3,4"}, {"box1": "C2,2", "box2": "C1,4", "box3": "C1,3", "box4": "C3,6", "box5": "C1,1",
+    "box6": "C3,4"}]', cost: 6.0, lower_bound: 6.0, bound_method: 'max over boxes of Manhattan distance,
+    met by a greedy plan (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 3
+cols: 6
+initial: {box1: 'C3,1', box2: 'C3,3', box3: 'C1,2', box4: 'C2,2', box5: 'C3,4', box6: 'C1,3'}
+goal: {box1: 'C2,2', box2: 'C1,4', box3: 'C1,3', box4: 'C3,6', box5: 'C1,1', box6: 'C3,4'}

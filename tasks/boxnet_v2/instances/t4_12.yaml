@@ -1,0 +1,18 @@
+task: boxnet_v2
+id: t4_12
+tier: 4
+seed: 2400013
+reference: {answer: '[{"box1": "C1,2", "box2": "C2,3", "box3": "C1,6", "box4": "C2,4", "box5": "C1,8",
+    "box6": "C1,5"}, {"box1": "C2,2", "box2": "C2,2", "box3": "C2,6", "box4": "C2,5", "box5": "C1,7",
+    "box6": "C2,5"}, {"box1": "C2,3", "box2": "C2,2", "box3": "C2,7", "box4": "C2,5", "box5": "C1,6",
+    "box6": "C2,4"}, {"box1": "C2,4", "box2": "C2,1", "box3": "C2,7", "box4": "C2,5", "box5": "C1,5",
+    "box6": "C2,4"}, {"box1": "C2,5", "box2": "C2,1", "box3": "C2,7", "box4": "C2,5", "box5": "C1,4",
+    "box6": "C2,4"}, {"box1": "C2,6", "box2": "C2,1", "box3": "C2,7", "box4": "C2,5", "box5": "C1,3",
+    "box6": "C2,4"}, {"box1": "C2,7", "box2": "C2,1", "box3": "C2,7", "box4": "C2,5", "box5": "C1,2",
+    "box6": "C2,4"}, {"box1": "C2,8", "box2": "C2,1", "box3": "C2,7", "box4": "C2,5", "box5": "C1,2",
+    "box6": "C2,4"}]', cost: 8.0, lower_bound: 8.0, bound_method: 'max over boxes of Manhattan distance,
+    met by a greedy plan (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 2
+cols: 8
+initial: {box1: 'C1,2', box2: 'C2,3', box3: 'C1,6', box4: 'C2,4', box5: 'C1,8', box6: 'C1,5'}
+goal: {box1: 'C2,8', box2: 'C2,1', box3: 'C2,7', box4: 'C2,5', box5: 'C1,2', box6: 'C2,4'}

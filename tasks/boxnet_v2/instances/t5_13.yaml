@@ -1,0 +1,16 @@
+task: boxnet_v2
+id: t5_13
+tier: 5
+seed: 2500014
+reference: {answer: '[{"box1": "C2,4", "box2": "C5,4", "box3": "C5,2", "box4": "C5,5", "box5": "C3,4",
+    "box6": "C2,2"}, {"box1": "C1,4", "box2": "C5,3", "box3": "C4,2", "box4": "C4,5", "box5": "C4,4",
+    "box6": "C3,2"}, {"box1": "C1,3", "box2": "C5,2", "box3": "C3,2", "box4": "C3,5", "box5": "C4,3",
+    "box6": "C4,2"}, {"box1": "C1,2", "box2": "C5,1", "box3": "C2,2", "box4": "C2,5", "box5": "C4,3",
+    "box6": "C5,2"}, {"box1": "C1,1", "box2": "C5,1", "box3": "C1,2", "box4": "C1,5", "box5": "C4,3",
+    "box6": "C5,3"}, {"box1": "C1,1", "box2": "C5,1", "box3": "C1,3", "box4": "C1,5", "box5": "C4,3",
+    "box6": "C5,4"}]', cost: 6.0, lower_bound: 6.0, bound_method: 'max over boxes of Manhattan distance,
+    met by a greedy plan (states = steps + 1)', proven: true, solver: greedy+bound, seconds: 0.0001}
+rows: 5
+cols: 5
+initial: {box1: 'C2,4', box2: 'C5,4', box3: 'C5,2', box4: 'C5,5', box5: 'C3,4', box6: 'C2,2'}
+goal: {box1: 'C1,1', box2: 'C5,1', box3: 'C1,3', box4: 'C1,5', box5: 'C4,3', box6: 'C5,4'}

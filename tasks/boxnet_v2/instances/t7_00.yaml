@@ -1,0 +1,12 @@
+task: boxnet_v2
+id: t7_00
+tier: 7
+seed: 2700001
+reference: {answer: '[{"box1": "C1,5", "box2": "C1,4", "box3": "C1,3"}, {"box1": "C2,5", "box2": "C1,5",
+    "box3": "C1,2"}, {"box1": "C2,4", "box2": "C1,5", "box3": "C1,1"}]', cost: 3.0, lower_bound: 3.0,
+  bound_method: 'max over boxes of Manhattan distance, met by a greedy plan (states = steps + 1)', proven: true,
+  solver: greedy+bound, seconds: 0.0}
+rows: 2
+cols: 6
+initial: {box1: 'C1,5', box2: 'C1,4', box3: 'C1,3'}
+goal: {box1: 'C2,4', box2: 'C1,5', box3: 'C1,1'}

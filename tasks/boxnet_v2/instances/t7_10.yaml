@@ -1,0 +1,13 @@
+task: boxnet_v2
+id: t7_10
+tier: 7
+seed: 2700011
+reference: {answer: '[{"box1": "C1,1", "box2": "C1,2", "box3": "C2,6", "box4": "C1,3"}, {"box1": "C1,1",
+    "box2": "C1,2", "box3": "C2,5", "box4": "C2,3"}, {"box1": "C1,1", "box2": "C1,2", "box3": "C2,4",
+    "box4": "C2,4"}, {"box1": "C1,1", "box2": "C1,2", "box3": "C2,3", "box4": "C2,4"}]', cost: 4.0, lower_bound: 4.0,
+  bound_method: 'max over boxes of Manhattan distance, met by a greedy plan (states = steps + 1)', proven: true,
+  solver: greedy+bound, seconds: 0.0}
+rows: 2
+cols: 6
+initial: {box1: 'C1,1', box2: 'C1,2', box3: 'C2,6', box4: 'C1,3'}
+goal: {box1: 'C1,1', box2: 'C1,2', box3: 'C2,3', box4: 'C2,4'}
