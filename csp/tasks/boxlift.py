@@ -1,0 +1,360 @@
+"""BoxLift: lift every box within a step budget, lifters combining on heavy boxes.
+
+Validator codes (the first violated rule is reported):
+- `malformed`: no `Step k:` line, or a step whose assignment list cannot be read;
+- `unknown_weight`: an assignment names a weight that is no box of the instance;
+- `box_not_remaining`: every box of that weight was already lifted;
+- `bad_lifter_index`: a lifter index out of range or negative;
+- `lifter_reused`: a lifter lifts twice in one step (also twice within one assignment);
+- `over_capacity`: the assigned lifters' capacities sum below the box weight;
+- `over_budget`: more steps than the step budget (strict only);
+- `boxes_left`: some box is never lifted.
+
+Paper scoring reproduces the published checker's leniencies: illegal assignments are skipped (the
+box stays, its lifters stay free) and steps past the budget are ignored, even unreadable ones. Two
+quirks of that checker are not reproduced, since they reward illegal answers: a negative lifter
+index there wraps to a lifter from the end, and a lifter listed twice in one assignment counts
+twice; both are skipped as illegal here.
+"""
+
+from __future__ import annotations
+
+import ast
+import itertools
+import random
+import re
+from collections import Counter
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from csp.solvers.boxlift_cpsat import solve_boxlift
+from csp.solvers.boxlift_greedy import greedy_estimate
+from csp.tasks.base import (
+    Action,
+    IllegalAction,
+    Instance,
+    ParseError,
+    Plan,
+    Reference,
+    RejectedInstance,
+    Scoring,
+    Task,
+    TaskSpec,
+    Verdict,
+    register,
+)
+from csp.tasks.parsing import extract_answer, first_json_value
+
+_STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
+_SOLVER = "cp-sat (1 worker), feasibility per step count from the lifter-time LP bound"
+
+
+class TierParams(BaseModel):
+    """One BoxLift tier: counts and the inclusive ranges weights and capacities are drawn from."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    boxes: int = Field(gt=0)
+    lifters: int = Field(gt=0)
+    weight: tuple[int, int]
+    capacity: tuple[int, int]
+
+
+class BoxLiftInstance(Instance):
+    """Box weights, lifter capacities and the published greedy step budget."""
+
+    boxes: list[int]
+    lifters: list[int]
+    step_budget: int
+
+
+class Assignment(BaseModel):
+    """One box lifted by a group of lifters."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    weight: int
+    lifters: list[int]
+
+
+class LiftStep(BaseModel):
+    """One step's assignments, or the raw text and reason when the step could not be read."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    assignments: list[Assignment] | None = None
+    raw: str = ""
+    error: str | None = None
+
+
+class BoxLiftPlan(Plan):
+    steps: list[LiftStep]
+
+
+@register
+class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
+    """Boxes of integer weight, lifters of integer capacity; fewest steps, within the greedy budget."""
+
+    name = "boxlift"
+    instance_model = BoxLiftInstance
+    plan_model = BoxLiftPlan
+    multi_robot = True
+
+    # -- generate ---------------------------------------------------------------------------
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxLiftInstance:
+        params = TierParams.model_validate(spec.tiers[tier - 1])
+        rng = random.Random(seed)
+        boxes = [rng.randint(*params.weight) for _ in range(params.boxes)]
+        lifters = [rng.randint(*params.capacity) for _ in range(params.lifters)]
+        if max(boxes) > sum(lifters):
+            raise RejectedInstance("a box is heavier than all lifters together")
+        return BoxLiftInstance(
+            task=self.name,
+            id=instance_id,
+            tier=tier,
+            seed=seed,
+            boxes=boxes,
+            lifters=lifters,
+            step_budget=greedy_estimate(boxes, lifters),
+        )
+
+    # -- prompt -----------------------------------------------------------------------------
+    def prompt(self, instance: BoxLiftInstance) -> str:
+        return (
+            "Task: BoxLift\n\n"
+            f"Box weights: {instance.boxes}\n"
+            f"Lifter capacities: {instance.lifters} (lifter i is the i-th entry, counting from 0)\n\n"
+            "Lift every box in as few steps as you can, and in at most "
+            f"{instance.step_budget} steps. The rules:\n"
+            "1. In one step, any number of boxes may be lifted.\n"
+            "2. In one step, each lifter works on at most one box.\n"
+            "3. Several lifters may combine on one box; together their capacities must be at least "
+            "its weight.\n"
+            "4. Every box is lifted exactly once; name a box by its weight.\n\n"
+            "Answer with one line per step, steps numbered from 1, each a list of "
+            "(box weight, [lifter indices]) pairs:\n"
+            "Step 1: [(weight, [i, j]), (weight, [k]), ...]\n"
+            "Step 2: [...]\n\n"
+            "Example, for boxes [50, 40, 30, 20, 20] and lifters [30, 25, 20, 40]:\n"
+            "Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\n"
+            "Step 2: [(30, [0]), (20, [1])]\n"
+            "Here lifters 0 and 1 (30 + 25 = 55) carry the box of 50 together.\n\n"
+            "Wrap the final answer in <<< and >>>, for example:\n"
+            "<<<Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20, [1])]>>>\n"
+        )
+
+    # -- parse ------------------------------------------------------------------------------
+    def parse(self, text: str) -> BoxLiftPlan | ParseError:
+        try:
+            body = extract_answer(text)
+        except Exception as exc:  # defensive: parse must never raise
+            return ParseError(message=f"unreadable answer: {exc}")
+        marks = list(_STEP.finditer(body))
+        if not marks:
+            return ParseError(message="no 'Step k: [...]' line found in the answer")
+        steps = []
+        for mark, nxt in zip(marks, [*marks[1:], None], strict=True):
+            raw = body[mark.end() : nxt.start() if nxt else len(body)].strip()
+            steps.append(_parse_step(raw))
+        return BoxLiftPlan(steps=steps)
+
+    # -- validate ---------------------------------------------------------------------------
+    def validate(self, instance: BoxLiftInstance, plan: BoxLiftPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
+        strict = Scoring(scoring) == Scoring.STRICT
+        remaining = Counter(instance.boxes)
+        known = set(instance.boxes)
+        skipped = 0
+        last_lift = -1
+        counted = 0
+
+        def stats() -> dict[str, float]:
+            left = sum(remaining.values())
+            return {
+                "steps": float(len(plan.steps)),
+                "budget": float(instance.step_budget),
+                "lifted_fraction": 1 - left / len(instance.boxes),
+                "lifted_weight_fraction": 1
+                - sum(w * n for w, n in remaining.items()) / sum(instance.boxes),
+                "skipped": float(skipped),
+            }
+
+        for s, step in enumerate(plan.steps):
+            if s >= instance.step_budget:
+                if strict:
+                    return Verdict.fail(
+                        "over_budget",
+                        f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
+                        step=s,
+                        **stats(),
+                    )
+                break
+            counted = s + 1
+            if step.assignments is None:
+                return Verdict.fail("malformed", f"step {s + 1}: {step.error}", step=s, **stats())
+            used: set[int] = set()
+            for a in step.assignments:
+                problem = _assignment_problem(instance, a, remaining, known, used)
+                if problem is not None:
+                    if strict:
+                        return Verdict.fail(problem[0], f"step {s + 1}: {problem[1]}", step=s, **stats())
+                    skipped += 1
+                    continue
+                remaining[a.weight] -= 1
+                used.update(a.lifters)
+                last_lift = s
+        left = sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True)
+        if left:
+            return Verdict.fail(
+                "boxes_left", f"{len(left)} boxes are never lifted: {left}", step=None, **stats()
+            )
+        cost = counted if strict else last_lift + 1
+        return Verdict.ok(f"all boxes lifted in {cost} steps", cost=float(cost), **stats())
+
+    # -- solve ------------------------------------------------------------------------------
+    def solve(self, instance: BoxLiftInstance, budget_s: float | None = None) -> Reference:
+        result = solve_boxlift(instance.boxes, instance.lifters, budget_s)
+        return Reference(
+            answer=_format_steps(result.plan),
+            cost=float(result.steps),
+            lower_bound=float(result.lower_bound),
+            bound_method=result.bound_method,
+            proven=result.proven,
+            solver=_SOLVER,
+            seconds=round(result.seconds, 3),
+        )
+
+    def format_answer(self, instance: BoxLiftInstance, plan: BoxLiftPlan) -> str:
+        lines = []
+        for k, step in enumerate(plan.steps, start=1):
+            if step.assignments is None:
+                lines.append(f"Step {k}: {step.raw}")
+            else:
+                lines.append(f"Step {k}: " + _format_assignments([(a.weight, a.lifters) for a in step.assignments]))
+        return "\n".join(lines)
+
+    # -- incremental interface --------------------------------------------------------------
+    def initial_state(self, instance: BoxLiftInstance) -> tuple[int, ...]:
+        """The state is the remaining box weights, heaviest first."""
+        return tuple(sorted(instance.boxes, reverse=True))
+
+    def legal_actions(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> list[Action]:
+        """Each remaining weight with each minimal lifter group that carries it (no lifter idle in it)."""
+        caps = instance.lifters
+        actions = []
+        for w in sorted(set(state), reverse=True):
+            for size in range(1, len(caps) + 1):
+                for group in itertools.combinations(range(len(caps)), size):
+                    total = sum(caps[j] for j in group)
+                    if total >= w and all(total - caps[j] < w for j in group):
+                        actions.append(_action(w, list(group)))
+        return actions
+
+    def apply_step(self, instance: BoxLiftInstance, state: tuple[int, ...], actions: list[Action]) -> tuple[int, ...]:
+        remaining = Counter(state)
+        used: set[int] = set()
+        for act in actions:
+            a = _assignment_of(act)
+            problem = _assignment_problem(instance, a, remaining, set(instance.boxes), used)
+            if problem is not None:
+                raise IllegalAction(*problem)
+            remaining[a.weight] -= 1
+            used.update(a.lifters)
+        return tuple(sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True))
+
+    def is_goal(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> bool:
+        return not state
+
+    def distance_to_goal(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> float:
+        """Remaining weight over total capacity: a fractional lower bound on the steps left."""
+        return sum(state) / sum(instance.lifters)
+
+    def assemble(self, instance: BoxLiftInstance, steps: list[list[Action]]) -> str:
+        return _format_steps([[(a.weight, a.lifters) for a in map(_assignment_of, step)] for step in steps])
+
+    def describe_state(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> str:
+        return f"Remaining boxes: {list(state)}; lifter capacities: {instance.lifters}"
+
+
+# -- helpers ----------------------------------------------------------------------------------
+def _assignment_problem(
+    instance: BoxLiftInstance, a: Assignment, remaining: Counter[int], known: set[int], used: set[int]
+) -> tuple[str, str] | None:
+    """The rule an assignment breaks (code, sentence), checked in the published checker's order."""
+    if a.weight not in known:
+        return "unknown_weight", f"no box weighs {a.weight}"
+    if remaining[a.weight] <= 0:
+        return "box_not_remaining", f"no box of weight {a.weight} is left to lift"
+    bad = [j for j in a.lifters if not 0 <= j < len(instance.lifters)]
+    if bad:
+        return "bad_lifter_index", f"lifter index {bad[0]} is not in 0..{len(instance.lifters) - 1}"
+    seen: set[int] = set()
+    for j in a.lifters:
+        if j in used or j in seen:
+            return "lifter_reused", f"lifter {j} lifts more than one box (or is listed twice) in this step"
+        seen.add(j)
+    total = sum(instance.lifters[j] for j in a.lifters)
+    if total < a.weight:
+        return "over_capacity", f"lifters {a.lifters} carry {total}, less than the box weight {a.weight}"
+    return None
+
+
+def _parse_step(raw: str) -> LiftStep:
+    """A step's assignment list from its text; errors are kept on the step, never raised."""
+    value: Any = None
+    try:
+        value = ast.literal_eval(raw)
+    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        try:
+            value = first_json_value(raw)
+        except Exception:
+            return LiftStep(raw=raw, error="no readable list of (weight, [lifters]) pairs")
+    # A lone pair such as `(50, [0, 1])` is one assignment, not a list of two.
+    if isinstance(value, tuple) and len(value) == 2 and _is_int(value[0]):
+        value = [value]
+    if not isinstance(value, (list, tuple)):
+        return LiftStep(raw=raw, error="expected a list of (weight, [lifters]) pairs")
+    assignments = []
+    for item in value:
+        if not (isinstance(item, (list, tuple)) and len(item) == 2):
+            return LiftStep(raw=raw, error=f"{item!r} is not a (weight, [lifters]) pair")
+        weight, lifters = item
+        if not _is_int(weight):
+            return LiftStep(raw=raw, error=f"box weight {weight!r} is not an integer")
+        if not isinstance(lifters, (list, tuple)) or not all(_is_int(j) for j in lifters):
+            return LiftStep(raw=raw, error=f"lifters {lifters!r} is not a list of integer indices")
+        assignments.append(Assignment(weight=weight, lifters=list(lifters)))
+    return LiftStep(assignments=assignments, raw=raw)
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _format_assignments(pairs: list[tuple[int, list[int]]]) -> str:
+    return "[" + ", ".join(f"({w}, {list(ls)})" for w, ls in pairs) + "]"
+
+
+def _format_steps(steps: list[list[tuple[int, list[int]]]]) -> str:
+    return "\n".join(f"Step {k}: {_format_assignments(s)}" for k, s in enumerate(steps, start=1))
+
+
+def _action(weight: int, lifters: list[int]) -> Action:
+    return Action(
+        text=f"({weight}, {lifters})",
+        robot="lifters " + ",".join(map(str, lifters)),
+        data={"weight": weight, "lifters": lifters},
+    )
+
+
+def _assignment_of(action: Action) -> Assignment:
+    """An Action's assignment: from its data, else parsed from its text."""
+    if isinstance(action.data, dict):
+        try:
+            return Assignment.model_validate(action.data)
+        except ValidationError as exc:
+            raise IllegalAction("malformed", f"action {action.text!r} has unreadable data") from exc
+    step = _parse_step(action.text)
+    if not step.assignments or len(step.assignments) != 1:
+        raise IllegalAction("malformed", f"action {action.text!r} is not one (weight, [lifters]) pair")
+    return step.assignments[0]
