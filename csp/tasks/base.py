@@ -269,7 +269,16 @@ class UnknownTask(KeyError):
 
 def get_task(name: str) -> Task:
     """The task instance registered under `name`."""
-    _discover()
+    if name not in _REGISTRY and name.isidentifier():
+        # Most tasks live in a module of their own name: importing just it keeps start-up cheap
+        # (sandboxed oracle programs call this), falling back to importing every task module.
+        try:
+            importlib.import_module(f"csp.tasks.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"csp.tasks.{name}":
+                raise
+    if name not in _REGISTRY:
+        _discover()
     if name not in _REGISTRY:
         raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(sorted(_REGISTRY))}")
     return _REGISTRY[name]()

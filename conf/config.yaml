@@ -1,0 +1,29 @@
+# python -m csp +task=<task> [model=<model>] [method=<method>] [n=3] [tiers=[1,2]] [ids=[t1_00]]
+defaults:
+  - model: oracle
+  - method: csp
+  - _self_
+
+split: test          # test (the 140 frozen instances), train, dev, or published (after import)
+n: null              # evaluate only the first n selected instances
+tiers: null          # e.g. [1,2]
+ids: null            # e.g. [t1_00,t3_04]
+seed: 0              # rollout seed: bypasses the response cache for repeated samples when changed
+
+runner:
+  concurrency: 8     # instances evaluated at once
+  sandbox_concurrency: null   # programs run at once (default: number of cores)
+  max_rpm: null      # LM requests per minute across all instances
+  max_cost_usd: null # stop starting instances once this much is spent
+  backend: thread    # thread | ray
+  ray_address: null  # ray.init(address=...) for an existing cluster
+  progress: true
+
+hydra:
+  run:
+    dir: outputs/${task.name}/${method.name}/${model.id}/${now:%Y-%m-%d_%H-%M-%S}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${hydra.job.num}_${task.name}_${method.name}_${model.id}
+  job:
+    chdir: false

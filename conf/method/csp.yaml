@@ -1,0 +1,11 @@
+# Code-as-Symbolic-Planner (Chen, Hao, Zhang, Fan): TaskLLM, CheckLLM, complexity checker, SteerLLM.
+name: csp
+kind: csp              # the implementation (csp/methods/<kind>.py)
+max_rounds: 3          # 1 round is the Code Answer baseline
+use_checker: true
+use_complexity: true
+scorer: ast            # ast (syntax tree) | paper (the published regex formula)
+timeout_s: 50          # per program, the paper's limit
+checker_attempts: 3
+memory_mb: 4096
+program: null          # path of a compiled (optimised) program to load

@@ -1,0 +1,2 @@
+# Task blocksworld: spec and frozen instances in tasks/blocksworld.yaml and tasks/blocksworld/
+name: blocksworld

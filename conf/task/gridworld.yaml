@@ -1,0 +1,2 @@
+# Task gridworld: spec and frozen instances in tasks/gridworld.yaml and tasks/gridworld/
+name: gridworld

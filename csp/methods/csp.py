@@ -1,0 +1,113 @@
+"""Code-as-Symbolic-Planner: TaskLLM writes a planning program, CheckLLM checks, SteerLLM steers.
+
+Each round: TaskLLM writes a program (round 0 always asks for code); the sandbox runs it; the
+answer is the program's output if it parses, else TaskLLM's response text; CheckLLM writes a
+checking program that runs in the sandbox on that answer (asked again, up to
+`checker_attempts`, when it gives no code or its program crashes); the Symbolic Complexity
+Checker scores the program; SteerLLM reads the round report and decides to return the answer,
+terminate, or continue with guidance. The execution output reaches TaskLLM only through the
+guidance. In the last round nothing can change the outcome, so the answer is accepted without
+checking or steering (with `max_rounds=1` this is exactly the Code Answer baseline plus the
+sandbox).
+"""
+
+from __future__ import annotations
+
+import dspy
+
+from csp import sandbox
+from csp.complexity import ScorerName, score_program
+from csp.methods.base import ExecutionRecord, StepRecord, answer_from, extract_code, prediction, short
+from csp.signatures import Steer, WriteChecker, WritePlanner
+from csp.tasks.base import Task
+
+NO_CHECKER = "no checker"
+
+
+class CodeAsSymbolicPlanner(dspy.Module):
+    """The multi-round CSP loop as a DSPy module (roles: task_llm, check_llm, steer_llm)."""
+
+    def __init__(self, task: Task, *, max_rounds: int = 3, use_checker: bool = True, use_complexity: bool = True,
+                 scorer: ScorerName = "ast", timeout_s: float = 50.0, checker_attempts: int = 3,
+                 memory_mb: int = 4096):
+        super().__init__()
+        if max_rounds < 1:
+            raise ValueError("max_rounds must be at least 1")
+        self.task = task
+        self.max_rounds = max_rounds
+        self.use_checker = use_checker
+        self.use_complexity = use_complexity
+        self.scorer = scorer
+        self.timeout_s = timeout_s
+        self.checker_attempts = checker_attempts
+        self.memory_mb = memory_mb
+        self.task_llm = dspy.Predict(WritePlanner)
+        self.check_llm = dspy.Predict(WriteChecker)
+        self.steer_llm = dspy.Predict(Steer)
+
+    def forward(self, question: str, **_: object) -> dspy.Prediction:
+        trace: list[StepRecord] = []
+        guidance, prior = "", ""
+        answer = response_text = ""
+        program_output: str | None = None
+        stop_reason = "rounds_exhausted"
+        rounds = 0
+        for rnd in range(self.max_rounds):
+            rounds = rnd + 1
+            generated = self.task_llm(question=question, guidance=guidance, prior_rounds=prior)
+            response_text = f"{generated.reasoning or ''}\n{generated.program or ''}".strip()
+            code = extract_code(generated.program) or extract_code(generated.reasoning)
+            execution = None
+            if code is not None:
+                execution = ExecutionRecord.from_execution(
+                    sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb))
+                program_output = execution.stdout
+            else:
+                program_output = None
+            answer, answer_source = answer_from(self.task, program_output, response_text)
+            trace.append(StepRecord(kind="task_llm", round=rnd, data={
+                "guidance": guidance, "reasoning": generated.reasoning, "program": code,
+                "no_code": code is None, "execution": execution.model_dump() if execution else None,
+                "answer": answer, "answer_source": answer_source}))
+            if rnd == self.max_rounds - 1:
+                break  # forced acceptance: the last round's answer stands
+            execution_text = execution.as_text() if execution else "(TaskLLM wrote no code)"
+            verdict = self._check(question, answer, execution_text, trace, rnd) if self.use_checker else NO_CHECKER
+            complexity = "(complexity checker disabled)"
+            if self.use_complexity:
+                report = score_program(code or "", self.scorer) if code else None
+                complexity = report.summary if report else "TaskLLM wrote no code. The answer was not computed."
+                trace.append(StepRecord(kind="complexity", round=rnd, data=report.model_dump() if report else {}))
+            steer = self.steer_llm(question=question, answer=short(answer, 3000), execution_output=execution_text,
+                                   checker_verdict=verdict, complexity_summary=complexity)
+            decision = (steer.decision or "continue").strip().lower()
+            trace.append(StepRecord(kind="steer_llm", round=rnd, data={"decision": decision,
+                                                                       "guidance": steer.guidance}))
+            if decision == "return":
+                stop_reason = "returned"
+                break
+            if decision == "terminate":
+                stop_reason = "terminated"
+                break
+            guidance = steer.guidance or ""
+            prior += f"Round {rnd + 1} program:\n{short(code, 1200) or '(no code)'}\nGuidance given: {short(guidance, 600)}\n"
+        return prediction(answer, response_text, trace, program_output=program_output, rounds=rounds,
+                          stop_reason=stop_reason)
+
+    def _check(self, question: str, answer: str, execution_text: str, trace: list[StepRecord], rnd: int) -> str:
+        """CheckLLM's verdict: its program's output, asking again when it writes no code or crashes."""
+        for attempt in range(self.checker_attempts):
+            reply = self.check_llm(question=question, answer=short(answer, 3000), execution_output=execution_text)
+            code = extract_code(reply.check_program)
+            record: dict[str, object] = {"attempt": attempt, "program": code}
+            if code is None:
+                record["failure"] = "no code"
+                trace.append(StepRecord(kind="check_llm", round=rnd, data=record))
+                continue
+            run = ExecutionRecord.from_execution(
+                sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb, stdin=answer))
+            record["execution"] = run.model_dump()
+            trace.append(StepRecord(kind="check_llm", round=rnd, data=record))
+            if run.exit_code == 0 and not run.timed_out and run.stdout.strip():
+                return short(run.stdout.strip(), 2000)
+        return f"CheckLLM failed to produce a working checking program in {self.checker_attempts} attempts."

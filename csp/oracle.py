@@ -1,0 +1,161 @@
+"""The `oracle` model: a DSPy LM engine, needing no network, that answers every role from the task's
+reference solver and validator.
+
+It exists so the whole pipeline (prompts, adapters, parsing, sandbox, validation, results) runs
+offline, in tests and in the README's first command. It is not an LLM and its results are never
+reported as LLM results: every output names it `oracle`.
+
+Each request is matched to its instance by finding the instance's prompt inside the request, and
+to its role by the output fields the adapter asks for. TaskLLM (and Code Answer) get a program
+that loads the instance and prints the reference plan computed by the task's reference solver
+(the stored one when present); CheckLLM gets a program that runs the task's validator on the
+answer read from stdin; SteerLLM returns once the checker says `Correct` and otherwise passes the
+checker's verdict back as guidance. Step-wise roles (ranking, proposing, reviewing) are answered
+from the reference plan replayed through the task's incremental interface.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import threading
+from typing import Any
+
+from dspy.adapters.chat_adapter import ChatAdapter, FieldInfoWithName
+from dspy.lm15 import Message, Response, TextPart, Usage
+from dspy.signatures.field import OutputField
+
+from csp.tasks.base import Instance, Task
+from csp.tasks.store import instance_to_yaml
+
+ORACLE_NAME = "oracle"
+_OUTPUT_FIELDS = re.compile(r"Your output fields are:\s*(.*?)(?:\n\s*\n|All interactions)", re.DOTALL)
+_FIELD = re.compile(r"^\s*\d+\.\s*`(\w+)`", re.MULTILINE)
+
+
+class OracleError(RuntimeError):
+    """A request the oracle cannot answer (no instance matches, or an unknown role)."""
+
+
+def solver_program(task: Task, instance: Instance) -> str:
+    """A program that prints the reference plan of `instance`, computed by the task's solver."""
+    data = instance_to_yaml(instance)
+    return (
+        "# Oracle program: the task's reference solver, not an LLM.\n"
+        "import yaml\n"
+        "from csp.tasks.base import get_task\n"
+        f"task = get_task({task.name!r})\n"
+        f"instance = task.load_instance(yaml.safe_load({data!r}))\n"
+        "reference = instance.reference or task.solve(instance)\n"
+        "print('<<<' + reference.answer + '>>>')\n"
+    )
+
+
+def checker_program(task: Task, instance: Instance) -> str:
+    """A program that validates the answer on stdin with the task's own validator."""
+    data = instance_to_yaml(instance.model_copy(update={"reference": None}))
+    return (
+        "# Oracle checker: the task's validator, not an LLM.\n"
+        "import sys\n"
+        "import yaml\n"
+        "from csp.tasks.base import get_task\n"
+        f"task = get_task({task.name!r})\n"
+        f"instance = task.load_instance(yaml.safe_load({data!r}))\n"
+        "verdict = task.check(instance, sys.stdin.read())\n"
+        "print('Correct' if verdict.valid else f'Incorrect: {verdict.code}: {verdict.message}')\n"
+    )
+
+
+def _fence(code: str) -> str:
+    return f"```python\n{code}```"
+
+
+class OracleEngine:
+    """A dspy.LM engine answering each role from the reference solver (see the module docstring)."""
+
+    def __init__(self, task: Task, instances: list[Instance]):
+        self.task = task
+        self._prompts = [(task.prompt(inst), inst) for inst in instances]
+        self._adapter = ChatAdapter()
+        self._lock = threading.Lock()
+        self.calls = 0
+
+    # -- engine protocol ----------------------------------------------------------------
+    def complete(self, request: Any) -> Response:
+        system = request.system if isinstance(request.system, str) else "".join(p.text for p in request.system or [])
+        user = "\n".join(m.text or "" for m in request.messages if m.role == "user")
+        fields = self._output_fields(system)
+        instance = self._instance_for(user if request.messages else system)
+        values = self._answer(fields, instance, request.messages[-1].text or "" if request.messages else "")
+        text = self._adapter.format_field_with_value(
+            {FieldInfoWithName(name=name, info=OutputField()): values.get(name, "") for name in fields})
+        with self._lock:
+            self.calls += 1
+        # Token counts are those of the text exchanged (4 characters a token), so transcripts show
+        # sizes; the oracle has no price and reports none.
+        usage = Usage(input_tokens=(len(system) + len(user)) // 4, output_tokens=len(text) // 4,
+                      total_tokens=(len(system) + len(user) + len(text)) // 4)
+        return Response(id=None, model=ORACLE_NAME, message=Message.assistant([TextPart(text)]),
+                        finish_reason="stop", usage=usage)
+
+    def stream(self, request: Any):
+        raise NotImplementedError("the oracle does not stream")
+
+    def close(self) -> None:
+        pass
+
+    # -- answering -----------------------------------------------------------------------
+    @staticmethod
+    def _output_fields(system: str) -> list[str]:
+        match = _OUTPUT_FIELDS.search(system)
+        if not match:
+            raise OracleError("the oracle only understands DSPy chat-adapter prompts")
+        return _FIELD.findall(match.group(1))
+
+    def _instance_for(self, text: str) -> Instance:
+        for prompt, inst in self._prompts:
+            if prompt in text:
+                return inst
+        raise OracleError("no instance of the oracle's task matches this request")
+
+    def _reference_answer(self, instance: Instance) -> str:
+        reference = instance.reference or self.task.solve(instance)
+        return f"<<<{reference.answer}>>>"
+
+    def _answer(self, fields: list[str], instance: Instance, last: str) -> dict[str, Any]:
+        task = self.task
+        if "program" in fields:  # TaskLLM and the Code Answer baseline
+            return {"reasoning": "Oracle: the task's reference solver computes the plan.",
+                    "program": _fence(solver_program(task, instance))}
+        if "check_program" in fields:
+            return {"check_program": _fence(checker_program(task, instance))}
+        if "decision" in fields:
+            verdict = _field_value(last, "checker_verdict")
+            if verdict.startswith("Incorrect"):
+                return {"decision": "continue", "guidance": f"The checker found a violation: {verdict}"}
+            return {"decision": "return", "guidance": ""}
+        if "next_tool_name" in fields:  # the code-interpreter agent (ReAct)
+            if "[[ ## observation_0 ## ]]" in last or "observation_0" in last:
+                return {"next_thought": "The program printed the plan.", "next_tool_name": "finish",
+                        "next_tool_args": {}}
+            return {"next_thought": "Run the reference solver.", "next_tool_name": "python",
+                    "next_tool_args": {"code": solver_program(task, instance)}}
+        if "answer" in fields:
+            return {"reasoning": "Oracle: the reference plan.", "answer": self._reference_answer(instance)}
+        from csp import oracle_steps  # step-wise roles, kept apart: they replay plans
+
+        return oracle_steps.answer(task, instance, fields, last)
+
+
+def _field_value(text: str, name: str) -> str:
+    """The value of one `[[ ## name ## ]]` field in a chat-adapter message."""
+    match = re.search(rf"\[\[ ## {name} ## \]\]\s*(.*?)(?=\[\[ ## |\Z)", text, re.DOTALL)
+    return match.group(1).strip() if match else ""
+
+
+def loads_list(text: str) -> list[Any]:
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError:
+        return []
+    return value if isinstance(value, list) else []

@@ -1,0 +1,297 @@
+"""Evaluation of a method over a task's instances: concurrent, resumable, rate- and cost-limited.
+
+Each instance runs in its own worker with its own copy of the program and of every role's LM
+(so histories, usage and transcripts never mix); results are appended one line per finished
+instance, and a restarted run skips what is already there.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
+from pathlib import Path
+from typing import Any
+
+import dspy
+from dspy.adapters.chat_adapter import ChatAdapter
+from dspy.utils.callback import BaseCallback
+
+from csp import sandbox
+from csp.lm import ROLES, ModelConfig, build_lm, check_credentials
+from csp.methods import build_method
+from csp.methods.base import candidate_answers
+from csp.results import ResultRecord, ResultsFile, write_json_atomic
+from csp.settings import RunSettings
+from csp.tasks.base import Instance, Scoring, Task, Verdict, get_task
+from csp.tasks.store import load_instances
+
+log = logging.getLogger(__name__)
+
+
+# -- limits shared by every worker ----------------------------------------------------------
+class RateLimiter(BaseCallback):
+    """Spaces LM requests to at most `max_rpm` per minute across all threads."""
+
+    def __init__(self, max_rpm: float):
+        self.interval = 60.0 / max_rpm
+        self._next = time.monotonic()
+        self._lock = threading.Lock()
+
+    def on_lm_start(self, call_id: str, instance: Any, inputs: dict[str, Any]) -> None:
+        with self._lock:
+            now = time.monotonic()
+            slot = max(now, self._next)
+            self._next = slot + self.interval
+        if slot > now:
+            time.sleep(slot - now)
+
+
+class CallTimer(BaseCallback):
+    """Measures wall time spent inside LM calls, per thread, so phases outside the LM are known."""
+
+    def __init__(self) -> None:
+        self._starts: dict[str, float] = {}
+        self._local = threading.local()
+
+    def on_lm_start(self, call_id: str, instance: Any, inputs: dict[str, Any]) -> None:
+        self._starts[call_id] = time.perf_counter()
+
+    def on_lm_end(self, call_id: str, outputs: Any, exception: BaseException | None = None) -> None:
+        start = self._starts.pop(call_id, None)
+        if start is not None:
+            self._local.total = getattr(self._local, "total", 0.0) + time.perf_counter() - start
+
+    def take(self) -> float:
+        total = getattr(self._local, "total", 0.0)
+        self._local.total = 0.0
+        return total
+
+
+class Budget:
+    """Money spent so far; no new instance starts once the cap is reached."""
+
+    def __init__(self, cap_usd: float | None, spent: float = 0.0):
+        self.cap = cap_usd
+        self.spent = spent
+        self._lock = threading.Lock()
+
+    def add(self, usd: float) -> None:
+        with self._lock:
+            self.spent += usd
+
+    @property
+    def exhausted(self) -> bool:
+        return self.cap is not None and self.spent >= self.cap
+
+
+# -- selection ---------------------------------------------------------------------------------
+def select(instances: list[Instance], *, n: int | None, tiers: list[int] | None, ids: list[str] | None) -> list[Instance]:
+    """The instances a run evaluates, in stored order; unknown ids and tiers are errors."""
+    chosen = instances
+    if ids:
+        known = {inst.id for inst in instances}
+        missing = [i for i in ids if i not in known]
+        if missing:
+            raise ValueError(f"unknown instance ids: {', '.join(missing)}")
+        wanted = set(ids)
+        chosen = [inst for inst in chosen if inst.id in wanted]
+    if tiers:
+        present = {inst.tier for inst in instances}
+        missing_tiers = [t for t in tiers if t not in present]
+        if missing_tiers:
+            raise ValueError(f"unknown tiers: {missing_tiers}; the task has tiers {sorted(present)}")
+        chosen = [inst for inst in chosen if inst.tier in set(tiers)]
+    return chosen[:n] if n else chosen
+
+
+# -- one instance --------------------------------------------------------------------------------
+def role_of(predictor_name: str, program: dspy.Module) -> str:
+    mapping: dict[str, str] = getattr(program, "ROLE_OF", {"check_llm": "check", "steer_llm": "steer"})
+    for prefix, role in mapping.items():
+        if predictor_name == prefix or predictor_name.startswith(prefix + "."):
+            return role
+    return "task"
+
+
+def lm_usage(history: list[dict[str, Any]]) -> tuple[int, int, float]:
+    tokens_in = tokens_out = 0
+    cost = 0.0
+    for entry in history:
+        usage = entry.get("usage") or {}
+        tokens_in += int(usage.get("prompt_tokens") or 0)
+        tokens_out += int(usage.get("completion_tokens") or 0)
+        cost += float(entry.get("cost") or 0.0)
+    return tokens_in, tokens_out, cost
+
+
+def transcript_calls(role: str, history: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    calls = []
+    for entry in history:
+        calls.append({"role": role, "model": entry.get("model"), "messages": entry.get("messages"),
+                      "outputs": entry.get("outputs"), "usage": entry.get("usage"), "cost": entry.get("cost"),
+                      "timestamp": entry.get("timestamp")})
+    return calls
+
+
+def paper_verdict(task: Task, instance: Instance, pred: dspy.Prediction) -> Verdict:
+    """The published evaluation: solved when any of the program output or the response text passes."""
+    first: Verdict | None = None
+    for text in candidate_answers(pred):
+        verdict = task.check(instance, text, Scoring.PAPER)
+        if verdict.valid:
+            return verdict
+        first = first or verdict
+    return first or Verdict.fail("no_answer", "the method produced no answer")
+
+
+class Evaluation:
+    """One run: a method and model over the selected instances of one task, into `out_dir`."""
+
+    def __init__(self, settings: RunSettings, out_dir: Path, *, echo: Callable[[str], None] = print):
+        self.settings = settings
+        self.out_dir = Path(out_dir)
+        self.echo = echo
+        self.task = get_task(settings.task.name)
+        self.all_instances = load_instances(settings.task.name, settings.split)
+        self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
+        self.roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
+        check_credentials(list(self.roles.values()))
+        self.program = build_method(settings.method.params(), self.task)
+        self.results = ResultsFile(self.out_dir / "results.jsonl")
+        self.timer = CallTimer()
+        self.callbacks: list[BaseCallback] = [self.timer]
+        if settings.runner.max_rpm:
+            self.callbacks.append(RateLimiter(settings.runner.max_rpm))
+        self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances)
+                          for role, cfg in self.roles.items()}
+        if settings.runner.sandbox_concurrency:
+            sandbox.set_concurrency(settings.runner.sandbox_concurrency)
+
+    @property
+    def model_label(self) -> str:
+        return self.settings.model.id
+
+    def _instance_lms(self) -> dict[str, dspy.LM]:
+        extra = {"rollout_id": self.settings.seed} if self.settings.seed else {}
+        lms = {}
+        for role, base in self._base_lms.items():
+            lm = base.copy(**extra)
+            lm.callbacks = list(self.callbacks)
+            lms[role] = lm
+        return lms
+
+    def evaluate(self, instance: Instance) -> tuple[ResultRecord, dict[str, Any]]:
+        """Run the method on one instance; LM faults become a failed record with their reason."""
+        started = time.perf_counter()
+        timing: dict[str, float] = {}
+        t0 = time.perf_counter()
+        question = self.task.prompt(instance)
+        timing["prompt_s"] = time.perf_counter() - t0
+        lms = self._instance_lms()
+        program = self.program.deepcopy()
+        for name, predictor in program.named_predictors():
+            predictor.lm = lms[role_of(name, program)]
+        error = None
+        pred: dspy.Prediction | None = None
+        self.timer.take()
+        t0 = time.perf_counter()
+        try:
+            with dspy.context(lm=lms["task"], adapter=ChatAdapter()):
+                if getattr(self.task, "closed_loop", False):
+                    pred = self.task.run_trial(instance, program)  # type: ignore[attr-defined]
+                else:
+                    pred = program(question=question, problem=instance)
+        except Exception as exc:  # recorded, never fatal: the run goes on with the next instance
+            error = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+            log.warning("instance %s failed: %s", instance.id, error)
+        timing["method_s"] = time.perf_counter() - t0
+        timing["lm_s"] = self.timer.take()
+        trace = pred.trace if pred is not None else []
+        timing["sandbox_s"] = sandbox_seconds(trace)
+        t0 = time.perf_counter()
+        if pred is not None:
+            strict = self.task.check(instance, pred.answer, Scoring.STRICT)
+            paper = paper_verdict(self.task, instance, pred)
+        else:
+            strict = paper = Verdict.fail("lm_error", error or "the method failed")
+        timing["validate_s"] = time.perf_counter() - t0
+        calls = [c for role, lm in lms.items() for c in transcript_calls(role, lm.history)]
+        tokens_in, tokens_out, cost = lm_usage([e for lm in lms.values() for e in lm.history])
+        record = ResultRecord(
+            instance_id=instance.id, task=self.task.name, tier=instance.tier, split=self.settings.split,
+            method=self.settings.method.name, model=self.model_label, is_oracle=self.settings.model.is_oracle,
+            strict=strict, paper=paper, success_strict=strict.valid, success_paper=paper.valid,
+            ratio=strict.metrics.get("ratio"), rounds=int(pred.get("rounds", 0)) if pred else 0,
+            stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=len(calls),
+            tokens_in=tokens_in, tokens_out=tokens_out, cost_usd=cost, seconds=0.0, timing=timing, error=error,
+            extra=dict(pred.get("extra") or {}) if pred is not None else {})
+        transcript = {"instance_id": instance.id, "task": self.task.name, "method": self.settings.method.name,
+                      "model": self.model_label, "is_oracle": self.settings.model.is_oracle, "prompt": question,
+                      "answer": pred.answer if pred else None,
+                      "program_output": pred.get("program_output") if pred else None,
+                      "response_text": pred.get("response_text") if pred else None,
+                      "trace": trace, "calls": calls, "strict": strict.model_dump(), "paper": paper.model_dump(),
+                      "error": error}
+        record.seconds = time.perf_counter() - started
+        return record, transcript
+
+    def _finish(self, record: ResultRecord, transcript: dict[str, Any]) -> None:
+        t0 = time.perf_counter()
+        write_json_atomic(self.out_dir / "transcripts" / f"{record.instance_id}.json", transcript)
+        record.timing["write_s"] = time.perf_counter() - t0
+        self.results.append(record)
+
+    def run(self) -> list[ResultRecord]:
+        """Evaluate every selected instance not already in the results file."""
+        done = self.results.finished_ids()
+        todo = [inst for inst in self.instances if inst.id not in done]
+        previous = [r for r in self.results.read() if r.instance_id in {i.id for i in self.instances}]
+        budget = Budget(self.settings.runner.max_cost_usd, spent=sum(r.cost_usd for r in previous))
+        if done:
+            self.echo(f"resuming: {len(done)} instances already finished, {len(todo)} to go")
+        if self.settings.runner.backend == "ray":
+            from csp.distributed import run_with_ray
+
+            run_with_ray(self, todo)
+        else:
+            self._run_threads(todo, budget)
+        return [r for r in self.results.read() if r.instance_id in {i.id for i in self.instances}]
+
+    def _run_threads(self, todo: list[Instance], budget: Budget) -> None:
+        from csp.progress import RunProgress
+
+        with RunProgress(total=len(todo), enabled=self.settings.runner.progress, label=self._label()) as progress, \
+                ThreadPoolExecutor(max_workers=self.settings.runner.concurrency) as pool:
+            pending: set[Future] = set()
+            queue = list(todo)
+            while queue or pending:
+                while queue and len(pending) < self.settings.runner.concurrency and not budget.exhausted:
+                    pending.add(pool.submit(self.evaluate, queue.pop(0)))
+                if not pending:
+                    break
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    record, transcript = future.result()
+                    self._finish(record, transcript)
+                    budget.add(record.cost_usd)
+                    progress.advance(record, budget.spent)
+            if queue:
+                self.echo(f"budget of ${budget.cap:.2f} reached (spent ${budget.spent:.2f}): "
+                          f"{len(queue)} instances not started; re-run the same folder to continue")
+
+    def _label(self) -> str:
+        return f"{self.task.name} · {self.settings.method.name} · {self.model_label}"
+
+
+def sandbox_seconds(trace: list[dict[str, Any]]) -> float:
+    """Wall seconds the sandbox spent on this instance's programs (from the trace)."""
+    total = 0.0
+    for step in trace:
+        data = step.get("data", {}) if isinstance(step, dict) else {}
+        execution = data.get("execution")
+        if isinstance(execution, dict):
+            total += float(execution.get("wall_s") or 0.0)
+    return total

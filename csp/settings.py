@@ -1,0 +1,66 @@
+"""The resolved run configuration, validated with pydantic after Hydra composes it."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from csp.lm import ModelConfig
+
+
+class TaskConfig(BaseModel):
+    model_config = ConfigDict(extra="allow")
+
+    name: str
+
+
+class MethodConfig(BaseModel):
+    """A `conf/method` entry: its name, the implementation kind and constructor parameters."""
+
+    model_config = ConfigDict(extra="allow")
+
+    name: str
+    kind: str | None = None
+    program: str | None = None
+
+    def params(self) -> dict[str, Any]:
+        return self.model_dump()
+
+
+class RunnerConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    concurrency: int = Field(default=8, ge=1)
+    sandbox_concurrency: int | None = Field(default=None, ge=1)
+    max_rpm: float | None = Field(default=None, gt=0)
+    max_cost_usd: float | None = Field(default=None, ge=0)
+    backend: Literal["thread", "ray"] = "thread"
+    ray_address: str | None = None
+    progress: bool = True
+
+
+class RunSettings(BaseModel):
+    """Everything `python -m csp` needs, checked before the first instance."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    task: TaskConfig
+    model: ModelConfig
+    method: MethodConfig
+    split: str = "test"
+    n: int | None = Field(default=None, ge=1)
+    tiers: list[int] | None = None
+    ids: list[str] | None = None
+    seed: int = 0
+    runner: RunnerConfig = RunnerConfig()
+    roles: dict[str, ModelConfig] = Field(default_factory=dict, description="resolved per-role models")
+
+    @field_validator("tiers", "ids", mode="before")
+    @classmethod
+    def _listify(cls, value: Any) -> Any:
+        if value is None or isinstance(value, list):
+            return value
+        if isinstance(value, (int, str)):
+            return [value]
+        return list(value)

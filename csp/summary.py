@@ -1,0 +1,50 @@
+"""The per-run summary: success by tier under both scorings, written as `summary.md` and printed."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from pathlib import Path
+
+from csp.results import ResultRecord
+
+
+def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool) -> str:
+    """A markdown table of success by tier (strict and paper), with totals, tokens and cost."""
+    by_tier: dict[int, list[ResultRecord]] = defaultdict(list)
+    for record in records:
+        by_tier[record.tier].append(record)
+    lines = [f"# {title}", ""]
+    if oracle:
+        lines += ["Model: **oracle** (answers come from the task's reference solver; not an LLM result).", ""]
+    lines += ["| tier | instances | strict success | paper success | mean ratio (strict successes) |",
+              "|---:|---:|---:|---:|---:|"]
+
+    def row(name: str, group: list[ResultRecord]) -> str:
+        strict = sum(r.success_strict for r in group)
+        paper = sum(r.success_paper for r in group)
+        ratios = [r.ratio for r in group if r.success_strict and r.ratio is not None]
+        mean_ratio = f"{sum(ratios) / len(ratios):.3f}" if ratios else "-"
+        return (f"| {name} | {len(group)} | {strict} ({100 * strict / len(group):.1f}%) | "
+                f"{paper} ({100 * paper / len(group):.1f}%) | {mean_ratio} |")
+
+    for tier in sorted(by_tier):
+        lines.append(row(str(tier), by_tier[tier]))
+    if records:
+        lines.append(row("**all**", records))
+    errors = [r for r in records if r.error]
+    lines += ["", f"LM calls: {sum(r.lm_calls for r in records)}; tokens in/out: "
+              f"{sum(r.tokens_in for r in records)}/{sum(r.tokens_out for r in records)}; "
+              f"cost: ${sum(r.cost_usd for r in records):.4f}; instances with LM faults: {len(errors)}."]
+    codes: dict[str, int] = defaultdict(int)
+    for record in records:
+        if not record.success_strict:
+            codes[record.strict.code] += 1
+    if codes:
+        lines += ["", "Failures by rule (strict): " + ", ".join(f"`{c}` {n}" for c, n in sorted(codes.items()))]
+    return "\n".join(lines) + "\n"
+
+
+def write_summary(out_dir: Path, records: list[ResultRecord], *, title: str, oracle: bool) -> str:
+    text = summary_markdown(records, title=title, oracle=oracle)
+    (Path(out_dir) / "summary.md").write_text(text)
+    return text
