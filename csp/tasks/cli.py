@@ -425,6 +425,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     arg("answer_file", metavar="ANSWER_FILE", nargs="?", default=None, help="answer text file (optional)"),
     arg("-o", "--out", required=True, metavar="OUT", help="output image path"),
     arg("--gif", action="store_true", help="animate the plan over time"),
+    arg("--frames", type=int, default=60, metavar="N", help="frames of the animation (default 60)"),
 )
 def cmd_render(args: argparse.Namespace) -> int:
     import csp.viz
@@ -435,6 +436,6 @@ def cmd_render(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise UsageError(str(exc)) from exc
     answer = read_text(args.answer_file) if args.answer_file else None
-    out = csp.viz.render(task.name, instance, answer, Path(args.out), gif=args.gif)
+    out = csp.viz.render(task.name, instance, answer, Path(args.out), gif=args.gif, frames=max(args.frames, 1))
     print(out)
     return EXIT_OK
