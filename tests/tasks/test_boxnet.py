@@ -1,0 +1,232 @@
+"""BoxNet: every validator rule, the paper leniencies, malformed answers, generator, frozen references, solver."""
+
+from __future__ import annotations
+
+import json
+from collections import deque
+from itertools import product
+
+import pytest
+
+from csp.tasks.base import IllegalAction, Scoring, get_task
+from csp.tasks.boxnet import BoxnetInstance, load_pairs
+from csp.tasks.store import generate_instances, load_instances, load_spec
+
+TASK = get_task("boxnet")
+
+
+def make(boxes: dict, targets: dict, rows: int = 2, cols: int = 3) -> BoxnetInstance:
+    return BoxnetInstance(task="boxnet", id="x", tier=1, seed=0, rows=rows, cols=cols, boxes=boxes, targets=targets)
+
+
+@pytest.fixture
+def inst() -> BoxnetInstance:
+    # blue goes right then into its target; red goes down then in; green starts on its target.
+    return make({"blue": (0.5, 0.5), "red": (0.5, 1.5), "green": (1.5, 2.5)},
+                {"blue": (0.5, 1.5), "red": (1.5, 1.5), "green": (1.5, 2.5)})
+
+
+def answer(*steps: dict) -> str:
+    return json.dumps(list(steps))
+
+
+GOOD = [
+    {"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[0.5, 1.5]": "move(box_red, square[1.5, 1.5])",
+     "Agent[1.5, 2.5]": "move(box_green, target_green)"},
+    {"Agent[0.5, 1.5]": "move(box_blue, target_blue)", "Agent[1.5, 1.5]": "move(box_red, target_red)"},
+]
+
+
+def test_good_plan_is_valid_under_both_scorings(inst):
+    for scoring in Scoring:
+        verdict = TASK.check(inst, answer(*GOOD), scoring)
+        assert verdict.valid, verdict
+        assert verdict.metrics["cost"] == 2 and verdict.metrics["actions"] == 5
+
+
+def with_first(extra: dict) -> str:
+    return answer({**GOOD[0], **extra}, GOOD[1])
+
+
+@pytest.mark.parametrize("text, code", [
+    (with_first({"Robot[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])"}), "bad_agent"),
+    (with_first({"Agent[2.5, 0.5]": "move(box_blue, square[1.5, 0.5])"}), "agent_off_grid"),
+    (with_first({"Agent[-0.5, 0.5]": "move(box_blue, square[0.5, 0.5])"}), "agent_off_grid"),
+    (with_first({"Agent[1.0, 0.5]": "move(box_blue, square[0.5, 0.5])"}), "agent_off_grid"),
+    ('[{"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])"}]',
+     "duplicate_agent"),
+    (answer({"Agent[0.5, 0.5]": "push(box_blue)"}), "bad_action"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, table)"}), "bad_action"),
+    (answer({"Agent[0.5, 1.5]": "move(target_blue, square[0.5, 0.5])"}), "unknown_box"),
+    (answer({"Agent[0.5, 0.5]": "move(box_yellow, square[0.5, 1.5])"}), "unknown_box"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[0.5, 1.5]": "move(box_blue, target_blue)"}),
+     "box_moved_twice"),
+    (answer({"Agent[1.5, 2.5]": "move(box_green, target_green)"}, {"Agent[1.5, 2.5]": "move(box_green, target_green)"}),
+     "box_gone"),
+    (answer({"Agent[1.5, 0.5]": "move(box_blue, square[0.5, 0.5])"}), "box_not_in_square"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, square[-0.5, 0.5])"}), "destination_off_grid"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 3.5])"}), "destination_off_grid"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 1.5])"}), "not_adjacent"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 0.5])"}), "not_adjacent"),
+    (answer({"Agent[1.5, 2.5]": "move(box_green, target_red)"}), "wrong_target"),
+    (answer({"Agent[0.5, 0.5]": "move(box_blue, target_blue)"}), "target_not_here"),
+    (answer(GOOD[0]), "boxes_left"),
+    (answer(), "boxes_left"),
+])
+def test_each_rule_has_its_code(inst, text, code):
+    verdict = TASK.check(inst, text, Scoring.STRICT)
+    assert not verdict.valid and verdict.code == code, verdict
+
+
+@pytest.mark.parametrize("text", [
+    "", "no plan here", "[{", '{"Agent[0.5, 0.5]": "move(box_blue, target_blue)"}', "[1, 2]",
+    '[{"Agent[0.5, 0.5]": 3}]', '[[["Agent[0.5, 0.5]", "move(box_blue, target_blue)"]]]', "[{1: 'move(box_blue, target_blue)'}]",
+    "<<<[{'Agent[0.5, 0.5]': move(box_blue)}]>>>",
+])
+def test_malformed_answers_are_verdicts(inst, text):
+    for scoring in Scoring:
+        verdict = TASK.check(inst, text, scoring)
+        assert not verdict.valid and verdict.code in {"malformed", "boxes_left"}, verdict
+
+
+def test_fences_prose_and_python_literals_are_read(inst):
+    text = "Plan below.\n```json\n" + answer(*GOOD) + "\n```\nDone."
+    assert TASK.check(inst, text).valid
+    literal = "<<<" + repr(GOOD) + ">>> I hope this helps [1]."
+    assert TASK.check(inst, literal).valid
+
+
+def test_python_literal_duplicates_are_kept():
+    value = load_pairs("[{'a': 'x', 'a': 'y'}]")
+    assert list(value[0]) == [("a", "x"), ("a", "y")]
+
+
+# -- paper scoring ------------------------------------------------------------------------------
+def test_paper_applies_actions_in_sequence(inst):
+    # blue is pushed into the target square and put in by that square's arm within one step
+    text = answer({"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[0.5, 1.5]": "move(box_blue, target_blue)",
+                   "Agent[1.5, 2.5]": "move(box_green, target_green)"},
+                  {"Agent[0.5, 1.5]": "move(box_red, square[1.5, 1.5])"},
+                  {"Agent[1.5, 1.5]": "move(box_red, target_red)"})
+    assert TASK.check(inst, text, Scoring.PAPER).valid
+    assert TASK.check(inst, text, Scoring.STRICT).code == "box_moved_twice"
+
+
+def test_paper_skips_illegal_actions(inst):
+    text = answer({**GOOD[0], "Agent[9.5, 9.5]": "move(box_red, x)"},
+                  {"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])", **GOOD[1]})
+    verdict = TASK.check(inst, text, Scoring.PAPER)
+    assert verdict.valid and verdict.metrics["skipped_actions"] == 2
+    assert TASK.check(inst, text, Scoring.STRICT).code == "agent_off_grid"
+    assert TASK.check(inst, answer(GOOD[0], {"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])", **GOOD[1]}),
+                      Scoring.STRICT).code == "box_not_in_square"
+
+
+def test_paper_keeps_the_last_duplicate_key(inst):
+    text = ('[{"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])", "Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", '
+            '"Agent[0.5, 1.5]": "move(box_red, square[1.5, 1.5])", "Agent[1.5, 2.5]": "move(box_green, target_green)"}, '
+            + json.dumps(GOOD[1]) + "]")
+    assert TASK.check(inst, text, Scoring.PAPER).valid
+    assert TASK.check(inst, text, Scoring.STRICT).code == "duplicate_agent"
+
+
+def test_paper_lets_targets_be_pushed(inst):
+    text = answer({"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[1.5, 1.5]": "move(target_red, square[0.5, 1.5])",
+                   "Agent[1.5, 2.5]": "move(box_green, target_green)"},
+                  {"Agent[0.5, 1.5]": "move(box_blue, target_blue)"}, {"Agent[0.5, 1.5]": "move(box_red, target_red)"})
+    assert TASK.check(inst, text, Scoring.PAPER).valid
+    assert TASK.check(inst, text, Scoring.STRICT).code == "unknown_box"
+
+
+def test_paper_fails_when_boxes_remain(inst):
+    verdict = TASK.check(inst, answer(GOOD[0]), Scoring.PAPER)
+    assert not verdict.valid and verdict.code == "boxes_left"
+
+
+# -- generator and frozen instances -----------------------------------------------------------
+def test_generator_is_deterministic_and_respects_tiers():
+    spec = load_spec("boxnet")
+    for tier, params in enumerate(spec.tiers, start=1):
+        a = TASK.generate(spec, tier, 123 + tier, "t")
+        assert a == TASK.generate(spec, tier, 123 + tier, "t")
+        assert (a.rows, a.cols) == (params["rows"], params["cols"])
+        assert list(a.boxes) == list(a.targets) == ["blue", "red", "green"]
+
+
+def test_frozen_instances_match_regeneration_and_are_distinct():
+    spec = load_spec("boxnet")
+    frozen = load_instances("boxnet")
+    fresh = list(generate_instances(TASK, spec))
+    assert len(frozen) == len(fresh) == 140
+    strip = {"reference"}
+    assert sorted(i.model_dump(exclude=strip).items().__repr__() for i in frozen) == sorted(
+        i.model_dump(exclude=strip).items().__repr__() for i in fresh)
+    assert len({i.content_key() for i in frozen}) == 140
+
+
+def test_frozen_references_are_valid_and_proven():
+    for inst in load_instances("boxnet"):
+        ref = inst.reference
+        assert ref is not None and ref.proven and ref.lower_bound == ref.cost
+        for scoring in Scoring:
+            verdict = TASK.check(inst, ref.answer, scoring)
+            assert verdict.valid and verdict.metrics["cost"] == ref.cost, (inst.id, scoring, verdict)
+
+
+def test_prompt_example_parses_and_is_legal():
+    inst = load_instances("boxnet")[-1]
+    text = TASK.prompt(inst)
+    line = next(x for x in text.splitlines() if x.startswith("[{"))
+    plan = TASK.parse(line)
+    assert not hasattr(plan, "code")
+    (key, value), = plan.steps[0]
+    TASK.apply_step(inst, TASK.initial_state(inst), [a for a in TASK.legal_actions(inst, TASK.initial_state(inst))
+                                                    if a.robot == key and a.text == value])
+
+
+# -- solver against brute force, incremental interface -----------------------------------------
+def bfs_steps(inst: BoxnetInstance) -> int:
+    """Fewest steps by breadth-first search over joint states through the incremental interface."""
+    start = TASK.initial_state(inst)
+    seen = {start}
+    queue = deque([(start, 0)])
+    while queue:
+        state, depth = queue.popleft()
+        if TASK.is_goal(inst, state):
+            return depth
+        by_arm: dict[str, list] = {}
+        for action in TASK.legal_actions(inst, state):
+            by_arm.setdefault(action.robot, [None]).append(action)
+        for combo in product(*by_arm.values()):
+            nxt = TASK.apply_step(inst, state, [a for a in combo if a is not None])
+            if nxt not in seen:
+                seen.add(nxt)
+                queue.append((nxt, depth + 1))
+    raise AssertionError("no plan")
+
+
+def test_solver_matches_brute_force_on_small_instances():
+    small = [i for i in load_instances("boxnet") if i.rows * i.cols <= 4][::4]
+    crowded = make({"blue": (0.5, 0.5), "red": (0.5, 0.5), "green": (0.5, 0.5)},
+                   {"blue": (0.5, 2.5), "red": (0.5, 2.5), "green": (0.5, 1.5)}, rows=1, cols=3)
+    for inst in [*small, crowded]:
+        ref = TASK.solve(inst, 5.0)
+        assert ref.proven and ref.cost == bfs_steps(inst), inst
+    # three boxes share one arm, so the last leaves at step 3: one more step than the distance bound of 3
+    assert TASK.solve(crowded, 5.0).cost == 4
+
+
+def test_incremental_interface_round_trip(inst):
+    state = TASK.initial_state(inst)
+    actions = {(a.robot, a.text): a for a in TASK.legal_actions(inst, state)}
+    steps = [[actions[k] for k in GOOD[0].items()]]
+    state = TASK.apply_step(inst, state, steps[0])
+    actions = {(a.robot, a.text): a for a in TASK.legal_actions(inst, state)}
+    steps.append([actions[k] for k in GOOD[1].items()])
+    state = TASK.apply_step(inst, state, steps[1])
+    assert TASK.is_goal(inst, state) and TASK.distance_to_goal(inst, state) == 0
+    assert TASK.check(inst, TASK.assemble(inst, steps)).valid
+    first = TASK.legal_actions(inst, TASK.initial_state(inst))[0]
+    with pytest.raises(IllegalAction) as err:
+        TASK.apply_step(inst, TASK.initial_state(inst), [first, first])
+    assert err.value.code == "duplicate_agent"
