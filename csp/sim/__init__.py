@@ -1,0 +1,1 @@
+"""PyBullet simulations of the benchmark tasks (scenes, executors, perception, frames)."""

@@ -1,0 +1,57 @@
+task: boxnet3d
+id: t1_07
+tier: 1
+seed: 108308
+reference: {answer: 'pick_place(arm_2, box_blue, border_1_2)
+
+    pick_place(arm_1, box_blue, bowl_blue)
+
+    pick_place(arm_2, box_magenta, bowl_magenta)
+
+    pick_place(arm_1, box_red, border_1_2)
+
+    pick_place(arm_2, box_red, bowl_red)', cost: 5.0, lower_bound: 5.0, bound_method: sum of per-box shortest
+    paths on the region graph (each action moves one box), proven: true, solver: networkx BFS per box,
+  seconds: 0.0002}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.9, 0.3]
+boxes:
+  box_red:
+    color: red
+    position: [0.165, 0.166]
+  box_blue:
+    color: blue
+    position: [0.834, -0.008]
+  box_magenta:
+    color: magenta
+    position: [0.722, 0.185]
+bowls:
+  bowl_red:
+    color: red
+    center: [0.612, 0.085]
+    radius: 0.055
+  bowl_blue:
+    color: blue
+    center: [0.067, 0.199]
+    radius: 0.055
+  bowl_magenta:
+    color: magenta
+    center: [0.569, 0.23]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4

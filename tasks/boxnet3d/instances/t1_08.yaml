@@ -1,0 +1,57 @@
+task: boxnet3d
+id: t1_08
+tier: 1
+seed: 108309
+reference: {answer: 'pick_place(arm_2, box_blue, bowl_blue)
+
+    pick_place(arm_2, box_green, border_1_2)
+
+    pick_place(arm_1, box_green, bowl_green)
+
+    pick_place(arm_2, box_magenta, border_1_2)
+
+    pick_place(arm_1, box_magenta, bowl_magenta)', cost: 5.0, lower_bound: 5.0, bound_method: sum of per-box
+    shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
+    per box, seconds: 0.0002}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.9, 0.3]
+boxes:
+  box_green:
+    color: green
+    position: [0.603, 0.248]
+  box_blue:
+    color: blue
+    position: [0.453, 0.17]
+  box_magenta:
+    color: magenta
+    position: [0.633, 0.161]
+bowls:
+  bowl_green:
+    color: green
+    center: [0.299, 0.153]
+    radius: 0.055
+  bowl_blue:
+    color: blue
+    center: [0.702, 0.075]
+    radius: 0.055
+  bowl_magenta:
+    color: magenta
+    center: [0.087, 0.073]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4

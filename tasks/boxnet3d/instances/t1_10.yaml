@@ -1,0 +1,53 @@
+task: boxnet3d
+id: t1_10
+tier: 1
+seed: 108311
+reference: {answer: 'pick_place(arm_2, box_yellow, bowl_yellow)
+
+    pick_place(arm_1, box_cyan, bowl_cyan)
+
+    pick_place(arm_1, box_red, bowl_red)', cost: 3.0, lower_bound: 3.0, bound_method: sum of per-box shortest
+    paths on the region graph (each action moves one box), proven: true, solver: networkx BFS per box,
+  seconds: 0.0002}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.9, 0.3]
+boxes:
+  box_red:
+    color: red
+    position: [0.348, 0.252]
+  box_yellow:
+    color: yellow
+    position: [0.44, 0.0]
+  box_cyan:
+    color: cyan
+    position: [0.25, -0.011]
+bowls:
+  bowl_red:
+    color: red
+    center: [0.178, 0.118]
+    radius: 0.055
+  bowl_yellow:
+    color: yellow
+    center: [0.635, 0.117]
+    radius: 0.055
+  bowl_cyan:
+    color: cyan
+    center: [0.319, 0.087]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4

@@ -1,0 +1,55 @@
+task: boxnet3d
+id: t1_12
+tier: 1
+seed: 108313
+reference: {answer: 'pick_place(arm_1, box_blue, bowl_blue)
+
+    pick_place(arm_2, box_yellow, bowl_yellow)
+
+    pick_place(arm_1, box_green, border_1_2)
+
+    pick_place(arm_2, box_green, bowl_green)', cost: 4.0, lower_bound: 4.0, bound_method: sum of per-box
+    shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
+    per box, seconds: 0.0123}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.9, 0.3]
+boxes:
+  box_yellow:
+    color: yellow
+    position: [0.45, 0.255]
+  box_green:
+    color: green
+    position: [0.038, 0.05]
+  box_blue:
+    color: blue
+    position: [0.459, 0.0]
+bowls:
+  bowl_yellow:
+    color: yellow
+    center: [0.719, 0.222]
+    radius: 0.055
+  bowl_green:
+    color: green
+    center: [0.622, 0.028]
+    radius: 0.055
+  bowl_blue:
+    color: blue
+    center: [0.287, 0.152]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4

@@ -1,0 +1,55 @@
+task: boxnet3d
+id: t1_13
+tier: 1
+seed: 108314
+reference: {answer: 'pick_place(arm_2, box_cyan, bowl_cyan)
+
+    pick_place(arm_2, box_red, bowl_red)
+
+    pick_place(arm_1, box_magenta, border_1_2)
+
+    pick_place(arm_2, box_magenta, bowl_magenta)', cost: 4.0, lower_bound: 4.0, bound_method: sum of per-box
+    shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
+    per box, seconds: 0.0002}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.9, 0.3]
+boxes:
+  box_red:
+    color: red
+    position: [0.447, 0.17]
+  box_cyan:
+    color: cyan
+    position: [0.447, 0.0]
+  box_magenta:
+    color: magenta
+    position: [0.337, 0.168]
+bowls:
+  bowl_red:
+    color: red
+    center: [0.727, 0.22]
+    radius: 0.055
+  bowl_cyan:
+    color: cyan
+    center: [0.624, 0.054]
+    radius: 0.055
+  bowl_magenta:
+    color: magenta
+    center: [0.589, 0.194]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4

@@ -1,0 +1,77 @@
+task: boxnet3d
+id: t2_10
+tier: 2
+seed: 208311
+reference: {answer: 'pick_place(arm_2, box_blue, bowl_blue)
+
+    pick_place(arm_1, box_cyan, bowl_cyan)
+
+    pick_place(arm_2, box_green, border_2_3)
+
+    pick_place(arm_3, box_green, bowl_green)
+
+    pick_place(arm_3, box_red, border_2_3)
+
+    pick_place(arm_2, box_red, border_1_2)
+
+    pick_place(arm_1, box_red, bowl_red)', cost: 7.0, lower_bound: 7.0, bound_method: sum of per-box shortest
+    paths on the region graph (each action moves one box), proven: true, solver: networkx BFS per box,
+  seconds: 0.0002}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2, border_2_3]
+  arm_3:
+    base: [1.125, -0.42]
+    reach: [border_2_3, region_3]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.85, 0.3]
+  border_2_3:
+    kind: border
+    rect: [0.85, -0.05, 0.95, 0.3]
+  region_3:
+    kind: region
+    rect: [0.95, -0.05, 1.35, 0.3]
+boxes:
+  box_red:
+    color: red
+    position: [1.004, 0.195]
+  box_green:
+    color: green
+    position: [0.711, 0.059]
+  box_cyan:
+    color: cyan
+    position: [0.199, 0.007]
+  box_blue:
+    color: blue
+    position: [0.457, 0.085]
+bowls:
+  bowl_red:
+    color: red
+    center: [0.167, 0.213]
+    radius: 0.055
+  bowl_green:
+    color: green
+    center: [1.107, 0.076]
+    radius: 0.055
+  bowl_cyan:
+    color: cyan
+    center: [0.101, 0.069]
+    radius: 0.055
+  bowl_blue:
+    color: blue
+    center: [0.711, 0.209]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4

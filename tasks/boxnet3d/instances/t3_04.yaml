@@ -1,0 +1,134 @@
+task: boxnet3d
+id: t3_04
+tier: 3
+seed: 308305
+reference: {answer: 'pick_place(arm_4, box_green, border_3_4)
+
+    pick_place(arm_3, box_green, border_2_3)
+
+    pick_place(arm_2, box_green, border_1_2)
+
+    pick_place(arm_1, box_green, bowl_green)
+
+    pick_place(arm_2, box_magenta, border_2_3)
+
+    pick_place(arm_3, box_magenta, border_3_4)
+
+    pick_place(arm_4, box_magenta, bowl_magenta)
+
+    pick_place(arm_4, box_yellow, bowl_yellow)
+
+    pick_place(arm_1, box_blue, border_1_2)
+
+    pick_place(arm_2, box_blue, bowl_blue)
+
+    pick_place(arm_5, box_cyan, border_4_5)
+
+    pick_place(arm_4, box_cyan, border_3_4)
+
+    pick_place(arm_3, box_cyan, bowl_cyan)
+
+    pick_place(arm_3, box_red, border_3_4)
+
+    pick_place(arm_4, box_red, bowl_red)', cost: 15.0, lower_bound: 15.0, bound_method: sum of per-box
+    shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
+    per box, seconds: 0.0003}
+arms:
+  arm_1:
+    base: [0.225, -0.42]
+    reach: [region_1, border_1_2]
+  arm_2:
+    base: [0.675, -0.42]
+    reach: [border_1_2, region_2, border_2_3]
+  arm_3:
+    base: [1.125, -0.42]
+    reach: [border_2_3, region_3, border_3_4]
+  arm_4:
+    base: [1.575, -0.42]
+    reach: [border_3_4, region_4, border_4_5]
+  arm_5:
+    base: [2.025, -0.42]
+    reach: [border_4_5, region_5, border_5_6]
+  arm_6:
+    base: [2.475, -0.42]
+    reach: [border_5_6, region_6]
+zones:
+  region_1:
+    kind: region
+    rect: [0.0, -0.05, 0.4, 0.3]
+  border_1_2:
+    kind: border
+    rect: [0.4, -0.05, 0.5, 0.3]
+  region_2:
+    kind: region
+    rect: [0.5, -0.05, 0.85, 0.3]
+  border_2_3:
+    kind: border
+    rect: [0.85, -0.05, 0.95, 0.3]
+  region_3:
+    kind: region
+    rect: [0.95, -0.05, 1.3, 0.3]
+  border_3_4:
+    kind: border
+    rect: [1.3, -0.05, 1.4, 0.3]
+  region_4:
+    kind: region
+    rect: [1.4, -0.05, 1.75, 0.3]
+  border_4_5:
+    kind: border
+    rect: [1.75, -0.05, 1.85, 0.3]
+  region_5:
+    kind: region
+    rect: [1.85, -0.05, 2.2, 0.3]
+  border_5_6:
+    kind: border
+    rect: [2.2, -0.05, 2.3, 0.3]
+  region_6:
+    kind: region
+    rect: [2.3, -0.05, 2.7, 0.3]
+boxes:
+  box_red:
+    color: red
+    position: [1.121, 0.186]
+  box_yellow:
+    color: yellow
+    position: [1.808, 0.255]
+  box_green:
+    color: green
+    position: [1.792, 0.085]
+  box_cyan:
+    color: cyan
+    position: [2.033, 0.124]
+  box_blue:
+    color: blue
+    position: [0.248, 0.009]
+  box_magenta:
+    color: magenta
+    position: [0.452, 0.085]
+bowls:
+  bowl_red:
+    color: red
+    center: [1.674, 0.233]
+    radius: 0.055
+  bowl_yellow:
+    color: yellow
+    center: [1.484, 0.053]
+    radius: 0.055
+  bowl_green:
+    color: green
+    center: [0.309, 0.222]
+    radius: 0.055
+  bowl_cyan:
+    color: cyan
+    center: [1.156, 0.049]
+    radius: 0.055
+  bowl_blue:
+    color: blue
+    center: [0.654, 0.113]
+    radius: 0.055
+  bowl_magenta:
+    color: magenta
+    center: [1.666, 0.066]
+    radius: 0.055
+box_size: 0.05
+border_capacity: 4
