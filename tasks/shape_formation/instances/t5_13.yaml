@@ -1,0 +1,95 @@
+task: shape_formation
+id: t5_13
+tier: 5
+seed: 7500014
+reference: {answer: '[{"box": "red_5", "place": [0.9013, 0.553]}, {"box": "blue_3", "place": [0.6299,
+    0.2167]}, {"box": "red_2", "place": [0.6966, 0.5095]}, {"box": "red_1", "place": [0.7831, 0.6056]},
+    {"box": "blue_1", "place": [0.5519, 0.108]}, {"box": "green_2", "place": [0.277, 0.5197]}, {"box":
+    "green_4", "place": [0.193, 0.6203]}, {"box": "blue_2", "place": [0.4441, 0.302]}, {"box": "blue_6",
+    "place": [0.3661, 0.1933]}, {"box": "blue_5", "place": [0.4553, 0.1121]}, {"box": "red_4", "place":
+    [0.7613, 0.3975]}, {"box": "red_3", "place": [0.8877, 0.4244]}, {"box": "green_1", "place": [0.361,
+    0.419]}, {"box": "blue_4", "place": [0.5407, 0.2979]}, {"box": "green_3", "place": [0.109, 0.721]}]',
+  cost: 15.133262, lower_bound: 10.825055, bound_method: 'each box off its outline moved once (2 handling
+    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
+    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0526}
+table: [0.0, 0.0, 1.2, 0.8]
+box_size: 0.04
+boxes:
+  red_1:
+    color: red
+    position: [0.828, 0.692]
+  red_2:
+    color: red
+    position: [0.537, 0.358]
+  red_3:
+    color: red
+    position: [0.823, 0.405]
+  red_4:
+    color: red
+    position: [0.496, 0.093]
+  red_5:
+    color: red
+    position: [0.591, 0.259]
+  blue_1:
+    color: blue
+    position: [0.734, 0.551]
+  blue_2:
+    color: blue
+    position: [0.098, 0.724]
+  blue_3:
+    color: blue
+    position: [0.918, 0.482]
+  blue_4:
+    color: blue
+    position: [0.413, 0.484]
+  blue_5:
+    color: blue
+    position: [0.064, 0.058]
+  blue_6:
+    color: blue
+    position: [0.284, 0.339]
+  green_1:
+    color: green
+    position: [1.177, 0.455]
+  green_2:
+    color: green
+    position: [0.315, 0.482]
+  green_3:
+    color: green
+    position: [0.46, 0.533]
+  green_4:
+    color: green
+    position: [0.394, 0.536]
+bowls:
+  bowl_1:
+    center: [0.849, 0.204]
+    radius: 0.043
+  bowl_2:
+    center: [1.043, 0.552]
+    radius: 0.063
+  bowl_3:
+    center: [0.171, 0.447]
+    radius: 0.07
+shapes:
+- type: circle
+  color: red
+  center: [0.806, 0.498]
+  radius: 0.11
+- type: polygon
+  color: blue
+  vertices:
+  - [0.358, 0.182]
+  - [0.521, 0.065]
+  - [0.638, 0.228]
+  - [0.475, 0.345]
+- type: line
+  color: green
+  start: [0.361, 0.419]
+  end: [0.109, 0.721]
+arm:
+  home: [0.6, 0.0]
+  v_max: 1.0
+  handle_time: 0.25
+t_max: 25.0
+on_shape_tolerance: 0.01
+spacing_band: [0.8, 1.2]

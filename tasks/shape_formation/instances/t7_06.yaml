@@ -1,0 +1,125 @@
+task: shape_formation
+id: t7_06
+tier: 7
+seed: 7700008
+reference: {answer: '[{"box": "blue_1", "place": [0.764, 0.313]}, {"box": "green_4", "place": [0.5297,
+    0.067]}, {"box": "blue_2", "place": [0.8389, 0.2251]}, {"box": "yellow_2", "place": [0.816, 0.757]},
+    {"box": "red_3", "place": [0.291, 0.3447]}, {"box": "blue_4", "place": [0.8781, 0.3337]}, {"box":
+    "green_6", "place": [0.635, 0.059]}, {"box": "yellow_3", "place": [0.756, 0.6677]}, {"box": "green_1",
+    "place": [0.5943, 0.221]}, {"box": "green_5", "place": [0.489, 0.229]}, {"box": "yellow_1", "place":
+    [0.636, 0.489]}, {"box": "yellow_4", "place": [0.696, 0.5783]}, {"box": "blue_3", "place": [0.8028,
+    0.4215]}, {"box": "blue_6", "place": [0.9165, 0.4419]}, {"box": "green_2", "place": [0.643, 0.1643]},
+    {"box": "red_2", "place": [0.2224, 0.2449]}, {"box": "red_4", "place": [0.1063, 0.2793]}, {"box":
+    "red_5", "place": [0.1031, 0.4003]}, {"box": "red_1", "place": [0.2173, 0.4408]}, {"box": "blue_5",
+    "place": [0.689, 0.401]}, {"box": "green_3", "place": [0.481, 0.1237]}]', cost: 23.27331, lower_bound: 17.457445,
+  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
+    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
+  solver: even-slots+hungarian+2opt, seconds: 0.0748}
+table: [0.0, 0.0, 1.2, 0.8]
+box_size: 0.04
+boxes:
+  red_1:
+    color: red
+    position: [0.207, 0.548]
+  red_2:
+    color: red
+    position: [0.293, 0.23]
+  red_3:
+    color: red
+    position: [0.741, 0.624]
+  red_4:
+    color: red
+    position: [0.055, 0.347]
+  red_5:
+    color: red
+    position: [0.09, 0.514]
+  blue_1:
+    color: blue
+    position: [0.392, 0.252]
+  blue_2:
+    color: blue
+    position: [0.399, 0.076]
+  blue_3:
+    color: blue
+    position: [0.526, 0.567]
+  blue_4:
+    color: blue
+    position: [0.197, 0.123]
+  blue_5:
+    color: blue
+    position: [0.334, 0.575]
+  blue_6:
+    color: blue
+    position: [1.052, 0.534]
+  green_1:
+    color: green
+    position: [1.16, 0.705]
+  green_2:
+    color: green
+    position: [1.002, 0.52]
+  green_3:
+    color: green
+    position: [0.678, 0.512]
+  green_4:
+    color: green
+    position: [0.811, 0.248]
+  green_5:
+    color: green
+    position: [0.525, 0.278]
+  green_6:
+    color: green
+    position: [1.018, 0.05]
+  yellow_1:
+    color: yellow
+    position: [0.066, 0.177]
+  yellow_2:
+    color: yellow
+    position: [1.069, 0.185]
+  yellow_3:
+    color: yellow
+    position: [0.961, 0.023]
+  yellow_4:
+    color: yellow
+    position: [0.437, 0.572]
+bowls:
+  bowl_1:
+    center: [0.609, 0.7]
+    radius: 0.07
+  bowl_2:
+    center: [1.138, 0.629]
+    radius: 0.046
+  bowl_3:
+    center: [0.436, 0.439]
+    radius: 0.044
+  bowl_4:
+    center: [1.126, 0.34]
+    radius: 0.053
+shapes:
+- type: circle
+  color: red
+  center: [0.188, 0.342]
+  radius: 0.103
+- type: polygon
+  color: blue
+  vertices:
+  - [0.689, 0.401]
+  - [0.839, 0.225]
+  - [0.917, 0.442]
+- type: polygon
+  color: green
+  vertices:
+  - [0.635, 0.059]
+  - [0.647, 0.217]
+  - [0.489, 0.229]
+  - [0.477, 0.071]
+- type: line
+  color: yellow
+  start: [0.636, 0.489]
+  end: [0.816, 0.757]
+arm:
+  home: [0.6, 0.0]
+  v_max: 1.0
+  handle_time: 0.25
+t_max: 25.0
+on_shape_tolerance: 0.01
+spacing_band: [0.8, 1.2]
