@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import statistics
 import sys
 import time
@@ -179,14 +180,26 @@ def cmd_list(args: argparse.Namespace) -> int:
     rows = []
     for name in task_names():
         try:
-            instances = store.load_instances(name)
+            tiers = _tier_counts(name)
         except SpecError as exc:
             rows.append([name, 0, f"({_first_line(exc)})"])
             continue
-        tiers = Counter(inst.tier for inst in instances)
-        rows.append([name, len(instances), " ".join(f"t{t}:{n}" for t, n in sorted(tiers.items()))])
+        rows.append([name, sum(tiers.values()), " ".join(f"t{t}:{n}" for t, n in sorted(tiers.items()))])
     print(format_table(["task", "instances", "per tier"], rows))
     return EXIT_OK
+
+
+_ID = re.compile(r"^t(\d+)_\d+$")
+
+
+def _tier_counts(task_name: str) -> Counter[int]:
+    """Instances per tier, read from the file names the store writes (`t{tier}_{index}`) when they all
+    follow that pattern, so listing stays instant; otherwise from the files themselves."""
+    directory = store.instances_dir(task_name)
+    matches = [_ID.match(p.stem) for p in directory.glob("*.yaml")] if directory.is_dir() else []
+    if matches and all(matches):
+        return Counter(int(m.group(1)) for m in matches if m)
+    return Counter(inst.tier for inst in store.load_instances(task_name))
 
 
 # -- show -------------------------------------------------------------------------------------
