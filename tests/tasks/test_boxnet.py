@@ -230,3 +230,11 @@ def test_incremental_interface_round_trip(inst):
     with pytest.raises(IllegalAction) as err:
         TASK.apply_step(inst, TASK.initial_state(inst), [first, first])
     assert err.value.code == "duplicate_agent"
+
+
+def test_render_draws_instance_and_plan(tmp_path):
+    from csp.viz import render
+
+    inst = load_instances("boxnet")[-1]
+    assert render("boxnet", inst, inst.reference.answer, tmp_path / "a.png").stat().st_size > 0
+    assert render("boxnet", inst, "not a plan", tmp_path / "b.gif", gif=True, frames=2).stat().st_size > 0

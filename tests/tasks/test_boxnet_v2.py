@@ -197,3 +197,11 @@ def test_incremental_interface_round_trip(inst):
     with pytest.raises(IllegalAction) as err:
         TASK.apply_step(inst, crowded, both)
     assert err.value.code == "cell_conflict"
+
+
+def test_render_draws_instance_and_plan(tmp_path):
+    from csp.viz import render
+
+    inst = load_instances("boxnet_v2")[-1]
+    assert render("boxnet_v2", inst, inst.reference.answer, tmp_path / "a.png").stat().st_size > 0
+    assert render("boxnet_v2", inst, "not a plan", tmp_path / "b.gif", gif=True, frames=2).stat().st_size > 0
