@@ -11,6 +11,7 @@ import argparse
 import importlib.resources
 import os
 import re
+import resource
 import signal
 import subprocess
 import sys
@@ -36,11 +37,12 @@ DOMAIN = """(define (domain fixed-stacks)
 
 
 class Outcome(BaseModel):
-    """One solver's result on one instance."""
+    """One solver's result on one instance; CPU seconds too, since wall time on a busy machine lies."""
 
     proven: bool
     cost: int | None
     seconds: float
+    cpu_seconds: float
 
 
 def problem_pddl(inst: BlocksworldInstance) -> str:
@@ -81,6 +83,7 @@ def run_fast_downward(inst: BlocksworldInstance, limit: float) -> Outcome:
                "--plan-file", str(plan), str(work / "domain.pddl"), str(work / "problem.pddl"),
                "--search", "astar(lmcut())"]
         start = time.perf_counter()
+        cpu_start = _children_cpu()
         # Its own session, so a timeout can stop the search process the driver spawned, too.
         proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 start_new_session=True)
@@ -90,20 +93,31 @@ def run_fast_downward(inst: BlocksworldInstance, limit: float) -> Outcome:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
         seconds = time.perf_counter() - start
+        cpu = _children_cpu() - cpu_start
         if not plan.exists():
-            return Outcome(proven=False, cost=None, seconds=seconds)
+            return Outcome(proven=False, cost=None, seconds=seconds, cpu_seconds=cpu)
         steps = [ln for ln in plan.read_text().splitlines() if ln.startswith("(")]
         found = re.search(r"cost = (\d+)", plan.read_text())
         cost = int(found.group(1)) if found else len(steps)
-        return Outcome(proven=True, cost=cost, seconds=seconds)
+        return Outcome(proven=True, cost=cost, seconds=seconds, cpu_seconds=cpu)
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def run_ours(inst: BlocksworldInstance, limit: float) -> Outcome:
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     ints = [[ord(b) - 65 for b in s] for s in inst.initial]
     goal = [[ord(b) - 65 for b in s] for s in inst.goal_stacks()]
     result = search.solve(tuple(map(tuple, ints)), tuple(map(tuple, goal)), time_limit=limit)
-    return Outcome(proven=result.proven, cost=result.cost, seconds=time.perf_counter() - start)
+    return Outcome(proven=result.proven, cost=result.cost, seconds=time.perf_counter() - start,
+                   cpu_seconds=time.process_time() - cpu_start)
+
+
+def _row(o: Outcome) -> str:
+    return f"{o.cost!s:>4} {o.seconds:7.2f}s wall {o.cpu_seconds:7.2f}s cpu {'proven' if o.proven else '-'}"
 
 
 def main(argv: list[str]) -> int:
@@ -126,21 +140,20 @@ def main(argv: list[str]) -> int:
         ours.append(mine)
         fds.append(other)
         if not args.quiet:
-            fd_text = "" if other is None else f"  fd {other.cost!s:>4} {other.seconds:7.2f}s {'proven' if other.proven else '-'}"
-            print(f"{inst.id:8} ours {mine.cost!s:>4} {mine.seconds:7.2f}s {'proven' if mine.proven else '-'}{fd_text}",
-                  flush=True)
+            print(f"{inst.id:8} ours {_row(mine)}" + ("" if other is None else f"  fd {_row(other)}"), flush=True)
     n = len(instances)
-    t_ours = sum(o.seconds for o in ours)
-    print(f"\ninstances: {n}, per-instance limit {args.limit:g} s")
-    print(f"ours:          proven {sum(o.proven for o in ours)}/{n}, total {t_ours:.1f} s")
+    t_ours, c_ours = sum(o.seconds for o in ours), sum(o.cpu_seconds for o in ours)
+    print(f"\ninstances: {n}, per-instance limit {args.limit:g} s (ours: wall clock; Fast Downward: CPU)")
+    print(f"ours:          proven {sum(o.proven for o in ours)}/{n}, total {t_ours:.1f} s wall, {c_ours:.1f} s CPU")
     if not args.no_fd:
         done = [f for f in fds if f is not None]
-        t_fd = sum(f.seconds for f in done)
+        t_fd, c_fd = sum(f.seconds for f in done), sum(f.cpu_seconds for f in done)
         both = [(o, f) for o, f in zip(ours, done, strict=True) if o.proven and f.proven]
         equal = sum(o.cost == f.cost for o, f in both)
-        print(f"fast downward: proven {sum(f.proven for f in done)}/{n}, total {t_fd:.1f} s")
+        print(f"fast downward: proven {sum(f.proven for f in done)}/{n}, total {t_fd:.1f} s wall, {c_fd:.1f} s CPU")
         print(f"equal lengths where both proved: {equal}/{len(both)}")
-        print(f"time ratio fast downward / ours: {t_fd / max(t_ours, 1e-9):.1f}")
+        print(f"time ratio fast downward / ours: {t_fd / max(t_ours, 1e-9):.1f} wall, "
+              f"{c_fd / max(c_ours, 1e-9):.1f} CPU")
         if equal != len(both):
             print("MISMATCH: plan lengths differ; one solver is wrong", file=sys.stderr)
             return 1

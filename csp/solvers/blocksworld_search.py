@@ -40,13 +40,12 @@ class Heuristic:
         for s, stack in enumerate(goal):
             for b in stack:
                 self.gstack[b] = s
-        self._stack_cache: dict[tuple[int, tuple[int, ...]], tuple[int, tuple[int, ...]]] = {}
+        self._stack_caches: list[dict[tuple[int, ...], tuple[int, tuple[int, ...]]]] = [{} for _ in goal]
         self._cycle_cache: dict[tuple[tuple[int, ...], ...], int] = {}
 
     def stack_part(self, s: int, st: tuple[int, ...]) -> tuple[int, tuple[int, ...]]:
         """Moves forced by one stack alone, and its misplaced blocks that may move only once."""
-        key = (s, st)
-        hit = self._stack_cache.get(key)
+        hit = self._stack_caches[s].get(st)
         if hit is not None:
             return hit
         gs = self.goal[s]
@@ -71,7 +70,7 @@ class Heuristic:
                 continue
             singles.append(x)
         hit = (cost, tuple(singles))
-        self._stack_cache[key] = hit
+        self._stack_caches[s][st] = hit
         return hit
 
     def cycles(self, singles: tuple[tuple[int, ...], ...]) -> int:
@@ -101,13 +100,20 @@ class Heuristic:
     def __call__(self, state: State) -> int:
         total = 0
         singles = []
+        busy = 0
+        caches = self._stack_caches
         for s, st in enumerate(state):
-            c, single = self.stack_part(s, st)
-            total += c
-            singles.append(single)
-        key = tuple(singles)
-        if sum(1 for x in key if x) >= 2:
-            total += self.cycles(key)
+            hit = caches[s].get(st)
+            if hit is None:
+                hit = self.stack_part(s, st)
+            total += hit[0]
+            if hit[1]:
+                busy += 1
+            singles.append(hit[1])
+        if busy >= 2:
+            key = tuple(singles)
+            cyc = self._cycle_cache.get(key)
+            total += self.cycles(key) if cyc is None else cyc
         return total
 
 
@@ -208,12 +214,13 @@ def astar(initial: State, goal: State, time_limit: float = 60.0, weight: float =
             return SearchResult(moves, g, g if proven else max(h0, proven_lb), proven, expanded,
                                 time.perf_counter() - start_time)
         expanded += 1
-        if expanded & 1023 == 0 and (time.perf_counter() > deadline or
+        if expanded & 127 == 0 and (time.perf_counter() > deadline or
                                      (max_expansions is not None and expanded >= max_expansions)):
             break
         g1 = g + 1
+        get = g_best.get
         for move, child in successors(state):
-            if g1 >= g_best.get(child, 1 << 30):
+            if g1 >= get(child, 1 << 30):
                 continue
             hc = h(child)
             if upper_bound is not None and g1 + hc >= upper_bound:
