@@ -244,3 +244,18 @@ def test_fast_downward_agrees_on_an_easy_instance():
     inst = load_instances("blocksworld")[0]
     outcome = run_fast_downward(inst, 30)
     assert outcome.proven and outcome.cost == inst.reference.cost
+
+
+# -- drawing -------------------------------------------------------------------------------
+def test_drawing_replays_moves_and_writes_a_picture(tmp_path):
+    from csp.viz import render
+    from csp.viz.blocksworld import _played, duration
+
+    plan = TASK.parse(SOLUTION)
+    assert duration(SMALL, plan) == 4
+    state, played, problem = _played(SMALL, plan, 2.0)
+    assert played == 2 and problem == "" and state == (("A",), ("B",), ("C",), ("D",))
+    bad = TASK.parse("Move C from 2 to 3\nMove A from 1 to 2")
+    assert _played(SMALL, bad, None)[2] == "move 2: not_top_block"
+    out = render("blocksworld", SMALL, SOLUTION, tmp_path / "bw.png")
+    assert out.stat().st_size > 1000
