@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import functools
+import itertools
 import logging
 import os
 import pwd
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -19,7 +22,10 @@ from csp.sandbox.models import Isolation, SandboxConfig
 log = logging.getLogger("csp.sandbox")
 
 WORKDIR = "/tmp/work"  # the program's cwd and HOME inside bubblewrap
-_UID_BASE = 1_000_000 + (os.getpid() % 4096) * 256  # per-process range: concurrent evaluations rarely share uids
+# A fresh uid per run (as root): leftovers of a killed run still being torn down cannot eat the next
+# run's process limit. The base differs per host process so concurrent evaluations rarely collide.
+_UID_BASE = 1_000_000 + (os.getpid() % 4096) * 65536
+_uids = itertools.count()
 
 
 @dataclass
@@ -31,6 +37,7 @@ class Launch:
     cwd: str | None
     pass_fds: list[int] = field(default_factory=list)
     host_dir: str | None = None  # fallback backends only: a host temp dir removed after the run
+    uid: int | None = None  # the program's own uid, when started as root under bwrap
 
 
 def _probe(argv: list[str]) -> str | None:
@@ -144,29 +151,51 @@ def _limit_args(cfg: SandboxConfig) -> list[str]:
     nproc = cfg.max_processes
     if os.geteuid() != 0:
         # RLIMIT_NPROC counts all of the user's processes: allow the ones already running.
-        nproc += _count_processes(os.getuid())
+        nproc += len(_processes(os.getuid()))
     mem = cfg.memory_mb << 20
-    return ["prlimit", f"--cpu={cpu}:{cpu + 1}", f"--as={mem}:{mem}", f"--nproc={nproc}:{nproc}",
+    return ["prlimit", f"--cpu={cpu}:{cpu}", f"--as={mem}:{mem}", f"--nproc={nproc}:{nproc}",
             f"--nofile={cfg.max_open_files}:{cfg.max_open_files}",
             f"--fsize={cfg.max_file_mb << 20}:{cfg.max_file_mb << 20}", "--core=0:0"]
 
 
-def _count_processes(uid: int) -> int:
-    count = 0
+def kill_uid(uid: int, limit_s: float = 2.0) -> None:
+    """SIGKILL every process of the run's own `uid` until none is left (bounded wait)."""
+    end = time.monotonic() + limit_s
+    while (pids := [p for p in _processes(uid) if _alive(p)]) and time.monotonic() < end:
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.005)
+
+
+def _alive(pid: int) -> bool:
+    # Zombies reparented to the host's init are already dead; only their reaping is pending.
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as stat:
+            return stat.read().rpartition(b")")[2].split()[0] != b"Z"
+    except OSError:
+        return False
+
+
+def _processes(uid: int) -> list[int]:
+    found = []
     for entry in os.scandir("/proc"):
         if entry.name.isdigit():
             try:
-                count += entry.stat().st_uid == uid
+                if entry.stat().st_uid == uid:
+                    found.append(int(entry.name))
             except OSError:
                 pass
-    return count
+    return found
 
 
-def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], slot: int) -> Launch:
+def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str]) -> Launch:
     """Command line, environment and inherited fds that run `main.py` from `files` under `mode`."""
     python = [sys.executable, "-s", "-B", "main.py"]
     if mode == "bwrap":
-        return _build_bwrap(cfg, files, slot, python)
+        return _build_bwrap(cfg, files, python)
     host_dir = tempfile.mkdtemp(prefix="csp-sandbox-")
     for name, text in files.items():
         target = Path(host_dir, _safe_name(name))
@@ -178,17 +207,22 @@ def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], slot: int)
     return Launch([*_limit_args(cfg), *prefix, *python], scrubbed_env(host_dir), host_dir, host_dir=host_dir)
 
 
-def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], slot: int, python: list[str]) -> Launch:
+def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], python: list[str]) -> Launch:
     masks, rebinds = _masks_and_rebinds()
     argv = [*_limit_args(cfg), "bwrap", *_namespace_flags(), "--ro-bind", "/", "/", "--dev", "/dev",
             "--proc", "/proc", "--perms", "1777", "--size", str(cfg.disk_mb << 20), "--tmpfs", "/tmp"]
     for mask in masks:
         argv += ["--perms", "0755", "--tmpfs", mask]
+    made: set[str] = set()
     for path in rebinds:
+        # Directories bwrap creates on the way are 0700 by default: the program's uid must traverse them.
+        for parent in reversed(Path(path).parents):
+            if any(parent.is_relative_to(m) and parent != Path(m) for m in (*masks, "/tmp")) and str(parent) not in made:
+                made.add(str(parent))
+                argv += ["--perms", "0755", "--dir", str(parent)]
         argv += ["--ro-bind", path, path]
     argv += ["--perms", "0777", "--dir", WORKDIR, "--chdir", WORKDIR]
     fds: list[int] = []
-    made: set[str] = set()
     for name, text in files.items():
         for parent in reversed(Path(_safe_name(name)).parents[:-1]):
             if str(parent) not in made:
@@ -197,8 +231,9 @@ def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], slot: int, python: l
         fd = _memfd(name.replace("/", "_"), text.encode())
         fds.append(fd)
         argv += ["--perms", "0666", "--file", str(fd), f"{WORKDIR}/{_safe_name(name)}"]
+    uid = None
     if os.geteuid() == 0 and shutil.which("setpriv"):
-        uid = str(_UID_BASE + slot)
+        uid = _UID_BASE + next(_uids) % 65536
         argv += ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "setpriv", f"--reuid={uid}",
-                 f"--regid={uid}", "--clear-groups", "--"]
-    return Launch([*argv, *python], scrubbed_env(WORKDIR), None, fds)
+                 f"--regid={uid}", "--clear-groups", "--pdeathsig=KILL", "--"]
+    return Launch([*argv, *python], scrubbed_env(WORKDIR), None, fds, uid=uid)

@@ -11,7 +11,7 @@ import subprocess
 import time
 
 from csp.sandbox.capture import BoundedBuffer
-from csp.sandbox.isolation import _memfd, build, isolation_mode
+from csp.sandbox.isolation import _memfd, build, isolation_mode, kill_uid
 from csp.sandbox.models import Execution, SandboxConfig
 from csp.sandbox.slots import POOL
 
@@ -45,8 +45,8 @@ def run(
     SandboxConfig.model_validate(cfg.model_dump())
     all_files = {**(files or {}), "main.py": code}
     mode = isolation_mode()
-    with POOL.slot() as slot:
-        return _run(mode, cfg, all_files, stdin, slot)
+    with POOL.slot():
+        return _run(mode, cfg, all_files, stdin)
 
 
 async def run_async(code: str, **kwargs) -> Execution:
@@ -61,8 +61,8 @@ def _kill(pid: int) -> None:
         pass
 
 
-def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None, slot: int) -> Execution:
-    launch = build(mode, cfg, files, slot)
+def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> Execution:
+    launch = build(mode, cfg, files)
     stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else subprocess.DEVNULL
     start = time.monotonic()
     try:
@@ -84,6 +84,9 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None, slo
         proc.stdout.close()
         proc.stderr.close()
         _cleanup(launch, None)
+        if launch.uid is not None and proc.returncode != 0:
+            # Killing bwrap does not wait for its pid namespace: finish it off by uid before returning.
+            kill_uid(launch.uid)
     wall = time.monotonic() - start
     cpu = usage.ru_utime + usage.ru_stime
     stderr = err.text("stderr")

@@ -1,4 +1,4 @@
-"""A resizable pool of numbered run slots: bounds concurrency and names each run's uid."""
+"""A resizable pool of numbered run slots: bounds how many programs run at once."""
 
 from __future__ import annotations
 
