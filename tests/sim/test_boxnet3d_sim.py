@@ -1,0 +1,131 @@
+"""Behaviour of the BoxNet-3D PyBullet scene: determinism, pick-place, refusals, slips, perception, frames."""
+
+from __future__ import annotations
+
+import math
+import random
+
+import pytest
+from PIL import Image
+
+from csp.sim.boxnet3d import layout
+from csp.sim.boxnet3d.executor import Executor
+from csp.sim.boxnet3d.frames import FRAME_SIZE
+from csp.sim.boxnet3d.loop import run_trial
+from csp.sim.boxnet3d.perception import observe_camera, observe_state
+from csp.sim.boxnet3d.scene import Scene
+from csp.tasks.base import get_task
+from csp.tasks.boxnet3d import DONE, PickPlace, box_zone, problem_of, reference_actions, solve_text
+from csp.tasks.store import load_instances
+
+FROZEN = {i.id: i for i in load_instances("boxnet3d")}
+CAMERA_TOLERANCE = 0.015  # metres: camera-perceived centres against the simulator's
+
+
+def first_bowl_move(inst):
+    """An action that puts a box straight into its bowl, from the reference plan."""
+    acts, _ = reference_actions(problem_of(inst))
+    return next(a for a in acts if a.destination.startswith("bowl") and problem_of(inst).start[a.box] != DONE
+                and a == next(b for b in acts if b.box == a.box))
+
+
+def test_scene_is_deterministic_for_a_seed():
+    inst = FROZEN["t2_00"]
+    acts, _ = reference_actions(problem_of(inst))
+    runs = []
+    for _ in range(2):
+        with Scene(inst) as sc:
+            ex = Executor(sc, random.Random(7), slip_prob=0.5)
+            outcomes = [ex.pick_place(a).status for a in acts[:3]]
+            runs.append((outcomes, sc.steps, sc.box_positions()))
+    assert runs[0] == runs[1]
+
+
+def test_pick_place_moves_the_box_into_its_bowl():
+    inst = FROZEN["t1_00"]
+    act = first_bowl_move(inst)
+    with Scene(inst) as sc:
+        ex = Executor(sc, random.Random(0))
+        out = ex.pick_place(act)
+        assert out.status == "done", out.reason
+        assert box_zone(ex.true_instance(), act.box) == DONE
+        (x, y, z), _ = sc.box_pose(act.box)
+        bowl = inst.bowls[act.destination]
+        assert math.dist((x, y), bowl.center) < bowl.radius / 2
+        assert z == pytest.approx(layout.BOWL_HEIGHT + layout.BOX_SIZE / 2, abs=0.005)  # resting on the bowl
+        assert sc.at_rest()
+
+
+def test_pick_outside_the_workspace_is_refused_with_a_reason():
+    inst = FROZEN["t2_00"]
+    p = problem_of(inst)
+    box, zone = next((b, z) for b, z in sorted(p.start.items()) if z.startswith("region_1"))
+    with Scene(inst) as sc:
+        before, steps = sc.box_positions(), sc.steps
+        out = Executor(sc, random.Random(0)).pick_place(PickPlace(arm="arm_3", box=box, destination="border_2_3"))
+        assert out.status == "refused" and out.code == "box_out_of_reach"
+        assert "arm_3" in out.reason and zone in out.reason
+        assert sc.box_positions() == before and sc.steps == steps
+
+
+def test_forced_slip_is_replanned_and_still_succeeds():
+    inst = FROZEN["t2_01"]
+    result = run_trial(inst, solve_text, slip_prob=0.0, forced_slips=(0,))
+    assert result.success, result.reason
+    assert result.slips == 1 and result.replans >= 1
+    assert result.log[1].status == "slipped" and result.log[2].kind == "plan"
+    assert result.actions_used >= inst.reference.cost
+
+
+@pytest.mark.parametrize("instance_id", ["t1_00", "t1_01", "t1_02", "t2_00", "t2_01", "t2_02",
+                                         pytest.param("t3_00", marks=pytest.mark.slow),
+                                         pytest.param("t3_01", marks=pytest.mark.slow),
+                                         pytest.param("t3_02", marks=pytest.mark.slow)])
+def test_reference_planner_succeeds_in_closed_loop(instance_id):
+    inst = FROZEN[instance_id]
+    result = run_trial(inst, solve_text, slip_prob=0.1)
+    assert result.success, result.reason
+    assert result.actions_used >= inst.reference.cost
+    if result.slips == 0:
+        assert result.actions_used == inst.reference.cost
+    assert result.replans == result.slips + result.refusals
+    assert result.sim_seconds > 0 and result.wall_seconds > 0
+
+
+def test_camera_perception_matches_the_true_poses():
+    for iid in ("t1_03", "t2_03", "t3_03"):
+        inst = FROZEN[iid]
+        with Scene(inst) as sc:
+            act = first_bowl_move(inst)
+            Executor(sc, random.Random(0)).pick_place(act)  # one box in its bowl hides the bowl's middle
+            seen, true = observe_camera(sc), observe_state(sc)
+            assert set(seen.boxes) == set(true.boxes) and set(seen.bowls) == set(true.bowls)
+            for name, xy in true.boxes.items():
+                assert math.dist(seen.boxes[name], xy) < CAMERA_TOLERANCE, (iid, name)
+            for name, xy in true.bowls.items():
+                assert math.dist(seen.bowls[name], xy) < CAMERA_TOLERANCE, (iid, name)
+
+
+def test_camera_trial_succeeds_with_the_reference_planner():
+    result = run_trial(FROZEN["t1_04"], solve_text, perception="camera", slip_prob=0.0, forced_slips=(1,))
+    assert result.success and result.perception == "camera" and result.slips == 1
+
+
+def test_frames_are_written(tmp_path):
+    result = run_trial(FROZEN["t1_05"], solve_text, slip_prob=0.0, frames_dir=tmp_path, frame_every=240)
+    assert result.success and len(result.frames) >= 3 and result.gif
+    first = Image.open(result.frames[0])
+    assert first.size == FRAME_SIZE and len(first.getcolors(maxcolors=1 << 20)) > 20
+    assert Image.open(result.gif).n_frames == len(result.frames)
+
+
+def test_bad_arguments_are_one_line_errors():
+    with pytest.raises(ValueError, match="unknown perception"):
+        run_trial(FROZEN["t1_00"], solve_text, perception="lidar")
+
+
+def test_task_delegates_the_closed_loop():
+    task = get_task("boxnet3d")
+    assert task.closed_loop
+    result = task.run_trial(FROZEN["t1_06"], solve_text, slip_prob=0.0)
+    assert result.success and result.actions_used == FROZEN["t1_06"].reference.cost and result.replans == 0
