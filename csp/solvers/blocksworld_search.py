@@ -230,6 +230,9 @@ def astar(initial: State, goal: State, time_limit: float = 60.0, weight: float =
             counter += 1
             push(heap, (g1 + weight * hc, -g1, counter, child, hc))
     seconds = time.perf_counter() - start_time
+    if heap and weight == 1.0:
+        # The least f still open is a bound too (an optimal path always keeps a node open).
+        proven_lb = max(proven_lb, int(min(entry[0] for entry in heap)))
     if not heap and weight == 1.0 and upper_bound is not None:
         # Exhausted below the bound: nothing shorter than upper_bound exists.
         return SearchResult(None, None, upper_bound, True, expanded, seconds)
