@@ -55,7 +55,7 @@ import time
 from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError
 
 from csp.solvers import shape_plan
 from csp.solvers.shape_outline import Outline
@@ -137,6 +137,7 @@ class ShapeFormationInstance(Instance):
     t_max: float = Field(gt=0)
     on_shape_tolerance: float = Field(ge=0)
     spacing_band: tuple[float, float]
+    _slots: list[list[XY]] | None = PrivateAttr(default=None)  # candidate slots, computed once
 
 
 class Move(BaseModel):
@@ -316,13 +317,12 @@ def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 def _read_json(text: str) -> Any:
     """The first JSON value in the answer, refusing objects with repeated keys."""
     body = extract_answer(text)
-    decoder = json.JSONDecoder(object_pairs_hook=_no_duplicates)
-    for start, char in enumerate(body):
-        if char in "[{":
-            try:
-                return decoder.raw_decode(body, start)[0]
-            except json.JSONDecodeError:
-                continue
+    starts = [i for i, c in enumerate(body) if c in "[{"]
+    if starts:
+        try:
+            return json.JSONDecoder(object_pairs_hook=_no_duplicates).raw_decode(body, starts[0])[0]
+        except json.JSONDecodeError:
+            pass  # not strict JSON: the shared reader also accepts Python literals
     return first_json_value(text)
 
 
@@ -477,22 +477,18 @@ class StepState:
     placed: tuple[tuple[str, int, int], ...]
 
 
-_SLOTS: dict[str, list[list[XY]]] = {}
-
-
 def candidate_slots(inst: ShapeFormationInstance) -> list[list[XY]]:
     """Per shape, the even slots at the reference's phase (the discretisation offered to step-wise
     methods); the slots' order follows the outline's arc parameter."""
-    key = inst.content_key()
-    if key not in _SLOTS:
+    if inst._slots is None:
         scene = scene_of(inst)
         placement = shape_plan.choose_slots(scene) or {}
         slots: list[list[XY]] = []
         for colour, outline in scene.outlines:
             pts = [(round(p[0], 4), round(p[1], 4)) for n, p in placement.items() if scene.boxes[n][0] == colour]
             slots.append(sorted(pts, key=lambda p, o=outline: o.project(p)))
-        _SLOTS[key] = slots
-    return _SLOTS[key]
+        inst._slots = slots
+    return inst._slots
 
 
 def _action(name: str, shape_index: int, slot: int, place: XY) -> Action:
@@ -601,7 +597,8 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
             where[name] = slots[i][k]
         return where
 
-    def _illegal(self, inst: ShapeFormationInstance, state: StepState, action: Action) -> tuple[str, str] | None:
+    def _illegal(self, inst: ShapeFormationInstance, state: StepState, action: Action,
+                 where: dict[str, XY] | None = None) -> tuple[str, str] | None:
         data = action.data if isinstance(action.data, dict) else {}
         name, i, k = data.get("box"), data.get("shape"), data.get("slot")
         slots = candidate_slots(inst)
@@ -620,7 +617,7 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
             return "off_table", f"slot {_fmt(place)} is off the table"
         if shape_plan.touches_bowl(scene, place) is not None:
             return "on_bowl", f"slot {_fmt(place)} touches a bowl"
-        for other, p in self._where(inst, state).items():
+        for other, p in (where or self._where(inst, state)).items():
             if other != name and shape_plan.overlaps(place, p, inst.box_size):
                 return "overlap", f"{name} at {_fmt(place)} would overlap {other}"
         start = inst.boxes[name].position
@@ -633,6 +630,7 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
     def legal_actions(self, instance: ShapeFormationInstance, state: StepState) -> list[Action]:
         slots = candidate_slots(instance)
         moved = {p[0] for p in state.placed}
+        where = self._where(instance, state)
         actions = []
         for name, box in instance.boxes.items():
             if name in moved:
@@ -642,7 +640,7 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
                     continue
                 for k, place in enumerate(slots[i]):
                     action = _action(name, i, k, place)
-                    if self._illegal(instance, state, action) is None:
+                    if self._illegal(instance, state, action, where) is None:
                         actions.append(action)
         return actions
 
