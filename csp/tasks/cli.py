@@ -295,11 +295,12 @@ def cmd_generate(args: argparse.Namespace) -> int:
         if len(listed) > LIST_LIMIT:
             print(f"  ... and {len(listed) - LIST_LIMIT} more")
         return EXIT_FAIL
+    # A reference belongs to the problem alone, so it is kept even if the instance moved to another id.
+    known = {i.content_key(): i.reference for i in frozen.values() if i.reference is not None}
     solved = 0
     for inst in progress(fresh, f"generate {args.task}"):
-        old = frozen.get(inst.id)
-        if old is not None and old.reference is not None and inst.id not in changed:
-            inst.reference = old.reference
+        if inst.content_key() in known:
+            inst.reference = known[inst.content_key()]
         else:
             inst.reference = task.solve(inst, budget_s=args.budget)
             solved += 1

@@ -66,7 +66,7 @@ def test_solve_prints_an_answer_validate_accepts(capsys, tasks_dir: Path, tmp_pa
     code, out, _ = run(capsys, "validate", "gridworld", "t5_07", str(answer))
     assert code == 0 and json.loads(out)["valid"] is True
     code, out, err = run(capsys, "solve", "gridworld", "t5_07", "--fresh", "--budget", "1")
-    assert code == 0 and "fresh" in err and json.loads(out)[0] == stored["answer"][2:6]
+    assert code == 0 and "fresh" in err and json.loads(out)[0] == json.loads(stored["answer"])[0]
 
 
 def test_validate_invalid_answer_exits_1_with_one_json_line(capsys, tasks_dir: Path, tmp_path: Path) -> None:
