@@ -12,6 +12,7 @@ from __future__ import annotations
 import heapq
 import time
 from collections import deque
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 State = tuple[tuple[int, ...], ...]
@@ -34,7 +35,7 @@ class SearchResult:
 class Heuristic:
     """The admissible move-count lower bound for one goal, with per-stack caches."""
 
-    def __init__(self, goal: State, n_blocks: int):
+    def __init__(self, goal: State, n_blocks: int) -> None:
         self.goal = goal
         self.gstack = [0] * n_blocks
         for s, stack in enumerate(goal):
@@ -98,6 +99,7 @@ class Heuristic:
         return count
 
     def __call__(self, state: State) -> int:
+        """The bound for `state`: per-stack forced moves plus one move per disjoint deadlock cycle."""
         total = 0
         singles = []
         busy = 0
@@ -138,6 +140,7 @@ def _disjoint_cycles(succ: list[int], alive: int) -> int:
 
 
 def _shortest_cycle(succ: list[int], alive: int, start: int) -> list[int] | None:
+    """A shortest cycle through `start` among `alive` vertices (breadth-first), or None."""
     parent = {start: -1}
     queue = deque([start])
     while queue:
@@ -158,7 +161,7 @@ def _shortest_cycle(succ: list[int], alive: int, start: int) -> list[int] | None
     return None
 
 
-def successors(state: State):
+def successors(state: State) -> Iterator[tuple[Move, State]]:
     """Every (move, next state): the top block of a stack onto any other stack."""
     n = len(state)
     for s in range(n):
@@ -177,6 +180,7 @@ def successors(state: State):
 
 
 def _goal_state(goal: State, n_stacks: int) -> State:
+    """The goal padded with empty stacks to the number of stacks in play."""
     return tuple(tuple(goal[s]) if s < len(goal) else () for s in range(n_stacks))
 
 
@@ -240,6 +244,7 @@ def astar(initial: State, goal: State, time_limit: float = 60.0, weight: float =
 
 
 def _path(parent: dict[State, tuple[State, Move] | None], state: State) -> list[Move]:
+    """The moves from the root to `state`, following parent links."""
     moves: list[Move] = []
     link = parent[state]
     while link is not None:

@@ -56,9 +56,11 @@ class BlocksworldInstance(Instance):
 
     @property
     def n_stacks(self) -> int:
+        """Number of stacks (goal stacks first, then those that must end empty)."""
         return len(self.initial)
 
     def blocks(self) -> list[str]:
+        """Every block name, sorted."""
         return sorted(b for stack in self.initial for b in stack)
 
     def goal_stacks(self) -> Stacks:
@@ -77,6 +79,8 @@ class BlockMove(BaseModel):
 
 
 class BlocksworldPlan(Plan):
+    """The moves of an answer, in order."""
+
     moves: list[BlockMove]
 
 
@@ -114,14 +118,17 @@ def apply_move(state: Stacks, move: BlockMove, blocks: set[str]) -> Stacks:
 
 
 def _show(stacks: Stacks | list[list[str]]) -> str:
+    """Stacks as prompt lines `stack1: A B`."""
     return "\n".join(f"stack{k + 1}: {' '.join(s) if s else '(empty)'}" for k, s in enumerate(stacks))
 
 
 def _to_ints(stacks: Stacks | list[list[str]]) -> tuple[tuple[int, ...], ...]:
+    """Letters to the small ints the search works on (A is 0)."""
     return tuple(tuple(ord(b) - ord("A") for b in s) for s in stacks)
 
 
-def _move_text(block: str, src: int, dst: int) -> str:
+def _move_text(block: str, src: int | str, dst: int | str) -> str:
+    """One answer line."""
     return f"Move {block} from {src} to {dst}"
 
 
@@ -274,6 +281,7 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
 
 
 def _action_move(action: Action) -> BlockMove | None:
+    """The move an incremental action stands for (structured data first, else its text)."""
     data: Any = action.data
     if isinstance(data, tuple | list) and len(data) == 3:
         return BlockMove(block=str(data[0]), source=str(data[1]), dest=str(data[2]))
