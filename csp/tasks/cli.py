@@ -76,8 +76,15 @@ TASK = arg("task", help="task name (see `list`)")
 INSTANCE = arg("instance", help="instance id (e.g. t1_00) or path to an instance YAML")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with usage errors on one line, like every other error of this command."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(EXIT_BAD_INPUT, f"error: {message} (see `{self.prog} --help`)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m csp.tasks", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="python -m csp.tasks", description=__doc__.splitlines()[0])
     subs = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for cmd in COMMANDS.values():
         sub = subs.add_parser(cmd.name, help=cmd.help, description=cmd.help)
@@ -88,7 +95,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run one command; returns the exit code (0 ok, 1 check failed, 2 bad input)."""
+    """Run one command; returns the exit code (0 ok, 1 check failed, 2 bad input, 3 internal error)."""
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -101,6 +108,8 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         return _error("interrupted", 130)
     except ImportError as exc:  # a task module that does not import (tasks are discovered by importing all)
+        if os.environ.get("CSP_DEBUG"):
+            raise
         return _error(f"a task module failed to import: {_first_line(exc)}", EXIT_INTERNAL)
     except Exception as exc:
         if os.environ.get("CSP_DEBUG"):

@@ -209,10 +209,11 @@ def test_render_without_a_renderer_is_one_line(capsys, tasks_dir: Path, tmp_path
     assert not (tmp_path / "a.png").exists()
 
 
-def test_usage_errors_exit_2(capsys) -> None:
-    assert cli.main(["frobnicate"]) == 2
-    assert cli.main(["validate", "gridworld"]) == 2
-    assert cli.main(["validate", "gridworld", "t1_00", "x", "--scoring", "lenient"]) == 2
+@pytest.mark.parametrize("argv", [["frobnicate"], ["validate", "gridworld"], [],
+                                  ["validate", "gridworld", "t1_00", "x", "--scoring", "lenient"]])
+def test_usage_errors_exit_2_with_one_line(capsys, argv: list[str]) -> None:
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == "" and one_line_error(err), err
 
 
 def test_command_table_is_extensible(capsys) -> None:
