@@ -45,6 +45,7 @@ _MOVE = re.compile(
     re.IGNORECASE,
 )
 _LINE_START = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\b", re.IGNORECASE)
+_FROM = re.compile(r"\bfrom\b", re.IGNORECASE)
 _DEFAULT_OFFLINE_S = 600.0
 
 
@@ -190,9 +191,9 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
             return ParseError(message=f"unreadable answer: {exc}")
         moves: list[BlockMove] = []
         for line in body.splitlines():
-            if not _LINE_START.search(line):
-                continue  # prose between moves
             found = list(_MOVE.finditer(line))
+            if not found and not (_LINE_START.search(line) and _FROM.search(line)):
+                continue  # prose such as "Move the blocks as follows:"
             if not found:
                 return ParseError(message=f"not a move of the form 'Move X from S to D': {line.strip()[:80]!r}")
             moves += [BlockMove(block=m["block"].upper(), source=m["src"], dest=m["dst"]) for m in found]

@@ -73,6 +73,7 @@ def test_fourth_stack_must_end_empty():
         "Here is my plan.\n<<<```\n1. Move C from 2 to 3\n2. Move B from 1 to 2\n3. Move C from 3 to 2\n"
         "4. Move D from 4 to 2\n```>>>\nDone.",
         "<<<Step 1: Move C from 2 to 3, Move B from 1 to 2\nThen:\nMove C from 3 to 2; Move D from 4 to 2>>>",
+        "Move the blocks as follows:\nMove C from 2 to 3\nMove B from 1 to 2\nMove C from 3 to 2\nMove D from 4 to 2",
     ],
 )
 def test_parser_tolerates_format_variants(answer):
