@@ -13,10 +13,10 @@ from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
-import pybullet as p
 from pydantic import BaseModel
 
 from csp.sim.boxnet3d import layout
+from csp.sim.boxnet3d.quiet import pybullet as p
 from csp.sim.boxnet3d.scene import EE_LINK, HOME, READY, Scene
 from csp.tasks.boxnet3d import BoxSpec, PickPlace, box_zone, check_action, problem_of
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
 from PIL import Image
 
 from csp.sim.boxnet3d import layout
+from csp.sim.boxnet3d.quiet import pybullet as p
 from csp.sim.boxnet3d.scene import Scene
 
 FRAME_SIZE = (640, 360)
@@ -18,8 +18,8 @@ def view_camera(n_arms: int) -> tuple[list[float], list[float]]:
     """View and projection matrices of a camera in front of the table, looking down at 45 degrees."""
     x0, y0, x1, y1 = layout.table_extent(n_arms)
     target = [(x0 + x1) / 2, (y0 + y1) / 2 - 0.15, 0.15]
-    distance = max(1.6, 0.9 * (x1 - x0) + 0.4)
-    view = p.computeViewMatrixFromYawPitchRoll(target, distance, yaw=180.0, pitch=-50.0, roll=0.0, upAxisIndex=2)
+    distance = max(1.1, 0.62 * (x1 - x0) + 0.35)
+    view = p.computeViewMatrixFromYawPitchRoll(target, distance, yaw=180.0, pitch=-48.0, roll=0.0, upAxisIndex=2)
     proj = p.computeProjectionMatrixFOV(50.0, FRAME_SIZE[0] / FRAME_SIZE[1], 0.05, distance + 3.0)
     return list(view), list(proj)
 

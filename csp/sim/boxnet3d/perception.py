@@ -10,11 +10,11 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-import pybullet as p
 from matplotlib.colors import rgb_to_hsv
 from pydantic import BaseModel
 
 from csp.sim.boxnet3d import layout
+from csp.sim.boxnet3d.quiet import pybullet as p
 from csp.sim.boxnet3d.scene import Scene
 from csp.tasks.boxnet3d import BowlSpec, Boxnet3dInstance, BoxSpec
 

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import os
 
-import pybullet as p
 import pybullet_data
 from pybullet_utils import bullet_client
 
 from csp.sim.boxnet3d import layout
+from csp.sim.boxnet3d.quiet import pybullet as p
+from csp.sim.boxnet3d.quiet import silenced
 from csp.tasks.boxnet3d import Boxnet3dInstance
 
 DT = 1.0 / 240.0  # fixed physics step
@@ -34,7 +35,8 @@ class Scene:
     def __init__(self, instance: Boxnet3dInstance, gui: bool = False):
         self.instance = instance
         mode = p.GUI if gui and display_available() else p.DIRECT
-        self.client = bullet_client.BulletClient(connection_mode=mode)
+        with silenced():
+            self.client = bullet_client.BulletClient(connection_mode=mode)
         c = self.client
         c.setAdditionalSearchPath(pybullet_data.getDataPath())
         c.resetSimulation()
