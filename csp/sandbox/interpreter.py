@@ -18,7 +18,10 @@ _SUBMIT = "\x00csp-submit\x00"
 # discarded: state persists as DSPy expects, at the price of re-running earlier work.
 _DRIVER = """\
 import contextlib as _c, io as _io, json as _j, sys as _s
+_replaying = True
 def SUBMIT(*args, **kwargs):
+    if _replaying:
+        return None
     value = kwargs if kwargs else (args[0] if len(args) == 1 else list(args))
     _s.stdout.write({marker!r} + _j.dumps(value) + "\\n")
     _s.stdout.flush()
@@ -29,6 +32,7 @@ _cells = _j.loads({cells!r})
 with _c.redirect_stdout(_io.StringIO()):
     for _n, _cell in enumerate(_cells[:-1]):
         exec(compile(_cell, f"<cell {{_n}}>", "exec"), globals())
+_replaying = False
 exec(compile(_cells[-1], f"<cell {{len(_cells) - 1}}>", "exec"), globals())
 """
 
@@ -69,11 +73,11 @@ class SandboxInterpreter:
         if not result.ok:
             detail = result.stderr.strip()[-4000:] or f"killed: {result.killed_reason}"
             raise CodeExecutionError(f"{detail} (exit {result.exit_code}, {result.killed_reason or 'error'})")
-        self._cells.append(code)
         self._variables = merged
         stdout, _, submitted = result.stdout.partition(_SUBMIT)
         if submitted:
             return FinalOutput(json.loads(submitted.splitlines()[0]))
+        self._cells.append(code)
         return stdout or None
 
     def shutdown(self) -> None:

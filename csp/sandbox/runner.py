@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import os
+import select
 import selectors
 import shutil
 import signal
@@ -75,18 +76,21 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
         return Execution(stdout="", stderr=f"sandbox failed to start: {error}", exit_code=None,
                          killed_reason="start", wall_s=0.0, cpu_s=0.0, peak_memory_mb=0.0, isolation=mode)
     _cleanup_fds(launch, stdin_fd)
+    killed: str | None = "error"
     try:
         out, err, killed = _supervise(proc, cfg, start)
     finally:
+        if killed and launch.uid is not None:
+            # Kill the program by its own uid while bwrap lives: bwrap then reaps the namespace's init
+            # itself, so nothing is orphaned half-dead when we return.
+            kill_uid(launch.uid)
+            _await_exit(proc.pid, 1.0)
         _kill(proc.pid)  # anything left in the group dies before the pid is reaped (so it cannot be reused)
         _, status, usage = os.wait4(proc.pid, 0)
         proc.returncode = os.waitstatus_to_exitcode(status)
         proc.stdout.close()
         proc.stderr.close()
         _cleanup(launch, None)
-        if launch.uid is not None and proc.returncode != 0:
-            # Killing bwrap does not wait for its pid namespace: finish it off by uid before returning.
-            kill_uid(launch.uid)
     wall = time.monotonic() - start
     cpu = usage.ru_utime + usage.ru_stime
     stderr = err.text("stderr")
@@ -96,6 +100,14 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
         peak_memory_mb=usage.ru_maxrss / 1024, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
         isolation=mode,
     )
+
+
+def _await_exit(pid: int, limit_s: float) -> None:
+    fd = os.pidfd_open(pid)
+    try:
+        select.select([fd], [], [], limit_s)
+    finally:
+        os.close(fd)
 
 
 def _supervise(proc: subprocess.Popen, cfg: SandboxConfig, start: float):

@@ -1,0 +1,59 @@
+"""The weaker backends still scrub, limit and kill, and announce themselves loudly."""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+
+import pytest
+
+from csp.sandbox import isolation, run
+
+
+@pytest.fixture(params=["unshare", "subprocess"])
+def forced(request, monkeypatch, caplog):
+    monkeypatch.setenv("CSP_SANDBOX", request.param)
+    isolation.isolation_mode.cache_clear()
+    with caplog.at_level(logging.WARNING, logger="csp.sandbox"):
+        mode = isolation.isolation_mode()
+    yield mode, caplog.text
+    monkeypatch.delenv("CSP_SANDBOX")
+    isolation.isolation_mode.cache_clear()
+
+
+def test_fallback_warns_and_runs_ordinary_programs(forced):
+    mode, warning = forced
+    assert mode in {"unshare", "subprocess"} and "csp.sandbox" in warning
+    if mode == "subprocess":
+        assert "NO ISOLATION" in warning
+    result = run("import numpy, os; print(numpy.arange(4).sum(), os.path.basename(os.getcwd())[:12])", timeout_s=20)
+    assert result.ok and result.isolation == mode, result.stderr
+    assert result.stdout.startswith("6 csp-sandbox-")
+
+
+def test_fallback_scrubs_environment_and_removes_its_dir(forced, monkeypatch):
+    monkeypatch.setenv("ANTHROPIC_API_KEY", "sk-ant-secret")
+    result = run("import os; print(os.getcwd()); print(sorted(os.environ))", timeout_s=5)
+    cwd, names = result.stdout.splitlines()
+    assert "ANTHROPIC_API_KEY" not in names and "secret" not in result.stdout
+    assert not os.path.exists(cwd)
+
+
+def test_fallback_kills_the_whole_group_at_timeout(forced, tmp_path):
+    flag = tmp_path / "late"
+    late = f"import time; time.sleep(2); open({str(flag)!r}, 'w').write('x')"
+    result = run(f"import subprocess, sys, time\nsubprocess.Popen([sys.executable, '-c', {late!r}])\ntime.sleep(30)",
+                 timeout_s=1)
+    assert result.timed_out and result.killed_reason == "timeout"
+    time.sleep(2.5)
+    assert not flag.exists()
+
+
+def test_unshare_has_no_network(forced):
+    mode, _ = forced
+    if mode != "unshare":
+        pytest.skip("only unshare isolates the network")
+    result = run("import socket\ntry:\n    socket.create_connection(('127.0.0.1', 9), timeout=1)\n"
+                 "except OSError as e:\n    print(type(e).__name__)", timeout_s=5)
+    assert result.stdout.strip() in {"OSError", "ConnectionRefusedError"} or "unreachable" in result.stdout.lower()
