@@ -12,6 +12,7 @@ from csp.geometry.predicates import (
     swept_disk_hits_polygon,
 )
 from csp.geometry.timing import path_length, time_parameterise
+from csp.geometry.trajectory import first_separation_violation, position_at, segment_index_at
 from csp.geometry.visibility import VisibilityGraph, closest_point_in_rect
 
 __all__ = [
@@ -21,11 +22,14 @@ __all__ = [
     "closest_point_in_rect",
     "disk_in_workspace",
     "first_contact",
+    "first_separation_violation",
     "inflate_inner",
     "inflate_outer",
     "moving_disks_min_distance",
     "path_length",
     "point_polygon_distance",
+    "position_at",
+    "segment_index_at",
     "segment_polygon_distance",
     "swept_disk_hits_polygon",
     "time_parameterise",

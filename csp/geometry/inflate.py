@@ -15,14 +15,22 @@ def inflate_outer(poly: Polygon | ShapelyPolygon, radius: float, quad_segs: int 
     """A polygon that contains the polygon's Minkowski sum with a disk of `radius`.
 
     A round buffer puts its vertices on the circle, so its chords cut inside it; buffering by
-    radius / cos(half the chord angle) pushes every chord out to touch or clear the circle, so a
-    path outside the result keeps at least `radius` from the polygon.
+    radius / cos(half the chord angle), grown further until the boundary's exact distance to the
+    polygon is at least `radius`, gives a polygon outside which every point keeps that distance.
     """
     shape = _shape(poly)
     if radius <= 0:
         return shape
     grown = radius / math.cos(math.pi / (4 * quad_segs)) * (1 + 1e-9)
-    return shape.buffer(grown, quad_segs=quad_segs)
+    for _ in range(8):
+        out = shape.buffer(grown, quad_segs=quad_segs)
+        # GEOS may cut a wider chord where an arc meets an edge: measure the boundary's exact
+        # distance to the polygon and grow until it is at least the radius.
+        gap = shape.distance(out.exterior)
+        if gap >= radius:
+            return out
+        grown *= radius / gap * (1 + 1e-9)
+    raise ArithmeticError("polygon inflation did not converge")
 
 
 def inflate_inner(poly: Polygon | ShapelyPolygon, radius: float, quad_segs: int = QUAD_SEGS) -> ShapelyPolygon:

@@ -55,9 +55,7 @@ class VisibilityGraph:
         self.graph = nx.Graph()
         for i, p in enumerate(points):
             self.graph.add_node(i, pos=p)
-        n = len(points)
-        pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
-        for i, j, d in self._visible_pairs(pairs):
+        for i, j, d in self._visible_pairs():
             self.graph.add_edge(i, j, weight=d)
 
     @staticmethod
@@ -99,14 +97,32 @@ class VisibilityGraph:
             return self.contains(p)
         return bool(self.free.covers(LineString([tuple(p), tuple(q)])))
 
-    def _visible_pairs(self, pairs: list[tuple[int, int]]) -> list[tuple[int, int, float]]:
-        pts = self.points
-        keep = [(i, j) for i, j in pairs if self._tangent(i, pts[j]) and self._tangent(j, pts[i])]
-        if not keep:
+    def _tangent_mask(self, ii: np.ndarray, others: np.ndarray) -> np.ndarray:
+        # Vectorised `_tangent` for vertices ii looking at points `others`.
+        pts = np.asarray(self.points, dtype=float)
+        nan = (np.nan, np.nan)
+        prev = np.asarray([a if a is not None else nan for a in self._prev], dtype=float)
+        nxt = np.asarray([b if b is not None else nan for b in self._next], dtype=float)
+        u, a, b = pts[ii], prev[ii], nxt[ii]
+        d = others - u
+        c1 = d[:, 0] * (a[:, 1] - u[:, 1]) - d[:, 1] * (a[:, 0] - u[:, 0])
+        c2 = d[:, 0] * (b[:, 1] - u[:, 1]) - d[:, 1] * (b[:, 0] - u[:, 0])
+        return np.isnan(a[:, 0]) | (c1 * c2 >= -1e-12)
+
+    def _visible_pairs(self) -> list[tuple[int, int, float]]:
+        pts = np.asarray(self.points, dtype=float)
+        n = len(pts)
+        if n < 2:
             return []
-        lines = shapely.linestrings([[pts[i], pts[j]] for i, j in keep])
+        ii, jj = np.triu_indices(n, k=1)
+        keep = self._tangent_mask(ii, pts[jj]) & self._tangent_mask(jj, pts[ii])
+        ii, jj = ii[keep], jj[keep]
+        if ii.size == 0:
+            return []
+        lines = shapely.linestrings(np.stack([pts[ii], pts[jj]], axis=1))
         ok = shapely.covers(self.free, lines)
-        return [(i, j, math.dist(pts[i], pts[j])) for (i, j), good in zip(keep, ok, strict=True) if good]
+        lengths = np.hypot(*(pts[ii] - pts[jj]).T)
+        return [(int(i), int(j), float(d)) for i, j, d, good in zip(ii, jj, lengths, ok, strict=True) if good]
 
     def neighbours_of_point(self, p: Sequence[float]) -> list[int]:
         """Graph vertices visible from an arbitrary point that a shortest path could turn at."""
@@ -128,7 +144,7 @@ class VisibilityGraph:
         paths.pop("s", None)
         return dist, {k: v[1:] for k, v in paths.items()}
 
-    def _rect_exit(self, p: Sequence[float], rect: Sequence[float]) -> Point | None:
+    def rect_exit(self, p: Sequence[float], rect: Sequence[float]) -> Point | None:
         """The nearest point of the rectangle reachable from p in a straight free line, or None.
 
         The nearest visible point is the rectangle's nearest point, else the nearest point of one
@@ -146,10 +162,27 @@ class VisibilityGraph:
                 return c
         return None
 
+    def rect_exits(self, points: Sequence[Sequence[float]], rect: Sequence[float]) -> list[Point | None]:
+        """`rect_exit` for many points at once (one vectorised visibility test)."""
+        xmin, ymin, xmax, ymax = rect
+        edges = [(xmin, ymin, xmax, ymin), (xmax, ymin, xmax, ymax), (xmin, ymax, xmax, ymax), (xmin, ymin, xmin, ymax)]
+        cands: list[list[Point]] = []
+        for p in points:
+            cs = [closest_point_in_rect(p, rect)] + [closest_point_in_rect(p, e) for e in edges]
+            cands.append(sorted(cs, key=lambda c, p=p: math.dist(p, c)))
+        flat = [(tuple(p), c) for p, cs in zip(points, cands, strict=True) for c in cs]
+        lines = shapely.linestrings([[a, b] if a != b else [a, (b[0] + 1e-12, b[1])] for a, b in flat])
+        ok = shapely.covers(self.free, lines)
+        out: list[Point | None] = []
+        for k in range(len(points)):
+            hits = [flat[5 * k + j][1] for j in range(5) if ok[5 * k + j]]
+            out.append(hits[0] if hits else None)
+        return out
+
     def shortest_path_to_rect(self, start: Sequence[float], rect: Sequence[float]) -> tuple[float, list[Point]] | None:
         """Shortest collision-free polyline from start to a point of rectangle `rect`, or None."""
         best: tuple[float, list[Point]] | None = None
-        g = self._rect_exit(start, rect)
+        g = self.rect_exit(start, rect)
         if g is not None:
             best = (math.dist(start, g), [tuple(start), g])
         dist, paths = self.distances_from(start)
@@ -157,7 +190,7 @@ class VisibilityGraph:
             pv = self.points[v]
             if best is not None and d + rect_distance(pv, rect) >= best[0] - 1e-12:
                 break
-            gv = self._rect_exit(pv, rect)
+            gv = self.rect_exit(pv, rect)
             if gv is None:
                 continue
             total = d + math.dist(pv, gv)
@@ -177,7 +210,7 @@ class VisibilityGraph:
         """
         dist, _paths = self.distances_from(start)
         terms = [d + rect_distance(self.points[v], rect) for v, d in dist.items()]
-        g = self._rect_exit(start, rect)
+        g = self.rect_exit(start, rect)
         if g is not None:
             terms.append(math.dist(start, g))
         return min(terms) if terms else math.inf
