@@ -10,7 +10,7 @@ Validator codes (the first violated rule is reported):
 - `unknown_arm`, `unknown_box`, `unknown_destination`: a name the instance does not have.
 - `not_a_destination`: the destination is a region; boxes go into a bowl or onto a border zone.
 - `box_already_in_bowl`: the box is done and may not be moved again.
-- `box_unreachable`: the box lies off the table (only after a slip in the closed loop).
+- `box_unreachable`: the box lies outside every zone (only after a slip in the closed loop, or when the camera missed it).
 - `box_out_of_reach`: the arm cannot reach the zone the box lies in.
 - `destination_out_of_reach`: the arm cannot reach the destination zone or bowl.
 - `wrong_bowl`: the bowl's colour differs from the box's.
@@ -58,7 +58,7 @@ from csp.tasks.base import (
 from csp.tasks.parsing import extract_answer, first_json_value
 
 DONE = "done"  # zone marker of a box inside its own bowl
-OFF = "off_table"  # zone marker of a box that lies in no zone
+OFF = "outside"  # zone marker of a box that lies in no zone (off the band, or unseen)
 
 
 class ArmSpec(BaseModel):
@@ -203,7 +203,7 @@ def check_action(p: Problem, state: dict[str, str], act: PickPlace) -> tuple[str
     if zone == DONE:
         return "box_already_in_bowl", f"{act.box} is already in its bowl"
     if zone == OFF:
-        return "box_unreachable", f"{act.box} lies off the table, where no arm reaches"
+        return "box_unreachable", f"{act.box} lies outside every zone, where no arm reaches"
     reach = p.reach[act.arm]
     if zone not in reach:
         return "box_out_of_reach", f"{act.arm} cannot pick {act.box}: it lies in {zone}, outside {act.arm}'s reach ({', '.join(reach)})"
@@ -254,7 +254,7 @@ def reference_actions(p: Problem) -> tuple[list[PickPlace], int]:
     for box in sorted(p.start):
         path = p.box_path(box, p.start[box])
         if path is None:
-            where = "off the table" if p.start[box] == OFF else f"in {p.start[box]}"
+            where = "outside every zone" if p.start[box] == OFF else f"in {p.start[box]}"
             raise ValueError(f"unsolvable: {box} lies {where} and no arm chain reaches its bowl")
         paths[box] = path
     order = sorted(paths, key=lambda b: (p.zone_kind.get(p.start[b]) != "border", b))
@@ -279,7 +279,7 @@ def describe_scene(instance: Boxnet3dInstance) -> str:
     lines.append("Boxes:")
     for b, s in instance.boxes.items():
         zone = p.start[b]
-        where = f"in {p.bowl_of(b)} (done)" if zone == DONE else ("off the table" if zone == OFF else f"in {zone}")
+        where = f"in {p.bowl_of(b)} (done)" if zone == DONE else ("outside every zone" if zone == OFF else f"in {zone}")
         lines.append(f"- {b} ({s.color}) {where} at ({s.position[0]:.3f}, {s.position[1]:.3f})")
     return "\n".join(lines)
 
@@ -287,7 +287,7 @@ def describe_scene(instance: Boxnet3dInstance) -> str:
 _ARM_LINE = re.compile(r"^- (\S+) reaches: (.+)$", re.M)
 _CAP_LINE = re.compile(r"holds at most (\d+) boxes")
 _BOWL_LINE = re.compile(r"^- (bowl_\S+) \((\w+)\) in (\S+) at", re.M)
-_BOX_LINE = re.compile(r"^- (box_\S+) \((\w+)\) (in (\S+)( \(done\))?|off the table) at", re.M)
+_BOX_LINE = re.compile(r"^- (box_\S+) \((\w+)\) (in (\S+)( \(done\))?|outside every zone) at", re.M)
 
 
 def problem_from_text(text: str) -> Problem:
@@ -302,7 +302,7 @@ def problem_from_text(text: str) -> Problem:
     color: dict[str, str] = {}
     for m in _BOX_LINE.finditer(text):
         color[m[1]] = m[2]
-        start[m[1]] = OFF if m[3] == "off the table" else (DONE if m[5] else m[4])
+        start[m[1]] = OFF if m[3] == "outside every zone" else (DONE if m[5] else m[4])
     return Problem(reach=reach, zone_kind=zone_kind, bowl_zone={b: v[1] for b, v in bowls.items()},
                    bowl_color={b: v[0] for b, v in bowls.items()}, box_color=color, start=start,
                    capacity=int(cap[1]))

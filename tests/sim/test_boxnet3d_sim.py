@@ -88,7 +88,7 @@ def test_reference_planner_succeeds_in_closed_loop(instance_id):
     assert result.actions_used >= inst.reference.cost
     if result.slips == 0:
         assert result.actions_used == inst.reference.cost
-    assert result.replans == result.slips + result.refusals
+    assert result.replans <= result.slips + result.refusals  # a slip over its own bowl needs no re-plan
     assert result.sim_seconds > 0 and result.wall_seconds > 0
 
 
@@ -129,3 +129,14 @@ def test_task_delegates_the_closed_loop():
     assert task.closed_loop
     result = task.run_trial(FROZEN["t1_06"], solve_text, slip_prob=0.0)
     assert result.success and result.actions_used == FROZEN["t1_06"].reference.cost and result.replans == 0
+
+
+def test_planner_failures_end_the_trial_with_a_reason():
+    def broken(_text: str) -> str:
+        raise RuntimeError("no model")
+
+    result = run_trial(FROZEN["t1_00"], broken, max_plans=2)
+    assert not result.success and result.actions_used == 0 and "planning limit" in result.reason
+    assert [e.code for e in result.log] == ["planner_error", "planner_error"]
+    result = run_trial(FROZEN["t1_00"], lambda _t: "pick_place(arm_2, box_red, region_1)", max_plans=2)
+    assert not result.success and result.refusals == 2 and result.log[1].code == "not_a_destination"

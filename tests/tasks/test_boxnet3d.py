@@ -171,9 +171,9 @@ def test_prompt_states_done_and_lost_boxes():
     boxes = {**SMALL.boxes, "box_red": BoxSpec(color="red", position=[1.15, 0.15]),
              "box_green": BoxSpec(color="green", position=[-3.0, 0.0])}
     text = TASK.prompt(SMALL.model_copy(update={"boxes": boxes}))
-    assert "box_red (red) in bowl_red (done)" in text and "box_green (green) off the table" in text
+    assert "box_red (red) in bowl_red (done)" in text and "box_green (green) outside every zone" in text
     assert problem_from_text(text).start == {"box_red": DONE, "box_blue": "border_1_2", "box_green": OFF}
-    with pytest.raises(ValueError, match="off the table"):
+    with pytest.raises(ValueError, match="outside every zone"):
         solve_text(text)
 
 

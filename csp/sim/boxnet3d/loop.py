@@ -86,7 +86,7 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Callable[[str], str], *, perc
                 break
             lost = sorted(b for b, z in problem_of(executor.true_instance()).start.items() if z == OFF)
             if lost:
-                reason = f"{', '.join(lost)} fell off the table, out of every arm's reach"
+                reason = f"{', '.join(lost)} lies outside every zone, out of every arm's reach (or was not seen)"
                 break
             if used >= max_steps:
                 reason = f"step limit reached ({max_steps} actions)"
@@ -95,8 +95,13 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Callable[[str], str], *, perc
                 reason = f"planning limit reached ({max_plans} planner calls)"
                 break
             seen = perceived_instance(instance, observe(scene, perception))
-            answer = plan_fn(task.prompt(seen))
             plans += 1
+            try:
+                answer = plan_fn(task.prompt(seen))
+            except Exception as exc:  # a planner's failure is a failed planning round, not a crashed trial
+                log.append(StepLog(kind="plan", text="", status="error", code="planner_error",
+                                   reason=f"{type(exc).__name__}: {exc}", sim_time=scene.sim_seconds))
+                continue
             plan = task.parse(answer if isinstance(answer, str) else str(answer))
             if isinstance(plan, ParseError) or not plan.actions:
                 msg = plan.message if isinstance(plan, ParseError) else "the plan has no actions"

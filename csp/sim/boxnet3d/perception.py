@@ -130,7 +130,7 @@ def observe(scene: Scene, mode: Perception = "state") -> Observation:
 
 
 def perceived_instance(instance: Boxnet3dInstance, obs: Observation) -> Boxnet3dInstance:
-    """The instance with boxes and bowls where perception put them; an unseen box is off the table."""
+    """The instance with boxes and bowls where perception put them; an unseen box lies nowhere (outside every zone); an unseen bowl keeps its configured centre, since bowls are fixed."""
     far = [-10.0, -10.0]
     boxes = {n: BoxSpec(color=b.color, position=obs.boxes.get(n, far)) for n, b in instance.boxes.items()}
     bowls = {n: BowlSpec(color=b.color, center=obs.bowls.get(n, b.center), radius=b.radius)
