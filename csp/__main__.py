@@ -49,6 +49,34 @@ def preflight(argv: list[str]) -> None:
                 raise UsageError(f"unknown {key} {value!r}; choose one of: {', '.join(options)}")
     if "task" not in chosen and "experiment" not in chosen:
         raise UsageError(f"no task chosen: add +task=NAME, one of: {', '.join(group_options('task'))}")
+    compose_check(parsed)
+
+
+def compose_check(parsed: list[Any]) -> None:
+    """Compose the config once (first value of each sweep) so bad keys fail here, in one line."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from csp.schema import register
+
+    register()
+    single = []
+    for override in parsed:
+        if override.key_or_group.startswith("hydra"):
+            continue
+        text = override.input_line
+        if override.is_sweep_override():
+            first = next(iter(override.sweep_string_iterator()))
+            text = f"{override.get_key_element()}={first}"
+        single.append(text)
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            compose(config_name="config", overrides=single)
+    except Exception as exc:  # Hydra's composition errors are several lines; keep the first
+        raise UsageError(f"bad override: {str(exc).splitlines()[0]}") from None
+    finally:
+        GlobalHydra.instance().clear()
 
 
 def load_model_config(model_id: str) -> dict[str, Any]:
@@ -125,6 +153,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     import hydra
 
+    from csp.schema import register
+
+    register()
     logging.getLogger("LiteLLM").setLevel(logging.WARNING)
     entry = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(run)
     sys.argv = [sys.argv[0], *argv]

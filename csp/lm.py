@@ -81,6 +81,9 @@ def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[I
     key = config.api_key()
     if key is not None:
         kwargs["api_key"] = key
+    elif config.api_base:
+        # OpenAI-compatible local servers mostly ignore the key, but the client insists on one.
+        kwargs["api_key"] = "no-key-needed"
     if config.api_base:
         kwargs["api_base"] = config.api_base
     if config.logprobs:

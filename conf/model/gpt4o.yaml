@@ -1,3 +1,7 @@
+defaults:
+  - schema
+  - _self_
+
 id: gpt4o
 name: openai/gpt-4o-2024-08-06
 api_key_env: OPENAI_API_KEY

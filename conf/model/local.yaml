@@ -1,5 +1,9 @@
 # Any OpenAI-compatible server (vLLM, Ollama, llama.cpp, LM Studio):
 #   python -m csp +task=gridworld model=local model.api_base=http://localhost:8000/v1 model.name=openai/Qwen2.5-7B
+defaults:
+  - schema
+  - _self_
+
 id: local
 name: openai/local-model
 api_base: http://localhost:8000/v1

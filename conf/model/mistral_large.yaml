@@ -1,3 +1,7 @@
+defaults:
+  - schema
+  - _self_
+
 id: mistral_large
 name: mistral/mistral-large-latest
 api_key_env: MISTRAL_API_KEY

@@ -13,6 +13,10 @@ from pydantic import ValidationError
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
 
 
+# libyaml's loader reads the frozen instances several times faster than the pure-Python one.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 class SpecError(ValueError):
     """A task spec or instance file that cannot be read; the message is one line for the user."""
 
@@ -62,7 +66,7 @@ def instance_to_yaml(instance: Instance) -> str:
 def read_instance(task: Task, path: Path) -> Instance:
     """Load one instance file, with a one-line error for unreadable files."""
     try:
-        data = yaml.safe_load(Path(path).read_text())
+        data = yaml.load(Path(path).read_text(), Loader=_LOADER)
         return task.load_instance(data)
     except FileNotFoundError as exc:
         raise SpecError(f"instance file not found: {path}") from exc
