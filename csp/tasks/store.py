@@ -12,7 +12,6 @@ from pydantic import ValidationError
 
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
 
-
 # libyaml's loader reads the frozen instances several times faster than the pure-Python one.
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
