@@ -255,3 +255,19 @@ def test_train_split_differs_from_test():
     train = list(generate_instances(TASK, SPEC, "train"))
     assert len(train) == 3 * SPEC.splits["train"].per_tier
     assert not {i.content_key() for i in train} & {i.content_key() for i in FROZEN}
+
+
+def test_drawing_follows_the_plan(tmp_path):
+    from csp.viz import render
+    from csp.viz.boxnet3d import positions_at
+
+    plan = TASK.parse(SOLUTION)
+    pos, stopped = positions_at(SMALL, plan, None)
+    assert stopped is None and pos["box_red"] == SMALL.bowls["bowl_red"].center
+    pos, _ = positions_at(SMALL, plan, 2.0)  # after two actions box_red waits on border_1_2
+    assert problem_of(SMALL.model_copy(update={"boxes": {
+        n: BoxSpec(color=b.color, position=pos[n]) for n, b in SMALL.boxes.items()}})).start["box_red"] == "border_1_2"
+    _, stopped = positions_at(SMALL, TASK.parse("pick_place(arm_2, box_blue, bowl_blue)\n"
+                                                "pick_place(arm_2, box_red, border_1_2)"), None)
+    assert stopped == 1
+    assert render("boxnet3d", FROZEN[0], FROZEN[0].reference.answer, tmp_path / "a.png").stat().st_size > 1000
