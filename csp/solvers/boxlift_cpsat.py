@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from ortools.sat.python import cp_model
 
 from csp.solvers.boxlift_bounds import Aggregate, aggregate, group_cap, lower_bound
+from csp.solvers.boxlift_colgen import config_bound, cover_with_columns, dive
 from csp.solvers.boxlift_greedy import Step, first_fit_plan, greedy_plan
 
 
@@ -32,20 +33,44 @@ class BoxLiftResult:
 def solve_boxlift(
     boxes: Sequence[int], lifters: Sequence[int], budget_s: float | None = 10.0, workers: int = 1
 ) -> BoxLiftResult:
-    """Fewest steps for the instance: heuristic upper bounds, counting and LP lower bounds, then one
-    CP-SAT satisfiability check per T from the lower bound up until a plan is found or time runs out."""
+    """Fewest steps for the instance: heuristic upper bounds; counting, lifter-time LP and configuration
+    LP lower bounds; a cover by the LP's columns; then one CP-SAT satisfiability check per T from the
+    lower bound up until a plan is found or time runs out."""
     start = time.perf_counter()
+
+    def left() -> float | None:
+        return None if budget_s is None else budget_s - (time.perf_counter() - start)
+
     greedy = greedy_plan(boxes, lifters)
     best = min((greedy, first_fit_plan(boxes, lifters)), key=len)
-    agg = aggregate(boxes, lifters)
-    lb, method = lower_bound(agg)
+    lb, method = lower_bound(aggregate(boxes, lifters))
     status: list[str] = []
+    if lb < len(best):
+        # The configuration LP is the strong bound; its columns often hold a plan of lb steps.
+        share = None if budget_s is None else 0.4 * budget_s
+        cg = config_bound(boxes, lifters, best, budget_s=share, stop_at=len(best))
+        if cg.bound > lb:
+            lb, method = cg.bound, "configuration LP" if cg.converged else "configuration LP (Farley)"
+        status.append(f"config LP {cg.lp_value:.3f} after {cg.iterations} rounds")
+        if lb < len(best):
+            rest = left()
+            plan = cover_with_columns(cg.columns, boxes, lifters, lb, None if rest is None else 0.3 * rest)
+            if plan is not None:
+                best = plan
+                status.append(f"T={lb}: covered by LP columns")
+        if lb < len(best):
+            rest = left()
+            plan = dive(boxes, lifters, None if rest is None else 0.5 * rest)
+            if plan is not None and len(plan) < len(best):
+                best = plan
+                status.append(f"LP diving: {len(plan)} steps")
+    agg = aggregate(boxes, lifters)
     t = lb
     while t < len(best):
-        left = None if budget_s is None else budget_s - (time.perf_counter() - start)
-        if left is not None and left <= 0.01:
+        rest = left()
+        if rest is not None and rest <= 0.01:
             break
-        verdict, plan = _feasible(agg, t, left, workers)
+        verdict, plan = feasible_in(agg, t, rest, workers)
         status.append(f"T={t}: {verdict}")
         if verdict == "feasible" and plan is not None:
             best = plan
@@ -65,7 +90,7 @@ def solve_boxlift(
     )
 
 
-def _feasible(agg: Aggregate, steps: int, budget_s: float | None, workers: int) -> tuple[str, list[Step] | None]:
+def feasible_in(agg: Aggregate, steps: int, budget_s: float | None, workers: int) -> tuple[str, list[Step] | None]:
     """Can every box be lifted in `steps` steps? Integer counts per (box type, lifter group, step)
     keep identical boxes and identical lifters free of symmetry; steps are sorted by lifted weight."""
     model = cp_model.CpModel()

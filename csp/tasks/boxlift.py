@@ -47,7 +47,7 @@ from csp.tasks.base import (
 from csp.tasks.parsing import extract_answer, first_json_value
 
 _STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
-_SOLVER = "cp-sat (1 worker), feasibility per step count from the lifter-time LP bound"
+_SOLVER = "boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per step count (1 worker)"
 
 
 class TierParams(BaseModel):

@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from csp.solvers.boxlift_bounds import aggregate, lower_bound
-from csp.solvers.boxlift_cpsat import solve_boxlift
+from csp.solvers.boxlift_colgen import config_bound, dive
+from csp.solvers.boxlift_cpsat import feasible_in, solve_boxlift
 from csp.solvers.boxlift_greedy import first_fit_plan, greedy_estimate, greedy_plan
 from csp.tasks import store
 from csp.tasks.base import IllegalAction, ParseError, RejectedInstance, Scoring, get_task
@@ -224,13 +225,29 @@ def test_solver_proves_infeasibility_of_fewer_steps() -> None:
     # Each 15 needs both lifters, so the 5 cannot share a step with one: 4 steps (the LP says 3.5).
     result = solve_boxlift([15, 15, 15, 5], [10, 10], budget_s=10)
     assert result.steps == 4 and result.proven
-    # Each 60 needs two of the five lifters, so a step holds two boxes: 3 steps, while every counting
-    # and LP bound says 2; only the CP-SAT check of T=2 closes the gap.
+    # Each 60 needs two of the five lifters, so a step holds two boxes: 3 steps, while the counting and
+    # lifter-time bounds say 2; the configuration LP (2.5) and the CP-SAT check of T=2 both close the gap.
     boxes, lifters = [60] * 5, [50] * 5
     assert lower_bound(aggregate(boxes, lifters))[0] == 2
     result = solve_boxlift(boxes, lifters, budget_s=10)
     assert result.steps == 3 and result.proven
-    assert result.bound_method == "cp-sat infeasibility of fewer steps"
+    assert result.bound_method == "configuration LP"
+    assert config_bound(boxes, lifters).lp_value == pytest.approx(2.5)
+    assert feasible_in(aggregate(boxes, lifters), 2, 10, 1) == ("infeasible", None)
+    verdict, plan = feasible_in(aggregate(boxes, lifters), 3, 10, 1)
+    assert verdict == "feasible"
+    text = "\n".join(f"Step {k}: {s}" for k, s in enumerate(plan, 1))
+    assert TASK.check(make(boxes, lifters), text).valid
+
+
+def test_lp_diving_finds_the_optimum_of_a_published_style_instance() -> None:
+    boxes = [351, 64, 363, 78, 283, 68, 211, 200, 288, 295, 319, 271]
+    lifters = [134, 184, 163, 144, 109, 179, 64]
+    plan = dive(boxes, lifters, budget_s=30)
+    text = "\n".join(f"Step {k}: {s}" for k, s in enumerate(plan, 1))
+    verdict = TASK.check(make(boxes, lifters, budget=len(plan)), text)
+    assert verdict.valid
+    assert len(plan) >= config_bound(boxes, lifters).bound
 
 
 def test_solver_without_time_returns_heuristic_and_bound() -> None:
