@@ -54,6 +54,13 @@ def test_planning_libraries_and_csp_import():
     assert result.cpu_s > 0.05  # rusage reaches the program, not just the launcher
 
 
+def test_peak_memory_is_the_programs_own():
+    small = sb("pass")
+    big = sb("x = b'x' * (200 << 20)")
+    assert big.ok and big.peak_memory_mb >= 200
+    assert small.peak_memory_mb < 60  # not this (much larger) test process's footprint
+
+
 def test_exception_gives_stderr_and_exit_code():
     result = sb("raise ValueError('no plan found')")
     assert result.exit_code == 1 and not result.ok

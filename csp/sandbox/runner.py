@@ -8,13 +8,13 @@ import select
 import selectors
 import shutil
 import signal
-import subprocess
 import time
 
 from csp.sandbox.capture import BoundedBuffer
 from csp.sandbox.isolation import _memfd, build, isolation_mode, kill_uid
 from csp.sandbox.models import Execution, SandboxConfig
 from csp.sandbox.slots import POOL
+from csp.sandbox.spawner import SPAWNER
 
 _DRAIN_S = 0.5  # how long pipes may stay open after the program exits (fallbacks: orphans holding them)
 
@@ -64,40 +64,46 @@ def _kill(pid: int) -> None:
 
 def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> Execution:
     launch = build(mode, cfg, files)
-    stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else subprocess.DEVNULL
+    stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else os.open(os.devnull, os.O_RDONLY)
+    out_r, out_w = os.pipe()
+    err_r, err_w = os.pipe()
     start = time.monotonic()
     try:
-        proc = subprocess.Popen(
-            launch.argv, stdin=stdin_fd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=launch.env,
-            cwd=launch.cwd, pass_fds=launch.pass_fds, start_new_session=True,
-        )
+        pid = SPAWNER.spawn(launch.argv, launch.env, launch.cwd,
+                            {0: stdin_fd, 1: out_w, 2: err_w, **{fd: fd for fd in launch.pass_fds}})
     except OSError as error:
-        _cleanup(launch, stdin_fd)
+        for fd in (out_r, err_r):
+            os.close(fd)
         return Execution(stdout="", stderr=f"sandbox failed to start: {error}", exit_code=None,
                          killed_reason="start", wall_s=0.0, cpu_s=0.0, peak_memory_mb=0.0, isolation=mode)
-    _cleanup_fds(launch, stdin_fd)
+    finally:
+        for fd in (out_w, err_w, stdin_fd, *launch.pass_fds):
+            os.close(fd)
+        launch.pass_fds = []
+        if "pid" not in locals():
+            _cleanup(launch)
     killed: str | None = "error"
     try:
-        out, err, killed = _supervise(proc, cfg, start)
+        out, err, killed = _supervise(pid, out_r, err_r, cfg, start)
     finally:
         if killed and launch.uid is not None:
             # Kill the program by its own uid while bwrap lives: bwrap then reaps the namespace's init
             # itself, so nothing is orphaned half-dead when we return.
             kill_uid(launch.uid)
-            _await_exit(proc.pid, 1.0)
-        _kill(proc.pid)  # anything left in the group dies before the pid is reaped (so it cannot be reused)
-        _, status, usage = os.wait4(proc.pid, 0)
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        proc.stdout.close()
-        proc.stderr.close()
-        _cleanup(launch, None)
+            _await_exit(pid, 1.0)
+        _kill(pid)  # anything left in the group dies before the pid is reaped (so it cannot be reused)
+        _await_exit(pid, 5.0)
+        status, maxrss_kib, cpu = SPAWNER.reap(pid)
+        os.close(out_r)
+        os.close(err_r)
+        _cleanup(launch)
+    code = os.waitstatus_to_exitcode(status)
     wall = time.monotonic() - start
-    cpu = usage.ru_utime + usage.ru_stime
     stderr = err.text("stderr")
     return Execution(
-        stdout=out.text("stdout"), stderr=stderr, exit_code=proc.returncode, timed_out=killed == "timeout",
-        killed_reason=killed or _reason(proc.returncode, cpu, cfg, stderr, mode), wall_s=wall, cpu_s=cpu,
-        peak_memory_mb=usage.ru_maxrss / 1024, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
+        stdout=out.text("stdout"), stderr=stderr, exit_code=code, timed_out=killed == "timeout",
+        killed_reason=killed or _reason(code, cpu, cfg, stderr, mode), wall_s=wall, cpu_s=cpu,
+        peak_memory_mb=maxrss_kib / 1024, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
         isolation=mode,
     )
 
@@ -110,11 +116,11 @@ def _await_exit(pid: int, limit_s: float) -> None:
         os.close(fd)
 
 
-def _supervise(proc: subprocess.Popen, cfg: SandboxConfig, start: float):
+def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig, start: float):
     """Read both pipes and watch the process until it exits or a limit trips; returns captures and kill reason."""
     out, err = BoundedBuffer(cfg.output_cap_bytes), BoundedBuffer(cfg.output_cap_bytes)
-    buffers = {proc.stdout.fileno(): out, proc.stderr.fileno(): err}
-    pidfd = os.pidfd_open(proc.pid)
+    buffers = {out_r: out, err_r: err}
+    pidfd = os.pidfd_open(pid)
     sel = selectors.DefaultSelector()
     for fd in buffers:
         sel.register(fd, selectors.EVENT_READ)
@@ -163,15 +169,6 @@ def _reason(code: int, cpu: float, cfg: SandboxConfig, stderr: str, mode) -> str
     return f"signal:{signum}" if signum else None
 
 
-def _cleanup_fds(launch, stdin_fd) -> None:
-    for fd in launch.pass_fds:
-        os.close(fd)
-    launch.pass_fds = []
-    if isinstance(stdin_fd, int) and stdin_fd >= 0:
-        os.close(stdin_fd)
-
-
-def _cleanup(launch, stdin_fd) -> None:
-    _cleanup_fds(launch, stdin_fd)
+def _cleanup(launch) -> None:
     if launch.host_dir:
         shutil.rmtree(launch.host_dir, ignore_errors=True)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 import os
+import socket
 import time
 
 import pytest
@@ -50,10 +51,18 @@ def test_fallback_kills_the_whole_group_at_timeout(forced, tmp_path):
     assert not flag.exists()
 
 
-def test_unshare_has_no_network(forced):
-    mode, _ = forced
+def test_unshare_has_no_network(monkeypatch):
+    monkeypatch.setenv("CSP_SANDBOX", "unshare")
+    isolation.isolation_mode.cache_clear()
+    server = socket.create_server(("127.0.0.1", 0))  # listening: a connection would succeed with network
+    port = server.getsockname()[1]
+    try:
+        mode = isolation.isolation_mode()
+        result = run(f"import socket\ntry:\n    socket.create_connection(('127.0.0.1', {port}), timeout=1)\n"
+                     "    print('connected')\nexcept OSError as e:\n    print(type(e).__name__)", timeout_s=5)
+    finally:
+        server.close()
+        isolation.isolation_mode.cache_clear()
     if mode != "unshare":
-        pytest.skip("only unshare isolates the network")
-    result = run("import socket\ntry:\n    socket.create_connection(('127.0.0.1', 9), timeout=1)\n"
-                 "except OSError as e:\n    print(type(e).__name__)", timeout_s=5)
-    assert result.stdout.strip() in {"OSError", "ConnectionRefusedError"} or "unreachable" in result.stdout.lower()
+        pytest.skip("unshare does not work on this machine")
+    assert result.ok and result.stdout.strip() in {"OSError", "ConnectionRefusedError"}

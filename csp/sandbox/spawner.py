@@ -1,0 +1,72 @@
+"""Client of the small spawner process: start programs through it and collect their own rusage."""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+_SERVER = Path(__file__).with_name("_spawn_server.py")
+
+
+class Spawner:
+    """One shared spawner process; requests are serialised, each answered at once."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._sock: socket.socket | None = None
+        self._proc: subprocess.Popen | None = None
+        self._owner = os.getpid()
+
+    def _ensure(self) -> socket.socket:
+        if os.getpid() != self._owner:  # a forked copy of this process must not share the parent's server
+            self._sock, self._proc, self._owner = None, None, os.getpid()
+        if self._sock is None or (self._proc is not None and self._proc.poll() is not None):
+            ours, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+            self._proc = subprocess.Popen(
+                [sys.executable, "-I", "-S", "-B", str(_SERVER), str(theirs.fileno())],
+                pass_fds=[theirs.fileno()], stdin=subprocess.DEVNULL, start_new_session=True,
+            )
+            theirs.close()
+            self._sock = ours
+        return self._sock
+
+    def _ask(self, request: dict, fds: list[int]) -> dict:
+        with self._lock:
+            sock = self._ensure()
+            socket.send_fds(sock, [json.dumps(request).encode()], fds)
+            reply = sock.recv(1 << 16)
+            if not reply:
+                self._sock = None
+                raise OSError("sandbox spawner died")
+            return json.loads(reply)
+
+    def spawn(self, argv: list[str], env: dict[str, str], cwd: str | None, fds: dict[int, int]) -> int:
+        """Start `argv` in a new session with `fds` mapped {target: our fd}; returns the pid."""
+        path = _which(argv[0], env["PATH"])
+        reply = self._ask({"spawn": [path, argv, env, cwd, list(fds)]}, list(fds.values()))
+        if "error" in reply:
+            raise OSError(reply["error"])
+        return int(reply["pid"])
+
+    def reap(self, pid: int) -> tuple[int, float, float]:
+        """Wait status, peak RSS in KiB and CPU seconds of an exited child."""
+        reply = self._ask({"reap": pid}, [])
+        return reply["status"], reply["maxrss"], reply["cpu"]
+
+
+def _which(program: str, path: str) -> str:
+    if "/" in program:
+        return program
+    for folder in path.split(":"):
+        candidate = os.path.join(folder, program)
+        if os.access(candidate, os.X_OK):
+            return candidate
+    raise OSError(f"{program} not found on the sandbox PATH")
+
+
+SPAWNER = Spawner()
