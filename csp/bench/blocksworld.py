@@ -87,13 +87,17 @@ def run_fast_downward(inst: BlocksworldInstance, limit: float) -> Outcome:
         # Its own session, so a timeout can stop the search process the driver spawned, too.
         proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 start_new_session=True)
+        killed = False
         try:
-            proc.wait(timeout=limit * 1.5 + 30)
+            # Fast Downward enforces its limit in CPU seconds; this wall guard only catches a hang.
+            proc.wait(timeout=limit * 20 + 60)
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
+            killed = True
         seconds = time.perf_counter() - start
-        cpu = _children_cpu() - cpu_start
+        # A killed search is never reaped by its driver, so its CPU time is lost: count the full limit.
+        cpu = limit if killed else _children_cpu() - cpu_start
         if not plan.exists():
             return Outcome(proven=False, cost=None, seconds=seconds, cpu_seconds=cpu)
         steps = [ln for ln in plan.read_text().splitlines() if ln.startswith("(")]
