@@ -1,0 +1,58 @@
+"""Tidy CSV files: one row per run aggregate, one per instance result, and the published numbers."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Any
+
+from csp.report import published as pub
+from csp.report.aggregate import Entry, group, stats
+
+RUN_KEYS = ["run", "path", "task", "method", "method_name", "model", "is_oracle", "split", "max_rounds"]
+INSTANCE_KEYS = [*RUN_KEYS, "instance_id", "tier", "success_strict", "success_paper", "strict_code", "paper_code",
+                 "ratio", "rounds", "stop_reason", "lm_calls", "tokens_in", "tokens_out", "cost_usd", "seconds", "error"]
+
+
+def _run_fields(e: Entry) -> dict[str, Any]:
+    r = e.record
+    return {"run": e.run.name, "path": str(e.run.path), "task": r.task, "method": e.method, "method_name": r.method,
+            "model": r.model, "is_oracle": r.is_oracle, "split": r.split, "max_rounds": e.run.max_rounds}
+
+
+def run_rows(items: list[Entry]) -> list[dict[str, Any]]:
+    """Per run (and task, method, model inside it): the run's identity and its Stats."""
+    groups = group(items, lambda e: (e.run.name, e.record.task, e.method, e.model, e.is_oracle, e.record.split))
+    return [{**_run_fields(members[0]), **stats(members).model_dump()} for members in groups.values()]
+
+
+def instance_rows(items: list[Entry]) -> list[dict[str, Any]]:
+    rows = []
+    for e in items:
+        r = e.record
+        rows.append({**_run_fields(e), "instance_id": r.instance_id, "tier": r.tier,
+                     "success_strict": r.success_strict, "success_paper": r.success_paper,
+                     "strict_code": r.strict.code, "paper_code": r.paper.code, "ratio": r.ratio, "rounds": r.rounds,
+                     "stop_reason": r.stop_reason, "lm_calls": r.lm_calls, "tokens_in": r.tokens_in,
+                     "tokens_out": r.tokens_out, "cost_usd": r.cost_usd, "seconds": round(r.seconds, 3),
+                     "error": r.error or ""})
+    return sorted(rows, key=lambda row: (row["task"], row["method"], row["model"], row["run"], row["instance_id"]))
+
+
+def write_csv(path: Path, rows: list[dict[str, Any]], columns: list[str] | None = None) -> Path:
+    columns = columns or (list(rows[0]) if rows else [])
+    with open(path, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(rows)
+    return path
+
+
+def write_all(out: Path, items: list[Entry], *, with_published: bool) -> list[Path]:
+    """runs.csv and instances.csv (and published.csv when asked) in `out`."""
+    written = [write_csv(out / "runs.csv", run_rows(items)),
+               write_csv(out / "instances.csv", instance_rows(items), INSTANCE_KEYS)]
+    if with_published:
+        rows = [{**v.model_dump(), "task": v.task or "average", "source": pub.SOURCE} for v in pub.all_values()]
+        written.append(write_csv(out / "published.csv", rows))
+    return written

@@ -1,0 +1,97 @@
+"""Finding run folders under the paths given and reading their results, config and transcripts."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict
+
+from csp.results import RESULTS_FILE, ResultRecord, ResultsFile
+
+
+class ReportError(Exception):
+    """A problem with the report's inputs; shown to the user in one line."""
+
+
+class Run(BaseModel):
+    """One run folder: its records and the parts of its resolved config a report groups by."""
+
+    model_config = ConfigDict(arbitrary_types_allowed=True)
+
+    path: Path
+    name: str
+    config: dict[str, Any]
+    records: list[ResultRecord]
+
+    @property
+    def max_rounds(self) -> int | None:
+        value = (self.config.get("method") or {}).get("max_rounds")
+        return int(value) if isinstance(value, int | float) else None
+
+    def transcript(self, instance_id: str) -> dict[str, Any] | None:
+        """The instance's transcript, or None when it is missing or unreadable."""
+        path = self.path / "transcripts" / f"{instance_id}.json"
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, ValueError):
+            return None
+        return data if isinstance(data, dict) else None
+
+
+def find_run_folders(paths: list[Path]) -> list[Path]:
+    """Every folder holding a results file at or below the given paths, each once, in sorted order."""
+    found: list[Path] = []
+    for path in paths:
+        if not path.exists():
+            raise ReportError(f"no such path: {path}")
+        if (path / RESULTS_FILE).is_file():
+            found.append(path)
+        elif path.is_dir():
+            found.extend(p.parent for p in sorted(path.rglob(RESULTS_FILE)))
+        else:
+            raise ReportError(f"not a run folder or a folder of runs: {path}")
+    unique = sorted({p.resolve() for p in found})
+    if not unique:
+        raise ReportError(f"no run folders (with {RESULTS_FILE}) under: {', '.join(map(str, paths))}")
+    return unique
+
+
+def read_config(folder: Path) -> dict[str, Any]:
+    """The run's resolved config from `.hydra/config.yaml` ({} when absent or unreadable)."""
+    from omegaconf import OmegaConf
+
+    path = folder / ".hydra" / "config.yaml"
+    if not path.is_file():
+        return {}
+    try:
+        cfg = OmegaConf.load(path)
+        try:
+            data = OmegaConf.to_container(cfg, resolve=True)
+        except Exception:  # interpolations that need Hydra's runtime (e.g. ${now:...}) stay unresolved
+            data = OmegaConf.to_container(cfg, resolve=False)
+    except Exception as exc:
+        raise ReportError(f"unreadable config {path}: {str(exc).splitlines()[0]}") from None
+    return data if isinstance(data, dict) else {}
+
+
+def load_runs(paths: list[Path]) -> list[Run]:
+    """Every run under `paths`, named uniquely by folder name (parent prepended on clashes)."""
+    folders = find_run_folders(paths)
+    runs: list[Run] = []
+    names: set[str] = set()
+    for folder in folders:
+        records = ResultsFile(folder / RESULTS_FILE).read()
+        name = folder.name
+        if name in names:
+            name = f"{folder.parent.name}_{folder.name}"
+        suffix = 2
+        base = name
+        while name in names:
+            name, suffix = f"{base}_{suffix}", suffix + 1
+        names.add(name)
+        runs.append(Run(path=folder, name=name, config=read_config(folder), records=records))
+    if not any(run.records for run in runs):
+        raise ReportError("the run folders hold no finished instances yet")
+    return runs

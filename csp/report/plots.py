@@ -1,0 +1,119 @@
+"""The report's figures (PNG): success against tier, success against max rounds, optimality ratios."""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after choosing the headless backend)
+from matplotlib.ticker import MaxNLocator  # noqa: E402
+
+from csp.report.aggregate import Entry, group, method_order, stats, task_order  # noqa: E402
+
+
+@dataclass
+class Plot:
+    path: Path
+    title: str
+
+
+def slug(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("_") or "x"
+
+
+def _grid(n: int) -> tuple[plt.Figure, list[plt.Axes]]:
+    cols = min(n, 3)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, 3.6 * rows), squeeze=False, dpi=100)
+    flat = list(axes.flat)
+    for ax in flat[n:]:
+        ax.set_visible(False)
+    return fig, flat[:n]
+
+
+def _save(fig: plt.Figure, path: Path, title: str) -> Plot:
+    fig.suptitle(title)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return Plot(path=path, title=title)
+
+
+def success_by_tier(items: list[Entry], out: Path, who: str, stem: str) -> Plot:
+    """One panel per task: strict success percent per tier, one line per method."""
+    tasks = task_order(e.record.task for e in items)
+    fig, axes = _grid(len(tasks))
+    for ax, task in zip(axes, tasks, strict=True):
+        mine = [e for e in items if e.record.task == task]
+        for method in method_order(e.method for e in mine):
+            by_tier = group((e for e in mine if e.method == method), lambda e: e.record.tier)
+            tiers = sorted(by_tier)  # type: ignore[type-var]
+            ax.plot(tiers, [stats(by_tier[t]).pct_strict for t in tiers], marker="o", label=method)
+        ax.set(title=task, xlabel="tier (complexity)", ylabel="success % (strict)", ylim=(-5, 105))
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    return _save(fig, out / f"success_by_tier_{stem}.png", f"Success against tier: {who}")
+
+
+def rounds_sweeps(items: list[Entry]) -> dict[tuple[str, str], dict[int, list[Entry]]]:
+    """(task, method name) -> max_rounds -> entries, for pairs run with at least two max_rounds values."""
+    sweeps: dict[tuple[str, str], dict[int, list[Entry]]] = {}
+    for key, members in group(items, lambda e: (e.record.task, e.record.method)).items():
+        by_rounds = group((e for e in members if e.run.max_rounds is not None), lambda e: e.run.max_rounds)
+        if len(by_rounds) >= 2:
+            sweeps[key] = by_rounds  # type: ignore[index,assignment]
+    return sweeps
+
+
+def success_by_rounds(items: list[Entry], out: Path, who: str, stem: str) -> Plot | None:
+    """Success percent against method.max_rounds, one line per task and method; None without a sweep."""
+    sweeps = rounds_sweeps(items)
+    if not sweeps:
+        return None
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), dpi=100)
+    for (task, method), by_rounds in sorted(sweeps.items()):
+        xs = sorted(by_rounds)
+        line = ax.plot(xs, [stats(by_rounds[x]).pct_strict for x in xs], marker="o", label=f"{task} · {method} strict")
+        ax.plot(xs, [stats(by_rounds[x]).pct_paper for x in xs], marker="x", linestyle="--",
+                color=line[0].get_color(), label=f"{task} · {method} paper")
+    ax.set(xlabel="max rounds", ylabel="success %", ylim=(-5, 105))
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    return _save(fig, out / f"success_by_rounds_{stem}.png", f"Success against max rounds: {who}")
+
+
+def ratio_distributions(items: list[Entry], out: Path, who: str, stem: str) -> Plot | None:
+    """One panel per task: box plots (with points) of the optimality ratio of strict successes per method."""
+    with_ratio = [e for e in items if e.record.success_strict and e.record.ratio is not None]
+    if not with_ratio:
+        return None
+    tasks = task_order(e.record.task for e in with_ratio)
+    fig, axes = _grid(len(tasks))
+    for ax, task in zip(axes, tasks, strict=True):
+        mine = [e for e in with_ratio if e.record.task == task]
+        methods = method_order(e.method for e in mine)
+        data = [[e.record.ratio for e in mine if e.method == m] for m in methods]
+        ax.boxplot(data, showmeans=True)
+        for i, values in enumerate(data, start=1):
+            ax.scatter([i] * len(values), values, s=8, alpha=0.5, color="black", zorder=3)
+        ax.set_xticks(range(1, len(methods) + 1), [f"{m}\n(n={len(d)})" for m, d in zip(methods, data, strict=True)],
+                      fontsize=7)
+        ax.set(title=task, ylabel="cost / reference cost")
+        ax.grid(alpha=0.3, axis="y")
+    return _save(fig, out / f"ratio_{stem}.png", f"Optimality ratio among strict successes: {who}")
+
+
+def plots_for(items: list[Entry], out: Path, who: str, stem: str) -> list[Plot]:
+    """Every figure for one model's results (`who` titles them, `stem` names their files)."""
+    stem = slug(stem)
+    made = [success_by_tier(items, out, who, stem), success_by_rounds(items, out, who, stem),
+            ratio_distributions(items, out, who, stem)]
+    return [p for p in made if p is not None]

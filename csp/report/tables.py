@@ -1,0 +1,118 @@
+"""The report's tables: the paper's Table I per model, per-model averages, and cost/optimality details."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+from csp.report import published as pub
+from csp.report.aggregate import Entry, Stats, group, method_order, stats, task_order
+
+Scoring = Literal["strict", "paper"]
+
+
+@dataclass
+class TableRow:
+    """One row: its label first; published rows are reference numbers, not our results."""
+
+    cells: list[str]
+    published: bool = False
+
+
+@dataclass
+class Table:
+    title: str
+    columns: list[str]
+    rows: list[TableRow] = field(default_factory=list)
+    note: str = ""
+
+
+def percent_cell(s: Stats, scoring: Scoring) -> str:
+    solved = s.solved_strict if scoring == "strict" else s.solved_paper
+    pct = s.pct_strict if scoring == "strict" else s.pct_paper
+    return f"{pct:.1f} ({solved}/{s.n})"
+
+
+def _fmt(value: float | None, digits: int) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def _pct(s: Stats, scoring: Scoring) -> float:
+    return s.pct_strict if scoring == "strict" else s.pct_paper
+
+
+def table_one(items: list[Entry], scoring: Scoring, *, title: str, with_published: bool) -> Table:
+    """Rows task (then the average over tasks), columns method, cells success percent (solved/n)."""
+    methods = method_order(e.method for e in items)
+    tasks = task_order(e.record.task for e in items)
+    cells = {k: stats(v) for k, v in group(items, lambda e: (e.record.task, e.method)).items()}
+    table = Table(title=title, columns=["task", *methods],
+                  note="Average: mean of the per-task percentages over the tasks the method was run on.")
+    for task in tasks:
+        table.rows.append(TableRow([task, *(percent_cell(cells[(task, m)], scoring) if (task, m) in cells else "-"
+                                            for m in methods)]))
+        if with_published and task in pub.TASK_TITLES:
+            table.rows.append(TableRow([f"{task}: published GPT-4o", *(
+                _fmt(pub.table_i(task, m.split(" (", 1)[0]), 1) for m in methods)], published=True))
+    averages = []
+    for m in methods:
+        pcts = [_pct(cells[(t, m)], scoring) for t in tasks if (t, m) in cells]
+        averages.append(f"{sum(pcts) / len(pcts):.1f} ({len(pcts)} tasks)" if pcts else "-")
+    table.rows.append(TableRow(["average", *averages]))
+    if with_published:
+        table.rows.append(TableRow(["average: published GPT-4o (7 tasks)", *(
+            _fmt(pub.average("gpt4o", m.split(" (", 1)[0]), 1) for m in methods)], published=True))
+    return table
+
+
+def models_table(items: list[Entry], scoring: Scoring, *, title: str, with_published: bool) -> Table:
+    """Rows model, columns method, cells the mean over tasks of the per-task success percent."""
+    methods = method_order(e.method for e in items)
+    cells = {k: stats(v) for k, v in group(items, lambda e: (e.model, e.method, e.record.task)).items()}
+    models = sorted({e.model for e in items})
+    table = Table(title=title, columns=["model", *methods],
+                  note="Each cell averages the per-task percentages over the tasks run (their number in brackets); "
+                       "averages over different task sets are not comparable.")
+    for model in models:
+        row = [model]
+        for m in methods:
+            pcts = [_pct(s, scoring) for (mo, me, _t), s in cells.items() if mo == model and me == m]
+            row.append(f"{sum(pcts) / len(pcts):.1f} ({len(pcts)} tasks)" if pcts else "-")
+        table.rows.append(TableRow(row))
+    if with_published:
+        for model, model_title in pub.MODEL_TITLES.items():
+            values = [pub.average(model, m.split(" (", 1)[0]) for m in methods]
+            if any(v is not None for v in values):
+                table.rows.append(TableRow([f"{model} ({model_title}): published, 7 tasks",
+                                            *(_fmt(v, 1) for v in values)], published=True))
+    return table
+
+
+def details_table(items: list[Entry], *, title: str) -> Table:
+    """Per task and method: success, mean optimality ratio among strict successes, tokens and cost per solve."""
+    table = Table(title=title, columns=["task", "method", "instances", "strict %", "paper %", "mean ratio (n)",
+                                        "tokens / solved", "cost / solved ($)", "LM calls", "LM faults"],
+                  note="Ratio: plan cost over the reference cost (1.0 is optimal). Per solved: totals over all "
+                       "instances divided by the strict successes.")
+    groups = group(items, lambda e: (e.record.task, e.method))
+    for task in task_order(t for t, _ in groups):
+        for method in method_order(m for t, m in groups if t == task):
+            s = stats(groups[(task, method)])
+            ratio = f"{s.mean_ratio:.3f} ({s.ratio_n})" if s.mean_ratio is not None else "-"
+            table.rows.append(TableRow([task, method, str(s.n), f"{s.pct_strict:.1f}", f"{s.pct_paper:.1f}", ratio,
+                                        _fmt(s.tokens_per_solved, 0), _fmt(s.cost_per_solved, 4), str(s.lm_calls),
+                                        str(s.lm_errors)]))
+    return table
+
+
+def published_table() -> Table:
+    """The published GPT-4o Table I and averages, in our task and method names."""
+    table = Table(title="Published results (GPT-4o, Table I; percent solved under the paper's scoring)",
+                  columns=["task", *pub.METHODS], note=f"Source: {pub.SOURCE}.")
+    for task in pub.TASK_TITLES:
+        table.rows.append(TableRow([f"{task}: published", *(_fmt(pub.table_i(task, m), 1) for m in pub.METHODS)],
+                                   published=True))
+    for model in pub.MODEL_TITLES:
+        table.rows.append(TableRow([f"average {model}: published", *(_fmt(pub.average(model, m), 1)
+                                                                     for m in pub.METHODS)], published=True))
+    return table
