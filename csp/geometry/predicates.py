@@ -5,10 +5,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-import shapely
 from shapely.geometry import LineString
 from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry import Polygon as ShapelyPolygon
+from shapely.ops import nearest_points
 
 Point = tuple[float, float]
 Polygon = Sequence[Sequence[float]]
@@ -55,7 +55,7 @@ def first_contact(p: Sequence[float], q: Sequence[float], limit: float, poly: Po
         return None
     # The closest point of the segment to the polygon violates; bisect towards p.
     line = LineString([tuple(p), tuple(q)])
-    near = shapely.ops.nearest_points(line, shape)[0]
+    near = nearest_points(line, shape)[0]
     length = math.dist(p, q)
     hi = math.dist(p, (near.x, near.y)) / length if length > 0 else 0.0
     lo = 0.0

@@ -1,5 +1,5 @@
-"""Prioritised multi-robot planning in space-time: each robot in turn searches a roadmap with waits,
-avoiding the trajectories of the robots planned before it."""
+"""Prioritised multi-robot planning in space-time: each robot in turn takes its shortest route after
+the least start delay, or else searches a roadmap with waits, avoiding the robots planned before it."""
 
 from __future__ import annotations
 
@@ -84,6 +84,7 @@ class _Obstacle:
         self.t = [float(w[2]) for w in traj]
         self.x = [float(w[0]) for w in traj]
         self.y = [float(w[1]) for w in traj]
+        self.box = (min(self.x), min(self.y), max(self.x), max(self.y))
 
     def at(self, t: float) -> tuple[float, float]:
         ts = self.t
@@ -95,8 +96,24 @@ class _Obstacle:
         s = (t - ts[k]) / (ts[k + 1] - ts[k])
         return self.x[k] + s * (self.x[k + 1] - self.x[k]), self.y[k] + s * (self.y[k + 1] - self.y[k])
 
+    def clear_route(self, route: Sequence[Sequence[float]], limit: float) -> bool:
+        """Whether a resting robot here is clear of every segment of a route, whenever it is driven."""
+        x, y = self.x[0], self.y[0]
+        for a, b in zip(route, route[1:], strict=False):
+            dx, dy = b[0] - a[0], b[1] - a[1]
+            vv = dx * dx + dy * dy
+            u = 0.0 if vv == 0 else min(1.0, max(0.0, ((x - a[0]) * dx + (y - a[1]) * dy) / vv))
+            if math.hypot(a[0] + u * dx - x, a[1] + u * dy - y) < limit:
+                return False
+        return True
+
     def clear(self, p, q, t0: float, t1: float, limit: float) -> bool:
         """Whether a point moving p -> q over [t0, t1] keeps at least `limit` from this trajectory."""
+        bx0, by0, bx1, by1 = self.box
+        # Far from everywhere this robot ever goes: clear whatever the timing.
+        if (min(p[0], q[0]) >= bx1 + limit or max(p[0], q[0]) <= bx0 - limit
+                or min(p[1], q[1]) >= by1 + limit or max(p[1], q[1]) <= by0 - limit):
+            return True
         if math.isinf(t1):
             t1 = max(t0, self.t[-1])
             q = p
@@ -122,6 +139,55 @@ class _Obstacle:
                             return False
             prev = cur
         return True
+
+
+DELAY_STEP = 0.05
+
+
+def _greedy_route(roadmap: Roadmap) -> list[tuple[float, float]] | None:
+    # Follow the distance-to-goal field downhill: the roadmap's shortest route to the goal.
+    h, pts = roadmap.to_goal, roadmap.points
+    node, route = roadmap.start, [roadmap.points[roadmap.start]]
+    for _ in range(len(pts)):
+        if node in roadmap.exits and abs(math.dist(pts[node], roadmap.exits[node]) - h[node]) < 1e-9:
+            if roadmap.exits[node] != pts[node]:
+                route.append(roadmap.exits[node])
+            return route
+        options = [(w + h[j], j) for j, w in roadmap.adj[node] if j in h]
+        if not options:
+            return None
+        node = min(options)[1]
+        route.append(pts[node])
+    return None
+
+
+def plan_delayed(roadmap: Roadmap, others: Sequence[Trajectory], limit: float, v_max: float,
+                 t_limit: float) -> Trajectory | None:
+    """The shortest route, started after the least delay (in DELAY_STEP steps) that avoids `others`."""
+    route = _greedy_route(roadmap)
+    if route is None:
+        return None
+    obstacles = [_Obstacle(o) for o in others]
+    lengths = [math.dist(a, b) for a, b in zip(route, route[1:], strict=False)]
+    duration = sum(lengths) / v_max
+    delay = 0.0
+    while delay + duration <= t_limit + 1e-9:
+        t = delay
+        traj: Trajectory = [(route[0][0], route[0][1], 0.0)]
+        ok = delay == 0.0 or all(o.clear(route[0], route[0], 0.0, delay, limit) for o in obstacles)
+        if delay > 0:
+            traj.append((route[0][0], route[0][1], delay))
+        for k, d in enumerate(lengths):
+            if not ok:
+                break
+            t1 = t + d / v_max
+            ok = all(o.clear(route[k], route[k + 1], t, t1, limit) for o in obstacles)
+            traj.append((route[k + 1][0], route[k + 1][1], t1))
+            t = t1
+        if ok and all(o.clear(route[-1], route[-1], t, math.inf, limit) for o in obstacles):
+            return traj
+        delay = round(delay + DELAY_STEP, 6)
+    return None
 
 
 def plan_robot(roadmap: Roadmap, others: Sequence[Trajectory], limit: float, v_max: float, t_limit: float,
@@ -207,8 +273,11 @@ def plan_prioritised(problem: MotionProblem, roadmaps: dict[str, Roadmap], order
     done: dict[str, Trajectory] = {}
     for k, name in enumerate(order):
         waiting = [[(*by_name[n].start, 0.0)] for n in order[k + 1:]]
-        traj = plan_robot(roadmaps[name], list(done.values()) + waiting, limit, problem.v_max, problem.t_max,
-                          max_expansions)
+        others = list(done.values()) + waiting
+        # Waiting at the start is usually enough (drones queue at the hole); search only otherwise.
+        traj = plan_delayed(roadmaps[name], others, limit, problem.v_max, problem.t_max)
+        if traj is None:
+            traj = plan_robot(roadmaps[name], others, limit, problem.v_max, problem.t_max, max_expansions)
         if traj is None:
             return None
         done[name] = simplify(traj)
@@ -219,11 +288,45 @@ def makespan(plan: dict[str, Trajectory]) -> float:
     return max(traj[-1][2] for traj in plan.values())
 
 
+def _passes_near(route: list[tuple[float, float]] | None, point: Sequence[float], limit: float) -> bool:
+    return route is not None and not _Obstacle([(point[0], point[1], 0.0)]).clear_route(route, limit)
+
+
+def precedence_order(problem: MotionProblem, roadmaps: dict[str, Roadmap], rank: Sequence[str]) -> list[str]:
+    """An order in which no robot's shortest route runs through a start not yet left or a goal
+    already taken, as far as possible; ties and cycles follow `rank`."""
+    limit = problem.separation + PLAN_MARGIN
+    routes = {n: _greedy_route(roadmaps[n]) for n in rank}
+    by_name = {r.name: r for r in problem.robots}
+    goal_point = {n: _route_end(routes[n], by_name[n]) for n in rank}
+    before: dict[str, set[str]] = {n: set() for n in rank}  # before[a]: robots that must precede a
+    for a in rank:
+        for b in rank:
+            if a == b:
+                continue
+            if _passes_near(routes[a], by_name[b].start, limit):
+                before[a].add(b)  # b must leave its start before a passes it
+            if _passes_near(routes[a], goal_point[b], limit):
+                before[b].add(a)  # a must pass before b parks on its goal
+    order: list[str] = []
+    left = list(rank)
+    while left:
+        pick = min(left, key=lambda n: (len(before[n] - set(order)), left.index(n)))
+        order.append(pick)
+        left.remove(pick)
+    return order
+
+
+def _route_end(route, robot: RobotSpec) -> tuple[float, float]:
+    return route[-1] if route else robot.start
+
+
 def candidate_orders(problem: MotionProblem, roadmaps: dict[str, Roadmap]) -> list[list[str]]:
-    """Priority orders worth trying: longest path first (it bounds the makespan), then as listed."""
+    """Priority orders worth trying: the precedence order of the shortest routes, then longest path first."""
     names = [r.name for r in problem.robots]
     length = {n: roadmaps[n].to_goal.get(roadmaps[n].start, math.inf) for n in names}
-    orders = [sorted(names, key=lambda n: (-length[n], n)), names]
+    longest = sorted(names, key=lambda n: (-length[n], n))
+    orders = [precedence_order(problem, roadmaps, longest), longest]
     unique: list[list[str]] = []
     for o in orders:
         if o not in unique:

@@ -43,7 +43,6 @@ from csp.geometry.visibility import closest_point_in_rect, rect_distance
 from csp.solvers.motion_prioritised import (
     _Obstacle,
     candidate_orders,
-    makespan,
     plan_prioritised,
     visibility_roadmap,
 )
@@ -336,16 +335,15 @@ def round_trajectory(traj: Trajectory, v_max: float, start: Sequence[float], dig
 
 
 def plan_visibility(instance: MotionInstance, max_expansions: int = 6000) -> dict[str, Trajectory] | None:
-    """Prioritised space-time plans on visibility-graph roadmaps, best makespan over a few orders."""
+    """Prioritised space-time plans on visibility-graph roadmaps: the first priority order that works."""
     problem = problem_of(instance)
     planner = VisibilityPlanner(problem)
     roadmaps = {r.name: visibility_roadmap(planner.graph(r), r) for r in problem.robots}
-    best = None
     for order in candidate_orders(problem, roadmaps):
         plan = plan_prioritised(problem, roadmaps, order, max_expansions)
-        if plan is not None and (best is None or makespan(plan) < makespan(best)):
-            best = plan
-    return best
+        if plan is not None:
+            return plan
+    return None
 
 
 def finish_reference(task: Task, instance: MotionInstance, plan: dict[str, Trajectory] | None, solver: str,
@@ -486,6 +484,8 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
             options = [Action(text=f"{robot.name} wait {WAIT_STEP:g} s", robot=robot.name,
                               data={"kind": "wait", "duration": WAIT_STEP})]
             for x, y in targets:
+                if math.dist((x, y), last[:2]) < 1e-9:
+                    continue
                 options.append(Action(text=f"{robot.name} -> [{x:.4f}, {y:.4f}]", robot=robot.name,
                                       data={"kind": "move", "to": [x, y]}))
             for act in options:
@@ -536,7 +536,8 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
                         state[act.robot] = tuple(state[act.robot]) + (self._target_waypoint(instance, state, act),)
                     except (KeyError, TypeError, ValueError):
                         continue
-        return format_trajectories({n: list(t) for n, t in state.items()}, 4)
+        rounded = {n: round_trajectory(list(t), instance.v_max, t[0][:2], 6) for n, t in state.items()}
+        return format_trajectories(rounded, 6)
 
     def describe_state(self, instance: MotionInstance, state) -> str:
         lines = []
@@ -547,3 +548,22 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
                 f"{tuple(round(v, 3) for v in closest_point_in_rect((x, y), r.goal))}")
             lines.append(f"{n} at ({x:.3f}, {y:.3f}) at t={t:.3f} s, {where}")
         return "\n".join(lines)
+
+    def plan_steps(self, instance: MotionInstance, plan: MotionPlan) -> list[list[Action]]:
+        """Each robot's segments as full-speed moves and waits (a slow segment is a wait, then a move);
+        step j holds every robot's j-th action."""
+        per_robot: dict[str, list[Action]] = {}
+        for name, traj in plan.trajectories.items():
+            acts: list[Action] = []
+            for (x0, y0, t0), (x1, y1, t1) in zip(traj, traj[1:], strict=False):
+                travel = math.dist((x0, y0), (x1, y1)) / instance.v_max
+                if t1 - t0 - travel > TIME_TOL:
+                    pause = round(t1 - t0 - travel, 6) if travel > 0 else round(t1 - t0, 6)
+                    acts.append(Action(text=f"{name} wait {pause:g} s", robot=name,
+                                       data={"kind": "wait", "duration": pause}))
+                if travel > 0:
+                    acts.append(Action(text=f"{name} -> [{x1:.4f}, {y1:.4f}]", robot=name,
+                                       data={"kind": "move", "to": [x1, y1]}))
+            per_robot[name] = acts
+        depth = max((len(a) for a in per_robot.values()), default=0)
+        return [[acts[j] for acts in per_robot.values() if j < len(acts)] for j in range(depth)]

@@ -1,0 +1,136 @@
+"""Path-Drones: the wall margin in the hole, drone spacing, parsing, generator and the frozen set."""
+
+import json
+import math
+
+import pytest
+
+from csp.tasks._motion import MotionInstance, problem_of
+from csp.tasks.base import Scoring, get_task
+from csp.tasks.store import generate_instances, load_instances, load_spec
+
+TASK = get_task("path_drones")
+WALLS = {"wall_lower": [[4.9, 0.0], [5.1, 0.0], [5.1, 2.6], [4.9, 2.6]],
+         "wall_upper": [[4.9, 3.4], [5.1, 3.4], [5.1, 6.0], [4.9, 6.0]]}
+
+
+def room() -> MotionInstance:
+    robots = {"drone_1": {"start": [2.0, 3.1], "goal": [7.7, 2.8, 8.3, 3.4], "radius": 0.15},
+              "drone_2": {"start": [1.0, 3.1], "goal": [8.7, 2.8, 9.3, 3.4], "radius": 0.15}}
+    return MotionInstance(task="path_drones", id="t0_00", tier=1, seed=0, workspace=[0, 0, 10, 6], v_max=2.0,
+                          t_max=7.0, robots=robots, obstacles=WALLS, clearance=0.1, separation=0.5)
+
+
+def answer(d1, d2) -> str:
+    return json.dumps({"drone_1": d1, "drone_2": d2})
+
+
+D1 = [[2.0, 3.1, 0], [8.0, 3.1, 3.0]]
+D2 = [[1.0, 3.1, 0], [1.0, 3.1, 0.6], [9.0, 3.1, 4.6]]
+
+
+def test_queued_flight_through_the_hole_is_valid():
+    verdict = TASK.check(room(), answer(D1, D2))
+    assert verdict.valid, verdict.message
+    assert verdict.metrics["cost"] == 4.6
+
+
+def test_wall_margin_violated_in_the_hole():
+    # At y = 3.2 the disk clears the wall (0.2 m > r = 0.15) but not the margin r + d_wall = 0.25 m.
+    d1 = [[2.0, 3.1, 0], [4.0, 3.2, 1.2], [6.0, 3.2, 2.2], [8.0, 3.1, 3.4]]
+    verdict = TASK.check(room(), answer(d1, D2))
+    assert verdict.code == "obstacle_collision"
+    assert "wall_upper" in verdict.message and "drone_1" in verdict.message and verdict.step == 1
+
+
+def test_drones_closer_than_d_safe_collide():
+    d2 = [[1.0, 3.1, 0], [1.0, 3.1, 0.3], [9.0, 3.1, 4.3]]  # 0.4 m behind drone_1 at equal speed
+    verdict = TASK.check(room(), answer(D1, d2))
+    assert verdict.code == "robot_collision"
+    assert "drone_1" in verdict.message and "drone_2" in verdict.message
+
+
+def test_two_drones_abreast_in_the_hole_cannot_both_keep_the_margins():
+    d1 = [[2.0, 3.1, 0], [4.5, 3.25, 1.3], [5.5, 3.25, 1.8], [8.0, 3.1, 3.1]]
+    d2 = [[1.0, 3.1, 0], [4.5, 2.75, 1.9], [5.5, 2.75, 2.4], [9.0, 3.1, 4.2]]
+    verdict = TASK.check(room(), answer(d1, d2))
+    assert verdict.code == "obstacle_collision"
+
+
+def test_paper_scoring_equals_strict():
+    for d2 in (D2, [[1.0, 3.1, 0], [1.0, 3.1, 0.3], [9.0, 3.1, 4.3]]):
+        assert TASK.check(room(), answer(D1, d2)).code == TASK.check(room(), answer(D1, d2), Scoring.PAPER).code
+
+
+@pytest.mark.parametrize("text", ["", "no idea", "{\"drone_1\": [[2, 3.1, 0]", "{\"drone_1\": 5}",
+                                  "{\"drone_1\": [[2, 3.1, 0]], \"drone_1\": [[2, 3.1, 0]]}", "[]"])
+def test_malformed_answers_are_invalid_and_never_raise(text):
+    verdict = TASK.check(room(), text)
+    assert not verdict.valid and verdict.code != "validator_error"
+
+
+def test_reference_solver_queues_the_drones():
+    inst = room()
+    ref = TASK.solve(inst)
+    assert TASK.check(inst, ref.answer).valid
+    assert ref.lower_bound <= ref.cost
+
+
+def test_prompt_states_margins_and_answer_format():
+    inst = load_instances("path_drones")[0]
+    text = TASK.prompt(inst)
+    assert f"d_wall = {inst.clearance:g}" in text and f"d_safe = {inst.separation:g}" in text
+    assert "<<<" in text and "wall_lower" in text
+
+
+def test_every_frozen_reference_is_valid_under_both_scorings():
+    instances = load_instances("path_drones")
+    assert len(instances) == 140
+    assert len({i.content_key() for i in instances}) == 140
+    for inst in instances:
+        for scoring in Scoring:
+            verdict = TASK.check(inst, inst.reference.answer, scoring)
+            assert verdict.valid, (inst.id, verdict.message)
+        assert inst.reference.lower_bound <= inst.reference.cost + 1e-9
+
+
+def test_tier_parameters_are_respected():
+    spec = load_spec("path_drones")
+    for inst in load_instances("path_drones"):
+        params = spec.tiers[inst.tier - 1]
+        assert len(inst.robots) == params["drones"]
+        assert len(inst.obstacles) == params["obstacles"] + 2
+        lo, hi = inst.obstacles["wall_lower"][2][1], inst.obstacles["wall_upper"][0][1]
+        assert params["hole"][0] - 1e-9 <= hi - lo <= params["hole"][1] + 1e-9
+        # Too narrow for two drones abreast with their margins.
+        assert hi - lo < 2 * (inst.clearance + 0.15) + inst.separation
+        assert inst.t_max == params["t_max"]
+
+
+def test_generator_is_deterministic_and_matches_frozen_files():
+    spec = load_spec("path_drones")
+    for inst in load_instances("path_drones")[::20]:
+        again = TASK.generate(spec, inst.tier, inst.seed, inst.id)
+        assert again.model_dump(exclude={"reference"}) == inst.model_dump(exclude={"reference"})
+
+
+@pytest.mark.slow
+def test_full_regeneration_matches_frozen_files():
+    frozen = {i.id: i.model_dump(exclude={"reference"}) for i in load_instances("path_drones")}
+    fresh = {i.id: i.model_dump(exclude={"reference"}) for i in generate_instances(TASK, load_spec("path_drones"))}
+    assert fresh == frozen
+
+
+def test_visibility_paths_are_never_longer_than_ompl_paths():
+    pytest.importorskip("ompl")
+    from csp.solvers.motion_ompl import ompl_path
+    from csp.solvers.motion_visibility import VisibilityPlanner
+
+    inst = load_instances("path_drones")[70]
+    problem = problem_of(inst)
+    vis = VisibilityPlanner(problem)
+    for robot in problem.robots[:3]:
+        length, path = vis.shortest_path(robot)
+        other = ompl_path(problem, robot, path[-1], "BITstar", 0.3)
+        if other is not None:
+            assert length <= sum(math.dist(a, b) for a, b in zip(other, other[1:], strict=False)) + 1e-9
