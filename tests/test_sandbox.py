@@ -239,7 +239,8 @@ def test_checkout_and_home_are_not_writable():
     home = Path.home() / "sandbox-escape.txt"
     result = sb(f"""
         import os
-        for path in [{str(target)!r}, {str(home)!r}, {str(CHECKOUT.parent / 'x')!r}]:
+        import sys
+        for path in [{str(target)!r}, {str(home)!r}, {str(CHECKOUT.parent / 'x')!r}, sys.prefix + '/x']:
             try:
                 open(path, 'w').write('pwned')
                 print('wrote', path)
@@ -247,7 +248,7 @@ def test_checkout_and_home_are_not_writable():
                 print('denied', type(e).__name__)
         print(os.listdir(os.path.expanduser('~')))
     """)
-    assert "wrote" not in result.stdout and result.stdout.count("denied") == 3
+    assert "wrote" not in result.stdout and result.stdout.count("denied") == 4
     assert not target.exists() and not home.exists() and not (CHECKOUT.parent / "x").exists()
 
 

@@ -14,11 +14,14 @@ Mechanism (chosen once per process by `isolation_mode()`, strongest first):
   visible and writable to the program. A loud warning is logged.
 * ``subprocess``: rlimits and process-group kill only. A loud warning is logged.
 
-Every backend: the environment is replaced (PATH, LANG, HOME, PYTHONHASHSEED=0, PYTHONPATH to
+Every backend: programs are started by a small helper process (``_spawn_server.py``) so the
+peak-memory figure from ``wait4`` is the program's own rather than this (large) process's; the
+environment is replaced (PATH, LANG, HOME, PYTHONHASHSEED=0, PYTHONPATH to
 this checkout, single-threaded BLAS; no API keys or tokens); rlimits on CPU time, address space,
 processes, open files and file size (set by ``prlimit``); a wall-clock timeout that kills the
 whole process group; stdout and stderr captured without deadlock, each capped (head and tail kept,
-with an explicit truncation marker); stdin empty unless given. The interpreter is this process's
+with an explicit truncation marker); stdin empty (EOF) unless given. Under bwrap the program is the pid namespace's init, so
+killing it (timeout, limits, or a program that kills "its parent") ends everything it started. The interpreter is this process's
 own (``sys.executable``), so numpy, scipy, networkx, shapely, ortools and ``csp`` import inside.
 
 Not isolated: the program can read world-readable host files outside the masked directories, and
