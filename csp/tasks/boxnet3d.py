@@ -365,7 +365,8 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
         for c in colors:
             for _ in range(200):
                 r = all_zones[rng.choice(regions)]["rect"]
-                xy = [round(rng.uniform(r[0] + margin, r[2] - margin), 3), round(rng.uniform(r[1] + margin, r[3] - margin), 3)]
+                xy = [round(rng.uniform(r[0] + margin, r[2] - margin), 3),
+                      round(rng.uniform(layout.PLACE_Y[0] + margin, layout.PLACE_Y[1] - margin), 3)]
                 if all(_dist(xy, b.center) >= 2 * layout.BOWL_RADIUS + 0.03 for b in bowls.values()):
                     bowls[f"bowl_{c}"] = BowlSpec(color=c, center=xy, radius=layout.BOWL_RADIUS)
                     break
@@ -386,7 +387,8 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
                     xy = [round(slot[0] + rng.uniform(-0.01, 0.01), 3), round(slot[1], 3)]
                 else:
                     slot = None
-                    xy = [round(rng.uniform(r[0] + half, r[2] - half), 3), round(rng.uniform(r[1] + half, r[3] - half), 3)]
+                    xy = [round(rng.uniform(r[0] + half, r[2] - half), 3),
+                          round(rng.uniform(layout.PLACE_Y[0] + half, layout.PLACE_Y[1] - half), 3)]
                 if any(_dist(xy, b.position) < 0.09 for b in boxes.values()):
                     continue
                 if any(_dist(xy, b.center) < layout.BOWL_RADIUS + 0.045 for b in bowls.values()):

@@ -77,10 +77,7 @@ def test_forced_slip_is_replanned_and_still_succeeds():
     assert result.actions_used >= inst.reference.cost
 
 
-@pytest.mark.parametrize("instance_id", ["t1_00", "t1_01", "t1_02", "t2_00", "t2_01", "t2_02",
-                                         pytest.param("t3_00", marks=pytest.mark.slow),
-                                         pytest.param("t3_01", marks=pytest.mark.slow),
-                                         pytest.param("t3_02", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("instance_id", ["t1_00", "t1_01", "t1_02", "t2_00", "t2_01", "t2_02", "t3_00", "t3_01", "t3_02"])
 def test_reference_planner_succeeds_in_closed_loop(instance_id):
     inst = FROZEN[instance_id]
     result = run_trial(inst, solve_text, slip_prob=0.1)

@@ -6,7 +6,8 @@ from collections.abc import Sequence
 
 ARM_SPACING = 0.45  # metres between neighbouring arm bases along x
 BORDER_WIDTH = 0.10  # width of the strip two neighbours share
-Y_MIN, Y_MAX = -0.05, 0.30  # the reachable band of the table in front of the arms
+Y_MIN, Y_MAX = -0.15, 0.32  # zones span the whole band the arms reach, so most slipped boxes stay reachable
+PLACE_Y = (-0.05, 0.30)  # generated boxes and bowls stay in this inner band
 BASE_Y = -0.42  # arm bases stand behind the band, where IK stays well conditioned
 BOX_SIZE = 0.05
 BOWL_RADIUS = 0.055

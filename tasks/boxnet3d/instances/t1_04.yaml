@@ -10,7 +10,7 @@ reference: {answer: 'pick_place(arm_1, box_blue, bowl_blue)
 
     pick_place(arm_1, box_green, bowl_green)', cost: 4.0, lower_bound: 4.0, bound_method: sum of per-box
     shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
-    per box, seconds: 0.0003}
+    per box, seconds: 0.0001}
 arms:
   arm_1:
     base: [0.225, -0.42]
@@ -21,13 +21,13 @@ arms:
 zones:
   region_1:
     kind: region
-    rect: [0.0, -0.05, 0.4, 0.3]
+    rect: [0.0, -0.15, 0.4, 0.32]
   border_1_2:
     kind: border
-    rect: [0.4, -0.05, 0.5, 0.3]
+    rect: [0.4, -0.15, 0.5, 0.32]
   region_2:
     kind: region
-    rect: [0.5, -0.05, 0.9, 0.3]
+    rect: [0.5, -0.15, 0.9, 0.32]
 boxes:
   box_red:
     color: red

@@ -19,13 +19,13 @@ arms:
 zones:
   region_1:
     kind: region
-    rect: [0.0, -0.05, 0.4, 0.3]
+    rect: [0.0, -0.15, 0.4, 0.32]
   border_1_2:
     kind: border
-    rect: [0.4, -0.05, 0.5, 0.3]
+    rect: [0.4, -0.15, 0.5, 0.32]
   region_2:
     kind: region
-    rect: [0.5, -0.05, 0.9, 0.3]
+    rect: [0.5, -0.15, 0.9, 0.32]
 boxes:
   box_red:
     color: red

@@ -30,19 +30,19 @@ arms:
 zones:
   region_1:
     kind: region
-    rect: [0.0, -0.05, 0.4, 0.3]
+    rect: [0.0, -0.15, 0.4, 0.32]
   border_1_2:
     kind: border
-    rect: [0.4, -0.05, 0.5, 0.3]
+    rect: [0.4, -0.15, 0.5, 0.32]
   region_2:
     kind: region
-    rect: [0.5, -0.05, 0.85, 0.3]
+    rect: [0.5, -0.15, 0.85, 0.32]
   border_2_3:
     kind: border
-    rect: [0.85, -0.05, 0.95, 0.3]
+    rect: [0.85, -0.15, 0.95, 0.32]
   region_3:
     kind: region
-    rect: [0.95, -0.05, 1.35, 0.3]
+    rect: [0.95, -0.15, 1.35, 0.32]
 boxes:
   box_red:
     color: red

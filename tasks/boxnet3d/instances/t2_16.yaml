@@ -18,7 +18,7 @@ reference: {answer: 'pick_place(arm_2, box_blue, bowl_blue)
 
     pick_place(arm_1, box_yellow, bowl_yellow)', cost: 8.0, lower_bound: 8.0, bound_method: sum of per-box
     shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
-    per box, seconds: 0.0003}
+    per box, seconds: 0.0002}
 arms:
   arm_1:
     base: [0.225, -0.42]
@@ -32,19 +32,19 @@ arms:
 zones:
   region_1:
     kind: region
-    rect: [0.0, -0.05, 0.4, 0.3]
+    rect: [0.0, -0.15, 0.4, 0.32]
   border_1_2:
     kind: border
-    rect: [0.4, -0.05, 0.5, 0.3]
+    rect: [0.4, -0.15, 0.5, 0.32]
   region_2:
     kind: region
-    rect: [0.5, -0.05, 0.85, 0.3]
+    rect: [0.5, -0.15, 0.85, 0.32]
   border_2_3:
     kind: border
-    rect: [0.85, -0.05, 0.95, 0.3]
+    rect: [0.85, -0.15, 0.95, 0.32]
   region_3:
     kind: region
-    rect: [0.95, -0.05, 1.35, 0.3]
+    rect: [0.95, -0.15, 1.35, 0.32]
 boxes:
   box_red:
     color: red

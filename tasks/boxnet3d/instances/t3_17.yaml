@@ -26,7 +26,7 @@ reference: {answer: 'pick_place(arm_4, box_cyan, bowl_cyan)
 
     pick_place(arm_1, box_green, bowl_green)', cost: 12.0, lower_bound: 12.0, bound_method: sum of per-box
     shortest paths on the region graph (each action moves one box), proven: true, solver: networkx BFS
-    per box, seconds: 0.0004}
+    per box, seconds: 0.0003}
 arms:
   arm_1:
     base: [0.225, -0.42]
@@ -49,37 +49,37 @@ arms:
 zones:
   region_1:
     kind: region
-    rect: [0.0, -0.05, 0.4, 0.3]
+    rect: [0.0, -0.15, 0.4, 0.32]
   border_1_2:
     kind: border
-    rect: [0.4, -0.05, 0.5, 0.3]
+    rect: [0.4, -0.15, 0.5, 0.32]
   region_2:
     kind: region
-    rect: [0.5, -0.05, 0.85, 0.3]
+    rect: [0.5, -0.15, 0.85, 0.32]
   border_2_3:
     kind: border
-    rect: [0.85, -0.05, 0.95, 0.3]
+    rect: [0.85, -0.15, 0.95, 0.32]
   region_3:
     kind: region
-    rect: [0.95, -0.05, 1.3, 0.3]
+    rect: [0.95, -0.15, 1.3, 0.32]
   border_3_4:
     kind: border
-    rect: [1.3, -0.05, 1.4, 0.3]
+    rect: [1.3, -0.15, 1.4, 0.32]
   region_4:
     kind: region
-    rect: [1.4, -0.05, 1.75, 0.3]
+    rect: [1.4, -0.15, 1.75, 0.32]
   border_4_5:
     kind: border
-    rect: [1.75, -0.05, 1.85, 0.3]
+    rect: [1.75, -0.15, 1.85, 0.32]
   region_5:
     kind: region
-    rect: [1.85, -0.05, 2.2, 0.3]
+    rect: [1.85, -0.15, 2.2, 0.32]
   border_5_6:
     kind: border
-    rect: [2.2, -0.05, 2.3, 0.3]
+    rect: [2.2, -0.15, 2.3, 0.32]
   region_6:
     kind: region
-    rect: [2.3, -0.05, 2.7, 0.3]
+    rect: [2.3, -0.15, 2.7, 0.32]
 boxes:
   box_red:
     color: red
