@@ -87,6 +87,33 @@ class Budget:
         return self.cap is not None and self.spent >= self.cap
 
 
+class CostMeter(BaseCallback):
+    """Adds each LM call's cost to the budget as the call ends, so in-flight spending counts at once."""
+
+    def __init__(self, budget: Budget):
+        self.budget = budget
+        self._lms: dict[str, Any] = {}
+        self._counted: set[str] = set()
+        self._lock = threading.Lock()
+
+    def on_lm_start(self, call_id: str, instance: Any, inputs: dict[str, Any]) -> None:
+        self._lms[call_id] = instance
+
+    def on_lm_end(self, call_id: str, outputs: Any, exception: BaseException | None = None) -> None:
+        lm = self._lms.pop(call_id, None)
+        if lm is None:
+            return
+        cost = 0.0
+        with self._lock:
+            # History entries by uuid, so calls a method makes in parallel are each counted once.
+            for entry in list(getattr(lm, "history", [])):
+                key = entry.get("uuid")
+                if key and key not in self._counted:
+                    self._counted.add(key)
+                    cost += float(entry.get("cost") or 0.0)
+        self.budget.add(cost)
+
+
 # -- selection ---------------------------------------------------------------------------------
 def select(instances: list[Instance], *, n: int | None, tiers: list[int] | None, ids: list[str] | None) -> list[Instance]:
     """The instances a run evaluates, in stored order; unknown ids and tiers are errors."""
@@ -147,24 +174,26 @@ def paper_verdict(task: Task, instance: Instance, pred: dspy.Prediction) -> Verd
     return first or Verdict.fail("no_answer", "the method produced no answer")
 
 
-class Evaluation:
-    """One run: a method and model over the selected instances of one task, into `out_dir`."""
+class Evaluator:
+    """The per-instance half of a run: the task, its instances, the program and each role's LM.
 
-    def __init__(self, settings: RunSettings, out_dir: Path, *, echo: Callable[[str], None] = print):
+    Built from the settings alone, so a Ray worker rebuilds it rather than receiving the oracle's
+    custom engine or a compiled program over the wire.
+    """
+
+    def __init__(self, settings: RunSettings, *, callbacks: list[BaseCallback] | None = None,
+                 limiter: BaseCallback | None = None):
         self.settings = settings
-        self.out_dir = Path(out_dir)
-        self.echo = echo
         self.task = get_task(settings.task.name)
         self.all_instances = load_instances(settings.task.name, settings.split)
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
         self.roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
         check_credentials(list(self.roles.values()))
         self.program = build_method(settings.method.params(), self.task)
-        self.results = ResultsFile(self.out_dir / "results.jsonl")
         self.timer = CallTimer()
-        self.callbacks: list[BaseCallback] = [self.timer]
+        self.callbacks: list[BaseCallback] = [self.timer, *(callbacks or [])]
         if settings.runner.max_rpm:
-            self.callbacks.append(RateLimiter(settings.runner.max_rpm))
+            self.callbacks.append(limiter or RateLimiter(settings.runner.max_rpm))
         self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances)
                           for role, cfg in self.roles.items()}
         if settings.runner.sandbox_concurrency:
@@ -173,6 +202,9 @@ class Evaluation:
     @property
     def model_label(self) -> str:
         return self.settings.model.id
+
+    def instance(self, instance_id: str) -> Instance:
+        return next(inst for inst in self.instances if inst.id == instance_id)
 
     def _instance_lms(self) -> dict[str, dspy.LM]:
         extra = {"rollout_id": self.settings.seed} if self.settings.seed else {}
@@ -196,12 +228,14 @@ class Evaluation:
             predictor.lm = lms[role_of(name, program)]
         error = None
         pred: dspy.Prediction | None = None
+        trial: ClosedLoop | None = None
         self.timer.take()
         t0 = time.perf_counter()
         try:
             with dspy.context(lm=lms["task"], adapter=ChatAdapter()):
                 if getattr(self.task, "closed_loop", False):
-                    pred = self.task.run_trial(instance, program)  # type: ignore[attr-defined]
+                    trial = ClosedLoop(self.task, instance, program, self.settings.task.model_extra or {})
+                    pred = trial.run()
                 else:
                     pred = program(question=question, problem=instance)
         except Exception as exc:  # recorded, never fatal: the run goes on with the next instance
@@ -212,7 +246,9 @@ class Evaluation:
         trace = pred.trace if pred is not None else []
         timing["sandbox_s"] = sandbox_seconds(trace)
         t0 = time.perf_counter()
-        if pred is not None:
+        if pred is not None and trial is not None:
+            strict = paper = trial.verdict()
+        elif pred is not None:
             strict = self.task.check(instance, pred.answer, Scoring.STRICT)
             paper = paper_verdict(self.task, instance, pred)
         else:
@@ -238,7 +274,19 @@ class Evaluation:
         record.seconds = time.perf_counter() - started
         return record, transcript
 
-    def _finish(self, record: ResultRecord, transcript: dict[str, Any]) -> None:
+
+class Evaluation(Evaluator):
+    """One run: a method and model over the selected instances of one task, into `out_dir`."""
+
+    def __init__(self, settings: RunSettings, out_dir: Path, *, echo: Callable[[str], None] = print):
+        self.budget = Budget(settings.runner.max_cost_usd)
+        super().__init__(settings, callbacks=[CostMeter(self.budget)])
+        self.out_dir = Path(out_dir)
+        self.echo = echo
+        self.results = ResultsFile(self.out_dir / "results.jsonl")
+
+    def finish(self, record: ResultRecord, transcript: dict[str, Any]) -> None:
+        """Store one finished instance: its transcript first, then its results line (the commit point)."""
         t0 = time.perf_counter()
         write_json_atomic(self.out_dir / "transcripts" / f"{record.instance_id}.json", transcript)
         record.timing["write_s"] = time.perf_counter() - t0
@@ -246,44 +294,90 @@ class Evaluation:
 
     def run(self) -> list[ResultRecord]:
         """Evaluate every selected instance not already in the results file."""
-        done = self.results.finished_ids()
+        selected = {i.id for i in self.instances}
+        done = self.results.finished_ids() & selected
         todo = [inst for inst in self.instances if inst.id not in done]
-        previous = [r for r in self.results.read() if r.instance_id in {i.id for i in self.instances}]
-        budget = Budget(self.settings.runner.max_cost_usd, spent=sum(r.cost_usd for r in previous))
+        self.budget.spent = sum(r.cost_usd for r in self.results.read() if r.instance_id in selected)
         if done:
             self.echo(f"resuming: {len(done)} instances already finished, {len(todo)} to go")
         if self.settings.runner.backend == "ray":
             from csp.distributed import run_with_ray
 
-            run_with_ray(self, todo)
+            left = run_with_ray(self, todo)
         else:
-            self._run_threads(todo, budget)
-        return [r for r in self.results.read() if r.instance_id in {i.id for i in self.instances}]
+            left = self._run_threads(todo)
+        if left:
+            self.echo(f"budget of ${self.budget.cap:.2f} reached (spent ${self.budget.spent:.4f}): "
+                      f"{left} instances not started; re-run the same folder to continue")
+        return [r for r in self.results.read() if r.instance_id in selected]
 
-    def _run_threads(self, todo: list[Instance], budget: Budget) -> None:
+    def _run_threads(self, todo: list[Instance]) -> int:
+        """Evaluate `todo` on a thread pool; returns how many were left unstarted by the budget."""
         from csp.progress import RunProgress
 
-        with RunProgress(total=len(todo), enabled=self.settings.runner.progress, label=self._label()) as progress, \
-                ThreadPoolExecutor(max_workers=self.settings.runner.concurrency) as pool:
+        limit = self.settings.runner.concurrency
+        with RunProgress(total=len(todo), enabled=self.settings.runner.progress, label=self.label()) as progress, \
+                ThreadPoolExecutor(max_workers=limit) as pool:
             pending: set[Future] = set()
             queue = list(todo)
             while queue or pending:
-                while queue and len(pending) < self.settings.runner.concurrency and not budget.exhausted:
+                while queue and len(pending) < limit and not self.budget.exhausted:
                     pending.add(pool.submit(self.evaluate, queue.pop(0)))
                 if not pending:
                     break
                 finished, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in finished:
                     record, transcript = future.result()
-                    self._finish(record, transcript)
-                    budget.add(record.cost_usd)
-                    progress.advance(record, budget.spent)
-            if queue:
-                self.echo(f"budget of ${budget.cap:.2f} reached (spent ${budget.spent:.2f}): "
-                          f"{len(queue)} instances not started; re-run the same folder to continue")
+                    self.finish(record, transcript)
+                    progress.advance(record, self.budget.spent)
+        return len(queue)
 
-    def _label(self) -> str:
+    def label(self) -> str:
         return f"{self.task.name} · {self.settings.method.name} · {self.model_label}"
+
+
+class ClosedLoop:
+    """A closed-loop trial of one instance: the task's simulator asks the method for a plan each time
+    the scene changes; every planner call's prediction is kept for the transcript."""
+
+    def __init__(self, task: Task, instance: Instance, program: dspy.Module, task_config: dict[str, Any]):
+        self.task = task
+        self.instance = instance
+        self.program = program
+        self.options: dict[str, Any] = dict(task_config.get("trial") or {})
+        self.plans: list[dspy.Prediction] = []
+        self.result: Any = None
+
+    def plan(self, prompt: str) -> str:
+        pred = self.program(question=prompt, problem=self.instance)
+        self.plans.append(pred)
+        return pred.answer
+
+    def run(self) -> dspy.Prediction:
+        self.result = self.task.run_trial(self.instance, self.plan, **self.options)  # type: ignore[attr-defined]
+        trial = self.result.model_dump(mode="json") if hasattr(self.result, "model_dump") else dict(self.result)
+        last = self.plans[-1] if self.plans else None
+        trace = [{**step, "data": {**step.get("data", {}), "plan_call": i}}
+                 for i, pred in enumerate(self.plans) for step in pred.trace]
+        pred = dspy.Prediction(
+            answer=last.answer if last else "", response_text=last.get("response_text", "") if last else "",
+            program_output=last.get("program_output") if last else None, trace=trace,
+            rounds=sum(int(p.get("rounds", 0)) for p in self.plans), stop_reason=trial.get("reason", ""),
+            extra={"trial": {k: v for k, v in trial.items() if k not in {"log", "frames"}},
+                   "trial_log": trial.get("log", []), "plan_calls": len(self.plans)})
+        return pred
+
+    def verdict(self) -> Verdict:
+        """Success is the simulator's: every box truly in its bowl; cost is the actions executed."""
+        trial = self.result
+        if not trial.success:
+            return Verdict.fail("trial_failed", trial.reason, actions=float(trial.actions_used),
+                                replans=float(trial.replans))
+        metrics = {"cost": float(trial.actions_used), "replans": float(trial.replans), "slips": float(trial.slips)}
+        if trial.reference_cost:
+            metrics["reference_cost"] = float(trial.reference_cost)
+            metrics["ratio"] = trial.actions_used / trial.reference_cost
+        return Verdict.ok(trial.reason or "closed-loop trial succeeded", **metrics)
 
 
 def sandbox_seconds(trace: list[dict[str, Any]]) -> float:
