@@ -26,6 +26,7 @@ from dspy.lm15 import Message, Response, TextPart, Usage
 from dspy.signatures.field import OutputField
 
 from csp.tasks.base import Instance, Task
+from csp.tasks.parsing import extract_answer
 from csp.tasks.store import instance_to_yaml
 
 ORACLE_NAME = "oracle"
@@ -141,6 +142,10 @@ class OracleEngine:
             return {"next_thought": "Run the reference solver.", "next_tool_name": "python",
                     "next_tool_args": {"code": solver_program(task, instance)}}
         if "answer" in fields:
+            observed = _field_value(last, "trajectory")
+            if "<<<" in observed:  # the agent's final answer: what its python tool printed
+                return {"reasoning": "Oracle: the answer the program printed.",
+                        "answer": f"<<<{extract_answer(observed)}>>>"}
             return {"reasoning": "Oracle: the reference plan.", "answer": self._reference_answer(instance)}
         from csp import oracle_steps  # step-wise roles, kept apart: they replay plans
 

@@ -108,6 +108,7 @@ class ReviewStep(dspy.Signature):
 
     question: str = dspy.InputField(desc="the planning task")
     robot: str = dspy.InputField(desc="your name")
+    history: str = dspy.InputField(desc="steps executed so far")
     state: str = dspy.InputField(desc="the current state")
     proposed_step: list[str] = dspy.InputField(desc="the proposed actions of this step")
     reply: str = dspy.OutputField(desc="`I Agree` or one objection")

@@ -212,6 +212,10 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         """A short text of the current state for step-wise prompts."""
         return repr(state)
 
+    def plan_steps(self, instance: InstanceT, plan: PlanT) -> list[list[Action]]:
+        """A parsed plan as the joint steps of the incremental interface (to replay a reference)."""
+        raise NotImplementedError(f"{self.name} cannot replay a plan step by step")
+
     # -- shared behaviour ------------------------------------------------------------------
     def check(self, instance: InstanceT, text: str, scoring: Scoring = Scoring.STRICT) -> Verdict:
         """Parse and validate answer text, adding the cost ratio to the stored reference."""

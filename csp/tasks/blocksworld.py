@@ -280,6 +280,17 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
     def describe_state(self, instance: BlocksworldInstance, state: Stacks) -> str:
         return _show(state)
 
+    def plan_steps(self, instance: BlocksworldInstance, plan: BlocksworldPlan) -> list[list[Action]]:
+        """One move per step, stack tokens written as the 1-based numbers `legal_actions` uses."""
+        n = len(instance.initial)
+        steps = []
+        for m in plan.moves:
+            src, dst = _stack_index(m.source, n), _stack_index(m.dest, n)
+            src_t = src + 1 if src is not None else m.source
+            dst_t = dst + 1 if dst is not None else m.dest
+            steps.append([Action(text=_move_text(m.block, src_t, dst_t), data=(m.block, src_t, dst_t))])
+        return steps
+
 
 def _action_move(action: Action) -> BlockMove | None:
     """The move an incremental action stands for (structured data first, else its text)."""

@@ -275,6 +275,21 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
     def describe_state(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> str:
         return f"Remaining boxes: {list(state)}; lifter capacities: {instance.lifters}"
 
+    def plan_steps(self, instance: BoxLiftInstance, plan: BoxLiftPlan) -> list[list[Action]]:
+        """Each step's assignments, every group cut to a minimal sub-group (the form `legal_actions` offers)."""
+        caps = instance.lifters
+        steps = []
+        for step in plan.steps:
+            actions = []
+            for a in step.assignments or []:
+                group = [j for j in a.lifters if 0 <= j < len(caps)]
+                for j in sorted(group, key=lambda j: caps[j]):  # drop the weakest spare lifters first
+                    if sum(caps[i] for i in group) - caps[j] >= a.weight:
+                        group.remove(j)
+                actions.append(_action(a.weight, sorted(group)))
+            steps.append(actions)
+        return steps
+
 
 # -- helpers ----------------------------------------------------------------------------------
 def _assignment_problem(

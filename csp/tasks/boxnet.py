@@ -467,3 +467,7 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
         parts = [f"box_{c} in square{centre_text(w)}" if w else f"box_{c} done" for c, w in zip(colours, state, strict=True)]
         return "; ".join(parts)
 
+    def plan_steps(self, instance: BoxnetInstance, plan: BoxnetPlan) -> list[list[Action]]:
+        """Each answer step as its (agent, action) pairs."""
+        return [[Action(text=text, robot=agent) for agent, text in step] for step in plan.steps]
+

@@ -297,3 +297,12 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
         goal = instance.cells(instance.goal)
         return "; ".join(f"{b} at {cell_name(c)}" + (" (goal)" if c == g else f" (goal {cell_name(g)})")
                          for b, c, g in zip(instance.initial, state, goal, strict=True))
+
+    def plan_steps(self, instance: BoxnetV2Instance, plan: BoxnetV2Plan) -> list[list[Action]]:
+        """Each change between consecutive answer states as one move per moved box."""
+        steps = []
+        for before, after in zip(plan.states, plan.states[1:], strict=False):
+            was, now = dict(before), dict(after)
+            steps.append([Action(text=f"move {box} from {was[box]} to {now[box]}", robot=f"Arm{was[box]}",
+                                 data=(box, now[box])) for box in instance.initial if was.get(box) != now.get(box)])
+        return steps

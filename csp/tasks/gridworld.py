@@ -300,3 +300,7 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
     def describe_state(self, instance: GridworldInstance, state: tuple[str, tuple[str, ...]]) -> str:
         left = [g for g in instance.goals if g not in state[1]]
         return f"robot at {state[0]}; goals still to visit: {', '.join(left) or 'none'}"
+
+    def plan_steps(self, instance: GridworldInstance, plan: GridworldPlan) -> list[list[Action]]:
+        """The walk as one move per step (the start cell is not a move)."""
+        return [[Action(text=c, robot="robot", data=c)] for c in plan.cells[1:]]

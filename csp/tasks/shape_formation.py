@@ -689,6 +689,16 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
                 + (", ".join(f"{n} at {_fmt(where[n])}" for n, _i, _k in state.placed) or "none")
                 + "; still to move: " + (", ".join(waiting) or "none"))
 
+    def plan_steps(self, instance: ShapeFormationInstance, plan: ShapeFormationPlan) -> list[list[Action]]:
+        """One move per step, each place matched to the candidate slot at that point."""
+        slots = candidate_slots(instance)
+        steps = []
+        for m in plan.moves:
+            found = [(i, k) for i, row in enumerate(slots) for k, p in enumerate(row) if math.dist(p, m.place) < 1e-6]
+            i, k = found[0] if found else (-1, -1)
+            steps.append([_action(m.box, i, k, m.place)])
+        return steps
+
 
 __all__ = ["ShapeFormation", "ShapeFormationInstance", "ShapeFormationPlan", "Move", "timeline", "examine",
            "candidate_slots", "outline_of"]

@@ -1,0 +1,42 @@
+"""Code Answer: think step by step, write one program (one WriteProgram call), run it in the sandbox.
+
+The answer is the program's output when it parses as an answer, else the response text
+(reasoning and program), as in CSP's first round; the published evaluation's "either passes"
+is reported beside it by the runner.
+"""
+
+from __future__ import annotations
+
+import dspy
+
+from csp import sandbox
+from csp.methods.base import ExecutionRecord, StepRecord, answer_from, extract_code, prediction
+from csp.signatures import WriteProgram
+from csp.tasks.base import Task
+
+
+class CodeAnswer(dspy.Module):
+    """One program, one run (role: `write`, the task model)."""
+
+    def __init__(self, task: Task, *, timeout_s: float = 50.0, memory_mb: int = 4096):
+        super().__init__()
+        self.task = task
+        self.timeout_s = timeout_s
+        self.memory_mb = memory_mb
+        self.write = dspy.Predict(WriteProgram)
+
+    def forward(self, question: str, **_: object) -> dspy.Prediction:
+        generated = self.write(question=question)
+        response_text = f"{generated.reasoning or ''}\n{generated.program or ''}".strip()
+        code = extract_code(generated.program) or extract_code(generated.reasoning)
+        execution = None
+        program_output = None
+        if code is not None:
+            execution = ExecutionRecord.from_execution(
+                sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb))
+            program_output = execution.stdout
+        answer, source = answer_from(self.task, program_output, response_text)
+        trace = [StepRecord(kind="write_program", data={
+            "reasoning": generated.reasoning, "program": code, "no_code": code is None,
+            "execution": execution.model_dump() if execution else None, "answer": answer, "answer_source": source})]
+        return prediction(answer, response_text, trace, program_output=program_output, stop_reason="answered")
