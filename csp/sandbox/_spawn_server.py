@@ -44,7 +44,10 @@ def _spawn_in(cwd, path, argv, env, actions):
 
 
 def reap(pid):
-    _, status, usage = os.wait4(pid, 0)
+    try:
+        _, status, usage = os.wait4(pid, 0)
+    except ChildProcessError as error:
+        return {"error": str(error)}
     return {"status": status, "maxrss": usage.ru_maxrss, "cpu": usage.ru_utime + usage.ru_stime}
 
 

@@ -36,7 +36,7 @@ class Execution(BaseModel):
     exit_code: int | None = Field(description="exit status; 128+N when killed by signal N under bwrap/unshare")
     timed_out: bool = False
     killed_reason: str | None = Field(
-        None, description="None, 'timeout', 'cpu', 'memory', 'output', 'signal:N' or 'start'"
+        None, description="None, 'timeout', 'cpu', 'memory', 'processes', 'output', 'signal:N', 'launcher' or 'start'"
     )
     wall_s: float
     cpu_s: float

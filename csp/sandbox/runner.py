@@ -69,7 +69,7 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
     err_r, err_w = os.pipe()
     start = time.monotonic()
     try:
-        pid = SPAWNER.spawn(launch.argv, launch.env, launch.cwd,
+        pid, generation = SPAWNER.spawn(launch.argv, launch.env, launch.cwd,
                             {0: stdin_fd, 1: out_w, 2: err_w, **{fd: fd for fd in launch.pass_fds}})
     except OSError as error:
         for fd in (out_r, err_r):
@@ -93,13 +93,16 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
             _await_exit(pid, 1.0)
         _kill(pid)  # anything left in the group dies before the pid is reaped (so it cannot be reused)
         _await_exit(pid, 5.0)
-        status, maxrss_kib, cpu = SPAWNER.reap(pid)
+        status, maxrss_kib, cpu = SPAWNER.reap(pid, generation)
         os.close(out_r)
         os.close(err_r)
         _cleanup(launch)
-    code = os.waitstatus_to_exitcode(status)
+    code = os.waitstatus_to_exitcode(status) if status is not None else None
     wall = time.monotonic() - start
     stderr = err.text("stderr")
+    if code is None:
+        killed = killed or "launcher"
+        stderr += "\n[csp.sandbox: the program killed its launcher; exit status unknown]\n"
     return Execution(
         stdout=out.text("stdout"), stderr=stderr, exit_code=code, timed_out=killed == "timeout",
         killed_reason=killed or _reason(code, cpu, cfg, stderr, mode), wall_s=wall, cpu_s=cpu,
@@ -154,7 +157,7 @@ def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig, start: floa
     return out, err, killed
 
 
-def _reason(code: int, cpu: float, cfg: SandboxConfig, stderr: str, mode) -> str | None:
+def _reason(code: int | None, cpu: float, cfg: SandboxConfig, stderr: str, mode) -> str | None:
     """Why a program that we did not kill ended badly, when the evidence says so."""
     if code == 0:
         return None

@@ -21,6 +21,7 @@ class Spawner:
         self._sock: socket.socket | None = None
         self._proc: subprocess.Popen | None = None
         self._owner = os.getpid()
+        self.generation = 0  # which server incarnation: a pid can only be reaped by the one that spawned it
 
     def _ensure(self) -> socket.socket:
         if os.getpid() != self._owner:  # a forked copy of this process must not share the parent's server
@@ -33,29 +34,46 @@ class Spawner:
             )
             theirs.close()
             self._sock = ours
+            self.generation += 1
         return self._sock
 
-    def _ask(self, request: dict, fds: list[int]) -> dict:
+    def _ask(self, request: dict, fds: list[int], generation: int | None = None) -> dict:
         with self._lock:
             sock = self._ensure()
-            socket.send_fds(sock, [json.dumps(request).encode()], fds)
-            reply = sock.recv(1 << 16)
+            if generation is not None and generation != self.generation:
+                raise OSError("sandbox spawner was restarted")
+            try:
+                socket.send_fds(sock, [json.dumps(request).encode()], fds)
+                reply = sock.recv(1 << 16)
+            except OSError:
+                reply = b""
             if not reply:
+                # A program may kill its parent (this server, under the subprocess fallback): start afresh next time.
+                sock.close()
                 self._sock = None
                 raise OSError("sandbox spawner died")
             return json.loads(reply)
 
-    def spawn(self, argv: list[str], env: dict[str, str], cwd: str | None, fds: dict[int, int]) -> int:
-        """Start `argv` in a new session with `fds` mapped {target: our fd}; returns the pid."""
+    def spawn(self, argv: list[str], env: dict[str, str], cwd: str | None, fds: dict[int, int]) -> tuple[int, int]:
+        """Start `argv` in a new session with `fds` mapped {target: our fd}; returns pid and server generation."""
         path = _which(argv[0], env["PATH"])
-        reply = self._ask({"spawn": [path, argv, env, cwd, list(fds)]}, list(fds.values()))
+        request = {"spawn": [path, argv, env, cwd, list(fds)]}
+        try:
+            reply = self._ask(request, list(fds.values()))
+        except OSError:
+            reply = self._ask(request, list(fds.values()))  # once more, with a fresh server
         if "error" in reply:
             raise OSError(reply["error"])
-        return int(reply["pid"])
+        return int(reply["pid"]), self.generation
 
-    def reap(self, pid: int) -> tuple[int, float, float]:
-        """Wait status, peak RSS in KiB and CPU seconds of an exited child."""
-        reply = self._ask({"reap": pid}, [])
+    def reap(self, pid: int, generation: int) -> tuple[int | None, float, float]:
+        """Wait status, peak RSS in KiB and CPU seconds of an exited child (status None if lost)."""
+        try:
+            reply = self._ask({"reap": pid}, [], generation)
+        except OSError:
+            return None, 0.0, 0.0
+        if "error" in reply:
+            return None, 0.0, 0.0
         return reply["status"], reply["maxrss"], reply["cpu"]
 
 

@@ -66,3 +66,9 @@ def test_unshare_has_no_network(monkeypatch):
     if mode != "unshare":
         pytest.skip("unshare does not work on this machine")
     assert result.ok and result.stdout.strip() in {"OSError", "ConnectionRefusedError"}
+
+
+def test_fallback_survives_a_program_killing_its_parent(forced):
+    result = run("import os, signal, time; os.kill(os.getppid(), signal.SIGKILL); time.sleep(5)", timeout_s=2)
+    assert not result.ok and result.killed_reason is not None
+    assert run("print(7)", timeout_s=5).stdout == "7\n"
