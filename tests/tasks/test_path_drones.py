@@ -15,7 +15,7 @@ WALLS = {"wall_lower": [[4.9, 0.0], [5.1, 0.0], [5.1, 2.6], [4.9, 2.6]],
 
 
 def room() -> MotionInstance:
-    robots = {"drone_1": {"start": [2.0, 3.1], "goal": [7.7, 2.8, 8.3, 3.4], "radius": 0.15},
+    robots = {"drone_1": {"start": [2.0, 3.1], "goal": [7.7, 3.8, 8.3, 4.4], "radius": 0.15},
               "drone_2": {"start": [1.0, 3.1], "goal": [8.7, 2.8, 9.3, 3.4], "radius": 0.15}}
     return MotionInstance(task="path_drones", id="t0_00", tier=1, seed=0, workspace=[0, 0, 10, 6], v_max=2.0,
                           t_max=7.0, robots=robots, obstacles=WALLS, clearance=0.1, separation=0.5)
@@ -25,7 +25,7 @@ def answer(d1, d2) -> str:
     return json.dumps({"drone_1": d1, "drone_2": d2})
 
 
-D1 = [[2.0, 3.1, 0], [8.0, 3.1, 3.0]]
+D1 = [[2.0, 3.1, 0], [6.0, 3.1, 2.0], [8.0, 3.9, 3.1]]
 D2 = [[1.0, 3.1, 0], [1.0, 3.1, 0.6], [9.0, 3.1, 4.6]]
 
 
@@ -37,29 +37,34 @@ def test_queued_flight_through_the_hole_is_valid():
 
 def test_wall_margin_violated_in_the_hole():
     # At y = 3.2 the disk clears the wall (0.2 m > r = 0.15) but not the margin r + d_wall = 0.25 m.
-    d1 = [[2.0, 3.1, 0], [4.0, 3.2, 1.2], [6.0, 3.2, 2.2], [8.0, 3.1, 3.4]]
+    d1 = [[2.0, 3.1, 0], [4.0, 3.2, 1.2], [6.0, 3.2, 2.2], [8.0, 3.9, 3.4]]
     verdict = TASK.check(room(), answer(d1, D2))
     assert verdict.code == "obstacle_collision"
     assert "wall_upper" in verdict.message and "drone_1" in verdict.message and verdict.step == 1
 
 
 def test_drones_closer_than_d_safe_collide():
-    d2 = [[1.0, 3.1, 0], [1.0, 3.1, 0.3], [9.0, 3.1, 4.3]]  # 0.4 m behind drone_1 at equal speed
-    verdict = TASK.check(room(), answer(D1, d2))
+    # drone_1 waits 0.3 s, so drone_2 closes to 0.4 m behind it and trails it at equal speed.
+    d1 = [[2.0, 3.1, 0], [2.0, 3.1, 0.3], [6.0, 3.1, 2.3], [8.0, 3.9, 3.4]]
+    d2 = [[1.0, 3.1, 0], [9.0, 3.1, 4.0]]
+    assert TASK.check(room(), answer(d1, D2)).valid
+    verdict = TASK.check(room(), answer(d1, d2))
     assert verdict.code == "robot_collision"
     assert "drone_1" in verdict.message and "drone_2" in verdict.message
+    assert "t=0.250" in verdict.message
 
 
 def test_two_drones_abreast_in_the_hole_cannot_both_keep_the_margins():
-    d1 = [[2.0, 3.1, 0], [4.5, 3.25, 1.3], [5.5, 3.25, 1.8], [8.0, 3.1, 3.1]]
+    d1 = [[2.0, 3.1, 0], [4.5, 3.25, 1.3], [5.5, 3.25, 1.8], [8.0, 3.9, 3.3]]
     d2 = [[1.0, 3.1, 0], [4.5, 2.75, 1.9], [5.5, 2.75, 2.4], [9.0, 3.1, 4.2]]
     verdict = TASK.check(room(), answer(d1, d2))
     assert verdict.code == "obstacle_collision"
 
 
 def test_paper_scoring_equals_strict():
-    for d2 in (D2, [[1.0, 3.1, 0], [1.0, 3.1, 0.3], [9.0, 3.1, 4.3]]):
-        assert TASK.check(room(), answer(D1, d2)).code == TASK.check(room(), answer(D1, d2), Scoring.PAPER).code
+    d1 = [[2.0, 3.1, 0], [2.0, 3.1, 0.3], [6.0, 3.1, 2.3], [8.0, 3.9, 3.4]]
+    for d2 in (D2, [[1.0, 3.1, 0], [9.0, 3.1, 4.0]]):
+        assert TASK.check(room(), answer(d1, d2)).code == TASK.check(room(), answer(d1, d2), Scoring.PAPER).code
 
 
 @pytest.mark.parametrize("text", ["", "no idea", "{\"drone_1\": [[2, 3.1, 0]", "{\"drone_1\": 5}",
