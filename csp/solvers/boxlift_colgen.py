@@ -74,6 +74,7 @@ def config_bound(
     seed_steps: Sequence[Sequence[tuple[int, Sequence[int]]]] = (),
     budget_s: float | None = 30.0,
     stop_at: int | None = None,
+    seed_columns: Sequence[tuple] = (),
 ) -> ConfigBound:
     """Column generation until no step prices out, time runs out, or the bound reaches `stop_at`."""
     start = time.perf_counter()
@@ -84,6 +85,8 @@ def config_bound(
         columns[((b, min(ms, key=lambda m: bin(m).count("1"))),)] = None
     for step in seed_steps:
         columns[_column_of(step, boxes, lifters)] = None
+    for col in seed_columns:
+        columns[tuple(col)] = None
     farley = 0
     it = 0
     while True:
@@ -163,15 +166,20 @@ def dive(
     start = time.perf_counter()
     left = list(range(len(boxes)))
     plan: list[list[tuple[int, list[int]]]] = []
+    carried: list[tuple] = []  # the parent LP's columns that avoid the fixed boxes, renumbered
     while left:
         rest = None if budget_s is None else budget_s - (time.perf_counter() - start)
         if rest is not None and rest <= 0:
             return None
         sub = [boxes[b] for b in left]
-        cg = config_bound(sub, lifters, budget_s=rest)
+        cg = config_bound(sub, lifters, budget_s=rest, seed_columns=carried)
         j = max(range(len(cg.columns)), key=lambda k: (cg.usage[k], len(cg.columns[k])))
         col = cg.columns[j]
         plan.append([(sub[b], [k for k in range(len(lifters)) if m >> k & 1]) for b, m in col])
         taken = {b for b, _m in col}
+        renumber = {i: new for new, i in enumerate(i for i in range(len(left)) if i not in taken)}
+        carried = [
+            tuple((renumber[b], m) for b, m in c) for c in cg.columns if not any(b in taken for b, _m in c)
+        ]
         left = [b for i, b in enumerate(left) if i not in taken]
     return plan

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from ortools.sat.python import cp_model
@@ -33,61 +33,76 @@ class BoxLiftResult:
 def solve_boxlift(
     boxes: Sequence[int], lifters: Sequence[int], budget_s: float | None = 10.0, workers: int = 1
 ) -> BoxLiftResult:
-    """Fewest steps for the instance: heuristic upper bounds; counting, lifter-time LP and configuration
-    LP lower bounds; a cover by the LP's columns; then one CP-SAT satisfiability check per T from the
-    lower bound up until a plan is found or time runs out."""
+    """Fewest steps for the instance: heuristic upper bounds; counting and lifter-time LP bounds; a
+    short CP-SAT check of the bound; the configuration LP bound with a cover by its columns and LP
+    diving; then CP-SAT checks per T from the lower bound up until a plan is found or time runs out."""
     start = time.perf_counter()
 
-    def left() -> float | None:
-        return None if budget_s is None else budget_s - (time.perf_counter() - start)
+    def left(share: float = 1.0) -> float | None:
+        return None if budget_s is None else share * (budget_s - (time.perf_counter() - start))
 
-    greedy = greedy_plan(boxes, lifters)
-    best = min((greedy, first_fit_plan(boxes, lifters)), key=len)
-    lb, method = lower_bound(aggregate(boxes, lifters))
-    status: list[str] = []
-    if lb < len(best):
-        # The configuration LP is the strong bound; its columns often hold a plan of lb steps.
-        share = None if budget_s is None else 0.4 * budget_s
-        cg = config_bound(boxes, lifters, best, budget_s=share, stop_at=len(best))
-        if cg.bound > lb:
-            lb, method = cg.bound, "configuration LP" if cg.converged else "configuration LP (Farley)"
-        status.append(f"config LP {cg.lp_value:.3f} after {cg.iterations} rounds")
-        if lb < len(best):
-            rest = left()
-            plan = cover_with_columns(cg.columns, boxes, lifters, lb, None if rest is None else 0.3 * rest)
-            if plan is not None:
-                best = plan
-                status.append(f"T={lb}: covered by LP columns")
-        if lb < len(best):
-            rest = left()
-            plan = dive(boxes, lifters, None if rest is None else 0.5 * rest)
-            if plan is not None and len(plan) < len(best):
-                best = plan
-                status.append(f"LP diving: {len(plan)} steps")
     agg = aggregate(boxes, lifters)
-    t = lb
-    while t < len(best):
-        rest = left()
-        if rest is not None and rest <= 0.01:
-            break
-        verdict, plan = feasible_in(agg, t, rest, workers)
-        status.append(f"T={t}: {verdict}")
-        if verdict == "feasible" and plan is not None:
-            best = plan
-            break
-        if verdict != "infeasible":
-            break
-        lb, method = t + 1, "cp-sat infeasibility of fewer steps"
-        t += 1
+    greedy = greedy_plan(boxes, lifters)
+    state = _Search(best=min((greedy, first_fit_plan(boxes, lifters)), key=len), status=[])
+    state.lb, state.method = lower_bound(agg)
+    # Most gaps close at once in CP-SAT (a plan of lb steps found); give that a short first try.
+    if budget_s is not None:
+        state.check_up(agg, workers, lambda: left(0.15))
+    if state.lb < len(state.best):
+        # The configuration LP is the strong bound; its columns often hold a plan of lb steps.
+        cg = config_bound(boxes, lifters, state.best, budget_s=left(0.4), stop_at=len(state.best))
+        if cg.bound > state.lb:
+            state.lb = cg.bound
+            state.method = "configuration LP" if cg.converged else "configuration LP (Farley)"
+        state.status.append(f"config LP {cg.lp_value:.3f} after {cg.iterations} rounds")
+        if state.lb < len(state.best):
+            plan = cover_with_columns(cg.columns, boxes, lifters, state.lb, left(0.2))
+            if plan is not None:
+                state.improve(plan, "covered by LP columns")
+        if state.lb < len(state.best):
+            plan = dive(boxes, lifters, left(0.85))
+            if plan is not None:
+                state.improve(plan, "LP diving")
+    state.check_up(agg, workers, left)
     return BoxLiftResult(
-        plan=best,
-        steps=len(best),
-        lower_bound=lb,
-        bound_method=method,
+        plan=state.best,
+        steps=len(state.best),
+        lower_bound=state.lb,
+        bound_method=state.method,
         greedy_budget=len(greedy),
         seconds=time.perf_counter() - start,
-        status=status,
+        status=state.status,
     )
+
+
+@dataclass
+class _Search:
+    """The best plan and the best bound so far, with a log of what moved them."""
+
+    best: list[Step]
+    status: list[str]
+    lb: int = 0
+    method: str = ""
+
+    def improve(self, plan: list[Step], how: str) -> None:
+        if len(plan) < len(self.best):
+            self.best = plan
+            self.status.append(f"{how}: {len(plan)} steps")
+
+    def check_up(self, agg: Aggregate, workers: int, time_left: Callable[[], float | None]) -> None:
+        """CP-SAT feasibility for T = lb, lb + 1, ... until a plan is found or time runs out."""
+        while self.lb < len(self.best):
+            rest = time_left()
+            if rest is not None and rest <= 0.01:
+                return
+            verdict, plan = feasible_in(agg, self.lb, rest, workers)
+            self.status.append(f"T={self.lb}: {verdict}")
+            if verdict == "feasible" and plan is not None:
+                self.improve(plan, "cp-sat")
+                return
+            if verdict != "infeasible":
+                return
+            self.lb, self.method = self.lb + 1, "cp-sat infeasibility of fewer steps"
 
 
 def feasible_in(agg: Aggregate, steps: int, budget_s: float | None, workers: int) -> tuple[str, list[Step] | None]:

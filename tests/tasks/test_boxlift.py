@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from csp.solvers.boxlift_bounds import aggregate, lower_bound
 from csp.solvers.boxlift_colgen import config_bound, dive
@@ -149,6 +151,18 @@ def test_malformed_answers_are_verdicts(text: str) -> None:
         assert verdict.code == "malformed", verdict
 
 
+@settings(max_examples=150, deadline=None)
+@given(st.text(alphabet="Step 0123456789:[](), -'\"<>\n", max_size=80))
+def test_arbitrary_text_never_raises(text: str) -> None:
+    for scoring in Scoring:
+        verdict = check(text, scoring)
+        assert verdict.code != "validator_error", verdict
+
+
+def test_deeply_nested_step_is_malformed() -> None:
+    assert check("Step 1: " + "[" * 5000).code == "malformed"
+
+
 def test_parse_returns_parse_error_without_steps() -> None:
     assert isinstance(TASK.parse("no steps here"), ParseError)
 
@@ -231,7 +245,7 @@ def test_solver_proves_infeasibility_of_fewer_steps() -> None:
     assert lower_bound(aggregate(boxes, lifters))[0] == 2
     result = solve_boxlift(boxes, lifters, budget_s=10)
     assert result.steps == 3 and result.proven
-    assert result.bound_method == "configuration LP"
+    assert result.bound_method in {"configuration LP", "cp-sat infeasibility of fewer steps"}
     assert config_bound(boxes, lifters).lp_value == pytest.approx(2.5)
     assert feasible_in(aggregate(boxes, lifters), 2, 10, 1) == ("infeasible", None)
     verdict, plan = feasible_in(aggregate(boxes, lifters), 3, 10, 1)
