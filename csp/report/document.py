@@ -14,7 +14,7 @@ from csp.report.tables import Table, details_table, models_table, published_tabl
 ORACLE_NOTE = ("These runs used the oracle model: every answer comes from the task's reference solver, so they "
                "test the pipeline, not an LLM. They are never LLM results.")
 SCORING_NOTE = ("Strict: the one final answer the method returned passes the validator. Paper: solved when the "
-                "program output or the response text passes (the published evaluation).")
+                "program output or the response text passes (how the paper counted).")
 
 
 @dataclass
