@@ -429,8 +429,8 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
 
     def answer_rules(self, instance: MotionInstance) -> str:
         word = self.robot_word
-        margin = (f"keep its disk at least {instance.clearance:g} m away from every obstacle" if instance.clearance > 0
-                  else "never let its disk touch an obstacle")
+        margin = (f"keep at least {instance.clearance:g} m away from every obstacle" if instance.clearance > 0
+                  else "never touch an obstacle")
         return (
             f"Rules: each {word} moves in straight lines between its waypoints at constant speed and rests at its last "
             f"waypoint afterwards. The first waypoint is its start at t = 0; times strictly increase; no segment may "
