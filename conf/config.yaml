@@ -3,6 +3,7 @@ defaults:
   - model: oracle
   - method: csp
   - _self_
+  - experiment: null   # a paper grid from conf/experiment/, run with -m
 
 split: test          # test (the 140 frozen instances), train, dev, or published (after import)
 n: null              # evaluate only the first n selected instances

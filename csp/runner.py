@@ -7,6 +7,7 @@ instance, and a restarted run skips what is already there.
 
 from __future__ import annotations
 
+import json
 import logging
 import threading
 import time
@@ -284,6 +285,7 @@ class Evaluation(Evaluator):
         self.out_dir = Path(out_dir)
         self.echo = echo
         self.results = ResultsFile(self.out_dir / "results.jsonl")
+        check_same_run(self.out_dir, settings)
 
     def finish(self, record: ResultRecord, transcript: dict[str, Any]) -> None:
         """Store one finished instance: its transcript first, then its results line (the commit point)."""
@@ -334,6 +336,40 @@ class Evaluation(Evaluator):
 
     def label(self) -> str:
         return f"{self.task.name} · {self.settings.method.name} · {self.model_label}"
+
+
+# Model settings that change how calls are made, not what a run measures: a resumed run may differ.
+_TRANSPORT = {"api_base", "api_key_env", "timeout_s", "num_retries", "cache"}
+
+
+def run_identity(settings: RunSettings) -> dict[str, Any]:
+    """What must not change between a run and its resumption: task, model, method, split and seed."""
+    data = settings.model_dump(mode="json", include={"task", "model", "method", "split", "seed", "roles"})
+    for model in [data["model"], *data["roles"].values()]:
+        for key in _TRANSPORT:
+            model.pop(key, None)
+    return data
+
+
+def _first_difference(old: Any, new: Any, path: str = "") -> str:
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key in sorted(set(old) | set(new)):
+            if old.get(key) != new.get(key):
+                return _first_difference(old.get(key), new.get(key), f"{path}.{key}" if path else key)
+    return f"{path or 'settings'}: {old!r} there, {new!r} now"
+
+
+def check_same_run(out_dir: Path, settings: RunSettings) -> None:
+    """Refuse to resume a folder whose results came from other settings (they would be mixed up)."""
+    path = out_dir / "run.json"
+    identity = run_identity(settings)
+    if path.exists():
+        old = json.loads(path.read_text())
+        if old != identity:
+            raise ValueError(f"{out_dir} holds results of another run ({_first_difference(old, identity)}); "
+                             "choose another hydra.run.dir")
+    else:
+        write_json_atomic(path, identity)
 
 
 class ClosedLoop:

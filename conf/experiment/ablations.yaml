@@ -1,0 +1,12 @@
+# @package _global_
+# The paper's ablations of CSP: with and without CheckLLM, with and without the Symbolic
+# Complexity Checker (the 2 x 2 grid; both on is CSP itself), on the seven tasks of Table I.
+#   python -m csp -m experiment=ablations [model=...] [n=...]
+hydra:
+  sweeper:
+    params:
+      +task: boxnet,blocksworld,boxlift,gridworld,path_racecars,shape_formation,path_drones
+      method: csp
+      method.use_checker: true,false
+      method.use_complexity: true,false
+      model: gpt4o
