@@ -36,6 +36,16 @@ def _grid(n: int) -> tuple[plt.Figure, list[plt.Axes]]:
     return fig, flat[:n]
 
 
+def _integer_ticks(ax: plt.Axes, values: set[int]) -> None:
+    """Ticks at whole numbers only (tiers and rounds are counts), also when one value is present."""
+    if len(values) <= 12:
+        ax.set_xticks(sorted(values))
+    else:
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    if len(values) == 1:
+        ax.set_xlim(min(values) - 1, min(values) + 1)
+
+
 def _save(fig: plt.Figure, path: Path, title: str) -> Plot:
     fig.suptitle(title)
     fig.tight_layout()
@@ -56,7 +66,7 @@ def success_by_tier(items: list[Entry], out: Path, who: str, stem: str) -> Plot:
             tiers = sorted(by_tier)  # type: ignore[type-var]
             ax.plot(tiers, [stats(by_tier[t]).pct_strict for t in tiers], marker="o", label=method)
         ax.set(title=task, xlabel="tier (complexity)", ylabel="success % (strict)", ylim=(-5, 105))
-        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        _integer_ticks(ax, {e.record.tier for e in mine})
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     return _save(fig, out / f"success_by_tier_{stem}.png", f"Success against tier: {who}")
@@ -84,7 +94,7 @@ def success_by_rounds(items: list[Entry], out: Path, who: str, stem: str) -> Plo
         ax.plot(xs, [stats(by_rounds[x]).pct_paper for x in xs], marker="x", linestyle="--",
                 color=line[0].get_color(), label=f"{task} · {method} paper")
     ax.set(xlabel="max rounds", ylabel="success %", ylim=(-5, 105))
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    _integer_ticks(ax, {x for by_rounds in sweeps.values() for x in by_rounds})
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     return _save(fig, out / f"success_by_rounds_{stem}.png", f"Success against max rounds: {who}")
