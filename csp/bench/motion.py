@@ -54,8 +54,8 @@ def compare(names: list[str], sample: int, planner: str, budget: float) -> None:
     from csp.tasks._motion import problem_of
 
     print(f"\nvisibility graph vs OMPL {planner} ({budget:g} s per robot), {sample} instances per tier")
-    print("| task | VG solve median / max (s) | OMPL solve median / max (s) | OMPL / VG length median / max "
-          "| OMPL failures |")
+    print("| task | VG full schedule median / max (s) | OMPL paths, all robots, median / max (s) "
+          "| OMPL / VG path length per robot, median / max | OMPL failures |")
     print("|---|---|---|---|---|")
     for name in names:
         task = get_task(name)
