@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
-GROUPS = ("task", "model", "method", "experiment")
+GROUPS = ("task", "model", "method", "experiment", "optimizer")
 
 
 class UsageError(Exception):
@@ -23,7 +23,7 @@ def group_options(group: str) -> list[str]:
     return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
 
 
-def preflight(argv: list[str]) -> None:
+def preflight(argv: list[str], config_name: str = "config") -> None:
     """Reject malformed overrides and unknown config names before Hydra prints a traceback."""
     from hydra.core.override_parser.overrides_parser import OverridesParser
     from hydra.errors import OverrideParseException
@@ -49,10 +49,10 @@ def preflight(argv: list[str]) -> None:
                 raise UsageError(f"unknown {key} {value!r}; choose one of: {', '.join(options)}")
     if "task" not in chosen and "experiment" not in chosen:
         raise UsageError(f"no task chosen: add +task=NAME, one of: {', '.join(group_options('task'))}")
-    compose_check(parsed)
+    compose_check(parsed, config_name)
 
 
-def compose_check(parsed: list[Any]) -> None:
+def compose_check(parsed: list[Any], config_name: str = "config") -> None:
     """Compose the config once (first value of each sweep) so bad keys fail here, in one line."""
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
@@ -72,7 +72,7 @@ def compose_check(parsed: list[Any]) -> None:
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            compose(config_name="config", overrides=single)
+            compose(config_name=config_name, overrides=single)
     except Exception as exc:  # Hydra's composition errors are several lines; keep the first
         raise UsageError(f"bad override: {str(exc).splitlines()[0]}") from None
     finally:
@@ -134,7 +134,8 @@ def run(cfg: Any) -> float:
           f"model {describe(settings.model)} -> {out_dir}", file=sys.stderr)
     records = evaluation.run()
     title = f"{settings.task.name} · {settings.method.name} · {settings.model.id} ({settings.split})"
-    text = write_summary(out_dir, records, title=title, oracle=settings.model.is_oracle)
+    text = write_summary(out_dir, records, title=title, oracle=settings.model.is_oracle,
+                         program=settings.method.program)
     print(text)
     return sum(r.success_strict for r in records) / max(len(records), 1)
 

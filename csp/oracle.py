@@ -81,12 +81,19 @@ class OracleEngine:
         self._lock = threading.Lock()
         self.calls = 0
 
+    def __deepcopy__(self, memo: dict) -> OracleEngine:
+        # Engines are borrowed by their LMs: copies of a program share the one oracle.
+        return self
+
     # -- engine protocol ----------------------------------------------------------------
     def complete(self, request: Any) -> Response:
         system = request.system if isinstance(request.system, str) else "".join(p.text for p in request.system or [])
         user = "\n".join(m.text or "" for m in request.messages if m.role == "user")
         fields = self._output_fields(system)
-        instance = self._instance_for(user if request.messages else system)
+        # Only the last message is the current request: earlier turns may be few-shot demos of
+        # other instances (compiled programs), which must not decide which instance is asked.
+        last_user = next((m.text or "" for m in reversed(request.messages) if m.role == "user"), "")
+        instance = self._instance_for(last_user or system)
         values = self._answer(fields, instance, request.messages[-1].text or "" if request.messages else "")
         text = self._adapter.format_field_with_value(
             {FieldInfoWithName(name=name, info=OutputField()): values.get(name, "") for name in fields})

@@ -8,7 +8,7 @@ from pathlib import Path
 from csp.results import ResultRecord
 
 
-def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool) -> str:
+def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, program: str | None = None) -> str:
     """A markdown table of success by tier (strict and paper), with totals, tokens and cost."""
     by_tier: dict[int, list[ResultRecord]] = defaultdict(list)
     for record in records:
@@ -16,6 +16,8 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool) -
     lines = [f"# {title}", ""]
     if oracle:
         lines += ["Model: **oracle** (answers come from the task's reference solver; not an LLM result).", ""]
+    if program:
+        lines += [f"Program: compiled program loaded from `{program}`.", ""]
     lines += ["| tier | instances | strict success | paper success | mean ratio (strict successes) |",
               "|---:|---:|---:|---:|---:|"]
 
@@ -44,7 +46,8 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool) -
     return "\n".join(lines) + "\n"
 
 
-def write_summary(out_dir: Path, records: list[ResultRecord], *, title: str, oracle: bool) -> str:
-    text = summary_markdown(records, title=title, oracle=oracle)
+def write_summary(out_dir: Path, records: list[ResultRecord], *, title: str, oracle: bool,
+                  program: str | None = None) -> str:
+    text = summary_markdown(records, title=title, oracle=oracle, program=program)
     (Path(out_dir) / "summary.md").write_text(text)
     return text

@@ -80,8 +80,9 @@ def write_instance(instance: Instance, directory: Path) -> Path:
     return path
 
 
-def load_instances(task_name: str, split: str = "test") -> list[Instance]:
-    """All frozen instances of a task split, in id order (tier, then index)."""
+def load_instances(task_name: str, split: str = "test", per_tier: int | None = None) -> list[Instance]:
+    """The instances of a task split in id order (tier, then index): frozen ones from disk, and
+    train/dev generated from their own seeds (`per_tier` of each tier, default the spec's)."""
     task = get_task(task_name)
     directory = instances_dir(task_name, split)
     if not directory.is_dir():
@@ -91,7 +92,7 @@ def load_instances(task_name: str, split: str = "test") -> list[Instance]:
                 f"`python -m csp.tasks import-published PATH/TO/dataset_gather`"
             )
         if split != "test":
-            return list(generate_instances(task, load_spec(task_name), split))
+            return list(generate_instances(task, load_spec(task_name), split, per_tier=per_tier))
         raise SpecError(f"no instances for task {task_name!r} in {directory}; run `python -m csp.tasks generate {task_name}`")
     instances = [read_instance(task, p) for p in sorted(directory.glob("*.yaml"))]
     return sorted(instances, key=lambda inst: (inst.tier, inst.id))
@@ -114,17 +115,28 @@ def instance_id(tier: int, index: int, split: str = "test") -> str:
     return f"{prefix}t{tier}_{index:02d}"
 
 
-def generate_instances(task: Task, spec: TaskSpec, split: str = "test") -> Iterator[Instance]:
+def frozen_content_keys(task: Task, spec: TaskSpec) -> set[str]:
+    """Content keys of the test split: from the frozen files when present, else regenerated."""
+    directory = instances_dir(task.name, "test")
+    if directory.is_dir() and any(directory.glob("*.yaml")):
+        return {read_instance(task, p).content_key() for p in directory.glob("*.yaml")}
+    return {inst.content_key() for inst in generate_instances(task, spec, "test")}
+
+
+def generate_instances(task: Task, spec: TaskSpec, split: str = "test", per_tier: int | None = None) -> Iterator[Instance]:
     """Every instance of a split: per tier, seeds counted up from the split seed, rejecting
-    draws the generator refuses and draws equal to an earlier one (also across splits for
-    train/dev, which must never repeat a test instance)."""
+    draws the generator refuses and draws equal to an earlier one (also across splits: train
+    and dev never repeat a test instance, and dev never repeats a train instance)."""
     split_spec = spec.split(split)
     seen: set[str] = set()
     if split != "test":
-        seen |= {inst.content_key() for inst in generate_instances(task, spec, "test")}
+        seen |= frozen_content_keys(task, spec)
+    if split == "dev" and "train" in spec.splits:
+        seen |= {inst.content_key() for inst in generate_instances(task, spec, "train")}
+    count = split_spec.per_tier if per_tier is None else min(per_tier, split_spec.per_tier)
     for tier in range(1, len(spec.tiers) + 1):
         seed = split_spec.seed + tier * 100_000
-        for index in range(split_spec.per_tier):
+        for index in range(count):
             for _attempt in range(spec.max_attempts_per_instance):
                 seed += 1
                 try:

@@ -1,0 +1,183 @@
+"""`python -m csp.optimize +task=... model=... optimizer=bootstrap|mipro|gepa`: compile a method's DSPy
+program against the task's validator on the `train` split, measure it on `dev` before and after,
+and save the compiled program (DSPy JSON) with a before/after table in the run folder.
+
+Load the result in any later run or sweep with `method.program=PATH/program.json`.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import dspy
+from dspy.adapters.chat_adapter import ChatAdapter
+
+from csp.__main__ import CONF_DIR, UsageError, preflight
+from csp.tasks.base import Instance, Scoring, Task
+
+OPTIMIZERS = ("bootstrap", "mipro", "gepa")
+
+
+def examples(task: Task, instances: list[Instance]) -> list[dspy.Example]:
+    """DSPy examples whose inputs are the question and the instance the validator needs."""
+    return [dspy.Example(question=task.prompt(inst), problem=inst, instance_id=inst.id).with_inputs("question", "problem")
+            for inst in instances]
+
+
+def success_metric(task: Task):
+    """Metric for Bootstrap/MIPRO: the validator's strict verdict on the returned answer."""
+
+    def metric(example: dspy.Example, pred: dspy.Prediction, trace: Any = None) -> bool:
+        return task.check(example.problem, pred.answer, Scoring.STRICT).valid
+
+    return metric
+
+
+def feedback_metric(task: Task):
+    """Metric for GEPA: the score plus the validator's message as textual feedback."""
+
+    def metric(gold: dspy.Example, pred: dspy.Prediction, trace: Any = None, pred_name: str | None = None,
+               pred_trace: Any = None) -> dspy.Prediction:
+        verdict = task.check(gold.problem, pred.answer, Scoring.STRICT)
+        feedback = "The plan is valid." if verdict.valid else f"{verdict.code}: {verdict.message}"
+        return dspy.Prediction(score=float(verdict.valid), feedback=feedback)
+
+    return metric
+
+
+def build_optimizer(config: dict[str, Any], task: Task, proposer: dspy.LM, threads: int) -> Any:
+    """The DSPy optimiser the `optimizer/` config names, with the validator as its metric."""
+    name = config["name"]
+    params = {k: v for k, v in config.items() if k != "name"}
+    if name == "bootstrap":
+        return dspy.BootstrapFewShot(metric=success_metric(task), **params)
+    if name == "mipro":
+        return dspy.MIPROv2(metric=success_metric(task), prompt_model=proposer, num_threads=threads, **params)
+    if name == "gepa":
+        return dspy.GEPA(metric=feedback_metric(task), reflection_lm=proposer, num_threads=threads, **params)
+    raise UsageError(f"unknown optimizer {name!r}; choose one of: {', '.join(OPTIMIZERS)}")
+
+
+def evaluate(program: dspy.Module, devset: list[dspy.Example], task: Task, threads: int) -> tuple[float, list[dict]]:
+    """Strict success on the dev set, with each instance's verdict and answer."""
+    result = dspy.Evaluate(devset=devset, metric=success_metric(task), num_threads=threads,
+                           display_progress=True, provide_traceback=False)(program)
+    rows = []
+    for example, pred, _score in result.results:
+        answer = getattr(pred, "answer", "") or ""
+        verdict = task.check(example.problem, answer, Scoring.STRICT)
+        rows.append({"instance_id": example.instance_id, "valid": verdict.valid, "code": verdict.code,
+                     "answer": answer})
+    rows.sort(key=lambda r: r["instance_id"])
+    return (sum(r["valid"] for r in rows) / len(rows) if rows else 0.0), rows
+
+
+def run(cfg: Any) -> float:
+    """The Hydra job of `python -m csp.optimize`."""
+    from hydra.core.hydra_config import HydraConfig
+    from omegaconf import OmegaConf
+
+    from csp.__main__ import settings_from
+    from csp.lm import MissingAPIKey, build_lm, check_credentials
+    from csp.methods import build_method
+    from csp.runner import role_of
+    from csp.tasks.base import get_task
+    from csp.tasks.store import SpecError, load_instances
+
+    out_dir = Path(HydraConfig.get().runtime.output_dir)
+    optimizer_cfg = OmegaConf.to_container(cfg.optimizer, resolve=True)
+    train_n, dev_n = int(cfg.train_per_tier), int(cfg.dev_per_tier)
+    tiers = list(cfg.tiers) if cfg.tiers else None
+    threads = int(cfg.runner.concurrency)
+    base = OmegaConf.masked_copy(cfg, [k for k in cfg if k not in {"optimizer", "train_per_tier", "dev_per_tier"}])
+    try:
+        settings = settings_from(base)
+        task = get_task(settings.task.name)
+        train = [i for i in load_instances(task.name, "train", per_tier=train_n) if not tiers or i.tier in tiers]
+        dev = [i for i in load_instances(task.name, "dev", per_tier=dev_n) if not tiers or i.tier in tiers]
+        roles = {role: settings.roles.get(role, settings.model) for role in ("task", "check", "steer")}
+        check_credentials(list(roles.values()))
+    except (UsageError, MissingAPIKey, SpecError, ValueError, KeyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
+    lms = {role: build_lm(c, task=task, instances=train + dev) for role, c in roles.items()}
+    proposer = _proposer_lm(settings, lms["task"])
+    program = build_method(settings.method.params(), task)
+    for name, predictor in program.named_predictors():
+        predictor.lm = lms[role_of(name, program)]
+    print(f"optimising {settings.method.name} on {task.name}: {len(train)} train, {len(dev)} dev instances, "
+          f"optimizer {optimizer_cfg['name']}, model {settings.model.id}", file=sys.stderr)
+    with dspy.context(lm=lms["task"], adapter=ChatAdapter()):
+        started = time.perf_counter()
+        before, before_rows = evaluate(program, examples(task, dev), task, threads)
+        optimizer = build_optimizer(optimizer_cfg, task, proposer, threads)
+        compiled = optimizer.compile(program, trainset=examples(task, train), **_compile_kwargs(optimizer_cfg, task, dev))
+        after, after_rows = evaluate(compiled, examples(task, dev), task, threads)
+        seconds = time.perf_counter() - started
+    path = out_dir / "program.json"
+    compiled.save(str(path))
+    table = _table(settings, optimizer_cfg["name"], len(train), len(dev), before, after, seconds, path)
+    (out_dir / "optimize.md").write_text(table)
+    (out_dir / "optimize.json").write_text(json.dumps({
+        "task": task.name, "method": settings.method.name, "model": settings.model.id,
+        "is_oracle": settings.model.is_oracle, "optimizer": optimizer_cfg, "train": [i.id for i in train],
+        "dev": [i.id for i in dev], "dev_before": before, "dev_after": after, "before": before_rows,
+        "after": after_rows, "program": str(path), "seconds": seconds}, indent=1))
+    print(table)
+    return after
+
+
+def _compile_kwargs(optimizer_cfg: dict[str, Any], task: Task, dev: list[Instance]) -> dict[str, Any]:
+    if optimizer_cfg["name"] == "gepa":
+        return {"valset": examples(task, dev)}
+    if optimizer_cfg["name"] == "mipro":
+        return {"valset": examples(task, dev), "requires_permission_to_run": False}
+    return {}
+
+
+def _proposer_lm(settings: Any, task_lm: dspy.LM) -> dspy.LM:
+    """The LM that proposes instructions (MIPRO) or reflects (GEPA): the task model, except for
+    the oracle, which cannot write prompts; it then gets a proposer with one fixed, neutral proposal."""
+    if not settings.model.is_oracle:
+        return task_lm
+    from csp.oracle_proposer import FixedProposalEngine
+
+    return dspy.LM("oracle/proposer", engine=FixedProposalEngine(), cache=False, num_retries=0)
+
+
+def _table(settings: Any, optimizer: str, n_train: int, n_dev: int, before: float, after: float, seconds: float,
+           path: Path) -> str:
+    oracle_note = ("\nModel: **oracle** (the reference solver; not an LLM result — scores are trivially high, "
+                   "the run checks the plumbing).\n" if settings.model.is_oracle else "")
+    return (f"# Prompt optimisation: {settings.task.name} · {settings.method.name} · {settings.model.id}\n"
+            f"{oracle_note}\n"
+            f"| optimizer | train | dev | dev success before | dev success after | seconds |\n"
+            f"|---|---:|---:|---:|---:|---:|\n"
+            f"| {optimizer} | {n_train} | {n_dev} | {100 * before:.1f}% | {100 * after:.1f}% | {seconds:.1f} |\n\n"
+            f"Compiled program: `{path}` (load it with `method.program={path}`)\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        preflight(argv, config_name="optimize")
+    except UsageError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    import hydra
+
+    from csp.schema import register
+
+    register()
+    entry = hydra.main(config_path=str(CONF_DIR), config_name="optimize", version_base="1.3")(run)
+    sys.argv = [sys.argv[0], *argv]
+    entry()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
