@@ -51,6 +51,20 @@ def _model_sections(items: list[Entry], plot_dir: Path, *, oracle: bool, with_pu
     return sections
 
 
+def _repeat_note(items: list[Entry]) -> list[str]:
+    """Say so when runs overlap: an instance evaluated twice for one cell counts as two samples."""
+    seen: set[tuple[str, str, str, bool, str]] = set()
+    repeats = 0
+    for e in items:
+        key = (e.record.task, e.method, e.model, e.is_oracle, e.record.instance_id)
+        repeats += key in seen
+        seen.add(key)
+    if not repeats:
+        return []
+    return [f"{repeats} results repeat an instance already evaluated for the same task, method and model in "
+            "another run; each counts as a separate sample."]
+
+
 def build_report(runs: list[Run], items: list[Entry], plot_dir: Path, *, with_published: bool) -> Report:
     """Every section: LLM results per model and compared, oracle runs apart, the published reference."""
     llm = [e for e in items if not e.is_oracle]
@@ -59,7 +73,8 @@ def build_report(runs: list[Run], items: list[Entry], plot_dir: Path, *, with_pu
     sections = [Section("About", 2, text=[
         f"{len(runs)} run folders, {n_instances} instance results "
         f"({len(llm)} from LLMs, {len(oracle)} from the oracle).", SCORING_NOTE,
-        "Methods run with several `method.max_rounds` values appear once per value."])]
+        "Methods run with several `method.max_rounds` values appear once per value.",
+        *_repeat_note(items)])]
     if llm:
         sections.append(Section("LLM results", 2))
         sections += _model_sections(llm, plot_dir, oracle=False, with_published=with_published)

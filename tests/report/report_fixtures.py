@@ -95,8 +95,11 @@ TRANSCRIPT = {
 
 @pytest.fixture
 def runs_dir(tmp_path: Path) -> Path:
+    return make_runs(tmp_path / "runs")
+
+
+def make_runs(root: Path) -> Path:
     """A folder of four runs (three LLM, one oracle), like a multirun folder."""
-    root = tmp_path / "runs"
     write_run(root / "A", task="gridworld", method="csp", model="gpt4o", insts=GRID_CSP,
               transcripts={"t1_01": TRANSCRIPT})
     write_run(root / "B", task="gridworld", method="code_answer", model="gpt4o", insts=GRID_CODE)

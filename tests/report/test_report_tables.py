@@ -6,7 +6,7 @@ import csv
 from pathlib import Path
 
 import pytest
-from report_fixtures import BW_CSP, BW_ORACLE, GRID_CODE, GRID_CSP, Inst, markdown_table, write_run
+from report_fixtures import BW_CSP, BW_ORACLE, GRID_CODE, GRID_CSP, Inst, make_runs, markdown_table, write_run
 
 from csp.report.__main__ import main
 from csp.report.build import write_report
@@ -17,10 +17,17 @@ def pct(insts: list[Inst], attr: str) -> str:
     return f"{100 * solved / len(insts):.1f} ({solved}/{len(insts)})"
 
 
+@pytest.fixture(scope="module")
+def built(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """One report over the fixture runs, shared by the read-only tests below."""
+    root = tmp_path_factory.mktemp("report")
+    write_report([make_runs(root / "runs")], root / "out", draw_plans=False)
+    return root / "out"
+
+
 @pytest.fixture
-def report_text(runs_dir: Path, tmp_path: Path) -> str:
-    write_report([runs_dir], tmp_path / "out", draw_plans=False)
-    return (tmp_path / "out" / "report.md").read_text()
+def report_text(built: Path) -> str:
+    return (built / "report.md").read_text()
 
 
 def test_table_one_strict_and_paper_match_hand_counts(report_text: str) -> None:
@@ -62,16 +69,15 @@ def test_oracle_runs_are_apart_and_marked(report_text: str) -> None:
     assert set(models) == {"gpt4o"}
 
 
-def test_csv_per_run_and_per_instance(runs_dir: Path, tmp_path: Path) -> None:
-    write_report([runs_dir], tmp_path / "out", draw_plans=False)
-    runs = {r["run"]: r for r in csv.DictReader(open(tmp_path / "out" / "runs.csv"))}
+def test_csv_per_run_and_per_instance(built: Path) -> None:
+    runs = {r["run"]: r for r in csv.DictReader(open(built / "runs.csv"))}
     assert set(runs) == {"A", "B", "C", "D"}
     assert (runs["A"]["n"], runs["A"]["solved_strict"], runs["A"]["solved_paper"]) == ("4", "2", "3")
     assert float(runs["A"]["mean_ratio"]) == pytest.approx(1.25)
     assert float(runs["A"]["cost_per_solved"]) == pytest.approx(0.035)
     assert runs["D"]["is_oracle"] == "True" and runs["A"]["is_oracle"] == "False"
     assert runs["A"]["max_rounds"] == "3"
-    instances = list(csv.DictReader(open(tmp_path / "out" / "instances.csv")))
+    instances = list(csv.DictReader(open(built / "instances.csv")))
     assert len(instances) == len(GRID_CSP) + len(GRID_CODE) + len(BW_CSP) + len(BW_ORACLE)
     row = next(r for r in instances if r["run"] == "A" and r["instance_id"] == "t1_01")
     assert (row["success_strict"], row["success_paper"], row["strict_code"]) == ("False", "True", "goal_not_reached")
@@ -104,3 +110,13 @@ def test_bad_inputs_end_in_one_line(tmp_path: Path, make: str, capsys: pytest.Ca
     assert main([str(path)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and err.count("\n") == 1
+
+
+def test_an_instance_in_two_runs_counts_twice_and_is_reported(tmp_path: Path) -> None:
+    write_run(tmp_path / "m" / "x", task="gridworld", method="csp", model="gpt4o", insts=[Inst("t1_00", 1, True, True)])
+    write_run(tmp_path / "m" / "y", task="gridworld", method="csp", model="gpt4o",
+              insts=[Inst("t1_00", 1, False, False), Inst("t1_01", 1, False, False)])
+    write_report([tmp_path / "m"], tmp_path / "out", draw_plans=False)
+    text = (tmp_path / "out" / "report.md").read_text()
+    assert markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]["csp"] == "33.3 (1/3)"
+    assert "1 results repeat an instance" in text
