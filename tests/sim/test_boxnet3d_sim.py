@@ -137,3 +137,19 @@ def test_planner_failures_end_the_trial_with_a_reason():
     assert [e.code for e in result.log] == ["planner_error", "planner_error"]
     result = run_trial(FROZEN["t1_00"], lambda _t: "pick_place(arm_2, box_red, region_1)", max_plans=2)
     assert not result.success and result.refusals == 2 and result.log[1].code == "not_a_destination"
+
+
+def test_a_box_just_over_a_zone_edge_can_be_picked_from_the_neighbour():
+    base = FROZEN["t2_00"]
+    edge = base.zones["border_2_3"].rect[0]  # region_2 ends where border_2_3 starts
+    box = sorted(base.boxes)[0]
+    for dx, allowed in ((0.01, True), (0.05, False)):
+        moved = {**base.boxes, box: base.boxes[box].model_copy(update={"position": [edge - dx, 0.2]})}
+        others = {n: b.model_copy(update={"position": [0.1 + 0.1 * k, -0.1]}) for k, (n, b) in enumerate(moved.items())
+                  if n != box}
+        inst = base.model_copy(update={"boxes": {**moved, **others}})
+        with Scene(inst) as sc:
+            assert box_zone(inst, box) == "region_2"
+            out = Executor(sc, random.Random(0)).pick_place(PickPlace(arm="arm_3", box=box, destination="border_2_3"))
+            assert (out.status == "done") == allowed, out.reason
+            assert allowed or out.code == "box_out_of_reach"

@@ -18,12 +18,13 @@ from pydantic import BaseModel
 from csp.sim.boxnet3d import layout
 from csp.sim.boxnet3d.quiet import pybullet as p
 from csp.sim.boxnet3d.scene import EE_LINK, HOME, READY, Scene
-from csp.tasks.boxnet3d import BoxSpec, PickPlace, box_zone, check_action, problem_of
+from csp.tasks.boxnet3d import DONE, OFF, BoxSpec, PickPlace, box_zone, check_action, problem_of
 
 LIFT_Z = 0.22  # carrying height of the end effector
 EE_ABOVE_TOP = 0.05  # end-effector frame sits this far above the top face it holds
 CARRY_STEP = 0.01  # metres between Cartesian waypoints while carrying
 STEPS_PER_WAYPOINT = 3
+PICK_MARGIN = 0.02  # an arm may pick a box this far outside its zones (perception error at an edge)
 FREE_SLOT_CLEARANCE = 0.06  # a border slot is free when no box centre lies this close
 DOWN = p.getQuaternionFromEuler([0.0, -math.pi, 0.0])
 
@@ -60,7 +61,17 @@ class Executor:
     def refusal(self, act: PickPlace) -> tuple[str, str] | None:
         inst = self.true_instance()
         prob = problem_of(inst)
-        err = check_action(prob, dict(prob.start), act)
+        state = dict(prob.start)
+        if act.arm in prob.reach and state.get(act.box, DONE) not in (DONE, OFF) and state[act.box] not in prob.reach[act.arm]:
+            # A box a hair's breadth over a zone edge is still within the arm's physical reach; without
+            # this margin a camera error of a few millimetres at an edge would be refused forever.
+            xy = inst.boxes[act.box].position
+            near = [z for z in prob.reach[act.arm] if _rect_distance(inst.zones[z].rect, xy) <= PICK_MARGIN]
+            if near:
+                state[act.box] = near[0]
+        err = check_action(prob, state, act)
+        if err is not None and err[0] == "no_move" and prob.start[act.box] != state[act.box]:
+            err = None  # from just over the edge onto the border's drop slot is a real move
         if err is not None:
             return err
         if act.destination in inst.zones and self.free_slot(act.destination, act.box) is None:
@@ -169,3 +180,10 @@ class Executor:
         c.changeConstraint(cid, maxForce=200)
         self.scene.step(4, self.on_step)
         return cid
+
+
+def _rect_distance(rect, xy) -> float:
+    """Distance from point xy to an axis-aligned rectangle (0 inside)."""
+    dx = max(rect[0] - xy[0], 0.0, xy[0] - rect[2])
+    dy = max(rect[1] - xy[1], 0.0, xy[1] - rect[3])
+    return math.hypot(dx, dy)
