@@ -18,7 +18,7 @@ Every backend: programs are started by a small helper process (``_spawn_server.p
 peak-memory figure from ``wait4`` is the program's own rather than this (large) process's; the
 environment is replaced (PATH, LANG, HOME, PYTHONHASHSEED=0, PYTHONPATH to
 this checkout, single-threaded BLAS; no API keys or tokens); rlimits on CPU time, address space,
-processes, open files and file size (set by ``prlimit``); a wall-clock timeout that kills the
+processes, open files and file size (set by the spawner just before exec); a wall-clock timeout that kills the
 whole process group; stdout and stderr captured without deadlock, each capped (head and tail kept,
 with an explicit truncation marker); stdin empty (EOF) unless given. Under bwrap the program is the pid namespace's init, so
 killing it (timeout, limits, or a program that kills "its parent") ends everything it started. The interpreter is this process's

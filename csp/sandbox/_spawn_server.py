@@ -2,12 +2,13 @@
 
 A process exec'd directly by a large parent inherits that parent's peak RSS in its rusage; children of
 this small server do not. Requests arrive on the SOCK_SEQPACKET socket whose fd is argv[1], as JSON with fds attached:
-{"spawn": [path, argv, env, cwd, targets]} -> {"pid": n} | {"error": s}; {"reap": pid} -> rusage.
+{"spawn": [path, argv, env, cwd, targets, rlimits]} -> {"pid": n} | {"error": s}; {"reap": pid} -> rusage.
 """
 
 import fcntl
 import json
 import os
+import resource
 import socket
 import sys
 
@@ -15,17 +16,18 @@ SOCK = socket.socket(fileno=int(sys.argv[1]))
 SOCK.set_inheritable(False)
 
 
-def spawn(path, argv, env, cwd, targets, fds):
-    # Move the received fds above every target (close-on-exec), so the dup2 actions cannot clobber them.
+def spawn(path, argv, env, cwd, targets, limits, fds):
+    # Move the received fds above every target (close-on-exec), so the dup2 calls cannot clobber them.
     floor = max([1000, *targets]) + 1
     moved = [fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, floor) for fd in fds]
     for fd in fds:
         os.close(fd)
     try:
-        actions = [(os.POSIX_SPAWN_DUP2, src, dst) for src, dst in zip(moved, targets, strict=True)]
-        if cwd:
-            return {"pid": _spawn_in(cwd, path, argv, env, actions)}
-        return {"pid": os.posix_spawn(path, argv, env, file_actions=actions, setsid=True)}
+        # This server is single-threaded and small, so a plain fork is cheap and safe here.
+        pid = os.fork()
+        if pid == 0:
+            _child(path, argv, env, cwd, targets, limits, moved)
+        return {"pid": pid}
     except OSError as error:
         return {"error": str(error)}
     finally:
@@ -33,14 +35,20 @@ def spawn(path, argv, env, cwd, targets, fds):
             os.close(fd)
 
 
-def _spawn_in(cwd, path, argv, env, actions):
-    # posix_spawn has no portable chdir action here: switch, spawn, switch back (requests are serial).
-    here = os.getcwd()
-    os.chdir(cwd)
+def _child(path, argv, env, cwd, targets, limits, moved):
     try:
-        return os.posix_spawn(path, argv, env, file_actions=actions, setsid=True)
+        os.setsid()
+        for src, dst in zip(moved, targets, strict=True):
+            os.dup2(src, dst)
+        if cwd:
+            os.chdir(cwd)
+        for which, soft, hard in limits:
+            resource.setrlimit(which, (soft, hard))
+        os.execve(path, argv, env)
+    except BaseException as error:  # noqa: BLE001 - the child must never return into the server loop
+        os.write(2, f"csp.sandbox: could not start the program: {error}\n".encode())
     finally:
-        os.chdir(here)
+        os._exit(127)
 
 
 def reap(pid):

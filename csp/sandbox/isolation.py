@@ -7,11 +7,13 @@ import itertools
 import logging
 import os
 import pwd
+import resource
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,6 +38,7 @@ class Launch:
     env: dict[str, str]
     cwd: str | None
     pass_fds: list[int] = field(default_factory=list)
+    limits: list[tuple[int, int, int]] = field(default_factory=list)
     host_dir: str | None = None  # fallback backends only: a host temp dir removed after the run
     uid: int | None = None  # the program's own uid, when started as root under bwrap
 
@@ -54,9 +57,17 @@ def _warn(message: str) -> None:
     print(f"WARNING: {message}", file=sys.stderr)
 
 
-@functools.cache
+_choosing = threading.Lock()
+
+
 def isolation_mode() -> Isolation:
     """The strongest mechanism that works here (override with CSP_SANDBOX=bwrap|unshare|subprocess)."""
+    with _choosing:  # concurrent first runs probe (and warn) once
+        return _choose()
+
+
+@functools.cache
+def _choose() -> Isolation:
     forced = os.environ.get("CSP_SANDBOX", "").strip().lower()
     reasons: list[str] = []
     if forced in {"", "bwrap"}:
@@ -83,6 +94,9 @@ def isolation_mode() -> Isolation:
         "they can use the network and write your files. " + " ".join(reasons)
     )
     return "subprocess"
+
+
+isolation_mode.cache_clear = _choose.cache_clear  # type: ignore[attr-defined]  # re-choose (tests)
 
 
 def _namespace_flags() -> list[str]:
@@ -145,17 +159,19 @@ def _safe_name(name: str) -> str:
     return str(path)
 
 
-def _limit_args(cfg: SandboxConfig) -> list[str]:
-    """prlimit flags: applied by a tiny exec'd launcher, so no Python runs between fork and exec."""
+def rlimits(cfg: SandboxConfig) -> list[tuple[int, int, int]]:
+    """(resource, soft, hard) limits set in the launched process just before exec."""
     cpu = cfg.cpu_limit()
     nproc = cfg.max_processes
     if os.geteuid() != 0:
         # RLIMIT_NPROC counts all of the user's processes: allow the ones already running.
         nproc += len(_processes(os.getuid()))
     mem = cfg.memory_mb << 20
-    return ["prlimit", f"--cpu={cpu}:{cpu}", f"--as={mem}:{mem}", f"--nproc={nproc}:{nproc}",
-            f"--nofile={cfg.max_open_files}:{cfg.max_open_files}",
-            f"--fsize={cfg.max_file_mb << 20}:{cfg.max_file_mb << 20}", "--core=0:0"]
+    fsize = cfg.max_file_mb << 20
+    # Soft = hard for CPU: the program is pid 1 of its namespace under bwrap and would ignore SIGXCPU.
+    return [(resource.RLIMIT_CPU, cpu, cpu), (resource.RLIMIT_AS, mem, mem), (resource.RLIMIT_NPROC, nproc, nproc),
+            (resource.RLIMIT_NOFILE, cfg.max_open_files, cfg.max_open_files),
+            (resource.RLIMIT_FSIZE, fsize, fsize), (resource.RLIMIT_CORE, 0, 0)]
 
 
 def kill_uid(uid: int, limit_s: float = 2.0) -> None:
@@ -204,12 +220,12 @@ def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str]) -> Launch:
     prefix = ["unshare", "--net", "--pid", "--fork", "--kill-child"] if mode == "unshare" else []
     if prefix and os.geteuid() != 0:
         prefix[1:1] = ["--user", "--map-root-user"]
-    return Launch([*_limit_args(cfg), *prefix, *python], scrubbed_env(host_dir), host_dir, host_dir=host_dir)
+    return Launch([*prefix, *python], scrubbed_env(host_dir), host_dir, limits=rlimits(cfg), host_dir=host_dir)
 
 
 def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], python: list[str]) -> Launch:
     masks, rebinds = _masks_and_rebinds()
-    argv = [*_limit_args(cfg), "bwrap", *_namespace_flags(), "--ro-bind", "/", "/", "--dev", "/dev",
+    argv = ["bwrap", *_namespace_flags(), "--ro-bind", "/", "/", "--dev", "/dev",
             "--proc", "/proc", "--perms", "1777", "--size", str(cfg.disk_mb << 20), "--tmpfs", "/tmp"]
     for mask in masks:
         argv += ["--perms", "0755", "--tmpfs", mask]
@@ -236,4 +252,4 @@ def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], python: list[str]) -
         uid = _UID_BASE + next(_uids) % 65536
         argv += ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "setpriv", f"--reuid={uid}",
                  f"--regid={uid}", "--clear-groups", "--pdeathsig=KILL", "--"]
-    return Launch([*argv, *python], scrubbed_env(WORKDIR), None, fds, uid=uid)
+    return Launch([*argv, *python], scrubbed_env(WORKDIR), None, fds, rlimits(cfg), uid=uid)

@@ -70,7 +70,7 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
     start = time.monotonic()
     try:
         pid, generation = SPAWNER.spawn(launch.argv, launch.env, launch.cwd,
-                            {0: stdin_fd, 1: out_w, 2: err_w, **{fd: fd for fd in launch.pass_fds}})
+                            {0: stdin_fd, 1: out_w, 2: err_w, **{fd: fd for fd in launch.pass_fds}}, launch.limits)
     except OSError as error:
         for fd in (out_r, err_r):
             os.close(fd)

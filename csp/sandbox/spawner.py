@@ -54,10 +54,13 @@ class Spawner:
                 raise OSError("sandbox spawner died")
             return json.loads(reply)
 
-    def spawn(self, argv: list[str], env: dict[str, str], cwd: str | None, fds: dict[int, int]) -> tuple[int, int]:
-        """Start `argv` in a new session with `fds` mapped {target: our fd}; returns pid and server generation."""
+    def spawn(self, argv: list[str], env: dict[str, str], cwd: str | None, fds: dict[int, int],
+              limits: list[tuple[int, int, int]]) -> tuple[int, int]:
+        """Start `argv` in a new session, `fds` mapped {target: our fd}, under rlimits (resource, soft, hard).
+
+        Returns the pid and the server generation that must reap it."""
         path = _which(argv[0], env["PATH"])
-        request = {"spawn": [path, argv, env, cwd, list(fds)]}
+        request = {"spawn": [path, argv, env, cwd, list(fds), limits]}
         try:
             reply = self._ask(request, list(fds.values()))
         except OSError:
