@@ -71,17 +71,18 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
     try:
         pid, generation = SPAWNER.spawn(launch.argv, launch.env, launch.cwd,
                             {0: stdin_fd, 1: out_w, 2: err_w, **{fd: fd for fd in launch.pass_fds}}, launch.limits)
-    except OSError as error:
+    except BaseException as error:
         for fd in (out_r, err_r):
             os.close(fd)
+        _cleanup(launch)
+        if not isinstance(error, OSError):
+            raise
         return Execution(stdout="", stderr=f"sandbox failed to start: {error}", exit_code=None,
                          killed_reason="start", wall_s=0.0, cpu_s=0.0, peak_memory_mb=0.0, isolation=mode)
     finally:
         for fd in (out_w, err_w, stdin_fd, *launch.pass_fds):
             os.close(fd)
         launch.pass_fds = []
-        if "pid" not in locals():
-            _cleanup(launch)
     killed: str | None = "error"
     try:
         out, err, killed = _supervise(pid, out_r, err_r, cfg, start)
@@ -112,7 +113,10 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
 
 
 def _await_exit(pid: int, limit_s: float) -> None:
-    fd = os.pidfd_open(pid)
+    try:
+        fd = os.pidfd_open(pid)
+    except ProcessLookupError:  # already reaped elsewhere (its spawner was killed)
+        return
     try:
         select.select([fd], [], [], limit_s)
     finally:
@@ -123,10 +127,14 @@ def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig, start: floa
     """Read both pipes and watch the process until it exits or a limit trips; returns captures and kill reason."""
     out, err = BoundedBuffer(cfg.output_cap_bytes), BoundedBuffer(cfg.output_cap_bytes)
     buffers = {out_r: out, err_r: err}
-    pidfd = os.pidfd_open(pid)
     sel = selectors.DefaultSelector()
     for fd in buffers:
         sel.register(fd, selectors.EVENT_READ)
+    try:
+        pidfd = os.pidfd_open(pid)
+    except ProcessLookupError:  # gone and reaped already: just drain the pipes
+        pidfd, writer = os.pipe()  # a pipe with no writer is always readable: it reads as "exited"
+        os.close(writer)
     sel.register(pidfd, selectors.EVENT_READ)
     deadline = start + cfg.timeout_s
     max_output = cfg.max_output_mb << 20
