@@ -124,6 +124,15 @@ class OracleEngine:
         for prompt, inst in self._prompts:
             if prompt in text:
                 return inst
+        rescene = _SCENE_READERS.get(self.task.name)
+        if rescene is not None and self._prompts:
+            # A closed loop re-describes the same instance with objects moved: the instance sharing
+            # the most prompt lines is the scene, and the objects' new places are read from the text.
+            lines = set(text.splitlines())
+            _, base = max(self._prompts, key=lambda pair: len(lines.intersection(pair[0].splitlines())))
+            moved = rescene(base, text)
+            if moved is not None and self.task.prompt(moved) in text:
+                return moved
         raise OracleError("no instance of the oracle's task matches this request")
 
     def _reference_answer(self, instance: Instance) -> str:
@@ -157,6 +166,25 @@ class OracleEngine:
         from csp import oracle_steps  # step-wise roles, kept apart: they replay plans
 
         return oracle_steps.answer(task, instance, fields, last)
+
+
+_POSITIONED = re.compile(r"^- ((?:box|bowl)_\S+) \((\w+)\) .*? at \((-?\d+(?:\.\d+)?), (-?\d+(?:\.\d+)?)\)$",
+                         re.MULTILINE)
+
+
+def _boxnet3d_scene(instance: Any, text: str) -> Instance | None:
+    """`instance` with boxes and bowls where a re-planning prompt says they now are (None if unsaid)."""
+    places = {m[1]: [float(m[3]), float(m[4])] for m in _POSITIONED.finditer(text)}
+    if not set(instance.boxes) <= set(places):
+        return None
+    boxes = {n: b.model_copy(update={"position": places[n]}) for n, b in instance.boxes.items()}
+    bowls = {n: b.model_copy(update={"center": places.get(n, b.center)}) for n, b in instance.bowls.items()}
+    # The stored reference solves the original scene, not this one: the solver must plan afresh.
+    return instance.model_copy(update={"boxes": boxes, "bowls": bowls, "reference": None})
+
+
+# Tasks whose closed loop re-prompts with a changed scene, and how to read the scene back.
+_SCENE_READERS = {"boxnet3d": _boxnet3d_scene}
 
 
 def _field_value(text: str, name: str) -> str:

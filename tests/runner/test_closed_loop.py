@@ -1,0 +1,40 @@
+"""Closed-loop tasks through the runner: the simulator asks the method for a plan whenever the
+scene changes, and the oracle answers re-planning prompts for the scene as it now is."""
+
+import json
+
+from runner_support import settings_for
+
+from csp.runner import Evaluation
+
+
+def test_boxnet3d_trial_replans_after_a_slip_and_succeeds(tmp_path):
+    # The first action always slips, no other does: exactly one re-plan, one wasted action.
+    settings = settings_for("+task=boxnet3d", "model=oracle", "ids=[t1_00]", "runner.progress=false",
+                            "+task.trial.slip_prob=0.0", "+task.trial.forced_slips=[0]")
+    [record] = Evaluation(settings, tmp_path).run()
+    trial = record.extra["trial"]
+    assert record.success_strict and record.success_paper, record.strict
+    assert trial["success"] and trial["slips"] == 1 and trial["replans"] == 1
+    assert record.extra["plan_calls"] == 2
+    assert record.strict.metrics["cost"] == trial["actions_used"] == trial["reference_cost"] + 1
+    assert record.ratio == (trial["reference_cost"] + 1) / trial["reference_cost"]
+    statuses = [step["status"] for step in record.extra["trial_log"]]
+    assert statuses[:2] == ["planned", "slipped"] and "error" not in statuses
+    transcript = json.loads((tmp_path / "transcripts" / "t1_00.json").read_text())
+    assert {step["data"]["plan_call"] for step in transcript["trace"]} == {0, 1}
+
+
+def test_a_trial_whose_planner_always_fails_is_a_failed_verdict(tmp_path):
+    settings = settings_for("+task=boxnet3d", "model=oracle", "ids=[t1_00]", "runner.progress=false",
+                            "+task.trial.max_plans=2", "method.max_rounds=1")
+    evaluation = Evaluation(settings, tmp_path)
+
+    def refuse(**_):
+        raise RuntimeError("planner down")
+
+    evaluation.program.forward = refuse  # every planner call raises inside the trial
+    [record] = evaluation.run()
+    assert not record.success_strict and record.strict.code == "trial_failed"
+    assert "planning limit reached (2 planner calls)" in record.strict.message
+    assert [s["code"] for s in record.extra["trial_log"]] == ["planner_error", "planner_error"]
