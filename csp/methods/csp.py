@@ -9,9 +9,15 @@ terminate, or continue with guidance. The execution output reaches TaskLLM only 
 guidance. In the last round nothing can change the outcome, so the answer is accepted without
 checking or steering (with `max_rounds=1` this is exactly the Code Answer baseline plus the
 sandbox).
+
+`checker="validator"` is an upper-bound variant, never the method itself: SteerLLM is given the
+task's own validator verdict in place of CheckLLM's (it needs the instance, so it only runs
+where the runner passes `problem`).
 """
 
 from __future__ import annotations
+
+from typing import Literal
 
 import dspy
 
@@ -19,7 +25,7 @@ from csp import sandbox
 from csp.complexity import ScorerName, score_program
 from csp.methods.base import ExecutionRecord, StepRecord, answer_from, extract_code, prediction, short
 from csp.signatures import Steer, WriteChecker, WritePlanner
-from csp.tasks.base import Task
+from csp.tasks.base import Instance, Task
 
 NO_CHECKER = "no checker"
 
@@ -29,7 +35,7 @@ class CodeAsSymbolicPlanner(dspy.Module):
 
     def __init__(self, task: Task, *, max_rounds: int = 3, use_checker: bool = True, use_complexity: bool = True,
                  scorer: ScorerName = "ast", timeout_s: float = 50.0, checker_attempts: int = 3,
-                 memory_mb: int = 4096):
+                 memory_mb: int = 4096, checker: Literal["llm", "validator"] = "llm"):
         super().__init__()
         if max_rounds < 1:
             raise ValueError("max_rounds must be at least 1")
@@ -41,11 +47,14 @@ class CodeAsSymbolicPlanner(dspy.Module):
         self.timeout_s = timeout_s
         self.checker_attempts = checker_attempts
         self.memory_mb = memory_mb
+        if checker not in ("llm", "validator"):
+            raise ValueError(f"checker must be 'llm' or 'validator', not {checker!r}")
+        self.checker = checker
         self.task_llm = dspy.Predict(WritePlanner)
         self.check_llm = dspy.Predict(WriteChecker)
         self.steer_llm = dspy.Predict(Steer)
 
-    def forward(self, question: str, **_: object) -> dspy.Prediction:
+    def forward(self, question: str, problem: Instance | None = None, **_: object) -> dspy.Prediction:
         trace: list[StepRecord] = []
         guidance, prior = "", ""
         answer = response_text = ""
@@ -72,7 +81,12 @@ class CodeAsSymbolicPlanner(dspy.Module):
             if rnd == self.max_rounds - 1:
                 break  # forced acceptance: the last round's answer stands
             execution_text = execution.as_text() if execution else "(TaskLLM wrote no code)"
-            verdict = self._check(question, answer, execution_text, trace, rnd) if self.use_checker else NO_CHECKER
+            if not self.use_checker:
+                verdict = NO_CHECKER
+            elif self.checker == "validator":
+                verdict = self._validator_verdict(problem, answer, trace, rnd)
+            else:
+                verdict = self._check(question, answer, execution_text, trace, rnd)
             complexity = "(complexity checker disabled)"
             if self.use_complexity:
                 report = score_program(code or "", self.scorer) if code else None
@@ -93,6 +107,15 @@ class CodeAsSymbolicPlanner(dspy.Module):
             prior += f"Round {rnd + 1} program:\n{short(code, 1200) or '(no code)'}\nGuidance given: {short(guidance, 600)}\n"
         return prediction(answer, response_text, trace, program_output=program_output, rounds=rounds,
                           stop_reason=stop_reason)
+
+    def _validator_verdict(self, problem: Instance | None, answer: str, trace: list[StepRecord], rnd: int) -> str:
+        """The upper-bound checker: the task's own validator (not an LLM) judges the answer."""
+        if problem is None:
+            raise ValueError("checker='validator' needs the instance (call with problem=...)")
+        verdict = self.task.check(problem, answer)
+        text = "Correct" if verdict.valid else f"Incorrect: {verdict.code}: {verdict.message}"
+        trace.append(StepRecord(kind="validator_check", round=rnd, data=verdict.model_dump()))
+        return text
 
     def _check(self, question: str, answer: str, execution_text: str, trace: list[StepRecord], rnd: int) -> str:
         """CheckLLM's verdict: its program's output, asking again when it writes no code or crashes."""

@@ -132,3 +132,21 @@ def test_scorer_choice_reaches_the_trace(scorer):
 def test_max_rounds_must_be_positive():
     with pytest.raises(ValueError):
         CodeAsSymbolicPlanner(TASK, max_rounds=0)
+
+
+def test_validator_feedback_upper_bound_replaces_checkllm_with_the_validator():
+    lm = DummyLM([plan(BAD), steer("continue", "fix it"), plan(GOOD), steer("return")])
+    method = CodeAsSymbolicPlanner(TASK, timeout_s=10, checker="validator")
+    with dspy.context(lm=lm, adapter=ChatAdapter()):
+        pred = method(question=TASK.prompt(INSTANCE), problem=INSTANCE)
+    assert "check_llm" not in kinds(pred) and len(lm.history) == 4
+    first_verdict = TASK.check(INSTANCE, BAD)
+    assert f"Incorrect: {first_verdict.code}" in lm.history[1]["messages"][-1]["content"]
+    assert "Correct" in lm.history[3]["messages"][-1]["content"]
+    assert TASK.check(INSTANCE, pred.answer).valid
+
+
+def test_validator_feedback_needs_the_instance():
+    method = CodeAsSymbolicPlanner(TASK, timeout_s=10, checker="validator")
+    with dspy.context(lm=DummyLM([plan(GOOD)]), adapter=ChatAdapter()), pytest.raises(ValueError, match="needs the instance"):
+        method(question=TASK.prompt(INSTANCE))
