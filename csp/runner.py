@@ -197,6 +197,10 @@ class Evaluator:
             self.callbacks.append(limiter or RateLimiter(settings.runner.max_rpm))
         self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances)
                           for role, cfg in self.roles.items()}
+        if any(not cfg.is_oracle for cfg in self.roles.values()):
+            # LiteLLM loads lazily at the first call; loading it here spares every worker thread
+            # from queueing on that import (seconds on a busy machine) when the run starts.
+            import litellm  # noqa: F401
         if settings.runner.sandbox_concurrency:
             sandbox.set_concurrency(settings.runner.sandbox_concurrency)
 
