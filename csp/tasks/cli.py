@@ -462,3 +462,43 @@ def cmd_render(args: argparse.Namespace) -> int:
     out = csp.viz.render(task.name, instance, answer, Path(args.out), gif=args.gif, frames=max(args.frames, 1))
     print(out)
     return EXIT_OK
+
+
+# -- import-published -------------------------------------------------------------------------
+@command(
+    "import-published",
+    "read the paper's released data (its dataset_gather folder) into the `published` split of each task, "
+    "with references solved within the budget; prints the instances each task got",
+    arg("dir", metavar="DIR", help="the published dataset_gather folder"),
+    arg("--out-root", default=None, metavar="PATH", help="tasks folder to write <task>/published/ into "
+        "(default: the project's tasks/)"),
+    arg("--tasks", nargs="+", default=None, metavar="TASK", help="only these tasks (default: every one found)"),
+    arg("--budget", type=float, default=None, metavar="S", help="solver budget per new instance in seconds "
+        "(default 0.2; unproven references keep their lower bound)"),
+    arg("--verbose", action="store_true", help="list every duplicate and quirk note"),
+)
+def cmd_import_published(args: argparse.Namespace) -> int:
+    from csp.published.importer import DEFAULT_BUDGET_S, import_published
+
+    budget = DEFAULT_BUDGET_S if args.budget is None else args.budget
+    if budget <= 0:
+        raise UsageError("--budget must be positive")
+    began = time.perf_counter()
+    try:
+        reports = import_published(Path(args.dir), Path(args.out_root) if args.out_root else None,
+                                   args.tasks, budget, progress)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from exc
+    for r in reports:
+        print(r.summary())
+        for line in r.notes if args.verbose else []:
+            print(f"  note: {line}")
+        for line in r.duplicates if args.verbose else r.duplicates[:3]:
+            print(f"  duplicate dropped: {line}")
+        if not args.verbose and len(r.duplicates) > 3:
+            print(f"  ... and {len(r.duplicates) - 3} more duplicates (--verbose lists them)")
+        for line in r.errors:
+            print(f"  unreadable: {line}")
+    total = sum(r.written for r in reports)
+    print(f"imported {total} instances into {len(reports)} tasks in {time.perf_counter() - began:.1f} s")
+    return EXIT_FAIL if any(r.errors for r in reports) else EXIT_OK
