@@ -1,7 +1,7 @@
 """Blocksworld: restack lettered blocks on a fixed set of stacks into alphabetical goal towers.
 
 Answer: one line per move, `Move X from S to D` (S, D stack numbers; the prefix `stack` is
-optional). Strict and paper scoring agree. Verdict codes, checked in this order per move:
+optional). Verdict codes, checked in this order per move:
 
 - `malformed`: no move lines, or a line that starts with "move" but is not a move.
 - `unknown_block`: X is not a block of the instance.
@@ -10,6 +10,10 @@ optional). Strict and paper scoring agree. Verdict codes, checked in this order 
 - `wrong_source`: X is not on stack S.
 - `not_top_block`: X is on stack S but under another block.
 - `goal_not_reached`: after the last move a stack differs from the goal (empty stacks ignored).
+
+Scorings differ in one rule: the published checker (run_Blocksworld_RoboSteer_test.py) lets the
+top block "move" from a stack onto the same stack, a move that changes nothing; `paper` accepts
+it (it still counts as a move), `strict` fails it as `same_stack`.
 """
 
 from __future__ import annotations
@@ -118,6 +122,12 @@ def apply_move(state: Stacks, move: BlockMove, blocks: set[str]) -> Stacks:
     return tuple(new)
 
 
+def _is_same_stack_top(state: Stacks, move: BlockMove) -> bool:
+    """Whether a move takes the top block of a stack and puts it back on that stack (a no-op)."""
+    src, dst = _stack_index(move.source, len(state)), _stack_index(move.dest, len(state))
+    return src is not None and src == dst and bool(state[src]) and state[src][-1] == move.block
+
+
 def _show(stacks: Stacks | list[list[str]]) -> str:
     """Stacks as prompt lines `stack1: A B`."""
     return "\n".join(f"stack{k + 1}: {' '.join(s) if s else '(empty)'}" for k, s in enumerate(stacks))
@@ -203,11 +213,11 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
 
     def validate(self, instance: BlocksworldInstance, plan: BlocksworldPlan,
                  scoring: Scoring = Scoring.STRICT) -> Verdict:
-        # The published checker is as strict as ours, so both scorings share one rule set.
-        del scoring
         state: Stacks = tuple(tuple(s) for s in instance.initial)
         blocks = set(instance.blocks())
         for step, move in enumerate(plan.moves):
+            if scoring is Scoring.PAPER and _is_same_stack_top(state, move):
+                continue
             try:
                 state = apply_move(state, move, blocks)
             except IllegalAction as err:

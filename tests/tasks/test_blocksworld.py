@@ -46,7 +46,7 @@ def test_solution_is_valid_with_its_cost(scoring):
         ("Move C from 2 to 3\nMove B from 1 to 5", "unknown_stack", 1),
         ("Move B from 0 to 2", "unknown_stack", 0),
         ("Move B from -1 to 2", "unknown_stack", 0),
-        ("Move B from 1 to 1", "same_stack", 0),
+        ("Move C from 2 to 3\nMove A from 1 to 1", "same_stack", 1),
         ("Move C from 1 to 3", "wrong_source", 0),
         ("Move A from 1 to 3", "not_top_block", 0),
         ("Move C from 2 to 3\nMove B from 1 to 2", "goal_not_reached", 1),
