@@ -13,8 +13,8 @@ reference: {answer: 'Step 1: [(374, [1, 2, 6]), (367, [0, 4]), (173, [3, 5])]
     Step 5: [(166, [2, 3]), (159, [6]), (156, [0]), (118, [1]), (105, [4]), (83, [5])]
 
     Step 6: [(102, [1]), (96, [2, 3]), (48, [5]), (43, [6])]', cost: 6.0, lower_bound: 6.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.048}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.165}
 boxes: [102, 166, 302, 168, 367, 348, 374, 105, 118, 48, 173, 259, 252, 83, 313, 43, 185, 96, 282, 90,
   156, 189, 159, 200]
 lifters: [180, 153, 83, 86, 187, 94, 174]

@@ -13,8 +13,8 @@ reference: {answer: 'Step 1: [(397, [0, 1, 2]), (377, [3, 4, 5]), (181, [6])]
     Step 5: [(153, [0]), (137, [1]), (137, [2, 3]), (122, [4]), (108, [5]), (77, [6])]
 
     Step 6: [(74, [0]), (66, [1]), (52, [2]), (42, [3])]', cost: 6.0, lower_bound: 6.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.035}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.035}
 boxes: [235, 397, 122, 175, 375, 74, 137, 222, 137, 108, 77, 153, 276, 264, 42, 189, 181, 52, 377, 350,
   66, 201, 216, 166]
 lifters: [172, 189, 126, 179, 187, 113, 187]

@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(386, [1, 6]), (373, [0, 3, 4]), (165, [2, 5])]
     Step 6: [(208, [2, 4]), (135, [6]), (135, [0]), (125, [3, 5]), (110, [1])]
 
     Step 7: [(82, [4]), (58, [3]), (57, [2]), (41, [5])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.023}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.09}
 boxes: [208, 57, 326, 285, 274, 245, 58, 311, 333, 181, 373, 353, 135, 165, 41, 156, 135, 125, 354, 82,
   110, 386, 290, 267]
 lifters: [191, 198, 123, 71, 119, 55, 188]

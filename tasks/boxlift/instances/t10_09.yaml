@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(356, [2, 3, 6]), (352, [0, 1, 4]), (103, [5])]
     Step 7: [(276, [2, 5]), (246, [3, 6]), (208, [1, 4]), (44, [0])]
 
     Step 8: [(208, [2, 6]), (192, [3, 4])]', cost: 8.0, lower_bound: 8.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.024}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.09}
 boxes: [246, 280, 280, 352, 208, 208, 103, 292, 347, 44, 346, 276, 87, 247, 291, 266, 321, 285, 335, 356,
   304, 192, 341, 336]
 lifters: [159, 156, 99, 152, 75, 179, 112]

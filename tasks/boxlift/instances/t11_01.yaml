@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(280, [0, 2]), (280, [3, 4]), (185, [5]), (65, [1]
     Step 6: [(321, [4, 5]), (221, [1, 2]), (151, [0, 3])]
 
     Step 7: [(234, [0, 1]), (222, [3, 5]), (126, [2]), (64, [4])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 1.965}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 1.24}
 boxes: [321, 218, 295, 69, 67, 126, 343, 280, 65, 116, 222, 234, 244, 221, 280, 64, 178, 151, 295, 82,
   207, 158, 171, 160, 77, 265, 185, 144]
 lifters: [121, 154, 169, 96, 190, 187]

@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(373, [0, 2, 5]), (342, [1, 3, 4])]
     Step 8: [(185, [2, 5]), (185, [1, 3]), (144, [4]), (135, [0])]
 
     Step 9: [(123, [5]), (117, [4]), (111, [1, 2]), (45, [3])]', cost: 9.0, lower_bound: 9.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.046}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.041}
 boxes: [231, 45, 264, 242, 62, 326, 123, 207, 271, 313, 307, 185, 135, 208, 373, 323, 185, 342, 173, 144,
   239, 117, 222, 273, 237, 219, 67, 111]
 lifters: [180, 99, 75, 103, 164, 126]

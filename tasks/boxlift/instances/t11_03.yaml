@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(379, [1, 4, 5]), (237, [2, 3]), (129, [0])]
     Step 9: [(359, [1, 3, 5]), (182, [0, 4]), (86, [2])]
 
     Step 10: [(342, [1, 4, 5]), (261, [0, 3])]', cost: 10.0, lower_bound: 10.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 19.528}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 21.236}
 boxes: [379, 323, 237, 261, 77, 208, 102, 341, 190, 342, 162, 328, 359, 129, 183, 71, 385, 300, 347, 374,
   182, 97, 343, 118, 353, 237, 86, 272]
 lifters: [134, 168, 89, 149, 159, 64]

@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(394, [2, 3, 5]), (379, [0, 1, 4])]
     Step 8: [(179, [0, 2]), (134, [3]), (129, [5]), (110, [4]), (55, [1])]
 
     Step 9: [(89, [1, 2]), (77, [0]), (73, [3]), (46, [5]), (44, [4])]', cost: 9.0, lower_bound: 9.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.029}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.034}
 boxes: [73, 231, 213, 188, 388, 385, 213, 245, 379, 278, 77, 110, 55, 371, 179, 205, 44, 362, 384, 223,
   216, 62, 134, 183, 129, 394, 89, 46]
 lifters: [134, 72, 60, 171, 177, 174]

@@ -23,8 +23,8 @@ reference: {answer: 'Step 1: [(381, [0, 1, 5]), (235, [2, 3, 4])]
     Step 10: [(154, [5]), (110, [0, 3]), (100, [2]), (96, [1]), (68, [4])]
 
     Step 11: [(95, [0, 3]), (62, [4])]', cost: 11.0, lower_bound: 11.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.054}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.132}
 boxes: [68, 343, 110, 287, 380, 345, 308, 157, 96, 163, 235, 62, 69, 200, 182, 95, 154, 381, 356, 281,
   286, 302, 100, 330, 277, 317, 165, 375]
 lifters: [68, 167, 137, 58, 74, 155]

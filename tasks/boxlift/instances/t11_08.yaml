@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(394, [0, 2, 3, 5]), (229, [1, 4])]
     Step 9: [(118, [0, 4]), (103, [5]), (90, [2]), (78, [3]), (65, [1])]
 
     Step 10: [(59, [0]), (47, [4]), (44, [2])]', cost: 10.0, lower_bound: 10.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.055}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.107}
 boxes: [148, 284, 59, 69, 340, 221, 90, 379, 213, 392, 153, 161, 44, 351, 166, 206, 103, 209, 313, 229,
   150, 356, 65, 394, 317, 78, 118, 47]
 lifters: [63, 199, 91, 100, 70, 154]

@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(372, [2, 3, 4]), (235, [0, 1, 5])]
     Step 9: [(152, [0, 2]), (141, [4]), (122, [3]), (109, [5]), (53, [1])]
 
     Step 10: [(105, [5]), (69, [2]), (45, [1])]', cost: 10.0, lower_bound: 10.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.037}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.026}
 boxes: [214, 235, 369, 188, 109, 45, 87, 175, 183, 249, 53, 310, 214, 122, 288, 169, 105, 180, 372, 69,
   210, 207, 274, 152, 368, 190, 141, 209]
 lifters: [66, 61, 90, 147, 145, 116]

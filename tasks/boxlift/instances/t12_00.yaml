@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(393, [0, 1, 6]), (390, [2, 3, 4, 5])]
     Step 8: [(237, [2, 3]), (218, [0, 6]), (204, [1, 5]), (62, [4])]
 
     Step 9: [(195, [3, 4]), (60, [0, 5]), (60, [2]), (43, [6])]', cost: 9.0, lower_bound: 9.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.057}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.037}
 boxes: [237, 266, 327, 390, 271, 62, 195, 43, 393, 218, 60, 260, 299, 301, 176, 138, 300, 351, 204, 310,
   286, 247, 347, 240, 60, 64, 261, 54]
 lifters: [59, 176, 153, 97, 107, 55, 160]

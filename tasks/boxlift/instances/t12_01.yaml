@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(351, [0, 2, 5]), (271, [4, 6]), (160, [1, 3])]
     Step 7: [(310, [0, 2, 6]), (224, [1, 4]), (220, [3, 5])]
 
     Step 8: [(319, [0, 2, 6]), (292, [4, 5]), (55, [3]), (45, [1])]', cost: 8.0, lower_bound: 8.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 35.391}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 31.869}
 boxes: [319, 160, 67, 331, 351, 55, 98, 374, 271, 332, 361, 86, 290, 310, 222, 304, 216, 106, 102, 230,
   292, 45, 134, 105, 383, 62, 220, 224]
 lifters: [121, 78, 92, 86, 156, 139, 118]

@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(389, [0, 1, 4]), (362, [2, 3, 6]), (156, [5])]
     Step 7: [(216, [0, 1]), (213, [3, 6]), (190, [2, 4]), (140, [5])]
 
     Step 8: [(114, [0]), (109, [6]), (102, [3]), (100, [2])]', cost: 8.0, lower_bound: 8.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.017}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.064}
 boxes: [140, 190, 299, 345, 144, 241, 231, 109, 142, 213, 100, 229, 327, 340, 389, 156, 144, 259, 352,
   68, 362, 102, 216, 114, 284, 299, 252, 348]
 lifters: [147, 77, 162, 159, 165, 168, 153]

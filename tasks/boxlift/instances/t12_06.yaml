@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(400, [2, 3, 4]), (347, [0, 1, 5, 6])]
     Step 9: [(241, [2, 4]), (219, [0, 1]), (209, [3, 5]), (82, [6])]
 
     Step 10: [(198, [0, 4]), (191, [3, 5]), (95, [1]), (63, [6]), (47, [2])]', cost: 10.0, lower_bound: 10.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.013}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.051}
 boxes: [397, 389, 389, 191, 241, 244, 95, 219, 386, 294, 294, 288, 347, 343, 297, 209, 223, 316, 400,
   340, 47, 338, 198, 82, 63, 324, 104, 119]
 lifters: [116, 107, 167, 150, 83, 67, 83]

@@ -23,8 +23,8 @@ reference: {answer: 'Step 1: [(267, [5, 6]), (389, [0, 1, 2, 3, 4])]
     Step 10: [(338, [4, 5, 6]), (260, [0, 1, 2, 3])]
 
     Step 11: [(188, [6]), (160, [2, 5]), (178, [1, 3, 4]), (73, [0])]', cost: 11.0, lower_bound: 11.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 1.192}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 46.05}
 boxes: [167, 364, 267, 243, 338, 260, 389, 259, 258, 338, 379, 159, 304, 107, 248, 381, 365, 188, 121,
   160, 80, 314, 281, 280, 178, 73, 50, 368]
 lifters: [75, 95, 79, 74, 72, 82, 197]

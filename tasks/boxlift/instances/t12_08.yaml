@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(382, [1, 5, 6]), (378, [0, 2, 3]), (62, [4])]
     Step 7: [(229, [2, 5]), (218, [1, 4]), (210, [0, 6]), (140, [3])]
 
     Step 8: [(206, [5, 6]), (176, [2, 4]), (106, [0]), (106, [1]), (103, [3])]', cost: 8.0, lower_bound: 8.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.266}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.021}
 boxes: [150, 354, 229, 210, 103, 306, 106, 157, 116, 176, 49, 55, 246, 218, 231, 378, 357, 106, 328, 206,
   343, 374, 371, 254, 351, 140, 382, 62]
 lifters: [141, 162, 117, 163, 64, 114, 110]

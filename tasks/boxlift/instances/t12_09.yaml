@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(365, [0, 3, 4]), (351, [1, 2, 5]), (188, [6])]
     Step 6: [(225, [3, 4]), (202, [0, 1]), (172, [6]), (142, [5]), (129, [2])]
 
     Step 7: [(126, [4]), (101, [3]), (89, [0]), (76, [1]), (70, [5]), (40, [2])]', cost: 7.0, lower_bound: 7.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.428}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.029}
 boxes: [173, 40, 101, 225, 288, 146, 318, 311, 129, 258, 142, 202, 89, 225, 365, 172, 229, 76, 70, 351,
   126, 304, 226, 246, 302, 263, 188, 303]
 lifters: [138, 142, 152, 124, 136, 144, 193]

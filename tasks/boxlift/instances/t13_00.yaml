@@ -27,8 +27,8 @@ reference: {answer: 'Step 1: [(564, [0, 1, 3, 5]), (317, [2, 4])]
     Step 12: [(265, [3, 5]), (248, [0, 4]), (223, [2]), (150, [1])]
 
     Step 13: [(187, [2]), (175, [4, 5]), (156, [0]), (147, [1]), (111, [3])]', cost: 13.0, lower_bound: 13.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.268}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.032}
 boxes: [492, 527, 421, 330, 77, 156, 265, 111, 391, 223, 491, 365, 248, 317, 187, 147, 438, 499, 426,
   531, 424, 385, 328, 495, 281, 564, 459, 529, 314, 150, 448, 175]
 lifters: [157, 150, 225, 136, 97, 132]

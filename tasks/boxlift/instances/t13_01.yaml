@@ -27,8 +27,8 @@ reference: {answer: 'Step 1: [(587, [0, 1, 3, 5]), (264, [2, 4])]
     Step 12: [(233, [1, 5]), (184, [0]), (158, [3, 4]), (145, [2])]
 
     Step 13: [(135, [3]), (90, [5]), (71, [1])]', cost: 13.0, lower_bound: 13.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.346}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.038}
 boxes: [414, 555, 236, 517, 529, 264, 233, 259, 71, 262, 546, 291, 420, 184, 568, 316, 196, 405, 587,
   145, 424, 488, 99, 114, 135, 407, 476, 290, 158, 90, 284, 258]
 lifters: [214, 117, 148, 147, 128, 116]

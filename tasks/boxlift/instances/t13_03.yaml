@@ -26,8 +26,9 @@ reference: {answer: 'Step 1: [(566, [1, 2, 3, 4]), (321, [0, 5])]
 
     Step 12: [(209, [0]), (203, [2, 5]), (186, [3, 4]), (183, [1])]
 
-    Step 13: [(134, [4]), (60, [2])]', cost: 13.0, lower_bound: 12.0, bound_method: lifter_time_lp, proven: false,
-  solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound', seconds: 63.024}
+    Step 13: [(134, [4]), (60, [2])]', cost: 13.0, lower_bound: 13.0, bound_method: configuration LP,
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 46.019}
 boxes: [500, 236, 294, 303, 183, 282, 235, 430, 364, 186, 501, 134, 455, 270, 212, 203, 299, 321, 521,
   355, 320, 209, 350, 308, 448, 299, 465, 60, 431, 566, 315, 412]
 lifters: [213, 185, 110, 132, 146, 120]

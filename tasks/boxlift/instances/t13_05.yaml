@@ -23,8 +23,8 @@ reference: {answer: 'Step 1: [(596, [3, 4, 5]), (509, [0, 1, 2])]
     Step 10: [(235, [3]), (231, [1, 4]), (215, [2]), (206, [0, 5])]
 
     Step 11: [(149, [4]), (92, [1]), (86, [5]), (80, [0]), (67, [2])]', cost: 11.0, lower_bound: 11.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.28}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.01}
 boxes: [328, 86, 231, 502, 465, 67, 277, 485, 243, 221, 588, 356, 206, 546, 381, 156, 92, 149, 406, 431,
   509, 596, 215, 80, 535, 253, 579, 238, 573, 235, 502, 590]
 lifters: [205, 100, 227, 242, 177, 180]

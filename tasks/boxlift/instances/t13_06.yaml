@@ -25,8 +25,8 @@ reference: {answer: 'Step 1: [(586, [0, 1, 5]), (256, [2, 3]), (69, [4])]
     Step 11: [(219, [1]), (185, [2, 4]), (130, [3]), (118, [0]), (106, [5])]
 
     Step 12: [(98, [2]), (86, [3]), (75, [0])]', cost: 12.0, lower_bound: 12.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.471}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.019}
 boxes: [130, 153, 496, 385, 221, 429, 98, 75, 357, 118, 356, 106, 143, 538, 579, 358, 509, 428, 132, 399,
   402, 477, 185, 219, 355, 69, 86, 407, 359, 586, 256, 335]
 lifters: [174, 238, 116, 141, 73, 178]

@@ -31,8 +31,8 @@ reference: {answer: 'Step 1: [(580, [1, 2, 4, 5]), (100, [0, 3])]
     Step 14: [(380, [0, 1, 5]), (336, [2, 3, 4])]
 
     Step 15: [(376, [1, 2, 4]), (335, [0, 3, 5])]', cost: 15.0, lower_bound: 15.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.339}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.039}
 boxes: [335, 420, 349, 561, 475, 75, 396, 431, 211, 421, 390, 171, 564, 440, 305, 100, 380, 232, 390,
   491, 336, 450, 304, 376, 81, 261, 89, 350, 179, 580, 193, 91]
 lifters: [78, 100, 147, 83, 129, 204]

@@ -25,8 +25,8 @@ reference: {answer: 'Step 1: [(599, [1, 2, 4]), (402, [0, 3, 5])]
     Step 11: [(212, [4]), (204, [0, 5]), (184, [3]), (182, [1]), (152, [2])]
 
     Step 12: [(137, [5]), (101, [1]), (90, [3])]', cost: 12.0, lower_bound: 12.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.339}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.034}
 boxes: [526, 258, 182, 101, 327, 315, 599, 184, 332, 433, 339, 63, 90, 212, 594, 78, 528, 402, 338, 77,
   571, 554, 362, 479, 574, 204, 297, 152, 575, 350, 137, 591]
 lifters: [83, 182, 194, 186, 223, 146]

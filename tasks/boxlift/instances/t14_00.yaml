@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(600, [1, 2, 6]), (491, [0, 3, 4, 5])]
     Step 9: [(178, [1]), (173, [6]), (157, [2]), (153, [0, 3]), (142, [5]), (128, [4])]
 
     Step 10: [(104, [0]), (80, [3]), (62, [4])]', cost: 10.0, lower_bound: 10.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.607}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.044}
 boxes: [223, 341, 423, 178, 142, 323, 153, 459, 543, 191, 276, 259, 271, 491, 221, 358, 104, 90, 537,
   157, 324, 553, 225, 173, 249, 600, 128, 80, 440, 525, 520, 62]
 lifters: [124, 211, 165, 100, 133, 144, 224]

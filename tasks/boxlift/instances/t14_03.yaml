@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(594, [0, 1, 2]), (587, [3, 4, 5, 6])]
     Step 8: [(255, [0, 1]), (249, [2, 3]), (160, [4]), (125, [5, 6])]
 
     Step 9: [(108, [0]), (106, [1]), (101, [2]), (95, [3]), (93, [4]), (90, [5])]', cost: 9.0, lower_bound: 9.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.542}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.08}
 boxes: [171, 488, 101, 572, 406, 519, 509, 95, 93, 439, 181, 346, 211, 268, 160, 594, 185, 249, 90, 364,
   337, 587, 255, 489, 523, 125, 217, 106, 348, 282, 330, 108]
 lifters: [216, 205, 243, 208, 241, 117, 247]

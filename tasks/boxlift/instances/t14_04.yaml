@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(589, [0, 2, 3, 4]), (479, [1, 5, 6])]
     Step 9: [(250, [3, 4]), (214, [2, 6]), (206, [5]), (203, [0, 1])]
 
     Step 10: [(176, [0]), (136, [1]), (103, [6]), (90, [3]), (69, [4])]', cost: 10.0, lower_bound: 10.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.523}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.055}
 boxes: [284, 236, 271, 331, 414, 134, 214, 562, 377, 404, 69, 489, 295, 103, 250, 341, 206, 298, 354,
   479, 281, 390, 386, 351, 136, 589, 390, 267, 370, 90, 203, 176]
 lifters: [197, 169, 134, 130, 131, 210, 108]

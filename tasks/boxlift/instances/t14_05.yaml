@@ -27,8 +27,8 @@ reference: {answer: 'Step 1: [(589, [0, 2, 4, 5]), (466, [1, 3, 6])]
     Step 12: [(321, [1, 3]), (291, [0, 5]), (196, [2]), (168, [4, 6])]
 
     Step 13: [(86, [3]), (78, [5]), (76, [6])]', cost: 13.0, lower_bound: 13.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.55}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.061}
 boxes: [541, 391, 196, 571, 398, 438, 589, 587, 291, 460, 535, 168, 321, 68, 517, 588, 301, 431, 405,
   580, 244, 76, 86, 366, 511, 466, 567, 78, 387, 583, 424, 402]
 lifters: [202, 233, 204, 102, 72, 112, 135]

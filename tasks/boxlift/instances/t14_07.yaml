@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(595, [1, 3, 4]), (518, [0, 2, 5, 6])]
     Step 9: [(269, [0, 4]), (198, [1]), (170, [2]), (168, [5, 6]), (163, [3])]
 
     Step 10: [(121, [4]), (105, [0]), (96, [5, 6]), (93, [1]), (72, [2]), (63, [3])]', cost: 10.0, lower_bound: 10.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.512}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.042}
 boxes: [72, 92, 105, 576, 513, 383, 575, 63, 317, 507, 432, 384, 163, 269, 198, 404, 518, 93, 170, 319,
   595, 502, 121, 276, 350, 564, 487, 138, 230, 513, 168, 96]
 lifters: [145, 215, 227, 239, 142, 76, 92]

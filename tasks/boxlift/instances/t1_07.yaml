@@ -9,7 +9,8 @@ reference: {answer: 'Step 1: [(99, [0, 1]), (74, [2])]
     Step 3: [(69, [0, 1]), (68, [2])]
 
     Step 4: [(68, [0, 1]), (35, [2])]', cost: 4.0, lower_bound: 4.0, bound_method: lifter_time_lp, proven: true,
-  solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound', seconds: 0.003}
+  solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per
+    step count (1 worker)', seconds: 0.015}
 boxes: [69, 99, 68, 87, 68, 74, 35, 69]
 lifters: [58, 72, 78]
 step_budget: 4

@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(198, [0, 1, 2]), (20, [3])]
     Step 6: [(118, [0, 1]), (85, [2, 3])]
 
     Step 7: [(65, [0]), (53, [1]), (42, [2])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.003}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.003}
 boxes: [53, 198, 164, 20, 183, 42, 118, 85, 65, 107, 195, 119]
 lifters: [66, 72, 74, 33]
 step_budget: 7

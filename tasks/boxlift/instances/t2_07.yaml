@@ -11,8 +11,8 @@ reference: {answer: 'Step 1: [(150, [0, 2]), (81, [1, 3])]
     Step 4: [(169, [0, 2, 3]), (40, [1])]
 
     Step 5: [(74, [0]), (70, [2, 3]), (40, [1])]', cost: 5.0, lower_bound: 5.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.088}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.246}
 boxes: [40, 56, 70, 74, 169, 150, 120, 81, 20, 98, 40, 155]
 lifters: [105, 60, 50, 30]
 step_budget: 6

@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(188, [0, 1, 2, 3])]
     Step 7: [(123, [0, 1]), (55, [2, 3])]
 
     Step 8: [(112, [0, 1])]', cost: 8.0, lower_bound: 8.0, bound_method: cp-sat infeasibility of fewer
-    steps, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP
-    bound', seconds: 0.031}
+    steps, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds;
+    LP diving; CP-SAT per step count (1 worker)', seconds: 0.096}
 boxes: [164, 55, 30, 37, 132, 140, 166, 123, 188, 112, 55, 179]
 lifters: [76, 58, 45, 37]
 step_budget: 8

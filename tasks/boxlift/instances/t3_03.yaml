@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(292, [1, 2, 3, 4]), (148, [0])]
     Step 6: [(247, [1, 2, 3]), (58, [0])]
 
     Step 7: [(218, [2, 3]), (211, [0, 1, 4])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.005}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.016}
 boxes: [218, 186, 58, 274, 282, 83, 148, 99, 34, 30, 247, 273, 256, 292, 211, 125]
 lifters: [160, 40, 157, 77, 41]
 step_budget: 10

@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(299, [0, 3, 4]), (181, [1, 2])]
     Step 6: [(158, [0, 4]), (138, [1]), (114, [3])]
 
     Step 7: [(88, [0]), (69, [4]), (49, [3])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.006}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.018}
 boxes: [158, 49, 191, 232, 294, 199, 160, 114, 88, 279, 215, 274, 138, 69, 299, 181]
 lifters: [96, 138, 48, 134, 74]
 step_budget: 8

@@ -21,8 +21,8 @@ reference: {answer: 'Step 1: [(251, [0, 1, 2, 3, 4])]
     Step 9: [(143, [3, 4])]
 
     Step 10: [(137, [3, 4])]', cost: 10.0, lower_bound: 10.0, bound_method: cp-sat infeasibility of fewer
-    steps, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP
-    bound', seconds: 0.096}
+    steps, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds;
+    LP diving; CP-SAT per step count (1 worker)', seconds: 0.346}
 boxes: [242, 210, 68, 61, 55, 171, 201, 119, 186, 137, 143, 165, 242, 51, 41, 251]
 lifters: [46, 41, 48, 78, 76]
 step_budget: 11

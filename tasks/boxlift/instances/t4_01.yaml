@@ -15,7 +15,8 @@ reference: {answer: 'Step 1: [(351, [0, 1]), (336, [2, 3, 4, 5])]
     Step 6: [(164, [0]), (147, [3, 4]), (141, [5]), (141, [1])]
 
     Step 7: [(122, [3, 4]), (122, [5])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp, proven: true,
-  solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound', seconds: 0.007}
+  solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per
+    step count (1 worker)', seconds: 0.018}
 boxes: [351, 278, 141, 195, 260, 147, 315, 323, 53, 141, 122, 266, 187, 311, 256, 44, 122, 216, 336, 164]
 lifters: [168, 193, 57, 95, 55, 157]
 step_budget: 8

@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(363, [1, 4, 5]), (327, [0, 2, 3])]
     Step 6: [(341, [0, 1, 5]), (199, [2, 4]), (69, [3])]
 
     Step 7: [(210, [4, 5]), (204, [1, 2]), (175, [0, 3])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 3.675}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 10.811}
 boxes: [54, 113, 339, 180, 69, 210, 400, 199, 188, 163, 386, 363, 341, 327, 175, 97, 183, 298, 204, 169]
 lifters: [168, 157, 60, 99, 169, 59]
 step_budget: 9

@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(398, [0, 1, 2]), (374, [3, 4, 5])]
     Step 6: [(254, [1, 4]), (246, [2, 3]), (225, [0, 5])]
 
     Step 7: [(218, [3, 4]), (199, [0, 1]), (51, [5])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.01}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.051}
 boxes: [65, 254, 156, 163, 398, 199, 103, 293, 319, 374, 218, 301, 273, 299, 51, 225, 335, 349, 367, 246]
 lifters: [115, 88, 198, 68, 170, 171]
 step_budget: 9

@@ -13,8 +13,8 @@ reference: {answer: 'Step 1: [(373, [1, 2, 5]), (316, [3, 4]), (66, [0])]
     Step 5: [(368, [0, 3, 4]), (240, [2, 5]), (74, [1])]
 
     Step 6: [(347, [3, 5]), (208, [2, 4]), (74, [1]), (42, [0])]', cost: 6.0, lower_bound: 6.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 1.299}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 3.458}
 boxes: [74, 153, 316, 347, 42, 399, 66, 205, 335, 55, 346, 208, 261, 185, 240, 66, 197, 74, 373, 368]
 lifters: [70, 113, 63, 164, 159, 198]
 step_budget: 8

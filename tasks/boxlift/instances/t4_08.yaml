@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(399, [0, 1, 4]), (262, [2, 3, 5])]
     Step 6: [(200, [3, 5]), (193, [0, 2]), (170, [4]), (66, [1])]
 
     Step 7: [(156, [2, 5]), (55, [1]), (54, [3]), (53, [0])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.009}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.036}
 boxes: [66, 128, 295, 278, 306, 55, 193, 53, 272, 399, 156, 200, 318, 262, 67, 54, 341, 170, 348, 216]
 lifters: [130, 83, 67, 114, 188, 90]
 step_budget: 8

@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(387, [0, 2, 3]), (238, [1, 5]), (53, [4])]
     Step 7: [(307, [0, 1, 3, 4]), (168, [5]), (115, [2])]
 
     Step 8: [(375, [0, 2, 5]), (122, [3]), (84, [1, 4])]', cost: 8.0, lower_bound: 8.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 1.291}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 3.473}
 boxes: [203, 375, 239, 387, 283, 41, 385, 122, 97, 41, 47, 352, 115, 352, 208, 84, 202, 168, 53, 188,
   307, 206, 388, 238]
 lifters: [51, 55, 166, 174, 53, 184]

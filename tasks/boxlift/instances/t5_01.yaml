@@ -21,7 +21,8 @@ reference: {answer: 'Step 1: [(394, [0, 1, 2, 5]), (143, [3, 4])]
     Step 9: [(104, [1]), (100, [3]), (92, [0]), (88, [2, 4]), (88, [5])]
 
     Step 10: [(73, [0])]', cost: 10.0, lower_bound: 10.0, bound_method: lifter_time_lp, proven: true,
-  solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound', seconds: 0.005}
+  solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per
+    step count (1 worker)', seconds: 0.02}
 boxes: [264, 143, 104, 43, 391, 88, 104, 394, 346, 229, 105, 228, 259, 227, 268, 220, 352, 245, 342, 202,
   88, 92, 100, 73]
 lifters: [92, 119, 56, 119, 63, 137]

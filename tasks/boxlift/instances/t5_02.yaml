@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(389, [0, 1, 2]), (221, [3, 4, 5])]
     Step 8: [(181, [0]), (166, [1]), (165, [2, 3]), (145, [4, 5])]
 
     Step 9: [(135, [0]), (127, [1]), (96, [2]), (61, [3]), (52, [4])]', cost: 9.0, lower_bound: 9.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.007}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.019}
 boxes: [255, 145, 285, 249, 181, 300, 216, 369, 389, 294, 165, 65, 374, 221, 52, 61, 135, 334, 127, 96,
   328, 340, 166, 309]
 lifters: [193, 179, 115, 86, 78, 83]

@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(377, [0, 1, 5]), (248, [2, 3, 4])]
     Step 8: [(179, [2, 3]), (155, [0, 4]), (109, [1]), (105, [5])]
 
     Step 9: [(94, [0]), (78, [2]), (73, [3]), (64, [4])]', cost: 9.0, lower_bound: 9.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.007}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.031}
 boxes: [292, 344, 290, 377, 179, 73, 171, 220, 78, 235, 272, 64, 236, 115, 335, 105, 242, 223, 248, 155,
   370, 341, 109, 94]
 lifters: [97, 145, 80, 106, 68, 147]

@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(383, [1, 4, 5]), (240, [0, 2, 3])]
     Step 8: [(169, [2, 3]), (137, [1]), (127, [0, 4]), (117, [5])]
 
     Step 9: [(114, [0, 2]), (98, [3]), (82, [4]), (77, [1]), (50, [5])]', cost: 9.0, lower_bound: 9.0,
-  bound_method: lifter_time_lp, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from
-    the lifter-time LP bound', seconds: 0.007}
+  bound_method: lifter_time_lp, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration
+    LP bounds; LP diving; CP-SAT per step count (1 worker)', seconds: 0.026}
 boxes: [98, 137, 219, 54, 383, 379, 127, 270, 327, 338, 114, 300, 169, 258, 50, 82, 322, 319, 77, 335,
   240, 117, 278, 233]
 lifters: [61, 142, 59, 134, 85, 157]

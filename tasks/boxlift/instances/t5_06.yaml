@@ -23,8 +23,8 @@ reference: {answer: 'Step 1: [(393, [0, 2, 3, 4]), (133, [1, 5])]
     Step 10: [(276, [1, 2, 3, 5]), (172, [0, 4])]
 
     Step 11: [(120, [3, 5]), (99, [1, 2]), (56, [0]), (45, [4])]', cost: 11.0, lower_bound: 11.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.006}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.029}
 boxes: [290, 284, 133, 295, 216, 120, 203, 242, 210, 372, 133, 276, 313, 56, 99, 215, 45, 188, 393, 172,
   393, 317, 329, 137]
 lifters: [87, 78, 73, 72, 168, 56]

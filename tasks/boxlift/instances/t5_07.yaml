@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(391, [0, 1, 2]), (295, [3, 4, 5])]
     Step 7: [(161, [0, 3]), (156, [1]), (126, [2]), (122, [5])]
 
     Step 8: [(102, [0, 4]), (102, [1]), (101, [2])]', cost: 8.0, lower_bound: 8.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.006}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.025}
 boxes: [221, 93, 241, 161, 102, 122, 391, 204, 219, 56, 51, 156, 231, 231, 386, 126, 376, 168, 295, 386,
   101, 102, 281, 202]
 lifters: [69, 165, 166, 94, 73, 181]

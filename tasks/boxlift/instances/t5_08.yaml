@@ -17,8 +17,8 @@ reference: {answer: 'Step 1: [(381, [1, 2, 3, 4]), (226, [0, 5])]
     Step 7: [(140, [3]), (139, [0]), (136, [4, 5]), (110, [2]), (48, [1])]
 
     Step 8: [(91, [1, 4]), (79, [2]), (75, [3])]', cost: 8.0, lower_bound: 8.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.006}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.136}
 boxes: [79, 381, 248, 179, 321, 75, 143, 226, 49, 139, 136, 226, 110, 260, 145, 327, 51, 179, 91, 48,
   232, 140, 142, 254]
 lifters: [157, 54, 133, 141, 63, 74]

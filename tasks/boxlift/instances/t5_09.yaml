@@ -19,8 +19,8 @@ reference: {answer: 'Step 1: [(386, [0, 2, 4]), (343, [1, 3, 5])]
     Step 8: [(175, [3]), (158, [1, 5]), (143, [0]), (130, [2])]
 
     Step 9: [(130, [0]), (111, [2]), (107, [1, 5])]', cost: 9.0, lower_bound: 9.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.007}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.03}
 boxes: [69, 374, 326, 194, 175, 186, 323, 107, 200, 320, 111, 343, 321, 143, 336, 130, 384, 362, 158,
   353, 148, 260, 386, 130]
 lifters: [147, 81, 152, 178, 92, 86]

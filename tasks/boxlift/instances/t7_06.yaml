@@ -13,7 +13,8 @@ reference: {answer: 'Step 1: [(200, [0, 2, 3]), (83, [1])]
     Step 5: [(173, [2, 3, 4]), (76, [1]), (59, [0])]
 
     Step 6: [(68, [2, 4])]', cost: 6.0, lower_bound: 6.0, bound_method: lifter_time_lp, proven: true,
-  solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound', seconds: 0.003}
+  solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per
+    step count (1 worker)', seconds: 0.036}
 boxes: [138, 83, 121, 193, 68, 200, 180, 59, 173, 120, 76, 176]
 lifters: [64, 85, 43, 103, 32]
 step_budget: 7

@@ -15,8 +15,8 @@ reference: {answer: 'Step 1: [(190, [1, 3, 4]), (104, [0, 2])]
     Step 6: [(150, [0, 3])]
 
     Step 7: [(150, [0, 3])]', cost: 7.0, lower_bound: 7.0, bound_method: cp-sat infeasibility of fewer
-    steps, proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP
-    bound', seconds: 0.026}
+    steps, proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds;
+    LP diving; CP-SAT per step count (1 worker)', seconds: 0.181}
 boxes: [170, 91, 87, 104, 150, 161, 158, 150, 83, 190, 181, 40]
 lifters: [53, 31, 54, 104, 58]
 step_budget: 9

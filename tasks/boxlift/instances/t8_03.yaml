@@ -13,8 +13,8 @@ reference: {answer: 'Step 1: [(292, [1, 2, 5]), (208, [0, 3, 4])]
     Step 5: [(183, [1, 5]), (174, [2, 3]), (79, [0])]
 
     Step 6: [(171, [4, 5]), (76, [3]), (73, [0]), (66, [2])]', cost: 6.0, lower_bound: 6.0, bound_method: lifter_time_lp,
-  proven: true, solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound',
-  seconds: 0.006}
+  proven: true, solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving;
+    CP-SAT per step count (1 worker)', seconds: 0.035}
 boxes: [66, 187, 292, 171, 73, 202, 219, 79, 76, 221, 208, 81, 254, 174, 183, 250]
 lifters: [89, 57, 104, 77, 45, 134]
 step_budget: 7

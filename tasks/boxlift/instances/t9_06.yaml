@@ -15,7 +15,8 @@ reference: {answer: 'Step 1: [(366, [4, 5, 6]), (311, [0, 1, 2, 3])]
     Step 6: [(158, [0, 4]), (129, [5]), (129, [2, 3]), (114, [6]), (40, [1])]
 
     Step 7: [(110, [2, 4]), (105, [5])]', cost: 7.0, lower_bound: 7.0, bound_method: lifter_time_lp, proven: true,
-  solver: 'cp-sat (1 worker), feasibility per step count from the lifter-time LP bound', seconds: 0.009}
+  solver: 'boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per
+    step count (1 worker)', seconds: 0.044}
 boxes: [158, 40, 180, 204, 230, 311, 300, 242, 110, 105, 198, 129, 206, 114, 129, 339, 249, 239, 212,
   366]
 lifters: [92, 94, 54, 82, 69, 131, 170]
