@@ -52,7 +52,7 @@ def feedback_metric(task: Task):
 def build_optimizer(config: dict[str, Any], task: Task, proposer: dspy.LM, threads: int) -> Any:
     """The DSPy optimiser the `optimizer/` config names, with the validator as its metric."""
     name = config["name"]
-    params = {k: v for k, v in config.items() if k != "name"}
+    params = {k: v for k, v in config.items() if k not in {"name", "compile"}}
     if name == "bootstrap":
         return dspy.BootstrapFewShot(metric=success_metric(task), **params)
     if name == "mipro":
@@ -119,7 +119,12 @@ def run(cfg: Any) -> float:
         after, after_rows = evaluate(compiled, examples(task, dev), task, threads)
         seconds = time.perf_counter() - started
     path = out_dir / "program.json"
-    compiled.save(str(path))
+    # Saved without LMs: the program is independent of the model, and no client settings (keys)
+    # can reach the file; a later run sets each role's LM again.
+    portable = compiled.deepcopy()
+    for _name, predictor in portable.named_predictors():
+        predictor.lm = None
+    portable.save(str(path))
     table = _table(settings, optimizer_cfg["name"], len(train), len(dev), before, after, seconds, path)
     (out_dir / "optimize.md").write_text(table)
     (out_dir / "optimize.json").write_text(json.dumps({
@@ -132,11 +137,14 @@ def run(cfg: Any) -> float:
 
 
 def _compile_kwargs(optimizer_cfg: dict[str, Any], task: Task, dev: list[Instance]) -> dict[str, Any]:
+    """Arguments of `compile`: the config's `compile:` section, and the dev set as validation set."""
+    kwargs = dict(optimizer_cfg.get("compile") or {})
     if optimizer_cfg["name"] == "gepa":
-        return {"valset": examples(task, dev)}
+        kwargs["valset"] = examples(task, dev)
     if optimizer_cfg["name"] == "mipro":
-        return {"valset": examples(task, dev), "requires_permission_to_run": False}
-    return {}
+        kwargs.update(valset=examples(task, dev), requires_permission_to_run=False)
+        kwargs.setdefault("minibatch_size", min(35, len(dev)))  # MIPRO refuses batches above the dev size
+    return kwargs
 
 
 def _proposer_lm(settings: Any, task_lm: dspy.LM) -> dspy.LM:

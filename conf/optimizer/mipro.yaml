@@ -1,5 +1,6 @@
 # dspy.MIPROv2: proposes instructions (with the task model as proposer) and demos, searched by the validator's score.
 name: mipro
-auto: light
+auto: light              # or null and set compile.num_trials plus num_candidates yourself
 max_bootstrapped_demos: 2
 max_labeled_demos: 0
+compile: {}              # extra arguments of MIPROv2.compile, e.g. {num_trials: 4}

@@ -1,51 +1,61 @@
-"""Every baseline and ablation runs end to end with `model=oracle n=2` on every registered open-loop task."""
+"""Every method, baseline and ablation runs end to end with the oracle (n=2) on every registered task.
 
-import subprocess
-import sys
+One test per task evaluates all methods in-process through the same `Evaluation` the command line
+uses (one subprocess per cell would spend most of the time starting Python).
+"""
+
 from pathlib import Path
 
 import pytest
+import yaml
 
-from csp.results import ResultRecord
+from csp.lm import ModelConfig
+from csp.runner import Evaluation
+from csp.settings import RunSettings
 from csp.tasks.base import get_task, task_names
 
-ROOT = Path(__file__).resolve().parents[2]
-# boxnet3d is closed loop (PyBullet trials driven by the task itself), left out here.
-TASKS = [t for t in task_names() if not getattr(get_task(t), "closed_loop", False)]
-SINGLE_CALL = ["only_question", "code_answer", "code_interpreter"]
+CONF = Path(__file__).resolve().parents[2] / "conf"
+TASKS = task_names()
+SINGLE_CALL = ["csp", "only_question", "code_answer", "code_interpreter"]
 STEPWISE = ["saycan", "hmas2"]
+ABLATIONS = ["csp_no_checker", "csp_no_complexity", "csp_paper_scorer", "csp_validator_feedback"]
 # Where the oracle's reference replays action by action through the incremental interface.
 REPLAYED = {"gridworld", "blocksworld"}
 
 
-def run(task: str, method: str, out: Path) -> list[ResultRecord]:
-    proc = subprocess.run([sys.executable, "-m", "csp", f"+task={task}", f"method={method}", "model=oracle", "n=2",
-                           f"hydra.run.dir={out}", "runner.progress=false"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    records = [ResultRecord.model_validate_json(line) for line in (out / "results.jsonl").read_text().splitlines()]
-    assert len(records) == 2 and all(r.method == method and r.is_oracle and r.error is None for r in records)
+def method_config(name: str) -> dict:
+    data = yaml.safe_load((CONF / "method" / f"{name}.yaml").read_text())
+    for parent in [d for d in data.pop("defaults", []) if d != "_self_"]:
+        data = {**method_config(parent), **data}
+    return data
+
+
+def evaluate(task: str, method: str, out: Path):
+    settings = RunSettings(task={"name": task}, model=ModelConfig(id="oracle", provider="oracle", name="oracle"),
+                           method=method_config(method), n=2, runner={"progress": False, "concurrency": 2})
+    records = Evaluation(settings, out, echo=lambda _m: None).run()
+    assert len(records) == 2 and all(r.method == method and r.is_oracle and r.error is None for r in records), \
+        [r.error for r in records]
     return records
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", SINGLE_CALL)
 @pytest.mark.parametrize("task", TASKS)
-def test_single_call_baselines_solve_with_the_oracle(task, method, tmp_path):
-    assert all(r.success_strict for r in run(task, method, tmp_path))
+def test_every_method_runs_end_to_end_with_the_oracle(task, tmp_path):
+    closed_loop = getattr(get_task(task), "closed_loop", False)
+    for method in SINGLE_CALL + STEPWISE:
+        if closed_loop and method in STEPWISE:
+            continue  # a closed-loop trial re-plans whole plans; step-wise methods plan inside it the same way
+        records = evaluate(task, method, tmp_path / method)
+        if method in SINGLE_CALL:
+            assert all(r.success_strict for r in records), (method, [r.strict for r in records])
+        else:
+            assert all(r.stop_reason in {"goal", "step_limit", "no_feasible_action", "no_legal_step"} for r in records)
+            if task in REPLAYED:
+                assert all(r.success_strict and r.stop_reason == "goal" for r in records), method
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", STEPWISE)
-@pytest.mark.parametrize("task", TASKS)
-def test_stepwise_baselines_run_with_the_oracle(task, method, tmp_path):
-    records = run(task, method, tmp_path)
-    assert all(r.stop_reason in {"goal", "step_limit", "no_feasible_action", "no_legal_step"} for r in records)
-    if task in REPLAYED:
-        assert all(r.success_strict and r.stop_reason == "goal" for r in records)
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("method", ["csp_no_checker", "csp_no_complexity", "csp_paper_scorer"])
-def test_ablations_solve_with_the_oracle(method, tmp_path):
-    assert all(r.success_strict for r in run("gridworld", method, tmp_path))
+@pytest.mark.parametrize("method", ABLATIONS)
+def test_ablations_and_the_upper_bound_solve_with_the_oracle(method, tmp_path):
+    assert all(r.success_strict for r in evaluate("gridworld", method, tmp_path))
