@@ -1,0 +1,1 @@
+"""Reference solvers shared across tasks: search, CP-SAT/LP models, motion planners."""

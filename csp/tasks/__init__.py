@@ -1,0 +1,1 @@
+"""Benchmark task families: one module per family, registered by name (see base.py)."""
