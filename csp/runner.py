@@ -137,6 +137,7 @@ def select(instances: list[Instance], *, n: int | None, tiers: list[int] | None,
 
 # -- one instance --------------------------------------------------------------------------------
 def role_of(predictor_name: str, program: dspy.Module) -> str:
+    """The model role (task, check, steer) a predictor of `program` is served by."""
     mapping: dict[str, str] = getattr(program, "ROLE_OF", {"check_llm": "check", "steer_llm": "steer"})
     for prefix, role in mapping.items():
         if predictor_name == prefix or predictor_name.startswith(prefix + "."):
@@ -145,6 +146,7 @@ def role_of(predictor_name: str, program: dspy.Module) -> str:
 
 
 def lm_usage(history: list[dict[str, Any]]) -> tuple[int, int, float]:
+    """Prompt tokens, completion tokens and dollars over LM history entries."""
     tokens_in = tokens_out = 0
     cost = 0.0
     for entry in history:
@@ -156,6 +158,7 @@ def lm_usage(history: list[dict[str, Any]]) -> tuple[int, int, float]:
 
 
 def transcript_calls(role: str, history: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """History entries as the transcript stores them, tagged with their role."""
     calls = []
     for entry in history:
         calls.append({"role": role, "model": entry.get("model"), "messages": entry.get("messages"),
@@ -209,6 +212,7 @@ class Evaluator:
         return self.settings.model.id
 
     def instance(self, instance_id: str) -> Instance:
+        """A selected instance by id."""
         return next(inst for inst in self.instances if inst.id == instance_id)
 
     def _instance_lms(self) -> dict[str, dspy.LM]:
@@ -339,6 +343,7 @@ class Evaluation(Evaluator):
         return len(queue)
 
     def label(self) -> str:
+        """The progress bar's title."""
         return f"{self.task.name} · {self.settings.method.name} · {self.model_label}"
 
 
@@ -389,11 +394,13 @@ class ClosedLoop:
         self.result: Any = None
 
     def plan(self, prompt: str) -> str:
+        """The planner the simulator calls: the method's answer text for this prompt."""
         pred = self.program(question=prompt, problem=self.instance)
         self.plans.append(pred)
         return pred.answer
 
     def run(self) -> dspy.Prediction:
+        """Run the trial; the prediction holds the last plan, every plan call's trace and the trial record."""
         self.result = self.task.run_trial(self.instance, self.plan, **self.options)  # type: ignore[attr-defined]
         trial = self.result.model_dump(mode="json") if hasattr(self.result, "model_dump") else dict(self.result)
         last = self.plans[-1] if self.plans else None

@@ -181,8 +181,8 @@ def overhead(task: str, concurrency: int) -> None:
         f"{phase[:-2]} {statistics.mean(r.timing.get(phase, 0.0) for r in records):.4f} "
         f"({statistics.median(r.timing.get(phase, 0.0) for r in records):.4f})" for phase in PHASES))
     other = [r.seconds - sum(r.timing.get(p, 0.0) for p in PHASES if p != "write_s") for r in records]
-    print(f"  rest of the instance (method code outside LM and sandbox): {statistics.mean(other):.4f} s; "
-          f"whole instance {statistics.mean(r.seconds for r in records):.3f} s")
+    print(f"  rest of the instance (method code, sandbox start-up and any wait for a sandbox slot): "
+          f"{statistics.mean(other):.4f} s; whole instance {statistics.mean(r.seconds for r in records):.3f} s")
 
 
 def main(argv: list[str]) -> int:
@@ -198,5 +198,5 @@ def main(argv: list[str]) -> int:
         throughput(args.task, args.latency_ms / 1000, args.concurrency, args.sandbox_concurrency,
                    not args.no_programs)
     if "overhead" not in args.skip:
-        overhead(args.task, 8)
+        overhead(args.task, sandbox.concurrency())  # one instance per sandbox slot: no queueing for slots
     return 0
