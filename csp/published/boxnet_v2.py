@@ -92,7 +92,7 @@ def read(root: Path, spec: TaskSpec) -> Reading:
         counts = [len(s["boxes"]) for _, _, s in distinct.values()
                   if isinstance(s, dict) and isinstance(s.get("boxes"), list)]
         tier = group_tier(spec, rows, cols, counts)
-        reading.notes.append(f"question_samples_{rows}_{cols}_*: {len(files)} cumulative files, {records} sample "
+        reading.notes.append(f"question_samples_{rows}_{cols}_*: {len(files)} file(s), cumulative: {records} sample "
                              f"records, {len(distinct)} distinct samples -> tier {tier or 'none'}")
         used: set[str] = set()
         for index, source, sample in sorted(distinct.values(), key=lambda v: (v[0], natural_key(v[1]))):
