@@ -85,7 +85,8 @@ def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | Non
     fmt = FORMATS[task_name]
     task = get_task(task_name)
     report = TaskImport(task=task_name, folder=fmt.FOLDER)
-    reading = fmt.read(root, store.load_spec(task_name))
+    spec = store.load_spec(task_name)
+    reading = fmt.read(root, spec)
     report.errors += reading.errors
     report.notes += reading.notes
     kept_items, report.duplicates = distinct(reading.found)
@@ -107,11 +108,13 @@ def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | Non
             try:
                 inst.reference = task.solve(inst, budget_s=budget_s)
             except Exception as exc:  # a published instance our solver cannot handle is reported, not fatal
-                report.errors.append(f"{item.source}: no reference ({type(exc).__name__}: {exc})")
+                first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+                report.errors.append(f"{item.source}: no reference ({type(exc).__name__}: {first})")
                 continue
-            verdict = task.check(inst, inst.reference.answer, Scoring.STRICT)
-            if not verdict.valid:
-                report.errors.append(f"{item.source}: the reference plan fails: {verdict.code}: {verdict.message}")
+            verdicts = [task.check(inst, inst.reference.answer, scoring) for scoring in Scoring]
+            failed = next((v for v in verdicts if not v.valid), None)
+            if failed is not None:  # a solver bug: never store a reference the validator rejects
+                report.errors.append(f"{item.source}: the reference plan fails: {failed.code}: {failed.message}")
                 continue
             report.solved += 1
         store.write_instance(inst, out_dir)
@@ -123,7 +126,6 @@ def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | Non
     report.written = len(written)
     report.proven = sum(1 for i in written if i.reference and i.reference.proven)
     report.per_tier = dict(sorted(Counter(i.tier for i in written).items()))
-    spec = store.load_spec(task_name)
     report.empty_tiers = [t for t in range(1, len(spec.tiers) + 1) if t not in report.per_tier]
     report.seconds = round(time.perf_counter() - began, 3)
     return report

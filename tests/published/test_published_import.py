@@ -107,3 +107,13 @@ def test_split_published_runs_after_import_and_says_how_to_import_before(tmp_pat
     assert done.returncode == 0, done.stderr
     results = (tmp_path / "run1" / "results.jsonl").read_text().splitlines()
     assert len(results) == 2 and all('"split": "published"' in r or '"split":"published"' in r for r in results)
+
+
+def test_a_solver_failure_is_reported_and_its_instance_left_out(tmp_path, monkeypatch):
+    def broken(self, instance, budget_s=None):
+        raise RuntimeError("no plan\nsecond line")
+
+    monkeypatch.setattr(type(cli.get_task("gridworld")), "solve", broken)
+    [report] = import_published(DATA, out_root=tmp_path, tasks=["gridworld"])
+    assert report.written == 0 and len(report.errors) == 2
+    assert report.errors[0] == "GridWorld1_dataset/gridworld_sample_4x4_1.json: no reference (RuntimeError: no plan)"
