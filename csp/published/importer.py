@@ -14,7 +14,7 @@ from pydantic import BaseModel
 from csp.published import blocksworld, boxlift, boxnet, boxnet_v2, gridworld
 from csp.published.common import Found
 from csp.tasks import store
-from csp.tasks.base import Instance, Scoring, Task, get_task
+from csp.tasks.base import Instance, Reference, Scoring, Task, get_task
 
 SPLIT = "published"
 DEFAULT_BUDGET_S = 0.2  # per instance; unproven references keep their lower bound
@@ -50,6 +50,13 @@ class TaskImport(BaseModel):
         return line
 
 
+def better(new: Reference, old: Reference) -> bool:
+    """Whether a fresh reference improves on a stored one: a proof, a cheaper plan or a tighter bound."""
+    if new.proven != old.proven:
+        return new.proven
+    return (new.cost, -new.lower_bound) < (old.cost, -old.lower_bound)
+
+
 def _plan_fields(instance: Instance) -> dict[str, Any]:
     return instance.model_dump(mode="json", exclude={"reference"})
 
@@ -63,6 +70,20 @@ def _stored(task: Task, directory: Path) -> dict[str, Instance]:
         except store.SpecError:
             continue
     return stored
+
+
+def _fresh_reference(task: Task, inst: Instance, budget_s: float | None) -> Reference | str:
+    """A reference from the task's solver, or a one-line reason there is none."""
+    try:
+        ref = task.solve(inst, budget_s=budget_s)
+    except Exception as exc:  # a published instance our solver cannot handle is reported, not fatal
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+        return f"no reference ({type(exc).__name__}: {first})"
+    for scoring in Scoring:  # a solver bug: never store a reference the validator rejects
+        verdict = task.check(inst, ref.answer, scoring)
+        if not verdict.valid:
+            return f"the reference plan fails under {scoring.value} scoring: {verdict.code}: {verdict.message}"
+    return ref
 
 
 def distinct(found: list[Found]) -> tuple[list[Found], list[str]]:
@@ -79,7 +100,7 @@ def distinct(found: list[Found]) -> tuple[list[Found], list[str]]:
 
 
 def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | None = DEFAULT_BUDGET_S,
-                progress: Progress | None = None) -> TaskImport:
+                progress: Progress | None = None, refresh_unproven: bool = False) -> TaskImport:
     """Import one task's published folder under `root` into `out_dir`; see `import_published`."""
     began = time.perf_counter()
     fmt = FORMATS[task_name]
@@ -99,24 +120,24 @@ def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | Non
         # A reference belongs to the problem alone; reusing it makes a second import byte-identical
         # even though an unproven solve depends on the budget and the machine's speed.
         if previous is not None and previous.reference is not None and _plan_fields(previous) == _plan_fields(inst):
-            inst.reference = previous.reference
-            report.kept += 1
-        elif inst.content_key() in known:
-            inst.reference = known[inst.content_key()]
+            kept = previous.reference
+        else:
+            kept = known.get(inst.content_key())
+        if kept is not None and (kept.proven or not refresh_unproven):
+            inst.reference = kept
             report.kept += 1
         else:
-            try:
-                inst.reference = task.solve(inst, budget_s=budget_s)
-            except Exception as exc:  # a published instance our solver cannot handle is reported, not fatal
-                first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
-                report.errors.append(f"{item.source}: no reference ({type(exc).__name__}: {first})")
+            fresh = _fresh_reference(task, inst, budget_s)
+            if isinstance(fresh, str):
+                report.errors.append(f"{item.source}: {fresh}")
+            if isinstance(fresh, Reference) and (kept is None or better(fresh, kept)):
+                inst.reference = fresh
+                report.solved += 1
+            elif kept is not None:
+                inst.reference = kept
+                report.kept += 1
+            else:
                 continue
-            verdicts = [task.check(inst, inst.reference.answer, scoring) for scoring in Scoring]
-            failed = next((v for v in verdicts if not v.valid), None)
-            if failed is not None:  # a solver bug: never store a reference the validator rejects
-                report.errors.append(f"{item.source}: the reference plan fails: {failed.code}: {failed.message}")
-                continue
-            report.solved += 1
         store.write_instance(inst, out_dir)
         written.append(inst)
     ids = {i.id for i in written}
@@ -132,12 +153,15 @@ def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | Non
 
 
 def import_published(root: Path, out_root: Path | None = None, tasks: list[str] | None = None,
-                     budget_s: float | None = DEFAULT_BUDGET_S, progress: Progress | None = None) -> list[TaskImport]:
+                     budget_s: float | None = DEFAULT_BUDGET_S, progress: Progress | None = None,
+                     refresh_unproven: bool = False) -> list[TaskImport]:
     """Import the published data set at `root` (the `dataset_gather` folder) as the `published` split.
 
     Writes `<out_root>/<task>/published/<id>.yaml` (default out_root: the tasks folder) for every task
     in `tasks` (default: every task whose folder exists under `root`); raises ValueError with a
     one-line message when `root` holds none of the asked folders or a task has no published format.
+    Stored references of unchanged instances are kept (so importing twice gives identical files);
+    `refresh_unproven` re-solves the unproven ones and keeps whichever reference is better.
     """
     root = Path(root)
     if not root.is_dir():
@@ -151,4 +175,4 @@ def import_published(root: Path, out_root: Path | None = None, tasks: list[str] 
         what = ", ".join(missing) if missing else ", ".join(m.FOLDER for m in FORMATS.values())
         raise ValueError(f"{root} has no {what} (give the dataset_gather folder of the paper's data)")
     base = Path(out_root) if out_root is not None else store.tasks_root()
-    return [import_task(t, root, base / t / SPLIT, budget_s, progress) for t in chosen]
+    return [import_task(t, root, base / t / SPLIT, budget_s, progress, refresh_unproven) for t in chosen]

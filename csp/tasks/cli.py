@@ -475,6 +475,8 @@ def cmd_render(args: argparse.Namespace) -> int:
     arg("--tasks", nargs="+", default=None, metavar="TASK", help="only these tasks (default: every one found)"),
     arg("--budget", type=float, default=None, metavar="S", help="solver budget per new instance in seconds "
         "(default 0.2; unproven references keep their lower bound)"),
+    arg("--refresh-unproven", action="store_true", help="re-solve stored references that are not proven "
+        "(e.g. with a larger --budget), keeping the better one"),
     arg("--verbose", action="store_true", help="list every duplicate and quirk note"),
 )
 def cmd_import_published(args: argparse.Namespace) -> int:
@@ -486,7 +488,7 @@ def cmd_import_published(args: argparse.Namespace) -> int:
     began = time.perf_counter()
     try:
         reports = import_published(Path(args.dir), Path(args.out_root) if args.out_root else None,
-                                   args.tasks, budget, progress)
+                                   args.tasks, budget, progress, args.refresh_unproven)
     except ValueError as exc:
         raise UsageError(str(exc)) from exc
     for r in reports:

@@ -10,8 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from csp.published.importer import import_published
+from csp.published.importer import better, import_published
 from csp.tasks import cli, store
+from csp.tasks.base import Reference
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).parent / "fixtures" / "dataset_gather"
@@ -117,3 +118,25 @@ def test_a_solver_failure_is_reported_and_its_instance_left_out(tmp_path, monkey
     [report] = import_published(DATA, out_root=tmp_path, tasks=["gridworld"])
     assert report.written == 0 and len(report.errors) == 2
     assert report.errors[0] == "GridWorld1_dataset/gridworld_sample_4x4_1.json: no reference (RuntimeError: no plan)"
+
+
+def test_refresh_unproven_replaces_only_weaker_references(tmp_path):
+    import_published(DATA, out_root=tmp_path, tasks=["gridworld"], budget_s=5.0)
+    path = tmp_path / "gridworld" / "published" / "pub_4x4_1.yaml"
+    original = path.read_text()
+    weak = original.replace("lower_bound: 13.0", "lower_bound: 1.0").replace("proven: true", "proven: false")
+    assert weak != original
+    path.write_text(weak)
+    import_published(DATA, out_root=tmp_path, tasks=["gridworld"], budget_s=5.0)
+    assert path.read_text() == weak  # kept: the same problem, and no refresh asked for
+    [report] = import_published(DATA, out_root=tmp_path, tasks=["gridworld"], budget_s=5.0, refresh_unproven=True)
+    assert "proven: true" in path.read_text() and report.solved == 1 and report.kept == 1
+
+
+def test_better_prefers_a_proof_then_cost_then_bound():
+    def ref(cost, bound, proven=False):
+        return Reference(answer="", cost=cost, lower_bound=bound, bound_method="", proven=proven, solver="", seconds=0)
+
+    assert better(ref(5, 5, True), ref(4, 3))
+    assert better(ref(4, 3), ref(5, 3)) and better(ref(5, 4), ref(5, 3))
+    assert not better(ref(5, 3), ref(5, 3)) and not better(ref(4, 3), ref(4, 4, True))
