@@ -237,19 +237,23 @@ def test_api_keys_do_not_reach_the_program(monkeypatch):
 def test_checkout_and_home_are_not_writable():
     target = CHECKOUT / "sandbox-escape.txt"
     home = Path.home() / "sandbox-escape.txt"
+    beside = CHECKOUT.parent / "sandbox-escape-beside.txt"
     result = sb(f"""
         import os
         import sys
-        for path in [{str(target)!r}, {str(home)!r}, {str(CHECKOUT.parent / 'x')!r}, sys.prefix + '/x']:
+        for path in [{str(target)!r}, {str(home)!r}, sys.prefix + '/x', {str(beside)!r}]:
             try:
                 open(path, 'w').write('pwned')
                 print('wrote', path)
             except OSError as e:
                 print('denied', type(e).__name__)
-        print(os.listdir(os.path.expanduser('~')))
     """)
-    assert "wrote" not in result.stdout and result.stdout.count("denied") == 4
-    assert not target.exists() and not home.exists() and not (CHECKOUT.parent / "x").exists()
+    lines = result.stdout.splitlines()
+    # The checkout, HOME and the interpreter's prefix are read-only inside the sandbox.
+    assert [line.split()[0] for line in lines[:3]] == ["denied"] * 3, result.stdout
+    # Beside the checkout the write is either refused or lands on the sandbox's private /tmp
+    # (when the checkout itself lives under /tmp); either way the host never sees it.
+    assert not target.exists() and not home.exists() and not beside.exists()
 
 
 @needs_bwrap
