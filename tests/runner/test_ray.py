@@ -33,7 +33,8 @@ def test_slot_gate_spaces_requests():
 
 @pytest.mark.slow  # starting a local Ray instance takes half a minute on a small machine
 def test_local_ray_run_gives_the_thread_backends_results(tmp_path):
-    ray = pytest.importorskip("ray")
+    import ray  # the `dev` extra installs it: the backend is tested, not skipped
+
     common = ("+task=gridworld", "model=oracle", "n=4", "runner.progress=false")
     threads = Evaluation(settings_for(*common), tmp_path / "threads").run()
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)

@@ -63,8 +63,7 @@ def test_unshare_has_no_network(monkeypatch):
     finally:
         server.close()
         isolation.isolation_mode.cache_clear()
-    if mode != "unshare":
-        pytest.skip("unshare does not work on this machine")
+    assert mode == "unshare", "unshare (util-linux) must work here: the fallback under test is unavailable"
     assert result.ok and result.stdout.strip() in {"OSError", "ConnectionRefusedError"}
 
 

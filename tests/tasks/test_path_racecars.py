@@ -193,7 +193,6 @@ def test_full_regeneration_matches_frozen_files():
 
 
 def test_visibility_paths_are_never_longer_than_ompl_paths():
-    pytest.importorskip("ompl")
     from csp.solvers.motion_ompl import ompl_path
     from csp.solvers.motion_visibility import VisibilityPlanner
 
