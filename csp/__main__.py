@@ -25,7 +25,7 @@ def group_options(group: str) -> list[str]:
 
 # Hydra's own flags that take the next word as their value (`--cfg hydra`, `-cn other`).
 _FLAGS_WITH_VALUE = {"--cfg", "-c", "--package", "-p", "--config-path", "-cp", "--config-name", "-cn",
-                     "--config-dir", "-cd", "--info", "-i", "--experimental-rerun"}
+                     "--config-dir", "-cd", "--experimental-rerun"}
 
 
 def hydra_overrides(argv: list[str]) -> list[str]:
