@@ -60,7 +60,7 @@ from csp.tasks.base import (
     Task,
     Verdict,
 )
-from csp.tasks.parsing import extract_answer, first_json_value
+from csp.tasks.parsing import DuplicateKey, first_json_value
 
 START_TOL = 0.01
 TIME_TOL = 1e-6
@@ -106,30 +106,6 @@ def problem_of(instance: MotionInstance) -> MotionProblem:
 
 
 # -- parsing ---------------------------------------------------------------------------------------
-class _Duplicate(ValueError):
-    pass
-
-
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    keys = [k for k, _ in pairs]
-    for k in keys:
-        if keys.count(k) > 1:
-            raise _Duplicate(k)
-    return dict(pairs)
-
-
-def _read_object(text: str) -> Any:
-    body = extract_answer(text)
-    decoder = json.JSONDecoder(object_pairs_hook=_no_duplicates)
-    for start, char in enumerate(body):
-        if char == "{":
-            try:
-                return decoder.raw_decode(body, start)[0]
-            except json.JSONDecodeError:
-                continue
-    return first_json_value(text)
-
-
 def _number(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise ValueError(f"{value!r} is not a finite number")
@@ -148,8 +124,8 @@ def _waypoint(value: Any) -> tuple[float, float, float]:
 def parse_motion(text: str) -> MotionPlan | ParseError:
     """Read robot -> [[x, y, t], ...] from answer text; never raises."""
     try:
-        data = _read_object(text)
-    except _Duplicate as exc:
+        data = first_json_value(text, reject_duplicate_keys=True)
+    except DuplicateKey as exc:
         return ParseError(code="duplicate_robot", message=f"robot {exc} is named twice in the answer")
     except (ValueError, RecursionError) as exc:
         return ParseError(message=f"no JSON object of trajectories found: {exc}")

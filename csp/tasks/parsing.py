@@ -23,13 +23,31 @@ def extract_answer(text: str) -> str:
     return body.strip().strip("`").strip()
 
 
-def first_json_value(text: str) -> Any:
+class DuplicateKey(ValueError):
+    """An object in the answer repeats a key (plain JSON would silently keep the last value)."""
+
+    def __init__(self, key: str):
+        super().__init__(key)
+        self.key = key
+
+
+def _refuse_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    seen: set[str] = set()
+    for key, _value in pairs:
+        if key in seen:
+            raise DuplicateKey(key)
+        seen.add(key)
+    return dict(pairs)
+
+
+def first_json_value(text: str, *, reject_duplicate_keys: bool = False) -> Any:
     """The first JSON (or Python-literal) list or object in `text`, tolerating trailing prose.
 
-    Raises ValueError when none can be read.
+    Raises ValueError when none can be read, and DuplicateKey (a ValueError) when asked to
+    refuse objects that repeat a key.
     """
     body = extract_answer(text)
-    decoder = json.JSONDecoder()
+    decoder = json.JSONDecoder(object_pairs_hook=_refuse_duplicates if reject_duplicate_keys else None)
     for start, char in enumerate(body):
         if char not in "[{":
             continue

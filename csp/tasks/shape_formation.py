@@ -73,7 +73,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import extract_answer, first_json_value
+from csp.tasks.parsing import DuplicateKey, first_json_value
 
 XY = tuple[float, float]
 COLOURS = ["red", "blue", "green", "yellow"]
@@ -302,38 +302,14 @@ def examine(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> Finding:
 
 
 # -- parsing -----------------------------------------------------------------------------------
-class _DuplicateKey(ValueError):
-    pass
-
-
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    keys = [k for k, _v in pairs]
-    for k in keys:
-        if keys.count(k) > 1:
-            raise _DuplicateKey(k)
-    return dict(pairs)
-
-
-def _read_json(text: str) -> Any:
-    """The first JSON value in the answer, refusing objects with repeated keys."""
-    body = extract_answer(text)
-    starts = [i for i, c in enumerate(body) if c in "[{"]
-    if starts:
-        try:
-            return json.JSONDecoder(object_pairs_hook=_no_duplicates).raw_decode(body, starts[0])[0]
-        except json.JSONDecodeError:
-            pass  # not strict JSON: the shared reader also accepts Python literals
-    return first_json_value(text)
-
-
 def _number(x: Any) -> bool:
     return isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)
 
 
 def parse_moves(text: str) -> ShapeFormationPlan | ParseError:
     try:
-        data = _read_json(text)
-    except _DuplicateKey as exc:
+        data = first_json_value(text, reject_duplicate_keys=True)
+    except DuplicateKey as exc:
         return ParseError(code="duplicate_key", message=f"an object in the answer repeats the key {exc}")
     except ValueError as exc:
         return ParseError(code="malformed", message=f"no JSON list of moves found: {exc}")
