@@ -25,7 +25,7 @@ from typing import Any
 import dspy
 
 from csp.methods.base import StepRecord
-from csp.methods.stepwise import by_text, finish, history_text, try_step
+from csp.methods.stepwise import by_text, finish, history_text, step_limit, try_step
 from csp.signatures import ProposeStep, ReviewStep
 from csp.tasks.base import Action, Instance, Task
 
@@ -38,8 +38,7 @@ class HMAS2(dspy.Module):
     def __init__(self, task: Task, *, max_steps: dict[str, int] | int = 50, syntax_retries: int = 2):
         super().__init__()
         self.task = task
-        limits = max_steps if isinstance(max_steps, int) else dict(max_steps)
-        self.max_steps = limits if isinstance(limits, int) else int(limits.get(task.name, limits.get("default", 50)))
+        self.max_steps = step_limit(task, max_steps)
         self.syntax_retries = syntax_retries
         self.planner = dspy.Predict(ProposeStep)
         self.reviewer = dspy.Predict(ReviewStep)

@@ -34,7 +34,7 @@ from typing import Any, Literal
 import dspy
 
 from csp.methods.base import StepRecord
-from csp.methods.stepwise import finish, history_text, try_step
+from csp.methods.stepwise import finish, history_text, step_limit, try_step
 from csp.signatures import RankActions
 from csp.tasks.base import Action, Instance, Task
 
@@ -53,8 +53,7 @@ class SayCan(dspy.Module):
         self.task = task
         self.k = k
         self.scoring = scoring
-        limits = max_steps if isinstance(max_steps, int) else dict(max_steps)
-        self.max_steps = limits if isinstance(limits, int) else int(limits.get(task.name, limits.get("default", 50)))
+        self.max_steps = step_limit(task, max_steps)
         self.rank_decay = rank_decay
         self.regress_factor = regress_factor
         self.rank = dspy.Predict(RankActions)

@@ -14,6 +14,14 @@ from csp.tasks.base import Action, IllegalAction, Instance, Task
 STEP_SEP = " | "
 
 
+def step_limit(task: Task, max_steps: int | dict[str, int]) -> int:
+    """The step limit for this task: one number, or a per-task table with a `default`."""
+    if isinstance(max_steps, int):
+        return max_steps
+    limits = dict(max_steps)
+    return int(limits.get(task.name, limits.get("default", 50)))
+
+
 def history_text(steps: list[list[Action]], partial: list[Action] | None = None) -> str:
     """The executed steps (and the step being built), one line each; `(none)` before the first."""
     lines = [f"step {k + 1}: " + STEP_SEP.join(a.text for a in step) for k, step in enumerate(steps)]
