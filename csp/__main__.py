@@ -104,7 +104,9 @@ def load_model_config(model_id: str) -> dict[str, Any]:
     path = CONF_DIR / "model" / f"{model_id}.yaml"
     if not path.exists():
         raise UsageError(f"unknown model {model_id!r}; choose one of: {', '.join(group_options('model'))}")
-    return yaml.safe_load(path.read_text())
+    data = yaml.safe_load(path.read_text())
+    data.pop("defaults", None)  # Hydra's schema reference, not a model field
+    return data
 
 
 def settings_from(cfg: Any) -> Any:

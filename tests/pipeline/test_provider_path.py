@@ -104,3 +104,25 @@ def test_missing_key_names_the_variable(tmp_path):
     assert proc.stderr.strip().splitlines() == ["error: model 'gpt4o' needs an API key: set the environment "
                                                 "variable OPENAI_API_KEY"]
     assert not (tmp_path / "results.jsonl").exists()
+
+
+
+def test_each_role_can_take_its_own_model(tmp_path):
+    """`model.steer=NAME` gives SteerLLM another model config; its key is checked before any work."""
+    from hydra import compose, initialize_config_dir
+
+    from csp.__main__ import CONF_DIR, settings_from
+    from csp.schema import register
+
+    register()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        cfg = compose(config_name="config", overrides=["+task=gridworld", "model=oracle", "model.steer=gpt4o"])
+    settings = settings_from(cfg)
+    assert settings.model.id == "oracle" and set(settings.roles) == {"steer"}
+    assert settings.roles["steer"].name == "openai/gpt-4o-2024-08-06"
+    env = {k: v for k, v in os.environ.items() if k != "OPENAI_API_KEY"}
+    proc = subprocess.run([sys.executable, "-m", "csp", "+task=gridworld", "model=oracle", "model.steer=gpt4o",
+                           f"hydra.run.dir={tmp_path}"], cwd=ROOT, env=env, capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 2
+    assert "model 'gpt4o' needs an API key: set the environment variable OPENAI_API_KEY" in proc.stderr
