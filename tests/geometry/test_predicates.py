@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import shapely
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from csp.geometry import (
@@ -52,6 +52,9 @@ def test_swept_disk_matches_dense_sampling(p, q, verts, r):
 
 @settings(max_examples=60, deadline=None)
 @given(p=point, q=point, verts=st.lists(point, min_size=3, max_size=6), r=st.floats(0.05, 1.5))
+@example(p=(4.5, -0.011240306587237495), q=(4.892837101130954, -3.2071987776207633),  # a grazing approach
+         verts=[(0.0, 0.0), (2.7971821692785, -0.061147257281150225), (4.892837101130954, -3.2071987776207633)],
+         r=0.9550491110670459)
 def test_first_contact_is_the_first_sampled_violation(p, q, verts, r):
     poly = _convex(verts)
     s = first_contact(p, q, r, poly)
@@ -60,9 +63,13 @@ def test_first_contact_is_the_first_sampled_violation(p, q, verts, r):
     inside = grid[d < r - 1e-6]
     if s is None:
         assert inside.size == 0
-    elif inside.size:
-        assert s <= inside[0] + 1e-9
-        assert s >= inside[0] - 1.0 / 2000 - 1e-9
+        return
+    # No sample before the exact contact is in violation ...
+    assert inside.size == 0 or s <= inside[0] + 1e-9
+    # ... and the exact contact is a real touch (distance r), not an early false alarm. A grazing
+    # approach may reach r - 1e-6 only long after s, so the sample that first crosses is no bound.
+    at = shapely.distance(shapely.Point(p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])), poly)
+    assert at <= r + 1e-6
 
 
 @settings(max_examples=80, deadline=None)
