@@ -63,7 +63,29 @@ def _step(step: dict[str, Any]) -> str:
     if kind == "steer_llm":
         return (f"<h4>SteerLLM: decision <span class=\"decision\">{escape(str(data.get('decision', '?')))}</span></h4>"
                 + (pre(data["guidance"]) if data.get("guidance") else ""))
-    return f"<h4>{escape(kind)}</h4>{pre(json.dumps(data, indent=1, default=str))}"
+    return _generic_step(kind, data)
+
+
+def _generic_step(kind: str, data: dict[str, Any]) -> str:
+    """Any other method's step: its program and execution laid out as CSP's are, the rest as JSON."""
+    parts = [f"<h4>{escape(kind.replace('_', ' '))}</h4>"]
+    rest = dict(data)
+    for key in ("reasoning", "thought"):
+        if rest.get(key):
+            parts += [f"<h5>{key}</h5>", pre(str(rest.pop(key)))]
+    program = rest.pop("program", None)
+    args = rest.get("args")
+    if not program and isinstance(args, dict) and args.get("code"):
+        program = rest.pop("args")["code"]  # a code-interpreter tool call
+    if program:
+        parts += ["<h5>program</h5>", pre(str(program), "program")]
+    if isinstance(rest.get("execution"), dict):
+        parts.append(_execution(rest.pop("execution")))
+    if rest.get("observation"):
+        parts += ["<h5>tool output</h5>", pre(str(rest.pop("observation")))]
+    if rest:
+        parts.append(pre(json.dumps(rest, indent=1, default=str)))
+    return "".join(parts)
 
 
 def _rounds(trace: list[dict[str, Any]]) -> str:
