@@ -13,12 +13,10 @@ from pathlib import Path
 from csp.published.common import (
     PREFIX,
     SEED,
-    Found,
     PublishedFormatError,
     Reading,
-    natural_key,
+    entries,
     one_tier,
-    relative,
 )
 from csp.tasks.base import TaskSpec
 from csp.tasks.blocksworld import BlocksworldInstance
@@ -63,20 +61,14 @@ def read(root: Path, spec: TaskSpec) -> Reading:
     """Every published Blocksworld instance under `root`, in file-name order."""
     reading = Reading()
     goal_stacks = int(spec.limits.get("goal_stacks", 3))
-    for directory in sorted((root / FOLDER).iterdir(), key=lambda p: natural_key(p.name)):
+    for directory in entries(root / FOLDER):
         match = _DIR.match(directory.name)
         path = directory / FILE
         if not directory.is_dir() or match is None or not path.is_file():
             continue
         blocks, stacks, goals, _index = map(int, match.groups())
         tier = one_tier(spec, blocks=blocks, stacks=stacks) if goals == goal_stacks else 0
-        try:
-            inst = parse_text(path.read_text(), f"{PREFIX}_{directory.name}", tier)
-        except (PublishedFormatError, ValueError, OSError) as exc:
-            reading.errors.append(f"{relative(path, root)}: {str(exc).splitlines()[0]}")
-            continue
-        if len(inst.blocks()) != blocks or inst.n_stacks != stacks or len(inst.goal) > goals:
-            reading.errors.append(f"{relative(path, root)}: contents do not match the folder name {directory.name}")
-            continue
-        reading.found.append(Found(inst, relative(path, root)))
+        reading.add(path, root, lambda text: parse_text(text, f"{PREFIX}_{directory.name}", tier),
+                    lambda inst: f"contents do not match the folder name {directory.name}"
+                    if len(inst.blocks()) != blocks or inst.n_stacks != stacks or len(inst.goal) > goals else None)
     return reading

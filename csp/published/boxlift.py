@@ -13,12 +13,10 @@ from pathlib import Path
 from csp.published.common import (
     PREFIX,
     SEED,
-    Found,
     PublishedFormatError,
     Reading,
-    natural_key,
+    entries,
     one_tier,
-    relative,
 )
 from csp.solvers.boxlift_greedy import greedy_estimate
 from csp.tasks.base import TaskSpec
@@ -57,24 +55,18 @@ def parse_json(text: str, instance_id: str, tier: int) -> BoxLiftInstance:
 def read(root: Path, spec: TaskSpec) -> Reading:
     """Every published BoxLift instance under `root`, in file-name order."""
     reading = Reading()
-    for config in sorted((root / FOLDER).iterdir(), key=lambda p: natural_key(p.name)):
+    for config in entries(root / FOLDER):
         match = _CONFIG.match(config.name)
         if match is None or not config.is_dir():
             continue
         n_boxes, n_lifters = map(int, match.groups())
         tier = one_tier(spec, boxes=n_boxes, lifters=n_lifters)
-        for sample in sorted(config.iterdir(), key=lambda p: natural_key(p.name)):
+        for sample in entries(config):
             index = _SAMPLE.match(sample.name)
             path = sample / FILE
             if index is None or not path.is_file():
                 continue
-            try:
-                inst = parse_json(path.read_text(), f"{PREFIX}_{n_boxes}_{n_lifters}_{index[1]}", tier)
-            except (PublishedFormatError, ValueError, OSError) as exc:
-                reading.errors.append(f"{relative(path, root)}: {str(exc).splitlines()[0]}")
-                continue
-            if (len(inst.boxes), len(inst.lifters)) != (n_boxes, n_lifters):
-                reading.errors.append(f"{relative(path, root)}: counts do not match the folder name {config.name}")
-                continue
-            reading.found.append(Found(inst, relative(path, root)))
+            reading.add(path, root, lambda text: parse_json(text, f"{PREFIX}_{n_boxes}_{n_lifters}_{index[1]}", tier),
+                        lambda inst: f"counts do not match the folder name {config.name}"
+                        if (len(inst.boxes), len(inst.lifters)) != (n_boxes, n_lifters) else None)
     return reading

@@ -13,12 +13,11 @@ from pathlib import Path
 from csp.published.common import (
     PREFIX,
     SEED,
-    Found,
     PublishedFormatError,
     Reading,
+    entries,
     natural_key,
     one_tier,
-    relative,
 )
 from csp.tasks.base import TaskSpec
 from csp.tasks.boxnet import COLOURS, BoxnetInstance
@@ -68,21 +67,16 @@ def parse_json(text: str, rows: int, cols: int, instance_id: str, tier: int) -> 
 def read(root: Path, spec: TaskSpec) -> Reading:
     """Every published BoxNet instance under `root`, in file-name order."""
     reading = Reading()
-    for config in sorted((root / FOLDER).iterdir(), key=lambda p: natural_key(p.name)):
+    for config in entries(root / FOLDER):
         match = _CONFIG.match(config.name)
         if match is None or not config.is_dir():
             continue
         rows, cols = map(int, match.groups())
         tier = one_tier(spec, rows=rows, cols=cols)
-        for sample in sorted(config.iterdir(), key=lambda p: natural_key(p.name)):
+        for sample in entries(config):
             index = _SAMPLE.match(sample.name)
             path = sample / f"{sample.name}.json"
             if index is None or not path.is_file():
                 continue
-            try:
-                inst = parse_json(path.read_text(), rows, cols, f"{PREFIX}_{rows}_{cols}_{index[1]}", tier)
-            except (PublishedFormatError, ValueError, OSError) as exc:
-                reading.errors.append(f"{relative(path, root)}: {str(exc).splitlines()[0]}")
-                continue
-            reading.found.append(Found(inst, relative(path, root)))
+            reading.add(path, root, lambda text: parse_json(text, rows, cols, f"{PREFIX}_{rows}_{cols}_{index[1]}", tier))
     return reading

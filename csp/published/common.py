@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -32,6 +33,27 @@ class Reading:
     found: list[Found] = field(default_factory=list)
     errors: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+
+    def add(self, path: Path, root: Path, parse: Callable[[str], Instance],
+            mismatch: Callable[[Instance], str | None] = lambda _inst: None) -> None:
+        """Parse one published file; an unreadable file, or one whose contents contradict its
+        name (`mismatch` says how), becomes an error line instead of an instance."""
+        where = relative(path, root)
+        try:
+            inst = parse(path.read_text())
+        except (PublishedFormatError, ValueError, OSError) as exc:
+            self.errors.append(f"{where}: {str(exc).splitlines()[0]}")
+            return
+        problem = mismatch(inst)
+        if problem:
+            self.errors.append(f"{where}: {problem}")
+            return
+        self.found.append(Found(inst, where))
+
+
+def entries(folder: Path) -> list[Path]:
+    """The entries of a published folder in natural order, so reading is deterministic."""
+    return sorted(folder.iterdir(), key=lambda p: natural_key(p.name))
 
 
 def natural_key(text: str) -> list[Any]:

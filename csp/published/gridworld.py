@@ -15,12 +15,10 @@ from pathlib import Path
 from csp.published.common import (
     PREFIX,
     SEED,
-    Found,
     PublishedFormatError,
     Reading,
-    natural_key,
+    entries,
     one_tier,
-    relative,
 )
 from csp.tasks.base import TaskSpec
 from csp.tasks.gridworld import GridworldInstance, parse_cell
@@ -67,18 +65,12 @@ def parse_json(text: str, instance_id: str, spec: TaskSpec | None = None) -> Gri
 def read(root: Path, spec: TaskSpec) -> Reading:
     """Every published Gridworld instance under `root`, in file-name order."""
     reading = Reading()
-    for path in sorted((root / FOLDER).iterdir(), key=lambda p: natural_key(p.name)):
+    for path in entries(root / FOLDER):
         match = _FILE.match(path.name)
         if match is None or not path.is_file():
             continue
         rows, cols, index = map(int, match.groups())
-        try:
-            inst = parse_json(path.read_text(), f"{PREFIX}_{rows}x{cols}_{index}", spec)
-        except (PublishedFormatError, ValueError, OSError) as exc:
-            reading.errors.append(f"{relative(path, root)}: {str(exc).splitlines()[0]}")
-            continue
-        if (inst.rows, inst.cols) != (rows, cols):
-            reading.errors.append(f"{relative(path, root)}: grid size does not match the file name")
-            continue
-        reading.found.append(Found(inst, relative(path, root)))
+        reading.add(path, root, lambda text: parse_json(text, f"{PREFIX}_{rows}x{cols}_{index}", spec),
+                    lambda inst: "grid size does not match the file name"
+                    if (inst.rows, inst.cols) != (rows, cols) else None)
     return reading
