@@ -168,8 +168,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"tasks: {', '.join(group_options('task'))}\nmodels: {', '.join(group_options('model'))}\n"
               f"methods: {', '.join(group_options('method'))}")
         return 0
+    return hydra_command(run, "config", argv)
+
+
+def hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
+    """Check the command line, then run `job` as the Hydra app of `conf/<config_name>.yaml`."""
     try:
-        preflight(argv)
+        preflight(argv, config_name=config_name)
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -179,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
 
     register()
     logging.getLogger("LiteLLM").setLevel(logging.WARNING)
-    entry = hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")(run)
+    entry = hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(job)
     sys.argv = [sys.argv[0], *argv]
     entry()
     return 0

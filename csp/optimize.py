@@ -16,7 +16,7 @@ from typing import Any
 import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 
-from csp.__main__ import CONF_DIR, UsageError, preflight
+from csp.__main__ import UsageError, hydra_command
 from csp.tasks.base import Instance, Scoring, Task
 
 OPTIMIZERS = ("bootstrap", "mipro", "gepa")
@@ -170,21 +170,7 @@ def _table(settings: Any, optimizer: str, n_train: int, n_dev: int, before: floa
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    try:
-        preflight(argv, config_name="optimize")
-    except UsageError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    import hydra
-
-    from csp.schema import register
-
-    register()
-    entry = hydra.main(config_path=str(CONF_DIR), config_name="optimize", version_base="1.3")(run)
-    sys.argv = [sys.argv[0], *argv]
-    entry()
-    return 0
+    return hydra_command(run, "optimize", list(sys.argv[1:] if argv is None else argv))
 
 
 if __name__ == "__main__":
