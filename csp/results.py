@@ -9,11 +9,26 @@ import threading
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 from csp.tasks.base import Verdict
 
 RESULTS_FILE = "results.jsonl"
+
+
+class BenchmarkId(BaseModel):
+    """Which benchmark a result belongs to: the task, its spec's version and a hash of the instance set."""
+
+    model_config = ConfigDict(frozen=True)
+
+    task: str
+    version: int | None  # None: a result written before benchmarks were versioned
+    instances_hash: str | None
+
+    def describe(self) -> str:
+        if self.version is None:
+            return f"{self.task} benchmark of unknown version (written before versioning)"
+        return f"{self.task} benchmark version {self.version} (instances {self.instances_hash})"
 
 
 class ResultRecord(BaseModel):
@@ -40,7 +55,13 @@ class ResultRecord(BaseModel):
     seconds: float = 0.0
     timing: dict[str, float] = Field(default_factory=dict)
     error: str | None = Field(default=None, description="why the instance failed outside the plan (LM fault)")
+    benchmark_version: int | None = Field(default=None, description="the task spec's benchmark version")
+    instances_hash: str | None = Field(default=None, description="hash of the split's instance set")
     extra: dict[str, Any] = Field(default_factory=dict)
+
+    def benchmark(self) -> BenchmarkId:
+        """The benchmark this result belongs to."""
+        return BenchmarkId(task=self.task, version=self.benchmark_version, instances_hash=self.instances_hash)
 
 
 class ResultsFile:

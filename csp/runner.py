@@ -24,10 +24,10 @@ from csp import sandbox
 from csp.lm import ROLES, ModelConfig, build_lm, check_credentials
 from csp.methods import build_method
 from csp.methods.base import candidate_answers
-from csp.results import ResultRecord, ResultsFile, write_json_atomic
+from csp.results import BenchmarkId, ResultRecord, ResultsFile, write_json_atomic
 from csp.settings import RunSettings
 from csp.tasks.base import Instance, Scoring, Task, Verdict, get_task
-from csp.tasks.store import load_instances
+from csp.tasks.store import benchmark_id, load_instances
 
 log = logging.getLogger(__name__)
 
@@ -190,6 +190,7 @@ class Evaluator:
         self.settings = settings
         self.task = get_task(settings.task.name)
         self.all_instances = load_instances(settings.task.name, settings.split)
+        self.benchmark = benchmark_id(settings.task.name, self.all_instances)
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
         self.roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
         check_credentials(list(self.roles.values()))
@@ -272,6 +273,7 @@ class Evaluator:
             ratio=strict.metrics.get("ratio"), rounds=int(pred.get("rounds", 0)) if pred else 0,
             stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=len(calls),
             tokens_in=tokens_in, tokens_out=tokens_out, cost_usd=cost, seconds=0.0, timing=timing, error=error,
+            benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             extra=dict(pred.get("extra") or {}) if pred is not None else {})
         transcript = {"instance_id": instance.id, "task": self.task.name, "method": self.settings.method.name,
                       "model": self.model_label, "is_oracle": self.settings.model.is_oracle, "prompt": question,
@@ -293,7 +295,7 @@ class Evaluation(Evaluator):
         self.out_dir = Path(out_dir)
         self.echo = echo
         self.results = ResultsFile(self.out_dir / "results.jsonl")
-        check_same_run(self.out_dir, settings)
+        check_same_run(self.out_dir, settings, self.benchmark)
 
     def finish(self, record: ResultRecord, transcript: dict[str, Any]) -> None:
         """Store one finished instance: its transcript first, then its results line (the commit point)."""
@@ -368,12 +370,29 @@ def _first_difference(old: Any, new: Any, path: str = "") -> str:
     return f"{path or 'settings'}: {old!r} there, {new!r} now"
 
 
-def check_same_run(out_dir: Path, settings: RunSettings) -> None:
-    """Refuse to resume a folder whose results came from other settings (they would be mixed up)."""
+def benchmark_mismatch(out_dir: Path, old: BenchmarkId, new: BenchmarkId) -> str:
+    """The one-line refusal to resume a folder holding results of another benchmark version."""
+    return (f"{out_dir} holds results of the {old.describe()}, this run is the {new.describe()}; "
+            "results of different benchmark versions are never mixed: choose another hydra.run.dir")
+
+
+def check_same_run(out_dir: Path, settings: RunSettings, benchmark: BenchmarkId | None = None) -> None:
+    """Refuse to resume a folder whose results came from other settings or another benchmark version
+    (they would be mixed up)."""
     path = out_dir / "run.json"
     identity = run_identity(settings)
+    if benchmark is not None:
+        identity["benchmark"] = benchmark.model_dump(mode="json")
+        # The results lines are the truth: a folder without run.json may still hold older results.
+        for record in ResultsFile(out_dir / "results.jsonl").read():
+            if record.benchmark() != benchmark:
+                raise ValueError(benchmark_mismatch(out_dir, record.benchmark(), benchmark))
     if path.exists():
         old = json.loads(path.read_text())
+        if benchmark is not None and old.get("benchmark") != identity["benchmark"]:
+            before = BenchmarkId.model_validate(old["benchmark"]) if isinstance(old.get("benchmark"), dict) \
+                else BenchmarkId(task=benchmark.task, version=None, instances_hash=None)
+            raise ValueError(benchmark_mismatch(out_dir, before, benchmark))
         if old != identity:
             raise ValueError(f"{out_dir} holds results of another run ({_first_difference(old, identity)}); "
                              "choose another hydra.run.dir")

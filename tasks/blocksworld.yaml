@@ -1,4 +1,5 @@
 task: blocksworld
+version: 1
 description: >-
   Restack lettered blocks into alphabetical towers on three goal stacks, moving one top block at a
   time between a fixed set of stacks (no table, no new stacks). A fourth initial stack, where

@@ -1,4 +1,5 @@
 task: boxlift
+version: 1
 description: >-
   Boxes of integer weight, lifters of integer capacity; several lifters may combine on one box,
   a lifter lifts one box per step. Fewest steps, within the published greedy step budget.

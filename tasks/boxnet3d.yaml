@@ -1,4 +1,5 @@
 task: boxnet3d
+version: 1
 description: >-
   BoxNet on a PyBullet table: 2, 3 or 6 arms in a row, each confined to its workspace region and
   the border zones shared with its neighbours, move colour boxes into same-colour bowls. Closed

@@ -1,4 +1,5 @@
 task: boxnet_v2
+version: 1
 description: >-
   Boxes box1..boxN slide between adjacent cells C{r},{c} of a grid with one arm per cell; at most
   one box leaves a cell per step; fewest states from the initial to the goal state. Tier

@@ -1,4 +1,5 @@
 task: gridworld
+version: 1
 description: >-
   One robot on a grid of cells C{r},{c} visits every goal cell, never entering an obstacle;
   fewest moves. Tier parameters are the published configurations (rows, cols, goals, obstacles).

@@ -1,4 +1,5 @@
 task: path_drones
+version: 1
 description: >-
   Disk drones (radius 0.15 m) fly through the one hole of a wall across a 10 x 6 m room, keeping
   d_wall = 0.1 m from obstacles and d_safe = 0.5 m between centres; v_max 2 m/s; makespan is the

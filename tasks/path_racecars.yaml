@@ -1,4 +1,5 @@
 task: path_racecars
+version: 1
 description: >-
   Disk cars (radius 0.3 m) cross a 20 x 10 m track from the left edge to goal regions on the right
   edge around convex obstacles; v_max 2 m/s; makespan is the cost. Tiers add cars and obstacles,

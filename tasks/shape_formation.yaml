@@ -1,4 +1,5 @@
 task: shape_formation
+version: 1
 description: >-
   One arm moves colour boxes onto target outlines (circles, then triangles, squares and lines),
   spread evenly, clear of bowls and of each other, within the time limit; least total time.

@@ -8,7 +8,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict
 
-from csp.results import RESULTS_FILE, ResultRecord, ResultsFile
+from csp.results import RESULTS_FILE, BenchmarkId, ResultRecord, ResultsFile
 
 
 class ReportError(Exception):
@@ -94,4 +94,17 @@ def load_runs(paths: list[Path]) -> list[Run]:
         runs.append(Run(path=folder, name=name, config=read_config(folder), records=records))
     if not any(run.records for run in runs):
         raise ReportError("the run folders hold no finished instances yet")
+    check_one_benchmark(runs)
     return runs
+
+
+def check_one_benchmark(runs: list[Run]) -> None:
+    """Refuse to report results of one task and split that come from different benchmark versions."""
+    seen: dict[tuple[str, str], tuple[BenchmarkId, Run]] = {}
+    for run in runs:
+        for record in run.records:
+            key, bench = (record.task, record.split), record.benchmark()
+            first = seen.setdefault(key, (bench, run))
+            if first[0] != bench:
+                raise ReportError(f"{first[1].path} holds results of the {first[0].describe()} but {run.path} of the "
+                                  f"{bench.describe()}; report each benchmark version separately")

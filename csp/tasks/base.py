@@ -108,6 +108,8 @@ class TaskSpec(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     task: str
+    version: int = Field(ge=1, description="benchmark version: bumped whenever the instances or rules change, so "
+                         "results of different versions are never mixed")
     description: str = ""
     per_tier: int = Field(gt=0)
     seed: int

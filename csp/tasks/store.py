@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import hashlib
 import os
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
 import yaml
 from pydantic import ValidationError
 
+from csp.results import BenchmarkId
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
 
 # libyaml's loader reads the frozen instances several times faster than the pure-Python one.
@@ -108,6 +110,20 @@ def find_instance(task_name: str, ref: str, split: str = "test") -> Instance:
         if candidate.exists():
             return read_instance(task, candidate)
     raise SpecError(f"no instance {ref!r} for task {task_name!r} (give an id such as t1_00 or a YAML path)")
+
+
+def instances_hash(instances: Iterable[Instance]) -> str:
+    """A short hash of an instance set (problems and stored references), independent of its order."""
+    digest = hashlib.sha256()
+    for inst in sorted(instances, key=lambda i: i.id):
+        digest.update(inst.model_dump_json().encode())
+        digest.update(b"\n")
+    return digest.hexdigest()[:16]
+
+
+def benchmark_id(task_name: str, instances: Iterable[Instance]) -> BenchmarkId:
+    """The benchmark identity of a task's instance set: its spec's version and the set's hash."""
+    return BenchmarkId(task=task_name, version=load_spec(task_name).version, instances_hash=instances_hash(instances))
 
 
 def instance_id(tier: int, index: int, split: str = "test") -> str:
