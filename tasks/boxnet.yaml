@@ -1,5 +1,5 @@
 task: boxnet
-version: 1
+version: 2
 description: >-
   Robot arms, one per unit square of a rows x cols grid, push the blue, red and green boxes to
   neighbouring squares and into the same-colour targets; fewest steps, then fewest actions.

@@ -167,6 +167,11 @@ class Task(ABC, Generic[InstanceT, PlanT]):
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> InstanceT:
         """Draw one instance of `tier` (1-based) from `seed`; raise RejectedInstance to skip it."""
 
+    def symmetry_key(self, instance: InstanceT) -> str:
+        """The problem up to renaming of its colours, agents or blocks: the generator rejects an
+        instance whose key equals an earlier one's. Default: the content key (no renaming symmetry)."""
+        return instance.content_key()
+
     @abstractmethod
     def prompt(self, instance: InstanceT) -> str:
         """The question text given to every method."""

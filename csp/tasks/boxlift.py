@@ -120,6 +120,10 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
         )
 
     # -- prompt -----------------------------------------------------------------------------
+    def symmetry_key(self, instance: BoxLiftInstance) -> str:
+        """The multisets of weights and capacities: boxes and lifters are interchangeable but for them."""
+        return repr((sorted(instance.boxes), sorted(instance.lifters), instance.step_budget))
+
     def prompt(self, instance: BoxLiftInstance) -> str:
         return (
             "Task: BoxLift\n\n"

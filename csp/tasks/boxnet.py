@@ -362,6 +362,11 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
         return BoxnetInstance(task=self.name, id=instance_id, tier=tier, seed=seed, rows=rows, cols=cols,
                               boxes=boxes, targets=targets)
 
+    def symmetry_key(self, instance: BoxnetInstance) -> str:
+        """The grid and the (box, target) square pairs without their colours: colours are only names."""
+        pairs = sorted((tuple(instance.boxes[c]), tuple(instance.targets[c])) for c in instance.boxes)
+        return repr((instance.rows, instance.cols, pairs))
+
     def prompt(self, instance: BoxnetInstance) -> str:
         state = self.initial_state(instance)
         example = self.legal_actions(instance, state)[0]

@@ -169,6 +169,11 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
         return BoxnetV2Instance(task=self.name, id=instance_id, tier=tier, seed=seed, rows=rows, cols=cols,
                                 initial=initial, goal=goal)
 
+    def symmetry_key(self, instance: BoxnetV2Instance) -> str:
+        """The grid and the (initial, goal) cell pairs without the box names (boxes are only names)."""
+        pairs = sorted((instance.initial[b], instance.goal[b]) for b in instance.initial)  # canonical cell names
+        return repr((instance.rows, instance.cols, pairs))
+
     def prompt(self, instance: BoxnetV2Instance) -> str:
         first = next(b for b in instance.initial if instance.initial[b] != instance.goal[b])
         start = instance.cells(instance.initial)

@@ -170,6 +170,11 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
             raise RejectedInstance("a goal is cut off from the start")
         return instance
 
+    def symmetry_key(self, instance: GridworldInstance) -> str:
+        """The grid, the start and the obstacle and goal cells as sets (their listing order is no part
+        of the problem); one robot, so nothing else to rename. Instance cells are canonical names."""
+        return repr((instance.rows, instance.cols, instance.start, sorted(instance.obstacles), sorted(instance.goals)))
+
     def prompt(self, instance: GridworldInstance) -> str:
         return (
             f"A robot moves on a grid of {instance.rows} rows and {instance.cols} columns. Cell names are "

@@ -139,16 +139,25 @@ def frozen_content_keys(task: Task, spec: TaskSpec) -> set[str]:
     return {inst.content_key() for inst in generate_instances(task, spec, "test")}
 
 
+def frozen_symmetry_keys(task: Task, spec: TaskSpec) -> set[str]:
+    """Symmetry keys of the test split: from the frozen files when present, else regenerated."""
+    directory = instances_dir(task.name, "test")
+    if directory.is_dir() and any(directory.glob("*.yaml")):
+        return {task.symmetry_key(read_instance(task, p)) for p in directory.glob("*.yaml")}
+    return {task.symmetry_key(inst) for inst in generate_instances(task, spec, "test")}
+
+
 def generate_instances(task: Task, spec: TaskSpec, split: str = "test", per_tier: int | None = None) -> Iterator[Instance]:
     """Every instance of a split: per tier, seeds counted up from the split seed, rejecting
-    draws the generator refuses and draws equal to an earlier one (also across splits: train
-    and dev never repeat a test instance, and dev never repeats a train instance)."""
+    draws the generator refuses and draws equal to an earlier one up to renaming of colours, agents
+    or blocks (`Task.symmetry_key`; also across splits: train and dev never repeat a test instance,
+    and dev never repeats a train instance)."""
     split_spec = spec.split(split)
     seen: set[str] = set()
     if split != "test":
-        seen |= frozen_content_keys(task, spec)
+        seen |= frozen_symmetry_keys(task, spec)
     if split == "dev" and "train" in spec.splits:
-        seen |= {inst.content_key() for inst in generate_instances(task, spec, "train")}
+        seen |= {task.symmetry_key(inst) for inst in generate_instances(task, spec, "train")}
     count = split_spec.per_tier if per_tier is None else min(per_tier, split_spec.per_tier)
     for tier in range(1, len(spec.tiers) + 1):
         seed = split_spec.seed + tier * 100_000
@@ -159,7 +168,7 @@ def generate_instances(task: Task, spec: TaskSpec, split: str = "test", per_tier
                     inst = task.generate(spec, tier, seed, instance_id(tier, index, split))
                 except RejectedInstance:
                     continue
-                key = inst.content_key()
+                key = task.symmetry_key(inst)
                 if key in seen:
                     continue
                 seen.add(key)

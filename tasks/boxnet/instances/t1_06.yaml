@@ -1,11 +1,12 @@
 task: boxnet
 id: t1_06
 tier: 1
-seed: 1100009
-reference: {answer: '[{"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[0.5, 1.5]": "move(box_red,
-    target_red)"}, {"Agent[0.5, 0.5]": "move(box_green, target_green)", "Agent[0.5, 1.5]": "move(box_blue,
-    target_blue)"}]', cost: 2.0, lower_bound: 2.0, bound_method: 'max over boxes of (Manhattan distance
-    + 1), met by a greedy plan', proven: true, solver: greedy+bound, seconds: 0.0}
+seed: 1100010
+reference: {answer: '[{"Agent[0.5, 0.5]": "move(box_blue, target_blue)", "Agent[0.5, 1.5]": "move(box_red,
+    square[0.5, 0.5])"}, {"Agent[0.5, 0.5]": "move(box_red, target_red)"}, {"Agent[0.5, 0.5]": "move(box_green,
+    target_green)"}]', cost: 3.0, lower_bound: 3.0, bound_method: 'lexicographic A* (steps, actions) with
+    consistent bound max/sum of (distance + 1), search exhausted below the optimum', proven: true, solver: astar,
+  seconds: 0.0002}
 rows: 1
 cols: 2
 boxes:
@@ -13,6 +14,6 @@ boxes:
   red: [0.5, 1.5]
   green: [0.5, 0.5]
 targets:
-  blue: [0.5, 1.5]
-  red: [0.5, 1.5]
+  blue: [0.5, 0.5]
+  red: [0.5, 0.5]
   green: [0.5, 0.5]

@@ -1,20 +1,19 @@
 task: boxnet
 id: t2_17
 tier: 2
-seed: 1200018
-reference: {answer: '[{"Agent[0.5, 1.5]": "move(box_green, square[0.5, 2.5])", "Agent[0.5, 2.5]": "move(box_red,
-    square[0.5, 1.5])"}, {"Agent[0.5, 1.5]": "move(box_red, square[0.5, 0.5])", "Agent[0.5, 2.5]": "move(box_blue,
-    square[0.5, 1.5])"}, {"Agent[0.5, 0.5]": "move(box_red, target_red)", "Agent[0.5, 1.5]": "move(box_blue,
-    target_blue)", "Agent[0.5, 2.5]": "move(box_green, target_green)"}]', cost: 3.0, lower_bound: 3.0,
-  bound_method: 'max over boxes of (Manhattan distance + 1), met by a greedy plan', proven: true, solver: greedy+bound,
-  seconds: 0.0001}
+seed: 1200019
+reference: {answer: '[{"Agent[0.5, 0.5]": "move(box_red, square[0.5, 1.5])", "Agent[0.5, 1.5]": "move(box_green,
+    target_green)"}, {"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "Agent[0.5, 1.5]": "move(box_red,
+    square[0.5, 2.5])"}, {"Agent[0.5, 1.5]": "move(box_blue, target_blue)", "Agent[0.5, 2.5]": "move(box_red,
+    target_red)"}]', cost: 3.0, lower_bound: 3.0, bound_method: 'max over boxes of (Manhattan distance
+    + 1), met by a greedy plan', proven: true, solver: greedy+bound, seconds: 0.0}
 rows: 1
 cols: 3
 boxes:
-  blue: [0.5, 2.5]
-  red: [0.5, 2.5]
+  blue: [0.5, 0.5]
+  red: [0.5, 0.5]
   green: [0.5, 1.5]
 targets:
   blue: [0.5, 1.5]
-  red: [0.5, 0.5]
-  green: [0.5, 2.5]
+  red: [0.5, 2.5]
+  green: [0.5, 1.5]

@@ -1,19 +1,21 @@
 task: boxnet
 id: t4_14
 tier: 4
-seed: 1400015
-reference: {answer: '[{"Agent[0.5, 0.5]": "move(box_red, square[1.5, 0.5])", "Agent[0.5, 1.5]": "move(box_green,
-    square[1.5, 1.5])"}, {"Agent[0.5, 0.5]": "move(box_blue, target_blue)", "Agent[1.5, 0.5]": "move(box_red,
-    square[1.5, 1.5])", "Agent[1.5, 1.5]": "move(box_green, target_green)"}, {"Agent[1.5, 1.5]": "move(box_red,
-    target_red)"}]', cost: 3.0, lower_bound: 3.0, bound_method: 'max over boxes of (Manhattan distance
-    + 1), met by a greedy plan', proven: true, solver: greedy+bound, seconds: 0.0}
+seed: 1400016
+reference: {answer: '[{"Agent[1.5, 1.5]": "move(box_blue, square[1.5, 0.5])", "Agent[0.5, 1.5]": "move(box_green,
+    square[1.5, 1.5])"}, {"Agent[1.5, 0.5]": "move(box_blue, square[0.5, 0.5])", "Agent[0.5, 1.5]": "move(box_red,
+    square[0.5, 0.5])", "Agent[1.5, 1.5]": "move(box_green, square[1.5, 0.5])"}, {"Agent[0.5, 0.5]": "move(box_blue,
+    target_blue)"}, {"Agent[0.5, 0.5]": "move(box_red, target_red)", "Agent[1.5, 0.5]": "move(box_green,
+    target_green)"}]', cost: 4.0, lower_bound: 4.0, bound_method: 'lexicographic A* (steps, actions) with
+    consistent bound max/sum of (distance + 1), search exhausted below the optimum', proven: true, solver: astar,
+  seconds: 0.001}
 rows: 2
 cols: 2
 boxes:
-  blue: [0.5, 0.5]
-  red: [0.5, 0.5]
+  blue: [1.5, 1.5]
+  red: [0.5, 1.5]
   green: [0.5, 1.5]
 targets:
   blue: [0.5, 0.5]
-  red: [1.5, 1.5]
-  green: [1.5, 1.5]
+  red: [0.5, 0.5]
+  green: [1.5, 0.5]

@@ -1,0 +1,78 @@
+"""Distinct up to symmetry: a renaming of colours, agents or blocks keeps an instance's symmetry key,
+a different problem changes it, and the generators reject renamed repeats."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from csp.tasks.base import Instance, get_task, task_names
+from csp.tasks.store import SpecError, generate_instances, load_instances, load_spec
+
+
+def rename_boxnet(inst: Instance, rng: random.Random) -> Instance:
+    colours = list(inst.boxes)  # type: ignore[attr-defined]
+    perm = dict(zip(colours, rng.sample(colours, len(colours)), strict=True))
+    return inst.model_copy(update={"boxes": {perm[c]: p for c, p in inst.boxes.items()},  # type: ignore[attr-defined]
+                                   "targets": {perm[c]: p for c, p in inst.targets.items()}})  # type: ignore[attr-defined]
+
+
+def rename_boxnet_v2(inst: Instance, rng: random.Random) -> Instance:
+    names = list(inst.initial)  # type: ignore[attr-defined]
+    perm = dict(zip(names, rng.sample(names, len(names)), strict=True))
+    order = sorted(names, key=lambda b: perm[b])
+    return inst.model_copy(update={"initial": {perm[b]: inst.initial[b] for b in order},  # type: ignore[attr-defined]
+                                   "goal": {perm[b]: inst.goal[b] for b in order}})  # type: ignore[attr-defined]
+
+
+def rename_boxlift(inst: Instance, rng: random.Random) -> Instance:
+    return inst.model_copy(update={"boxes": rng.sample(inst.boxes, len(inst.boxes)),  # type: ignore[attr-defined]
+                                   "lifters": rng.sample(inst.lifters, len(inst.lifters))})  # type: ignore[attr-defined]
+
+
+def rename_gridworld(inst: Instance, rng: random.Random) -> Instance:
+    return inst.model_copy(update={"goals": rng.sample(inst.goals, len(inst.goals)),  # type: ignore[attr-defined]
+                                   "obstacles": rng.sample(inst.obstacles, len(inst.obstacles))})  # type: ignore[attr-defined]
+
+
+def rename_blocksworld(inst: Instance, rng: random.Random) -> Instance:
+    blocks = [b for s in inst.initial for b in s]  # type: ignore[attr-defined]
+    perm = dict(zip(blocks, rng.sample(blocks, len(blocks)), strict=True))
+    return inst.model_copy(update={"initial": [[perm[b] for b in s] for s in inst.initial],  # type: ignore[attr-defined]
+                                   "goal": [[perm[b] for b in s] for s in inst.goal]})  # type: ignore[attr-defined]
+
+
+RENAMINGS = {"boxnet": rename_boxnet, "boxnet_v2": rename_boxnet_v2, "boxlift": rename_boxlift,
+             "gridworld": rename_gridworld, "blocksworld": rename_blocksworld}
+
+
+@pytest.mark.parametrize("name", sorted(RENAMINGS))
+def test_a_renamed_instance_keeps_its_key_and_another_problem_does_not(name):
+    task, rng = get_task(name), random.Random(7)
+    instances = load_instances(name)
+    changed = 0
+    for inst in instances[::17]:
+        renamed = RENAMINGS[name](inst, rng)
+        changed += renamed.content_key() != inst.content_key()
+        assert task.symmetry_key(renamed) == task.symmetry_key(inst), inst.id
+    assert changed >= 3  # the renamings really rename: the plain content key tells them apart
+    keys = {task.symmetry_key(i) for i in instances}
+    assert len(keys) == len(instances)  # the frozen set holds no renamed repeat
+
+
+def test_every_frozen_set_is_distinct_up_to_symmetry():
+    for name in task_names():
+        task = get_task(name)
+        instances = load_instances(name)
+        assert len({task.symmetry_key(i) for i in instances}) == len(instances), name
+
+
+def test_the_generator_rejects_renamed_repeats():
+    # BoxNet tier 1 (1 x 2 grid, three colours) has exactly 20 problems up to colour renaming: 20
+    # instances exist, a 21st does not, although colourings of the same problem are plentiful.
+    task, spec = get_task("boxnet"), load_spec("boxnet")
+    tier1 = spec.model_copy(update={"tiers": spec.tiers[:1], "max_attempts_per_instance": 300})
+    assert len(list(generate_instances(task, tier1.model_copy(update={"per_tier": 20})))) == 20
+    with pytest.raises(SpecError, match="tier 1: no acceptable instance"):
+        list(generate_instances(task, tier1.model_copy(update={"per_tier": 21})))
