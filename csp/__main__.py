@@ -138,7 +138,9 @@ def run(cfg: Any) -> float:
     from hydra.core.hydra_config import HydraConfig
 
     from csp.lm import MissingAPIKey, describe
+    from csp.lm_check import check_run_models
     from csp.methods import UnknownMethod
+    from csp.provenance import assignment
     from csp.runner import Evaluation
     from csp.summary import write_summary
     from csp.tasks.base import UnknownTask
@@ -146,17 +148,21 @@ def run(cfg: Any) -> float:
 
     try:
         settings = settings_from(cfg)
+        for line in check_run_models(settings):  # before any instance: parameters, names, prices
+            print(line, file=sys.stderr)
         out_dir = Path(HydraConfig.get().runtime.output_dir)
         evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))
     except (UsageError, MissingAPIKey, SpecError, UnknownTask, UnknownMethod, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         raise SystemExit(2) from None
-    print(f"{settings.task.name}: {len(evaluation.instances)} instances, method {settings.method.name}, "
-          f"model {describe(settings.model)} -> {out_dir}", file=sys.stderr)
+    print(f"{settings.task.name}: {len(evaluation.instances)} instances, method {evaluation.method_label}, "
+          f"model {describe(settings.model)}, roles {assignment(evaluation.role_models)} -> {out_dir}",
+          file=sys.stderr)
     records = evaluation.run()
-    title = f"{settings.task.name} · {settings.method.name} · {settings.model.id} ({settings.split})"
-    text = write_summary(out_dir, records, title=title, oracle=settings.model.is_oracle,
-                         program=settings.method.program)
+    title = f"{settings.task.name} · {evaluation.method_label} · {assignment(evaluation.role_models)} ({settings.split})"
+    text = write_summary(out_dir, records, title=title, oracle=evaluation.is_oracle, program=settings.method.program,
+                         method_label=evaluation.method_label, roles=evaluation.role_models,
+                         loaded=evaluation.loaded_program)
     print(text)
     return sum(r.success_strict for r in records) / max(len(records), 1)
 

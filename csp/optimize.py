@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import sys
 import time
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -84,6 +85,9 @@ def run(cfg: Any) -> float:
     from csp.__main__ import settings_from
     from csp.lm import MissingAPIKey, build_lm, check_credentials
     from csp.methods import build_method
+    from csp.methods.base import method_label
+    from csp.provenance import ProgramProvenance, check_program_roles, read_program, role_models
+    from csp.results import write_json_atomic
     from csp.runner import role_of
     from csp.tasks.base import get_task
     from csp.tasks.store import SpecError, load_instances
@@ -101,12 +105,15 @@ def run(cfg: Any) -> float:
         dev = [i for i in load_instances(task.name, "dev", per_tier=dev_n) if not tiers or i.tier in tiers]
         roles = {role: settings.roles.get(role, settings.model) for role in ("task", "check", "steer")}
         check_credentials(list(roles.values()))
+        if settings.method.program:  # a starting program obeys the rule a run's program does
+            check_program_roles(read_program(settings.method.program)[0], role_models(roles),
+                                allow=settings.method.allow_oracle_program)
+        program = build_method(settings.method.params(), task)
     except (UsageError, MissingAPIKey, SpecError, ValueError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         raise SystemExit(2) from None
     lms = {role: build_lm(c, task=task, instances=train + dev) for role, c in roles.items()}
-    proposer = _proposer_lm(settings, lms["task"])
-    program = build_method(settings.method.params(), task)
+    proposer = _proposer_lm(roles["task"].is_oracle, lms["task"])
     for name, predictor in program.named_predictors():
         predictor.lm = lms[role_of(name, program)]
     print(f"optimising {settings.method.name} on {task.name}: {len(train)} train, {len(dev)} dev instances, "
@@ -125,11 +132,22 @@ def run(cfg: Any) -> float:
     for _name, predictor in portable.named_predictors():
         predictor.lm = None
     portable.save(str(path))
-    table = _table(settings, optimizer_cfg["name"], len(train), len(dev), before, after, seconds, path)
+    provenance = ProgramProvenance(
+        task=task.name, method=method_label(settings.method.params()), split="train", dev_split="dev",
+        train_ids=[i.id for i in train], dev_ids=[i.id for i in dev], roles=role_models(roles),
+        proposer=("none" if optimizer_cfg["name"] == "bootstrap" else
+                  "oracle/proposer (fixed proposal)" if proposer is not lms["task"] else roles["task"].id),
+        optimizer=optimizer_cfg["name"], optimizer_config=optimizer_cfg, created=datetime.now(UTC),
+        dev_before=before, dev_after=after)
+    state = json.loads(path.read_text())
+    state["provenance"] = provenance.model_dump(mode="json")
+    write_json_atomic(path, state)
+    table = _table(provenance, optimizer_cfg["name"], len(train), len(dev), before, after, seconds, path)
     (out_dir / "optimize.md").write_text(table)
     (out_dir / "optimize.json").write_text(json.dumps({
         "task": task.name, "method": settings.method.name, "model": settings.model.id,
-        "is_oracle": settings.model.is_oracle, "optimizer": optimizer_cfg, "train": [i.id for i in train],
+        "is_oracle": bool(provenance.oracle_roles), "roles": provenance.model_dump(mode="json")["roles"],
+        "optimizer": optimizer_cfg, "train": [i.id for i in train],
         "dev": [i.id for i in dev], "dev_before": before, "dev_after": after, "before": before_rows,
         "after": after_rows, "program": str(path), "seconds": seconds}, indent=1))
     print(table)
@@ -147,21 +165,26 @@ def _compile_kwargs(optimizer_cfg: dict[str, Any], task: Task, dev: list[Instanc
     return kwargs
 
 
-def _proposer_lm(settings: Any, task_lm: dspy.LM) -> dspy.LM:
+def _proposer_lm(task_is_oracle: bool, task_lm: dspy.LM) -> dspy.LM:
     """The LM that proposes instructions (MIPRO) or reflects (GEPA): the task model, except for
     the oracle, which cannot write prompts; it then gets a proposer with one fixed, neutral proposal."""
-    if not settings.model.is_oracle:
+    if not task_is_oracle:
         return task_lm
     from csp.oracle_proposer import FixedProposalEngine
 
     return dspy.LM("oracle/proposer", engine=FixedProposalEngine(), cache=False, num_retries=0)
 
 
-def _table(settings: Any, optimizer: str, n_train: int, n_dev: int, before: float, after: float, seconds: float,
+def _table(provenance: Any, optimizer: str, n_train: int, n_dev: int, before: float, after: float, seconds: float,
            path: Path) -> str:
-    oracle_note = ("\nModel: **oracle** (the reference solver; not an LLM result — scores are trivially high, "
-                   "the run checks the plumbing).\n" if settings.model.is_oracle else "")
-    return (f"# Prompt optimisation: {settings.task.name} · {settings.method.name} · {settings.model.id}\n"
+    from csp.provenance import assignment
+
+    oracles = provenance.oracle_roles
+    oracle_note = (f"\nOracle roles: **{', '.join(oracles)}** (the reference solver; not an LLM result — scores are "
+                   "trivially high, the run checks the plumbing; the program's demos come from the reference "
+                   "solver and a run of real models refuses it unless method.allow_oracle_program=true).\n"
+                   if oracles else "")
+    return (f"# Prompt optimisation: {provenance.task} · {provenance.method} · {assignment(provenance.roles)}\n"
             f"{oracle_note}\n"
             f"| optimizer | train | dev | dev success before | dev success after | seconds |\n"
             f"|---|---:|---:|---:|---:|---:|\n"

@@ -6,11 +6,13 @@ import fcntl
 import json
 import os
 import threading
+from datetime import datetime
 from pathlib import Path
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from csp.provenance import LoadedProgram, RoleModel
 from csp.tasks.base import Verdict
 
 RESULTS_FILE = "results.jsonl"
@@ -40,7 +42,13 @@ class ResultRecord(BaseModel):
     split: str
     method: str
     model: str
-    is_oracle: bool = Field(description="true when the answers came from the oracle, not an LLM")
+    is_oracle: bool = Field(description="true when any role's answers came from the oracle, not an LLM")
+    roles: dict[str, RoleModel] = Field(default_factory=dict, description="each role's model (task, check, "
+                                        "steer); empty in results written before roles were recorded")
+    method_label: str | None = Field(default=None, description="the method with every behaviour-changing "
+                                     "setting (csp[use_checker=false]); None in older results")
+    program: LoadedProgram | None = Field(default=None, description="the compiled program loaded, with provenance")
+    finished_at: datetime | None = Field(default=None, description="when the instance finished (UTC)")
     strict: Verdict
     paper: Verdict
     success_strict: bool

@@ -13,6 +13,7 @@ import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +24,15 @@ from dspy.utils.callback import BaseCallback
 from csp import sandbox
 from csp.lm import ROLES, ModelConfig, build_lm, check_credentials
 from csp.methods import build_method
-from csp.methods.base import candidate_answers
+from csp.methods.base import candidate_answers, method_label
+from csp.provenance import (
+    LoadedProgram,
+    ProgramError,
+    assignment,
+    check_program_roles,
+    read_program,
+    role_models,
+)
 from csp.results import BenchmarkId, ResultRecord, ResultsFile, write_json_atomic
 from csp.settings import RunSettings
 from csp.tasks.base import Instance, Scoring, Task, Verdict, get_task
@@ -194,7 +203,11 @@ class Evaluator:
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
         self.roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
         check_credentials(list(self.roles.values()))
+        self.role_models = role_models(self.roles)
+        self.loaded_program = self._read_program()
         self.program = build_method(settings.method.params(), self.task)
+        self.method_label = method_label(settings.method.params(),
+                                         program_tag=self.loaded_program.tag if self.loaded_program else None)
         self.timer = CallTimer()
         self.callbacks: list[BaseCallback] = [self.timer, *(callbacks or [])]
         if settings.runner.max_rpm:
@@ -211,6 +224,19 @@ class Evaluator:
     @property
     def model_label(self) -> str:
         return self.settings.model.id
+
+    @property
+    def is_oracle(self) -> bool:
+        """An oracle run: any role (task, check or steer) is answered by the reference solver."""
+        return any(cfg.is_oracle for cfg in self.roles.values())
+
+    def _read_program(self) -> LoadedProgram | None:
+        """The compiled program the config names; refused when made with the oracle for a run of real models."""
+        if not self.settings.method.program:
+            return None
+        loaded, _state = read_program(self.settings.method.program)
+        check_program_roles(loaded, self.role_models, allow=self.settings.method.allow_oracle_program)
+        return loaded
 
     def instance(self, instance_id: str) -> Instance:
         """A selected instance by id."""
@@ -268,7 +294,9 @@ class Evaluator:
         tokens_in, tokens_out, cost = lm_usage([e for lm in lms.values() for e in lm.history])
         record = ResultRecord(
             instance_id=instance.id, task=self.task.name, tier=instance.tier, split=self.settings.split,
-            method=self.settings.method.name, model=self.model_label, is_oracle=self.settings.model.is_oracle,
+            method=self.settings.method.name, model=self.model_label, is_oracle=self.is_oracle,
+            roles=self.role_models, method_label=self.method_label, program=self.loaded_program,
+            finished_at=datetime.now(UTC),
             strict=strict, paper=paper, success_strict=strict.valid, success_paper=paper.valid,
             ratio=strict.metrics.get("ratio"), rounds=int(pred.get("rounds", 0)) if pred else 0,
             stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=len(calls),
@@ -276,7 +304,8 @@ class Evaluator:
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             extra=dict(pred.get("extra") or {}) if pred is not None else {})
         transcript = {"instance_id": instance.id, "task": self.task.name, "method": self.settings.method.name,
-                      "model": self.model_label, "is_oracle": self.settings.model.is_oracle, "prompt": question,
+                      "model": self.model_label, "is_oracle": self.is_oracle, "method_label": self.method_label,
+                      "roles": {r: m.model_dump() for r, m in self.role_models.items()}, "prompt": question,
                       "answer": pred.answer if pred else None,
                       "program_output": pred.get("program_output") if pred else None,
                       "response_text": pred.get("response_text") if pred else None,
@@ -346,7 +375,7 @@ class Evaluation(Evaluator):
 
     def label(self) -> str:
         """The progress bar's title."""
-        return f"{self.task.name} · {self.settings.method.name} · {self.model_label}"
+        return f"{self.task.name} · {self.method_label} · {assignment(self.role_models)}"
 
 
 # Model settings that change how calls are made, not what a run measures: a resumed run may differ.
@@ -359,6 +388,12 @@ def run_identity(settings: RunSettings) -> dict[str, Any]:
     for model in [data["model"], *data["roles"].values()]:
         for key in _TRANSPORT:
             model.pop(key, None)
+    if settings.method.program:
+        # The same path may hold another program by now: the content is what the results depend on.
+        try:
+            data["program_sha256"] = read_program(settings.method.program)[0].sha256
+        except ProgramError:
+            pass  # reported when the program is loaded
     return data
 
 

@@ -23,6 +23,8 @@ class MethodConfig(BaseModel):
     name: str
     kind: str | None = None
     program: str | None = None
+    allow_oracle_program: bool = Field(default=False, description="load a program compiled with the oracle "
+                                       "(or of unrecorded making) into a run of real models")
 
     def params(self) -> dict[str, Any]:
         return self.model_dump()

@@ -5,19 +5,39 @@ from __future__ import annotations
 from collections import defaultdict
 from pathlib import Path
 
+from csp.provenance import LoadedProgram, RoleModel, oracle_roles
 from csp.results import ResultRecord
 
 
-def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, program: str | None = None) -> str:
+def labels_markdown(method_label: str, roles: dict[str, RoleModel], program: LoadedProgram | None) -> list[str]:
+    """What made the run: the method label, each role's model (oracle roles marked) and the loaded program."""
+    lines = [f"Method: `{method_label}`", "",
+             "Roles: " + "; ".join(f"{role} = {m.tag}" + (f" ({m.name})" if not m.oracle and m.name != m.tag else "")
+                                   for role, m in roles.items()) + ".", ""]
+    oracles = oracle_roles(roles)
+    if oracles:
+        lines += [f"**Oracle run**: the {', '.join(oracles)} role(s) are answered by the task's reference solver; "
+                  "not an LLM result.", ""]
+    if program:
+        lines += [f"Program: {program.describe()}.", ""]
+    return lines
+
+
+def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, program: str | None = None,
+                     method_label: str | None = None, roles: dict[str, RoleModel] | None = None,
+                     loaded: LoadedProgram | None = None) -> str:
     """A markdown table of success by tier (strict and paper), with totals, tokens and cost."""
     by_tier: dict[int, list[ResultRecord]] = defaultdict(list)
     for record in records:
         by_tier[record.tier].append(record)
     lines = [f"# {title}", ""]
-    if oracle:
-        lines += ["Model: **oracle** (answers come from the task's reference solver; not an LLM result).", ""]
-    if program:
-        lines += [f"Program: compiled program loaded from `{program}`.", ""]
+    if roles is not None and method_label is not None:
+        lines += labels_markdown(method_label, roles, loaded)
+    else:
+        if oracle:
+            lines += ["Model: **oracle** (answers come from the task's reference solver; not an LLM result).", ""]
+        if program:
+            lines += [f"Program: compiled program loaded from `{program}`.", ""]
     lines += ["| tier | instances | strict success | paper success | mean ratio (strict successes) |",
               "|---:|---:|---:|---:|---:|"]
 
@@ -47,7 +67,9 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, p
 
 
 def write_summary(out_dir: Path, records: list[ResultRecord], *, title: str, oracle: bool,
-                  program: str | None = None) -> str:
-    text = summary_markdown(records, title=title, oracle=oracle, program=program)
+                  program: str | None = None, method_label: str | None = None,
+                  roles: dict[str, RoleModel] | None = None, loaded: LoadedProgram | None = None) -> str:
+    text = summary_markdown(records, title=title, oracle=oracle, program=program, method_label=method_label,
+                            roles=roles, loaded=loaded)
     (Path(out_dir) / "summary.md").write_text(text)
     return text

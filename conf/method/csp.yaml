@@ -9,3 +9,4 @@ timeout_s: 50          # per program, the paper's limit
 checker_attempts: 3
 memory_mb: 4096
 program: null          # path of a compiled (optimised) program to load
+allow_oracle_program: false   # true: load a program compiled with the oracle into a run of real models

@@ -21,7 +21,7 @@ METHODS: dict[str, tuple[str, str]] = {
 }
 
 # Config keys that describe the run rather than the method's constructor.
-_NOT_PARAMS = {"name", "kind", "program"}
+_NOT_PARAMS = {"name", "kind", "program", "allow_oracle_program"}
 
 
 class UnknownMethod(KeyError):
@@ -47,5 +47,7 @@ def build_method(config: dict[str, Any], task: Task) -> dspy.Module:
         raise ValueError(f"method {config['name']!r} does not take {', '.join(unknown)}")
     program = cls(task, **params)
     if config.get("program"):
-        program.load(config["program"])
+        from csp.provenance import load_program
+
+        load_program(program, config["program"])  # a file that is not a program of this method: ProgramError
     return program
