@@ -1,24 +1,46 @@
 """The oracle's answers for the step-wise roles (SayCan's RankActions, HMAS-2's ProposeStep and ReviewStep).
 
 The oracle rebuilds the state by replaying the request's history through the task's incremental
-interface, then follows the reference plan (`task.plan_steps` of the stored reference) while the
-executed steps are its prefix and its next actions are offered. Otherwise (the reference left
-the candidates, or the task cannot replay a plan) it falls back to a one-step lookahead: the
-legal action with the lowest `distance_to_goal` that reaches no state seen before. Reviews agree
-with every legal step and object to an illegal one.
+interface and ranks the candidates it is sent by its own rule; it never changes what the methods
+offer. The rule per task (lower key first; illegal candidates always last):
+
+* discrete tasks (`reference prefix`): while the executed steps are a prefix of the reference plan
+  (`task.plan_steps` of the stored reference) its next action, or `end step` once that step is
+  complete, comes first; the rest (and everything off the reference) by one-step lookahead: the
+  candidate reaching no state seen before with the lowest `distance_to_goal`.
+* Shape Formation (`reference order`): the library's places are not the reference's, so the
+  reference gives the order and the target: candidates for the box earliest in the reference
+  order that can be placed now come first, nearest the reference's place for that box first
+  (the spacing rule then keeps that box's phase for its shape). Without a reference: lookahead.
+* Path tasks (`cost to go`): the skill library does not hold the reference's waypoints, so the
+  oracle scores a move by the detour it costs, travel time + the shortest static path from its
+  target to the goal (the oracle's own visibility graph, obstacles inflated by radius +
+  clearance) - that path from the robot's position; moves that shorten the path come first (least
+  detour, then most progress), then `end step`, then waits, then moves that do not progress.
+
+Proposals (HMAS-2) are the reference's next step when it is all offered and legal, else a step
+built from the rule one robot at a time until `end step` ranks first. Reviews agree with every
+legal step and object to an illegal one.
 """
 
 from __future__ import annotations
 
+import math
 import pickle
+from collections.abc import Callable
 from typing import Any
 
+from csp.geometry import VisibilityGraph
+from csp.geometry.visibility import rect_distance
 from csp.methods.saycan import END_STEP
 from csp.methods.stepwise import by_text, read_history, replay, try_step
 from csp.tasks.base import Action, Instance, Task
 from csp.tasks.parsing import first_json_value
 
 AGREE = "I Agree"
+MOTION_TASKS = {"path_racecars", "path_drones"}
+_OWN_RULE = MOTION_TASKS | {"shape_formation"}  # tasks whose library cannot hold the reference's actions
+_EPS = 1e-6
 
 
 class _Situation:
@@ -71,29 +93,119 @@ def reference_next(task: Task, instance: Instance, situation: _Situation) -> lis
     return steps[k]
 
 
-def rank(task: Task, instance: Instance, situation: _Situation, candidates: list[str]) -> list[int]:
-    """Candidate indices best first: the reference's next action (or `end step` once its step is
-    complete), then the rest by one-step lookahead."""
-    base = situation.state
-    partial = situation.partial
-    legal = by_text(task.legal_actions(instance, base))
+# -- the rules ---------------------------------------------------------------------------------
+Key = tuple[float, ...]
+_ILLEGAL: Key = (9.0,)
 
-    def lookahead(i: int) -> tuple[int, int, float, int]:
-        text = candidates[i]
+
+def _after(task: Task, instance: Instance, situation: _Situation, legal: dict[str, Action], text: str) -> Any | None:
+    """The state after the partial step plus candidate `text` (`end step`: the partial alone), None if illegal."""
+    if text == END_STEP:
+        actions = list(situation.partial)
+    elif text in legal:
+        actions = [*situation.partial, legal[text]]
+    else:
+        return None
+    after, error = try_step(task, instance, situation.state, actions)
+    return None if error is not None else after
+
+
+def _lookahead(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """Unseen states first, then lower `distance_to_goal`."""
+    def key(_text: str, after: Any) -> Key:
+        return (0.0, float(_key(after) in situation.seen), task.distance_to_goal(instance, after))
+    return key
+
+
+def _shape_order(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """Shape Formation: the reference's order of boxes, then nearness to the reference's place."""
+    fallback = _lookahead(task, instance, situation)
+    plan = task.parse(instance.reference.answer) if instance.reference is not None else None
+    moves = getattr(plan, "moves", None)
+    if not moves:
+        return fallback
+    order = {m.box: i for i, m in enumerate(moves)}
+    place = {m.box: m.place for m in moves}
+
+    def key(text: str, after: Any) -> Key:
         if text == END_STEP:
-            after, error = try_step(task, instance, base, partial)
-        elif text in legal:
-            after, error = try_step(task, instance, base, [*partial, legal[text]])
-        else:
-            return (1, 1, 0.0, i)
-        if error is not None:
-            return (1, 1, 0.0, i)
-        return (0, int(_key(after) in situation.seen), task.distance_to_goal(instance, after), i)
+            return (1.0, 0.0, 0.0)
+        move = first_json_value(text)
+        box = move.get("box") if isinstance(move, dict) else None
+        if box not in order:
+            return (0.5, *fallback(text, after)[1:])
+        return (0.0, float(order[box]), math.dist(move["place"], place[box]))
+    return key
 
-    order = sorted(range(len(candidates)), key=lookahead)
-    planned = reference_next(task, instance, situation)
+
+def _cost_to_go(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """Path tasks: detour and progress against the oracle's own static shortest paths (see the module docstring)."""
+    here = task.apply_step(instance, situation.state, situation.partial) if situation.partial else situation.state
+
+    def key(text: str, after: Any) -> Key:
+        if text == END_STEP:
+            return (1.0, 0.0, 0.0)
+        moved = [r for r in after if len(after[r]) != len(here[r])]
+        if not moved:
+            return (3.0, 0.0, 0.0)
+        robot = moved[0]
+        x0, y0, t0 = here[robot][-1]
+        x1, y1, t1 = after[robot][-1]
+        if (x0, y0) == (x1, y1):
+            return (2.0, 0.0, 0.0)  # a wait
+        before, later = _path_length(instance, robot, (x0, y0)), _path_length(instance, robot, (x1, y1))
+        progress = before - later
+        if not math.isfinite(later) or progress <= _EPS:
+            return (3.0, -progress if math.isfinite(progress) else 0.0, 0.0)
+        detour = (t1 - t0) + (later - before) / instance.v_max
+        return (0.0, round(detour, 6), -progress)
+    return key
+
+
+_GRAPHS: dict[tuple[str, float], VisibilityGraph] = {}
+_LENGTHS: dict[tuple[str, float, str, tuple[float, float]], float] = {}
+
+
+def _path_length(instance: Instance, robot: str, p: tuple[float, float]) -> float:
+    """The shortest static path length from p into the robot's goal (inf when there is none)."""
+    spec = instance.robots[robot]
+    if rect_distance(p, spec.goal) <= _EPS:
+        return 0.0
+    margin = spec.radius + instance.clearance + 1e-3
+    scene = repr((instance.workspace, instance.obstacles))
+    cache = (scene, margin, repr(spec.goal), (round(p[0], 6), round(p[1], 6)))
+    if cache not in _LENGTHS:
+        graph_key = (scene, margin)
+        if graph_key not in _GRAPHS:
+            polys = [[(x, y) for x, y in poly] for poly in instance.obstacles.values()]
+            _GRAPHS[graph_key] = VisibilityGraph(polys, margin, instance.workspace, outer=True)
+        found = _GRAPHS[graph_key].shortest_path_to_rect(p, spec.goal)
+        _LENGTHS[cache] = found[0] if found is not None else math.inf
+    return _LENGTHS[cache]
+
+
+def _rule(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    if task.name in MOTION_TASKS:
+        return _cost_to_go(task, instance, situation)
+    if task.name == "shape_formation":
+        return _shape_order(task, instance, situation)
+    return _lookahead(task, instance, situation)
+
+
+# -- the roles ---------------------------------------------------------------------------------
+def rank(task: Task, instance: Instance, situation: _Situation, candidates: list[str]) -> list[int]:
+    """Candidate indices best first by the task's rule (the module docstring)."""
+    legal = by_text(task.legal_actions(instance, situation.state))
+    key = _rule(task, instance, situation)
+
+    def ordered(i: int) -> tuple[Key, int]:
+        after = _after(task, instance, situation, legal, candidates[i])
+        return (_ILLEGAL if after is None else key(candidates[i], after)), i
+
+    order = sorted(range(len(candidates)), key=ordered)
+    planned = reference_next(task, instance, situation) if task.name not in _OWN_RULE else None
     if planned is not None:
-        wanted = [a.text for a in planned if a.text not in {p.text for p in partial}]
+        wanted = [a.text for a in planned if a.text not in {p.text for p in situation.partial}]
         if not wanted:
             wanted = [END_STEP]
         first = [i for i in order if candidates[i] == wanted[0]] or [i for i in order if candidates[i] in wanted]
@@ -103,36 +215,28 @@ def rank(task: Task, instance: Instance, situation: _Situation, candidates: list
 
 
 def propose(task: Task, instance: Instance, situation: _Situation, legal_texts: list[str]) -> list[str]:
-    """The reference's next step when it is all legal, else a greedy lookahead step."""
+    """The reference's next step when it is all offered and legal, else a step built by `rank`."""
     legal = by_text(task.legal_actions(instance, situation.state))
-    planned = reference_next(task, instance, situation)
+    planned = reference_next(task, instance, situation) if task.name not in _OWN_RULE else None
     if planned is not None and all(a.text in legal and a.text in legal_texts for a in planned):
         if try_step(task, instance, situation.state, [legal[a.text] for a in planned])[1] is None:
             return [a.text for a in planned]
-    return [a.text for a in _greedy_step(task, instance, situation, [legal[t] for t in legal_texts if t in legal])]
-
-
-def _greedy_step(task: Task, instance: Instance, situation: _Situation, options: list[Action]) -> list[Action]:
-    """Actions added one robot at a time while each lowers `distance_to_goal` (the first one always)."""
-    step: list[Action] = []
-    current = task.distance_to_goal(instance, situation.state)
+    offered = [t for t in legal_texts if t in legal]
+    situation.partial = []
     while True:
-        best: tuple[tuple[int, float, int], Action] | None = None
-        for i, action in enumerate(options):
-            if any(a.robot == action.robot for a in step):
-                continue
-            after, error = try_step(task, instance, situation.state, [*step, action])
-            if error is not None:
-                continue
-            key = (int(_key(after) in situation.seen), task.distance_to_goal(instance, after), i)
-            if best is None or key < best[0]:
-                best = (key, action)
-        if best is None or (step and best[0][1] >= current - 1e-9):
-            return step or ([options[0]] if options else [])
-        step.append(best[1])
-        current = best[0][1]
+        busy = {a.robot for a in situation.partial}
+        options = [t for t in offered if legal[t].robot not in busy]
+        if situation.partial:
+            options.append(END_STEP)
+        if not options:
+            break
+        best = options[rank(task, instance, situation, options)[0]]
+        if best == END_STEP or _after(task, instance, situation, legal, best) is None:
+            break
+        situation.partial.append(legal[best])
         if not task.multi_robot:
-            return step
+            break
+    return [a.text for a in situation.partial] or offered[:1]
 
 
 def review(task: Task, instance: Instance, situation: _Situation, proposed: list[str]) -> str:

@@ -3,8 +3,11 @@
 No implementation for these tasks was published; the choices made here:
 
 * Each step the planner (ProposeStep) sees the question, the executed steps, the state and every
-  legal action of the task's incremental interface (for the motion tasks: per robot the
-  visibility-graph vertices it sees, the nearest point of its goal, or a wait).
+  legal action of the task's incremental interface, never a solver's: the simulator's legal
+  actions on the discrete tasks; on the motion tasks each robot's geometry-only skill library
+  (wait, moves to its goal region, to points offset from obstacle corners by radius + clearance,
+  to a fixed lattice; csp.tasks._motion_skills); on Shape Formation each box onto evenly spaced
+  points along its colour's outline at a fixed grid of phases (csp.tasks._shape_slots).
 * Syntactic check: every proposed action must be copied exactly from the legal actions and the
   step must pass `apply_step` (one action per robot, no conflicts); otherwise the planner is told
   what was wrong and asked again, at most `syntax_retries` more times. A step that never passes
@@ -25,7 +28,7 @@ from typing import Any
 import dspy
 
 from csp.methods.base import StepRecord
-from csp.methods.stepwise import by_text, finish, history_text, step_limit, try_step
+from csp.methods.stepwise import by_text, episode, history_text, step_limit, try_step
 from csp.signatures import ProposeStep, ReviewStep
 from csp.tasks.base import Action, Instance, Task
 
@@ -47,29 +50,18 @@ class HMAS2(dspy.Module):
         if problem is None:
             raise ValueError("hmas2 needs the instance (problem=...) to execute steps")
         task, instance = self.task, problem
-        state = task.initial_state(instance)
-        steps: list[list[Action]] = []
         trace: list[StepRecord] = []
-        stop = "step_limit"
-        for step_no in range(self.max_steps):
-            if task.is_goal(instance, state):
-                stop = "goal"
-                break
+
+        def next_step(state: Any, steps: list[list[Action]], step_no: int) -> list[Action] | None:
             step = self._propose(question, instance, state, steps, "", trace, step_no)
             if step is not None and task.multi_robot:
                 objections = self._review(question, instance, state, steps, step, trace, step_no)
                 if objections:
                     feedback = "Objections to your last proposal:\n" + "\n".join(objections)
                     step = self._propose(question, instance, state, steps, feedback, trace, step_no) or step
-            if step is None:
-                stop = "no_legal_step"
-                break
-            state, _ = try_step(task, instance, state, step)
-            steps.append(step)
-        else:
-            if task.is_goal(instance, state):
-                stop = "goal"
-        return finish(task, instance, steps, trace, stop_reason=stop)
+            return step
+
+        return episode(task, instance, self.max_steps, next_step, trace, no_step="no_legal_step")
 
     def _propose(self, question: str, instance: Instance, state: Any, steps: list[list[Action]], feedback: str,
                  trace: list[StepRecord], step_no: int) -> list[Action] | None:

@@ -1,25 +1,25 @@
-"""SayCan (K candidates scored by LLM likelihood x simulator feasibility), built one action at a time.
+"""SayCan (the LLM's likelihood x the simulator's feasibility over the task's candidates), one action at a time.
 
 No implementation for these tasks was published; the choices made here:
 
-* Actions come from the task's incremental interface (`legal_actions`; for the motion tasks one
-  waypoint per robot among the visibility-graph vertices it sees and the nearest point of its
-  goal, or a wait). The plan is built one action at a time. On multi-robot tasks a joint step is
-  built action by action: robots that already act in the step are left out, and once the step
-  has an action the pseudo-action `end step` is offered too (feasibility 1); single-robot tasks
+* Candidates are the task's incremental-interface actions in the current state (`legal_actions`),
+  never a solver's: the legal actions of the task's simulator on the discrete tasks; on the motion
+  tasks each robot's skill library computed from the instance geometry alone (wait, moves to its
+  goal region, to points offset from obstacle corners by radius + clearance, to a fixed lattice;
+  csp.tasks._motion_skills); on Shape Formation each box onto evenly spaced points along its
+  colour's outline at a fixed grid of phases (csp.tasks._shape_slots). On multi-robot tasks a
+  joint step is built action by action: robots that already act in the step are left out, and
+  once the step has an action the pseudo-action `end step` is offered too; single-robot tasks
   take one action per step.
-* Candidates: when more than `k` actions remain, the `k` kept are those with the lowest
-  `distance_to_goal` after the action alone from the current state (actions illegal even alone
-  last; ties keep the task's order). This is an affordance-style pre-filter, not the LLM's
-  choice, so one LLM call scores each decision.
-* Likelihood: with `scoring: logprobs` the LLM is asked for the index of the best candidate and
-  the probabilities of the index tokens among its top log-probabilities are used; when the
-  provider returns none, or with `scoring: ranking`, the LLM ranks the candidates (RankActions)
-  and the candidate at position r gets `rank_decay ** r` (unranked ones `rank_decay ** k`).
-* Feasibility from the simulator: 0 when `apply_step` rejects the step built so far plus the
-  candidate, `regress_factor` when it is legal but increases `distance_to_goal`, else 1. Waiting
-  and sideways moves are not penalised: the LLM's preference decides among legal actions unless
-  one moves away from the goal.
+* Likelihood (one LLM call per decision, over every candidate): with `scoring: logprobs` the LLM
+  is asked for the index of the best candidate and the probabilities of the index tokens among
+  its top log-probabilities are used; when the provider returns none, or with `scoring: ranking`,
+  the LLM ranks the candidates (RankActions) and the candidate at position r gets
+  `rank_decay ** r`. The pre-filter to `k` is the LLM's own: only its k most likely candidates
+  keep a likelihood, the rest get 0. No distance, bound or plan of a solver is used.
+* Feasibility (the affordance) from the simulator alone: 0 when `apply_step` rejects the step
+  built so far plus the candidate, `revisit_factor` when it is legal but leads back to a state
+  this episode has already been in (no progress), else 1; `end step` is 1.
 * The best score is taken; a best score of 0 ends the step (or the episode, if the step is empty).
 * Stop at the goal, when nothing feasible is left, or after `max_steps[task]` joint steps
   (`max_steps.default` for tasks not named). The answer is `task.assemble` of the executed steps.
@@ -28,13 +28,14 @@ No implementation for these tasks was published; the choices made here:
 from __future__ import annotations
 
 import math
+import pickle
 import re
 from typing import Any, Literal
 
 import dspy
 
 from csp.methods.base import StepRecord
-from csp.methods.stepwise import finish, history_text, step_limit, try_step
+from csp.methods.stepwise import episode, history_text, step_limit, try_step
 from csp.signatures import RankActions
 from csp.tasks.base import Action, Instance, Task
 
@@ -46,7 +47,7 @@ class SayCan(dspy.Module):
     """SayCan over the incremental interface (role: `rank`, answered by the task model)."""
 
     def __init__(self, task: Task, *, k: int = 5, scoring: Scoring = "ranking", max_steps: dict[str, int] | int = 50,
-                 rank_decay: float = 0.25, regress_factor: float = 0.5):
+                 rank_decay: float = 0.25, revisit_factor: float = 0.5):
         super().__init__()
         if k < 1:
             raise ValueError("k must be at least 1")
@@ -55,68 +56,51 @@ class SayCan(dspy.Module):
         self.scoring = scoring
         self.max_steps = step_limit(task, max_steps)
         self.rank_decay = rank_decay
-        self.regress_factor = regress_factor
+        self.revisit_factor = revisit_factor
         self.rank = dspy.Predict(RankActions)
 
     def forward(self, question: str, problem: Instance | None = None, **_: object) -> dspy.Prediction:
         if problem is None:
             raise ValueError("saycan needs the instance (problem=...) to simulate actions")
         task, instance = self.task, problem
-        state = task.initial_state(instance)
-        steps: list[list[Action]] = []
         trace: list[StepRecord] = []
-        stop = "step_limit"
-        for step_no in range(self.max_steps):
-            if task.is_goal(instance, state):
-                stop = "goal"
-                break
+        visited = {_key(task.initial_state(instance))}
+
+        def next_step(state: Any, steps: list[list[Action]], step_no: int) -> list[Action]:
             partial: list[Action] = []
             while True:
-                chosen = self._decide(question, instance, state, steps, partial, trace, step_no)
+                chosen = self._decide(question, instance, state, steps, partial, visited, trace, step_no)
                 if chosen is None:
                     break
                 partial.append(chosen)
                 if not task.multi_robot:
                     break
-            if not partial:
-                stop = "no_feasible_action"
-                break
-            state, error = try_step(task, instance, state, partial)
-            if error is not None:  # cannot happen: every chosen action was feasible with the ones before
-                raise RuntimeError(f"saycan built an illegal step: {error.message}")
-            steps.append(partial)
-        else:
-            if task.is_goal(instance, state):
-                stop = "goal"
-        return finish(task, instance, steps, trace, stop_reason=stop)
+            if partial:
+                visited.add(_key(try_step(task, instance, state, partial)[0]))
+            return partial
+
+        return episode(task, instance, self.max_steps, next_step, trace, no_step="no_feasible_action")
 
     # -- one decision ------------------------------------------------------------------------
     def _candidates(self, instance: Instance, state: Any, partial: list[Action]) -> list[Action]:
-        """The k pre-filtered candidates (see the module docstring), plus `end step` once a step has an action."""
+        """Every legal action of a robot not yet acting in the step, plus `end step` once a step has an action."""
         busy = {a.robot for a in partial}
         pool = [a for a in self.task.legal_actions(instance, state) if a.robot not in busy]
-
-        def alone(item: tuple[int, Action]) -> tuple[int, float, int]:
-            after, error = try_step(self.task, instance, state, [item[1]])
-            return (1, 0.0, item[0]) if error else (0, self.task.distance_to_goal(instance, after), item[0])
-
-        kept = [a for _, a in sorted(enumerate(pool), key=alone)[: self.k]] if len(pool) > self.k else pool
         if partial and self.task.multi_robot:
-            kept.append(Action(text=END_STEP, robot="", data=None))
-        return kept
+            pool.append(Action(text=END_STEP, robot="", data=None))
+        return pool
 
-    def _feasibility(self, instance: Instance, state: Any, partial: list[Action], action: Action) -> float:
+    def _feasibility(self, instance: Instance, state: Any, partial: list[Action], action: Action,
+                     visited: set[bytes]) -> float:
         if action.text == END_STEP:
             return 1.0
-        before = try_step(self.task, instance, state, partial)[0] if partial else state
         after, error = try_step(self.task, instance, state, [*partial, action])
         if error is not None:
             return 0.0
-        regress = self.task.distance_to_goal(instance, after) > self.task.distance_to_goal(instance, before) + 1e-9
-        return self.regress_factor if regress else 1.0
+        return self.revisit_factor if _key(after) in visited else 1.0
 
     def _decide(self, question: str, instance: Instance, state: Any, steps: list[list[Action]],
-                partial: list[Action], trace: list[StepRecord], step_no: int) -> Action | None:
+                partial: list[Action], visited: set[bytes], trace: list[StepRecord], step_no: int) -> Action | None:
         candidates = self._candidates(instance, state, partial)
         if not candidates or (len(candidates) == 1 and candidates[0].text == END_STEP):
             return None
@@ -130,7 +114,9 @@ class SayCan(dspy.Module):
         if likelihood is None:
             ranking = self.rank(question=question, history=history, state=described, candidates=texts).ranking
             likelihood = self._ranking_likelihood(ranking, len(texts))
-        feasibility = [self._feasibility(instance, state, partial, a) for a in candidates]
+        likelihood = top_k(likelihood, self.k)
+        feasibility = [self._feasibility(instance, state, partial, a, visited) if p > 0 else 0.0
+                       for a, p in zip(candidates, likelihood, strict=True)]
         scores = [p * f for p, f in zip(likelihood, feasibility, strict=True)]
         best = max(range(len(scores)), key=lambda i: (scores[i], -i))
         chosen = candidates[best] if scores[best] > 0 else None
@@ -140,11 +126,11 @@ class SayCan(dspy.Module):
         return None if chosen is None or chosen.text == END_STEP else chosen
 
     def _ranking_likelihood(self, ranking: Any, n: int) -> list[float]:
-        """`rank_decay ** position` for ranked candidates; unranked ones score below every ranked one."""
-        scores = [self.rank_decay ** n] * n
+        """`rank_decay ** position` for ranked candidates (a repeated index counts once); unranked ones 0."""
+        scores = [0.0] * n
         position = 0
         for index in ranking if isinstance(ranking, list) else []:
-            if isinstance(index, int) and 0 <= index < n and scores[index] == self.rank_decay ** n:
+            if isinstance(index, int) and not isinstance(index, bool) and 0 <= index < n and scores[index] == 0.0:
                 scores[index] = self.rank_decay ** position
                 position += 1
         return scores
@@ -160,6 +146,16 @@ class SayCan(dspy.Module):
         except Exception:  # a provider without logprobs support: fall back to ranking
             return None
         return likelihood_from_logprobs(outputs[0] if outputs else None, len(texts))
+
+
+def top_k(likelihood: list[float], k: int) -> list[float]:
+    """The k largest likelihoods kept (ties: the earlier candidate), the rest set to 0: the LLM's own pre-filter."""
+    keep = set(sorted((i for i, p in enumerate(likelihood) if p > 0), key=lambda i: (-likelihood[i], i))[:k])
+    return [p if i in keep else 0.0 for i, p in enumerate(likelihood)]
+
+
+def _key(state: Any) -> bytes:
+    return pickle.dumps(state)
 
 
 def likelihood_from_logprobs(output: Any, n: int) -> list[float] | None:

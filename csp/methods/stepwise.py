@@ -1,4 +1,9 @@
-"""What the step-wise baselines (SayCan, HMAS-2) share: an episode over the task's incremental interface.
+"""What the step-wise baselines (SayCan, HMAS-2) share: one episode loop over the task's incremental interface.
+
+Candidates come only from the task: `legal_actions` in the current state (discrete tasks: the
+simulator's legal actions; motion tasks: the geometry-only skill library of
+csp.tasks._motion_skills; Shape Formation: the even placements of csp.tasks._shape_slots). No
+method here reads a stored reference, a solver or a bound.
 
 The history text has one line per executed joint step, `step k: action | action`, and a line
 `step k (so far): ...` for a step being built; the oracle reads these lines back to replay them.
@@ -6,6 +11,7 @@ The history text has one line per executed joint step, `step k: action | action`
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from csp.methods.base import StepRecord, prediction
@@ -84,3 +90,31 @@ def finish(task: Task, instance: Instance, steps: list[list[Action]], trace: lis
     answer = task.assemble(instance, steps)
     text = f"{history_text(steps)}\n<<<{answer}>>>"
     return prediction(answer, text, trace, program_output=None, rounds=len(steps), stop_reason=stop_reason)
+
+
+NextStep = Callable[[Any, list[list[Action]], int], list[Action] | None]
+
+
+def episode(task: Task, instance: Instance, max_steps: int, next_step: NextStep, trace: list[StepRecord], *,
+            no_step: str) -> Any:
+    """Execute `next_step(state, steps, step_no)` until the goal, an empty step (stop reason `no_step`)
+    or `max_steps` steps; the prediction of `finish`."""
+    state = task.initial_state(instance)
+    steps: list[list[Action]] = []
+    stop = "step_limit"
+    for step_no in range(max_steps):
+        if task.is_goal(instance, state):
+            stop = "goal"
+            break
+        step = next_step(state, steps, step_no)
+        if not step:
+            stop = no_step
+            break
+        state, error = try_step(task, instance, state, step)
+        if error is not None:  # cannot happen: both methods check their steps with apply_step first
+            raise RuntimeError(f"a step-wise method built an illegal step: {error.message}")
+        steps.append(step)
+    else:
+        if task.is_goal(instance, state):
+            stop = "goal"
+    return finish(task, instance, steps, trace, stop_reason=stop)

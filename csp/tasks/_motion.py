@@ -41,13 +41,13 @@ from pydantic import BaseModel, ConfigDict, Field
 from csp.geometry import first_contact, first_separation_violation, segment_index_at
 from csp.geometry.visibility import closest_point_in_rect, rect_distance
 from csp.solvers.motion_prioritised import (
-    _Obstacle,
     candidate_orders,
     plan_prioritised,
     visibility_roadmap,
 )
-from csp.solvers.motion_problem import PLAN_MARGIN, MotionProblem, RobotSpec, Trajectory
+from csp.solvers.motion_problem import MotionProblem, RobotSpec, Trajectory
 from csp.solvers.motion_visibility import VisibilityPlanner
+from csp.tasks import _motion_skills
 from csp.tasks.base import (
     Action,
     IllegalAction,
@@ -424,8 +424,8 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
     # -- incremental interface -------------------------------------------------------------------
     # A state is a dict robot -> tuple of waypoints so far. An action appends one waypoint to one
     # robot, reached in a straight line at full speed from its last waypoint (`move`), or holds the
-    # robot where it is for WAIT_STEP seconds (`wait`). Targets offered are the visibility-graph
-    # vertices the robot sees and the nearest visible point of its goal.
+    # robot where it is for WAIT_STEP seconds (`wait`). The targets offered come from a skill library
+    # built from the instance's geometry alone (csp.tasks._motion_skills), never from a planner.
     def planner(self, instance: MotionInstance) -> VisibilityPlanner:
         key = f"{instance.id}:{instance.seed}"
         if key not in self._planners:
@@ -445,31 +445,16 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         return (float(x), float(y), last[2] + max(d / instance.v_max, 1e-6))
 
     def legal_actions(self, instance: MotionInstance, state) -> list[Action]:
+        """Each robot's skills from the geometry-only library (csp.tasks._motion_skills) that the rules allow now."""
         actions: list[Action] = []
-        problem = problem_of(instance)
-        for robot in problem.robots:
-            traj = state[robot.name]
-            last = traj[-1]
-            vg = self.planner(instance).graph(robot)
-            targets = [vg.points[i] for i in vg.neighbours_of_point(last[:2])]
-            exit_point = vg.rect_exit(last[:2], robot.goal)
-            if exit_point is not None and tuple(exit_point) != tuple(last[:2]):
-                targets.append(exit_point)
-            others = [_Obstacle(list(state[n])) for n in state if n != robot.name]
-            limit = problem.separation + PLAN_MARGIN
-            options = [Action(text=f"{robot.name} wait {WAIT_STEP:g} s", robot=robot.name,
-                              data={"kind": "wait", "duration": WAIT_STEP})]
-            for x, y in targets:
-                if math.dist((x, y), last[:2]) < 1e-9:
-                    continue
-                options.append(Action(text=f"{robot.name} -> [{x:.4f}, {y:.4f}]", robot=robot.name,
+        for robot, skill in _motion_skills.offered(instance, state):
+            if skill.kind == "wait":
+                actions.append(Action(text=f"{robot} wait {_motion_skills.WAIT_STEP:g} s", robot=robot,
+                                      data={"kind": "wait", "duration": _motion_skills.WAIT_STEP}))
+            else:
+                x, y = skill.to
+                actions.append(Action(text=f"{robot} -> [{x:.4f}, {y:.4f}]", robot=robot,
                                       data={"kind": "move", "to": [x, y]}))
-            for act in options:
-                x, y, t = self._target_waypoint(instance, state, act)
-                if t > instance.t_max + TIME_TOL:
-                    continue
-                if all(o.clear(last[:2], (x, y), last[2], t, limit) for o in others):
-                    actions.append(act)
         return actions
 
     def apply_step(self, instance: MotionInstance, state, actions: list[Action]):

@@ -59,6 +59,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError
 
 from csp.solvers import shape_plan
 from csp.solvers.shape_outline import Outline
+from csp.tasks import _shape_slots
 from csp.tasks.base import (
     Action,
     IllegalAction,
@@ -454,17 +455,17 @@ class StepState:
 
 
 def candidate_slots(inst: ShapeFormationInstance) -> list[list[XY]]:
-    """Per shape, the even slots at the reference's phase (the discretisation offered to step-wise
-    methods); the slots' order follows the outline's arc parameter."""
+    """Per shape, the placement library offered to step-wise methods (csp.tasks._shape_slots: n even
+    points per phase from the shape's geometry alone); slot k of shape i is in phase k // n."""
     if inst._slots is None:
-        scene = scene_of(inst)
-        placement = shape_plan.choose_slots(scene) or {}
-        slots: list[list[XY]] = []
-        for colour, outline in scene.outlines:
-            pts = [(round(p[0], 4), round(p[1], 4)) for n, p in placement.items() if scene.boxes[n][0] == colour]
-            slots.append(sorted(pts, key=lambda p, o=outline: o.project(p)))
-        inst._slots = slots
+        bowls = [(b.center, b.radius) for b in inst.bowls.values()]
+        inst._slots = [_shape_slots.shape_slots(outline_of(sh), _box_count(inst, sh.color), inst.table,
+                                                inst.box_size, bowls).points for sh in inst.shapes]
     return inst._slots
+
+
+def _box_count(inst: ShapeFormationInstance, colour: str) -> int:
+    return sum(b.color == colour for b in inst.boxes.values())
 
 
 def _action(name: str, shape_index: int, slot: int, place: XY) -> Action:
@@ -588,6 +589,9 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
             return "off_shape", f"{name} is {inst.boxes[name].color}, slot {k} is on the {inst.shapes[i].color} shape"
         if any(p[1] == i and p[2] == k for p in state.placed):
             return "overlap", f"slot {k} of the {inst.shapes[i].color} shape is taken"
+        n = _box_count(inst, inst.shapes[i].color)
+        if any(p[1] == i and p[2] // n != k // n for p in state.placed):  # the spacing rule: one phase per shape
+            return "uneven_spacing", f"slot {k} is not in the phase already used on the {inst.shapes[i].color} shape"
         scene, place = scene_of(inst), slots[i][k]
         if not shape_plan.on_table(scene, place):
             return "off_table", f"slot {_fmt(place)} is off the table"
