@@ -181,6 +181,10 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
         where |= {b: ("free", k) for k, b in enumerate(rest)}  # type: ignore[misc]
         return repr(([len(s) for s in instance.goal], [[where[b] for b in s] for s in instance.initial]))
 
+    def mystery_vocabulary(self, instance: BlocksworldInstance) -> list[str]:
+        """Words the mystery variant renames. Block names stay letters (as in PlanBench's Mystery Blocksworld); kinds, actions and predicates are renamed."""
+        return ["Blocksworld", "block", "stack", "move", "top", "bottom", "table", "put", "take", "takes"]
+
     def prompt(self, instance: BlocksworldInstance) -> str:
         n = instance.n_stacks
         empty_rule = ""

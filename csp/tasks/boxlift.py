@@ -124,6 +124,10 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
         """The multisets of weights and capacities: boxes and lifters are interchangeable but for them."""
         return repr((sorted(instance.boxes), sorted(instance.lifters), instance.step_budget))
 
+    def mystery_vocabulary(self, instance: BoxLiftInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["BoxLift", "box", "lifter", "lift", "lifted", "weight", "capacity", "capacities", "carry"]
+
     def prompt(self, instance: BoxLiftInstance) -> str:
         return (
             "Task: BoxLift\n\n"

@@ -367,6 +367,10 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
         pairs = sorted((tuple(instance.boxes[c]), tuple(instance.targets[c])) for c in instance.boxes)
         return repr((instance.rows, instance.cols, pairs))
 
+    def mystery_vocabulary(self, instance: BoxnetInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["robot", "arm", "box", "target", "square", "Agent", "move", "moved", "push", "put", "colour", *instance.boxes]
+
     def prompt(self, instance: BoxnetInstance) -> str:
         state = self.initial_state(instance)
         example = self.legal_actions(instance, state)[0]

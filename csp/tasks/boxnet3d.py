@@ -409,6 +409,11 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
         )
 
     # -- question and answer ---------------------------------------------------------------------
+    def mystery_vocabulary(self, instance: Boxnet3dInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["robot", "arm", "box", "bowl", "table", "region", "border", "zone", "workspace", "pick", "place", "put",
+                "colour", *sorted({b.color for b in instance.boxes.values()})]
+
     def prompt(self, instance: Boxnet3dInstance) -> str:
         return f"{PROMPT_HEAD}\n\n{describe_scene(instance)}\n\n{PROMPT_RULES}"
 

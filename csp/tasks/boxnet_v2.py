@@ -174,6 +174,10 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
         pairs = sorted((instance.initial[b], instance.goal[b]) for b in instance.initial)  # canonical cell names
         return repr((instance.rows, instance.cols, pairs))
 
+    def mystery_vocabulary(self, instance: BoxnetV2Instance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["robot", "arm", "box", "cell", "grid", "move", "moving", "leaves"]
+
     def prompt(self, instance: BoxnetV2Instance) -> str:
         first = next(b for b in instance.initial if instance.initial[b] != instance.goal[b])
         start = instance.cells(instance.initial)

@@ -175,6 +175,10 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
         of the problem); one robot, so nothing else to rename. Instance cells are canonical names."""
         return repr((instance.rows, instance.cols, instance.start, sorted(instance.obstacles), sorted(instance.goals)))
 
+    def mystery_vocabulary(self, instance: GridworldInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["robot", "grid", "cell", "obstacle", "goal", "start", "starting", "move", "visit", "occupies", "enter"]
+
     def prompt(self, instance: GridworldInstance) -> str:
         return (
             f"A robot moves on a grid of {instance.rows} rows and {instance.cols} columns. Cell names are "

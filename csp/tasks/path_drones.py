@@ -81,6 +81,10 @@ class PathDrones(MotionTask):
             t_max=params.t_max, robots=robots, obstacles=obstacles, clearance=D_WALL, separation=D_SAFE)
         return with_reference(self, instance)
 
+    def mystery_vocabulary(self, instance: MotionInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["drone", "robot", "obstacle", "wall", "lower", "upper", "hole", "goal", "waypoint", "room", "fly"]
+
     def prompt(self, instance: MotionInstance) -> str:
         intro = (f"{len(instance.robots)} drone(s) must fly from the left of a room, through the single hole in the "
                  "wall (obstacles wall_lower and wall_upper), to their goal regions on the right. The hole is too "

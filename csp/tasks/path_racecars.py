@@ -67,6 +67,10 @@ class PathRacecars(MotionTask):
             clearance=0.0, separation=2 * RADIUS)
         return with_reference(self, instance)
 
+    def mystery_vocabulary(self, instance: MotionInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["car", "racecar", "robot", "obstacle", "goal", "waypoint", "track", "drive"]
+
     def prompt(self, instance: MotionInstance) -> str:
         intro = (f"{len(instance.robots)} racecar(s) must drive from the left edge of a track to their goal regions "
                  "on the right edge without touching the obstacles or each other.")

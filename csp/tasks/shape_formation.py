@@ -486,6 +486,11 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> ShapeFormationInstance:
         return generate_instance(spec, tier, seed, instance_id)
 
+    def mystery_vocabulary(self, instance: ShapeFormationInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["robot", "arm", "box", "bowl", "table", "gripper", "pick", "place", "placed", "move", "moved", "colour",
+                "shape", "outline", "footprint", "circle", "line", "polygon", *sorted({b.color for b in instance.boxes.values()})]
+
     def prompt(self, instance: ShapeFormationInstance) -> str:
         inst = instance
         x0, y0, x1, y1 = inst.table
