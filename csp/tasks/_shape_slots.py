@@ -3,8 +3,9 @@
 For a shape whose colour has n boxes, the library holds n evenly spaced points along its outline
 (the spacing rule's even gap: perimeter / n on a circle or polygon, both ends included on a
 line) at a fixed grid of phases: on a closed outline the first point sits at arc parameter
-((j + 1/2) / PHASES) x even gap from the outline's origin (angle 0 on a circle, the first vertex
-of a polygon), j = 0 .. PHASES - 1; a line has its one end-to-end set (the rule fixes it). A phase is offered only when
+((j + 1/2) / phases) x even gap from the outline's origin (angle 0 on a circle, the first vertex
+of a polygon), j = 0 .. phases - 1, with `phases` the instance's stated number (PHASES when it
+states none); a line has its one end-to-end set (the rule fixes it). A phase is offered only when
 all its n points satisfy the static rules with MARGIN to spare (footprint on the table, clear of
 every bowl, no two of its footprints overlapping). Nothing here looks at boxes' starts, costs or
 any planner: which box goes where and in what order is the method's choice. Once a box sits on a
@@ -19,9 +20,9 @@ from pydantic import BaseModel, ConfigDict
 
 from csp.solvers.shape_outline import Outline
 
-PHASES = 5  # phases per closed outline: the first point at (j + OFFSET) / PHASES of the even gap
-OFFSET = 0.5  # phases sit mid-way in each fifth of the gap (0.1, 0.3, ... 0.9)
-MARGIN = 1e-3  # metres kept beyond the static rules, so places rounded to 4 decimals stay legal
+PHASES = 5  # phases per closed outline when the instance states none (its `phases` field wins)
+OFFSET = 0.5  # phase j's first point sits at (j + OFFSET) / phases of the even gap
+MARGIN = 1e-4  # metres kept beyond the static rules, so places rounded to 4 decimals stay legal
 
 XY = tuple[float, float]
 
@@ -70,16 +71,23 @@ def meets_static_rules(points: np.ndarray, table: tuple[float, float, float, flo
 
 
 def shape_slots(outline: Outline, n: int, table: tuple[float, float, float, float], size: float,
-                bowls: list[tuple[XY, float]]) -> ShapeSlots:
+                bowls: list[tuple[XY, float]], phases: int = PHASES) -> ShapeSlots:
     """The library for one shape (see the module docstring)."""
-    phases = range(PHASES) if outline.closed else range(1)
     kept: list[int] = []
     points: list[XY] = []
-    for j in phases:
-        pts = even_points(outline, n, outline.even_gap(n) * (j + OFFSET) / PHASES)
+    for j in range(phases) if outline.closed else range(1):
+        pts = even_points(outline, n, outline.even_gap(n) * (j + OFFSET) / phases)
         rounded = np.round(pts, 4)
         if n and meets_static_rules(rounded, table, size, bowls):
             kept.append(j)
             points += [(float(p[0]), float(p[1])) for p in rounded]
     return ShapeSlots(n=n, phases=kept, points=points)
 
+
+
+def library(instance, outlines: list[Outline]) -> list[ShapeSlots]:
+    """The library of every shape of a Shape Formation instance, `outlines` in the instance's shape order."""
+    bowls = [(b.center, b.radius) for b in instance.bowls.values()]
+    phases = int(getattr(instance, "phases", PHASES))
+    return [shape_slots(outline, sum(b.color == shape.color for b in instance.boxes.values()), instance.table,
+                        instance.box_size, bowls, phases) for shape, outline in zip(instance.shapes, outlines, strict=True)]

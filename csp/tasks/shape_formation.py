@@ -458,9 +458,7 @@ def candidate_slots(inst: ShapeFormationInstance) -> list[list[XY]]:
     """Per shape, the placement library offered to step-wise methods (csp.tasks._shape_slots: n even
     points per phase from the shape's geometry alone); slot k of shape i is in phase k // n."""
     if inst._slots is None:
-        bowls = [(b.center, b.radius) for b in inst.bowls.values()]
-        inst._slots = [_shape_slots.shape_slots(outline_of(sh), _box_count(inst, sh.color), inst.table,
-                                                inst.box_size, bowls).points for sh in inst.shapes]
+        inst._slots = [s.points for s in _shape_slots.library(inst, [outline_of(sh) for sh in inst.shapes])]
     return inst._slots
 
 
