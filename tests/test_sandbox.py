@@ -42,10 +42,10 @@ def test_prints_a_plan():
     assert result.wall_s > 0 and result.peak_memory_mb > 1
 
 
-def test_planning_libraries_and_csp_import():
+def test_planning_libraries_import():
     result = sb("""
         import numpy, scipy.optimize, networkx as nx, shapely.geometry as g, heapq, itertools, collections
-        import csp.tasks.base
+        import pandas
         from ortools.sat.python import cp_model
         print(nx.shortest_path(nx.path_graph(4), 0, 3), numpy.arange(3).sum(), g.Point(0, 0).buffer(1).area > 3)
     """, timeout_s=20)

@@ -2,9 +2,14 @@
 
 A process exec'd directly by a large parent inherits that parent's peak RSS in its rusage; children of
 this small server do not. Requests arrive on the SOCK_SEQPACKET socket whose fd is argv[1], as JSON with fds attached:
-{"spawn": [path, argv, env, cwd, targets, rlimits]} -> {"pid": n} | {"error": s}; {"reap": pid} -> rusage.
+{"spawn": [path, argv, env, cwd, targets, rlimits, setup]} -> {"pid": n} | {"error": s}; {"reap": pid} -> rusage.
+
+`setup` is what the child does, as root, before exec: join the run's cgroups, and in a mount namespace
+of its own (so nothing is mounted on the host) mount the run's tmpfs with a size and an inode limit,
+or hide the homes of the host (fallback backends) with the interpreter bound back.
 """
 
+import ctypes
 import fcntl
 import json
 import os
@@ -12,11 +17,55 @@ import resource
 import socket
 import sys
 
+LIBC = ctypes.CDLL(None, use_errno=True)
+CLONE_NEWNS, MS_NOSUID, MS_NODEV, MS_RDONLY, MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = (
+    0x20000, 2, 4, 1, 32, 4096, 16384, 1 << 18)
+
 SOCK = socket.socket(fileno=int(sys.argv[1]))
 SOCK.set_inheritable(False)
 
 
-def spawn(path, argv, env, cwd, targets, limits, fds):
+def _check(result, what):
+    if result != 0:
+        error = ctypes.get_errno()
+        raise OSError(error, f"{what}: {os.strerror(error)}")
+
+
+def _mount(source, target, fstype, flags, data):
+    _check(LIBC.mount(source and source.encode(), target.encode(), fstype and fstype.encode(), flags,
+                      data and data.encode()), f"mount {target}")
+
+
+def _prepare(setup):
+    for procs in setup.get("cgroups", []):
+        with open(procs, "w") as handle:
+            handle.write(str(os.getpid()))
+    tmpfs, view = setup.get("tmpfs"), setup.get("view")
+    if not (tmpfs or view):
+        return
+    _check(LIBC.unshare(CLONE_NEWNS), "unshare")
+    _mount(None, "/", None, MS_REC | MS_PRIVATE, None)  # nothing below propagates back to the host
+    if tmpfs:
+        at = tmpfs["at"]
+        _mount("tmpfs", at, "tmpfs", MS_NOSUID | MS_NODEV,
+               f"size={tmpfs['size']},nr_inodes={tmpfs['inodes']},mode=0755")
+        for sub, mode in (("tmp", 0o1777), ("shm", 0o1777)):
+            os.mkdir(f"{at}/{sub}")
+            os.chmod(f"{at}/{sub}", mode)
+        os.mkdir(f"{at}/tmp/work", 0o700)
+        os.chown(f"{at}/tmp/work", tmpfs["uid"], tmpfs["uid"])
+    if view:
+        # Hold the folders to bind back before the masks hide them.
+        held = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path) for path in view["rebinds"]]
+        for mask in view["masks"]:
+            _mount("tmpfs", mask, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=1m")
+        for fd, path in held:
+            os.makedirs(path, exist_ok=True)
+            _mount(f"/proc/self/fd/{fd}", path, None, MS_BIND | MS_REC, None)
+            _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY, None)
+
+
+def spawn(path, argv, env, cwd, targets, limits, setup, fds):
     # Move the received fds above every target (close-on-exec), so the dup2 calls cannot clobber them.
     floor = max([1000, *targets]) + 1
     moved = [fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, floor) for fd in fds]
@@ -26,7 +75,7 @@ def spawn(path, argv, env, cwd, targets, limits, fds):
         # This server is single-threaded and small, so a plain fork is cheap and safe here.
         pid = os.fork()
         if pid == 0:
-            _child(path, argv, env, cwd, targets, limits, moved)
+            _child(path, argv, env, cwd, targets, limits, setup, moved)
         return {"pid": pid}
     except OSError as error:
         return {"error": str(error)}
@@ -35,9 +84,10 @@ def spawn(path, argv, env, cwd, targets, limits, fds):
             os.close(fd)
 
 
-def _child(path, argv, env, cwd, targets, limits, moved):
+def _child(path, argv, env, cwd, targets, limits, setup, moved):
     try:
         os.setsid()
+        _prepare(setup)
         for src, dst in zip(moved, targets, strict=True):
             os.dup2(src, dst)
         if cwd:

@@ -18,7 +18,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import csp
+from csp.sandbox import seccomp, site
 from csp.sandbox.models import Isolation, SandboxConfig
 
 log = logging.getLogger("csp.sandbox")
@@ -30,17 +30,24 @@ _UID_BASE = 1_000_000 + (os.getpid() % 4096) * 65536
 _uids = itertools.count()
 
 
+STATUS_FD = 3  # the supervisor's report (see _supervisor.py)
+SECCOMP_FD = 4  # the BPF filter, read by bubblewrap or by the supervisor
+_FIRST_FILE_FD = 10  # the program's files, for bubblewrap's --file
+SUPERVISOR = Path(__file__).with_name("_supervisor.py").read_text()
+
+
 @dataclass
 class Launch:
-    """Everything Popen needs for one run, plus what to clean up afterwards."""
+    """Everything the spawner needs for one run, plus what to clean up afterwards."""
 
     argv: list[str]
     env: dict[str, str]
     cwd: str | None
-    pass_fds: list[int] = field(default_factory=list)
+    fds: dict[int, int] = field(default_factory=dict)  # target fd in the child -> our fd (closed after spawn)
     limits: list[tuple[int, int, int]] = field(default_factory=list)
+    setup: dict = field(default_factory=dict)  # what the spawner's child does as root before exec
     host_dir: str | None = None  # fallback backends only: a host temp dir removed after the run
-    uid: int | None = None  # the program's own uid, when started as root under bwrap
+    uid: int | None = None  # the program's own uid, when started as root
 
 
 def _probe(argv: list[str]) -> str | None:
@@ -106,9 +113,8 @@ def _namespace_flags() -> list[str]:
             "--die-with-parent", "--new-session", "--as-pid-1"]
 
 
-def scrubbed_env(home: str) -> dict[str, str]:
+def scrubbed_env(home: str, venv_bin: str, extra: dict[str, str] | None = None) -> dict[str, str]:
     """The whole environment a program sees: no keys, tokens or user settings."""
-    venv_bin = str(Path(sys.executable).parent)
     return {
         "PATH": f"{venv_bin}:/usr/local/bin:/usr/bin:/bin",
         "LANG": "C.UTF-8",
@@ -116,33 +122,34 @@ def scrubbed_env(home: str) -> dict[str, str]:
         "HOME": home,
         "TMPDIR": "/tmp" if home == WORKDIR else home,
         "PYTHONHASHSEED": "0",
-        "PYTHONPATH": str(Path(csp.__file__).resolve().parent.parent),
         # One thread per library: concurrency is bounded by the slot pool, not by BLAS.
         "OMP_NUM_THREADS": "1",
         "OPENBLAS_NUM_THREADS": "1",
         "MKL_NUM_THREADS": "1",
         "MPLBACKEND": "Agg",
+        **(extra or {}),
     }
 
 
 def _homes() -> list[Path]:
-    homes = {Path(pwd.getpwuid(os.getuid()).pw_dir)}
+    homes = {Path(pwd.getpwuid(os.getuid()).pw_dir), Path("/root")}
     if os.environ.get("HOME"):
         homes.add(Path(os.environ["HOME"]))
+    if Path("/home").is_dir():
+        homes.add(Path("/home"))
     return [h for h in homes if h.is_dir() and h != Path("/")]
 
 
 @functools.cache
-def _masks_and_rebinds() -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """Directories hidden behind empty tmpfs, and interpreter/checkout paths under them bound back."""
-    masks = [Path("/run"), Path("/var/tmp"), *_homes()]
-    needed = {Path(sys.prefix), Path(sys.base_prefix), Path(os.path.realpath(sys.executable)).parent,
-              Path(csp.__file__).resolve().parent.parent}
-    needed |= {Path(p).resolve() for p in sys.path if p and Path(p).is_dir()}
-    hidden = [*masks, Path("/tmp")]
-    rebinds = sorted({str(p) for p in needed if any(p.is_relative_to(m) and p != m for m in hidden)})
+def _fallback_view() -> dict:
+    """Fallbacks as root: homes and /run hidden behind empty tmpfs, what the program needs bound back."""
+    masks = [Path("/run"), *_homes()]
+    needed = {site.base_prefix(), site.base_executable().parent, site.host_venv()}
+    needed |= {Path(host).parent for host, _ in site.site_entries()}
+    rebinds = sorted({str(p.resolve()) for p in needed
+                      if any(p.resolve().is_relative_to(m) and p.resolve() != m for m in masks)})
     outer = [p for p in rebinds if not any(p != q and Path(p).is_relative_to(q) for q in rebinds)]
-    return tuple(str(m) for m in masks if m.is_dir()), tuple(outer)
+    return {"masks": [str(m) for m in masks if m.is_dir()], "rebinds": outer}
 
 
 def _memfd(name: str, data: bytes) -> int:
@@ -159,16 +166,18 @@ def _safe_name(name: str) -> str:
     return str(path)
 
 
-def rlimits(cfg: SandboxConfig) -> list[tuple[int, int, int]]:
+def rlimits(cfg: SandboxConfig, cgroup: bool) -> list[tuple[int, int, int]]:
     """(resource, soft, hard) limits set in the launched process just before exec."""
     cpu = cfg.cpu_limit()
-    nproc = cfg.max_processes
+    # With a cgroup the kernel bounds the whole tree; the per-process limits then only back it up
+    # (an address-space limit would turn memory use into MemoryError instead of a counted kill).
+    nproc = cfg.max_processes + (16 if cgroup else 0)
     if os.geteuid() != 0:
         # RLIMIT_NPROC counts all of the user's processes: allow the ones already running.
         nproc += len(_processes(os.getuid()))
-    mem = cfg.memory_mb << 20
+    mem = resource.RLIM_INFINITY if cgroup else cfg.memory_mb << 20
     fsize = cfg.max_file_mb << 20
-    # Soft = hard for CPU: the program is pid 1 of its namespace under bwrap and would ignore SIGXCPU.
+    # Soft = hard for CPU: the kernel then kills with SIGKILL at the limit, which the supervisor sees.
     return [(resource.RLIMIT_CPU, cpu, cpu), (resource.RLIMIT_AS, mem, mem), (resource.RLIMIT_NPROC, nproc, nproc),
             (resource.RLIMIT_NOFILE, cfg.max_open_files, cfg.max_open_files),
             (resource.RLIMIT_FSIZE, fsize, fsize), (resource.RLIMIT_CORE, 0, 0)]
@@ -207,49 +216,176 @@ def _processes(uid: int) -> list[int]:
     return found
 
 
-def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str]) -> Launch:
+def _supervisor(python: str, uid: int | None, bpf_in_child: bool, reaper: bool) -> list[str]:
+    uid_arg = -1 if uid is None else uid
+    return [python, "-s", "-B", "-c", SUPERVISOR, str(STATUS_FD), str(uid_arg),
+            str(SECCOMP_FD if bpf_in_child else -1), "1" if reaper else "0"]
+
+
+def _readonly_names(cfg: SandboxConfig) -> list[tuple[str, str]]:
+    names: dict[str, str] = {}
+    for path in cfg.readonly_paths:
+        host = Path(path).resolve()
+        if not host.exists():
+            raise ValueError(f"sandbox read-only path does not exist: {path}")
+        if host.name in names:
+            raise ValueError(f"two sandbox read-only paths share the name {host.name!r}")
+        names[host.name] = str(host)
+    return [(host, name) for name, host in names.items()]
+
+
+def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], status_w: int, cgroups: list[str]) -> Launch:
     """Command line, environment and inherited fds that run `main.py` from `files` under `mode`."""
-    python = [sys.executable, "-s", "-B", "main.py"]
+    uid = _UID_BASE + next(_uids) % 65536 if os.geteuid() == 0 else None
+    bpf = seccomp.bpf_fd()
+    fds = {STATUS_FD: status_w, **({SECCOMP_FD: bpf} if bpf is not None else {})}
     if mode == "bwrap":
-        return _build_bwrap(cfg, files, python)
+        launch = _build_bwrap(cfg, files, uid, fds, bpf is not None)
+    else:
+        launch = _build_fallback(mode, cfg, files, uid, fds, bpf is not None)
+    launch.setup["cgroups"] = cgroups
+    launch.limits = rlimits(cfg, bool(cgroups))
+    return launch
+
+
+def _build_fallback(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], uid: int | None,
+                    fds: dict[int, int], has_bpf: bool) -> Launch:
     host_dir = tempfile.mkdtemp(prefix="csp-sandbox-")
     for name, text in files.items():
         target = Path(host_dir, _safe_name(name))
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(text)
-    prefix = ["unshare", "--net", "--pid", "--fork", "--kill-child"] if mode == "unshare" else []
+    if uid is not None:
+        for folder, dirs, names in os.walk(host_dir):
+            for entry in [folder, *(os.path.join(folder, n) for n in dirs + names)]:
+                os.chown(entry, uid, uid)
+    venv = site.host_venv()
+    prefix = ["unshare", "--net", "--pid", "--ipc", "--fork", "--kill-child", "--mount-proc"] if mode == "unshare" else []
     if prefix and os.geteuid() != 0:
         prefix[1:1] = ["--user", "--map-root-user"]
-    return Launch([*prefix, *python], scrubbed_env(host_dir), host_dir, limits=rlimits(cfg), host_dir=host_dir)
+    readonly = _readonly_names(cfg)
+    extra = {"PYTHONPATH": ":".join(str(Path(h).parent) for h, _ in readonly)} if readonly else {}
+    argv = [*prefix, *_supervisor(str(venv / "bin" / "python"), uid, has_bpf, reaper=True)]
+    setup = {"view": _fallback_view()} if os.geteuid() == 0 else {}
+    return Launch(argv, scrubbed_env(host_dir, str(venv / "bin"), extra), host_dir, fds, setup=setup,
+                  host_dir=host_dir, uid=uid)
 
 
-def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], python: list[str]) -> Launch:
-    masks, rebinds = _masks_and_rebinds()
-    argv = ["bwrap", *_namespace_flags(), "--ro-bind", "/", "/", "--dev", "/dev",
-            "--proc", "/proc", "--perms", "1777", "--size", str(cfg.disk_mb << 20), "--tmpfs", "/tmp"]
-    for mask in masks:
-        argv += ["--perms", "0755", "--tmpfs", mask]
+@functools.cache
+def _mountpoint() -> str:
+    """An empty host folder each run's tmpfs is mounted on, in the run's own mount namespace only."""
+    return tempfile.mkdtemp(prefix="csp-sandbox-mnt-")
+
+
+def _dirs(argv: list[str], made: set[str], path: str, mode: str = "0755") -> None:
+    """--dir every missing parent of `path` (bubblewrap would make them 0700: the program must traverse them)."""
+    for parent in reversed(Path(path).parents):
+        if str(parent) not in made and str(parent) != "/":
+            made.add(str(parent))
+            argv += ["--perms", mode, "--dir", str(parent)]
+
+
+@functools.cache
+def _system_binds() -> tuple[str, ...]:
+    """The system runtime, read-only: /usr, the merged-/usr links, the loader's and the clock's files."""
+    argv = ["--ro-bind", "/usr", "/usr"]
+    for top in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
+        if os.path.islink(top):
+            argv += ["--symlink", os.readlink(top), top]
+        elif os.path.isdir(top):
+            argv += ["--ro-bind", top, top]
+    for name in ("ld.so.cache", "ld.so.conf", "ld.so.conf.d", "localtime", "alternatives"):
+        if os.path.exists(f"/etc/{name}"):
+            argv += ["--ro-bind", f"/etc/{name}", f"/etc/{name}"]
+    return tuple(argv)
+
+
+@functools.cache
+def _python_binds() -> tuple[tuple[str, ...], str, str, dict[str, str]]:
+    """Binds of the interpreter and the programs' venv; the venv's python; the base python; extra environment."""
+    argv: list[str] = []
+    made: set[str] = {"/opt"}
+    argv += ["--perms", "0755", "--dir", "/opt"]
+    exe = site.base_executable()
+    env: dict[str, str] = {}
+    if exe.is_relative_to("/usr"):
+        inner_exe = str(exe)
+    else:
+        inner = site.INNER_PREFIX
+        inner_exe = f"{inner}/bin/{exe.name}"
+        stdlib = f"{inner}/lib/{site.VERSION}"
+        for path in (inner_exe, f"{stdlib}/x"):
+            _dirs(argv, made, path)
+        argv += ["--ro-bind", str(exe), inner_exe, "--ro-bind", str(site.stdlib_dir()), stdlib]
+        if (site.stdlib_dir() / "site-packages").is_dir():
+            argv += ["--perms", "0755", "--tmpfs", f"{stdlib}/site-packages"]  # the base install's packages
+        libs = site.shared_libraries()
+        for lib in libs:
+            argv += ["--ro-bind", str(lib), f"{inner}/lib/{lib.name}"]
+        if libs:
+            env["LD_LIBRARY_PATH"] = f"{inner}/lib"  # the binary's RUNPATH names the host prefix
+    venv = site.INNER_VENV
+    _dirs(argv, made, f"{site.INNER_SITE}/x")
+    _dirs(argv, made, f"{venv}/bin/x")
+    for name in ("python", "python3", site.VERSION):
+        argv += ["--symlink", inner_exe, f"{venv}/bin/{name}"]
+    for host, name in site.site_entries():
+        inner_path = f"{site.INNER_SITE}/{name}"
+        _dirs(argv, made, inner_path)
+        argv += ["--ro-bind", host, inner_path]
+    return tuple(argv), f"{venv}/bin/python", inner_exe, env
+
+
+def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], uid: int | None, fds: dict[int, int],
+                 has_bpf: bool) -> Launch:
+    python_binds, python, base_python, env = _python_binds()
+    argv = ["bwrap", *_namespace_flags(), *_system_binds(), "--dev", "/dev", "--proc", "/proc"]
+    setup: dict = {}
+    if os.geteuid() == 0:
+        # One tmpfs for /tmp and /dev/shm, bounded in bytes and in inodes; bubblewrap has no inode option,
+        # so the spawner's child mounts it in a mount namespace of its own.
+        at = _mountpoint()
+        setup["tmpfs"] = {"at": at, "size": cfg.disk_mb << 20, "inodes": cfg.max_files,
+                          "uid": uid if uid is not None else 0}
+        argv += ["--bind", f"{at}/tmp", "/tmp", "--bind", f"{at}/shm", "/dev/shm"]
+    else:
+        size = str(cfg.disk_mb << 20)
+        argv += ["--perms", "1777", "--size", size, "--tmpfs", "/tmp",
+                 "--perms", "1777", "--size", size, "--tmpfs", "/dev/shm", "--perms", "0777", "--dir", WORKDIR]
+        _warn_once("csp.sandbox: not root, so the writable /tmp has a size but no inode limit")
+    argv += python_binds
+    readonly = _readonly_names(cfg)
+    if readonly:
+        argv += ["--perms", "0755", "--dir", site.INNER_READONLY]
+        for host, name in readonly:
+            argv += ["--ro-bind", host, f"{site.INNER_READONLY}/{name}"]
+        env = {**env, "PYTHONPATH": site.INNER_READONLY}
+    cfg_fd = _memfd("pyvenv.cfg", site.pyvenv_cfg(str(Path(base_python).parent)).encode())
+    target = _FIRST_FILE_FD
+    fds[target] = cfg_fd
+    argv += ["--perms", "0644", "--ro-bind-data", str(target), f"{site.INNER_VENV}/pyvenv.cfg"]
     made: set[str] = set()
-    for path in rebinds:
-        # Directories bwrap creates on the way are 0700 by default: the program's uid must traverse them.
-        for parent in reversed(Path(path).parents):
-            if any(parent.is_relative_to(m) and parent != Path(m) for m in (*masks, "/tmp")) and str(parent) not in made:
-                made.add(str(parent))
-                argv += ["--perms", "0755", "--dir", str(parent)]
-        argv += ["--ro-bind", path, path]
-    argv += ["--perms", "0777", "--dir", WORKDIR, "--chdir", WORKDIR]
-    fds: list[int] = []
     for name, text in files.items():
         for parent in reversed(Path(_safe_name(name)).parents[:-1]):
             if str(parent) not in made:
                 made.add(str(parent))
                 argv += ["--perms", "0777", "--dir", f"{WORKDIR}/{parent}"]
-        fd = _memfd(name.replace("/", "_"), text.encode())
-        fds.append(fd)
-        argv += ["--perms", "0666", "--file", str(fd), f"{WORKDIR}/{_safe_name(name)}"]
-    uid = None
-    if os.geteuid() == 0 and shutil.which("setpriv"):
-        uid = _UID_BASE + next(_uids) % 65536
-        argv += ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "setpriv", f"--reuid={uid}",
-                 f"--regid={uid}", "--clear-groups", "--pdeathsig=KILL", "--"]
-    return Launch([*argv, *python], scrubbed_env(WORKDIR), None, fds, rlimits(cfg), uid=uid)
+        target += 1
+        fds[target] = _memfd(name.replace("/", "_"), text.encode())
+        argv += ["--perms", "0666", "--file", str(target), f"{WORKDIR}/{_safe_name(name)}"]
+    argv += ["--chdir", WORKDIR]
+    if has_bpf:
+        argv += ["--seccomp", str(SECCOMP_FD)]
+    if uid is not None:
+        argv += ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID"]
+    argv += ["--", *_supervisor(python, uid, False, reaper=False)]
+    return Launch(argv, scrubbed_env(WORKDIR, str(Path(python).parent), env), None, fds, setup=setup, uid=uid)
+
+
+_warned: set[str] = set()
+
+
+def _warn_once(message: str) -> None:
+    if message not in _warned:
+        _warned.add(message)
+        _warn(message)

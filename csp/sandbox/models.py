@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Literal
 
 from pydantic import BaseModel, Field
@@ -13,12 +14,17 @@ class SandboxConfig(BaseModel):
     """Limits for one run; defaults follow the paper (50 s wall clock)."""
 
     timeout_s: float = Field(50.0, gt=0)
-    memory_mb: int = Field(2048, gt=0, description="address-space limit of every process")
+    memory_mb: int = Field(2048, gt=0, description="memory of the whole process tree (cgroup), else per process")
     cpu_s: float | None = Field(None, gt=0, description="CPU-time limit; None means timeout_s + 1")
-    max_processes: int = Field(64, gt=0)
+    max_processes: int = Field(64, gt=0, description="processes and threads of the whole tree (cgroup)")
     max_open_files: int = Field(256, gt=0)
     max_file_mb: int = Field(64, gt=0, description="largest single file the program may write")
-    disk_mb: int = Field(256, gt=0, description="size of the private writable /tmp (bwrap only)")
+    disk_mb: int = Field(256, gt=0, description="size of the private writable /tmp and /dev/shm (bwrap only)")
+    max_files: int = Field(16384, gt=0, description="inodes of the private /tmp and /dev/shm (bwrap as root)")
+    readonly_paths: list[Path] = Field(
+        default_factory=list,
+        description="host files or folders shown read-only at /opt/readonly/<name>, which is on sys.path; "
+                    "the default shows none (nothing of the benchmark may be visible)")
     output_cap_bytes: int = Field(1 << 20, gt=0, description="kept bytes of stdout and of stderr")
     max_output_mb: int = Field(64, gt=0, description="total output after which the run is killed")
 
@@ -33,17 +39,19 @@ class Execution(BaseModel):
 
     stdout: str
     stderr: str
-    exit_code: int | None = Field(description="exit status; 128+N when killed by signal N under bwrap/unshare")
+    exit_code: int | None = Field(description="exit status; -N when killed by signal N (the supervisor's wait status)")
     timed_out: bool = False
     killed_reason: str | None = Field(
-        None, description="None, 'timeout', 'cpu', 'memory', 'processes', 'output', 'signal:N', 'launcher' or 'start'"
-    )
+        None, description="None, 'timeout', 'output' (we killed it), 'cpu', 'memory', 'processes' (a kernel "
+        "limit, from the wait status and the cgroup's counters), 'signal:N', 'launcher' or 'start'")
     wall_s: float
     cpu_s: float
     peak_memory_mb: float
     stdout_truncated: bool = False
     stderr_truncated: bool = False
     isolation: Isolation
+    cgroup: Literal["v2", "v1", "none"] = "none"
+    seccomp: bool = False
 
     @property
     def ok(self) -> bool:

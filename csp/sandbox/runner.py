@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import asyncio
 import os
 import select
@@ -10,7 +11,9 @@ import shutil
 import signal
 import time
 
+from csp.sandbox import cgroups, seccomp
 from csp.sandbox.capture import BoundedBuffer
+from csp.sandbox.cgroups import RunGroup, Usage
 from csp.sandbox.isolation import _memfd, build, isolation_mode, kill_uid
 from csp.sandbox.models import Execution, SandboxConfig
 from csp.sandbox.slots import POOL
@@ -63,53 +66,91 @@ def _kill(pid: int) -> None:
 
 
 def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> Execution:
-    launch = build(mode, cfg, files)
+    group = _group(cfg)
+    status_r, status_w = os.pipe()
+    try:
+        launch = build(mode, cfg, files, status_w, group.procs_files if group else [])
+    except BaseException:
+        for fd in (status_r, status_w):
+            os.close(fd)
+        if group:
+            group.remove()
+        raise
     stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else os.open(os.devnull, os.O_RDONLY)
     out_r, out_w = os.pipe()
     err_r, err_w = os.pipe()
     start = time.monotonic()
     try:
         pid, generation = SPAWNER.spawn(launch.argv, launch.env, launch.cwd,
-                            {0: stdin_fd, 1: out_w, 2: err_w, **{fd: fd for fd in launch.pass_fds}}, launch.limits)
+                                        {0: stdin_fd, 1: out_w, 2: err_w, **launch.fds}, launch.limits, launch.setup)
     except BaseException as error:
-        for fd in (out_r, err_r):
+        for fd in (out_r, err_r, status_r):
             os.close(fd)
-        _cleanup(launch)
+        _cleanup(launch, group)
         if not isinstance(error, OSError):
             raise
         return Execution(stdout="", stderr=f"sandbox failed to start: {error}", exit_code=None,
                          killed_reason="start", wall_s=0.0, cpu_s=0.0, peak_memory_mb=0.0, isolation=mode)
     finally:
-        for fd in (out_w, err_w, stdin_fd, *launch.pass_fds):
+        for fd in {out_w, err_w, stdin_fd, *launch.fds.values()}:
             os.close(fd)
-        launch.pass_fds = []
+        launch.fds = {}
     killed: str | None = "error"
     try:
         out, err, killed = _supervise(pid, out_r, err_r, cfg, start)
     finally:
-        if killed and launch.uid is not None:
-            # Kill the program by its own uid while bwrap lives: bwrap then reaps the namespace's init
-            # itself, so nothing is orphaned half-dead when we return.
+        # Everything the program started dies before the launcher is reaped (so no pid can be reused).
+        if group:
+            group.kill()
+        if launch.uid is not None:
             kill_uid(launch.uid)
-            _await_exit(pid, 1.0)
-        _kill(pid)  # anything left in the group dies before the pid is reaped (so it cannot be reused)
+        _kill(pid)
         _await_exit(pid, 5.0)
         status, maxrss_kib, cpu = SPAWNER.reap(pid, generation)
-        os.close(out_r)
-        os.close(err_r)
-        _cleanup(launch)
-    code = os.waitstatus_to_exitcode(status) if status is not None else None
+        report = _report(status_r)
+        usage = group.usage() if group else None
+        for fd in (out_r, err_r, status_r):
+            os.close(fd)
+        _cleanup(launch, group)
     wall = time.monotonic() - start
     stderr = err.text("stderr")
-    if code is None:
-        killed = killed or "launcher"
-        stderr += "\n[csp.sandbox: the program killed its launcher; exit status unknown]\n"
+    code: int | None = None
+    if report is not None and report.get("status") is not None:
+        code = os.waitstatus_to_exitcode(report["status"])
+        cpu, maxrss_kib = report["cpu"], report["maxrss"]
+    elif killed is None:
+        killed = "memory" if usage and usage.oom_kills else "launcher"
+        stderr += "\n[csp.sandbox: the program's supervisor did not report; exit status unknown]\n"
+    peak = usage.peak_bytes / (1 << 20) if usage and usage.peak_bytes else maxrss_kib / 1024
     return Execution(
         stdout=out.text("stdout"), stderr=stderr, exit_code=code, timed_out=killed == "timeout",
-        killed_reason=killed or _reason(code, cpu, cfg, stderr, mode), wall_s=wall, cpu_s=cpu,
-        peak_memory_mb=maxrss_kib / 1024, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
-        isolation=mode,
+        killed_reason=killed or _reason(code, cpu, cfg, usage), wall_s=wall, cpu_s=cpu,
+        peak_memory_mb=peak, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
+        isolation=mode, cgroup=group.mode if group else "none", seccomp=seccomp.bpf() is not None,
     )
+
+
+def _group(cfg: SandboxConfig) -> RunGroup | None:
+    """The run's cgroup, when the host lets us make one (two extra pids: the launcher and the supervisor)."""
+    if cgroups.mode()[0] == "none":
+        return None
+    return RunGroup(cfg.memory_mb << 20, cfg.max_processes + 2)
+
+
+def _report(status_r: int) -> dict | None:
+    """The supervisor's report (its child's wait status and rusage), or None when it wrote none."""
+    os.set_blocking(status_r, False)
+    data = b""
+    try:
+        while chunk := os.read(status_r, 4096):
+            data += chunk
+    except BlockingIOError:
+        pass
+    try:
+        report = ast.literal_eval(data.decode())
+    except (ValueError, SyntaxError, UnicodeDecodeError):
+        return None
+    return report if isinstance(report, dict) else None
 
 
 def _await_exit(pid: int, limit_s: float) -> None:
@@ -165,21 +206,24 @@ def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig, start: floa
     return out, err, killed
 
 
-def _reason(code: int | None, cpu: float, cfg: SandboxConfig, stderr: str, mode) -> str | None:
-    """Why a program that we did not kill ended badly, when the evidence says so."""
-    if code == 0:
+def _reason(code: int | None, cpu: float, cfg: SandboxConfig, usage: Usage | None) -> str | None:
+    """Why a program that we did not kill ended badly, from facts only: its wait status and the kernel's counters.
+
+    What the program printed is never evidence: printing "MemoryError" or exiting with 137 is what it did."""
+    if code is None or code == 0:
         return None
-    signum = -code if code < 0 else code - 128 if mode != "subprocess" and 128 < code <= 128 + 64 else 0
+    if usage and usage.oom_kills:
+        return "memory"  # the kernel killed a process of this run at the memory limit
+    signum = -code if code < 0 else 0
     if signum in (signal.SIGXCPU, signal.SIGKILL) and cpu >= cfg.cpu_limit() - 0.1:
         return "cpu"
-    tail = stderr[-2000:]
-    if "MemoryError" in tail or "Cannot allocate memory" in tail:
-        return "memory"
-    if "BlockingIOError" in tail and "Resource temporarily unavailable" in tail:
-        return "processes"
+    if usage and usage.pids_refused:
+        return "processes"  # a fork or thread was refused at the cgroup's limit
     return f"signal:{signum}" if signum else None
 
 
-def _cleanup(launch) -> None:
+def _cleanup(launch, group: RunGroup | None) -> None:
+    if group:
+        group.remove()
     if launch.host_dir:
         shutil.rmtree(launch.host_dir, ignore_errors=True)

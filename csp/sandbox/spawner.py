@@ -31,6 +31,8 @@ class Spawner:
             self._proc = subprocess.Popen(
                 [sys.executable, "-I", "-S", "-B", str(_SERVER), str(theirs.fileno())],
                 pass_fds=[theirs.fileno()], stdin=subprocess.DEVNULL, start_new_session=True,
+                # Its environment is readable in /proc by programs of the same uid: give it nothing secret.
+                env={"PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8"},
             )
             theirs.close()
             self._sock = ours
@@ -55,12 +57,13 @@ class Spawner:
             return json.loads(reply)
 
     def spawn(self, argv: list[str], env: dict[str, str], cwd: str | None, fds: dict[int, int],
-              limits: list[tuple[int, int, int]]) -> tuple[int, int]:
-        """Start `argv` in a new session, `fds` mapped {target: our fd}, under rlimits (resource, soft, hard).
+              limits: list[tuple[int, int, int]], setup: dict | None = None) -> tuple[int, int]:
+        """Start `argv` in a new session, `fds` mapped {target: our fd}, under rlimits (resource, soft, hard),
+        after the `setup` _spawn_server.py describes (cgroups, a private tmpfs, a masked view).
 
         Returns the pid and the server generation that must reap it."""
         path = _which(argv[0], env["PATH"])
-        request = {"spawn": [path, argv, env, cwd, list(fds), limits]}
+        request = {"spawn": [path, argv, env, cwd, list(fds), limits, setup or {}]}
         try:
             reply = self._ask(request, list(fds.values()))
         except OSError:

@@ -1,0 +1,119 @@
+"""The first process of every sandboxed program: drops privileges, runs main.py, reports how it ended.
+
+Run as `python -s -B -c <this source> STATUS_FD UID BPF_FD REAPER`. It forks once: the child
+becomes the program (uid UID when >= 0, the seccomp filter from BPF_FD when >= 0, then main.py run as
+`__main__` in the same, already started interpreter, so no second start-up is paid); the parent
+waits, and writes the child's own wait status and rusage as JSON to STATUS_FD, a pipe the
+program cannot reach (it is closed in the child, and the parent is another uid or not dumpable).
+Under bubblewrap the parent is pid 1, so everything the program started dies when it returns;
+elsewhere (REAPER=1) it is a child subreaper and kills every descendant left before it reports.
+"""
+
+import os
+import sys
+
+
+def _libc():
+    import ctypes
+
+    return ctypes, ctypes.CDLL(None, use_errno=True)
+
+
+def _load_filter(fd):
+    ctypes, libc = _libc()
+    program = b""
+    while chunk := os.read(fd, 65536):
+        program += chunk
+    os.close(fd)
+
+    class Prog(ctypes.Structure):
+        _fields_ = [("len", ctypes.c_ushort), ("filter", ctypes.c_char_p)]
+
+    prog = Prog(len(program) // 8, program)
+    if libc.prctl(38, 1, 0, 0, 0) or libc.prctl(22, 2, ctypes.byref(prog), 0, 0):  # NO_NEW_PRIVS, SECCOMP
+        raise OSError(ctypes.get_errno(), "could not load the seccomp filter")
+
+
+def _run_main():
+    path = os.path.join(os.getcwd(), "main.py")
+    sys.argv = [path]
+    sys.path[0] = os.getcwd()
+    module = type(sys)("__main__")
+    module.__file__ = path
+    module.__builtins__ = __builtins__
+    sys.modules["__main__"] = module
+    try:
+        with open(path, "rb") as handle:
+            exec(compile(handle.read(), path, "exec"), module.__dict__)
+    except SystemExit:
+        raise
+    except BaseException:
+        kind, value, trace = sys.exc_info()
+        # The program's frames only (the default hook prints value.__traceback__, so trim it there too).
+        sys.excepthook(kind, value.with_traceback(trace.tb_next), trace.tb_next)
+        sys.exit(1)
+
+
+def _kill_descendants():
+    import signal
+
+    while True:
+        children = set()
+        for tid in os.listdir("/proc/self/task"):
+            try:
+                with open(f"/proc/self/task/{tid}/children") as handle:
+                    children.update(int(p) for p in handle.read().split())
+            except OSError:
+                pass
+        for pid in children:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        try:
+            os.wait4(-1, 0)
+        except ChildProcessError:
+            if not children:
+                return
+
+
+def _supervise():
+    status_fd, uid, bpf_fd, reaper = (int(a) for a in sys.argv[1:5])
+    if reaper:
+        _libc()[1].prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: orphans (setsid daemons) come to us
+    if uid < 0:
+        _libc()[1].prctl(4, 0, 0, 0, 0)  # PR_SET_DUMPABLE 0: same uid, so keep /proc/<us>/fd closed to it
+    sys.stdout.flush()
+    pid = os.fork()
+    if pid == 0:
+        os.close(status_fd)
+        if uid >= 0:
+            os.setgroups([])
+            os.setresgid(uid, uid, uid)
+            os.setresuid(uid, uid, uid)
+        if bpf_fd >= 0:
+            _load_filter(bpf_fd)
+        _run_main()
+        return
+    if bpf_fd >= 0:
+        os.close(bpf_fd)
+    for fd in (0, 1, 2):
+        os.close(fd)  # the program's pipes close when the program (not we) is done with them
+    status, usage = None, None
+    while status is None:
+        try:
+            got, code, rusage = os.wait4(-1, 0)
+        except ChildProcessError:
+            break
+        if got == pid:
+            status, usage = code, rusage
+    if reaper:
+        _kill_descendants()
+    report = {"status": status, "cpu": usage.ru_utime + usage.ru_stime if usage else 0.0,
+              "maxrss": usage.ru_maxrss if usage else 0}
+    os.write(status_fd, repr(report).encode())
+    code = os.waitstatus_to_exitcode(status) if status is not None else 125
+    os._exit(code if code >= 0 else 128 - code)
+
+
+_supervise()
