@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from typing import Literal
 
 import dspy
@@ -112,3 +113,19 @@ class ReviewStep(dspy.Signature):
     state: str = dspy.InputField(desc="the current state")
     proposed_step: list[str] = dspy.InputField(desc="the proposed actions of this step")
     reply: str = dspy.OutputField(desc="`I Agree` or one objection")
+
+
+TOOLKIT_NOTE = """
+
+Your program may import the planning toolkit `csp_toolkit` (installed; e.g. `from csp_toolkit import search,
+cpsat, assignment, geometry, sampling`). Use it where it fits the problem; the standard library, numpy, scipy,
+networkx, shapely and OR-Tools are available too. Its API, one function a line:
+"""
+
+
+@functools.cache
+def with_toolkit(signature: type[dspy.Signature]) -> type[dspy.Signature]:
+    """`signature` whose instructions also list csp_toolkit's API (generated from its docstrings)."""
+    from csp_toolkit.api import api_text
+
+    return signature.with_instructions(signature.instructions + TOOLKIT_NOTE + api_text())

@@ -15,6 +15,8 @@ METHODS: dict[str, tuple[str, str]] = {
     "csp": ("csp.methods.csp", "CodeAsSymbolicPlanner"),
     "only_question": ("csp.methods.only_question", "OnlyQuestion"),
     "code_answer": ("csp.methods.code_answer", "CodeAnswer"),
+    "csp_toolkit": ("csp.methods.csp_toolkit", "CodeAsSymbolicPlannerWithToolkit"),
+    "code_answer_toolkit": ("csp.methods.code_answer_toolkit", "CodeAnswerWithToolkit"),
     "code_interpreter": ("csp.methods.code_interpreter", "CodeInterpreter"),
     "saycan": ("csp.methods.saycan", "SayCan"),
     "hmas2": ("csp.methods.hmas2", "HMAS2"),

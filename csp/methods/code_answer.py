@@ -25,6 +25,10 @@ class CodeAnswer(dspy.Module):
         self.memory_mb = memory_mb
         self.write = dspy.Predict(WriteProgram)
 
+    def sandbox_config(self) -> sandbox.SandboxConfig | None:
+        """Extra sandbox settings for this method's programs (none: the sandbox's defaults)."""
+        return None
+
     def forward(self, question: str, **_: object) -> dspy.Prediction:
         generated = self.write(question=question)
         response_text = f"{generated.reasoning or ''}\n{generated.program or ''}".strip()
@@ -33,7 +37,7 @@ class CodeAnswer(dspy.Module):
         program_output = None
         if code is not None:
             execution = ExecutionRecord.from_execution(
-                sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb))
+                sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb, config=self.sandbox_config()))
             program_output = execution.stdout
         answer, source = answer_from(self.task, program_output, response_text)
         trace = [StepRecord(kind="write_program", data={

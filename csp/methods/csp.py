@@ -69,7 +69,8 @@ class CodeAsSymbolicPlanner(dspy.Module):
             execution = None
             if code is not None:
                 execution = ExecutionRecord.from_execution(
-                    sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb))
+                    sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb,
+                                config=self.sandbox_config()))
                 program_output = execution.stdout
             else:
                 program_output = None
@@ -107,6 +108,10 @@ class CodeAsSymbolicPlanner(dspy.Module):
             prior += f"Round {rnd + 1} program:\n{short(code, 1200) or '(no code)'}\nGuidance given: {short(guidance, 600)}\n"
         return prediction(answer, response_text, trace, program_output=program_output, rounds=rounds,
                           stop_reason=stop_reason)
+
+    def sandbox_config(self) -> sandbox.SandboxConfig | None:
+        """Extra sandbox settings for TaskLLM's programs (none: the sandbox's defaults; CheckLLM's never get any)."""
+        return None
 
     def _validator_verdict(self, problem: Instance | None, answer: str, trace: list[StepRecord], rnd: int) -> str:
         """The upper-bound checker: the task's own validator (not an LLM) judges the answer."""

@@ -1,0 +1,26 @@
+"""Code Answer with the planning toolkit: one program, told csp_toolkit's API, run with the toolkit
+mounted; measures the toolkit's effect without CSP's loop."""
+
+from __future__ import annotations
+
+import functools
+
+import dspy
+
+from csp import sandbox
+from csp.methods.code_answer import CodeAnswer
+from csp.methods.csp_toolkit import toolkit_sandbox
+from csp.signatures import WriteProgram, with_toolkit
+from csp.tasks.base import Task
+
+
+class CodeAnswerWithToolkit(CodeAnswer):
+    """One program that may import csp_toolkit, one run (role: `write`, the task model)."""
+
+    @functools.wraps(CodeAnswer.__init__)  # build_method reads the accepted parameters from the wrapped signature
+    def __init__(self, task: Task, **params: object):
+        super().__init__(task, **params)
+        self.write = dspy.Predict(with_toolkit(WriteProgram))
+
+    def sandbox_config(self) -> sandbox.SandboxConfig:
+        return toolkit_sandbox()

@@ -1,0 +1,40 @@
+"""CSP with a planning toolkit: the same loop, CheckLLM and SteerLLM; TaskLLM is told csp_toolkit's API
+and its programs run with the toolkit mounted read-only in the sandbox (the sandbox's deliberate
+extra path). CheckLLM's programs run exactly as in `csp`, without it."""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+import dspy
+
+from csp import sandbox
+from csp.methods.csp import CodeAsSymbolicPlanner
+from csp.signatures import WritePlanner, with_toolkit
+from csp.tasks.base import Task
+
+
+def toolkit_dir() -> str:
+    """The folder of the installed csp_toolkit package (what the sandbox mounts)."""
+    import csp_toolkit
+
+    return str(Path(csp_toolkit.__file__).resolve().parent)
+
+
+def toolkit_sandbox(base: sandbox.SandboxConfig | None = None) -> sandbox.SandboxConfig:
+    """Sandbox settings that expose csp_toolkit, and only it, read-only to a program."""
+    config = base or sandbox.SandboxConfig()
+    return config.model_copy(update={"readonly_paths": [*getattr(config, "readonly_paths", []), toolkit_dir()]})
+
+
+class CodeAsSymbolicPlannerWithToolkit(CodeAsSymbolicPlanner):
+    """The CSP loop whose TaskLLM may call csp_toolkit (roles: task_llm, check_llm, steer_llm)."""
+
+    @functools.wraps(CodeAsSymbolicPlanner.__init__)  # build_method reads the accepted parameters from the wrapped signature
+    def __init__(self, task: Task, **params: object):
+        super().__init__(task, **params)
+        self.task_llm = dspy.Predict(with_toolkit(WritePlanner))
+
+    def sandbox_config(self) -> sandbox.SandboxConfig:
+        return toolkit_sandbox()
