@@ -6,10 +6,11 @@ offline, in tests and in the README's first command. It is not an LLM and its re
 reported as LLM results: every output names it `oracle`.
 
 Each request is matched to its instance by finding the instance's prompt inside the request, and
-to its role by the output fields the adapter asks for. TaskLLM (and Code Answer) get a program
-that loads the instance and prints the reference plan computed by the task's reference solver
-(the stored one when present); CheckLLM gets a program that runs the task's validator on the
-answer read from stdin; SteerLLM returns once the checker says `Correct` and otherwise passes the
+to its role by the output fields the adapter asks for. The oracle computes in the harness and its
+programs print literals, still run through the sandbox so the pipeline path is the same: TaskLLM
+(and Code Answer) get a program printing the reference plan of the task's reference solver (the
+stored one when present); CheckLLM gets a program printing the task validator's verdict on the
+answer shown in its request; SteerLLM returns once the checker says `Correct` and otherwise passes the
 checker's verdict back as guidance. Step-wise roles (ranking, proposing, reviewing) are answered
 from the reference plan replayed through the task's incremental interface.
 """
@@ -27,7 +28,6 @@ from dspy.signatures.field import OutputField
 
 from csp.tasks.base import Instance, Task
 from csp.tasks.parsing import extract_answer
-from csp.tasks.store import instance_to_yaml
 
 ORACLE_NAME = "oracle"
 _OUTPUT_FIELDS = re.compile(r"Your output fields are:\s*(.*?)(?:\n\s*\n|All interactions)", re.DOTALL)
@@ -39,32 +39,23 @@ class OracleError(RuntimeError):
 
 
 def solver_program(task: Task, instance: Instance) -> str:
-    """A program that prints the reference plan of `instance`, computed by the task's solver."""
-    data = instance_to_yaml(instance)
-    return (
-        "# Oracle program: the task's reference solver, not an LLM.\n"
-        "import yaml\n"
-        "from csp.tasks.base import get_task\n"
-        f"task = get_task({task.name!r})\n"
-        f"instance = task.load_instance(yaml.safe_load({data!r}))\n"
-        "reference = instance.reference or task.solve(instance)\n"
-        "print('<<<' + reference.answer + '>>>')\n"
-    )
+    """A program that prints the reference plan of `instance`, computed here in the harness.
+
+    The plan is a literal: nothing of the benchmark (instances, solver, validator) is reachable from
+    inside the sandbox, so the oracle computes outside and its program only prints."""
+    reference = instance.reference or task.solve(instance)
+    return ("# Oracle program: the plan of the task's reference solver, computed outside the sandbox.\n"
+            f"print({'<<<' + reference.answer + '>>>'!r})\n")
 
 
-def checker_program(task: Task, instance: Instance) -> str:
-    """A program that validates the answer on stdin with the task's own validator."""
-    data = instance_to_yaml(instance.model_copy(update={"reference": None}))
-    return (
-        "# Oracle checker: the task's validator, not an LLM.\n"
-        "import sys\n"
-        "import yaml\n"
-        "from csp.tasks.base import get_task\n"
-        f"task = get_task({task.name!r})\n"
-        f"instance = task.load_instance(yaml.safe_load({data!r}))\n"
-        "verdict = task.check(instance, sys.stdin.read())\n"
-        "print('Correct' if verdict.valid else f'Incorrect: {verdict.code}: {verdict.message}')\n"
-    )
+def checker_program(task: Task, instance: Instance, answer: str) -> str:
+    """A program that prints the task validator's verdict on `answer`, judged here in the harness.
+
+    `answer` is the one the CheckLLM request shows (the method clips very long answers to 3000
+    characters there, so a clipped answer is judged as clipped)."""
+    verdict = task.check(instance.model_copy(update={"reference": None}), answer)
+    text = "Correct" if verdict.valid else f"Incorrect: {verdict.code}: {verdict.message}"
+    return f"# Oracle checker: the task validator's verdict, computed outside the sandbox.\nprint({text!r})\n"
 
 
 def _fence(code: str) -> str:
@@ -145,7 +136,7 @@ class OracleEngine:
             return {"reasoning": "Oracle: the task's reference solver computes the plan.",
                     "program": _fence(solver_program(task, instance))}
         if "check_program" in fields:
-            return {"check_program": _fence(checker_program(task, instance))}
+            return {"check_program": _fence(checker_program(task, instance, _field_value(last, "answer")))}
         if "decision" in fields:
             verdict = _field_value(last, "checker_verdict")
             if verdict.startswith("Incorrect"):
