@@ -74,7 +74,7 @@ def roles_from_config(model: dict[str, Any], *, main_is_oracle: bool | None = No
     """Each role's model from an old run's `.hydra/config.yaml` model section (before records kept roles)."""
     main_id = str(model.get("id") or "unknown")
     oracle = model.get("provider") == "oracle" or main_id == "oracle"
-    main = RoleModel(id=main_id, name=str(model.get("name") or main_id),
+    main = RoleModel(id=main_id, name=str(model.get("name") or _default_model_name(main_id) or main_id),
                      oracle=bool(main_is_oracle) if main_is_oracle is not None else oracle)
     roles = {}
     for role in ROLE_NAMES:

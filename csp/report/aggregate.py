@@ -8,26 +8,41 @@ from dataclasses import dataclass
 
 from pydantic import BaseModel
 
+from csp.methods.base import method_label
+from csp.provenance import assignment
 from csp.report.load import Run
 from csp.report.published import METHODS, TASK_TITLES
-from csp.results import ResultRecord
+from csp.results import RESULTS_FILE, ResultRecord
 
 
 @dataclass(frozen=True)
 class Entry:
-    """One result with the run it came from and the method label it is reported under."""
+    """One result with the run it came from and the labels it is reported under."""
 
     run: Run
     record: ResultRecord
-    method: str  # the method name, with max_rounds appended when runs of it differ in max_rounds
+    method: str  # the method label: the method with every setting that changes its behaviour
+    variant: str = ""  # the label without max_rounds: what a sweep of the round limit varies around
 
     @property
     def model(self) -> str:
-        return self.record.model
+        """The role assignment (one model, or each role's model): runs are grouped by all of it."""
+        return assignment(self.record.roles) if self.record.roles else self.record.model
 
     @property
     def is_oracle(self) -> bool:
-        return self.record.is_oracle
+        """Any role answered by the oracle makes the result an oracle result, never an LLM one."""
+        return self.record.is_oracle or any(m.oracle for m in self.record.roles.values())
+
+    @property
+    def max_rounds(self) -> int | None:
+        return self.run.max_rounds
+
+    @property
+    def finished(self) -> tuple[float, str]:
+        """When the result was finished (older results: the results file's modification time), then the run."""
+        when = self.record.finished_at.timestamp() if self.record.finished_at else _mtime(self.run)
+        return when, str(self.run.path)
 
 
 class Stats(BaseModel):
@@ -67,20 +82,45 @@ class Stats(BaseModel):
                    lm_errors=sum(1 for r in records if r.error))
 
 
+def _mtime(run: Run) -> float:
+    try:
+        return (run.path / RESULTS_FILE).stat().st_mtime
+    except OSError:
+        return 0.0
+
+
+def _variant(run: Run, record: ResultRecord, label: str) -> str:
+    method = run.config.get("method")
+    if not isinstance(method, dict):
+        return label
+    tag = record.program.tag if record.program else None
+    return method_label(method, program_tag=tag, ignore={"max_rounds"})
+
+
 def entries(runs: list[Run]) -> list[Entry]:
-    """Every result of every run, labelled; a method run with several max_rounds gets one label each."""
-    rounds_seen: dict[str, set[int | None]] = defaultdict(set)
-    for run in runs:
-        for record in run.records:
-            rounds_seen[record.method].add(run.max_rounds)
+    """Every result of every run, labelled by its method label (never pooled across variants)."""
     out = []
     for run in runs:
         for record in run.records:
-            label = record.method
-            if len(rounds_seen[record.method]) > 1:
-                label = f"{record.method} (max_rounds={run.max_rounds if run.max_rounds is not None else '?'})"
-            out.append(Entry(run=run, record=record, method=label))
+            label = record.method_label or record.method
+            out.append(Entry(run=run, record=record, method=label, variant=_variant(run, record, label)))
     return out
+
+
+COUNT_ONCE_RULE = ("Each instance counts once per task, split, method label and role assignment: when several runs "
+                   "evaluated it, the result finished last is counted (its finish time; for results written before "
+                   "finish times were recorded, the modification time of its run's results file).")
+
+
+def count_once(items: list[Entry]) -> tuple[list[Entry], list[Entry]]:
+    """The entries counted (one per instance of each cell, the latest finished) and those it supersedes."""
+    latest: dict[tuple[str, str, str, str, str], Entry] = {}
+    for e in items:
+        key = (e.record.task, e.record.split, e.method, e.model, e.record.instance_id)
+        if key not in latest or e.finished > latest[key].finished:
+            latest[key] = e
+    kept = {id(e) for e in latest.values()}
+    return [e for e in items if id(e) in kept], [e for e in items if id(e) not in kept]
 
 
 def group(items: Iterable[Entry], key: Callable[[Entry], object]) -> dict[object, list[Entry]]:
@@ -101,10 +141,15 @@ def task_order(tasks: Iterable[str]) -> list[str]:
     return sorted(set(tasks), key=lambda t: (paper.index(t) if t in paper else len(paper), t))
 
 
+def base_name(label: str) -> str:
+    """The paper's method a label is exactly, or the label itself (a variant has no published number)."""
+    return label.split(" (", 1)[0]
+
+
 def method_order(methods: Iterable[str]) -> list[str]:
-    """Method labels in the paper's column order (by base name), others after them alphabetically."""
+    """Method labels in the paper's column order (exact paper methods first), variants after them alphabetically."""
     def key(label: str) -> tuple[int, str]:
-        base = label.split(" (", 1)[0]
+        base = base_name(label)
         return (METHODS.index(base) if base in METHODS else len(METHODS), label)
 
     return sorted(set(methods), key=key)

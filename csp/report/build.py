@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from csp.report.aggregate import entries
+from csp.report.aggregate import count_once, entries
 from csp.report.csvout import write_all
 from csp.report.document import build_report
 from csp.report.html import write_html
@@ -20,11 +20,12 @@ def write_report(paths: list[Path], out: Path, *, with_published: bool = False, 
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise ReportError(f"cannot write to {out}: {exc.strerror}") from None
-    items = entries(runs)
-    report = build_report(runs, items, out / "plots", with_published=with_published)
+    every = entries(runs)
+    items, superseded = count_once(every)
+    report = build_report(runs, items, out / "plots", with_published=with_published, superseded=superseded)
     md = out / "report.md"
     md.write_text(report_markdown(report, out))
-    csvs = write_all(out, items, with_published=with_published)
+    csvs = write_all(out, every, with_published=with_published, superseded=superseded)
     html = write_html(report, out, draw_plans=draw_plans)
     plots = [plot.path for section in report.sections for plot in section.plots]
     return [md, html, *csvs, *plots]

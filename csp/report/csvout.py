@@ -6,18 +6,25 @@ import csv
 from pathlib import Path
 from typing import Any
 
+from csp.provenance import oracle_roles
 from csp.report import published as pub
 from csp.report.aggregate import Entry, group, stats
 
-RUN_KEYS = ["run", "path", "task", "method", "method_name", "model", "is_oracle", "split", "max_rounds"]
-INSTANCE_KEYS = [*RUN_KEYS, "instance_id", "tier", "success_strict", "success_paper", "strict_code", "paper_code",
-                 "ratio", "rounds", "stop_reason", "lm_calls", "tokens_in", "tokens_out", "cost_usd", "seconds", "error"]
+RUN_KEYS = ["run", "path", "task", "method", "method_name", "model", "roles", "oracle_roles", "is_oracle", "split",
+            "max_rounds", "program"]
+INSTANCE_KEYS = [*RUN_KEYS, "instance_id", "tier", "counted", "success_strict", "success_paper", "strict_code",
+                 "paper_code", "ratio", "rounds", "stop_reason", "lm_calls", "tokens_in", "tokens_out", "cost_usd",
+                 "seconds", "error"]
 
 
 def _run_fields(e: Entry) -> dict[str, Any]:
+    """`method` is the method label, `model` the role assignment (both what the report groups by)."""
     r = e.record
+    roles = "; ".join(f"{role}={m.id}:{m.name}" for role, m in r.roles.items())
+    program = f"{r.program.path} ({r.program.sha256[:12]})" if r.program else ""
     return {"run": e.run.name, "path": str(e.run.path), "task": r.task, "method": e.method, "method_name": r.method,
-            "model": r.model, "is_oracle": r.is_oracle, "split": r.split, "max_rounds": e.run.max_rounds}
+            "model": e.model, "roles": roles, "oracle_roles": " ".join(oracle_roles(r.roles)), "is_oracle": e.is_oracle,
+            "split": r.split, "max_rounds": e.run.max_rounds, "program": program}
 
 
 def run_rows(items: list[Entry]) -> list[dict[str, Any]]:
@@ -26,11 +33,13 @@ def run_rows(items: list[Entry]) -> list[dict[str, Any]]:
     return [{**_run_fields(members[0]), **stats(members).model_dump()} for members in groups.values()]
 
 
-def instance_rows(items: list[Entry]) -> list[dict[str, Any]]:
+def instance_rows(items: list[Entry], superseded: list[Entry] | None = None) -> list[dict[str, Any]]:
+    """One row per result; `counted` is false for a result a later run of the same cell replaced."""
+    dropped = {id(e) for e in superseded or []}
     rows = []
     for e in items:
         r = e.record
-        rows.append({**_run_fields(e), "instance_id": r.instance_id, "tier": r.tier,
+        rows.append({**_run_fields(e), "instance_id": r.instance_id, "tier": r.tier, "counted": id(e) not in dropped,
                      "success_strict": r.success_strict, "success_paper": r.success_paper,
                      "strict_code": r.strict.code, "paper_code": r.paper.code, "ratio": r.ratio, "rounds": r.rounds,
                      "stop_reason": r.stop_reason, "lm_calls": r.lm_calls, "tokens_in": r.tokens_in,
@@ -48,10 +57,11 @@ def write_csv(path: Path, rows: list[dict[str, Any]], columns: list[str] | None 
     return path
 
 
-def write_all(out: Path, items: list[Entry], *, with_published: bool) -> list[Path]:
+def write_all(out: Path, items: list[Entry], *, with_published: bool,
+              superseded: list[Entry] | None = None) -> list[Path]:
     """runs.csv and instances.csv (and published.csv when asked) in `out`."""
     written = [write_csv(out / "runs.csv", run_rows(items)),
-               write_csv(out / "instances.csv", instance_rows(items), INSTANCE_KEYS)]
+               write_csv(out / "instances.csv", instance_rows(items, superseded), INSTANCE_KEYS)]
     if with_published:
         rows = [{**v.model_dump(), "task": v.task or "average", "source": pub.SOURCE} for v in pub.all_values()]
         written.append(write_csv(out / "published.csv", rows))

@@ -17,10 +17,11 @@ def _img(path: Path, title: str) -> str:
     return f"<figure><img class=\"plot\" alt=\"{escape(title)}\" src=\"data:image/png;base64,{data}\"></figure>"
 
 
-def _instances_section(items: list[Entry]) -> str:
+def _instances_section(items: list[Entry], superseded: list[Entry]) -> str:
     parts = ["<h2 id=\"instances\">Instances</h2>"]
+    dropped = {id(e) for e in superseded}
     for (run_name, task, method, model, oracle), members in group(
-            items, lambda e: (e.run.name, e.record.task, e.method, e.model, e.is_oracle)).items():
+            [*items, *superseded], lambda e: (e.run.name, e.record.task, e.method, e.model, e.is_oracle)).items():
         badge = " <span class=\"badge oracle\">oracle: not an LLM</span>" if oracle else ""
         parts.append(f"<h3>{escape(f'{task} · {method} · {model_label(model, oracle)}')}{badge} "  # type: ignore[arg-type]
                      f"<span class=\"note\">run {escape(str(run_name))}</span></h3>")
@@ -31,7 +32,8 @@ def _instances_section(items: list[Entry]) -> str:
             href = page_path(e).as_posix()
             ratio = f"{r.ratio:.3f}" if r.ratio is not None else "-"
             parts.append(f"<tr><td><a class=\"instance\" data-instance=\"{escape(f'{e.run.name}/{r.instance_id}')}\" "
-                         f"href=\"{escape(href)}\">{escape(r.instance_id)}</a></td><td>{r.tier}</td>"
+                         f"href=\"{escape(href)}\">{escape(r.instance_id)}</a>"
+                         f"{' (not counted: a later run covers it)' if id(e) in dropped else ''}</td><td>{r.tier}</td>"
                          f"<td>{verdict_badge(r.strict)}</td><td>{verdict_badge(r.paper)}</td><td>{ratio}</td>"
                          f"<td>{r.rounds}</td></tr>")
         parts.append("</tbody></table>")
@@ -52,8 +54,8 @@ def write_html(report: Report, out: Path, *, draw_plans: bool = True) -> Path:
         body += [f"<p>{escape(text)}</p>" for text in section.text]
         body += [table_html(table) for table in section.tables]
         body += [_img(plot.path, plot.title) for plot in section.plots]
-    body.append(_instances_section(report.entries))
-    for entry in report.entries:
+    body.append(_instances_section(report.entries, report.superseded))
+    for entry in [*report.entries, *report.superseded]:
         write_instance_page(entry, out, draw_plans=draw_plans)
     target = out / "report.html"
     target.write_text(page(report.title, "\n".join(body)))

@@ -115,8 +115,8 @@ def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
 
 def instance_html(entry: Entry, transcript: dict[str, Any] | None, *, plan_img: str, index_href: str) -> str:
     r = entry.record
-    oracle = " <span class=\"badge oracle\">oracle: reference solver, not an LLM</span>" if r.is_oracle else ""
-    title = f"{r.task} · {entry.method} · {r.model} · {r.instance_id}"
+    oracle = " <span class=\"badge oracle\">oracle: reference solver, not an LLM</span>" if entry.is_oracle else ""
+    title = f"{r.task} · {entry.method} · {entry.model} · {r.instance_id}"
     ratio = f"{r.ratio:.3f}" if r.ratio is not None else "-"
     body = [f"<p><a href=\"{escape(index_href)}\">back to the report</a></p>", f"<h1>{escape(title)}{oracle}</h1>",
             "<section id=\"verdict\"><h2>Final verdict</h2><table>",
@@ -127,7 +127,10 @@ def instance_html(entry: Entry, transcript: dict[str, Any] | None, *, plan_img: 
             f"<tr><td>rounds / stop</td><td>{r.rounds} / {escape(r.stop_reason)}</td></tr>",
             f"<tr><td>LM calls, tokens in/out, cost</td><td>{r.lm_calls}, {r.tokens_in}/{r.tokens_out}, "
             f"${r.cost_usd:.4f}</td></tr>",
-            f"<tr><td>tier, split, run</td><td>{r.tier}, {escape(r.split)}, {escape(str(entry.run.path))}</td></tr>"]
+            f"<tr><td>tier, split, run</td><td>{r.tier}, {escape(r.split)}, {escape(str(entry.run.path))}</td></tr>",
+            "<tr><td>roles</td><td>" + escape("; ".join(f"{role}: {m.tag} ({m.name})" for role, m in r.roles.items()))
+            + "</td></tr>",
+            *([f"<tr><td>program</td><td>{escape(r.program.describe())}</td></tr>"] if r.program else [])]
     if r.error:
         body.append(f"<tr><td>LM fault</td><td>{escape(r.error)}</td></tr>")
     body.append("</table></section>")

@@ -91,11 +91,44 @@ def load_runs(paths: list[Path]) -> list[Run]:
         while name in names:
             name, suffix = f"{base}_{suffix}", suffix + 1
         names.add(name)
-        runs.append(Run(path=folder, name=name, config=read_config(folder), records=records))
+        config = read_config(folder)
+        runs.append(Run(path=folder, name=name, config=config, records=complete_labels(records, config)))
     if not any(run.records for run in runs):
         raise ReportError("the run folders hold no finished instances yet")
     check_one_benchmark(runs)
     return runs
+
+
+def complete_labels(records: list[ResultRecord], config: dict[str, Any]) -> list[ResultRecord]:
+    """Fill the labels older results files lack (roles, method label) from the run's config.
+
+    Before each line recorded its roles, only the main model's oracle flag was kept; the roles come
+    from the config's `model.task/check/steer`, so such a run with an oracle role is an oracle run
+    here too. The method label is derived from the config's method settings as a new run derives it.
+    """
+    from csp.methods.base import method_label
+    from csp.provenance import ProgramError, read_program, roles_from_config
+
+    method = config.get("method") if isinstance(config.get("method"), dict) else None
+    model = config.get("model") if isinstance(config.get("model"), dict) else {}
+    tag = None
+    if method and method.get("program"):
+        try:
+            tag = read_program(str(method["program"]))[0].tag
+        except ProgramError:
+            tag = f"unknown@{Path(str(method['program'])).parent.name or method['program']}"
+    completed = []
+    for record in records:
+        update: dict[str, Any] = {}
+        if not record.roles:
+            update["roles"] = roles_from_config({"id": record.model, **model}, main_is_oracle=record.is_oracle)
+        if record.method_label is None:
+            update["method_label"] = method_label(method, program_tag=tag) if method else record.method
+        roles = update.get("roles", record.roles)
+        if not record.is_oracle and any(m.oracle for m in roles.values()):
+            update["is_oracle"] = True
+        completed.append(record.model_copy(update=update) if update else record)
+    return completed
 
 
 def check_one_benchmark(runs: list[Run]) -> None:

@@ -73,9 +73,10 @@ def success_by_tier(items: list[Entry], out: Path, who: str, stem: str) -> Plot:
 
 
 def rounds_sweeps(items: list[Entry]) -> dict[tuple[str, str], dict[int, list[Entry]]]:
-    """(task, method name) -> max_rounds -> entries, for pairs run with at least two max_rounds values."""
+    """(task, method variant) -> max_rounds -> entries, for pairs run with at least two max_rounds values
+    (the variant is the method label without max_rounds, so other settings never share a line)."""
     sweeps: dict[tuple[str, str], dict[int, list[Entry]]] = {}
-    for key, members in group(items, lambda e: (e.record.task, e.record.method)).items():
+    for key, members in group(items, lambda e: (e.record.task, e.variant or e.method)).items():
         by_rounds = group((e for e in members if e.run.max_rounds is not None), lambda e: e.run.max_rounds)
         if len(by_rounds) >= 2:
             sweeps[key] = by_rounds  # type: ignore[index,assignment]

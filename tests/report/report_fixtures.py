@@ -47,7 +47,8 @@ def write_run(folder: Path, *, task: str, method: str, model: str, insts: list[I
             cost_usd=inst.cost, error=inst.error))
     (folder / ".hydra").mkdir(parents=True, exist_ok=True)
     config = {"task": {"name": task}, "model": {"id": model, "provider": "oracle" if is_oracle else "litellm"},
-              "method": {"name": method, "kind": method, "max_rounds": max_rounds}, "split": "test"}
+              "method": {"name": method, "kind": method, **({"max_rounds": max_rounds} if method == "csp" else {})},
+              "split": "test"}
     (folder / ".hydra" / "config.yaml").write_text(yaml.safe_dump(config))
     for instance_id, transcript in (transcripts or {}).items():
         (folder / "transcripts").mkdir(exist_ok=True)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import os
 from pathlib import Path
 
 import pytest
@@ -91,8 +92,8 @@ def test_rounds_sweep_gets_one_column_per_max_rounds(tmp_path: Path) -> None:
     write_report([tmp_path / "m"], tmp_path / "out", draw_plans=False)
     text = (tmp_path / "out" / "report.md").read_text()
     row = markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]
-    assert row["csp (max_rounds=1)"] == "50.0 (1/2)"
-    assert row["csp (max_rounds=3)"] == "100.0 (2/2)"
+    assert row["csp[max_rounds=1]"] == "50.0 (1/2)"
+    assert row["csp"] == "100.0 (2/2)"  # 3 rounds is csp's own setting
     assert (tmp_path / "out" / "plots" / "success_by_rounds_gpt4o.png").is_file()
 
 
@@ -112,11 +113,17 @@ def test_bad_inputs_end_in_one_line(tmp_path: Path, make: str, capsys: pytest.Ca
     assert err.startswith("error: ") and err.count("\n") == 1
 
 
-def test_an_instance_in_two_runs_counts_twice_and_is_reported(tmp_path: Path) -> None:
-    write_run(tmp_path / "m" / "x", task="gridworld", method="csp", model="gpt4o", insts=[Inst("t1_00", 1, True, True)])
-    write_run(tmp_path / "m" / "y", task="gridworld", method="csp", model="gpt4o",
-              insts=[Inst("t1_00", 1, False, False), Inst("t1_01", 1, False, False)])
+def test_an_instance_in_two_runs_counts_once_the_latest_finished(tmp_path: Path) -> None:
+    x = write_run(tmp_path / "m" / "x", task="gridworld", method="csp", model="gpt4o",
+                  insts=[Inst("t1_00", 1, True, True)])
+    y = write_run(tmp_path / "m" / "y", task="gridworld", method="csp", model="gpt4o",
+                  insts=[Inst("t1_00", 1, False, False), Inst("t1_01", 1, False, False)])
+    # Older results carry no finish time: the results file's modification time decides; x finished last.
+    os.utime(y / "results.jsonl", (1_000_000, 1_000_000))
+    os.utime(x / "results.jsonl", (2_000_000, 2_000_000))
     write_report([tmp_path / "m"], tmp_path / "out", draw_plans=False)
     text = (tmp_path / "out" / "report.md").read_text()
-    assert markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]["csp"] == "33.3 (1/3)"
-    assert "1 results repeat an instance" in text
+    assert markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]["csp"] == "50.0 (1/2)"
+    assert "1 results repeat an instance" in text and "the result finished last is counted" in text
+    rows = {(r["run"], r["instance_id"]): r["counted"] for r in csv.DictReader(open(tmp_path / "out" / "instances.csv"))}
+    assert rows == {("x", "t1_00"): "True", ("y", "t1_00"): "False", ("y", "t1_01"): "True"}
