@@ -65,6 +65,8 @@ class ResultRecord(BaseModel):
     error: str | None = Field(default=None, description="why the instance failed outside the plan (LM fault)")
     benchmark_version: int | None = Field(default=None, description="the task spec's benchmark version")
     instances_hash: str | None = Field(default=None, description="hash of the split's instance set")
+    isolation: str | None = Field(default=None, description="how its programs were isolated (csp.sandbox."
+                                  "isolation_label, e.g. bwrap+seccomp+cgroup-v1); None before it was recorded")
     extra: dict[str, Any] = Field(default_factory=dict)
 
     def benchmark(self) -> BenchmarkId:

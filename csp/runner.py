@@ -302,6 +302,7 @@ class Evaluator:
             stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=len(calls),
             tokens_in=tokens_in, tokens_out=tokens_out, cost_usd=cost, seconds=0.0, timing=timing, error=error,
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
+            isolation=sandbox.isolation_label(),
             extra=dict(pred.get("extra") or {}) if pred is not None else {})
         transcript = {"instance_id": instance.id, "task": self.task.name, "method": self.settings.method.name,
                       "model": self.model_label, "is_oracle": self.is_oracle, "method_label": self.method_label,
@@ -416,6 +417,8 @@ def check_same_run(out_dir: Path, settings: RunSettings, benchmark: BenchmarkId 
     (they would be mixed up)."""
     path = out_dir / "run.json"
     identity = run_identity(settings)
+    # Every program of a folder ran under one isolation: a resumed run must get the same (labels are the truth).
+    identity["isolation"] = sandbox.isolation_label()
     if benchmark is not None:
         identity["benchmark"] = benchmark.model_dump(mode="json")
         # The results lines are the truth: a folder without run.json may still hold older results.
@@ -428,6 +431,8 @@ def check_same_run(out_dir: Path, settings: RunSettings, benchmark: BenchmarkId 
             before = BenchmarkId.model_validate(old["benchmark"]) if isinstance(old.get("benchmark"), dict) \
                 else BenchmarkId(task=benchmark.task, version=None, instances_hash=None)
             raise ValueError(benchmark_mismatch(out_dir, before, benchmark))
+        if "isolation" not in old:
+            identity.pop("isolation")  # a folder written before the isolation was recorded
         if old != identity:
             raise ValueError(f"{out_dir} holds results of another run ({_first_difference(old, identity)}); "
                              "choose another hydra.run.dir")

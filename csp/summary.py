@@ -57,6 +57,9 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, p
     lines += ["", f"LM calls: {sum(r.lm_calls for r in records)}; tokens in/out: "
               f"{sum(r.tokens_in for r in records)}/{sum(r.tokens_out for r in records)}; "
               f"cost: ${sum(r.cost_usd for r in records):.4f}; instances with LM faults: {len(errors)}."]
+    isolations = sorted({r.isolation for r in records if r.isolation})
+    if isolations:  # how the programs were sandboxed, as every result line records it
+        lines += ["", "Sandbox: " + ", ".join(f"`{i}`" for i in isolations) + "."]
     codes: dict[str, int] = defaultdict(int)
     for record in records:
         if not record.success_strict:

@@ -25,7 +25,7 @@ def extract_code(text: str | None) -> str | None:
 
     try:
         tree = ast.parse(text)
-    except (SyntaxError, ValueError):
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
         return None
     # A bare expression such as a sentence that happens to parse is not a program.
     return text if any(not isinstance(node, ast.Expr) for node in tree.body) else None
@@ -78,9 +78,19 @@ def prediction(answer: str, response_text: str, trace: list[StepRecord], *, prog
 
 def answer_from(task: Task, program_output: str | None, response_text: str) -> tuple[str, str]:
     """One final answer: the program's output if it parses as an answer, else the response text."""
-    if program_output and not isinstance(task.parse(program_output), ParseError):
+    if program_output and not isinstance(parse_safely(task, program_output), ParseError):
         return program_output, "program_output"
     return response_text, "response_text"
+
+
+def parse_safely(task: Task, text: str) -> Any:
+    """`task.parse`, with any crash of the parser on hostile text (deep nesting, huge output) a ParseError.
+
+    Whatever a program prints must become a verdict, never an exception that loses the run's trace."""
+    try:
+        return task.parse(text)
+    except Exception as exc:  # RecursionError, MemoryError, a parser bug: the text is not an answer
+        return ParseError(code="unparseable", message=f"the answer text broke the parser: {type(exc).__name__}")
 
 
 def candidate_answers(pred: dspy.Prediction) -> list[str]:
