@@ -31,11 +31,12 @@ Force a backend with ``CSP_SANDBOX=bwrap|unshare|subprocess``.
 
 from typing import Any
 
-from csp.sandbox.isolation import isolation_mode
+from csp.sandbox.isolation import isolation_label, isolation_mode
 from csp.sandbox.models import Execution, SandboxConfig
 from csp.sandbox.runner import concurrency, run, run_async, set_concurrency
 
-__all__ = ["Execution", "SandboxConfig", "SandboxInterpreter", "concurrency", "isolation_mode", "python_tool",
+__all__ = ["Execution", "SandboxConfig", "SandboxInterpreter", "concurrency", "isolation_label", "isolation_mode",
+           "python_tool",
            "run", "run_async", "set_concurrency"]
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import secrets
 from collections.abc import Callable
 from typing import Any
 
@@ -12,12 +13,12 @@ from dspy.primitives.code_interpreter import CodeExecutionError, CodeInterpreter
 from csp.sandbox.models import SandboxConfig
 from csp.sandbox.runner import run
 
-_SUBMIT = "\x00csp-submit\x00"
-
 # Each execute() is a fresh program that replays the earlier successful cells with their output
-# discarded: state persists as DSPy expects, at the price of re-running earlier work.
+# discarded at file-descriptor level (print, os.system, subprocesses and C code alike): state persists
+# as DSPy expects, at the price of re-running earlier work. SUBMIT's marker is new for every call, so
+# an ordinary print cannot pass for a submission.
 _DRIVER = """\
-import contextlib as _c, io as _io, json as _j, sys as _s
+import json as _j, os as _o, sys as _s
 _replaying = True
 def SUBMIT(*args, **kwargs):
     if _replaying:
@@ -29,9 +30,21 @@ def SUBMIT(*args, **kwargs):
 for _k, _v in _j.loads({variables!r}).items():
     globals()[_k] = _v
 _cells = _j.loads({cells!r})
-with _c.redirect_stdout(_io.StringIO()):
+if len(_cells) > 1:
+    _saved = (_o.dup(1), _o.dup(2))
+    _null = _o.open(_o.devnull, _o.O_WRONLY)
+    _o.dup2(_null, 1)
+    _o.dup2(_null, 2)
     for _n, _cell in enumerate(_cells[:-1]):
         exec(compile(_cell, f"<cell {{_n}}>", "exec"), globals())
+    import ctypes as _ct
+    _s.stdout.flush()
+    _s.stderr.flush()
+    _ct.CDLL(None).fflush(None)  # C stdio buffers of the replayed cells go to /dev/null too
+    _o.dup2(_saved[0], 1)
+    _o.dup2(_saved[1], 2)
+    for _fd in (*_saved, _null):
+        _o.close(_fd)
 _replaying = False
 exec(compile(_cells[-1], f"<cell {{len(_cells) - 1}}>", "exec"), globals())
 """
@@ -65,7 +78,8 @@ class SandboxInterpreter:
             variables_json = json.dumps(merged)
         except TypeError as error:
             raise CodeInterpreterError(f"variables must be JSON-serialisable: {error}") from None
-        program = _DRIVER.format(marker=_SUBMIT, variables=variables_json, cells=json.dumps([*self._cells, code]))
+        marker = f"\x00csp-submit-{secrets.token_hex(16)}\x00"
+        program = _DRIVER.format(marker=marker, variables=variables_json, cells=json.dumps([*self._cells, code]))
         cfg = self.config
         result = run(program, timeout_s=cfg.timeout_s, memory_mb=cfg.memory_mb, cpu_s=cfg.cpu_s, config=cfg)
         if result.killed_reason == "start":
@@ -74,7 +88,7 @@ class SandboxInterpreter:
             detail = result.stderr.strip()[-4000:] or f"killed: {result.killed_reason}"
             raise CodeExecutionError(f"{detail} (exit {result.exit_code}, {result.killed_reason or 'error'})")
         self._variables = merged
-        stdout, _, submitted = result.stdout.partition(_SUBMIT)
+        stdout, _, submitted = result.stdout.partition(marker)
         if submitted:
             return FinalOutput(json.loads(submitted.splitlines()[0]))
         self._cells.append(code)

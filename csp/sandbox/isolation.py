@@ -389,3 +389,14 @@ def _warn_once(message: str) -> None:
     if message not in _warned:
         _warned.add(message)
         _warn(message)
+
+
+def isolation_label() -> str:
+    """The isolation programs get here, as results record it: backend, seccomp, cgroup (e.g. bwrap+seccomp+cgroup-v1)."""
+    from csp.sandbox import cgroups
+
+    parts = [isolation_mode()]
+    if seccomp.bpf() is not None:
+        parts.append("seccomp")
+    parts.append(f"cgroup-{cgroups.mode()[0]}")
+    return "+".join(parts)
