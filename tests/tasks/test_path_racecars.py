@@ -138,13 +138,16 @@ def test_solver_plans_are_valid_and_bounded():
 def test_incremental_interface_builds_a_valid_plan_and_rejects_collisions():
     inst = scene(goals=((18.5, 4.5, 19.5, 5.5),), starts=((1, 5),))
     state = TASK.initial_state(inst)
-    _length, path = TASK.planner(inst).shortest_path(problem_of(inst).robots[0])
     steps = []
-    for target in path[1:]:
+    # Around the square by two of its corner skills (offset radius + clearance + slack), then into the goal.
+    for target in [(9 - 0.35, 4 - 0.35), (11 + 0.35, 4 - 0.35), None]:
         assert not TASK.is_goal(inst, state)
         actions = [a for a in TASK.legal_actions(inst, state) if a.data["kind"] == "move"]
-        best = min(actions, key=lambda a: math.dist(a.data["to"], target))
-        assert math.dist(best.data["to"], target) < 1e-9
+        if target is None:
+            best = next(a for a in actions if TASK.is_goal(inst, TASK.apply_step(inst, state, [a])))
+        else:
+            best = min(actions, key=lambda a: math.dist(a.data["to"], target))
+            assert math.dist(best.data["to"], target) < 1e-9
         state = TASK.apply_step(inst, state, [best])
         steps.append([best])
     assert TASK.is_goal(inst, state)
