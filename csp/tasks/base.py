@@ -224,13 +224,24 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         raise NotImplementedError(f"{self.name} cannot replay a plan step by step")
 
     # -- shared behaviour ------------------------------------------------------------------
+    def check_paper(self, instance: InstanceT, text: str) -> Verdict:
+        """`paper` scoring of answer text; tasks whose published checker reads the raw text override it."""
+        plan = self.parse(text)
+        if isinstance(plan, ParseError):
+            return Verdict.fail(plan.code, plan.message)
+        return self.validate(instance, plan, Scoring.PAPER)
+
     def check(self, instance: InstanceT, text: str, scoring: Scoring = Scoring.STRICT) -> Verdict:
         """Parse and validate answer text, adding the cost ratio to the stored reference."""
         try:
-            plan = self.parse(text if isinstance(text, str) else str(text))
-            if isinstance(plan, ParseError):
-                return Verdict.fail(plan.code, plan.message)
-            verdict = self.validate(instance, plan, Scoring(scoring))
+            text = text if isinstance(text, str) else str(text)
+            if Scoring(scoring) is Scoring.PAPER:
+                verdict = self.check_paper(instance, text)
+            else:
+                plan = self.parse(text)
+                if isinstance(plan, ParseError):
+                    return Verdict.fail(plan.code, plan.message)
+                verdict = self.validate(instance, plan, Scoring.STRICT)
         except Exception as exc:  # a validator bug must not crash an evaluation; report it loudly
             return Verdict.fail("validator_error", f"{type(exc).__name__}: {exc}")
         ref = instance.reference

@@ -1,7 +1,16 @@
 """Blocksworld: restack lettered blocks on a fixed set of stacks into alphabetical goal towers.
 
 Answer: one line per move, `Move X from S to D` (S, D stack numbers; the prefix `stack` is
-optional). Verdict codes, checked in this order per move:
+optional).
+
+Canonical reading (strict), before any rule: markdown emphasis and code marks (`*`, `_`, a
+backtick) are dropped and list markers (`-`, `1.`, `Step 1:`) ignored; keywords are read in any
+case; a block is read NFKC-normalised and upper-cased (`b`, `Ｂ` and `B` are block B); a stack
+is read NFKC-normalised, with or without the prefix `stack` (any case, a space allowed) and with
+zero padding (`stack 01`, `Stack1`, `１` are stack 1); a trailing `.`, `,` or `;` ends a move.
+Lines that are not moves are prose and skipped, including a header that ends with `:` and names
+no stack numbers ("Move sequence from start to goal:"). Every rule compares these canonical
+block letters and stack numbers. Verdict codes, checked in this order per move:
 
 - `malformed`: no move lines, or a line that starts with "move" but is not a move.
 - `unknown_block`: X is not a block of the instance.
@@ -11,9 +20,10 @@ optional). Verdict codes, checked in this order per move:
 - `not_top_block`: X is on stack S but under another block.
 - `goal_not_reached`: after the last move a stack differs from the goal (empty stacks ignored).
 
-Scorings differ in one rule: the published checker (run_Blocksworld_RoboSteer_test.py) lets the
-top block "move" from a stack onto the same stack, a move that changes nothing; `paper` accepts
-it (it still counts as a move), `strict` fails it as `same_stack`.
+Scorings: `paper` is the released checker (csp.published.paper.blocksworld), format included:
+every line of the last `<<<...>>>` span must be exactly `Move X from S to D`, blocks as written;
+it lets the top block "move" from a stack onto the same stack, a no-op that counts as a move.
+`strict` reads the spellings above and fails that no-op as `same_stack`.
 """
 
 from __future__ import annotations
@@ -24,6 +34,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict
 
+from csp.published.paper import blocksworld as paper
 from csp.solvers import blocksworld_search as search
 from csp.tasks.base import (
     Action,
@@ -39,17 +50,19 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import extract_answer
+from csp.tasks.parsing import canonical_text, extract_answer
 
 Stacks = tuple[tuple[str, ...], ...]
 
 _MOVE = re.compile(
     r"move\s+(?:block\s+)?(?P<block>[^\s,;]+)\s+from\s+(?:stack\s*)?(?P<src>[^\s,;]+)\s+"
-    r"to\s+(?:stack\s*)?(?P<dst>[^\s,;]+?)(?=[\s,;.]|$)",
+    r"to\s+(?:stack\s*)?(?P<dst>[^\s,;]+?)(?=[\s,;.:]|$)",
     re.IGNORECASE,
 )
 _LINE_START = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\b", re.IGNORECASE)
 _FROM = re.compile(r"\bfrom\b", re.IGNORECASE)
+_DECORATION = re.compile(r"[*_`]")
+_STACK_NUMBER = re.compile(r"^(?:stack\s*)?[0-9]+$", re.IGNORECASE)
 _DEFAULT_OFFLINE_S = 600.0
 
 
@@ -89,10 +102,22 @@ class BlocksworldPlan(Plan):
     moves: list[BlockMove]
 
 
+def canonical_block(token: str) -> str:
+    """A block name as the rules compare it: NFKC-normalised, upper case."""
+    return canonical_text(token).strip().upper()
+
+
+def canonical_stack(token: str) -> str:
+    """A stack token as the rules compare it: its number without prefix or padding (`stack 02` -> `2`),
+    or the token itself when it is no stack number (the validator reports it)."""
+    body = canonical_text(token).strip().lower().removeprefix("stack").strip()
+    return str(int(body)) if body.isascii() and body.isdigit() else token
+
+
 def _stack_index(token: str, n_stacks: int) -> int | None:
     """0-based stack index of a stack token such as `2` or `stack2`, or None if not a stack."""
-    body = token.strip().lower().removeprefix("stack").strip()
-    if not body.isdigit():
+    body = canonical_stack(token)
+    if not (body.isascii() and body.isdigit()):
         return None
     k = int(body)
     return k - 1 if 1 <= k <= n_stacks else None
@@ -120,12 +145,6 @@ def apply_move(state: Stacks, move: BlockMove, blocks: set[str]) -> Stacks:
     new[src] = stack[:-1]
     new[dst] = state[dst] + (move.block,)
     return tuple(new)
-
-
-def _is_same_stack_top(state: Stacks, move: BlockMove) -> bool:
-    """Whether a move takes the top block of a stack and puts it back on that stack (a no-op)."""
-    src, dst = _stack_index(move.source, len(state)), _stack_index(move.dest, len(state))
-    return src is not None and src == dst and bool(state[src]) and state[src][-1] == move.block
 
 
 def _show(stacks: Stacks | list[list[str]]) -> str:
@@ -208,34 +227,26 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
 
     def parse(self, text: str) -> BlocksworldPlan | ParseError:
         try:
-            body = extract_answer(text)
+            return _read_moves(extract_answer(text))
         except Exception as exc:  # a parser must turn any input into a verdict
-            return ParseError(message=f"unreadable answer: {exc}")
-        moves: list[BlockMove] = []
-        for line in body.splitlines():
-            found = list(_MOVE.finditer(line))
-            if not found and not (_LINE_START.search(line) and _FROM.search(line)):
-                continue  # prose such as "Move the blocks as follows:"
-            if not found:
-                return ParseError(message=f"not a move of the form 'Move X from S to D': {line.strip()[:80]!r}")
-            moves += [BlockMove(block=m["block"].upper(), source=m["src"], dest=m["dst"]) for m in found]
-        if not moves:
-            return ParseError(message="no moves found; expected lines 'Move X from S to D'")
-        return BlocksworldPlan(moves=moves)
+            return ParseError(message=f"unreadable answer: {type(exc).__name__}: {str(exc)[:80]}")
 
     def validate(self, instance: BlocksworldInstance, plan: BlocksworldPlan,
                  scoring: Scoring = Scoring.STRICT) -> Verdict:
-        state: Stacks = tuple(tuple(s) for s in instance.initial)
-        blocks = set(instance.blocks())
+        if Scoring(scoring) is Scoring.PAPER:
+            return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
+        # Canonical values on both sides: block letters upper-cased, stack tokens as their numbers.
+        state: Stacks = tuple(tuple(canonical_block(b) for b in s) for s in instance.initial)
+        blocks = {canonical_block(b) for b in instance.blocks()}
         for step, move in enumerate(plan.moves):
-            if scoring is Scoring.PAPER and _is_same_stack_top(state, move):
-                continue
+            move = BlockMove(block=canonical_block(move.block), source=canonical_stack(move.source),
+                             dest=canonical_stack(move.dest))
             try:
                 state = apply_move(state, move, blocks)
             except IllegalAction as err:
                 return Verdict.fail(err.code, f"move {step + 1} ({_move_text(move.block, move.source, move.dest)}): "
                                     f"{err.message}", step=step)
-        goal = instance.goal_stacks()
+        goal = tuple(tuple(canonical_block(b) for b in s) for s in instance.goal_stacks())
         for k, (have, want) in enumerate(zip(state, goal, strict=True)):
             if have != want:
                 return Verdict.fail(
@@ -245,6 +256,10 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
                     step=len(plan.moves) - 1 if plan.moves else None,
                 )
         return Verdict.ok(f"goal reached in {len(plan.moves)} moves", cost=float(len(plan.moves)))
+
+    def check_paper(self, instance: BlocksworldInstance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.published.paper.blocksworld)."""
+        return paper.check(instance, text)
 
     def solve(self, instance: BlocksworldInstance, budget_s: float | None = None) -> Reference:
         budget = _DEFAULT_OFFLINE_S if budget_s is None else budget_s
@@ -312,6 +327,26 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
             dst_t = dst + 1 if dst is not None else m.dest
             steps.append([Action(text=_move_text(m.block, src_t, dst_t), data=(m.block, src_t, dst_t))])
         return steps
+
+
+def _read_moves(body: str) -> BlocksworldPlan | ParseError:
+    """The moves of an answer body, tokens in canonical form (see the module docstring)."""
+    moves: list[BlockMove] = []
+    for raw in body.splitlines():
+        line = _DECORATION.sub("", canonical_text(raw))
+        found = list(_MOVE.finditer(line))
+        if line.rstrip().endswith(":") and not all(
+                _STACK_NUMBER.match(m["src"].strip()) and _STACK_NUMBER.match(m["dst"].strip()) for m in found):
+            continue  # a header introducing the moves, e.g. "Move sequence from start to goal:"
+        if not found and not (_LINE_START.search(line) and _FROM.search(line)):
+            continue  # prose such as "Move the blocks as follows:"
+        if not found:
+            return ParseError(message=f"not a move of the form 'Move X from S to D': {raw.strip()[:80]!r}")
+        moves += [BlockMove(block=canonical_block(m["block"]), source=canonical_stack(m["src"]),
+                            dest=canonical_stack(m["dst"])) for m in found]
+    if not moves:
+        return ParseError(message="no moves found; expected lines 'Move X from S to D'")
+    return BlocksworldPlan(moves=moves)
 
 
 def _action_move(action: Action) -> BlockMove | None:

@@ -4,6 +4,12 @@ Answer: a JSON list of cells, the first being the start; each next cell is a 4-n
 previous one (staying in place is not a move), never an obstacle and never off the grid; every
 goal appears somewhere in the list. Cost: the number of moves (list length minus one).
 
+Canonical reading (strict): every cell name, of the answer and of the instance alike, is read
+into its integer (row, column) before any rule runs, and every rule compares those integers. A
+name is read after Unicode NFKC normalisation (full-width digits, letters and commas become
+ASCII), with any case of `C`, spaces around the numbers and the comma, and zero padding:
+`C2,3`, `c2,3`, `C2, 3`, `C02,03` and `Ｃ２，３` are one cell. Anything else is `bad_cell_name`.
+
 Validator codes, checked in this order (the first violation is reported; `step` is the 0-based
 index in the list of the offending cell):
 - `empty_plan`: the list is empty.
@@ -16,13 +22,11 @@ index in the list of the offending cell):
 - `goals_missed`: the walk ends with goals never visited.
 Parse failures (no list, entries that are not strings) arrive as `malformed` / `wrong_type`.
 
-Scorings: the published checker (run_Gridworld_RoboSteer_test.py in the paper's code) applies
-exactly these rules (start, adjacency from its adjacency table, which has no self-loops, no
-obstacle entered, all goals visited), so `strict` and `paper` agree on every parsed plan. Its
-only differences lie outside the validator: it reads the whole response as a Python literal
-first and otherwise the *first* `<<<...>>>` span (our shared parser takes the last), and the
-paper counts a sample solved when either the executed code's output or the raw response passes;
-those belong to answer extraction and to the method, not to scoring.
+Scorings: `paper` is the released checker (csp.published.paper.gridworld): the whole response
+through `ast.literal_eval`, else the *first* `<<<...>>>` span, and the same rules on the cell
+names exactly as written, so there only the canonical spelling `C{r},{c}` is a cell. On a plan
+in canonical spelling both scorings agree (the published codes are coarser: a stay or a bad name
+is `not_adjacent` there).
 
 Reference solver (exact): BFS distances between the start and every goal on the obstacle-free
 cells, then a subset DP over goals (Held-Karp for an open path). Optimality: list the goals in
@@ -43,6 +47,7 @@ from itertools import combinations
 import networkx as nx
 from pydantic import BaseModel, Field, ValidationError
 
+from csp.published.paper import gridworld as paper
 from csp.tasks.base import (
     Action,
     IllegalAction,
@@ -57,9 +62,9 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import first_json_value
+from csp.tasks.parsing import canonical_text, first_json_value
 
-_CELL = re.compile(r"^C(-?\d+),(-?\d+)$")
+_CELL = re.compile(r"^\s*[Cc]\s*(-?[0-9]+)\s*,\s*(-?[0-9]+)\s*$")
 
 
 class GridworldInstance(Instance):
@@ -92,9 +97,13 @@ def cell_name(r: int, c: int) -> str:
 
 
 def parse_cell(name: str) -> tuple[int, int] | None:
-    """(row, col) of a cell name, or None if the text is not a cell name."""
-    match = _CELL.match(name)
+    """The canonical (row, col) of a cell name in any spelling the task reads, or None."""
+    match = _CELL.match(canonical_text(name)) if isinstance(name, str) else None
     return (int(match.group(1)), int(match.group(2))) if match else None
+
+
+def _is_cell_list(value: object) -> bool:
+    return isinstance(value, list) and all(isinstance(cell, str) for cell in value)
 
 
 def free_graph(instance: GridworldInstance) -> nx.Graph:
@@ -198,9 +207,11 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
 
     def parse(self, text: str) -> GridworldPlan | ParseError:
         try:
-            value = first_json_value(text)
+            value = first_json_value(text, accept=_is_cell_list)
         except ValueError as exc:
             return ParseError(code="malformed", message=f"no JSON list of cells found: {exc}")
+        except Exception as exc:  # a parser turns any text into a verdict
+            return ParseError(code="malformed", message=f"unreadable answer: {type(exc).__name__}")
         if not isinstance(value, list | tuple):
             return ParseError(code="wrong_type", message="the answer must be a JSON list of cell names")
         if not all(isinstance(cell, str) for cell in value):
@@ -214,35 +225,46 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
     def validate(
         self, instance: GridworldInstance, plan: GridworldPlan, scoring: Scoring = Scoring.STRICT
     ) -> Verdict:
-        # Both scorings apply the same rules (see the module docstring).
-        cells = plan.cells
-        if not cells:
+        if Scoring(scoring) is Scoring.PAPER:
+            return paper.check(instance, self.format_answer(instance, plan))
+        if not plan.cells:
             return Verdict.fail("empty_plan", "the plan is empty; it must start at " + instance.start)
-        for i, name in enumerate(cells):
+        # Canonical values first: every rule below compares integer (row, col) pairs only.
+        cells: list[tuple[int, int]] = []
+        for i, name in enumerate(plan.cells):
             rc = parse_cell(name)
             if rc is None:
                 return Verdict.fail("bad_cell_name", f"entry {i} {name!r} is not a cell name C{{row}},{{col}}", i)
             if not (1 <= rc[0] <= instance.rows and 1 <= rc[1] <= instance.cols):
                 return Verdict.fail(
-                    "off_grid", f"entry {i} {name} is outside the {instance.rows} x {instance.cols} grid", i
+                    "off_grid", f"entry {i} {cell_name(*rc)} is outside the {instance.rows} x {instance.cols} grid", i
                 )
-        if cells[0] != instance.start:
-            return Verdict.fail("wrong_start", f"the plan starts at {cells[0]}, not at the start {instance.start}", 0)
-        obstacles = set(instance.obstacles)
+            cells.append(rc)
+        start = parse_cell(instance.start)
+        obstacles = {parse_cell(o) for o in instance.obstacles}
+        goals = [(g, parse_cell(g)) for g in instance.goals]
+        if cells[0] != start:
+            return Verdict.fail("wrong_start", f"the plan starts at {cell_name(*cells[0])}, not at the start "
+                                f"{instance.start}", 0)
         for i in range(1, len(cells)):
-            (r0, c0), (r1, c1) = parse_cell(cells[i - 1]), parse_cell(cells[i])  # type: ignore[misc]
+            (r0, c0), (r1, c1) = cells[i - 1], cells[i]
+            here = cell_name(r1, c1)
             if (r0, c0) == (r1, c1):
-                return Verdict.fail(
-                    "stayed_in_place", f"move {i} stays at {cells[i]}; staying in place is not a move", i
-                )
+                return Verdict.fail("stayed_in_place", f"move {i} stays at {here}; staying in place is not a move", i)
             if abs(r0 - r1) + abs(c0 - c1) != 1:
-                return Verdict.fail("not_adjacent", f"move {i} jumps from {cells[i - 1]} to {cells[i]}, not a neighbour", i)
-            if cells[i] in obstacles:
-                return Verdict.fail("obstacle", f"move {i} enters the obstacle {cells[i]}", i)
-        missed = [g for g in instance.goals if g not in set(cells)]
+                return Verdict.fail("not_adjacent", f"move {i} jumps from {cell_name(r0, c0)} to {here}, "
+                                    "not a neighbour", i)
+            if (r1, c1) in obstacles:
+                return Verdict.fail("obstacle", f"move {i} enters the obstacle {here}", i)
+        visited = set(cells)
+        missed = [name for name, rc in goals if rc not in visited]
         if missed:
             return Verdict.fail("goals_missed", f"goals never visited: {', '.join(missed)}", len(cells) - 1)
         return Verdict.ok(cost=float(len(cells) - 1))
+
+    def check_paper(self, instance: GridworldInstance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.published.paper.gridworld)."""
+        return paper.check(instance, text)
 
     def solve(self, instance: GridworldInstance, budget_s: float | None = None) -> Reference:
         began = time.perf_counter()

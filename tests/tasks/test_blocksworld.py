@@ -7,6 +7,8 @@ import random
 from collections import deque
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from csp.solvers import blocksworld_search as search
 from csp.tasks.base import Action, IllegalAction, ParseError, Scoring, get_task
@@ -32,11 +34,10 @@ def verdict(answer: str, scoring: Scoring = Scoring.STRICT, inst: BlocksworldIns
 
 @pytest.mark.parametrize("scoring", BOTH)
 def test_solution_is_valid_with_its_cost(scoring):
-    v = verdict(SOLUTION, scoring)
+    v = verdict(f"<<<{SOLUTION}>>>", scoring)
     assert v.valid and v.code == "ok" and v.metrics["cost"] == 4
 
 
-@pytest.mark.parametrize("scoring", BOTH)
 @pytest.mark.parametrize(
     ("answer", "code", "step"),
     [
@@ -52,10 +53,34 @@ def test_solution_is_valid_with_its_cost(scoring):
         ("Move C from 2 to 3\nMove B from 1 to 2", "goal_not_reached", 1),
     ],
 )
-def test_each_rule_has_its_code(answer, code, step, scoring):
-    v = verdict(answer, scoring)
+def test_each_rule_has_its_code(answer, code, step):
+    v = verdict(answer)
     assert not v.valid and v.code == code and v.step == step
     assert v.message
+
+
+@pytest.mark.parametrize(
+    ("answer", "code"),
+    [
+        (f"<<<{SOLUTION}>>>", "ok"),
+        (f"<<<\n{SOLUTION}\n>>>", "ok"),
+        (SOLUTION, "ok"),  # no span: the re-extraction is the text itself
+        ("<<<" + SOLUTION.replace("from 1", "from stack1") + ">>>", "ok"),
+        ("<<<Move C from 2 to 3\nMove C from 3 to 3\n" + SOLUTION.split("\n", 1)[1] + ">>>", "ok"),
+        ("<<<1. " + SOLUTION + ">>>", "malformed"),
+        ("<<<move C from 2 to 3>>>", "malformed"),
+        ("<<<Move c from 2 to 3>>>", "not_top_block"),
+        ("<<<Move C from stack 2 to 3>>>", "malformed"),
+        ("<<<Move C from 2 to 3.>>>", "unknown_stack"),
+        ("<<<Move C from 2 to 3\n\nMove B from 1 to 2>>>", "malformed"),
+        ("<<<Here are the moves:\n" + SOLUTION + ">>>", "malformed"),
+        ("<<<Move C from 02 to 3>>>", "unknown_stack"),
+        ("<<<Move Z from 1 to 2>>>", "not_top_block"),
+        ("<<<Move C from 2 to 3\nMove B from 1 to 2>>>", "goal_not_reached"),
+    ],
+)
+def test_paper_is_the_published_checker_format_included(answer, code):
+    assert verdict(answer, Scoring.PAPER).code == code
 
 
 def test_fourth_stack_must_end_empty():
@@ -74,33 +99,74 @@ def test_fourth_stack_must_end_empty():
         "4. Move D from 4 to 2\n```>>>\nDone.",
         "<<<Step 1: Move C from 2 to 3, Move B from 1 to 2\nThen:\nMove C from 3 to 2; Move D from 4 to 2>>>",
         "Move the blocks as follows:\nMove C from 2 to 3\nMove B from 1 to 2\nMove C from 3 to 2\nMove D from 4 to 2",
+        "<<<\n- **Move C from 2 to 3**\n- **Move B from 1 to 2**\n- **Move C from 3 to 2**\n- **Move D from 4 to 2**\n>>>",
+        "<<<Move sequence from start to goal:\n" + SOLUTION + ">>>",
+        "<<<" + SOLUTION + ">>>\nI wrapped the moves in <<< and >>> as asked.",
+        "<<<Move Ｃ from ２ to 03\nMove b from stack01 to 2\n`Move C from 3 to 2`\n*Move D from 4 to 2*>>>",
     ],
 )
 def test_parser_tolerates_format_variants(answer):
-    assert verdict(answer).valid
+    v = verdict(answer)
+    assert v.valid and v.metrics["cost"] == 4, v.message
+
+
+def test_a_header_that_names_stack_numbers_is_a_move():
+    assert verdict("Move A from 1 to 3:").code == "not_top_block"
 
 
 @pytest.mark.parametrize(
     "answer",
     ["", "   ", "I cannot solve this.", "[1, 2, 3]", '{"move": "B"}', "<<<>>>", "Move", "Move B from 1",
      "Move 3 from 1 to 2", "Move B from 99999999999999999999 to 2", "Move B from 1 to 2 \u2603 to",
-     "Move \u00c9 from 1 to 2", "Move B from one to two"],
+     "Move \u00c9 from 1 to 2", "Move B from one to two", "<<<" + "[" * 3000 + ">>>", "Move B\x00 from 1 to 2",
+     "Move \udcff from 1 to 2", "\x1b[31mMove B from 1 to 2\x1b[0m"],
 )
 def test_malformed_answers_are_verdicts(answer):
     for scoring in BOTH:
         v = verdict(answer, scoring)
-        assert not v.valid and v.code in {"malformed", "unknown_block", "unknown_stack", "goal_not_reached"}
+        assert not v.valid and v.code in {"malformed", "unknown_block", "unknown_stack", "goal_not_reached",
+                                          "not_top_block"}
 
 
 def test_parse_never_raises_on_odd_input():
     assert isinstance(TASK.parse(""), ParseError)
     assert isinstance(TASK.parse(12345), ParseError)  # type: ignore[arg-type]
+    assert isinstance(TASK.parse("x" * 2_000_000), ParseError)
 
 
-def test_strict_and_paper_agree():
-    answers = [SOLUTION, "Move A from 1 to 3", "Move C from 2 to 3\nMove B from 1 to 2", "garbage"]
+def test_strict_and_paper_agree_on_canonical_answers_in_markers():
+    answers = [SOLUTION, "Move A from 1 to 3", "Move C from 2 to 3\nMove B from 1 to 2", "Move Z from 1 to 2"]
     for answer in answers:
-        assert verdict(answer, Scoring.STRICT) == verdict(answer, Scoring.PAPER)
+        assert verdict(answer, Scoring.STRICT).valid == verdict(f"<<<{answer}>>>", Scoring.PAPER).valid
+
+
+_SPELL_BLOCK = [str, str.lower, lambda b: chr(ord(b) + 0xFEE0)]
+_SPELL_STACK = [str, lambda k: f"stack{k}", lambda k: f"Stack {k}", lambda k: f"0{k}",
+                lambda k: "".join(chr(ord(d) + 0xFEE0) for d in k)]
+_SPELL_LINE = [str, lambda m: f"- **{m}**", lambda m: f"{m}.", lambda m: f"`{m}`"]
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from("ABCDZ"), st.sampled_from("123450"), st.sampled_from("123450")),
+                min_size=1, max_size=6),
+       st.data())
+def test_every_spelling_read_gives_the_canonical_verdict(moves, data):
+    canonical = "\n".join(f"Move {b} from {s} to {d}" for b, s, d in moves)
+    lines = []
+    for b, s, d in moves:
+        spell_b, spell_s, spell_d = (data.draw(st.sampled_from(_SPELL_BLOCK)), data.draw(st.sampled_from(_SPELL_STACK)),
+                                     data.draw(st.sampled_from(_SPELL_STACK)))
+        lines.append(data.draw(st.sampled_from(_SPELL_LINE))(f"move {spell_b(b)} from {spell_s(s)} to {spell_d(d)}"))
+    want, got = verdict(canonical), verdict("<<<" + "\n".join(lines) + ">>>")
+    assert (got.valid, got.code, got.step, got.metrics.get("cost")) == (want.valid, want.code, want.step,
+                                                                         want.metrics.get("cost"))
+
+
+def test_every_spelling_of_the_solution_is_accepted_at_its_cost():
+    respelt = "\n".join(f"- **move {b.lower()} from stack 0{s} to {chr(ord(d) + 0xFEE0)}**"
+                         for b, s, d in (line.split()[1::2] for line in SOLUTION.splitlines()))
+    v = verdict(f"<<<{respelt}>>>")
+    assert v.valid and v.metrics["cost"] == 4
 
 
 def test_prompt_states_the_world_and_its_example_is_legal():

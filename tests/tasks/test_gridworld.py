@@ -59,18 +59,73 @@ def test_good_walk_is_valid_with_its_cost() -> None:
     ],
 )
 def test_each_rule_has_its_code(cells: list[str], code: str, step: int | None) -> None:
-    for scoring in Scoring:
-        v = verdict(cells, scoring)
-        assert (v.valid, v.code, v.step) == (False, code, step), v.message
-        assert v.message
+    v = verdict(cells)
+    assert (v.valid, v.code, v.step) == (False, code, step), v.message
+    assert v.message
+    assert not verdict(cells, Scoring.PAPER).valid
 
 
-def test_scorings_agree_because_the_published_checker_has_no_leniency() -> None:
+def test_scorings_agree_on_canonical_spellings() -> None:
     # Revisits, a walk that goes on after the last goal and detours are legal in both.
     extra = GOOD + ["C3,2", "C3,3"]
     assert verdict(extra, Scoring.STRICT).valid and verdict(extra, Scoring.PAPER).valid
-    for cells in (["C1,1", "C1,1", "C1,2"], ["C1,1", "C2,2"], ["C1,1"]):
-        assert verdict(cells, Scoring.STRICT).code == verdict(cells, Scoring.PAPER).code != "ok"
+    for cells in (["C1,1", "C1,1", "C1,2"], ["C1,1", "C2,2"], ["C1,1"], ["C1,1", "C1,2", "C2,2"]):
+        assert not verdict(cells, Scoring.STRICT).valid and not verdict(cells, Scoring.PAPER).valid
+
+
+# Walks through the obstacle C2,2 written in spellings of C2,2: shorter than any legal walk.
+_THROUGH = ["C1,1", "C1,2", "{}", "C3,2", "C3,1", "C2,1", "C1,1", "C1,2", "C1,3"]
+
+
+@pytest.mark.parametrize("spelling", ["C02,2", "C2,02", "c2,2", "C2, 2", " C2 ,2 ", "Ｃ２，２", "C２,2"])
+def test_a_spelling_of_an_obstacle_is_the_obstacle(spelling: str) -> None:
+    cells = [c.format(spelling) for c in _THROUGH]
+    v = verdict(cells)
+    assert (v.valid, v.code, v.step) == (False, "obstacle", 2), v.message
+    assert not verdict(cells, Scoring.PAPER).valid  # the published table knows only `C2,2`
+
+
+def test_zero_padded_start_and_goals_are_read() -> None:
+    padded = ["C01,01", "C1,2", "C01,3", "C1, 2", "c1,1", "C2,1", "C03,01"]
+    v = verdict(padded)
+    assert v.valid and v.metrics["cost"] == 6
+    assert verdict(padded, Scoring.PAPER).code == "wrong_start"
+
+
+_SPELLINGS = [
+    lambda r, c: f"C{r},{c}", lambda r, c: f"C0{r},{c}", lambda r, c: f"c{r},{c}", lambda r, c: f"C{r}, {c}",
+    lambda r, c: "C" + f"{r},{c}".translate(str.maketrans("0123456789,", "０１２３４５６７８９，")),
+]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=1, max_size=10), st.data())
+def test_every_spelling_read_gives_the_canonical_verdict(walk: list[tuple[int, int]], data) -> None:
+    canonical = [f"C{r},{c}" for r, c in walk]
+    respelt = [data.draw(st.sampled_from(_SPELLINGS))(r, c) for r, c in walk]
+    want, got = verdict(canonical), verdict(respelt)
+    assert (got.valid, got.code, got.step, got.metrics.get("cost")) == (want.valid, want.code, want.step,
+                                                                         want.metrics.get("cost"))
+
+
+@pytest.mark.parametrize(
+    ("text", "code"),
+    [
+        (json.dumps(GOOD), "ok"),
+        ("<<<" + json.dumps(GOOD) + ">>>", "ok"),
+        ("Plan: <<<" + json.dumps(GOOD) + ">>> then <<<[]>>>", "ok"),  # the first span counts
+        ('<<<["C1,1"]>>> first try, then <<<' + json.dumps(GOOD) + ">>>", "goals_missed"),
+        ("<<<" + repr(GOOD) + ">>>", "ok"),
+        ("<<<```json\n" + json.dumps(GOOD) + "\n```>>>", "malformed"),
+        ("Here is the walk " + json.dumps(GOOD), "empty_plan"),  # no span: `[]`
+        ("<<<" + json.dumps(tuple(GOOD)).replace("[", "(").replace("]", ")") + ">>>", "wrong_type"),
+        ("<<<{[1]: 2}>>>", "published_crash"),
+        ("{[1]: 2}", "published_crash"),
+        ("<<<" + "[" * 3000 + ">>>", "malformed"),
+    ],
+)
+def test_paper_is_the_published_checker_format_included(text: str, code: str) -> None:
+    assert TASK.check(SMALL, text, Scoring.PAPER).code == code
 
 
 @pytest.mark.parametrize(
@@ -84,7 +139,12 @@ def test_scorings_agree_because_the_published_checker_has_no_leniency() -> None:
         ('[["C1,1"], "C1,2"]', "wrong_type"),
         ('["C1,1", null]', "wrong_type"),
         ('["D1,1", "C1,2"]', "bad_cell_name"),
-        ('["C1,1", "c1,2"]', "bad_cell_name"),
+        ('["C1,1", "C1.2"]', "bad_cell_name"),
+        ('["C1,1", "C１,٢"]', "bad_cell_name"),
+        ("<<<" + "[" * 3000 + ">>>", "malformed"),
+        ("<<<" + "{" * 100000 + ">>>", "malformed"),
+        ('["C1,1", "C1,2\x00"]', "malformed"),
+        ('["C1,1", "\udcff"]', "bad_cell_name"),
         ('["C1,1", "C1,-2"]', "off_grid"),
         ('["C1,1", "C9,9"]', "off_grid"),
     ],
@@ -99,6 +159,9 @@ def test_parser_tolerates_fences_prose_and_python_literals() -> None:
     assert TASK.check(SMALL, fenced).valid
     assert TASK.check(SMALL, "<<<" + repr(GOOD) + ">>> that is all").valid
     assert TASK.check(SMALL, '<<<["C1,1"]>>> first try, then <<<' + json.dumps(GOOD) + ">>>").valid
+    assert TASK.check(SMALL, "<<<" + json.dumps(GOOD) + ">>>\nI wrapped it in <<< and >>>.").valid
+    assert TASK.check(SMALL, "Costs [1, 1.05] aside, <<<" + json.dumps(GOOD) + ">>>").valid
+    assert TASK.check(SMALL, "Costs [1, 1.05] aside, the walk is " + json.dumps(GOOD)).valid
 
 
 @settings(max_examples=200, deadline=None)
@@ -221,4 +284,5 @@ def test_incremental_interface_rejects_illegal_moves() -> None:
 
 def test_parse_cell() -> None:
     assert parse_cell("C3,12") == (3, 12)
-    assert parse_cell("C3, 12") is None
+    assert parse_cell("C3, 12") == parse_cell("c03,12") == parse_cell("Ｃ３，１２") == (3, 12)
+    assert parse_cell("C3;12") is None and parse_cell("C٣,12") is None
