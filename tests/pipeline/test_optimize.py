@@ -12,6 +12,7 @@ from dspy.adapters.chat_adapter import ChatAdapter
 from csp.lm import ModelConfig, build_lm
 from csp.methods import build_method
 from csp.optimize import examples, feedback_metric, success_metric
+from csp.provenance import ProgramProvenance
 from csp.tasks.base import get_task, task_names
 from csp.tasks.store import frozen_content_keys, load_instances, load_spec
 
@@ -42,6 +43,11 @@ def test_bootstrap_with_the_oracle_compiles_saves_and_reloads_to_the_same_answer
     assert "oracle" in (tmp_path / "optimize.md").read_text()
     saved = json.loads((tmp_path / "program.json").read_text())
     assert saved["task_llm"]["demos"], "bootstrap kept no demonstrations"
+    provenance = ProgramProvenance.model_validate(saved["provenance"])
+    assert (provenance.task, provenance.split, provenance.optimizer, provenance.method) == \
+        ("gridworld", "train", "bootstrap", "csp")
+    assert provenance.oracle_roles == ["task", "check", "steer"] and provenance.train_ids == report["train"]
+    assert provenance.created.tzinfo is not None and report["roles"]["check"]["oracle"]
     # Reload through the same path a later run uses (method.program=PATH) and answer the dev set again.
     config = {"name": "csp", "kind": "csp", "program": str(tmp_path / "program.json")}
     program = build_method(config, TASK)
@@ -56,13 +62,15 @@ def test_bootstrap_with_the_oracle_compiles_saves_and_reloads_to_the_same_answer
 
 def test_a_run_can_load_a_compiled_program_and_says_so(tmp_path):
     program = build_method({"name": "csp", "kind": "csp"}, TASK)
-    program.save(str(tmp_path / "program.json"))
+    program.save(str(tmp_path / "program.json"))  # saved by hand: no provenance, allowed in an oracle run
     out = tmp_path / "run"
     proc = subprocess.run([sys.executable, "-m", "csp", "+task=gridworld", "model=oracle", "n=1",
                            f"method.program={tmp_path / 'program.json'}", f"hydra.run.dir={out}",
                            "runner.progress=false"], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
-    assert str(tmp_path / "program.json") in (out / "summary.md").read_text()
+    summary = (out / "summary.md").read_text()
+    assert str(tmp_path / "program.json") in summary and "provenance not recorded" in summary
+    assert "Method: `csp[program=unknown@" in summary
 
 
 @pytest.mark.parametrize("task_name", task_names())
