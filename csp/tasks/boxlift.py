@@ -10,11 +10,18 @@ Validator codes (the first violated rule is reported):
 - `over_budget`: more steps than the step budget (strict only);
 - `boxes_left`: some box is never lifted.
 
-Paper scoring reproduces the published checker's leniencies: illegal assignments are skipped (the
-box stays, its lifters stay free) and steps past the budget are ignored, even unreadable ones. Two
-quirks of that checker are not reproduced, since they reward illegal answers: a negative lifter
-index there wraps to a lifter from the end, and a lifter listed twice in one assignment counts
-twice; both are skipped as illegal here.
+Canonical reading (strict), before any rule: steps are lines `Step k:` in any case, markdown
+marks around the label allowed (`**Step 1:**`, `- Step 1:`); a step's list is a Python or JSON
+literal, a trailing `,`, `;` or `.` after it ignored; a weight is an integer, an integral number
+written as a float (`72.0`) read as that integer; lifter indices are integers. Rules compare
+these integers.
+
+`paper` is the released checker (csp.published.paper.boxlift), format included: steps split on
+the case-sensitive word `Step`, only the first `step_budget` steps read, illegal assignments
+skipped (the box stays, its lifters stay free), any unreadable step read fails the answer. Two
+of its quirks are not reproduced, since they reward illegal answers: a negative lifter index
+there wraps to a lifter from the end, and a lifter listed twice in one assignment counts twice;
+both are skipped as illegal here. Nor is its `eval` (literal syntax only).
 """
 
 from __future__ import annotations
@@ -28,6 +35,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from csp.published.paper import boxlift as paper
 from csp.solvers.boxlift_cpsat import solve_boxlift
 from csp.solvers.boxlift_greedy import greedy_estimate
 from csp.tasks.base import (
@@ -44,7 +52,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import extract_answer, first_json_value
+from csp.tasks.parsing import canonical_text, extract_answer, first_json_value
 
 _STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
 _SOLVER = "boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per step count (1 worker)"
@@ -155,25 +163,24 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
     # -- parse ------------------------------------------------------------------------------
     def parse(self, text: str) -> BoxLiftPlan | ParseError:
         try:
-            body = extract_answer(text)
-        except Exception as exc:  # defensive: parse must never raise
-            return ParseError(message=f"unreadable answer: {exc}")
-        marks = list(_STEP.finditer(body))
-        if not marks:
-            return ParseError(message="no 'Step k: [...]' line found in the answer")
-        steps = []
-        for mark, nxt in zip(marks, [*marks[1:], None], strict=True):
-            raw = body[mark.end() : nxt.start() if nxt else len(body)].strip()
-            steps.append(_parse_step(raw))
-        return BoxLiftPlan(steps=steps)
+            body = canonical_text(extract_answer(text))
+            marks = list(_STEP.finditer(body))
+            if not marks:
+                return ParseError(message="no 'Step k: [...]' line found in the answer")
+            steps = []
+            for mark, nxt in zip(marks, [*marks[1:], None], strict=True):
+                raw = body[mark.end() : nxt.start() if nxt else len(body)].strip()
+                steps.append(_parse_step(raw))
+            return BoxLiftPlan(steps=steps)
+        except Exception as exc:  # a parser turns any text into a verdict
+            return ParseError(message=f"unreadable answer: {type(exc).__name__}: {str(exc)[:80]}")
 
     # -- validate ---------------------------------------------------------------------------
     def validate(self, instance: BoxLiftInstance, plan: BoxLiftPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
-        strict = Scoring(scoring) == Scoring.STRICT
+        if Scoring(scoring) is Scoring.PAPER:
+            return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
         remaining = Counter(instance.boxes)
         known = set(instance.boxes)
-        skipped = 0
-        last_lift = -1
         counted = 0
 
         def stats() -> dict[str, float]:
@@ -184,19 +191,16 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
                 "lifted_fraction": 1 - left / len(instance.boxes),
                 "lifted_weight_fraction": 1
                 - sum(w * n for w, n in remaining.items()) / sum(instance.boxes),
-                "skipped": float(skipped),
             }
 
         for s, step in enumerate(plan.steps):
             if s >= instance.step_budget:
-                if strict:
-                    return Verdict.fail(
-                        "over_budget",
-                        f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
-                        step=s,
-                        **stats(),
-                    )
-                break
+                return Verdict.fail(
+                    "over_budget",
+                    f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
+                    step=s,
+                    **stats(),
+                )
             counted = s + 1
             if step.assignments is None:
                 return Verdict.fail("malformed", f"step {s + 1}: {step.error}", step=s, **stats())
@@ -204,20 +208,19 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
             for a in step.assignments:
                 problem = _assignment_problem(instance, a, remaining, known, used)
                 if problem is not None:
-                    if strict:
-                        return Verdict.fail(problem[0], f"step {s + 1}: {problem[1]}", step=s, **stats())
-                    skipped += 1
-                    continue
+                    return Verdict.fail(problem[0], f"step {s + 1}: {problem[1]}", step=s, **stats())
                 remaining[a.weight] -= 1
                 used.update(a.lifters)
-                last_lift = s
         left = sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True)
         if left:
             return Verdict.fail(
                 "boxes_left", f"{len(left)} boxes are never lifted: {left}", step=None, **stats()
             )
-        cost = counted if strict else last_lift + 1
-        return Verdict.ok(f"all boxes lifted in {cost} steps", cost=float(cost), **stats())
+        return Verdict.ok(f"all boxes lifted in {counted} steps", cost=float(counted), **stats())
+
+    def check_paper(self, instance: BoxLiftInstance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.published.paper.boxlift)."""
+        return paper.check(instance, text)
 
     # -- solve ------------------------------------------------------------------------------
     def solve(self, instance: BoxLiftInstance, budget_s: float | None = None) -> Reference:
@@ -325,11 +328,12 @@ def _assignment_problem(
 def _parse_step(raw: str) -> LiftStep:
     """A step's assignment list from its text; errors are kept on the step, never raised."""
     value: Any = None
+    body = raw.rstrip().rstrip(",;.").rstrip()  # a separator after the step's list is not part of it
     try:
-        value = ast.literal_eval(raw)
+        value = ast.literal_eval(body)
     except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
         try:
-            value = first_json_value(raw)
+            value = first_json_value(body)
         except Exception:
             return LiftStep(raw=raw, error="no readable list of (weight, [lifters]) pairs")
     # A lone pair such as `(50, [0, 1])` is one assignment, not a list of two.
@@ -342,6 +346,8 @@ def _parse_step(raw: str) -> LiftStep:
         if not (isinstance(item, (list, tuple)) and len(item) == 2):
             return LiftStep(raw=raw, error=f"{item!r} is not a (weight, [lifters]) pair")
         weight, lifters = item
+        if isinstance(weight, float) and weight.is_integer():
+            weight = int(weight)  # `72.0` is a spelling of the box of 72
         if not _is_int(weight):
             return LiftStep(raw=raw, error=f"box weight {weight!r} is not an integer")
         if not isinstance(lifters, (list, tuple)) or not all(_is_int(j) for j in lifters):

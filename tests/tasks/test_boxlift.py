@@ -124,6 +124,7 @@ def test_paper_skips_negative_index_and_duplicate_lifter() -> None:
     inst = make([60], [40, 30], budget=1)
     for text in ("Step 1: [(60, [-1, 0])]", "Step 1: [(60, [0, 0])]"):
         assert check(text, Scoring.PAPER, inst).code == "boxes_left"
+    assert check("Step 1: [(60, [-3, 0])]", Scoring.PAPER, inst).code == "malformed"  # raises there too
 
 
 # -- malformed answers never raise -------------------------------------------------------------
@@ -145,10 +146,58 @@ def test_paper_skips_negative_index_and_duplicate_lifter() -> None:
     ],
 )
 def test_malformed_answers_are_verdicts(text: str) -> None:
-    for scoring in Scoring:
-        verdict = check(text, scoring)
-        assert not verdict.valid
-        assert verdict.code == "malformed", verdict
+    verdict = check(text)
+    assert not verdict.valid and verdict.code == "malformed", verdict
+    assert not check(text, Scoring.PAPER).valid
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Step 1: [(50, [0, 1]), (40, [3]), (20, [2])],\nStep 2: [(30, [0]), (20, [1])],",
+        "**Step 1:** [(50, [0, 1]), (40, [3]), (20, [2])];\n**Step 2:** [(30, [0]), (20, [1])].",
+        "- step 1: [(50.0, [0, 1]), (40, [3]), (20, [2])]\n- STEP 2: [(30, [0]), (20.0, [1])]",
+        "Costs [1, 1.05] aside:\n<<<" + "Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20, [1])]"
+        + ">>>\nEach step is wrapped as <<< and >>> asked.",
+        "Step １: [(５0, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20, [1])]",
+    ],
+)
+def test_strict_reads_ordinary_llm_formatting(text: str) -> None:
+    verdict = check(text)
+    assert verdict.valid and verdict.metrics["cost"] == 2, verdict
+
+
+@pytest.mark.parametrize(
+    ("text", "code"),
+    [
+        (GOOD, "ok"),
+        ("<<<" + GOOD + ">>>", "ok"),
+        (GOOD.replace("(50,", "(50.0,"), "ok"),  # `==` finds the box of 50
+        (GOOD.lower(), "boxes_left"),  # a lowercase `step` is no step
+        (GOOD.replace("]\n", "],\n"), "malformed"),  # a tuple of one list of three pairs does not unpack
+        ("Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20, [-9])]", "malformed"),
+        ("Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20, [1.0])]", "malformed"),
+        ("Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20+0, [1])]", "malformed"),
+        ("Step 1 [(50, [0, 1])]", "malformed"),
+    ],
+)
+def test_paper_is_the_published_checker_format_included(text: str, code: str) -> None:
+    assert check(text, Scoring.PAPER).code == code
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.lists(st.tuples(st.sampled_from([50, 40, 30, 20, 99]), st.lists(st.integers(0, 4), max_size=3)),
+                         max_size=4), min_size=1, max_size=4), st.data())
+def test_every_spelling_read_gives_the_canonical_verdict(steps, data) -> None:
+    canonical = "\n".join(f"Step {k}: " + repr(s) for k, s in enumerate(steps, 1))
+    lines = []
+    for k, s in enumerate(steps, 1):
+        label = data.draw(st.sampled_from(["Step {}:", "step {}:", "**Step {}:**", "- STEP {}:"])).format(k)
+        pairs = ", ".join(f"({data.draw(st.sampled_from([str(w), f'{w}.0']))}, {ls})" for w, ls in s)
+        lines.append(f"{label} [{pairs}]" + data.draw(st.sampled_from(["", ",", ";", "."])))
+    want, got = check(canonical), check("\n".join(lines))
+    assert (got.valid, got.code, got.step, got.metrics.get("cost")) == (want.valid, want.code, want.step,
+                                                                         want.metrics.get("cost"))
 
 
 @settings(max_examples=150, deadline=None)
