@@ -10,6 +10,7 @@ n: null              # evaluate only the first n selected instances
 tiers: null          # e.g. [1,2]
 ids: null            # e.g. [t1_00,t3_04]
 seed: 0              # rollout seed: bypasses the response cache for repeated samples when changed
+variant: plain       # plain | mystery (entities, actions and predicates renamed per instance; csp.variants)
 
 runner:
   concurrency: 8     # instances evaluated at once

@@ -70,12 +70,13 @@ def check_credentials(configs: list[ModelConfig]) -> None:
             config.api_key()
 
 
-def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[Instance] | None = None) -> dspy.LM:
+def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[Instance] | None = None,
+             variant: str = "plain") -> dspy.LM:
     """A dspy.LM for one model config (the oracle needs the task and its instances)."""
     if config.is_oracle:
         if task is None:
             raise ValueError("the oracle model needs the task it answers for")
-        engine = OracleEngine(task, instances or [])
+        engine = OracleEngine(task, instances or [], variant=variant)
         return dspy.LM(f"{ORACLE_NAME}/{task.name}", engine=engine, cache=False, num_retries=0)
     kwargs: dict[str, object] = {}
     key = config.api_key()

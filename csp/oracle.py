@@ -28,8 +28,10 @@ from dspy.signatures.field import OutputField
 
 from csp.tasks.base import Instance, Task
 from csp.tasks.parsing import extract_answer
+from csp.variants import get_variant
 
 ORACLE_NAME = "oracle"
+TOOLKIT_MARK = "csp_toolkit"  # named in the instructions of methods whose programs may import the toolkit
 _OUTPUT_FIELDS = re.compile(r"Your output fields are:\s*(.*?)(?:\n\s*\n|All interactions)", re.DOTALL)
 _FIELD = re.compile(r"^\s*\d+\.\s*`(\w+)`", re.MULTILINE)
 
@@ -58,6 +60,23 @@ def checker_program(task: Task, instance: Instance, answer: str) -> str:
     return f"# Oracle checker: the task validator's verdict, computed outside the sandbox.\nprint({text!r})\n"
 
 
+def _rename_literals(code: str, words: Any) -> str:
+    """`code` (fenced or not) with `words` applied to its string literals only, comments kept."""
+    import ast
+
+    fenced = code.startswith("```python\n")
+    body = code[len("```python\n"):-3] if fenced else code
+
+    class Literals(ast.NodeTransformer):
+        def visit_Constant(self, node: ast.Constant) -> ast.Constant:
+            return ast.Constant(words(node.value)) if isinstance(node.value, str) else node
+
+    comments = [line for line in body.splitlines() if line.startswith("#")]
+    renamed = ast.unparse(Literals().visit(ast.parse(body)))
+    text = "\n".join([*comments, renamed]) + "\n"
+    return _fence(text) if fenced else text
+
+
 def _fence(code: str) -> str:
     return f"```python\n{code}```"
 
@@ -65,9 +84,12 @@ def _fence(code: str) -> str:
 class OracleEngine:
     """A dspy.LM engine answering each role from the reference solver (see the module docstring)."""
 
-    def __init__(self, task: Task, instances: list[Instance]):
+    def __init__(self, task: Task, instances: list[Instance], variant: str = "plain"):
         self.task = task
-        self._prompts = [(task.prompt(inst), inst) for inst in instances]
+        # Under a variant the requests speak its vocabulary: the oracle reads them back to plain
+        # words with the matched instance's renaming and answers in the variant's words.
+        self.variant = get_variant(variant)
+        self._prompts = [(self.variant.prompt(task, inst), inst) for inst in instances]
         self._adapter = ChatAdapter()
         self._lock = threading.Lock()
         self.calls = 0
@@ -84,8 +106,14 @@ class OracleEngine:
         # Only the last message is the current request: earlier turns may be few-shot demos of
         # other instances (compiled programs), which must not decide which instance is asked.
         last_user = next((m.text or "" for m in reversed(request.messages) if m.role == "user"), "")
-        instance = self._instance_for(last_user or system)
-        values = self._answer(fields, instance, request.messages[-1].text or "" if request.messages else "")
+        last = request.messages[-1].text or "" if request.messages else ""
+        if self.variant.name == "plain":
+            instance = owner = self._instance_for(last_user or system)
+        else:
+            owner, instance = self._variant_instance(last_user or system)
+            last = self.variant.to_plain(self.task, owner, last)
+        values = self._answer(fields, instance, last)
+        values = self._dress(values, system, owner)
         text = self._adapter.format_field_with_value(
             {FieldInfoWithName(name=name, info=OutputField()): values.get(name, "") for name in fields})
         with self._lock:
@@ -125,6 +153,42 @@ class OracleEngine:
             if moved is not None and self.task.prompt(moved) in text:
                 return moved
         raise OracleError("no instance of the oracle's task matches this request")
+
+    def _variant_instance(self, text: str) -> tuple[Instance, Instance]:
+        """(the instance whose renaming the request uses, the instance it asks about, e.g. a moved scene)."""
+        for prompt, inst in self._prompts:
+            if prompt in text:
+                return inst, inst
+        lines = set(text.splitlines())
+        _, base = max(self._prompts, key=lambda pair: len(lines.intersection(pair[0].splitlines())))
+        plain = self.variant.to_plain(self.task, base, text)
+        rescene = _SCENE_READERS.get(self.task.name)
+        moved = rescene(base, plain) if rescene is not None else None
+        if moved is not None and self.task.prompt(moved) in plain:
+            return base, moved
+        raise OracleError("no instance of the oracle's task matches this request")
+
+    def _dress(self, values: dict[str, Any], system: str, owner: Instance) -> dict[str, Any]:
+        """Answers as the asking method expects them: in the variant's words; toolkit programs import it."""
+        if "program" in values and TOOLKIT_MARK in system:
+            # The toolkit methods' programs import csp_toolkit, so a run shows the sandbox exposes it.
+            values["program"] = values["program"].replace("```python\n", "```python\nimport csp_toolkit  # noqa: F401\n", 1)
+        if self.variant.name == "plain":
+            return values
+
+        def words(text: str) -> str:
+            return self.variant.to_variant(self.task, owner, text)
+
+        def rename(name: str, value: Any) -> Any:
+            if name in ("decision", "next_tool_name"):
+                return value
+            if name in ("program", "check_program", "code"):
+                return _rename_literals(value, words)
+            if isinstance(value, dict):
+                return {k: rename(k, v) for k, v in value.items()}
+            return words(value) if isinstance(value, str) else value
+
+        return {name: rename(name, value) for name, value in values.items()}
 
     def _reference_answer(self, instance: Instance) -> str:
         reference = instance.reference or self.task.solve(instance)

@@ -40,6 +40,7 @@ class ResultRecord(BaseModel):
     task: str
     tier: int
     split: str
+    variant: str = Field(default="plain", description="the prompt vocabulary: plain, or mystery (renamed words)")
     method: str
     model: str
     is_oracle: bool = Field(description="true when any role's answers came from the oracle, not an LLM")

@@ -37,6 +37,7 @@ from csp.results import BenchmarkId, ResultRecord, ResultsFile, write_json_atomi
 from csp.settings import RunSettings
 from csp.tasks.base import Instance, Scoring, Task, Verdict, get_task
 from csp.tasks.store import benchmark_id, load_instances
+from csp.variants import view_of
 
 log = logging.getLogger(__name__)
 
@@ -212,7 +213,8 @@ class Evaluator:
         self.callbacks: list[BaseCallback] = [self.timer, *(callbacks or [])]
         if settings.runner.max_rpm:
             self.callbacks.append(limiter or RateLimiter(settings.runner.max_rpm))
-        self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances)
+        self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances,
+                                         variant=settings.variant)
                           for role, cfg in self.roles.items()}
         if any(not cfg.is_oracle for cfg in self.roles.values()):
             # LiteLLM loads lazily at the first call; loading it here spares every worker thread
@@ -256,10 +258,14 @@ class Evaluator:
         started = time.perf_counter()
         timing: dict[str, float] = {}
         t0 = time.perf_counter()
-        question = self.task.prompt(instance)
+        # The variant's view renames the prompt and maps answers back before any rule runs.
+        view = view_of(self.task, instance, self.settings.variant)
+        question = view.prompt(instance)
         timing["prompt_s"] = time.perf_counter() - t0
         lms = self._instance_lms()
         program = self.program.deepcopy()
+        if view is not self.task and hasattr(program, "task"):
+            program.task = view  # methods choose between program output and text by parsing with it
         for name, predictor in program.named_predictors():
             predictor.lm = lms[role_of(name, program)]
         error = None
@@ -270,7 +276,7 @@ class Evaluator:
         try:
             with dspy.context(lm=lms["task"], adapter=ChatAdapter()):
                 if getattr(self.task, "closed_loop", False):
-                    trial = ClosedLoop(self.task, instance, program, self.settings.task.model_extra or {})
+                    trial = ClosedLoop(self.task, instance, program, self.settings.task.model_extra or {}, view=view)
                     pred = trial.run()
                 else:
                     pred = program(question=question, problem=instance)
@@ -285,8 +291,8 @@ class Evaluator:
         if pred is not None and trial is not None:
             strict = paper = trial.verdict()
         elif pred is not None:
-            strict = self.task.check(instance, pred.answer, Scoring.STRICT)
-            paper = paper_verdict(self.task, instance, pred)
+            strict = view.check(instance, pred.answer, Scoring.STRICT)
+            paper = paper_verdict(view, instance, pred)
         else:
             strict = paper = Verdict.fail("lm_error", error or "the method failed")
         timing["validate_s"] = time.perf_counter() - t0
@@ -294,6 +300,7 @@ class Evaluator:
         tokens_in, tokens_out, cost = lm_usage([e for lm in lms.values() for e in lm.history])
         record = ResultRecord(
             instance_id=instance.id, task=self.task.name, tier=instance.tier, split=self.settings.split,
+            variant=self.settings.variant,
             method=self.settings.method.name, model=self.model_label, is_oracle=self.is_oracle,
             roles=self.role_models, method_label=self.method_label, program=self.loaded_program,
             finished_at=datetime.now(UTC),
@@ -307,6 +314,7 @@ class Evaluator:
         transcript = {"instance_id": instance.id, "task": self.task.name, "method": self.settings.method.name,
                       "model": self.model_label, "is_oracle": self.is_oracle, "method_label": self.method_label,
                       "roles": {r: m.model_dump() for r, m in self.role_models.items()}, "prompt": question,
+                      "variant": self.settings.variant,
                       "answer": pred.answer if pred else None,
                       "program_output": pred.get("program_output") if pred else None,
                       "response_text": pred.get("response_text") if pred else None,
@@ -386,6 +394,8 @@ _TRANSPORT = {"api_base", "api_key_env", "timeout_s", "num_retries", "cache"}
 def run_identity(settings: RunSettings) -> dict[str, Any]:
     """What must not change between a run and its resumption: task, model, method, split and seed."""
     data = settings.model_dump(mode="json", include={"task", "model", "method", "split", "seed", "roles"})
+    if settings.variant != "plain":
+        data["variant"] = settings.variant  # plain runs keep the identity they had before variants existed
     for model in [data["model"], *data["roles"].values()]:
         for key in _TRANSPORT:
             model.pop(key, None)
@@ -444,8 +454,10 @@ class ClosedLoop:
     """A closed-loop trial of one instance: the task's simulator asks the method for a plan each time
     the scene changes; every planner call's prediction is kept for the transcript."""
 
-    def __init__(self, task: Task, instance: Instance, program: dspy.Module, task_config: dict[str, Any]):
+    def __init__(self, task: Task, instance: Instance, program: dspy.Module, task_config: dict[str, Any],
+                 view: Any = None):
         self.task = task
+        self.view = view if view is not None and view is not task else None  # a variant's renaming, if any
         self.instance = instance
         self.program = program
         self.options: dict[str, Any] = dict(task_config.get("trial") or {})
@@ -454,9 +466,10 @@ class ClosedLoop:
 
     def plan(self, prompt: str) -> str:
         """The planner the simulator calls: the method's answer text for this prompt."""
-        pred = self.program(question=prompt, problem=self.instance)
+        question = self.view.prompt(self.instance, prompt) if self.view else prompt
+        pred = self.program(question=question, problem=self.instance)
         self.plans.append(pred)
-        return pred.answer
+        return self.view.to_plain(pred.answer) if self.view else pred.answer
 
     def run(self) -> dspy.Prediction:
         """Run the trial; the prediction holds the last plan, every plan call's trace and the trial record."""

@@ -55,6 +55,7 @@ class RunSettings(BaseModel):
     tiers: list[int] | None = None
     ids: list[str] | None = None
     seed: int = 0
+    variant: Literal["plain", "mystery"] = Field(default="plain", description="the prompt vocabulary (csp.variants)")
     runner: RunnerConfig = RunnerConfig()
     roles: dict[str, ModelConfig] = Field(default_factory=dict, description="resolved per-role models")
 

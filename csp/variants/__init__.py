@@ -5,6 +5,6 @@ back to the plain vocabulary out. Validators, references and costs are the task'
 """
 
 from csp.variants.base import VARIANTS, Variant, VariantName, get_variant
-from csp.variants.view import VariantTask
+from csp.variants.view import VariantTask, view_of
 
-__all__ = ["VARIANTS", "Variant", "VariantName", "VariantTask", "get_variant"]
+__all__ = ["VARIANTS", "Variant", "VariantName", "VariantTask", "get_variant", "view_of"]

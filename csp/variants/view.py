@@ -63,3 +63,10 @@ class VariantTask:
     def format_answer(self, instance: Instance, plan: Plan) -> str:
         """A plan as answer text in the variant's vocabulary."""
         return self.to_variant(self.task.format_answer(instance, plan))
+
+
+def view_of(task: Task, instance: Instance, variant: str) -> Task | VariantTask:
+    """`task` itself for the plain variant, else the task as the variant shows it for `instance`."""
+    from csp.variants.base import get_variant
+
+    return task if variant == "plain" else VariantTask(task, instance, get_variant(variant))
