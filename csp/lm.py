@@ -5,21 +5,29 @@ Provider calls go through DSPy's LiteLLM engine (`engine="litellm"`), chosen del
 DSPy 3.4's native client: LiteLLM reaches every provider and any OpenAI-compatible server by
 `api_base`, and its local cost map prices each call without network access, which the budget
 cap and the reports rely on. Retries (with DSPy's backoff, honouring `Retry-After`) are DSPy's.
+Prices a model config sets are registered with LiteLLM, so its cost calculation uses them.
 """
 
 from __future__ import annotations
 
 import os
-from typing import Literal
+from typing import Any, Literal
 
 import dspy
 from pydantic import BaseModel, ConfigDict, Field
 
+from csp.callinfo import CallSettings, Usage
 from csp.oracle import ORACLE_NAME, OracleEngine
 from csp.tasks.base import Instance, Task
 
 # Price calls from the cost map shipped with LiteLLM; never fetch it from the network.
 os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
+# Nor any other catalogue LiteLLM would fetch on its own (Anthropic's beta headers, tokenizers).
+os.environ.setdefault("LITELLM_OFFLINE_MODE", "true")
+
+# The per-token prices a model config may set, named as LiteLLM's model map names them.
+PRICE_FIELDS = ("input_cost_per_token", "output_cost_per_token", "cache_read_input_token_cost",
+                "cache_creation_input_token_cost")
 
 Role = Literal["task", "check", "steer"]
 ROLES: tuple[Role, ...] = ("task", "check", "steer")
@@ -45,6 +53,13 @@ class ModelConfig(BaseModel):
     timeout_s: float = 600.0
     cache: bool = True
     logprobs: bool = False
+    # Prices in dollars per token; unset ones come from LiteLLM's model map.
+    input_cost_per_token: float | None = Field(default=None, ge=0)
+    output_cost_per_token: float | None = Field(default=None, ge=0)
+    cache_read_input_token_cost: float | None = Field(default=None, ge=0, description="prompt-cache reads")
+    cache_creation_input_token_cost: float | None = Field(default=None, ge=0, description="prompt-cache writes")
+    max_output_tokens: int | None = Field(default=None, ge=1, description="the model's output-token maximum, "
+                                          "for a model LiteLLM's map does not list")
     # Per-role overrides: the id of another model config (resolved before building).
     task: str | None = None
     check: str | None = None
@@ -53,6 +68,10 @@ class ModelConfig(BaseModel):
     @property
     def is_oracle(self) -> bool:
         return self.provider == "oracle"
+
+    def prices(self) -> dict[str, float]:
+        """The prices this config sets itself."""
+        return {key: getattr(self, key) for key in PRICE_FIELDS if getattr(self, key) is not None}
 
     def api_key(self) -> str | None:
         if not self.api_key_env:
@@ -68,6 +87,54 @@ def check_credentials(configs: list[ModelConfig]) -> None:
     for config in configs:
         if not config.is_oracle:
             config.api_key()
+
+
+def wire_name(name: str) -> tuple[str, str | None]:
+    """The model name LiteLLM sends to the provider, and the provider (None when LiteLLM knows none)."""
+    import litellm
+
+    litellm.suppress_debug_info = True  # its exceptions otherwise print help banners to stdout
+    try:
+        model, provider, _, _ = litellm.get_llm_provider(name)
+    except Exception:  # LiteLLM's BadRequestError for a name without a known provider
+        return name, None
+    return model, provider
+
+
+def register_prices(config: ModelConfig) -> None:
+    """Make LiteLLM's cost calculation (and the preflight) use the prices and output limit the config
+    sets, merged over the model's map entry."""
+    facts: dict[str, Any] = config.prices()
+    if config.max_output_tokens is not None:
+        facts["max_output_tokens"] = config.max_output_tokens
+    if config.is_oracle or not facts:
+        return
+    import litellm
+
+    model, provider = wire_name(config.name)
+    # Anthropic, OpenAI and Mistral entries are keyed by the bare model name with their provider.
+    litellm.register_model({model: {**facts, "litellm_provider": provider, "mode": "chat"}})
+
+
+# Where AccountedLM keeps a reply's token counts among LiteLLM's hidden params.
+USAGE_KEY = "csp_usage"
+
+
+class AccountedLM(dspy.LM):
+    """dspy.LM that keeps each reply's token counts where DSPy's cache keeps them.
+
+    DSPy clears `usage` on a reply it serves from its cache; the counts stashed in the reply's
+    LiteLLM hidden params survive, so cache-served calls can be counted apart, tokens included.
+    """
+
+    def _check_truncation(self, results: Any) -> None:
+        # Called once per reply that came from the provider, before DSPy stores it in its cache.
+        super()._check_truncation(results)
+        usage = getattr(results, "usage", None)
+        hidden = getattr(results, "_hidden_params", None)
+        if usage and isinstance(hidden, dict):
+            hidden[USAGE_KEY] = {"prompt_tokens": int(getattr(usage, "prompt_tokens", 0) or 0),
+                                 "completion_tokens": int(getattr(usage, "completion_tokens", 0) or 0)}
 
 
 def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[Instance] | None = None,
@@ -89,7 +156,8 @@ def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[I
         kwargs["api_base"] = config.api_base
     if config.logprobs:
         kwargs["logprobs"] = True
-    return dspy.LM(config.name, engine="litellm", temperature=config.temperature, max_tokens=config.max_tokens,
+    register_prices(config)
+    return AccountedLM(config.name, engine="litellm", temperature=config.temperature, max_tokens=config.max_tokens,
                    num_retries=config.num_retries, cache=config.cache, timeout=config.timeout_s, **kwargs)
 
 
@@ -98,3 +166,58 @@ def describe(config: ModelConfig) -> str:
     if config.is_oracle:
         return "oracle (reference solver, not an LLM)"
     return config.name
+
+
+def call_settings(config: ModelConfig, lm: dspy.LM | None = None) -> CallSettings:
+    """The settings a role's calls are made with, and the model versions its server reported."""
+    served: list[str] = []
+    for entry in getattr(lm, "history", []) if lm is not None else []:
+        version = entry.get("response_model")
+        if version and version not in served:
+            served.append(str(version))
+    if config.is_oracle:
+        return CallSettings(model=ORACLE_NAME, sent_model=ORACLE_NAME, provider="oracle", served_models=served)
+    sent, provider = wire_name(config.name)
+    kwargs = lm.kwargs if lm is not None else {}
+    return CallSettings(model=config.name, sent_model=sent, provider=provider, served_models=served,
+                        temperature=kwargs.get("temperature", config.temperature),
+                        max_tokens=kwargs.get("max_tokens", config.max_tokens),
+                        logprobs=bool(kwargs.get("logprobs", config.logprobs)))
+
+
+def is_cached(entry: dict[str, Any]) -> bool:
+    """Whether DSPy's cache answered this history entry (no request reached the provider)."""
+    return bool(getattr(entry.get("response"), "cache_hit", False) or entry.get("cache_hit"))
+
+
+def entry_tokens(entry: dict[str, Any]) -> tuple[int, int]:
+    """Prompt and completion tokens of one call; for a cache-served call, those of the original reply."""
+    usage = entry.get("usage") or {}
+    if is_cached(entry):
+        hidden = getattr(entry.get("response"), "_hidden_params", None) or {}
+        usage = hidden.get(USAGE_KEY) or {}
+    return int(usage.get("prompt_tokens") or 0), int(usage.get("completion_tokens") or 0)
+
+
+def usage_of(history: list[dict[str, Any]]) -> Usage:
+    """Calls, tokens and dollars over LM history entries; cache-served calls apart and free."""
+    usage = Usage()
+    for entry in history:
+        tokens_in, tokens_out = entry_tokens(entry)
+        cost = float(entry.get("cost") or 0.0)
+        if is_cached(entry):
+            usage.cached_calls += 1
+            usage.cached_tokens_in += tokens_in
+            usage.cached_tokens_out += tokens_out
+            usage.cached_cost_usd += cost
+        else:
+            usage.calls += 1
+            usage.tokens_in += tokens_in
+            usage.tokens_out += tokens_out
+            usage.cost_usd += cost
+    return usage
+
+
+def real_cost(entry: dict[str, Any]) -> float:
+    """What one call cost: nothing when DSPy's cache answered it."""
+    return 0.0 if is_cached(entry) else float(entry.get("cost") or 0.0)

@@ -12,6 +12,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from csp.callinfo import CallSettings
 from csp.provenance import LoadedProgram, RoleModel
 from csp.tasks.base import Verdict
 
@@ -60,7 +61,13 @@ class ResultRecord(BaseModel):
     lm_calls: int = 0
     tokens_in: int = 0
     tokens_out: int = 0
-    cost_usd: float = 0.0
+    cost_usd: float = Field(default=0.0, description="real spend: calls the provider served, not the cache")
+    cached_calls: int = Field(default=0, description="calls DSPy's cache answered (free, not in lm_calls)")
+    cached_tokens_in: int = 0
+    cached_tokens_out: int = 0
+    cached_cost_usd: float = Field(default=0.0, description="what the cache-answered calls cost when first made")
+    call_settings: dict[str, CallSettings] = Field(default_factory=dict, description="each role's effective "
+                                                   "call settings; empty in results written before they were")
     seconds: float = 0.0
     timing: dict[str, float] = Field(default_factory=dict)
     error: str | None = Field(default=None, description="why the instance failed outside the plan (LM fault)")

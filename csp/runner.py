@@ -22,7 +22,18 @@ from dspy.adapters.chat_adapter import ChatAdapter
 from dspy.utils.callback import BaseCallback
 
 from csp import sandbox
-from csp.lm import ROLES, ModelConfig, build_lm, check_credentials
+from csp.callinfo import Usage
+from csp.lm import (
+    ROLES,
+    ModelConfig,
+    build_lm,
+    call_settings,
+    check_credentials,
+    entry_tokens,
+    is_cached,
+    real_cost,
+    usage_of,
+)
 from csp.methods import build_method
 from csp.methods.base import candidate_answers, method_label
 from csp.provenance import (
@@ -121,7 +132,7 @@ class CostMeter(BaseCallback):
                 key = entry.get("uuid")
                 if key and key not in self._counted:
                     self._counted.add(key)
-                    cost += float(entry.get("cost") or 0.0)
+                    cost += real_cost(entry)  # a call DSPy's cache answered spent nothing
         self.budget.add(cost)
 
 
@@ -155,25 +166,27 @@ def role_of(predictor_name: str, program: dspy.Module) -> str:
     return "task"
 
 
-def lm_usage(history: list[dict[str, Any]]) -> tuple[int, int, float]:
-    """Prompt tokens, completion tokens and dollars over LM history entries."""
-    tokens_in = tokens_out = 0
-    cost = 0.0
-    for entry in history:
-        usage = entry.get("usage") or {}
-        tokens_in += int(usage.get("prompt_tokens") or 0)
-        tokens_out += int(usage.get("completion_tokens") or 0)
-        cost += float(entry.get("cost") or 0.0)
-    return tokens_in, tokens_out, cost
+def lm_usage(history: list[dict[str, Any]]) -> Usage:
+    """Calls, tokens and dollars over LM history entries; calls DSPy's cache answered apart and free."""
+    return usage_of(history)
 
 
 def transcript_calls(role: str, history: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """History entries as the transcript stores them, tagged with their role."""
+    """History entries as the transcript stores them, tagged with their role.
+
+    A call DSPy's cache answered says so: `cached` true, `cost` 0, and the original reply's usage and
+    price under `cached_usage` and `cached_cost`.
+    """
     calls = []
     for entry in history:
-        calls.append({"role": role, "model": entry.get("model"), "messages": entry.get("messages"),
-                      "outputs": entry.get("outputs"), "usage": entry.get("usage"), "cost": entry.get("cost"),
-                      "timestamp": entry.get("timestamp")})
+        call = {"role": role, "model": entry.get("model"), "response_model": entry.get("response_model"),
+                "messages": entry.get("messages"), "outputs": entry.get("outputs"), "usage": entry.get("usage"),
+                "cost": real_cost(entry), "cached": is_cached(entry), "timestamp": entry.get("timestamp")}
+        if call["cached"]:
+            tokens_in, tokens_out = entry_tokens(entry)
+            call["cached_usage"] = {"prompt_tokens": tokens_in, "completion_tokens": tokens_out}
+            call["cached_cost"] = entry.get("cost")
+        calls.append(call)
     return calls
 
 
@@ -297,7 +310,7 @@ class Evaluator:
             strict = paper = Verdict.fail("lm_error", error or "the method failed")
         timing["validate_s"] = time.perf_counter() - t0
         calls = [c for role, lm in lms.items() for c in transcript_calls(role, lm.history)]
-        tokens_in, tokens_out, cost = lm_usage([e for lm in lms.values() for e in lm.history])
+        usage = lm_usage([e for lm in lms.values() for e in lm.history])
         record = ResultRecord(
             instance_id=instance.id, task=self.task.name, tier=instance.tier, split=self.settings.split,
             variant=self.settings.variant,
@@ -306,8 +319,12 @@ class Evaluator:
             finished_at=datetime.now(UTC),
             strict=strict, paper=paper, success_strict=strict.valid, success_paper=paper.valid,
             ratio=strict.metrics.get("ratio"), rounds=int(pred.get("rounds", 0)) if pred else 0,
-            stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=len(calls),
-            tokens_in=tokens_in, tokens_out=tokens_out, cost_usd=cost, seconds=0.0, timing=timing, error=error,
+            stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=usage.calls,
+            tokens_in=usage.tokens_in, tokens_out=usage.tokens_out, cost_usd=usage.cost_usd,
+            cached_calls=usage.cached_calls, cached_tokens_in=usage.cached_tokens_in,
+            cached_tokens_out=usage.cached_tokens_out, cached_cost_usd=usage.cached_cost_usd,
+            call_settings={role: call_settings(self.roles[role], lm) for role, lm in lms.items()},
+            seconds=0.0, timing=timing, error=error,
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             isolation=sandbox.isolation_label(),
             extra=dict(pred.get("extra") or {}) if pred is not None else {})

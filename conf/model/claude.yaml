@@ -6,5 +6,5 @@ defaults:
 id: claude
 name: anthropic/claude-sonnet-5-5
 api_key_env: ANTHROPIC_API_KEY
-temperature: 0.0
+temperature: 1.0   # the only temperature this model accepts (LiteLLM's model metadata)
 max_tokens: 4096

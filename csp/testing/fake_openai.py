@@ -26,6 +26,9 @@ class Reply:
     headers: dict[str, str] = field(default_factory=dict)
     prompt_tokens: int = 100
     completion_tokens: int = 50
+    cache_read_tokens: int = 0
+    cache_write_tokens: int = 0
+    error_type: str = "server_error"
 
 
 Responder = Callable[[dict[str, Any]], Reply]
@@ -34,11 +37,14 @@ Responder = Callable[[dict[str, Any]], Reply]
 class FakeOpenAIServer:
     """Serves scripted replies: a fixed queue first, then a responder function for the rest."""
 
-    def __init__(self, responder: Responder | None = None, queue: list[Reply] | None = None):
+    def __init__(self, responder: Responder | None = None, queue: list[Reply] | None = None, *,
+                 served_model: str | None = None):
         self.responder = responder
+        self.served_model = served_model  # the model version the server reports; else the one asked for
         self.queue = list(queue or [])
         self.requests: list[dict[str, Any]] = []
         self.headers_seen: list[dict[str, str]] = []
+        self.paths: list[str] = []
         self.in_flight = 0
         self.max_in_flight = 0
         self._lock = threading.Lock()
@@ -68,6 +74,23 @@ class FakeOpenAIServer:
             return Reply(status=500, content="no scripted reply left")
         return self.responder(body)
 
+    def ok_payload(self, body: dict[str, Any], reply: Reply) -> dict[str, Any]:
+        """A chat completion in OpenAI's shape (prompt tokens include the cached ones, as OpenAI counts)."""
+        usage: dict[str, Any] = {"prompt_tokens": reply.prompt_tokens, "completion_tokens": reply.completion_tokens,
+                                 "total_tokens": reply.prompt_tokens + reply.completion_tokens}
+        if reply.cache_read_tokens:
+            usage["prompt_tokens_details"] = {"cached_tokens": reply.cache_read_tokens}
+        return {"id": f"chatcmpl-{len(self.requests)}", "object": "chat.completion", "created": int(time.time()),
+                "model": self.served_model or body.get("model", "fake"),
+                "choices": [{"index": 0, "finish_reason": "stop",
+                             "message": {"role": "assistant", "content": reply.content}}],
+                "usage": usage}
+
+    def error_payload(self, reply: Reply) -> dict[str, Any]:
+        """An error body in OpenAI's shape."""
+        return {"error": {"message": reply.content or f"status {reply.status}", "type": reply.error_type,
+                          "code": reply.status}}
+
     def _handler(self) -> type[BaseHTTPRequestHandler]:
         server = self
 
@@ -85,25 +108,14 @@ class FakeOpenAIServer:
                 body = json.loads(self.rfile.read(length) or b"{}")
                 with server._lock:
                     server.headers_seen.append(dict(self.headers))
+                    server.paths.append(self.path)
                     server.in_flight += 1
                     server.max_in_flight = max(server.max_in_flight, server.in_flight)
                 try:
                     reply = server.next_reply(body)
                     if reply.delay_s:
                         time.sleep(reply.delay_s)
-                    if reply.status == 200:
-                        payload = {
-                            "id": f"chatcmpl-{len(server.requests)}", "object": "chat.completion",
-                            "created": int(time.time()), "model": body.get("model", "fake"),
-                            "choices": [{"index": 0, "finish_reason": "stop",
-                                         "message": {"role": "assistant", "content": reply.content}}],
-                            "usage": {"prompt_tokens": reply.prompt_tokens,
-                                      "completion_tokens": reply.completion_tokens,
-                                      "total_tokens": reply.prompt_tokens + reply.completion_tokens},
-                        }
-                    else:
-                        payload = {"error": {"message": reply.content or f"status {reply.status}",
-                                             "type": "server_error", "code": reply.status}}
+                    payload = server.ok_payload(body, reply) if reply.status == 200 else server.error_payload(reply)
                     data = json.dumps(payload).encode()
                     self.send_response(reply.status)
                     self.send_header("Content-Type", "application/json")
@@ -122,6 +134,14 @@ class FakeOpenAIServer:
         return Handler
 
 
+class FakeMistralServer(FakeOpenAIServer):
+    """Mistral's chat API: OpenAI's request and reply shapes, but its own flat error body."""
+
+    def error_payload(self, reply: Reply) -> dict[str, Any]:
+        return {"object": "error", "message": reply.content or f"status {reply.status}", "type": reply.error_type,
+                "param": None, "code": None}
+
+
 def oracle_responder(task_name: str, instances: list[Any] | None = None, **reply: Any) -> Responder:
     """A responder that answers like the oracle, so a real HTTP run can be solved end to end."""
     from dspy.lm15 import Message, Request
@@ -135,7 +155,9 @@ def oracle_responder(task_name: str, instances: list[Any] | None = None, **reply
 
     def respond(body: dict[str, Any]) -> Reply:
         messages = body.get("messages", [])
-        system = "\n".join(_text(m) for m in messages if m.get("role") == "system")
+        # OpenAI-style protocols put the system prompt in a message; Anthropic's in a top-level field.
+        system = "\n".join([_text({"content": body["system"]})] if body.get("system") else []
+                           + [_text(m) for m in messages if m.get("role") == "system"])
         turns = [Message.user(_text(m)) if m.get("role") == "user" else Message.assistant(_text(m))
                  for m in messages if m.get("role") in {"user", "assistant"}]
         response = engine.complete(Request(model="oracle", system=system, messages=tuple(turns)))
