@@ -35,19 +35,26 @@ def verdict(ok: bool, ratio: float | None) -> Verdict:
 
 
 def write_run(folder: Path, *, task: str, method: str, model: str, insts: list[Inst], max_rounds: int = 3,
-              is_oracle: bool = False, transcripts: dict[str, dict] | None = None) -> Path:
-    """A run folder as `python -m csp` writes it: results.jsonl, .hydra/config.yaml, transcripts/."""
+              is_oracle: bool = False, transcripts: dict[str, dict] | None = None, model_cfg: dict | None = None,
+              method_cfg: dict | None = None, record: dict | None = None) -> Path:
+    """A run folder as `python -m csp` writes it: results.jsonl, .hydra/config.yaml, transcripts/.
+
+    By default the lines are in the older format (no roles, no method label), which the report derives
+    from the config; `record` adds fields of the newer format, `model_cfg`/`method_cfg` config keys.
+    """
     results = ResultsFile(folder / "results.jsonl")
     for inst in insts:
-        results.append(ResultRecord(
+        results.append(ResultRecord(**(record or {}),
             instance_id=inst.id, task=task, tier=inst.tier, split="test", method=method, model=model,
             is_oracle=is_oracle, strict=verdict(inst.strict, inst.ratio), paper=verdict(inst.paper, inst.ratio),
             success_strict=inst.strict, success_paper=inst.paper, ratio=inst.ratio if inst.strict else None,
             rounds=1, stop_reason="returned", lm_calls=3, tokens_in=inst.tokens_in, tokens_out=inst.tokens_out,
             cost_usd=inst.cost, error=inst.error))
     (folder / ".hydra").mkdir(parents=True, exist_ok=True)
-    config = {"task": {"name": task}, "model": {"id": model, "provider": "oracle" if is_oracle else "litellm"},
-              "method": {"name": method, "kind": method, **({"max_rounds": max_rounds} if method == "csp" else {})},
+    config = {"task": {"name": task},
+              "model": {"id": model, "provider": "oracle" if is_oracle else "litellm", **(model_cfg or {})},
+              "method": {"name": method, "kind": method, **({"max_rounds": max_rounds} if method == "csp" else {}),
+                         **(method_cfg or {})},
               "split": "test"}
     (folder / ".hydra" / "config.yaml").write_text(yaml.safe_dump(config))
     for instance_id, transcript in (transcripts or {}).items():
