@@ -97,13 +97,27 @@ def _variant(run: Run, record: ResultRecord, label: str) -> str:
     return method_label(method, program_tag=tag, ignore={"max_rounds"})
 
 
+def with_prompt_variant(label: str, prompt_variant: str) -> str:
+    """A method label with the prompt variant it ran under (`csp [mystery]`); plain labels stay as they are."""
+    return label if prompt_variant == "plain" else f"{label} [{prompt_variant}]"
+
+
+def without_prompt_variant(label: str) -> tuple[str, str]:
+    """(the method label, the prompt variant) of a label `with_prompt_variant` made."""
+    if label.endswith("]") and " [" in label:
+        base, tag = label[:-1].rsplit(" [", 1)
+        return base, tag
+    return label, "plain"
+
+
 def entries(runs: list[Run]) -> list[Entry]:
-    """Every result of every run, labelled by its method label (never pooled across variants)."""
+    """Every result of every run, labelled by its method label and prompt variant (never pooled across either)."""
     out = []
     for run in runs:
         for record in run.records:
             label = record.method_label or record.method
-            out.append(Entry(run=run, record=record, method=label, variant=_variant(run, record, label)))
+            out.append(Entry(run=run, record=record, method=with_prompt_variant(label, record.variant),
+                             variant=with_prompt_variant(_variant(run, record, label), record.variant)))
     return out
 
 

@@ -11,7 +11,7 @@ from csp.report.aggregate import COUNT_ONCE_RULE, Entry, model_label
 from csp.report.load import Run
 from csp.report.plots import Plot, plots_for
 from csp.report.published import SOURCE
-from csp.report.tables import Table, details_table, models_table, published_table, table_one
+from csp.report.tables import Table, details_table, models_table, published_table, table_one, variants_table
 
 ORACLE_NOTE = ("In these runs at least one role (task, check or steer) was the oracle: its answers come from the "
                "task's reference solver, so they test the pipeline, not an LLM. They are never LLM results.")
@@ -55,7 +55,9 @@ def _model_sections(items: list[Entry], plot_dir: Path, *, oracle: bool, with_pu
             Section(f"Model {who}", 3, tables=[
                 table_one(mine, "strict", title=f"Table I, strict scoring: success % of {who}", with_published=overlay),
                 table_one(mine, "paper", title=f"Table I, paper scoring: success % of {who}", with_published=overlay),
-                details_table(mine, title=f"Optimality, tokens and cost: {who}")]),
+                details_table(mine, title=f"Optimality, tokens and cost: {who}"),
+                *([variants_table(mine, "strict", title=f"Plain and mystery prompts, strict scoring: {who}")]
+                  if any(e.record.variant != "plain" for e in mine) else [])]),
             Section(f"Figures: {who}", 4, plots=plots_for(mine, plot_dir, who, f"{model}_oracle" if oracle and model != "oracle" else model)),
         ]
     return sections

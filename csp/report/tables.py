@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from csp.report import published as pub
-from csp.report.aggregate import Entry, Stats, group, method_order, stats, task_order
+from csp.report.aggregate import Entry, Stats, group, method_order, stats, task_order, without_prompt_variant
 
 Scoring = Literal["strict", "paper"]
 
@@ -91,9 +91,11 @@ def models_table(items: list[Entry], scoring: Scoring, *, title: str, with_publi
 def details_table(items: list[Entry], *, title: str) -> Table:
     """Per task and method: success, mean optimality ratio among strict successes, tokens and cost per solve."""
     table = Table(title=title, columns=["task", "method", "instances", "strict %", "paper %", "mean ratio (n)",
-                                        "tokens / solved", "cost / solved ($)", "LM calls", "LM faults"],
+                                        "tokens / solved", "cost / solved ($)", "LM calls", "LM faults",
+                                        "cached calls (first cost $)"],
                   note="Ratio: plan cost over the reference cost (1.0 is optimal). Per solved: totals over all "
-                       "instances divided by the strict successes.")
+                       "instances divided by the strict successes. Cost is real spend: calls DSPy's cache "
+                       "answered cost nothing and are counted apart, with what they cost when first made.")
     groups = group(items, lambda e: (e.record.task, e.method))
     for task in task_order(t for t, _ in groups):
         for method in method_order(m for t, m in groups if t == task):
@@ -101,7 +103,24 @@ def details_table(items: list[Entry], *, title: str) -> Table:
             ratio = f"{s.mean_ratio:.3f} ({s.ratio_n})" if s.mean_ratio is not None else "-"
             table.rows.append(TableRow([task, method, str(s.n), f"{s.pct_strict:.1f}", f"{s.pct_paper:.1f}", ratio,
                                         _fmt(s.tokens_per_solved, 0), _fmt(s.cost_per_solved, 4), str(s.lm_calls),
-                                        str(s.lm_errors)]))
+                                        str(s.lm_errors), f"{s.cached_calls} ({s.cached_cost_usd:.4f})"]))
+    return table
+
+
+def variants_table(items: list[Entry], scoring: Scoring, *, title: str) -> Table:
+    """Per task and method: success under the plain prompt beside the mystery prompt, and the difference."""
+    table = Table(title=title, columns=["task", "method", "plain", "mystery", "mystery - plain (points)"],
+                  note="Mystery: the same instances with entities, actions and predicates renamed to nonsense words "
+                       "(csp.variants); the same validator and reference judge both. A fall from plain to mystery "
+                       "suggests recall of the well-known task rather than reasoning.")
+    groups = {k: stats(v) for k, v in group(items, lambda e: (e.record.task, *without_prompt_variant(e.method))).items()}
+    with_mystery = {(t, m) for t, m, v in groups if v == "mystery"}
+    for task in task_order(t for t, _ in with_mystery):
+        for method in method_order(m for t, m in with_mystery if t == task):
+            plain, mystery = groups.get((task, method, "plain")), groups[(task, method, "mystery")]
+            gap = _fmt(_pct(mystery, scoring) - _pct(plain, scoring), 1) if plain else "-"
+            table.rows.append(TableRow([task, method, percent_cell(plain, scoring) if plain else "-",
+                                        percent_cell(mystery, scoring), gap]))
     return table
 
 
