@@ -3,6 +3,7 @@
 # task of Table I with GPT-4o. Run it as a multirun:
 #   python -m csp -m experiment=rounds_sweep [model=...] [n=...]
 # Each (task, rounds) pair is one resumable run folder under hydra.sweep.dir.
+# Reported as csp[max_rounds=N] (3 is csp itself), one column each; the rounds plot joins them.
 hydra:
   sweeper:
     params:

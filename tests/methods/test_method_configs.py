@@ -6,6 +6,7 @@ from hydra import compose, initialize_config_dir
 from csp import schema
 from csp.__main__ import CONF_DIR, settings_from
 from csp.methods import build_method
+from csp.methods.base import UPPER_BOUND, method_label
 from csp.methods.csp import CodeAsSymbolicPlanner
 from csp.tasks.base import get_task
 
@@ -52,3 +53,44 @@ def test_step_limits_are_read_per_task():
     params = settings.method.params()
     assert build_method(params, get_task("gridworld")).max_steps == params["max_steps"]["gridworld"]
     assert build_method({**params, "max_steps": {"default": 7}}, get_task("boxnet")).max_steps == 7
+
+
+def label(*overrides: str) -> str:
+    return method_label(settings_from(composed(*overrides)).method.params())
+
+
+@pytest.mark.parametrize(("overrides", "expected"), [
+    ((), "csp"),
+    (("method.use_checker=false",), "csp_no_checker"),  # exactly the named ablation's settings: its name
+    (("method=csp_no_checker",), "csp_no_checker"),
+    (("method.use_complexity=false",), "csp_no_complexity"),
+    (("method.scorer=paper",), "csp_paper_scorer"),
+    (("method.use_checker=false", "method.use_complexity=false"), "csp[use_checker=false,use_complexity=false]"),
+    (("method=csp_no_checker", "method.max_rounds=5"), "csp[max_rounds=5,use_checker=false]"),
+    (("method.max_rounds=1",), "csp[max_rounds=1]"),
+    (("method.checker_attempts=1",), "csp[checker_attempts=1]"),
+    (("method.timeout_s=10",), "csp[timeout_s=10]"),
+    (("method.max_rounds=3",), "csp"),  # csp's own value is no change
+    (("+method.checker=llm",), "csp"),  # nor is the constructor's default spelled out
+    (("method=saycan", "method.k=3"), "saycan[k=3]"),
+    (("method=saycan", "method.max_steps.gridworld=7"), "saycan[max_steps.gridworld=7]"),
+    (("method=code_answer",), "code_answer"),
+    (("method=code_answer", "method.allow_oracle_program=true"), "code_answer"),  # a permission, not behaviour
+])
+def test_every_behaviour_changing_override_is_in_the_label(overrides, expected):
+    assert label(*overrides) == expected
+
+
+@pytest.mark.parametrize("overrides", [("method=csp_validator_feedback",), ("+method.checker=validator",),
+                                       ("method=csp_no_checker", "+method.checker=validator"),
+                                       ("method=csp_validator_feedback", "method.max_rounds=5")])
+def test_the_validator_upper_bound_is_labelled_as_such_however_chosen(overrides):
+    text = label(*overrides)
+    assert text.endswith(f" ({UPPER_BOUND})") and not text.startswith("csp ")
+
+
+def test_a_loaded_program_is_part_of_the_label():
+    config = settings_from(composed("method.max_rounds=1")).method.params()
+    assert method_label(config, program_tag="bootstrap@0123abcd") == "csp[max_rounds=1,program=bootstrap@0123abcd]"
+    assert method_label({"name": "only_question", "kind": "only_question"}, program_tag="gepa@ff") == \
+        "only_question[program=gepa@ff]"

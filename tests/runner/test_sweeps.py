@@ -1,6 +1,7 @@
 """Multirun sweeps with Hydra's basic launcher, the paper's experiment grids, and the guard that
 keeps a resumed folder from mixing two runs' results."""
 
+import itertools
 import json
 import subprocess
 import sys
@@ -12,6 +13,8 @@ from runner_support import settings_for
 
 from csp.__main__ import group_options
 from csp.methods import METHODS
+from csp.methods.base import method_label
+from csp.report.build import write_report
 from csp.results import ResultRecord
 from csp.runner import Evaluation
 
@@ -82,3 +85,33 @@ def test_resuming_a_folder_with_other_settings_is_refused(tmp_path):
     with pytest.raises(ValueError, match=r"another run \(method.max_rounds: 1 there, 2 now\)"):
         Evaluation(settings_for("+task=gridworld", "method.max_rounds=2"), tmp_path)
     assert json.loads((tmp_path / "run.json").read_text())["method"]["max_rounds"] == 1
+
+
+def grid_labels(name: str) -> list[str]:
+    """The method label of every cell of an experiment's grid (one task), composed as the sweep composes it."""
+    params = {k: v for k, v in sweep_params(name).items() if k.startswith("method")}
+    labels = []
+    for values in itertools.product(*params.values()):
+        overrides = [f"{key}={value}" for key, value in zip(params, values, strict=True)]
+        labels.append(method_label(settings_for("+task=gridworld", "model=oracle", *overrides).method.params()))
+    return labels
+
+
+def test_every_cell_of_an_experiment_grid_has_its_own_method_label():
+    assert sorted(grid_labels("ablations")) == ["csp", "csp[use_checker=false,use_complexity=false]",
+                                                "csp_no_checker", "csp_no_complexity"]
+    assert sorted(grid_labels("rounds_sweep")) == ["csp", *(f"csp[max_rounds={n}]" for n in (1, 2, 4, 5))]
+    # Table I's cells are the paper's methods exactly, so the published numbers line up with them.
+    assert grid_labels("paper_table1") == sweep_params("paper_table1")["method"]
+
+
+def test_the_ablations_sweep_reports_one_column_per_cell_and_keeps_the_oracle_apart(tmp_path):
+    proc = multirun("experiment=ablations", "model=oracle", "n=1", "+task=gridworld", f"hydra.sweep.dir={tmp_path}")
+    assert proc.returncode == 0, proc.stderr
+    labels = sorted(records[0].method_label for _, records in jobs(tmp_path).values())
+    assert len(set(labels)) == 4 and all(r.is_oracle for _, rs in jobs(tmp_path).values() for r in rs)
+    write_report([tmp_path], tmp_path / "report", draw_plans=False)
+    text = (tmp_path / "report" / "report.md").read_text()
+    assert "No LLM runs among the inputs." in text
+    header = next(line for line in text.split("## Oracle runs")[1].splitlines() if line.startswith("| task |"))
+    assert sorted(c.strip() for c in header.strip("|").split("|")[1:]) == labels
