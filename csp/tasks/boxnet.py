@@ -25,14 +25,20 @@ Validator codes (strict), checked per step and action in listed order (`step` is
 Parse failures (no JSON list, a step that is not an object, a key or action that is not a
 string) are `malformed`.
 
+Canonical reading (strict), before any rule: the answer is the first list of objects in the
+answer span (JSON or a Python literal, repeated keys kept so that they can be refused); keys and
+actions are read NFKC-normalised and in any case (`agent[0.5,1.5]`, `Move(Box_Red, Target_Red)`);
+coordinates are numbers, so `0.50` is `0.5`; spaces are free. Every rule compares squares
+(integer row, column) and colour names, so two spellings of one arm in a step are
+`duplicate_agent`.
+
 Scorings: `strict` judges all actions of a step against the state at the start of the step.
-`paper` reproduces the published checker (run_BoxNet1_RoboSteer_test.py): duplicate keys keep
-the last value (as `json.loads` does); agents' coordinates are the numbers in the key; actions
-must match `move(<item>, <destination>)`; each action applies at once to the live state, so a box
-pushed into a square may be pushed again by that square's arm in the same step; illegal actions
-are skipped, not fatal; any item in the arm's square may be pushed, targets included, as the
-published checker allows. Where the published code would crash (a key with an off-grid or
-malformed square, a destination off the grid), the action is skipped. Success: no item left.
+`paper` is the released checker (csp.published.paper.boxnet), format included: `json.loads` of
+the last `<<<...>>>` span (duplicate keys keep the last value), `move(<item>, <destination>)`
+with a space after the comma, actions applied one after another to the live state (a box pushed
+into a square may be pushed again by that square's arm in the same step), illegal actions
+skipped, any item pushable, targets included. Success: no item left. Answers on which the
+released code raises fail as `published_crash`.
 
 Reference solver: csp.solvers.boxnet_search (lexicographic A*: fewest steps, then fewest actions).
 """
@@ -48,6 +54,7 @@ from typing import Any
 
 from pydantic import Field, model_validator
 
+from csp.published.paper import boxnet as paper
 from csp.solvers.boxnet_search import GridProblem, solve_boxnet
 from csp.tasks.base import (
     Action,
@@ -62,16 +69,14 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import extract_answer
+from csp.tasks.parsing import canonical_text, extract_answer, first_value
 
 COLOURS = ("blue", "red", "green")
 _NUM = r"(-?\d+(?:\.\d*)?|-?\.\d+)"
-_AGENT = re.compile(rf"^\s*Agent\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]\s*$")
-_MOVE = re.compile(r"^\s*move\s*\(\s*([A-Za-z0-9_]+)\s*,\s*(.*?)\s*\)\s*$")
-_SQUARE = re.compile(rf"^square\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]$")
-_TARGET = re.compile(r"^target_([A-Za-z0-9_]+)$")
-_PAPER_NUM = re.compile(r"\d+\.?\d*")
-_PAPER_MOVE = re.compile(r"move\((.*?),\s(.*?)\)")
+_AGENT = re.compile(rf"^\s*Agent\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]\s*$", re.IGNORECASE | re.ASCII)
+_MOVE = re.compile(r"^\s*move\s*\(\s*([A-Za-z0-9_]+)\s*,\s*(.*?)\s*\)\s*$", re.IGNORECASE | re.ASCII)
+_SQUARE = re.compile(rf"^square\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]$", re.IGNORECASE | re.ASCII)
+_TARGET = re.compile(r"^target_([A-Za-z0-9_]+)$", re.IGNORECASE | re.ASCII)
 
 Square = tuple[int, int]
 
@@ -97,40 +102,40 @@ def _from_ast(node: ast.AST) -> Any:
     raise ValueError("not a literal")
 
 
-def load_pairs(text: str) -> Any:
-    """The first JSON (or Python-literal) list/object in the answer, objects as `Pairs`.
+_DECODER = json.JSONDecoder(object_pairs_hook=Pairs)
 
-    Raises ValueError when none can be read.
+
+def _read_pairs(candidate: str) -> Any:
+    """One JSON or Python-literal value, objects as `Pairs`; raises ValueError."""
+    try:
+        return _DECODER.decode(candidate)
+    except (ValueError, RecursionError, MemoryError):
+        pass
+    # Python literals (single quotes) are common in LLM answers.
+    try:
+        return _from_ast(ast.parse(candidate.lstrip(" \t"), mode="eval").body)
+    except (SyntaxError, ValueError, TypeError, MemoryError, RecursionError) as exc:
+        raise ValueError(f"not a literal: {type(exc).__name__}") from None
+
+
+def _is_steps(value: Any) -> bool:
+    return isinstance(value, list) and not isinstance(value, Pairs) and all(isinstance(v, Pairs) for v in value)
+
+
+def load_pairs(text: str) -> Any:
+    """The first JSON (or Python-literal) list of objects in the answer, objects as `Pairs`.
+
+    Falls back to the first list or object read; raises ValueError when none can be read.
     """
-    body = extract_answer(text)
-    decoder = json.JSONDecoder(object_pairs_hook=Pairs)
-    closes = [i for i, ch in enumerate(body) if ch in "]})"]
-    for start, char in enumerate(body):
-        if char not in "[{":
-            continue
-        try:
-            return decoder.raw_decode(body, start)[0]
-        except json.JSONDecodeError:
-            pass
-        # Python literals (single quotes) are common in LLM answers: try the spans ending at a bracket.
-        for end in reversed([i for i in closes if i > start][-200:]):
-            try:
-                tree = ast.parse(body[start : end + 1], mode="eval")
-            except (SyntaxError, ValueError, MemoryError, RecursionError):
-                continue
-            try:
-                return _from_ast(tree.body)
-            except (ValueError, RecursionError):
-                break
-    raise ValueError("no JSON list or object found in the answer")
+    return first_value(extract_answer(text), _read_pairs, _is_steps)
 
 
 def read_steps(text: str, what: str) -> list[list[tuple[str, str]]] | ParseError:
     """The answer as a list of objects of string keys and values, pairs kept in order."""
     try:
         value = load_pairs(text)
-    except ValueError as exc:
-        return ParseError(message=str(exc))
+    except Exception as exc:  # a parser turns any text into a verdict
+        return ParseError(message=f"unreadable answer: {str(exc)[:120] or type(exc).__name__}")
     if isinstance(value, Pairs) or not isinstance(value, list):
         return ParseError(message=f"the answer must be a JSON list of {what}")
     steps: list[list[tuple[str, str]]] = []
@@ -220,6 +225,7 @@ def _strict_action(
     seen: set[Square], moved: dict[str, Square], step: int,
 ) -> tuple[str, Square | None] | Verdict:
     """Check one action against the start-of-step state: (colour, destination) or a failed verdict."""
+    key, value = canonical_text(key), canonical_text(value)
     match = _AGENT.match(key)
     if not match:
         return Verdict.fail("bad_agent", f"step {step}: {key!r} is not an agent name like 'Agent[0.5, 0.5]'", step)
@@ -232,7 +238,7 @@ def _strict_action(
     act = _MOVE.match(value)
     if not act:
         return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: {value!r} is not 'move(box_colour, destination)'", step)
-    item, dest_text = act[1], act[2]
+    item, dest_text = act[1].lower(), act[2]
     colour = item[4:] if item.startswith("box_") else ""
     if colour not in colours:
         return Verdict.fail("unknown_box", f"step {step}: {agent_name(arm)}: {item!r} is not a box of this instance", step)
@@ -255,7 +261,7 @@ def _strict_action(
     target = _TARGET.match(dest_text)
     if not target:
         return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: destination {dest_text!r} is neither 'square[x, y]' nor 'target_colour'", step)
-    if target[1] != colour:
+    if target[1].lower() != colour:
         return Verdict.fail("wrong_target", f"step {step}: {agent_name(arm)}: box_{colour} cannot go into {dest_text}", step)
     if square_of(instance, instance.targets[colour]) != arm:
         return Verdict.fail("target_not_here", f"step {step}: {agent_name(arm)}: target_{colour} is not in square{centre_text(arm)}", step)
@@ -285,58 +291,6 @@ def _validate_strict(instance: BoxnetInstance, plan: BoxnetPlan) -> Verdict:
         return Verdict.fail("boxes_left", f"after {len(plan.steps)} steps {', '.join(left)} not in their targets",
                             None, boxes_left=len(left))
     return Verdict.ok(f"all boxes in their targets in {len(plan.steps)} steps", cost=len(plan.steps), actions=actions)
-
-
-def _validate_paper(instance: BoxnetInstance, plan: BoxnetPlan) -> Verdict:
-    # The published checker's state: per square key "x_y" the list of item names in it.
-    squares: dict[str, list[str]] = {
-        f"{r + 0.5}_{c + 0.5}": [] for r in range(instance.rows) for c in range(instance.cols)
-    }
-    for colour, centre in instance.boxes.items():
-        squares[f"{centre[0]}_{centre[1]}"].append(f"box_{colour}")
-    for colour, centre in instance.targets.items():
-        squares[f"{centre[0]}_{centre[1]}"].append(f"target_{colour}")
-    applied = skipped = 0
-    for pairs in plan.steps:
-        last: dict[str, str] = {}
-        for key, value in pairs:
-            last[key] = value  # json.loads keeps the last value, at the first key's position
-        actions: dict[tuple[float, ...], tuple[str, Any]] = {}
-        for key, value in last.items():
-            match = _PAPER_MOVE.match(value)
-            if match:
-                item, location = match.groups()
-                if "square" in location:
-                    location = tuple(float(n) for n in _PAPER_NUM.findall(location))
-                actions[tuple(float(n) for n in _PAPER_NUM.findall(key))] = (item, location)
-        skipped += len(pairs) - len(actions)
-        for arm, (item, location) in actions.items():
-            here = squares.get(f"{arm[0]}_{arm[1]}") if len(arm) >= 2 else None
-            if here is None or item not in here:
-                skipped += 1
-                continue
-            if (isinstance(location, str) and location in here and item.startswith("box_")
-                    and location.startswith("target_") and item[4:] == location[7:]):
-                here.remove(item)
-                here.remove(location)
-                applied += 1
-                continue
-            if isinstance(location, tuple) and len(location) >= 2:
-                dx, dy = abs(arm[0] - location[0]), abs(arm[1] - location[1])
-                there = squares.get(f"{location[0]}_{location[1]}")
-                if sorted((dx, dy)) == [0, 1] and there is not None:
-                    here.remove(item)
-                    there.append(item)
-                    applied += 1
-                    continue
-            skipped += 1
-    left = sum(len(items) for items in squares.values())
-    if left:
-        boxes = sorted(i for items in squares.values() for i in items if i.startswith("box_"))
-        return Verdict.fail("boxes_left", f"after {len(plan.steps)} steps items remain: {', '.join(boxes) or 'targets'}",
-                            None, boxes_left=len(boxes), skipped_actions=skipped)
-    return Verdict.ok(f"all boxes in their targets in {len(plan.steps)} steps ({skipped} actions skipped)",
-                      cost=len(plan.steps), actions=applied, skipped_actions=skipped)
 
 
 # -- the task --------------------------------------------------------------------------------
@@ -412,8 +366,12 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
 
     def validate(self, instance: BoxnetInstance, plan: BoxnetPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
         if Scoring(scoring) is Scoring.PAPER:
-            return _validate_paper(instance, plan)
+            return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
         return _validate_strict(instance, plan)
+
+    def check_paper(self, instance: BoxnetInstance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.published.paper.boxnet)."""
+        return paper.check(instance, text)
 
     def solve(self, instance: BoxnetInstance, budget_s: float | None = None) -> Reference:
         start = time.perf_counter()

@@ -107,8 +107,26 @@ def first_json_value(text: str, *, reject_duplicate_keys: bool = False,
     wrong with it). Raises ValueError when none can be read, and DuplicateKey (a ValueError)
     when asked to refuse objects that repeat a key.
     """
-    body = extract_answer(text)
     decoder = json.JSONDecoder(object_pairs_hook=_refuse_duplicates if reject_duplicate_keys else None)
+
+    def read(candidate: str) -> Any:
+        try:
+            return decoder.decode(candidate)
+        except DuplicateKey:
+            raise
+        except (ValueError, RecursionError, MemoryError):
+            # LLMs often answer with Python literals (single quotes, tuples); read those too.
+            return read_literal(candidate, reject_duplicate_keys=reject_duplicate_keys)
+
+    return first_value(extract_answer(text), read, accept)
+
+
+def first_value(body: str, read: Callable[[str], Any], accept: Callable[[Any], bool] | None = None) -> Any:
+    """The first top-level bracketed value of `body` that `read` reads and `accept` takes.
+
+    `read` gets the text of one candidate from `[` or `{` to its matching bracket and raises
+    ValueError when it cannot read it; a DuplicateKey it raises is passed on.
+    """
     first: list[Any] = []
     budget = [_SCAN_BUDGET]
     tried = 0
@@ -124,19 +142,12 @@ def first_json_value(text: str, *, reject_duplicate_keys: bool = False,
             if budget[0] <= 0:
                 break
             continue
-        candidate = body[start : end + 1]
         try:
-            value = decoder.decode(candidate)
+            value = read(body[start : end + 1])
         except DuplicateKey:
             raise
         except (ValueError, RecursionError, MemoryError):
-            # LLMs often answer with Python literals (single quotes, tuples); read those too.
-            try:
-                value = read_literal(candidate, reject_duplicate_keys=reject_duplicate_keys)
-            except DuplicateKey:
-                raise
-            except ValueError:
-                continue
+            continue
         resume = end + 1
         if accept is None or _accepts(accept, value):
             return value

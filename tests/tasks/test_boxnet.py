@@ -7,6 +7,8 @@ from collections import deque
 from itertools import product
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.boxnet import BoxnetInstance, load_pairs
@@ -113,11 +115,13 @@ def test_paper_applies_actions_in_sequence(inst):
 
 
 def test_paper_skips_illegal_actions(inst):
-    text = answer({**GOOD[0], "Agent[9.5, 9.5]": "move(box_red, x)"},
+    text = answer({**GOOD[0], "Agent[1.5, 0.5]": "move(box_red, x)"},
                   {"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])", **GOOD[1]})
     verdict = TASK.check(inst, text, Scoring.PAPER)
     assert verdict.valid and verdict.metrics["skipped_actions"] == 2
-    assert TASK.check(inst, text, Scoring.STRICT).code == "agent_off_grid"
+    assert TASK.check(inst, text, Scoring.STRICT).code == "box_moved_twice"
+    off = answer({**GOOD[0], "Agent[9.5, 9.5]": "move(box_red, x)"}, GOOD[1])
+    assert TASK.check(inst, off, Scoring.STRICT).code == "agent_off_grid"
     assert TASK.check(inst, answer(GOOD[0], {"Agent[0.5, 0.5]": "move(box_blue, square[1.5, 0.5])", **GOOD[1]}),
                       Scoring.STRICT).code == "box_not_in_square"
 
@@ -136,6 +140,75 @@ def test_paper_lets_targets_be_pushed(inst):
                   {"Agent[0.5, 1.5]": "move(box_blue, target_blue)"}, {"Agent[0.5, 1.5]": "move(box_red, target_red)"})
     assert TASK.check(inst, text, Scoring.PAPER).valid
     assert TASK.check(inst, text, Scoring.STRICT).code == "unknown_box"
+
+
+@pytest.mark.parametrize("step", [
+    {"Agent[9.5, 9.5]": "move(box_red, x)"},  # a key naming no square
+    {"Agent0": "move(box_red, x)"},  # a key with one number
+    {"Agent[0.5, 2.5]": "move(box_blue, square[0.5, 3.5])"},  # an adjacent square off the grid
+])
+def test_paper_fails_what_the_published_checker_raises_on(step):
+    inst = make({"blue": (0.5, 2.5)}, {"blue": (0.5, 0.5)}, rows=1, cols=3)
+    assert TASK.check(inst, answer(step), Scoring.PAPER).code == "published_crash"
+
+
+@pytest.mark.parametrize(("text", "code"), [
+    ("<<<" + json.dumps(GOOD) + ">>>", "ok"),
+    (json.dumps(GOOD), "ok"),  # no span: the re-extraction is the text itself
+    ("<<<" + repr(GOOD) + ">>>", "malformed"),  # Python quotes: json.loads fails
+    ("<<<```json\n" + json.dumps(GOOD) + "\n```>>>", "malformed"),
+    ("<<<" + json.dumps(GOOD).replace(", square", ",square") + ">>>", "boxes_left"),  # `,\s` needed
+    ("<<<" + json.dumps(GOOD).replace("move(", "Move(") + ">>>", "boxes_left"),
+    ("<<<" + json.dumps(GOOD) + ">>> wrapped in <<< and >>>", "malformed"),  # the last span is prose
+    ("<<<" + json.dumps({"a": GOOD}) + ">>>", "malformed"),
+    ("<<<[" + json.dumps(GOOD[0]) + ", 3]>>>", "malformed"),
+])
+def test_paper_is_the_published_checker_format_included(inst, text, code):
+    assert TASK.check(inst, text, Scoring.PAPER).code == code
+
+
+@pytest.mark.parametrize("text", [
+    "Costs [1, 2] aside:\n<<<" + json.dumps(GOOD) + ">>>\nI wrapped it in <<< and >>>.",
+    "<<<" + json.dumps(GOOD).replace("Agent[0.5, 0.5]", "agent[0.50,0.5]").replace("move(", "Move(")
+    .replace("box_blue", "Box_Blue") + ">>>",
+    "<<<" + json.dumps(GOOD, ensure_ascii=False).replace("0.5]", "０.５]") + ">>>",
+])
+def test_strict_reads_ordinary_llm_formatting(inst, text):
+    verdict = TASK.check(inst, text)
+    assert verdict.valid and verdict.metrics["cost"] == 2, verdict
+
+
+@pytest.mark.parametrize("text", [
+    "[{'Agent[0.5, 0.5]': 'move(box_blue, square[0.5, 1.5])', 'Agent[0.5, 0.5]': 'move(box_blue, square[1.5, 0.5])'}]",
+    '[{"Agent[0.5, 0.5]": "move(box_blue, square[0.5, 1.5])", "agent[0.50, 0.5]": "move(box_red, square[1.5, 1.5])"}]',
+])
+def test_repeated_keys_are_refused_in_every_notation(inst, text):
+    assert TASK.check(inst, text).code == "duplicate_agent"
+
+
+_KEY_SPELLINGS = [lambda x, y: f"Agent[{x}, {y}]", lambda x, y: f"agent[{x},{y}]", lambda x, y: f"AGENT [ {x}0 , {y} ]"]
+_ACT_SPELLINGS = [str, lambda a: a.replace("move(", "Move("), lambda a: a.replace(", ", ",").upper()]
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.lists(st.tuples(st.sampled_from([0.5, 1.5, 2.5]), st.sampled_from([0.5, 1.5, 2.5]),
+                                   st.sampled_from(["blue", "red", "green"]),
+                                   st.sampled_from(["square[0.5, 1.5]", "square[1.5, 1.5]", "target_{}", "target_red"])),
+                         max_size=3), min_size=1, max_size=3), st.data())
+def test_every_spelling_read_gives_the_canonical_verdict(steps, data):
+    inst = make({"blue": (0.5, 0.5), "red": (0.5, 1.5), "green": (1.5, 2.5)},
+                {"blue": (0.5, 1.5), "red": (1.5, 1.5), "green": (1.5, 2.5)})
+    canonical, respelt = [], []
+    for step in steps:
+        pairs = [(f"Agent[{x}, {y}]", f"move(box_{c}, {d.format(c)})") for x, y, c, d in step]
+        canonical.append("{" + ", ".join(f"{json.dumps(k)}: {json.dumps(v)}" for k, v in pairs) + "}")
+        spelt = [(data.draw(st.sampled_from(_KEY_SPELLINGS))(x, y), data.draw(st.sampled_from(_ACT_SPELLINGS))(v))
+                 for (x, y, _c, _d), (_k, v) in zip(step, pairs, strict=True)]
+        respelt.append("{" + ", ".join(f"{json.dumps(k)}: {json.dumps(v)}" for k, v in spelt) + "}")
+    want = TASK.check(inst, "[" + ", ".join(canonical) + "]")
+    got = TASK.check(inst, "[" + ", ".join(respelt) + "]")
+    assert (got.valid, got.code, got.step, got.metrics.get("cost")) == (want.valid, want.code, want.step,
+                                                                         want.metrics.get("cost"))
 
 
 def test_paper_fails_when_boxes_remain(inst):
