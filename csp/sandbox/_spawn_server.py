@@ -2,7 +2,8 @@
 
 A process exec'd directly by a large parent inherits that parent's peak RSS in its rusage; children of
 this small server do not. Requests arrive on the SOCK_SEQPACKET socket whose fd is argv[1], as JSON with fds attached:
-{"spawn": [path, argv, env, cwd, targets, rlimits, setup]} -> {"pid": n} | {"error": s}; {"reap": pid} -> rusage.
+{"spawn": [path, argv, env, cwd, targets, rlimits, setup]} -> {"pid": n} | {"error": s}; {"reap": pid} -> rusage;
+{"view": [folder, entries]} -> {"ok": true} | {"error": s} (see build_view).
 
 `setup` is what the child does, as root, before exec: join the run's cgroups, and in a mount namespace
 of its own (so nothing is mounted on the host) mount the run's tmpfs with a size and an inode limit,
@@ -18,8 +19,8 @@ import socket
 import sys
 
 LIBC = ctypes.CDLL(None, use_errno=True)
-CLONE_NEWNS, MS_NOSUID, MS_NODEV, MS_RDONLY, MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = (
-    0x20000, 2, 4, 1, 32, 4096, 16384, 1 << 18)
+CLONE_NEWNS, MS_NOSUID, MS_NODEV, MS_RDONLY, MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE, MS_SLAVE = (
+    0x20000, 2, 4, 1, 32, 4096, 16384, 1 << 18, 1 << 19)
 
 SOCK = socket.socket(fileno=int(sys.argv[1]))
 SOCK.set_inheritable(False)
@@ -101,6 +102,42 @@ def _child(path, argv, env, cwd, targets, limits, setup, moved):
         os._exit(127)
 
 
+def build_view(at, entries):
+    """Assemble, once, the tree programs see under /opt and /etc: one bind for bubblewrap instead of dozens.
+
+    Done in this server's own mount namespace (a slave of the host's: nothing propagates back), which
+    every program's launcher inherits. `entries` are (kind, host, inner): bind, dir, symlink, file, hide."""
+    try:
+        if not getattr(build_view, "unshared", False):
+            _check(LIBC.unshare(CLONE_NEWNS), "unshare")
+            _mount(None, "/", None, MS_REC | MS_SLAVE, None)
+            build_view.unshared = True
+        _mount("tmpfs", at, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=4m")
+        for kind, host, inner in entries:
+            target = at + inner
+            os.makedirs(os.path.dirname(target), mode=0o755, exist_ok=True)
+            if kind == "dir":
+                os.makedirs(target, mode=0o755, exist_ok=True)
+            elif kind == "symlink":
+                os.symlink(host, target)
+            elif kind == "file":
+                with open(target, "w") as handle:
+                    handle.write(host)
+                os.chmod(target, 0o644)
+            elif kind == "hide":
+                _mount("tmpfs", target, "tmpfs", MS_NOSUID | MS_NODEV | MS_RDONLY, "mode=0755,size=4k")
+            else:
+                if os.path.isdir(host):
+                    os.makedirs(target, mode=0o755, exist_ok=True)
+                else:
+                    open(target, "w").close()
+                _mount(host, target, None, MS_BIND | MS_REC, None)
+                _mount(None, target, None, MS_BIND | MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV, None)
+        return {"ok": True}
+    except OSError as error:
+        return {"error": str(error)}
+
+
 def reap(pid):
     try:
         _, status, usage = os.wait4(pid, 0)
@@ -117,5 +154,10 @@ while True:
     if not data:
         break
     request = json.loads(data)
-    reply = spawn(*request["spawn"], fds) if "spawn" in request else reap(request["reap"])
+    if "spawn" in request:
+        reply = spawn(*request["spawn"], fds)
+    elif "view" in request:
+        reply = build_view(*request["view"])
+    else:
+        reply = reap(request["reap"])
     SOCK.send(json.dumps(reply).encode())

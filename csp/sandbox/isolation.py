@@ -20,6 +20,7 @@ from pathlib import Path
 
 from csp.sandbox import seccomp, site
 from csp.sandbox.models import Isolation, SandboxConfig
+from csp.sandbox.spawner import SPAWNER
 
 log = logging.getLogger("csp.sandbox")
 
@@ -287,25 +288,26 @@ def _dirs(argv: list[str], made: set[str], path: str, mode: str = "0755") -> Non
 
 @functools.cache
 def _system_binds() -> tuple[str, ...]:
-    """The system runtime, read-only: /usr, the merged-/usr links, the loader's and the clock's files."""
+    """The system runtime, read-only: /usr and the merged-/usr links."""
     argv = ["--ro-bind", "/usr", "/usr"]
     for top in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
         if os.path.islink(top):
             argv += ["--symlink", os.readlink(top), top]
         elif os.path.isdir(top):
             argv += ["--ro-bind", top, top]
-    for name in ("ld.so.cache", "ld.so.conf", "ld.so.conf.d", "localtime", "alternatives"):
-        if os.path.exists(f"/etc/{name}"):
-            argv += ["--ro-bind", f"/etc/{name}", f"/etc/{name}"]
     return tuple(argv)
 
 
 @functools.cache
-def _python_binds() -> tuple[tuple[str, ...], str, str, dict[str, str]]:
-    """Binds of the interpreter and the programs' venv; the venv's python; the base python; extra environment."""
-    argv: list[str] = []
-    made: set[str] = {"/opt"}
-    argv += ["--perms", "0755", "--dir", "/opt"]
+def _view() -> tuple[tuple[tuple[str, str, str], ...], str, dict[str, str]]:
+    """What programs see under /opt and /etc, as (kind, host, inner) entries; the venv's python; extra env.
+
+    /etc holds only the dynamic loader's cache and the time zone. /opt holds the base interpreter
+    (when it lives outside /usr), with its own site-packages hidden, and the programs' venv."""
+    entries: list[tuple[str, str, str]] = [("dir", "", "/etc"), ("dir", "", "/opt")]
+    for name in ("ld.so.cache", "ld.so.conf", "ld.so.conf.d", "localtime", "alternatives"):
+        if os.path.exists(f"/etc/{name}"):
+            entries.append(("bind", os.path.realpath(f"/etc/{name}"), f"/etc/{name}"))
     exe = site.base_executable()
     env: dict[str, str] = {}
     if exe.is_relative_to("/usr"):
@@ -314,34 +316,61 @@ def _python_binds() -> tuple[tuple[str, ...], str, str, dict[str, str]]:
         inner = site.INNER_PREFIX
         inner_exe = f"{inner}/bin/{exe.name}"
         stdlib = f"{inner}/lib/{site.VERSION}"
-        for path in (inner_exe, f"{stdlib}/x"):
-            _dirs(argv, made, path)
-        argv += ["--ro-bind", str(exe), inner_exe, "--ro-bind", str(site.stdlib_dir()), stdlib]
+        entries += [("bind", str(exe), inner_exe), ("bind", str(site.stdlib_dir()), stdlib)]
         if (site.stdlib_dir() / "site-packages").is_dir():
-            argv += ["--perms", "0755", "--tmpfs", f"{stdlib}/site-packages"]  # the base install's packages
+            entries.append(("hide", "", f"{stdlib}/site-packages"))  # the base install's own packages
         libs = site.shared_libraries()
-        for lib in libs:
-            argv += ["--ro-bind", str(lib), f"{inner}/lib/{lib.name}"]
+        entries += [("bind", str(lib), f"{inner}/lib/{lib.name}") for lib in libs]
         if libs:
             env["LD_LIBRARY_PATH"] = f"{inner}/lib"  # the binary's RUNPATH names the host prefix
     venv = site.INNER_VENV
-    _dirs(argv, made, f"{site.INNER_SITE}/x")
-    _dirs(argv, made, f"{venv}/bin/x")
-    for name in ("python", "python3", site.VERSION):
-        argv += ["--symlink", inner_exe, f"{venv}/bin/{name}"]
-    for host, name in site.site_entries():
-        inner_path = f"{site.INNER_SITE}/{name}"
-        _dirs(argv, made, inner_path)
-        argv += ["--ro-bind", host, inner_path]
-    return tuple(argv), f"{venv}/bin/python", inner_exe, env
+    entries.append(("dir", "", site.INNER_SITE))
+    entries += [("symlink", inner_exe, f"{venv}/bin/{name}") for name in ("python", "python3", site.VERSION)]
+    entries.append(("file", site.pyvenv_cfg(str(Path(inner_exe).parent)), f"{venv}/pyvenv.cfg"))
+    entries += [("bind", host, f"{site.INNER_SITE}/{name}") for host, name in site.site_entries()]
+    return tuple(entries), f"{venv}/bin/python", env
+
+
+def _view_args(entries: tuple[tuple[str, str, str], ...], fds: dict[int, int], next_fd: int) -> tuple[list[str], int]:
+    """The same tree as bubblewrap options, one per entry (without root no view can be prepared)."""
+    argv: list[str] = []
+    made: set[str] = set()
+    for kind, host, inner in entries:
+        _dirs(argv, made, inner)
+        if kind == "dir":
+            if inner not in made:
+                made.add(inner)
+                argv += ["--perms", "0755", "--dir", inner]
+        elif kind == "symlink":
+            argv += ["--symlink", host, inner]
+        elif kind == "file":
+            fds[next_fd] = _memfd("view-file", host.encode())
+            argv += ["--perms", "0644", "--ro-bind-data", str(next_fd), inner]
+            next_fd += 1
+        elif kind == "hide":
+            argv += ["--perms", "0755", "--tmpfs", inner]
+        else:
+            argv += ["--ro-bind", host, inner]
+    return argv, next_fd
+
+
+@functools.cache
+def _prepared_view() -> str:
+    """The view, built once per spawner in its mount namespace: bubblewrap then binds two folders."""
+    folder = tempfile.mkdtemp(prefix="csp-sandbox-view-")
+    SPAWNER.set_view(folder, [list(e) for e in _view()[0]])
+    return folder
 
 
 def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], uid: int | None, fds: dict[int, int],
                  has_bpf: bool) -> Launch:
-    python_binds, python, base_python, env = _python_binds()
+    entries, python, env = _view()
     argv = ["bwrap", *_namespace_flags(), *_system_binds(), "--dev", "/dev", "--proc", "/proc"]
     setup: dict = {}
+    target = _FIRST_FILE_FD
     if os.geteuid() == 0:
+        view = _prepared_view()
+        argv += ["--ro-bind", f"{view}/opt", "/opt", "--ro-bind", f"{view}/etc", "/etc"]
         # One tmpfs for /tmp and /dev/shm, bounded in bytes and in inodes; bubblewrap has no inode option,
         # so the spawner's child mounts it in a mount namespace of its own.
         at = _mountpoint()
@@ -349,30 +378,26 @@ def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], uid: int | None, fds
                           "uid": uid if uid is not None else 0}
         argv += ["--bind", f"{at}/tmp", "/tmp", "--bind", f"{at}/shm", "/dev/shm"]
     else:
+        view_args, target = _view_args(entries, fds, target)
         size = str(cfg.disk_mb << 20)
-        argv += ["--perms", "1777", "--size", size, "--tmpfs", "/tmp",
+        argv += [*view_args, "--perms", "1777", "--size", size, "--tmpfs", "/tmp",
                  "--perms", "1777", "--size", size, "--tmpfs", "/dev/shm", "--perms", "0777", "--dir", WORKDIR]
         _warn_once("csp.sandbox: not root, so the writable /tmp has a size but no inode limit")
-    argv += python_binds
     readonly = _readonly_names(cfg)
     if readonly:
         argv += ["--perms", "0755", "--dir", site.INNER_READONLY]
         for host, name in readonly:
             argv += ["--ro-bind", host, f"{site.INNER_READONLY}/{name}"]
         env = {**env, "PYTHONPATH": site.INNER_READONLY}
-    cfg_fd = _memfd("pyvenv.cfg", site.pyvenv_cfg(str(Path(base_python).parent)).encode())
-    target = _FIRST_FILE_FD
-    fds[target] = cfg_fd
-    argv += ["--perms", "0644", "--ro-bind-data", str(target), f"{site.INNER_VENV}/pyvenv.cfg"]
     made: set[str] = set()
     for name, text in files.items():
         for parent in reversed(Path(_safe_name(name)).parents[:-1]):
             if str(parent) not in made:
                 made.add(str(parent))
                 argv += ["--perms", "0777", "--dir", f"{WORKDIR}/{parent}"]
-        target += 1
         fds[target] = _memfd(name.replace("/", "_"), text.encode())
         argv += ["--perms", "0666", "--file", str(target), f"{WORKDIR}/{_safe_name(name)}"]
+        target += 1
     argv += ["--chdir", WORKDIR]
     if has_bpf:
         argv += ["--seccomp", str(SECCOMP_FD)]

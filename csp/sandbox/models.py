@@ -23,7 +23,7 @@ class SandboxConfig(BaseModel):
     max_files: int = Field(16384, gt=0, description="inodes of the private /tmp and /dev/shm (bwrap as root)")
     readonly_paths: list[Path] = Field(
         default_factory=list,
-        description="host files or folders shown read-only at /opt/readonly/<name>, which is on sys.path; "
+        description="host files or folders shown read-only at /readonly/<name>, which is on sys.path; "
                     "the default shows none (nothing of the benchmark may be visible)")
     output_cap_bytes: int = Field(1 << 20, gt=0, description="kept bytes of stdout and of stderr")
     max_output_mb: int = Field(64, gt=0, description="total output after which the run is killed")

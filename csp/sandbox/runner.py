@@ -102,7 +102,7 @@ def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> 
         # Everything the program started dies before the launcher is reaped (so no pid can be reused).
         if group:
             group.kill()
-        if launch.uid is not None:
+        elif launch.uid is not None:
             kill_uid(launch.uid)
         _kill(pid)
         _await_exit(pid, 5.0)

@@ -30,7 +30,7 @@ VERSION = f"python{sys.version_info.major}.{sys.version_info.minor}"
 INNER_PREFIX = "/opt/python"  # the base interpreter's prefix inside bubblewrap (outside /usr only)
 INNER_VENV = "/opt/venv"  # the programs' virtual environment inside bubblewrap
 INNER_SITE = f"{INNER_VENV}/lib/{VERSION}/site-packages"
-INNER_READONLY = "/opt/readonly"  # SandboxConfig.readonly_paths appear here, importable by name
+INNER_READONLY = "/readonly"  # SandboxConfig.readonly_paths appear here, importable by name (not under the read-only /opt)
 
 
 def _name(requirement: str) -> str | None:

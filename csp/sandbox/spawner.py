@@ -22,6 +22,7 @@ class Spawner:
         self._proc: subprocess.Popen | None = None
         self._owner = os.getpid()
         self.generation = 0  # which server incarnation: a pid can only be reaped by the one that spawned it
+        self._view: list | None = None  # the prepared /opt and /etc tree each new server builds (root only)
 
     def _ensure(self) -> socket.socket:
         if os.getpid() != self._owner:  # a forked copy of this process must not share the parent's server
@@ -37,7 +38,22 @@ class Spawner:
             theirs.close()
             self._sock = ours
             self.generation += 1
+            if self._view is not None:
+                socket.send_fds(ours, [json.dumps({"view": self._view}).encode()], [])
+                reply = json.loads(ours.recv(1 << 16) or b'{"error": "spawner died"}')
+                if "error" in reply:
+                    raise OSError(f"sandbox view could not be built: {reply['error']}")
         return self._sock
+
+    def set_view(self, folder: str, entries: list[tuple[str, str, str]]) -> None:
+        """Have every spawner build this tree under `folder` in its own mount namespace (see build_view)."""
+        with self._lock:
+            if self._view is None:
+                self._view = [folder, entries]
+                if self._proc is not None:  # the running server has none yet: replace it
+                    self._proc.kill()
+                    self._proc.wait()
+                    self._sock, self._proc = None, None
 
     def _ask(self, request: dict, fds: list[int], generation: int | None = None) -> dict:
         with self._lock:

@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import logging
 import os
+import shutil
 import socket
+import tempfile
 import time
+from pathlib import Path
 
 import pytest
 
@@ -21,6 +24,15 @@ def forced(request, monkeypatch, caplog):
     yield mode, caplog.text
     monkeypatch.delenv("CSP_SANDBOX")
     isolation.isolation_mode.cache_clear()
+
+
+@pytest.fixture
+def shared_dir():
+    """A host folder the program's unprivileged uid can write (pytest's tmp_path is private to root)."""
+    folder = Path(tempfile.mkdtemp(prefix="csp-test-shared-"))
+    folder.chmod(0o777)
+    yield folder
+    shutil.rmtree(folder, ignore_errors=True)
 
 
 def test_fallback_warns_and_runs_ordinary_programs(forced):
@@ -41,8 +53,8 @@ def test_fallback_scrubs_environment_and_removes_its_dir(forced, monkeypatch):
     assert not os.path.exists(cwd)
 
 
-def test_fallback_kills_the_whole_group_at_timeout(forced, tmp_path):
-    flag = tmp_path / "late"
+def test_fallback_kills_the_whole_group_at_timeout(forced, shared_dir):
+    flag = shared_dir / "late"
     late = f"import time; time.sleep(2); open({str(flag)!r}, 'w').write('x')"
     result = run(f"import subprocess, sys, time\nsubprocess.Popen([sys.executable, '-c', {late!r}])\ntime.sleep(30)",
                  timeout_s=1)
@@ -69,5 +81,7 @@ def test_unshare_has_no_network(monkeypatch):
 
 def test_fallback_survives_a_program_killing_its_parent(forced):
     result = run("import os, signal, time; os.kill(os.getppid(), signal.SIGKILL); time.sleep(5)", timeout_s=2)
-    assert not result.ok and result.killed_reason is not None
+    # The parent is the supervisor under another uid: the kill is refused, or the run is reported as lost.
+    assert not result.ok
+    assert "PermissionError" in result.stderr if os.geteuid() == 0 else result.killed_reason is not None
     assert run("print(7)", timeout_s=5).stdout == "7\n"
