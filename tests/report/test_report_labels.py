@@ -114,3 +114,29 @@ def test_new_lines_are_labelled_by_their_own_fields(tmp_path: Path) -> None:
     assert "csp[use_checker=false]" in markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]
     line = (tmp_path / "m" / "a" / "results.jsonl").read_text().splitlines()[0]
     assert ResultRecord.model_validate_json(line).roles == {}  # the file stays as written
+
+
+def test_a_run_that_loaded_a_program_says_which_and_is_its_own_column(tmp_path: Path) -> None:
+    program = {"path": "outputs/optimize/x/program.json", "sha256": "ab" * 32, "provenance": {
+        "task": "gridworld", "method": "csp", "split": "train", "proposer": "none", "optimizer": "mipro",
+        "created": "2026-12-01T10:00:00Z",
+        "roles": {r: {"id": "gpt4o", "name": "openai/gpt-4o-2024-08-06", "oracle": False}
+                  for r in ("task", "check", "steer")}}}
+    roles = {r: {"id": "gpt4o", "name": "openai/gpt-4o-2024-08-06", "oracle": False} for r in ("task", "check", "steer")}
+    write_run(tmp_path / "m" / "plain", task="gridworld", method="csp", model="gpt4o", insts=ONE_OF_TWO)
+    write_run(tmp_path / "m" / "compiled", task="gridworld", method="csp", model="gpt4o", insts=TWO,
+              record={"roles": roles, "program": program, "method_label": "csp[program=mipro@abababab]"})
+    text = report(tmp_path / "m")
+    row = markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]
+    assert (row["csp"], row["csp[program=mipro@abababab]"]) == ("50.0 (1/2)", "100.0 (2/2)")
+    runs = text.split("## Runs")[1]
+    assert ("program `outputs/optimize/x/program.json` (sha256 abababababab): compiled by mipro on gridworld/train "
+            "for csp with gpt4o on 2026-12-01 10:00 UTC") in runs
+
+
+def test_an_old_run_that_loaded_a_program_is_labelled_from_its_config(tmp_path: Path) -> None:
+    write_run(tmp_path / "m" / "a", task="gridworld", method="csp", model="gpt4o", insts=TWO,
+              method_cfg={"program": "gone/opt7/program.json"})
+    text = report(tmp_path / "m")
+    assert "csp[program=unknown@opt7]" in markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]
+    assert "program `gone/opt7/program.json` (provenance not recorded in these results)" in text
