@@ -8,6 +8,13 @@ from csp.tasks.base import Instance, ParseError, Plan, Scoring, Task, Verdict
 from csp.tasks.parsing import extract_answer
 from csp.variants.base import Variant
 
+STEPWISE = {"initial_state", "legal_actions", "apply_step", "is_goal", "distance_to_goal", "assemble",
+            "describe_state", "plan_steps"}
+
+
+class VariantUnsupported(ValueError):
+    """A method needs a part of the task a variant does not rename."""
+
 
 class VariantTask:
     """Behaves as `task` for methods and the runner, but speaks the variant's vocabulary for `instance`.
@@ -24,6 +31,11 @@ class VariantTask:
     def __getattr__(self, name: str) -> Any:
         if name.startswith("__") or name in {"task", "instance", "variant"}:
             raise AttributeError(name)  # copies are made before __init__ runs: no recursion into self.task
+        if name in STEPWISE:
+            # The step-wise interface speaks in the task's own action texts; a variant renames only the
+            # question and answers, so a step-wise method would see both vocabularies at once.
+            raise VariantUnsupported(f"the {self.variant.name} variant renames question and answer text only; "
+                                     f"step-wise methods (Task.{name}) are not supported")
         return getattr(self.task, name)
 
     def prompt(self, instance: Instance, text: str | None = None) -> str:

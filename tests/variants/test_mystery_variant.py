@@ -104,3 +104,10 @@ def test_lexicon_keeps_letter_case_and_plurals_both_ways():
     mystery = lex.to_mystery(text)
     assert lex.plain_words_in(mystery) == [] and "move" in mystery and " a " in mystery
     assert lex.to_plain(mystery) == text
+
+
+def test_step_wise_interface_is_refused_under_a_variant():
+    task = get_task("blocksworld")
+    view = VariantTask(task, sample("blocksworld")[0], MYSTERY)
+    with pytest.raises(ValueError, match="step-wise methods"):
+        view.legal_actions(view.instance, None)
