@@ -1,0 +1,30 @@
+"""The oracle serves both toolkit methods: its programs import csp_toolkit in the sandbox and the plan passes."""
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+
+from csp.__main__ import CONF_DIR, settings_from
+from csp.runner import Evaluator
+from csp.schema import register
+
+
+def evaluator(*overrides):
+    register()
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            settings = settings_from(compose(config_name="config", overrides=list(overrides)))
+    finally:
+        GlobalHydra.instance().clear()
+    return Evaluator(settings)
+
+
+@pytest.mark.parametrize("method", ["csp_toolkit", "code_answer_toolkit"])
+def test_oracle_runs_the_toolkit_methods(method):
+    ev = evaluator("+task=gridworld", f"method={method}", "n=1")
+    record, transcript = ev.evaluate(ev.instances[0])
+    assert record.success_strict and record.ratio == 1.0, record.strict
+    first = transcript["trace"][0]["data"]
+    assert first["program"].startswith("import csp_toolkit") and first["execution"]["exit_code"] == 0
+    assert "csp_toolkit" in transcript["calls"][0]["messages"][0]["content"]  # the API reached TaskLLM's prompt
