@@ -55,7 +55,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import extract_answer, first_json_value
+from csp.tasks.parsing import DuplicateKey, extract_answer, first_json_value
 
 DONE = "done"  # zone marker of a box inside its own bowl
 OFF = "outside"  # zone marker of a box that lies in no zone (off the band, or unseen)
@@ -334,6 +334,13 @@ Wrap the final answer in <<< and >>>."""
 _CALL = re.compile(r"pick_place\s*\(\s*([^,()]+?)\s*,\s*([^,()]+?)\s*,\s*([^,()]+?)\s*\)")
 
 
+def _is_action_list(value: Any) -> bool:
+    """Whether a JSON value has the shape of an answer: a list of actions, or an object holding one."""
+    if isinstance(value, dict):
+        value = value.get("actions", value.get("plan"))
+    return isinstance(value, list) and all(isinstance(item, dict | list | tuple) for item in value)
+
+
 def _name(value: Any) -> str:
     if not isinstance(value, str) or not value.strip():
         raise ValueError(f"expected a name, got {value!r}")
@@ -423,7 +430,7 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
             calls = _CALL.findall(body)
             if calls:
                 return Boxnet3dPlan(actions=[PickPlace(arm=_name(a), box=_name(b), destination=_name(d)) for a, b, d in calls])
-            value = first_json_value(body)
+            value = first_json_value(body, reject_duplicate_keys=True, accept=_is_action_list)
             items = value.get("actions", value.get("plan")) if isinstance(value, dict) else value
             if not isinstance(items, list):
                 return ParseError(message="expected a list of pick_place actions")
@@ -437,8 +444,10 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
                 else:
                     return ParseError(message=f"cannot read action {item!r}; expected pick_place(arm, box, destination)")
             return Boxnet3dPlan(actions=actions)
-        except (ValueError, TypeError, AttributeError) as exc:
-            return ParseError(message=f"no pick_place actions found: {exc}")
+        except DuplicateKey as exc:
+            return ParseError(code="duplicate_key", message=f"an object in the answer repeats the key {exc.key!r}")
+        except Exception as exc:  # a parser turns any text into a verdict (deep nesting, NUL bytes, ...)
+            return ParseError(message=f"no pick_place actions found: {str(exc)[:120] or type(exc).__name__}")
 
     def validate(self, instance: Boxnet3dInstance, plan: Boxnet3dPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
         try:

@@ -23,10 +23,16 @@ Validator codes, state by state (`step` is the 0-based index of the offending st
 Parse failures (no JSON list, a state that is not an object, keys or cells not strings) are
 `malformed`.
 
-Scorings: the published checker applies these same rules; `paper` differs only where it reads
-duplicate keys as `json.loads` does (the last value wins) instead of failing. (It also reads the
-first `<<<...>>>` span where the shared parser takes the last; that is answer extraction, not
-scoring.)
+Canonical reading (strict), before any rule: the answer is the first list of objects in the
+answer span (JSON or a Python literal, repeated keys kept so that they can be refused). A box
+name is read NFKC-normalised, in any case, spaces dropped and its number unpadded (`Box 01` is
+`box1`); a cell as in Gridworld (`C2, 3`, `c02,3`, full-width digits are `C2,3`). Every rule
+compares these canonical box names and integer cells, so two spellings of one box in a state
+are `duplicate_box`.
+
+Scorings: `paper` is the released checker (csp.published.paper.boxnet_v2), format included: the
+last span's content through `json.loads` (Python quotes and fences fail; a repeated key keeps
+its last value), box names and cells exactly as written, the same transition rules.
 
 Reference solver: csp.solvers.boxnet_v2_cpsat (distance bound, greedy, time-expanded CP-SAT).
 """
@@ -40,6 +46,7 @@ import time
 
 from pydantic import Field, model_validator
 
+from csp.published.paper import boxnet_v2 as paper
 from csp.solvers.boxnet_v2_cpsat import SlideProblem, manhattan, solve_slide
 from csp.tasks.base import (
     Action,
@@ -56,8 +63,10 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.boxnet import read_steps
+from csp.tasks.gridworld import parse_cell as read_cell
+from csp.tasks.parsing import canonical_text
 
-_CELL = re.compile(r"^C(\d+),(\d+)$")
+_BOX = re.compile(r"^([a-z]+?)0*([0-9]+)$")
 Cell = tuple[int, int]
 
 
@@ -66,12 +75,19 @@ def cell_name(cell: Cell) -> str:
 
 
 def parse_cell(name: str, rows: int, cols: int) -> Cell | None:
-    """The 0-based (row, col) of `C{r},{c}` on the grid, or None."""
-    match = _CELL.match(name.strip()) if isinstance(name, str) else None
-    if not match:
+    """The 0-based (row, col) of a cell name in any spelling Gridworld reads, if on the grid; else None."""
+    rc = read_cell(name)
+    if rc is None:
         return None
-    r, c = int(match[1]) - 1, int(match[2]) - 1
+    r, c = rc[0] - 1, rc[1] - 1
     return (r, c) if 0 <= r < rows and 0 <= c < cols else None
+
+
+def canonical_box(name: str) -> str:
+    """A box name as the rules compare it: NFKC, lower case, no spaces, number unpadded (`Box 01` -> `box1`)."""
+    text = "".join(canonical_text(name).lower().split())
+    match = _BOX.match(text)
+    return f"{match[1]}{int(match[2])}" if match else text
 
 
 class BoxnetV2Instance(Instance):
@@ -107,14 +123,16 @@ def problem_of(instance: BoxnetV2Instance) -> SlideProblem:
     return SlideProblem(instance.rows, instance.cols, instance.cells(instance.initial), instance.cells(instance.goal))
 
 
-def _read_state(instance: BoxnetV2Instance, pairs: list[tuple[str, str]], i: int,
-                scoring: Scoring) -> tuple[Cell, ...] | Verdict:
-    """One state as cells in box order, or the verdict of its first fault."""
+def _read_state(instance: BoxnetV2Instance, pairs: list[tuple[str, str]], i: int) -> tuple[Cell, ...] | Verdict:
+    """One state as cells in box order, or the verdict of its first fault (canonical box names)."""
+    names = {canonical_box(b): b for b in instance.initial}
     state: dict[str, str] = {}
     for box, cell in pairs:
-        if box in state and scoring is Scoring.STRICT:
-            return Verdict.fail("duplicate_box", f"state {i} names {box} twice", i)
-        state[box] = cell
+        key = canonical_box(box)
+        key = names.get(key, key)
+        if key in state:
+            return Verdict.fail("duplicate_box", f"state {i} names {key} twice", i)
+        state[key] = cell
     missing = [b for b in instance.initial if b not in state]
     extra = [b for b in state if b not in instance.initial]
     if missing or extra:
@@ -214,12 +232,13 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
         return states if isinstance(states, ParseError) else BoxnetV2Plan(states=states)
 
     def validate(self, instance: BoxnetV2Instance, plan: BoxnetV2Plan, scoring: Scoring = Scoring.STRICT) -> Verdict:
-        scoring = Scoring(scoring)
+        if Scoring(scoring) is Scoring.PAPER:
+            return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
         if not plan.states:
             return Verdict.fail("empty_plan", "the plan has no states")
         previous: tuple[Cell, ...] | None = None
         for i, pairs in enumerate(plan.states):
-            state = _read_state(instance, pairs, i, scoring)
+            state = _read_state(instance, pairs, i)
             if isinstance(state, Verdict):
                 return state
             if previous is None:
@@ -236,6 +255,10 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
             return Verdict.fail("not_goal", f"the last state is not the goal state: {', '.join(wrong)} not at "
                                 "their goals", len(plan.states) - 1)
         return Verdict.ok(f"all boxes at their goals in {len(plan.states)} states", cost=len(plan.states))
+
+    def check_paper(self, instance: BoxnetV2Instance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.published.paper.boxnet_v2)."""
+        return paper.check(instance, text)
 
     def solve(self, instance: BoxnetV2Instance, budget_s: float | None = None) -> Reference:
         start = time.perf_counter()

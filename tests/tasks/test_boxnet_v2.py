@@ -7,6 +7,8 @@ from collections import deque
 from itertools import product
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.boxnet_v2 import BoxnetV2Instance
@@ -70,8 +72,8 @@ DUPLICATE = ('[{"box1": "C1,1", "box2": "C2,1", "box3": "C1,2"}, {"box1": "C1,3"
 def test_each_rule_has_its_code(inst, text, code):
     verdict = TASK.check(inst, text, Scoring.STRICT)
     assert not verdict.valid and verdict.code == code, verdict
-    if code != "duplicate_box":  # paper scoring applies the same rules
-        assert TASK.check(inst, text, Scoring.PAPER).code == code
+    if code != "duplicate_box":  # paper scoring applies the same rules (with coarser codes)
+        assert not TASK.check(inst, text, Scoring.PAPER).valid
 
 
 def test_paper_keeps_the_last_duplicate_key(inst):
@@ -84,9 +86,61 @@ def test_paper_keeps_the_last_duplicate_key(inst):
     "<<<[{'box1': C1,1}]>>>",
 ])
 def test_malformed_answers_are_verdicts(inst, text):
-    for scoring in Scoring:
-        verdict = TASK.check(inst, text, scoring)
-        assert not verdict.valid and verdict.code == "malformed", verdict
+    verdict = TASK.check(inst, text)
+    assert not verdict.valid and verdict.code == "malformed", verdict
+    assert not TASK.check(inst, text, Scoring.PAPER).valid
+
+
+@pytest.mark.parametrize(("text", "code"), [
+    ("<<<" + answer(S0, S1, S2) + ">>>", "ok"),
+    (answer(S0, S1, S2), "ok"),
+    ("<<<" + repr([S0, S1, S2]) + ">>>", "malformed"),
+    ("<<<```json\n" + answer(S0, S1, S2) + "\n```>>>", "malformed"),
+    ("<<<" + answer(S0, S1, S2).replace("C1,2", "C1, 2") + ">>>", "not_initial"),
+    ("<<<" + answer(S0, S1, S2).replace('"box1"', '"Box1"') + ">>>", "wrong_boxes"),
+    ("<<<" + answer(S0, S1, S2) + ">>> wrapped in <<< and >>>", "malformed"),
+    ("<<<" + answer(S0, {**S1, "box1": "goal"}, S2) + ">>>", "not_at_goal"),
+    ("<<<" + answer(S0, {**S1, "box1": ["C1,2"]}, S2) + ">>>", "not_adjacent"),
+    ("<<<5>>>", "published_crash"),
+])
+def test_paper_is_the_published_checker_format_included(inst, text, code):
+    assert TASK.check(inst, text, Scoring.PAPER).code == code
+
+
+@pytest.mark.parametrize("text", [
+    "Costs [1, 2] aside:\n<<<" + answer(S0, S1, S2) + ">>>\nI wrapped it in <<< and >>>.",
+    "<<<" + answer(S0, S1, S2).replace('"box1"', '"Box 01"').replace("C1,2", "c1, 2") + ">>>",
+    "<<<" + json.dumps([S0, S1, S2], ensure_ascii=False).replace("C1,3", "Ｃ１，３") + ">>>",
+])
+def test_strict_reads_ordinary_llm_formatting(inst, text):
+    verdict = TASK.check(inst, text)
+    assert verdict.valid and verdict.metrics["cost"] == 3, verdict
+
+
+@pytest.mark.parametrize("text", [
+    "[{'box1': 'C1,1', 'box1': 'C1,1', 'box2': 'C2,1', 'box3': 'C1,2'}]",
+    '[{"box1": "C1,1", "Box 1": "C1,1", "box2": "C2,1", "box3": "C1,2"}]',
+])
+def test_repeated_keys_are_refused_in_every_notation(inst, text):
+    assert TASK.check(inst, text).code == "duplicate_box"
+
+
+_BOX_SPELLINGS = [str, str.upper, lambda b: b.replace("box", "Box 0")]
+_CELL_SPELLINGS = [str, lambda c: c.replace(",", ", "), lambda c: "c0" + c[1:]]
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["C1,1", "C1,2", "C1,3", "C2,1", "C2,2", "C3,3"]),
+                          st.sampled_from(["C1,1", "C1,2", "C1,3", "C2,1", "C2,2", "C2,3"]),
+                          st.sampled_from(["C1,2", "C2,2", "C1,3"])), min_size=1, max_size=4), st.data())
+def test_every_spelling_read_gives_the_canonical_verdict(states, data):
+    inst = make({"box1": "C1,1", "box2": "C2,1", "box3": "C1,2"}, {"box1": "C1,3", "box2": "C2,2", "box3": "C1,2"})
+    canonical = [dict(zip(("box1", "box2", "box3"), cells, strict=True)) for cells in states]
+    respelt = [{data.draw(st.sampled_from(_BOX_SPELLINGS))(b): data.draw(st.sampled_from(_CELL_SPELLINGS))(c)
+                for b, c in state.items()} for state in canonical]
+    want, got = TASK.check(inst, answer(*canonical)), TASK.check(inst, answer(*respelt))
+    assert (got.valid, got.code, got.step, got.metrics.get("cost")) == (want.valid, want.code, want.step,
+                                                                         want.metrics.get("cost"))
 
 
 def test_fences_prose_and_python_literals_are_read(inst):
