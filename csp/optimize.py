@@ -105,9 +105,9 @@ def run(cfg: Any) -> float:
         dev = [i for i in load_instances(task.name, "dev", per_tier=dev_n) if not tiers or i.tier in tiers]
         roles = {role: settings.roles.get(role, settings.model) for role in ("task", "check", "steer")}
         check_credentials(list(roles.values()))
-        if settings.method.program:  # a starting program obeys the rule a run's program does
-            check_program_roles(read_program(settings.method.program)[0], role_models(roles),
-                                allow=settings.method.allow_oracle_program)
+        start = read_program(settings.method.program)[0] if settings.method.program else None
+        if start:  # a starting program obeys the rule a run's program does
+            check_program_roles(start, role_models(roles), allow=settings.method.allow_oracle_program)
         program = build_method(settings.method.params(), task)
     except (UsageError, MissingAPIKey, SpecError, ValueError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -133,12 +133,13 @@ def run(cfg: Any) -> float:
         predictor.lm = None
     portable.save(str(path))
     provenance = ProgramProvenance(
-        task=task.name, method=method_label(settings.method.params()), split="train", dev_split="dev",
+        task=task.name, method=method_label(settings.method.params(), program_tag=start.tag if start else None),
+        split="train", dev_split="dev",
         train_ids=[i.id for i in train], dev_ids=[i.id for i in dev], roles=role_models(roles),
         proposer=("none" if optimizer_cfg["name"] == "bootstrap" else
                   "oracle/proposer (fixed proposal)" if proposer is not lms["task"] else roles["task"].id),
         optimizer=optimizer_cfg["name"], optimizer_config=optimizer_cfg, created=datetime.now(UTC),
-        dev_before=before, dev_after=after)
+        dev_before=before, dev_after=after, started_from=start)
     state = json.loads(path.read_text())
     state["provenance"] = provenance.model_dump(mode="json")
     write_json_atomic(path, state)

@@ -115,15 +115,27 @@ class ProgramProvenance(BaseModel):
     created: datetime
     dev_before: float | None = None
     dev_after: float | None = None
+    started_from: LoadedProgram | None = Field(default=None, description="the program compilation started from "
+                                               "(its demos may survive into this one)")
 
     @property
     def oracle_roles(self) -> list[str]:
-        return oracle_roles(self.roles)
+        """The roles the oracle played here or in the compilation this one started from."""
+        inherited = self.started_from.provenance.oracle_roles \
+            if self.started_from and self.started_from.provenance else []
+        return [r for r in ROLE_NAMES if r in oracle_roles(self.roles) or r in inherited]
+
+    @property
+    def unrecorded(self) -> bool:
+        """True when some program in its history does not record how it was made."""
+        start = self.started_from
+        return start is not None and (start.provenance is None or start.provenance.unrecorded)
 
     def describe(self) -> str:
         when = self.created.strftime("%Y-%m-%d %H:%M UTC")
+        start = f", starting from {self.started_from.path}" if self.started_from else ""
         return (f"compiled by {self.optimizer} on {self.task}/{self.split} for {self.method} with "
-                f"{assignment(self.roles)} on {when}")
+                f"{assignment(self.roles)} on {when}{start}")
 
 
 class LoadedProgram(BaseModel):
@@ -142,6 +154,9 @@ class LoadedProgram(BaseModel):
     def describe(self) -> str:
         how = self.provenance.describe() if self.provenance else "provenance not recorded (compiled before it was)"
         return f"`{self.path}` (sha256 {self.sha256[:12]}): {how}"
+
+
+ProgramProvenance.model_rebuild()
 
 
 def read_program(path: str | Path) -> tuple[LoadedProgram, dict[str, Any]]:
@@ -180,8 +195,9 @@ def check_program_roles(loaded: LoadedProgram, roles: dict[str, RoleModel], *, a
     real = [r for r in ROLE_NAMES if r in roles and not roles[r].oracle]
     if allow or not real:
         return
-    if loaded.provenance is None:
-        raise ProgramError(f"method.program: {loaded.path} does not record how it was compiled, so its demos may "
+    if loaded.provenance is None or loaded.provenance.unrecorded:
+        raise ProgramError(f"method.program: {loaded.path} does not record how it (or the program it started from) "
+                           f"was compiled, so its demos may "
                            f"come from the oracle; re-compile it with python -m csp.optimize, or force with "
                            f"{ALLOW_ORACLE_PROGRAM}")
     if loaded.provenance.oracle_roles:

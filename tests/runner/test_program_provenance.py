@@ -12,7 +12,7 @@ import pytest
 from runner_support import settings_for
 
 from csp.methods import build_method
-from csp.provenance import ProgramError, ProgramProvenance, RoleModel
+from csp.provenance import LoadedProgram, ProgramError, ProgramProvenance, RoleModel, check_program_roles
 from csp.results import ResultRecord
 from csp.runner import Evaluation, Evaluator
 from csp.summary import write_summary
@@ -125,3 +125,23 @@ def test_resuming_with_another_program_at_the_same_path_is_refused(tmp_path):
     program.write_text(json.dumps(state))
     with pytest.raises(ValueError, match="program_sha256"):
         Evaluation(settings, tmp_path / "run")
+
+
+@pytest.mark.parametrize(("start", "refused"), [
+    (ProgramProvenance(task="gridworld", method="csp", split="train", roles={"task": ORACLE, "check": ORACLE,
+                       "steer": ORACLE}, proposer="none", optimizer="bootstrap", created=datetime(2026, 1, 1, tzinfo=UTC)),
+     "compiled with the oracle as task, check, steer"),
+    (None, "or the program it started from"),
+])
+def test_recompiling_with_real_models_does_not_launder_an_oracle_program(start, refused):
+    """A program compiled by real models from a (forced) oracle or unrecorded start keeps that history."""
+    made = ProgramProvenance(task="gridworld", method="csp", split="train",
+                             roles={"task": LOCAL, "check": LOCAL, "steer": LOCAL}, proposer="local",
+                             optimizer="mipro", created=datetime(2026, 1, 2, tzinfo=UTC),
+                             started_from=LoadedProgram(path="first.json", sha256="0" * 64, provenance=start))
+    loaded = LoadedProgram(path="second.json", sha256="1" * 64,
+                           provenance=ProgramProvenance.model_validate_json(made.model_dump_json()))
+    with pytest.raises(ProgramError, match=refused):
+        check_program_roles(loaded, {"task": LOCAL, "check": LOCAL, "steer": LOCAL}, allow=False)
+    check_program_roles(loaded, {"task": LOCAL, "check": LOCAL, "steer": LOCAL}, allow=True)
+    assert "starting from first.json" in made.describe()
