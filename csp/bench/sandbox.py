@@ -1,10 +1,14 @@
-"""`python -m csp.bench sandbox`: sandbox start-up latency and throughput against plain subprocesses."""
+"""`python -m csp.bench sandbox`: sandbox start-up latency and throughput against plain subprocesses.
+
+Two programs, each timed sandboxed and as a plain `python -c` of this interpreter, alternating
+sample by sample so background load hits both alike: a trivial one (`pass`) and one importing
+numpy and networkx. Then the throughput of many trivial programs on all sandbox slots.
+"""
 
 from __future__ import annotations
 
 import argparse
 import os
-import resource
 import statistics
 import subprocess
 import sys
@@ -14,28 +18,25 @@ from concurrent.futures import ThreadPoolExecutor
 
 from csp import sandbox
 
-
-def _plain() -> None:
-    subprocess.run([sys.executable, "-c", "pass"], check=True, stdin=subprocess.DEVNULL)
-
-
-_SANDBOX_CPU: list[float] = []
+TRIVIAL = "pass"
+IMPORTS = "import numpy, networkx"
+GOAL_MS = 15.0
 
 
-def _sandboxed() -> None:
-    result = sandbox.run("pass", timeout_s=30)
-    if not result.ok:
-        raise RuntimeError(f"trivial sandboxed program failed: {result.stderr.strip()}")
-    _SANDBOX_CPU.append(result.cpu_s)
+def plain(code: str) -> Callable[[], None]:
+    def job() -> None:
+        subprocess.run([sys.executable, "-c", code], check=True, stdin=subprocess.DEVNULL)
+
+    return job
 
 
-def _plain_cpu_ms(runs: int) -> float:
-    """CPU (user + system) per plain run: a figure that background load barely moves."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    for _ in range(runs):
-        _plain()
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return (after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime) / runs * 1000
+def sandboxed(code: str) -> Callable[[], None]:
+    def job() -> None:
+        result = sandbox.run(code, timeout_s=30)
+        if not result.ok:
+            raise RuntimeError(f"sandboxed program {code!r} failed: {result.stderr.strip()}")
+
+    return job
 
 
 def _paired_ms(jobs: list[Callable[[], None]], runs: int) -> list[list[float]]:
@@ -56,28 +57,30 @@ def _throughput(job: Callable[[], None], programs: int, workers: int) -> float:
     return programs / (time.perf_counter() - start)
 
 
+def latency(name: str, code: str, runs: int) -> None:
+    """Print the median latency of `code` plain and sandboxed, and what the sandbox adds."""
+    plain(code)(), sandboxed(code)()  # warm the page cache (and the one-time isolation probe)
+    plain_ms, boxed_ms = _paired_ms([plain(code), sandboxed(code)], runs)
+    added = statistics.median(b - p for p, b in zip(plain_ms, boxed_ms, strict=True))
+    goal = f"; goal <= {GOAL_MS:g} ms" if code == TRIVIAL else ""
+    print(f"latency of {name} (`{code}`), median of {runs}: plain {statistics.median(plain_ms):.1f} ms, "
+          f"sandboxed {statistics.median(boxed_ms):.1f} ms, added {added:.1f} ms "
+          f"(median of paired differences{goal}); fastest: plain {min(plain_ms):.1f} ms, "
+          f"sandboxed {min(boxed_ms):.1f} ms")
+
+
 def main(argv: list[str]) -> int:
-    parser = argparse.ArgumentParser(prog="python -m csp.bench sandbox", description=__doc__)
+    parser = argparse.ArgumentParser(prog="python -m csp.bench sandbox", description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=50, help="runs per latency median")
     parser.add_argument("--programs", type=int, default=200, help="programs per throughput figure")
     args = parser.parse_args(argv)
-    mode = sandbox.isolation_mode()
-    _plain(), _sandboxed()  # warm the page cache and the one-time isolation probe
-    plain, boxed = _paired_ms([_plain, _sandboxed], args.runs)
-    plain_ms, boxed_ms = statistics.median(plain), statistics.median(boxed)
-    added = statistics.median(b - p for p, b in zip(plain, boxed, strict=True))
-    plain_cpu = _plain_cpu_ms(args.runs)
-    boxed_cpu = statistics.mean(_SANDBOX_CPU[-args.runs:]) * 1000
     workers = sandbox.concurrency()
-    print(f"isolation: {mode}; concurrency: {workers}; load average {os.getloadavg()[0]:.1f}")
-    print(f"latency, median of {args.runs}: plain `python -c pass` {plain_ms:.1f} ms, sandboxed {boxed_ms:.1f} ms, "
-          f"added {boxed_ms - plain_ms:.1f} ms (median of paired differences {added:.1f} ms; goal <= 30 ms)")
-    print(f"latency, fastest of {args.runs}: plain {min(plain):.1f} ms, sandboxed {min(boxed):.1f} ms, "
-          f"added {min(boxed) - min(plain):.1f} ms")
-    print(f"CPU per trivial program (user + system, all processes): plain {plain_cpu:.1f} ms, "
-          f"sandboxed {boxed_cpu:.1f} ms, added {boxed_cpu - plain_cpu:.1f} ms")
-    plain_rate = _throughput(_plain, args.programs, workers)
-    boxed_rate = _throughput(_sandboxed, args.programs, workers)
+    print(f"isolation: {sandbox.isolation_label()}; concurrency: {workers}; "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    latency("a trivial program", TRIVIAL, args.runs)
+    latency("a program importing numpy and networkx", IMPORTS, args.runs)
+    plain_rate = _throughput(plain(TRIVIAL), args.programs, workers)
+    boxed_rate = _throughput(sandboxed(TRIVIAL), args.programs, workers)
     print(f"throughput, {args.programs} trivial programs on {workers} workers: "
-          f"plain {plain_rate:.1f}/s, sandboxed {boxed_rate:.1f}/s")
+          f"plain {plain_rate:.1f}/s, sandboxed {boxed_rate:.1f}/s; load average {os.getloadavg()[0]:.1f}")
     return 0

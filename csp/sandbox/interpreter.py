@@ -12,6 +12,7 @@ from dspy.primitives.code_interpreter import CodeExecutionError, CodeInterpreter
 
 from csp.sandbox.models import SandboxConfig
 from csp.sandbox.runner import run
+from csp.sandbox.site import ALLOWED
 
 # Each execute() is a fresh program that replays the earlier successful cells with their output
 # discarded at file-descriptor level (print, os.system, subprocesses and C code alike): state persists
@@ -115,5 +116,5 @@ def python_tool(config: SandboxConfig | None = None) -> dspy.Tool:
         return "\n".join(p for p in parts if p) or "[no output]"
 
     return dspy.Tool(python, name="python", desc="Run a self-contained Python 3 program in a sandbox "
-                     "(numpy, scipy, networkx, shapely, ortools available; no network; "
+                     f"({', '.join(ALLOWED)} available; no network; "
                      f"{cfg.timeout_s:g} s limit) and return what it printed.")
