@@ -1,31 +1,26 @@
 """Run untrusted, LLM-written Python programs isolated, limited and cheaply.
 
-Mechanism (chosen once per process by `isolation_mode()`, strongest first):
+Mechanism (chosen once per process by `isolation_mode()`, strongest first; `isolation_label()` is
+what results record):
 
-* ``bwrap`` (bubblewrap, Debian package ``bubblewrap``): new network, pid, ipc and uts namespaces
-  (no network at all, not even loopback); the host root bound read-only; empty tmpfs over /tmp,
-  /var/tmp, /run (no host sockets) and the user's home (no dotfile secrets), with the interpreter,
-  virtualenv and this checkout bound back read-only; the working directory and HOME is
-  ``/tmp/work`` inside a private size-limited tmpfs that vanishes with the run. When started as root
-  the program is dropped to a fresh unprivileged uid per concurrent slot (``setpriv``) with no
-  capabilities, so the process-count limit holds. The pid namespace dies with its init, so
-  daemons and grandchildren die when the program ends or is killed.
-* ``unshare`` (util-linux): no network and an own pid namespace, but the host filesystem stays
-  visible and writable to the program. A loud warning is logged.
-* ``subprocess``: rlimits and process-group kill only. A loud warning is logged.
+* ``bwrap`` (bubblewrap): new network, pid, ipc and uts namespaces; only the system runtime is
+  visible (/usr, the loader's and clock's /etc files, the base interpreter at /opt/python and the
+  programs' venv at /opt/venv with the allow-listed libraries of `site.ALLOWED`); never the checkout,
+  this project's virtualenv, homes or `/`. /tmp and /dev/shm are one private tmpfs bounded in bytes
+  and inodes. Root: a fresh unprivileged uid per program.
+* ``unshare`` (util-linux): no network, own pid and IPC namespaces, but the host filesystem stays
+  visible. A loud warning is logged.
+* ``subprocess``: no namespaces. A loud warning is logged.
 
-Every backend: programs are started by a small helper process (``_spawn_server.py``) so the
-peak-memory figure from ``wait4`` is the program's own rather than this (large) process's; the
-environment is replaced (PATH, LANG, HOME, PYTHONHASHSEED=0, PYTHONPATH to
-this checkout, single-threaded BLAS; no API keys or tokens); rlimits on CPU time, address space,
-processes, open files and file size (set by the spawner just before exec); a wall-clock timeout that kills the
-whole process group; stdout and stderr captured without deadlock, each capped (head and tail kept,
-with an explicit truncation marker); stdin empty (EOF) unless given. Under bwrap the program is the pid namespace's init, so
-killing it (timeout, limits, or a program that kills "its parent") ends everything it started. The interpreter is this process's
-own (``sys.executable``), so numpy, scipy, networkx, shapely, ortools and ``csp`` import inside.
+Every backend: a per-program cgroup where the host allows one (`cgroups`: memory including shared
+pages, and processes, for the whole tree); the seccomp filter of `seccomp`; a minimal environment
+(the spawner's too); programs are started by a small spawner process (``_spawn_server.py``) and run
+under a supervisor (``_supervisor.py``) that reports the program's own wait status and rusage and
+kills everything it started; rlimits on CPU time, open files and file size (and on memory and
+processes per process when there is no cgroup); a wall-clock timeout; stdout and stderr captured
+without deadlock, each capped (head and tail kept, with an explicit truncation marker); stdin empty
+(EOF) unless given. `killed_reason` is read from the wait status and the cgroup's counters only.
 
-Not isolated: the program can read world-readable host files outside the masked directories, and
-uses CPU and memory within its limits; the tmpfs counts against host RAM (``disk_mb``).
 Force a backend with ``CSP_SANDBOX=bwrap|unshare|subprocess``.
 """
 

@@ -92,14 +92,16 @@ def _choose() -> Isolation:
         why = _probe([unshare, *flags, "--net", "true"]) if unshare else "unshare not found"
         if why is None:
             _warn(
-                "csp.sandbox: using 'unshare' (no network, own pid namespace, rlimits) but the host "
-                "filesystem stays visible and writable to the program. " + " ".join(reasons)
+                "csp.sandbox: using 'unshare' (no network, own pid and IPC namespaces) but the host "
+                "filesystem stays visible to the program, and "
+                + ("world-writable folders writable. " if os.geteuid() == 0 else "writable. ") + " ".join(reasons)
             )
             return "unshare"
         reasons.append(f"unshare unusable ({why})")
     _warn(
-        "csp.sandbox: NO ISOLATION - generated programs run as plain subprocesses with rlimits only; "
-        "they can use the network and write your files. " + " ".join(reasons)
+        "csp.sandbox: NO ISOLATION - generated programs run as plain subprocesses (seccomp, cgroup or rlimits, "
+        "another uid when root); they can use the network, read the host's files and write "
+        + ("world-writable folders. " if os.geteuid() == 0 else "your files. ") + " ".join(reasons)
     )
     return "subprocess"
 
