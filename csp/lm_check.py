@@ -112,7 +112,7 @@ def _dry_run(config: ModelConfig, f: ModelFacts, extra: dict[str, Any], key: str
     except Exception as exc:
         text = str(getattr(exc, "message", None) or exc).replace("litellm.UnsupportedParamsError: ", "")
         first = text.split(". ")[0].splitlines()[0]
-        raise ModelRejected(f"{key.rstrip('.: ')}: {config.name} refuses a call parameter: {first}") from None
+        raise ModelRejected(f"{key}name={config.name} refuses a call parameter (LiteLLM): {first}") from None
 
 
 def check_models(model: ModelConfig, roles: dict[str, ModelConfig], *, max_cost_usd: float | None,

@@ -57,6 +57,11 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, p
     lines += ["", f"LM calls: {sum(r.lm_calls for r in records)}; tokens in/out: "
               f"{sum(r.tokens_in for r in records)}/{sum(r.tokens_out for r in records)}; "
               f"cost: ${sum(r.cost_usd for r in records):.4f}; instances with LM faults: {len(errors)}."]
+    cached = sum(r.cached_calls for r in records)
+    if cached:  # served by DSPy's cache: free, so counted apart from the calls and spend above
+        lines += ["", f"Cached calls (answered by DSPy's cache, $0 spent): {cached}; tokens in/out: "
+                  f"{sum(r.cached_tokens_in for r in records)}/{sum(r.cached_tokens_out for r in records)}; "
+                  f"first cost ${sum(r.cached_cost_usd for r in records):.4f}, not spent again."]
     isolations = sorted({r.isolation for r in records if r.isolation})
     if isolations:  # how the programs were sandboxed, as every result line records it
         lines += ["", "Sandbox: " + ", ".join(f"`{i}`" for i in isolations) + "."]

@@ -62,6 +62,8 @@ class Stats(BaseModel):
     tokens_per_solved: float | None
     cost_per_solved: float | None
     lm_errors: int
+    cached_calls: int = 0  # answered by DSPy's cache: free, not in lm_calls or cost_usd
+    cached_cost_usd: float = 0.0  # what those calls cost when first made
 
     @classmethod
     def of(cls, records: Iterable[ResultRecord]) -> Stats:
@@ -77,6 +79,8 @@ class Stats(BaseModel):
                    mean_ratio=sum(ratios) / len(ratios) if ratios else None, ratio_n=len(ratios),
                    lm_calls=sum(r.lm_calls for r in records), tokens_in=sum(r.tokens_in for r in records),
                    tokens_out=sum(r.tokens_out for r in records), cost_usd=cost,
+                   cached_calls=sum(r.cached_calls for r in records),
+                   cached_cost_usd=sum(r.cached_cost_usd for r in records),
                    tokens_per_solved=tokens / strict if strict else None,
                    cost_per_solved=cost / strict if strict else None,
                    lm_errors=sum(1 for r in records if r.error))

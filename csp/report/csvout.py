@@ -14,7 +14,7 @@ RUN_KEYS = ["run", "path", "task", "method", "method_name", "model", "roles", "o
             "max_rounds", "program"]
 INSTANCE_KEYS = [*RUN_KEYS, "instance_id", "tier", "counted", "success_strict", "success_paper", "strict_code",
                  "paper_code", "ratio", "rounds", "stop_reason", "lm_calls", "tokens_in", "tokens_out", "cost_usd",
-                 "seconds", "error"]
+                 "cached_calls", "cached_cost_usd", "seconds", "error"]
 
 
 def _run_fields(e: Entry) -> dict[str, Any]:
@@ -43,7 +43,8 @@ def instance_rows(items: list[Entry], superseded: list[Entry] | None = None) -> 
                      "success_strict": r.success_strict, "success_paper": r.success_paper,
                      "strict_code": r.strict.code, "paper_code": r.paper.code, "ratio": r.ratio, "rounds": r.rounds,
                      "stop_reason": r.stop_reason, "lm_calls": r.lm_calls, "tokens_in": r.tokens_in,
-                     "tokens_out": r.tokens_out, "cost_usd": r.cost_usd, "seconds": round(r.seconds, 3),
+                     "tokens_out": r.tokens_out, "cost_usd": r.cost_usd, "cached_calls": r.cached_calls,
+                     "cached_cost_usd": r.cached_cost_usd, "seconds": round(r.seconds, 3),
                      "error": r.error or ""})
     return sorted(rows, key=lambda row: (row["task"], row["method"], row["model"], row["run"], row["instance_id"]))
 

@@ -127,6 +127,9 @@ def instance_html(entry: Entry, transcript: dict[str, Any] | None, *, plan_img: 
             f"<tr><td>rounds / stop</td><td>{r.rounds} / {escape(r.stop_reason)}</td></tr>",
             f"<tr><td>LM calls, tokens in/out, cost</td><td>{r.lm_calls}, {r.tokens_in}/{r.tokens_out}, "
             f"${r.cost_usd:.4f}</td></tr>",
+            *([f"<tr><td>cached calls (DSPy's cache, $0 spent), tokens in/out, first cost</td><td>{r.cached_calls}, "
+               f"{r.cached_tokens_in}/{r.cached_tokens_out}, ${r.cached_cost_usd:.4f}</td></tr>"]
+              if r.cached_calls else []),
             f"<tr><td>tier, split, run</td><td>{r.tier}, {escape(r.split)}, {escape(str(entry.run.path))}</td></tr>",
             "<tr><td>roles</td><td>" + escape("; ".join(f"{role}: {m.tag} ({m.name})" for role, m in r.roles.items()))
             + "</td></tr>",

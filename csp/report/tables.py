@@ -91,9 +91,11 @@ def models_table(items: list[Entry], scoring: Scoring, *, title: str, with_publi
 def details_table(items: list[Entry], *, title: str) -> Table:
     """Per task and method: success, mean optimality ratio among strict successes, tokens and cost per solve."""
     table = Table(title=title, columns=["task", "method", "instances", "strict %", "paper %", "mean ratio (n)",
-                                        "tokens / solved", "cost / solved ($)", "LM calls", "LM faults"],
+                                        "tokens / solved", "cost / solved ($)", "LM calls", "LM faults",
+                                        "cached calls (first cost $)"],
                   note="Ratio: plan cost over the reference cost (1.0 is optimal). Per solved: totals over all "
-                       "instances divided by the strict successes.")
+                       "instances divided by the strict successes. Cost is real spend: calls DSPy's cache "
+                       "answered cost nothing and are counted apart, with what they cost when first made.")
     groups = group(items, lambda e: (e.record.task, e.method))
     for task in task_order(t for t, _ in groups):
         for method in method_order(m for t, m in groups if t == task):
@@ -101,7 +103,7 @@ def details_table(items: list[Entry], *, title: str) -> Table:
             ratio = f"{s.mean_ratio:.3f} ({s.ratio_n})" if s.mean_ratio is not None else "-"
             table.rows.append(TableRow([task, method, str(s.n), f"{s.pct_strict:.1f}", f"{s.pct_paper:.1f}", ratio,
                                         _fmt(s.tokens_per_solved, 0), _fmt(s.cost_per_solved, 4), str(s.lm_calls),
-                                        str(s.lm_errors)]))
+                                        str(s.lm_errors), f"{s.cached_calls} ({s.cached_cost_usd:.4f})"]))
     return table
 
 

@@ -86,6 +86,9 @@ def test_no_secret_is_written_anywhere(tmp_path):
     (["+task=gridworld", "n=="], "malformed override"),
     (["+task=gridworld", "n=zero"], "invalid config: n"),
     (["+task=gridworld", "ids=[t99_99]"], "unknown instance ids: t99_99"),
+    # The model preflight, before any instance: a temperature the model does not accept.
+    (["+task=gridworld", "model=claude", "model.temperature=0.5"],
+     "model.temperature=0.5 is not accepted by anthropic/claude-sonnet-5-5"),
 ])
 def test_bad_input_is_one_line_and_exit_code_2(tmp_path, args, message):
     proc = run_csp([*args, f"hydra.run.dir={tmp_path}"], timeout=120)
