@@ -9,6 +9,7 @@ sandbox keeps per-process rlimits and says so once, loudly.
 
 from __future__ import annotations
 
+import atexit
 import functools
 import itertools
 import logging
@@ -46,15 +47,33 @@ def _v2_base() -> Path | None:
     return None
 
 
+def _sweep(base: Path) -> None:
+    """Remove the (empty) group folders of harness processes that are gone."""
+    for folder in base.glob("csp-sandbox-*"):
+        pid = folder.name.rpartition("-")[2]
+        if pid.isdigit() and int(pid) != os.getpid() and not Path(f"/proc/{pid}").exists():
+            for run in folder.glob("run-*"):
+                try:
+                    run.rmdir()
+                except OSError:
+                    pass
+            try:
+                folder.rmdir()
+            except OSError:
+                pass
+
+
 def _try_base(base: Path, enable: str | None) -> Path | None:
     """A writable folder for this process's run groups under `base`, or None."""
     try:
+        _sweep(base)
         if enable:
             controllers = (base / "cgroup.controllers").read_text().split()
             if not {"memory", "pids"} <= set(controllers):
                 return None
         group = base / _GROUP
         group.mkdir(exist_ok=True)
+        atexit.register(_remove_quietly, group)
         if enable:
             (group / "cgroup.subtree_control").write_text(enable)
         return group
@@ -77,6 +96,13 @@ def mode() -> tuple[CgroupMode, tuple[Path, ...]]:
     log.warning("csp.sandbox: no cgroup can be made here (needs root or a delegated cgroup): memory and "
                 "process limits are per process only (rlimits), so a program's children together may exceed them")
     return "none", ()
+
+
+def _remove_quietly(folder: Path) -> None:
+    try:
+        folder.rmdir()
+    except OSError:
+        pass
 
 
 def _write(path: Path, value: str) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import atexit
 import functools
 import itertools
 import logging
@@ -277,7 +278,9 @@ def _build_fallback(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], 
 @functools.cache
 def _mountpoint() -> str:
     """An empty host folder each run's tmpfs is mounted on, in the run's own mount namespace only."""
-    return tempfile.mkdtemp(prefix="csp-sandbox-mnt-")
+    folder = tempfile.mkdtemp(prefix="csp-sandbox-mnt-")
+    atexit.register(shutil.rmtree, folder, True)
+    return folder
 
 
 def _dirs(argv: list[str], made: set[str], path: str, mode: str = "0755") -> None:
@@ -360,6 +363,7 @@ def _view_args(entries: tuple[tuple[str, str, str], ...], fds: dict[int, int], n
 def _prepared_view() -> str:
     """The view, built once per spawner in its mount namespace: bubblewrap then binds two folders."""
     folder = tempfile.mkdtemp(prefix="csp-sandbox-view-")
+    atexit.register(shutil.rmtree, folder, True)  # empty on the host: the tree lives in the spawner's namespace
     SPAWNER.set_view(folder, [list(e) for e in _view()[0]])
     return folder
 

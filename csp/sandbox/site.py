@@ -8,10 +8,12 @@ path hook of an editable install is ever copied, so the checkout (and `csp`) can
 
 from __future__ import annotations
 
+import atexit
 import functools
 import importlib.metadata as metadata
 import logging
 import os
+import shutil
 import sys
 import sysconfig
 import tempfile
@@ -119,6 +121,7 @@ def pyvenv_cfg(home: str) -> str:
 def host_venv() -> Path:
     """The programs' virtual environment as a host folder of symlinks (fallback backends only)."""
     root = Path(tempfile.mkdtemp(prefix="csp-sandbox-venv-"))
+    atexit.register(shutil.rmtree, root, True)
     site = root / "lib" / VERSION / "site-packages"
     site.mkdir(parents=True)
     (root / "bin").mkdir()
