@@ -18,6 +18,11 @@ Validator codes (the first violated rule is reported):
 - `border_full`: the border zone already holds `border_capacity` boxes.
 - `goal_not_reached`: the plan ends with a box outside its bowl.
 
+Answers are read before any rule: `pick_place(arm, box, destination)` calls, else a JSON or
+Python-literal list of actions (objects with `arm`, `box`, `destination`, or triples); a repeated
+key is `duplicate_key`. Names are read NFKC-normalised, unquoted and in any case (`ARM_2`,
+`'box_red'` and full-width letters name `arm_2`, `box_red`); rules compare those names.
+
 Scorings: `strict` fails at the first illegal action. `paper` follows the published BoxNet
 checker's leniency: illegal actions are skipped, the rest apply in order, and the plan succeeds
 if every box ends in its bowl.
@@ -55,7 +60,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import DuplicateKey, extract_answer, first_json_value
+from csp.tasks.parsing import DuplicateKey, canonical_text, extract_answer, first_json_value
 
 DONE = "done"  # zone marker of a box inside its own bowl
 OFF = "outside"  # zone marker of a box that lies in no zone (off the band, or unseen)
@@ -342,9 +347,10 @@ def _is_action_list(value: Any) -> bool:
 
 
 def _name(value: Any) -> str:
+    """A name as the rules compare it: NFKC-normalised, unquoted, lower case (every instance name is)."""
     if not isinstance(value, str) or not value.strip():
         raise ValueError(f"expected a name, got {value!r}")
-    return value.strip().strip("'\"").strip()
+    return canonical_text(value).strip().strip("'\"").strip().lower()
 
 
 @register

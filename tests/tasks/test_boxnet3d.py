@@ -128,6 +128,24 @@ def test_other_answer_forms_parse(answer):
     assert verdict(answer).valid
 
 
+_NAME_SPELLINGS = [str, str.upper, lambda n: f"'{n}'", lambda n: "".join(chr(ord(c) + 0xFEE0) if c.isalnum() else c
+                                                                          for c in n)]
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["arm_1", "arm_2", "arm_3", "arm_9"]),
+                          st.sampled_from(["box_red", "box_blue", "box_green"]),
+                          st.sampled_from(["bowl_red", "bowl_blue", "bowl_green", "border_1_2", "border_2_3", "region_1"])),
+                min_size=1, max_size=5), st.data())
+def test_every_spelling_read_gives_the_canonical_verdict(actions, data):
+    canonical = "\n".join(f"pick_place({a}, {b}, {d})" for a, b, d in actions)
+    respelt = "\n".join("pick_place(" + ", ".join(data.draw(st.sampled_from(_NAME_SPELLINGS))(n) for n in act) + ")"
+                         for act in actions)
+    want, got = verdict(canonical), verdict(respelt)
+    assert (got.valid, got.code, got.step, got.metrics.get("cost")) == (want.valid, want.code, want.step,
+                                                                         want.metrics.get("cost"))
+
+
 @pytest.mark.parametrize(
     ("answer", "code"),
     [
