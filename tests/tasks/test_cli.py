@@ -76,7 +76,8 @@ def test_validate_invalid_answer_exits_1_with_one_json_line(capsys, tasks_dir: P
         code, out, _ = run(capsys, "validate", "gridworld", "t1_00", str(answer), "--scoring", scoring)
         assert code == 1 and len(out.strip().splitlines()) == 1
         verdict = json.loads(out)
-        assert verdict["valid"] is False and verdict["code"] == "malformed"
+        # The released Gridworld checker reads a response without `<<<...>>>` as the empty list.
+        assert verdict["valid"] is False and verdict["code"] == {"strict": "malformed", "paper": "empty_plan"}[scoring]
 
 
 @pytest.mark.parametrize("kind", ["missing answer", "unknown task", "unknown id", "missing yaml", "unreadable yaml",
