@@ -75,7 +75,7 @@ def check_model(config: ModelConfig, *, key: str = "model.", extra_params: dict[
     if not f.known and not config.api_base and not config.prices():
         raise ModelRejected(f"{key}name={config.name}: unknown model name; LiteLLM's model metadata has no "
                             f"{f.provider} model {f.sent_model!r}. Check the name, or set its prices "
-                            f"({key}input_cost_per_token=..., {key}output_cost_per_token=...) to use it anyway")
+                            f"({_prices_hint(key, config)}) to use it anyway")
     if not f.sampling and config.temperature != 1:
         raise ModelRejected(f"{key}temperature={config.temperature:g} is not accepted by {config.name}: "
                             "LiteLLM's model metadata says it takes only temperature=1")
@@ -97,7 +97,7 @@ def check_model(config: ModelConfig, *, key: str = "model.", extra_params: dict[
     if f.known and f.priced:
         return []
     return [f"warning: model {config.id} ({config.name}) has no price in LiteLLM's model map: its calls count "
-            f"as $0 in results and budgets; set {key}input_cost_per_token and {key}output_cost_per_token"]
+            f"as $0 in results and budgets; set {_prices_hint(key, config)}"]
 
 
 def _dry_run(config: ModelConfig, f: ModelFacts, extra: dict[str, Any], key: str) -> None:
@@ -133,9 +133,15 @@ def check_models(model: ModelConfig, roles: dict[str, ModelConfig], *, max_cost_
                 warnings.append(line)
         if max_cost_usd is not None and not config.is_oracle and not _priced(config):
             raise ModelRejected(f"runner.max_cost_usd={max_cost_usd:g} cannot be enforced: model {config.id} "
-                                f"({config.name}) has no price; set {key}input_cost_per_token and "
-                                f"{key}output_cost_per_token")
+                                f"({config.name}) has no price; set {_prices_hint(key, config)}")
     return warnings
+
+
+def _prices_hint(key: str, config: ModelConfig) -> str:
+    """Where the user sets the prices: on the command line for the run's model, else in the role's config."""
+    if key == "model.":
+        return "model.input_cost_per_token and model.output_cost_per_token"
+    return f"input_cost_per_token and output_cost_per_token in conf/model/{config.id}.yaml"
 
 
 def _priced(config: ModelConfig) -> bool:

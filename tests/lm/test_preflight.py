@@ -43,7 +43,7 @@ def test_no_shipped_config_trips_it(config):
      "runner.max_cost_usd=1 cannot be enforced: model local (openai/local-model) has no price"),
     (["model=gpt4o", "model.steer=local", "runner.max_cost_usd=1"],
      "runner.max_cost_usd=1 cannot be enforced: model local (openai/local-model) has no price; set "
-     "model.steer=local: input_cost_per_token"),
+     "input_cost_per_token and output_cost_per_token in conf/model/local.yaml"),
 ])
 def test_a_setting_the_model_refuses_stops_the_run_in_one_line(overrides, message):
     with pytest.raises(ModelRejected) as caught:
