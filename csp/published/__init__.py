@@ -14,4 +14,6 @@ Ids name the source file; tiers are the spec tiers whose parameters the configur
 
 A BoxNet-v2 id names the first (cumulative) file that holds the sample. A configuration that
 matches no spec tier gets tier 0.
+
+`csp.published.paper` re-states the released checkers: the tasks' `paper` scoring.
 """
