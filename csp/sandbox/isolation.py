@@ -359,13 +359,19 @@ def _view_args(entries: tuple[tuple[str, str, str], ...], fds: dict[int, int], n
     return argv, next_fd
 
 
-@functools.cache
+_view_lock = threading.Lock()
+_view_folder: list[str] = []
+
+
 def _prepared_view() -> str:
     """The view, built once per spawner in its mount namespace: bubblewrap then binds two folders."""
-    folder = tempfile.mkdtemp(prefix="csp-sandbox-view-")
-    atexit.register(shutil.rmtree, folder, True)  # empty on the host: the tree lives in the spawner's namespace
-    SPAWNER.set_view(folder, [list(e) for e in _view()[0]])
-    return folder
+    with _view_lock:  # concurrent first runs must all name the one folder the spawner builds
+        if not _view_folder:
+            folder = tempfile.mkdtemp(prefix="csp-sandbox-view-")
+            atexit.register(shutil.rmtree, folder, True)  # empty on the host: the tree is in the spawner's namespace
+            SPAWNER.set_view(folder, [list(e) for e in _view()[0]])
+            _view_folder.append(folder)
+        return _view_folder[0]
 
 
 def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], uid: int | None, fds: dict[int, int],

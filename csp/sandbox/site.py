@@ -17,6 +17,7 @@ import shutil
 import sys
 import sysconfig
 import tempfile
+import threading
 from pathlib import Path
 
 from packaging.requirements import Requirement
@@ -117,9 +118,17 @@ def pyvenv_cfg(home: str) -> str:
     return f"home = {home}\ninclude-system-site-packages = false\nversion = {sys.version.split()[0]}\n"
 
 
-@functools.cache
+_venv_lock = threading.Lock()
+
+
 def host_venv() -> Path:
     """The programs' virtual environment as a host folder of symlinks (fallback backends only)."""
+    with _venv_lock:  # concurrent first runs share one
+        return _host_venv()
+
+
+@functools.cache
+def _host_venv() -> Path:
     root = Path(tempfile.mkdtemp(prefix="csp-sandbox-venv-"))
     atexit.register(shutil.rmtree, root, True)
     site = root / "lib" / VERSION / "site-packages"
