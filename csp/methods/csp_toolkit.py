@@ -25,7 +25,7 @@ def toolkit_dir() -> str:
 def toolkit_sandbox(base: sandbox.SandboxConfig | None = None) -> sandbox.SandboxConfig:
     """Sandbox settings that expose csp_toolkit, and only it, read-only to a program."""
     config = base or sandbox.SandboxConfig()
-    return config.model_copy(update={"readonly_paths": [*getattr(config, "readonly_paths", []), toolkit_dir()]})
+    return config.model_copy(update={"readonly_paths": [*config.readonly_paths, Path(toolkit_dir())]})
 
 
 class CodeAsSymbolicPlannerWithToolkit(CodeAsSymbolicPlanner):

@@ -138,3 +138,16 @@ def test_api_lists_every_public_function_with_its_docstring():
                  "geometry.conflicts", "sampling.plan"):
         assert any(line.startswith(name + "(") for line in lines)
     assert all("): " in line and not line.endswith(": ") for line in lines)
+
+
+def test_the_toolkit_imports_nothing_of_the_benchmark():
+    import ast
+    from pathlib import Path
+
+    import csp_toolkit
+
+    for path in Path(csp_toolkit.__file__).parent.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            assert not any(n == "csp" or n.startswith("csp.") for n in names), f"{path.name} imports {names}"
