@@ -311,3 +311,15 @@ def test_render_draws_instance_and_plan(tmp_path):
     inst = load_instances("boxnet")[-1]
     assert render("boxnet", inst, inst.reference.answer, tmp_path / "a.png").stat().st_size > 0
     assert render("boxnet", inst, "not a plan", tmp_path / "b.gif", gif=True, frames=2).stat().st_size > 0
+
+
+HOSTILE = ["<<<" + "[" * 3000 + ">>>", "<<<" + "{" * 100_000 + ">>>", "[{'a': '\x00'}]", "[{\"a\": \"\udcff\"}]",
+           "\x1b[31m[{}]\x1b[0m", "[" * 50 + "{'x': 1}" + "]" * 50, "x" * 2_000_000, "<<<" * 1000 + ">>>" * 1000]
+
+
+@pytest.mark.parametrize("text", HOSTILE, ids=range(len(HOSTILE)))
+def test_hostile_text_is_a_verdict_never_an_exception(text):
+    plan = TASK.parse(text)  # must not raise
+    for scoring in Scoring:
+        verdict = TASK.check(make({"blue": (0.5, 0.5)}, {"blue": (0.5, 1.5)}), text, scoring)
+        assert not verdict.valid and verdict.code != "validator_error", (plan, verdict)
