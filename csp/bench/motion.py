@@ -1,5 +1,6 @@
 """Motion-task figures: solve-and-validate every frozen instance, validation time of the stored
-references, and the visibility-graph planner against OMPL (time and path length) on a sample.
+references, and the exact tangent-graph planner against OMPL (time and path length) on every path
+instance (or a sample per tier).
 
 `python -m csp.bench motion [--sample K] [--ompl BITstar] [--budget 1.0] [--skip-verify]`
 """
@@ -46,44 +47,60 @@ def verify(names: list[str]) -> None:
           f"validated in {total_check:.2f} s")
 
 
-def compare(names: list[str], sample: int, planner: str, budget: float) -> None:
-    """Visibility-graph vs OMPL: whole-instance solve times and per-robot path length ratios."""
+def compare(names: list[str], sample: int | None, planner: str, budget: float) -> None:
+    """Exact tangent-graph paths and the full reference schedule against OMPL paths to the same goal
+    points: time per instance and path length per robot."""
     from csp.geometry import path_length
+    from csp.solvers.motion_exact import ExactPlanner
     from csp.solvers.motion_ompl import ompl_path
-    from csp.solvers.motion_visibility import VisibilityPlanner
-    from csp.tasks._motion import problem_of
+    from csp.tasks._motion import GEOM_TOL, problem_of
 
-    print(f"\nvisibility graph vs OMPL {planner} ({budget:g} s per robot), {sample} instances per tier")
-    print("| task | VG full schedule median / max (s) | OMPL paths, all robots, median / max (s) "
-          "| OMPL / VG path length per robot, median / max | OMPL failures |")
-    print("|---|---|---|---|---|")
+    scope = "every instance" if sample is None else f"{sample} instances per tier"
+    print(f"\nexact tangent graph vs OMPL {planner} ({budget:g} s per robot), {scope}")
+    print("| task | instances | exact paths, all robots, median / max (s) | reference schedule median / max (s) "
+          "| OMPL paths, all robots, median / max (s) | OMPL / exact length per robot, median / min "
+          "| exact longer than OMPL | OMPL failures |")
+    print("|---|---|---|---|---|---|---|---|")
     for name in names:
         task = get_task(name)
-        instances = [i for i in load_instances(name) if int(i.id.split("_")[1]) < sample]
-        vg_times, ompl_times, ratios, failures = [], [], [], 0
+        instances = [i for i in load_instances(name) if sample is None or int(i.id.split("_")[1]) < sample]
+        exact_times, ref_times, ompl_times, ratios, longer, failures = [], [], [], [], 0, 0
         for inst in instances:
+            problem = problem_of(inst)
+            started = time.perf_counter()
+            exact = ExactPlanner(problem, GEOM_TOL)
+            paths = {r.name: exact.path(r) for r in problem.robots}
+            exact_times.append(time.perf_counter() - started)
             started = time.perf_counter()
             task.solve(inst)
-            vg_times.append(time.perf_counter() - started)
-            problem = problem_of(inst)
-            vis = VisibilityPlanner(problem)
+            ref_times.append(time.perf_counter() - started)
             started = time.perf_counter()
             for robot in problem.robots:
-                length, path = vis.shortest_path(robot)
-                other = ompl_path(problem, robot, path[-1], planner, budget)
+                path = paths[robot.name]
+                goal = path.pieces[-1].b if path.pieces else robot.start
+                other = ompl_path(problem, robot, goal, planner, budget)
                 if other is None:
                     failures += 1
-                else:
-                    ratios.append(path_length(other) / length if length > 0 else 1.0)
+                    continue
+                ratio = path_length(other) / path.length if path.length > 0 else 1.0
+                ratios.append(ratio)
+                longer += path.length > path_length(other) + 1e-9
             ompl_times.append(time.perf_counter() - started)
-        print(f"| {name} | {statistics.median(vg_times):.3f} / {max(vg_times):.3f} | "
+        if not instances:
+            continue
+        print(f"| {name} | {len(instances)} | {statistics.median(exact_times):.4f} / {max(exact_times):.4f} | "
+              f"{statistics.median(ref_times):.3f} / {max(ref_times):.3f} | "
               f"{statistics.median(ompl_times):.3f} / {max(ompl_times):.3f} | "
-              f"{statistics.median(ratios):.4f} / {max(ratios):.4f} | {failures} |")
+              f"{statistics.median(ratios):.4f} / {min(ratios):.4f} | {longer} | {failures} |")
+        print(f"{name}: OMPL / exact paths time at the median: "
+              f"{statistics.median(ompl_times) / statistics.median(exact_times):.0f}x; "
+              f"OMPL / full reference schedule: {statistics.median(ompl_times) / statistics.median(ref_times):.1f}x")
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m csp.bench motion", description=__doc__.splitlines()[0])
-    parser.add_argument("--sample", type=int, default=1, help="instances per tier for the OMPL comparison")
+    parser.add_argument("--sample", type=int, default=None,
+                        help="instances per tier for the OMPL comparison (default: every instance)")
     parser.add_argument("--ompl", default="BITstar", help="OMPL planner name (RRTstar, BITstar, PRMstar, ...)")
     parser.add_argument("--budget", type=float, default=1.0, help="OMPL seconds per robot")
     parser.add_argument("--skip-verify", action="store_true")

@@ -63,3 +63,22 @@ def first_separation_violation(a: Sequence[Waypoint], b: Sequence[Waypoint], lim
             return _first_time_below(pa0, pa1, pb0, pb1, t0, t1, limit), dist
     # After both have stopped they rest; the last interval's end already covers that distance.
     return None
+
+
+def least_separation(a: Sequence[Waypoint], b: Sequence[Waypoint]) -> float:
+    """Least centre distance of two timed trajectories over all time (both rest at their ends), in
+    closed form on every interval between merged waypoint times, vectorised."""
+    import numpy as np
+
+    pa, pb = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    ts = np.union1d(pa[:, 2], pb[:, 2])
+    dx = np.interp(ts, pa[:, 2], pa[:, 0]) - np.interp(ts, pb[:, 2], pb[:, 0])
+    dy = np.interp(ts, pa[:, 2], pa[:, 1]) - np.interp(ts, pb[:, 2], pb[:, 1])
+    if len(ts) == 1:
+        return float(math.hypot(dx[0], dy[0]))
+    vx, vy = np.diff(dx), np.diff(dy)
+    vv = vx * vx + vy * vy
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(vv > 0, np.clip(-(dx[:-1] * vx + dy[:-1] * vy) / vv, 0.0, 1.0), 0.0)
+    d = np.hypot(dx[:-1] + s * vx, dy[:-1] + s * vy)
+    return float(min(d.min(), math.hypot(dx[-1], dy[-1])))

@@ -263,10 +263,13 @@ def simplify(traj: Trajectory) -> Trajectory:
 
 
 def plan_prioritised(problem: MotionProblem, roadmaps: dict[str, Roadmap], order: Sequence[str],
-                     max_expansions: int = 20000) -> dict[str, Trajectory] | None:
+                     max_expansions: int = 20000, fallback: dict[str, Roadmap] | None = None,
+                     chain_expansions: int | None = None) -> dict[str, Trajectory] | None:
     """Plan robots one by one in `order`; later robots wait or detour around earlier ones.
 
-    Robots not yet planned rest at their starts, so earlier robots avoid those starts too.
+    Robots not yet planned rest at their starts, so earlier robots avoid those starts too. With
+    `fallback` roadmaps, a robot whose own roadmap (searched with at most `chain_expansions`) gives
+    no schedule searches its fallback roadmap instead.
     """
     limit = problem.separation + PLAN_MARGIN
     by_name = {r.name: r for r in problem.robots}
@@ -277,7 +280,10 @@ def plan_prioritised(problem: MotionProblem, roadmaps: dict[str, Roadmap], order
         # Waiting at the start is usually enough (drones queue at the hole); search only otherwise.
         traj = plan_delayed(roadmaps[name], others, limit, problem.v_max, problem.t_max)
         if traj is None:
-            traj = plan_robot(roadmaps[name], others, limit, problem.v_max, problem.t_max, max_expansions)
+            traj = plan_robot(roadmaps[name], others, limit, problem.v_max, problem.t_max,
+                              chain_expansions or max_expansions)
+        if traj is None and fallback is not None:
+            traj = plan_robot(fallback[name], others, limit, problem.v_max, problem.t_max, max_expansions)
         if traj is None:
             return None
         done[name] = simplify(traj)

@@ -23,6 +23,10 @@ waypoint or segment index of the offending robot):
 Parse failures arrive as `malformed` (no JSON object, wrong types, non-finite numbers) or
 `duplicate_robot` (a robot named twice).
 
+Cost: the makespan of the plan clamped to the validated limits (`clamped_makespan`), so the slack
+above never lowers it below a bound; the stated last time is reported as `makespan`. Robot names
+are read canonically (`canonical_robot`).
+
 Scorings: nothing was published for these tasks (no checker, no data), so there are no
 published leniencies to reproduce and `paper` judges exactly like `strict`.
 """
@@ -31,15 +35,20 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import time
+import unicodedata
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
 import shapely
 from pydantic import BaseModel, ConfigDict, Field
 
 from csp.geometry import first_contact, first_separation_violation, segment_index_at
+from csp.geometry.trajectory import least_separation
 from csp.geometry.visibility import closest_point_in_rect, rect_distance
+from csp.solvers.motion_exact import ExactPlanner, plan_exact
 from csp.solvers.motion_prioritised import (
     candidate_orders,
     plan_prioritised,
@@ -67,6 +76,9 @@ TIME_TOL = 1e-6
 SPEED_TOL = 1e-3
 GEOM_TOL = 1e-6
 WAIT_STEP = 0.5
+PROVEN_REL = 1e-6  # a reference is proven when its cost is within this relative distance of the bound
+T_FACTOR = 1.25  # T is this factor times the lower bound, rounded down
+FIT_MARGIN = 1.05  # the generator's reference must fit T with this factor to spare
 
 
 class MotionRobot(BaseModel):
@@ -121,10 +133,24 @@ def _waypoint(value: Any) -> tuple[float, float, float]:
     return (x, y, t)
 
 
+_NAME = re.compile(r"([a-z]+)[ _-]?0*([0-9]+)")
+
+
+def canonical_robot(name: Any) -> str:
+    """The one reading of a robot name: Unicode NFKC (full-width letters and digits become ASCII),
+    surrounding spaces dropped, case folded, and `word`, `word number` with `_`, `-`, a space or
+    nothing between them and leading zeros dropped: ` Car-01 `, `CAR1` and `car_１` all read `car_1`.
+    Any other name is kept as written (and is then an unknown robot)."""
+    text = unicodedata.normalize("NFKC", str(name)).strip()
+    match = _NAME.fullmatch(text.casefold())
+    return f"{match.group(1)}_{int(match.group(2))}" if match else text
+
+
 def parse_motion(text: str) -> MotionPlan | ParseError:
-    """Read robot -> [[x, y, t], ...] from answer text; never raises."""
+    """Read robot -> [[x, y, t], ...] from answer text (the first JSON object; names read by
+    `canonical_robot`, numbers only as JSON numbers); never raises."""
     try:
-        data = first_json_value(text, reject_duplicate_keys=True)
+        data = first_json_value(text, reject_duplicate_keys=True, accept=lambda v: isinstance(v, dict))
     except DuplicateKey as exc:
         return ParseError(code="duplicate_robot", message=f"robot {exc} is named twice in the answer")
     except (ValueError, RecursionError) as exc:
@@ -132,7 +158,11 @@ def parse_motion(text: str) -> MotionPlan | ParseError:
     if not isinstance(data, dict):
         return ParseError(message="the answer must be a JSON object mapping each robot to its waypoints")
     trajectories: dict[str, list[tuple[float, float, float]]] = {}
-    for name, value in data.items():
+    for written, value in data.items():
+        name = canonical_robot(written)
+        if name in trajectories:
+            return ParseError(code="duplicate_robot", message=f"robot {name} is named twice in the answer "
+                              f"(as {written!r} too)")
         if not isinstance(value, list):
             return ParseError(message=f"the trajectory of {name} must be a list of [x, y, t] waypoints")
         try:
@@ -159,7 +189,11 @@ def _fmt(v: float, digits: int) -> str:
 # -- validation ------------------------------------------------------------------------------------
 def validate_motion(instance: MotionInstance, plan: MotionPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
     """Judge a plan exactly (no sampling); `paper` is the same as `strict` for these tasks."""
-    trajs = plan.trajectories
+    # Answer names arrive canonical; the instance's names are read the same way to match them.
+    spelled = {canonical_robot(n): n for n in instance.robots}
+    trajs = {spelled.get(canonical_robot(k), k): v for k, v in plan.trajectories.items()}
+    if len(trajs) < len(plan.trajectories):
+        return Verdict.fail("duplicate_robot", "two trajectories name the same robot")
     for name in trajs:
         if name not in instance.robots:
             return Verdict.fail("unknown_robot", f"the answer names {name!r}, which is not a robot of this instance")
@@ -179,9 +213,24 @@ def validate_motion(instance: MotionInstance, plan: MotionPlan, scoring: Scoring
     for verdict in (_check_obstacles(instance, trajs), _check_separation(instance, trajs)):
         if verdict is not None:
             return verdict
-    cost = max(traj[-1][2] for traj in trajs.values())
+    stated = max(traj[-1][2] for traj in trajs.values())
     length = sum(math.dist(a[:2], b[:2]) for traj in trajs.values() for a, b in zip(traj, traj[1:], strict=False))
-    return Verdict.ok(cost=cost, makespan=cost, path_length=length)
+    return Verdict.ok(cost=clamped_makespan(instance, trajs), makespan=stated, path_length=length)
+
+
+def clamped_makespan(instance: MotionInstance, trajs) -> float:
+    """The cost: the makespan of the plan clamped to the validated limits (issue rule "no plan beats
+    a proven bound"). Each robot drives from its exact start to its first waypoint, and no waypoint
+    is reached earlier than its stated time or sooner than v_max allows after the previous one; so
+    the slack of `late_start`, `start_mismatch` and `speed_limit` can never shorten the cost."""
+    worst = 0.0
+    for name, traj in trajs.items():
+        start = instance.robots[name].start
+        t = max(traj[0][2], math.dist(traj[0][:2], start) / instance.v_max)
+        for a, b in zip(traj, traj[1:], strict=False):
+            t = max(b[2], t + math.dist(a[:2], b[:2]) / instance.v_max)
+        worst = max(worst, t)
+    return worst
 
 
 def _check_late_start(instance, name, robot, traj) -> Verdict | None:
@@ -258,8 +307,11 @@ def _check_obstacles(instance: MotionInstance, trajs) -> Verdict | None:
         limit = robot.radius + instance.clearance - GEOM_TOL
         segs = _segments(trajs[rname])
         lines = [shapely.LineString([a[:2], b[:2]]) if a[:2] != b[:2] else shapely.Point(a[:2]) for a, b in segs]
-        for k, geom in enumerate(lines):
-            d = shapely.distance(geom, shapes)
+        # One vectorised distance matrix (segments x obstacles); only offending segments are walked.
+        near = shapely.distance(np.asarray(lines, dtype=object)[:, None], np.asarray(shapes, dtype=object)[None, :])
+        for k in np.flatnonzero((near < limit).any(axis=1)):
+            k = int(k)
+            d = near[k]
             for j in [j for j in range(len(shapes)) if d[j] < limit]:
                 a, b = segs[k]
                 s = first_contact(a[:2], b[:2], limit, shapes[j]) or 0.0
@@ -282,6 +334,9 @@ def _check_separation(instance: MotionInstance, trajs) -> Verdict | None:
     worst: tuple[float, str, str, float] | None = None
     for i, a in enumerate(names):
         for b in names[i + 1:]:
+            # The vectorised closed form clears most pairs; the exact walk names the earliest violation.
+            if least_separation(trajs[a], trajs[b]) >= instance.separation - GEOM_TOL + 1e-12:
+                continue
             hit = first_separation_violation(trajs[a], trajs[b], instance.separation, tol=GEOM_TOL)
             if hit is not None and (worst is None or hit[0] < worst[0]):
                 worst = (hit[0], a, b, hit[1])
@@ -322,26 +377,77 @@ def plan_visibility(instance: MotionInstance, max_expansions: int = 6000) -> dic
     return None
 
 
+def round_close(traj: Trajectory, v_max: float, start: Sequence[float], digits: int = 7) -> Trajectory:
+    """Waypoints rounded to `digits` decimals, each time rounded on its own (no creeping round-ups) but
+    never so early that a segment exceeds half the speed slack: the clamped cost stays the planned one."""
+    out: Trajectory = [(float(start[0]), float(start[1]), 0.0)]
+    step = 10**-digits
+    for x, y, t in traj[1:]:
+        p = (round(x, digits), round(y, digits))
+        px, py, pt = out[-1]
+        least = pt + math.dist(p, (px, py)) / (v_max * (1 + SPEED_TOL / 2))
+        tt = round(t, digits)
+        if tt < least or tt <= pt:
+            tt = max(_ceil(least, digits), round(pt + step, digits))
+        out.append((p[0], p[1], round(tt, digits)))
+    return out
+
+
 def finish_reference(task: Task, instance: MotionInstance, plan: dict[str, Trajectory] | None, solver: str,
                      started: float) -> Reference:
-    """Round a planned schedule into answer text, check it exactly and wrap it as a Reference."""
+    """Round a planned schedule into answer text, check it exactly and wrap it as a Reference with
+    the task's lower bound; proven when the cost is within a relative PROVEN_REL of the bound."""
     if plan is None:
         raise RuntimeError(f"{solver} found no plan for {instance.id}")
-    for digits in (4, 6):
-        rounded = {n: round_trajectory(traj, instance.v_max, instance.robots[n].start, digits)
-                   for n, traj in plan.items()}
+    bare = instance.model_copy(update={"reference": None})
+    for digits, rounder in ((7, round_close), (6, round_trajectory), (4, round_trajectory)):
+        rounded = {n: rounder(traj, instance.v_max, instance.robots[n].start, digits) for n, traj in plan.items()}
         answer = format_trajectories(rounded, digits)
-        verdict = task.check(instance.model_copy(update={"reference": None}), answer)
+        verdict = task.check(bare, answer)
         if verdict.valid:
             break
     else:
         raise RuntimeError(f"{solver}'s plan for {instance.id} fails validation: {verdict.message}")
-    lb = VisibilityPlanner(problem_of(instance)).makespan_lower_bound()
+    lb, method = task.lower_bound(instance)
     cost = verdict.metrics["cost"]
-    return Reference(answer=answer, cost=cost, lower_bound=round(lb, 6),
-                     bound_method="max over robots of the shortest path among inscribed inflated obstacles "
-                                  "(walls and other robots ignored) divided by v_max",
-                     proven=cost <= lb + 1e-6, solver=solver, seconds=round(time.perf_counter() - started, 3))
+    lb = math.floor(lb * 1e9) / 1e9
+    if lb > cost:
+        raise ArithmeticError(f"{instance.id}: lower bound {lb} above the validated cost {cost}: unsound bound")
+    return Reference(answer=answer, cost=cost, lower_bound=lb, bound_method=method,
+                     proven=cost <= lb * (1 + PROVEN_REL), solver=solver,
+                     seconds=round(time.perf_counter() - started, 3))
+
+
+def bind_time_limit(task: MotionTask, instance: MotionInstance) -> MotionInstance:
+    """The instance with T set by the generation rules, its reference attached; RejectedInstance when a
+    rule fails. Rules: the straight lines to the goal centres at v_max, all robots at once, are
+    invalid; T = 1.25 x the lower bound rounded down to 0.01 s (so T <= 1.25 x the reference);
+    with several robots, the fully sequential schedule (one robot moving at a time, each on its
+    exact shortest path) misses T; the reference fits T with 5 % to spare."""
+    loose = instance.model_copy(update={"t_max": 1e6, "reference": None})
+    straight = {}
+    for name, r in instance.robots.items():
+        centre = ((r.goal[0] + r.goal[2]) / 2, (r.goal[1] + r.goal[3]) / 2)
+        straight[name] = [[r.start[0], r.start[1], 0.0],
+                          [centre[0], centre[1], math.dist(r.start, centre) / instance.v_max]]
+    if task.check(loose, json.dumps(straight)).valid:
+        raise RejectedInstance("straight lines at v_max already solve it")
+    bound, _method = task.lower_bound(loose)
+    t_max = math.floor((T_FACTOR * bound - 1e-9) * 100) / 100
+    bound_inst = instance.model_copy(update={"t_max": t_max, "reference": None})
+    if len(instance.robots) > 1:
+        problem = problem_of(bound_inst)
+        exact = ExactPlanner(problem, GEOM_TOL)
+        sequential = sum(exact.path(r).length for r in problem.robots) / instance.v_max
+        if sequential <= t_max:
+            raise RejectedInstance(f"one robot at a time fits T ({sequential:.2f} s <= {t_max:g} s)")
+    try:
+        reference = task.solve(bound_inst, planner="exact:first")
+    except RuntimeError as exc:
+        raise RejectedInstance(str(exc)) from exc
+    if reference.cost * FIT_MARGIN > t_max:
+        raise RejectedInstance(f"the reference ({reference.cost:.2f} s) does not fit T = {t_max:g} s with margin")
+    return bound_inst.model_copy(update={"reference": reference})
 
 
 def with_reference(task: Task, instance: MotionInstance) -> MotionInstance:
@@ -373,19 +479,39 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
     def format_answer(self, instance: MotionInstance, plan: MotionPlan) -> str:
         return format_trajectories(plan.trajectories, 6)
 
-    def solve(self, instance: MotionInstance, budget_s: float | None = None, planner: str = "visibility") -> Reference:
-        """Reference plan: `visibility` (default) or `ompl:<RRTstar|BITstar|PRMstar|...>` paths, both
-        scheduled by prioritised space-time search."""
+    def solve(self, instance: MotionInstance, budget_s: float | None = None, planner: str = "exact") -> Reference:
+        """Reference plan: `exact` (default: exact tangent-graph paths), `visibility` (polygonal
+        visibility graph) or `ompl:<RRTstar|BITstar|PRMstar|...>` paths, all scheduled by
+        prioritised space-time search; `exact` falls back to `visibility` when it finds no schedule."""
         started = time.perf_counter()
-        if planner == "visibility":
+        if planner in ("exact", "exact:first"):
+            exact = ExactPlanner(problem_of(instance), GEOM_TOL)
+            plan = plan_exact(problem_of(instance), exact, self.order_hints(instance, exact),
+                              max_orders=1 if planner == "exact:first" else None)
+            if plan is None:
+                plan, planner = plan_visibility(instance), "exact+visibility"
+        elif planner == "visibility":
             plan = plan_visibility(instance)
         elif planner.startswith("ompl:"):
             from csp.solvers.motion_ompl import plan_ompl
 
             plan = plan_ompl(problem_of(instance), planner.split(":", 1)[1], budget_s or 1.0)
         else:
-            raise ValueError(f"unknown planner {planner!r}; use 'visibility' or 'ompl:RRTstar' / 'ompl:BITstar' / ...")
+            raise ValueError(f"unknown planner {planner!r}; use 'exact', 'visibility' or 'ompl:BITstar' / ...")
         return finish_reference(self, instance, plan, planner, started)
+
+    def lower_bound(self, instance: MotionInstance) -> tuple[float, str]:
+        """A sound makespan bound and how it was obtained: each robot's exact shortest path (tangent
+        graph with arcs, validator slack applied) over v_max, the slowest robot's."""
+        problem = problem_of(instance)
+        exact = ExactPlanner(problem, GEOM_TOL)
+        value = max(exact.length_bound(r) for r in problem.robots) / instance.v_max
+        return value, ("max over robots of the exact shortest path of the disk among the obstacles (tangent graph "
+                       "with circular arcs, margin and goal widened by the validator's 1e-6 m slack) over v_max")
+
+    def order_hints(self, instance: MotionInstance, exact: ExactPlanner) -> list[list[str]]:
+        """Priority orders worth trying first (task-specific); none by default."""
+        return []
 
     # -- prompt pieces ---------------------------------------------------------------------------
     def describe_scene(self, instance: MotionInstance) -> str:

@@ -29,6 +29,7 @@ from csp.tasks.store import SpecError
 
 EXIT_OK, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 COST_TOLERANCE = 1e-6
+PROVEN_REL = 1e-6
 LIST_LIMIT = 30  # instance ids listed by `generate --check` before summarising the rest
 
 
@@ -375,7 +376,8 @@ def check_reference(task: Task, instance: Instance) -> str | None:
             return f"{instance.id}: stored cost {ref.cost:g} but the plan costs {cost} under {scoring.value} scoring"
     if ref.lower_bound > ref.cost + COST_TOLERANCE:
         return f"{instance.id}: stored lower bound {ref.lower_bound:g} exceeds the stored cost {ref.cost:g}"
-    if ref.proven and abs(ref.lower_bound - ref.cost) > COST_TOLERANCE:
+    # Continuous tasks prove to a relative 1e-6 (an exact arc is drawn as a polyline); discrete ones exactly.
+    if ref.proven and abs(ref.lower_bound - ref.cost) > max(COST_TOLERANCE, PROVEN_REL * abs(ref.cost)):
         return f"{instance.id}: marked proven but lower bound {ref.lower_bound:g} != cost {ref.cost:g}"
     return None
 

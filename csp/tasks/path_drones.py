@@ -3,9 +3,10 @@ narrow for two at once, keeping d_wall from every obstacle and d_safe between dr
 
 Validator codes, parsing and scorings: see `csp.tasks._motion` (`obstacle_collision` covers the
 wall margin d_wall = `clearance`, `robot_collision` the drone margin d_safe = `separation`;
-`paper` equals `strict`). Cost: makespan. Reference: visibility-graph shortest paths scheduled by
-prioritised space-time search (drones queue at the hole); lower bound: each drone's shortest
-path / v_max, max over drones.
+`paper` equals `strict`). Cost: makespan clamped to the validated limits. Reference: exact
+tangent-graph shortest paths scheduled by prioritised space-time search (drones queue at the hole);
+lower bound: the larger of the slowest drone alone and the turn-taking bound at the hole
+(csp.solvers.motion_bounds). T and the generation rules: see `csp.tasks._motion.bind_time_limit`.
 """
 
 from __future__ import annotations
@@ -15,7 +16,18 @@ import random
 import shapely
 from pydantic import BaseModel, ConfigDict
 
-from csp.tasks._motion import MotionInstance, MotionRobot, MotionTask, with_reference
+from csp.solvers.motion_bounds import gate_spacing, turn_taking_bound
+from csp.solvers.motion_exact import ExactPlanner
+from csp.tasks._motion import (
+    GEOM_TOL,
+    SPEED_TOL,
+    TIME_TOL,
+    MotionInstance,
+    MotionRobot,
+    MotionTask,
+    bind_time_limit,
+    problem_of,
+)
 from csp.tasks._motion_scene import place_obstacles, spaced_points
 from csp.tasks.base import RejectedInstance, TaskSpec, register
 
@@ -31,14 +43,13 @@ GOAL_HALF = 0.3
 
 
 class DroneTier(BaseModel):
-    """One tier: number of drones and extra obstacles, hole width range, T."""
+    """One tier: number of drones and extra obstacles, hole width range (T follows from the bound)."""
 
     model_config = ConfigDict(extra="forbid")
 
     drones: int
     obstacles: int
     hole: tuple[float, float]
-    t_max: float
 
 
 @register
@@ -64,6 +75,8 @@ class PathDrones(MotionTask):
         keep = [shapely.Point(x0 - 0.2, centre).buffer(1.2), shapely.Point(x1 + 0.2, centre).buffer(1.2)]
         keep += [shapely.Point(p).buffer(RADIUS + D_WALL + 0.15) for p in starts]
         keep += [shapely.box(g[0] - GOAL_HALF, g[1] - GOAL_HALF, g[0] + GOAL_HALF, g[1] + GOAL_HALF) for g in goals]
+        # Off the wall too, so inflated obstacles never merge with it (a merged pinch has no clean tangents).
+        keep += [shapely.Polygon(obstacles["wall_lower"]), shapely.Polygon(obstacles["wall_upper"])]
         left = place_obstacles(rng, (params.obstacles + 1) // 2, (0.6, 0.3, 4.4, 5.7), (0.4, 0.9), 0.6, keep)
         right = place_obstacles(rng, params.obstacles // 2, (5.6, 0.3, 9.4, 5.7), (0.4, 0.9), 0.6, keep)
         polys = left + right
@@ -78,12 +91,47 @@ class PathDrones(MotionTask):
         }
         instance = MotionInstance(
             task=self.name, id=instance_id, tier=tier, seed=seed, workspace=WORKSPACE, v_max=V_MAX,
-            t_max=params.t_max, robots=robots, obstacles=obstacles, clearance=D_WALL, separation=D_SAFE)
-        return with_reference(self, instance)
+            t_max=1e6, robots=robots, obstacles=obstacles, clearance=D_WALL, separation=D_SAFE)
+        return bind_time_limit(self, instance)
 
     def mystery_vocabulary(self, instance: MotionInstance) -> list[str]:
         """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
         return ["drone", "robot", "obstacle", "wall", "lower", "upper", "hole", "goal", "waypoint", "room", "fly"]
+
+    def gate(self, instance: MotionInstance) -> tuple[list[float], float, float]:
+        """The hole's centre-line segment left free for a centre (validator slack applied), its
+        length and the wall's half thickness."""
+        lower, upper = instance.obstacles["wall_lower"], instance.obstacles["wall_upper"]
+        lo, hi = max(v[1] for v in lower), min(v[1] for v in upper)
+        x0, x1 = min(v[0] for v in lower), max(v[0] for v in lower)
+        m = RADIUS + instance.clearance - GEOM_TOL
+        xc = (x0 + x1) / 2
+        return [xc, lo + m, xc, hi - m], max(0.0, hi - lo - 2 * m), (x1 - x0) / 2
+
+    def _turns(self, instance: MotionInstance, exact: ExactPlanner) -> tuple[float, list[str]]:
+        problem = problem_of(instance)
+        gate, width, half = self.gate(instance)
+        speed = instance.v_max * (1 + SPEED_TOL)
+        releases = [exact.point_bound(r, gate) / speed - TIME_TOL for r in problem.robots]
+        tails = [exact.from_rect_bound(r, gate, r.goal) / speed for r in problem.robots]
+        spacing = gate_spacing(instance.separation - GEOM_TOL, width, half) / speed
+        value, order = turn_taking_bound(releases, tails, spacing)
+        return value, [problem.robots[i].name for i in order]
+
+    def lower_bound(self, instance: MotionInstance) -> tuple[float, str]:
+        """The larger of the slowest drone's exact path time and the hole's turn-taking bound."""
+        single, method = super().lower_bound(instance)
+        turns, _order = self._turns(instance, ExactPlanner(problem_of(instance), GEOM_TOL))
+        if turns <= single:
+            return single, method
+        return turns, ("turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole's centre "
+                       "line are at least D / v_max apart, D from the separation, hole width and wall thickness; "
+                       "releases and tails are exact free distances to and from the hole; least makespan of that "
+                       "one-gate schedule by dynamic programming over subsets")
+
+    def order_hints(self, instance: MotionInstance, exact: ExactPlanner) -> list[list[str]]:
+        """Drones in the order the turn-taking relaxation lets them through the hole."""
+        return [self._turns(instance, exact)[1]]
 
     def prompt(self, instance: MotionInstance) -> str:
         intro = (f"{len(instance.robots)} drone(s) must fly from the left of a room, through the single hole in the "

@@ -4,8 +4,10 @@ edge, around convex obstacles in the middle band, within v_max and a time limit.
 Validator codes, parsing and scorings: see `csp.tasks._motion` (unknown_robot, missing_robot,
 empty_trajectory, late_start, time_not_increasing, start_mismatch, goal_missed, time_limit,
 speed_limit, out_of_workspace, obstacle_collision, robot_collision; `paper` equals `strict`).
-Cost: makespan (the last arrival time). Reference: visibility-graph shortest paths scheduled by
-prioritised space-time search; lower bound: each car's shortest path / v_max, max over cars.
+Cost: makespan of the plan clamped to the validated limits. Reference: exact tangent-graph
+shortest paths (csp.geometry.tangent) scheduled by prioritised space-time search; lower bound:
+each car's exact shortest path / v_max, max over cars. T and the generation rules: see
+`csp.tasks._motion.bind_time_limit` and tasks/path_racecars.md.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import random
 
 from pydantic import BaseModel, ConfigDict
 
-from csp.tasks._motion import MotionInstance, MotionRobot, MotionTask, with_reference
+from csp.tasks._motion import MotionInstance, MotionRobot, MotionTask, bind_time_limit
 from csp.tasks._motion_scene import place_obstacles, spaced_values
 from csp.tasks.base import RejectedInstance, TaskSpec, register
 
@@ -28,7 +30,7 @@ BAND = (5.0, 0.3, 15.0, 9.7)
 
 
 class RacecarTier(BaseModel):
-    """One tier: number of cars and obstacles, obstacle size range, least gap between obstacles, T."""
+    """One tier: number of cars and obstacles, obstacle size range, least gap between obstacles (T follows from the bound)."""
 
     model_config = ConfigDict(extra="forbid")
 
@@ -36,7 +38,6 @@ class RacecarTier(BaseModel):
     obstacles: int
     size: tuple[float, float]
     gap: float
-    t_max: float
 
 
 @register
@@ -63,9 +64,9 @@ class PathRacecars(MotionTask):
             raise RejectedInstance("obstacles do not fit")
         instance = MotionInstance(
             task=self.name, id=instance_id, tier=tier, seed=seed, workspace=WORKSPACE, v_max=V_MAX,
-            t_max=params.t_max, robots=robots, obstacles={f"obstacle_{k + 1}": p for k, p in enumerate(polys)},
+            t_max=1e6, robots=robots, obstacles={f"obstacle_{k + 1}": p for k, p in enumerate(polys)},
             clearance=0.0, separation=2 * RADIUS)
-        return with_reference(self, instance)
+        return bind_time_limit(self, instance)
 
     def mystery_vocabulary(self, instance: MotionInstance) -> list[str]:
         """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""

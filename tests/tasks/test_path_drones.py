@@ -1,11 +1,17 @@
 """Path-Drones: the wall margin in the hole, drone spacing, parsing, generator and the frozen set."""
 
+import itertools
 import json
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from csp.tasks._motion import MotionInstance, problem_of
+from csp.geometry import time_parameterise
+from csp.solvers.motion_bounds import gate_spacing, turn_taking_bound
+from csp.solvers.motion_exact import ExactPlanner
+from csp.tasks._motion import MotionInstance, MotionRobot, problem_of
 from csp.tasks.base import Scoring, get_task
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
@@ -109,7 +115,6 @@ def test_tier_parameters_are_respected():
         assert params["hole"][0] - 1e-9 <= hi - lo <= params["hole"][1] + 1e-9
         # Too narrow for two drones abreast with their margins.
         assert hi - lo < 2 * (inst.clearance + 0.15) + inst.separation
-        assert inst.t_max == params["t_max"]
 
 
 def test_generator_is_deterministic_and_matches_frozen_files():
@@ -138,3 +143,93 @@ def test_visibility_paths_are_never_longer_than_ompl_paths():
         other = ompl_path(problem, robot, path[-1], "BITstar", 0.3)
         if other is not None:
             assert length <= sum(math.dist(a, b) for a, b in zip(other, other[1:], strict=False)) + 1e-9
+
+
+def test_generation_rules_hold_on_every_frozen_instance():
+    assert load_spec("path_drones").version >= 2
+    for inst in load_instances("path_drones"):
+        ref = inst.reference
+        assert not TASK.check(inst.model_copy(update={"t_max": 1e6}), straight_answer(inst)).valid, inst.id
+        assert ref.cost * 1.05 <= inst.t_max < 1.25 * ref.cost, inst.id
+    for inst in load_instances("path_drones")[::13]:
+        problem = problem_of(inst)
+        exact = ExactPlanner(problem)
+        assert sum(exact.path(r).length for r in problem.robots) / inst.v_max > inst.t_max, inst.id
+
+
+def test_the_bound_sees_the_queue_at_the_hole():
+    # Two drones the same distance from the hole: alone each needs L / v; together one must wait.
+    robots = {"drone_1": {"start": [3.0, 2.5], "goal": [6.7, 2.2, 7.3, 2.8], "radius": 0.15},
+              "drone_2": {"start": [3.0, 3.5], "goal": [6.7, 3.2, 7.3, 3.8], "radius": 0.15}}
+    inst = room().model_copy(update={"robots": {n: MotionRobot(**r) for n, r in robots.items()}})
+    problem = problem_of(inst)
+    exact = ExactPlanner(problem)
+    single = max(exact.length_bound(r) for r in problem.robots) / inst.v_max
+    bound, method = TASK.lower_bound(inst)
+    assert bound > single + 0.05 and "turn-taking" in method
+    together = {r.name: [[x, y, t] for x, y, t in time_parameterise(exact.drawn(r), inst.v_max)]
+                for r in problem.robots}
+    assert TASK.check(inst, json.dumps(together)).code == "robot_collision"
+    assert TASK.solve(inst).cost >= bound
+
+
+def test_bound_is_sound_against_stored_plans_and_a_second_planner():
+    for inst in load_instances("path_drones")[::10]:
+        verdict = TASK.check(inst, inst.reference.answer)
+        assert verdict.metrics["cost"] >= inst.reference.lower_bound
+    for inst in load_instances("path_drones")[25::50]:
+        other = TASK.solve(inst.model_copy(update={"t_max": 2 * inst.t_max}), 0.3, planner="ompl:BITstar")
+        assert other.cost >= inst.reference.lower_bound - 1e-9, inst.id
+
+
+def test_no_plan_beats_the_bound_with_the_validator_slack():
+    for inst in load_instances("path_drones")[::14]:
+        plan = json.loads(inst.reference.answer)
+        fast = {n: [[x, y, t / compression(w, inst.v_max)] for x, y, t in w] for n, w in plan.items()}
+        verdict = TASK.check(inst, json.dumps(fast))
+        assert verdict.valid, (inst.id, verdict.message)
+        assert verdict.metrics["cost"] >= inst.reference.lower_bound
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(0, 3), st.floats(0, 3)), min_size=1, max_size=5), st.floats(0, 0.5))
+def test_turn_taking_bound_is_the_least_makespan_over_all_crossing_orders(jobs, spacing):
+    releases, tails = [r for r, _q in jobs], [q for _r, q in jobs]
+    best = math.inf
+    for order in itertools.permutations(range(len(jobs))):
+        t, worst = -math.inf, 0.0
+        for i in order:
+            t = releases[i] if t == -math.inf else max(releases[i], t + spacing)
+            worst = max(worst, t + tails[i])
+        best = min(best, worst)
+    value, _order = turn_taking_bound(releases, tails, spacing)
+    assert best - 1e-8 <= value <= best + 1e-12
+
+
+def test_gate_spacing_is_the_least_distance_to_the_gate():
+    # Brute force over a fine grid of waiting positions left of a 0.2 m thick wall with a 0.3 m gate.
+    s, g, h = 0.5, 0.3, 0.1
+    want = gate_spacing(s, g, h)
+    worst = math.inf
+    for yi in (0.0, 0.15, 0.3):
+        for ix in range(0, 161):
+            for iy in range(-120, 121):
+                x, y = 5.0 - ix * 0.005, 0.15 + iy * 0.005
+                if 0 <= y <= g or x <= 5.0 - h:
+                    if math.hypot(5.0 - x, y - yi) >= s:
+                        worst = min(worst, math.hypot(5.0 - x, max(0.0, y - g, -y)))
+    assert want <= worst + 1e-9 and worst - want < 0.01
+
+
+def straight_answer(inst) -> str:
+    plan = {}
+    for name, r in inst.robots.items():
+        c = ((r.goal[0] + r.goal[2]) / 2, (r.goal[1] + r.goal[3]) / 2)
+        plan[name] = [[*r.start, 0], [*c, math.dist(r.start, c) / inst.v_max]]
+    return json.dumps(plan)
+
+
+def compression(traj, v_max: float) -> float:
+    """The largest time compression the speed slack (0.1 %) still accepts for this trajectory."""
+    fastest = max(math.dist(a[:2], b[:2]) / (b[2] - a[2]) for a, b in zip(traj, traj[1:], strict=False)) / v_max
+    return 1.000999 / max(fastest, 1.0)

@@ -5,8 +5,11 @@ import math
 import re
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from csp.geometry import position_at, segment_polygon_distance
+from csp.solvers.motion_exact import ExactPlanner
 from csp.tasks._motion import MotionInstance, problem_of
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.store import generate_instances, load_instances, load_spec
@@ -176,7 +179,6 @@ def test_tier_parameters_are_respected():
     for inst in load_instances("path_racecars"):
         params = spec.tiers[inst.tier - 1]
         assert len(inst.robots) == params["cars"] and len(inst.obstacles) == params["obstacles"]
-        assert inst.t_max == params["t_max"]
 
 
 def test_generator_is_deterministic_and_matches_frozen_files():
@@ -207,3 +209,97 @@ def test_visibility_paths_are_never_longer_than_ompl_paths():
             other = ompl_path(problem, robot, path[-1], "RRTstar", 0.3)
             if other is not None:
                 assert length <= sum(math.dist(a, b) for a, b in zip(other, other[1:], strict=False)) + 1e-9
+
+
+def test_generation_rules_hold_on_every_frozen_instance():
+    spec = load_spec("path_racecars")
+    assert spec.version >= 2
+    for inst in load_instances("path_racecars"):
+        ref = inst.reference
+        assert not TASK.check(inst.model_copy(update={"t_max": 1e6}), straight_answer(inst)).valid, inst.id
+        assert inst.t_max == math.floor((1.25 * ref.lower_bound - 1e-9) * 100) / 100 or \
+            abs(inst.t_max - 1.25 * ref.lower_bound) <= 0.0100001, inst.id
+        assert ref.cost * 1.05 <= inst.t_max < 1.25 * ref.cost, inst.id
+    for inst in load_instances("path_racecars")[40::9]:
+        problem = problem_of(inst)
+        exact = ExactPlanner(problem)
+        assert sum(exact.path(r).length for r in problem.robots) / inst.v_max > inst.t_max, inst.id
+
+
+def test_single_car_references_are_proven_exactly():
+    for inst in load_instances("path_racecars")[:40]:
+        ref = inst.reference
+        assert ref.proven and ref.cost <= ref.lower_bound * (1 + 1e-6), inst.id
+        assert "tangent graph" in ref.bound_method
+
+
+def test_no_plan_beats_the_bound_with_the_validator_slack():
+    # Faster by 0.0999 % (inside the speed slack) and started 9 mm off (inside the start slack): still
+    # valid, but the cost is measured on the plan clamped to the limits, never below the bound.
+    for inst in load_instances("path_racecars")[::10]:
+        plan = json.loads(inst.reference.answer)
+        fast = {n: [[x, y, t / compression(w, inst.v_max)] for x, y, t in w] for n, w in plan.items()}
+        verdict = TASK.check(inst, json.dumps(fast))
+        assert verdict.valid, (inst.id, verdict.message)
+        assert verdict.metrics["cost"] >= inst.reference.lower_bound
+        if inst.reference.proven:
+            assert verdict.metrics["makespan"] < inst.reference.lower_bound
+        moved = {n: [[w[0][0] + 0.009, w[0][1], 0.0]] + w[1:] for n, w in fast.items()}
+        verdict = TASK.check(inst, json.dumps(moved))
+        if verdict.valid:
+            assert verdict.metrics["cost"] >= inst.reference.lower_bound
+
+
+def test_bound_is_sound_against_a_second_planner():
+    for inst in load_instances("path_racecars")[45::40]:
+        other = TASK.solve(inst, 0.3, planner="ompl:BITstar")
+        assert other.cost >= inst.reference.lower_bound - 1e-9, inst.id
+
+
+def compression(traj, v_max: float) -> float:
+    """The largest time compression the speed slack (0.1 %) still accepts for this trajectory."""
+    fastest = max(math.dist(a[:2], b[:2]) / (b[2] - a[2]) for a, b in zip(traj, traj[1:], strict=False)) / v_max
+    return 1.000999 / max(fastest, 1.0)
+
+
+def straight_answer(inst) -> str:
+    plan = {}
+    for name, r in inst.robots.items():
+        c = ((r.goal[0] + r.goal[2]) / 2, (r.goal[1] + r.goal[3]) / 2)
+        plan[name] = [[*r.start, 0], [*c, math.dist(r.start, c) / inst.v_max]]
+    return json.dumps(plan)
+
+
+SPELLINGS = st.sampled_from(["{w}_{n}", "{W}_{n}", "{w}_0{n}", "{w}{n}", "{w}-{n}", "{w} {n}", " {w}_{n} ",
+                             "{w}_{fw}", "{fw_w}_{n}"])
+
+
+def spell(name: str, pattern: str) -> str:
+    word, num = name.split("_")
+    full = "".join(chr(ord(c) + 0xFEE0) for c in num)
+    full_word = "".join(chr(ord(c) + 0xFEE0) for c in word)
+    return pattern.format(w=word, W=word.upper(), n=num, fw=full, fw_w=full_word)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(SPELLINGS, min_size=2, max_size=2), st.sampled_from(["legal", "goal_missed", "robot_collision"]))
+def test_every_spelling_of_a_robot_name_is_judged_like_the_canonical_one(patterns, kind):
+    inst = scene(goals=((18.5, 1, 19.5, 3), (18.5, 7, 19.5, 9)), obstacles={})
+    car_1 = [[1, 2, 0], [19, 2, 9]]
+    car_2 = {"legal": STRAIGHT_2, "goal_missed": [[1, 8, 0], [17, 8, 9]],
+             "robot_collision": [[1, 8, 0], [1, 2.3, 3], [19, 2.3, 12]]}[kind]
+    canonical = TASK.check(inst, json.dumps({"car_1": car_1, "car_2": car_2}))
+    spelled = {spell("car_1", patterns[0]): car_1, spell("car_2", patterns[1]): car_2}
+    verdict = TASK.check(inst, json.dumps(spelled, ensure_ascii=False))
+    assert (verdict.valid, verdict.code, verdict.metrics.get("cost")) == \
+        (canonical.valid, canonical.code, canonical.metrics.get("cost"))
+    assert canonical.valid == (kind == "legal")
+
+
+def test_two_spellings_of_one_robot_are_a_duplicate():
+    text = json.dumps({"car_1": [[1, 2, 0], [19, 2, 9]], "Car_01": [[1, 2, 0], [19, 2, 9]], "car_2": STRAIGHT_2})
+    assert TASK.check(scene(), text).code == "duplicate_robot"
+
+
+def test_numbers_written_as_strings_are_malformed_not_read():
+    assert TASK.check(scene(), json.dumps({"car_1": [["1", 2, 0], [19, 2, 9]], "car_2": STRAIGHT_2})).code == "malformed"

@@ -1,31 +1,39 @@
 task: path_racecars
 id: t1_00
 tier: 1
-seed: 5200001
-reference: {answer: "{\n  \"car_1\": [[1, 8.29, 0], [18.5, 8.29, 8.75]]\n}", cost: 8.75, lower_bound: 8.75,
-  bound_method: max over robots of the shortest path among inscribed inflated obstacles (walls and other
-    robots ignored) divided by v_max, proven: true, solver: visibility, seconds: 0.322}
+seed: 5200003
+reference: {answer: "{\n  \"car_1\": [[1, 6.73, 0], [13.2475848, 4.5994387, 6.2157587], [13.2498448, 4.5990456,\
+    \ 6.2169057], [13.2521104, 4.598687, 6.2180526], [13.255017, 4.5982271, 6.219524], [13.2608471, 4.5974214,\
+    \ 6.2224667], [13.2666919, 4.5967302, 6.2254095], [13.2725492, 4.5961539, 6.2283522], [13.2784166,\
+    \ 4.5956925, 6.231295], [13.2842919, 4.5953463, 6.2342377], [13.2901729, 4.5951155, 6.2371805], [13.2960572,\
+    \ 4.595, 6.2401233], [13.299, 4.595, 6.2415946], [18.5, 4.595, 8.8420946]]\n}", cost: 8.8420947, lower_bound: 8.842093255,
+  bound_method: 'max over robots of the exact shortest path of the disk among the obstacles (tangent graph
+    with circular arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true,
+  solver: exact, seconds: 0.028}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 11.05
 robots:
   car_1:
-    start: [1.0, 8.29]
-    goal: [18.5, 7.42, 19.5, 8.92]
+    start: [1.0, 6.73]
+    goal: [18.5, 3.61, 19.5, 5.11]
     radius: 0.3
 obstacles:
   obstacle_1:
-  - [12.701, 6.09]
-  - [12.913, 4.59]
-  - [14.106, 5.523]
+  - [10.151, 1.857]
+  - [10.418, 0.757]
+  - [11.546, 0.672]
+  - [11.976, 1.719]
+  - [11.114, 2.451]
   obstacle_2:
-  - [6.949, 1.927]
-  - [6.949, 0.67]
-  - [8.038, 1.299]
+  - [7.95, 7.517]
+  - [9.741, 6.293]
+  - [9.906, 8.455]
   obstacle_3:
-  - [10.005, 3.966]
-  - [8.861, 4.714]
-  - [8.395, 4.002]
-  - [9.539, 3.253]
+  - [13.802, 6.463]
+  - [12.784, 6.459]
+  - [12.473, 5.489]
+  - [13.299, 4.895]
+  - [14.12, 5.496]
 clearance: 0.0
 separation: 0.6

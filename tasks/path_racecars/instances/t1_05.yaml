@@ -1,34 +1,37 @@
 task: path_racecars
 id: t1_05
 tier: 1
-seed: 5200006
-reference: {answer: "{\n  \"car_1\": [[1, 2.1, 0], [7.9654, 3.1294, 3.5206], [8.024, 3.1396, 3.5504],\
-    \ [18.5, 6.96, 9.1259]]\n}", cost: 9.1259, lower_bound: 9.124903, bound_method: max over robots of
-    the shortest path among inscribed inflated obstacles (walls and other robots ignored) divided by v_max,
-  proven: false, solver: visibility, seconds: 0.288}
+seed: 5200009
+reference: {answer: "{\n  \"car_1\": [[1, 3.29, 0], [7.1218955, 3.5986195, 3.0648348], [7.1256686, 3.5988097,\
+    \ 3.0667238], [7.1332221, 3.599, 3.0705017], [7.137, 3.599, 3.0723907], [7.1418897, 3.599, 3.0748355],\
+    \ [7.1467768, 3.5988406, 3.0772804], [12.1457768, 3.4358406, 5.5781087], [12.1486502, 3.435747, 5.5795462],\
+    \ [12.1543925, 3.4354495, 5.5824212], [12.160128, 3.435042, 5.5852962], [12.1658547, 3.4345246, 5.5881712],\
+    \ [12.1687125, 3.4342112, 5.5896087], [12.1712612, 3.4339316, 5.5908907], [12.1738048, 3.4336085,\
+    \ 5.5921727], [18.5, 2.63, 8.7806885]]\n}", cost: 8.780688531215336, lower_bound: 8.780686604, bound_method: 'max
+    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
+    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact,
+  seconds: 0.025}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 10.97
 robots:
   car_1:
-    start: [1.0, 2.1]
-    goal: [18.5, 6.96, 19.5, 8.46]
+    start: [1.0, 3.29]
+    goal: [18.5, 1.13, 19.5, 2.63]
     radius: 0.3
 obstacles:
   obstacle_1:
-  - [8.703, 4.314]
-  - [7.576, 5.285]
-  - [6.816, 4.404]
-  - [7.943, 3.432]
+  - [10.169, 4.67]
+  - [11.298, 5.553]
+  - [10.757, 6.244]
+  - [9.628, 5.362]
   obstacle_2:
-  - [7.886, 7.932]
-  - [8.448, 7.156]
-  - [9.359, 7.451]
-  - [9.361, 8.409]
-  - [8.45, 8.706]
+  - [12.136, 3.136]
+  - [10.962, 1.471]
+  - [12.991, 1.286]
   obstacle_3:
-  - [11.731, 2.439]
-  - [10.163, 2.777]
-  - [10.654, 1.25]
+  - [7.137, 3.299]
+  - [5.93, 2.349]
+  - [7.356, 1.778]
 clearance: 0.0
 separation: 0.6

@@ -1,33 +1,37 @@
 task: path_racecars
 id: t1_19
 tier: 1
-seed: 5200020
-reference: {answer: "{\n  \"car_1\": [[1, 5.53, 0], [11.7682, 4.8344, 5.3954], [11.8258, 4.8302, 5.4243],\
-    \ [13.2578, 4.5872, 6.1506], [18.5, 3.54, 8.8235]]\n}", cost: 8.8235, lower_bound: 8.807546, bound_method: max
-    over robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored)
-    divided by v_max, proven: false, solver: visibility, seconds: 0.043}
+seed: 5200032
+reference: {answer: "{\n  \"car_1\": [[1, 4.79, 0], [9.5816579, 3.8502171, 4.3164814], [9.5852867, 3.8498197,\
+    \ 4.3183066], [9.5925227, 3.8488486, 4.321957], [9.5997329, 3.8477017, 4.3256075], [9.603323, 3.8470407,\
+    \ 4.3274327], [11.064323, 3.5780407, 5.0702116], [11.0687794, 3.5772202, 5.0724772], [11.0732089,\
+    \ 3.5762655, 5.0747428], [11.0772527, 3.5753939, 5.0768111], [11.0812709, 3.5744111, 5.0788795], [18.5,\
+    \ 1.76, 8.8975713]]\n}", cost: 8.897571376069742, lower_bound: 8.897569487, bound_method: 'max over
+    robots of the exact shortest path of the disk among the obstacles (tangent graph with circular arcs,
+    margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact,
+  seconds: 0.033}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 11.12
 robots:
   car_1:
-    start: [1.0, 5.53]
-    goal: [18.5, 2.04, 19.5, 3.54]
+    start: [1.0, 4.79]
+    goal: [18.5, 0.26, 19.5, 1.76]
     radius: 0.3
 obstacles:
   obstacle_1:
-  - [11.775, 4.531]
-  - [12.28, 3.17]
-  - [13.207, 4.288]
+  - [13.963, 7.672]
+  - [13.192, 7.226]
+  - [13.377, 6.354]
+  - [14.263, 6.261]
+  - [14.625, 7.076]
   obstacle_2:
-  - [10.307, 7.05]
-  - [9.383, 7.891]
-  - [8.298, 7.272]
-  - [8.552, 6.049]
-  - [9.793, 5.912]
+  - [9.549, 3.552]
+  - [10.047, 2.153]
+  - [11.01, 3.283]
   obstacle_3:
-  - [7.776, 4.598]
-  - [6.377, 4.114]
-  - [7.496, 3.144]
+  - [9.521, 7.306]
+  - [10.609, 6.351]
+  - [10.892, 7.77]
 clearance: 0.0
 separation: 0.6

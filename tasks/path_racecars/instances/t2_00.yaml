@@ -2,13 +2,18 @@ task: path_racecars
 id: t2_00
 tier: 2
 seed: 5300001
-reference: {answer: "{\n  \"car_1\": [[1, 4.01, 0], [5.257, 3.2818, 2.1595], [6.67, 3.1508, 2.8691], [18.5,\
-    \ 3.1508, 8.7841]]\n}", cost: 8.7841, lower_bound: 8.780622, bound_method: max over robots of the
-    shortest path among inscribed inflated obstacles (walls and other robots ignored) divided by v_max,
-  proven: false, solver: visibility, seconds: 0.108}
+reference: {answer: "{\n  \"car_1\": [[1, 4.01, 0], [5.2345955, 3.2882647, 2.1478304], [5.2374187, 3.2877835,\
+    \ 2.1492623], [5.2430825, 3.2869291, 2.1521263], [5.2487616, 3.286183, 2.1549902], [5.2544539, 3.2855454,\
+    \ 2.1578541], [5.2573056, 3.285281, 2.1592861], [6.6703056, 3.154281, 2.8688159], [6.6735287, 3.1539822,\
+    \ 2.8704343], [6.6767575, 3.153753, 2.8720528], [6.6803596, 3.1534973, 2.8738584], [6.6839668, 3.1533284,\
+    \ 2.875664], [6.6845132, 3.1533028, 2.8759375], [6.6850597, 3.1532792, 2.876211], [6.6882929, 3.1531396,\
+    \ 2.8778291], [6.6947638, 3.153, 2.8810653], [6.698, 3.153, 2.8826834], [18.5, 3.153, 8.7836834]]\n\
+    }", cost: 8.783683432550609, lower_bound: 8.783681899, bound_method: 'max over robots of the exact
+    shortest path of the disk among the obstacles (tangent graph with circular arcs, margin and goal widened
+    by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact, seconds: 0.069}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 10.97
 robots:
   car_1:
     start: [1.0, 4.01]

@@ -3,12 +3,17 @@ id: t3_07
 tier: 3
 seed: 5400008
 reference: {answer: "{\n  \"car_1\": [[1, 2.99, 0], [18.5, 2.99, 8.75]],\n  \"car_2\": [[1, 7.66, 0],\
-    \ [7.6308, 7.3395, 3.3193], [18.5, 5.25, 8.8535]]\n}", cost: 8.8535, lower_bound: 8.847222, bound_method: max
-    over robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored)
-    divided by v_max, proven: false, solver: visibility, seconds: 0.202}
+    \ [7.6015863, 7.3386452, 3.3047016], [7.6056344, 7.3384481, 3.306728], [7.6096757, 7.3381418, 3.3087545],\
+    \ [7.6121264, 7.337956, 3.3099833], [7.617021, 7.3375042, 3.3124411], [7.6219075, 7.3369723, 3.3148988],\
+    \ [7.6267847, 7.3363604, 3.3173565], [7.6316513, 7.3356687, 3.3198142], [7.6365058, 7.3348973, 3.3222719],\
+    \ [7.6389264, 7.3344719, 3.3235008], [7.640405, 7.3342121, 3.3242514], [7.6418809, 7.3339374, 3.325002],\
+    \ [7.6427136, 7.3337825, 3.3254255], [7.6435454, 7.3336228, 3.325849], [18.5, 5.25, 8.853147]]\n}",
+  cost: 8.853147010116533, lower_bound: 8.853145706, bound_method: 'max over robots of the exact shortest
+    path of the disk among the obstacles (tangent graph with circular arcs, margin and goal widened by
+    the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact, seconds: 0.086}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 11.06
 robots:
   car_1:
     start: [1.0, 2.99]

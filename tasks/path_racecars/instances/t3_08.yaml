@@ -2,13 +2,17 @@ task: path_racecars
 id: t3_08
 tier: 3
 seed: 5400009
-reference: {answer: "{\n  \"car_1\": [[1, 5.5, 0], [1, 5.5, 0.4], [18.5, 6.73, 9.1716]],\n  \"car_2\"\
-    : [[1, 7.03, 0], [9.6456, 4.9058, 4.4514], [12.589, 4.1487, 5.9711], [18.5, 2.73, 9.0106]]\n}", cost: 9.1716,
-  lower_bound: 9.010273, bound_method: max over robots of the shortest path among inscribed inflated obstacles
-    (walls and other robots ignored) divided by v_max, proven: false, solver: visibility, seconds: 0.22}
+reference: {answer: "{\n  \"car_1\": [[1, 5.5, 0], [1, 5.5, 0.38], [18.5, 6.73, 9.1515862]],\n  \"car_2\"\
+    : [[1, 7.03, 0], [9.6306807, 4.9063106, 4.4440608], [9.6318989, 4.9060109, 4.4446881], [9.6331146,\
+    \ 4.9057009, 4.4453154], [12.6038854, 4.1482991, 5.978216], [12.6047892, 4.1480687, 5.9786823], [12.6056943,\
+    \ 4.1478439, 5.9791486], [12.6067654, 4.1475779, 5.9797004], [12.6078383, 4.1473198, 5.9802522], [18.5,\
+    \ 2.73, 9.0103662]]\n}", cost: 9.151586230551462, lower_bound: 9.010365602, bound_method: 'max over
+    robots of the exact shortest path of the disk among the obstacles (tangent graph with circular arcs,
+    margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: false, solver: exact,
+  seconds: 0.105}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 11.26
 robots:
   car_1:
     start: [1.0, 5.5]

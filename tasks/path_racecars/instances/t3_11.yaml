@@ -2,13 +2,14 @@ task: path_racecars
 id: t3_11
 tier: 3
 seed: 5400012
-reference: {answer: "{\n  \"car_1\": [[1, 6.55, 0], [1, 6.55, 0.5], [18.5, 3.56, 9.3768]],\n  \"car_2\"\
-    : [[1, 1.34, 0], [18.5, 6.74, 9.1572]]\n}", cost: 9.3768, lower_bound: 9.157101, bound_method: max
-    over robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored)
-    divided by v_max, proven: false, solver: visibility, seconds: 0.208}
+reference: {answer: "{\n  \"car_1\": [[1, 6.55, 0], [18.5, 3.56, 8.876797]],\n  \"car_2\": [[1, 1.34,\
+    \ 0], [1, 1.34, 0.14], [18.5, 6.74, 9.2971011]]\n}", cost: 9.2971011, lower_bound: 9.157100444, bound_method: 'max
+    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
+    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: false, solver: exact,
+  seconds: 0.085}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 11.44
 robots:
   car_1:
     start: [1.0, 6.55]

@@ -2,14 +2,20 @@ task: path_racecars
 id: t3_19
 tier: 3
 seed: 5400020
-reference: {answer: "{\n  \"car_1\": [[1, 3.59, 0], [18.5, 2.3, 8.7738]],\n  \"car_2\": [[1, 7.95, 0],\
-    \ [6.6544, 8.6887, 2.8513], [6.7175, 8.6957, 2.8831], [10.4695, 8.5261, 4.7611], [10.5289, 8.5231,\
-    \ 4.7909], [18.5, 8.05, 8.7835]]\n}", cost: 8.7835, lower_bound: 8.782299, bound_method: max over
-    robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored) divided
-    by v_max, proven: false, solver: visibility, seconds: 0.188}
+reference: {answer: "{\n  \"car_1\": [[1, 3.59, 0], [18.5, 2.3, 8.7737407]],\n  \"car_2\": [[1, 7.95,\
+    \ 0], [6.6802711, 8.6894896, 2.8641022], [6.6826782, 8.689803, 2.8653159], [6.6875018, 8.6903517,\
+    \ 2.8677432], [6.6923337, 8.6908224, 2.8701706], [6.6971726, 8.6912147, 2.872598], [6.7020172, 8.6915288,\
+    \ 2.8750254], [6.7068663, 8.6917643, 2.8774528], [6.7117185, 8.6919214, 2.8798802], [6.7165726, 8.692,\
+    \ 2.8823075], [6.719, 8.692, 2.8835212], [6.7223644, 8.692, 2.8852034], [6.7290916, 8.6918491, 2.8885679],\
+    \ [6.7324526, 8.6916982, 2.8902501], [10.4974526, 8.5226982, 4.7746456], [10.4985919, 8.5226471, 4.7752158],\
+    \ [10.4997308, 8.5225873, 4.775786], [10.500711, 8.5225358, 4.7762768], [10.5016908, 8.5224779, 4.7767676],\
+    \ [18.5, 8.05, 8.7828937]]\n}", cost: 8.782893725957162, lower_bound: 8.782892344, bound_method: 'max
+    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
+    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact,
+  seconds: 0.087}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 12.0
+t_max: 10.97
 robots:
   car_1:
     start: [1.0, 3.59]

@@ -2,14 +2,17 @@ task: path_racecars
 id: t4_07
 tier: 4
 seed: 5500008
-reference: {answer: "{\n  \"car_1\": [[1, 6.85, 0], [10.2449, 6.9262, 4.6227], [18.5, 6.9262, 8.7503]],\n\
-    \  \"car_2\": [[1, 3.53, 0], [8.975, 3.8814, 3.9914], [9.0345, 3.8825, 4.0212], [18.5, 3.8825, 8.754]]\n\
-    }", cost: 8.754, lower_bound: 8.753794, bound_method: max over robots of the shortest path among inscribed
-    inflated obstacles (walls and other robots ignored) divided by v_max, proven: false, solver: visibility,
-  seconds: 0.245}
+reference: {answer: "{\n  \"car_1\": [[1, 6.85, 0], [10.2306278, 6.9229906, 4.6154582], [10.2318139, 6.923,\
+    \ 4.6160513], [10.233, 6.923, 4.6166443], [18.5, 6.923, 8.7501443]],\n  \"car_2\": [[1, 3.53, 0],\
+    \ [8.9968932, 3.8797135, 4.0022681], [9.000917, 3.8798895, 4.0042819], [9.0049441, 3.8799574, 4.0062958],\
+    \ [9.0051849, 3.8799615, 4.0064162], [9.0054257, 3.8799651, 4.0065366], [9.0077127, 3.88, 4.0076803],\
+    \ [9.01, 3.88, 4.0088239], [18.5, 3.88, 8.7538239]]\n}", cost: 8.75382395, lower_bound: 8.753823084,
+  bound_method: 'max over robots of the exact shortest path of the disk among the obstacles (tangent graph
+    with circular arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true,
+  solver: exact, seconds: 0.149}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 11.5
+t_max: 10.94
 robots:
   car_1:
     start: [1.0, 6.85]

@@ -2,14 +2,18 @@ task: path_racecars
 id: t4_08
 tier: 4
 seed: 5500009
-reference: {answer: "{\n  \"car_1\": [[1, 5.41, 0], [11.1731, 6.2081, 5.1022], [12.6381, 6.4331, 5.8433],\
-    \ [18.5, 7.34, 8.8092]],\n  \"car_2\": [[1, 2.24, 0], [5.3026, 2.7542, 2.1667], [18.5, 4.1, 8.7997]]\n\
-    }", cost: 8.8092, lower_bound: 8.808959, bound_method: max over robots of the shortest path among
-    inscribed inflated obstacles (walls and other robots ignored) divided by v_max, proven: false, solver: visibility,
-  seconds: 0.512}
+reference: {answer: "{\n  \"car_1\": [[1, 5.41, 0], [11.1505395, 6.2089249, 5.0909658], [11.1547386, 6.2092554,\
+    \ 5.0930719], [11.163115, 6.210152, 5.097284], [11.1672889, 6.2107176, 5.09939], [11.1699184, 6.211074,\
+    \ 5.1007168], [11.1725411, 6.2114768, 5.1020435], [12.6375411, 6.4364768, 5.8431323], [12.6376188,\
+    \ 6.4364887, 5.8431716], [12.6376965, 6.4365007, 5.8432109], [18.5, 7.34, 8.8089702]],\n  \"car_2\"\
+    : [[1, 2.24, 0], [5.2805836, 2.7489021, 2.1553641], [5.2830386, 2.749194, 2.1566002], [5.2854981,\
+    \ 2.7494454, 2.1578364], [18.5, 4.1, 8.7995052]]\n}", cost: 8.808970230821117, lower_bound: 8.808968964,
+  bound_method: 'max over robots of the exact shortest path of the disk among the obstacles (tangent graph
+    with circular arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true,
+  solver: exact, seconds: 0.163}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 11.5
+t_max: 11.01
 robots:
   car_1:
     start: [1.0, 5.41]

@@ -2,14 +2,16 @@ task: path_racecars
 id: t4_09
 tier: 4
 seed: 5500010
-reference: {answer: "{\n  \"car_1\": [[1, 8.52, 0], [5.1866, 7.0529, 2.2182], [18.5, 2.42, 9.2665]],\n\
-    \  \"car_2\": [[1, 2.26, 0], [8.6544, 2.4537, 3.8285], [8.7137, 2.4576, 3.8583], [13.1825, 2.855,\
-    \ 6.1016], [18.5531, 3.2631, 8.7947]]\n}", cost: 9.2665, lower_bound: 9.266338, bound_method: max
-    over robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored)
-    divided by v_max, proven: false, solver: visibility, seconds: 0.334}
+reference: {answer: "{\n  \"car_1\": [[1, 8.52, 0], [5.2019853, 7.0508109, 2.2257132], [5.2021631, 7.0507487,\
+    \ 2.2258074], [5.2023409, 7.0506868, 2.2259015], [18.5, 2.42, 9.2663383]],\n  \"car_2\": [[1, 2.26,\
+    \ 0], [8.6543513, 2.4536918, 3.8284008], [8.713701, 2.457636, 3.8581411], [13.1825391, 2.8550369,\
+    \ 6.1013777], [18.5531085, 3.2631085, 8.7944028]]\n}", cost: 9.2663383, lower_bound: 9.26633762, bound_method: 'max
+    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
+    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact,
+  seconds: 0.417}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 11.5
+t_max: 11.58
 robots:
   car_1:
     start: [1.0, 8.52]

@@ -2,13 +2,16 @@ task: path_racecars
 id: t4_10
 tier: 4
 seed: 5500011
-reference: {answer: "{\n  \"car_1\": [[1, 3.23, 0], [8.6573, 5.072, 3.9379], [8.72, 5.0822, 3.9697], [18.5,\
-    \ 6.18, 8.8905]],\n  \"car_2\": [[1, 7.18, 0], [1, 7.18, 0.4], [18.5, 4.94, 9.2214]]\n}", cost: 9.2214,
-  lower_bound: 8.890078, bound_method: max over robots of the shortest path among inscribed inflated obstacles
-    (walls and other robots ignored) divided by v_max, proven: false, solver: visibility, seconds: 0.294}
+reference: {answer: "{\n  \"car_1\": [[1, 3.23, 0], [1, 3.23, 0.23], [8.6669651, 5.0707107, 4.1724158],\
+    \ [8.6714694, 5.0717921, 4.174732], [8.6805404, 5.0736757, 4.1793642], [8.6896653, 5.0752784, 4.1839965],\
+    \ [8.6988352, 5.0765986, 4.1886287], [8.7034384, 5.0771168, 4.1909449], [18.5, 6.18, 9.1201682]],\n\
+    \  \"car_2\": [[1, 7.18, 0], [18.5, 4.94, 8.8213888]]\n}", cost: 9.120168232565355, lower_bound: 8.890166103,
+  bound_method: 'max over robots of the exact shortest path of the disk among the obstacles (tangent graph
+    with circular arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: false,
+  solver: exact, seconds: 0.408}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 11.5
+t_max: 11.11
 robots:
   car_1:
     start: [1.0, 3.23]

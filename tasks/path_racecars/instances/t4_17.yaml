@@ -2,14 +2,19 @@ task: path_racecars
 id: t4_17
 tier: 4
 seed: 5500019
-reference: {answer: "{\n  \"car_1\": [[1, 1.03, 0], [11.8862, 2.4231, 5.4875], [14.1202, 2.7508, 6.6165],\
-    \ [14.1774, 2.7583, 6.6454], [18.5, 2.7583, 8.8067]],\n  \"car_2\": [[1, 4.2, 0], [10.0478, 4.6849,\
-    \ 4.5305], [18.5, 5.01, 8.7598]]\n}", cost: 8.8067, lower_bound: 8.794607, bound_method: max over
-    robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored) divided
-    by v_max, proven: false, solver: visibility, seconds: 0.241}
+reference: {answer: "{\n  \"car_1\": [[1, 1.03, 0], [11.906155, 2.4284362, 5.4977232], [11.9085317, 2.428741,\
+    \ 5.4989213], [11.9109033, 2.4290837, 5.5001194], [14.1450967, 2.7519163, 6.6288179], [14.1470637,\
+    \ 2.7522006, 6.6298116], [14.1490344, 2.7524587, 6.6308053], [14.151802, 2.7528212, 6.6322009], [14.1573497,\
+    \ 2.7534432, 6.6349922], [14.162908, 2.7539618, 6.6377834], [14.168475, 2.754377, 6.6405746], [14.1740487,\
+    \ 2.7546884, 6.6433658], [14.1796273, 2.7548961, 6.6461571], [14.1852088, 2.755, 6.6489483], [14.188,\
+    \ 2.755, 6.6503439], [18.5, 2.755, 8.8063439]],\n  \"car_2\": [[1, 4.2, 0], [10.0500588, 4.6815762,\
+    \ 4.5314313], [10.0522036, 4.6816903, 4.5325053], [10.0543498, 4.6817737, 4.5335792], [18.5, 5.01,\
+    \ 8.7595921]]\n}", cost: 8.806343947511028, lower_bound: 8.806342684, bound_method: 'max over robots
+    of the exact shortest path of the disk among the obstacles (tangent graph with circular arcs, margin
+    and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact, seconds: 0.229}
 workspace: [0.0, 0.0, 20.0, 10.0]
 v_max: 2.0
-t_max: 11.5
+t_max: 11.0
 robots:
   car_1:
     start: [1.0, 1.03]
