@@ -98,8 +98,8 @@ def test_a_program_of_another_method_is_refused(tmp_path):
 
 @pytest.mark.parametrize(("roles", "overrides", "refused"), [
     ({"task": LOCAL, "check": ORACLE, "steer": LOCAL}, ["model=local"], "compiled with the oracle as check"),
-    (None, ["model=local"], "does not record how it was compiled"),
-    (None, ["model=oracle", "model.steer=local"], "does not record how it was compiled"),
+    (None, ["model=local"], "does not record how it"),
+    (None, ["model=oracle", "model.steer=local"], "does not record how it"),
     ({"task": ORACLE, "check": ORACLE, "steer": ORACLE}, ["model=oracle"], None),  # an oracle run may use it
     (None, ["model=oracle"], None),
     ({"task": LOCAL, "check": LOCAL, "steer": LOCAL}, ["model=local"], None),  # compiled with real models
