@@ -293,8 +293,10 @@ def _dirs(argv: list[str], made: set[str], path: str, mode: str = "0755") -> Non
 
 @functools.cache
 def _system_binds() -> tuple[str, ...]:
-    """The system runtime, read-only: /usr and the merged-/usr links."""
+    """The system runtime, read-only: /usr (without the host's own /usr/local) and the merged-/usr links."""
     argv = ["--ro-bind", "/usr", "/usr"]
+    if os.path.isdir("/usr/local"):
+        argv += ["--perms", "0755", "--size", str(1 << 16), "--tmpfs", "/usr/local"]  # local tools and installs
     for top in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
         if os.path.islink(top):
             argv += ["--symlink", os.readlink(top), top]
@@ -315,8 +317,8 @@ def _view() -> tuple[tuple[tuple[str, str, str], ...], str, dict[str, str]]:
             entries.append(("bind", os.path.realpath(f"/etc/{name}"), f"/etc/{name}"))
     exe = site.base_executable()
     env: dict[str, str] = {}
-    if exe.is_relative_to("/usr"):
-        inner_exe = str(exe)
+    if exe.is_relative_to("/usr") and not exe.is_relative_to("/usr/local"):
+        inner_exe = str(exe)  # the distribution's interpreter: /usr already shows it
     else:
         inner = site.INNER_PREFIX
         inner_exe = f"{inner}/bin/{exe.name}"
