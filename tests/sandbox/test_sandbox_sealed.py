@@ -196,6 +196,8 @@ KERNEL = """
     print('userfaultfd', call(323, 0))
     print('perf_event_open', call(298, 0, 0, -1, -1, 0))
     print('clone3', call(435, 0, 0))
+    print('clone-newuser', call(56, 0x10000000 | 17, 0, 0, 0, 0))  # CLONE_NEWUSER | SIGCHLD
+    print('setns', call(308, os.open('/proc/self/ns/uts', os.O_RDONLY), 0))
     print('unshare-binary', subprocess.run(['unshare', '-Ur', 'true'], capture_output=True).returncode != 0)
     print('fork', os.waitpid(os.fork() or os._exit(0), 0)[1] == 0 if True else None)
 """
@@ -205,12 +207,21 @@ def test_denied_kernel_calls_fail_with_eperm():
     result = sb(KERNEL)
     assert result.ok, result.stderr
     got = dict(line.split(" ", 1) for line in result.stdout.splitlines())
-    for name in ("unshare-user", "mount", "add_key", "keyctl", "bpf", "ptrace", "io_uring_setup", "userfaultfd",
-                 "perf_event_open"):
+    for name in ("unshare-user", "clone-newuser", "setns", "mount", "add_key", "keyctl", "bpf", "ptrace",
+                 "io_uring_setup", "userfaultfd", "perf_event_open"):
         assert got[name] == "EPERM", (name, got[name])
     assert got["clone3"] == "ENOSYS"  # the C library falls back to clone, where CLONE_NEWUSER is visible
     assert got["unshare-binary"] == "True" and got["fork"] == "True"
     assert {"keyctl", "mount", "ptrace", "bpf"} <= set(DENIED)
+
+
+def test_without_the_filter_the_same_calls_go_through(monkeypatch):
+    # The control: what EPERM above is owed to the filter, not to missing privileges.
+    monkeypatch.setattr(isolation.seccomp, "bpf_fd", lambda: None)
+    no_key_left = "\n".join(line for line in KERNEL.splitlines() if "add_key" not in line)
+    result = sb(no_key_left)
+    got = dict(line.split(" ", 1) for line in result.stdout.splitlines())
+    assert got["keyctl"] != "EPERM" and got["io_uring_setup"] != "EPERM" and got["clone3"] != "ENOSYS", got
 
 
 # --- 5. nothing persists between programs ---------------------------------------------------
