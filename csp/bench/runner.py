@@ -8,7 +8,10 @@ two sandboxed programs per instance, validation and writing, interleaved across 
 sandbox's own throughput on this machine is measured too, since it bounds the run from below.
 
 Part 2 runs the `oracle` model over all 140 instances of one task and prints the seconds per
-instance spent outside the LM, by phase (from ResultRecord.timing).
+instance spent outside the LM, by phase (from ResultRecord.timing). The oracle computes in the
+harness and its two programs per round only print literals, so `sandbox` here is the sandbox's own
+cost (gridworld on 2 loaded cores: 0.88 s per instance when the oracle's programs imported `csp` and
+solved inside, 0.34 s once they print literals).
 """
 
 from __future__ import annotations
@@ -176,7 +179,8 @@ def overhead(task: str, concurrency: int) -> None:
         records = run.run()
         wall = time.perf_counter() - start
     print(f"oracle overhead: {task}, method=csp, {len(records)} instances, concurrency {concurrency}, "
-          f"wall {wall:.1f} s; solved {sum(r.success_strict for r in records)}/{len(records)}")
+          f"wall {wall:.1f} s; solved {sum(r.success_strict for r in records)}/{len(records)}; "
+          f"sandbox {sandbox.isolation_label()}; load average {os.getloadavg()[0]:.1f}")
     print("  seconds per instance, mean (median): " + "; ".join(
         f"{phase[:-2]} {statistics.mean(r.timing.get(phase, 0.0) for r in records):.4f} "
         f"({statistics.median(r.timing.get(phase, 0.0) for r in records):.4f})" for phase in PHASES))
