@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Callable
 from typing import Any
@@ -140,6 +141,13 @@ def _spell(value: Any) -> str:
 
 def _method_yaml(name: str) -> dict[str, Any]:
     """A conf/method entry with its defaults list applied ({} when there is none)."""
+    import copy
+
+    return copy.deepcopy(_method_yaml_cached(name))
+
+
+@functools.cache
+def _method_yaml_cached(name: str) -> dict[str, Any]:
     import yaml
 
     from csp.provenance import CONF_DIR
@@ -156,8 +164,10 @@ def _method_yaml(name: str) -> dict[str, Any]:
     return merged
 
 
+@functools.cache
 def method_defaults(kind: str) -> dict[str, Any]:
-    """The settings of a method implementation left alone: its constructor's defaults, then its own config."""
+    """The settings of a method implementation left alone: its constructor's defaults, then its own config
+    (read once per process; callers must not change the dict)."""
     import inspect
 
     from csp.methods import METHODS, method_class
@@ -179,6 +189,7 @@ def changed_settings(config: dict[str, Any], *, ignore: set[str] = frozenset()) 
     return {k: v for k, v in sorted(mine.items()) if k not in ignore and (k not in base or base[k] != v)}
 
 
+@functools.cache
 def _named_variants(kind: str) -> dict[str, dict[str, Any]]:
     """Each conf/method entry of this implementation by name, with the settings it changes."""
     from csp.provenance import CONF_DIR

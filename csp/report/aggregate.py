@@ -118,10 +118,14 @@ def entries(runs: list[Run]) -> list[Entry]:
     """Every result of every run, labelled by its method label and prompt variant (never pooled across either)."""
     out = []
     for run in runs:
+        sweep_bases: dict[tuple[str, str | None], str] = {}  # one derivation per run and program, not per line
         for record in run.records:
             label = record.method_label or record.method
+            key = (label, record.program.sha256 if record.program else None)
+            if key not in sweep_bases:
+                sweep_bases[key] = _variant(run, record, label)
             out.append(Entry(run=run, record=record, method=with_prompt_variant(label, record.variant),
-                             variant=with_prompt_variant(_variant(run, record, label), record.variant)))
+                             variant=with_prompt_variant(sweep_bases[key], record.variant)))
     return out
 
 

@@ -117,13 +117,14 @@ def complete_labels(records: list[ResultRecord], config: dict[str, Any]) -> list
             tag = read_program(str(method["program"]))[0].tag
         except ProgramError:
             tag = f"unknown@{Path(str(method['program'])).parent.name or method['program']}"
+    derived = method_label(method, program_tag=tag) if method else None
     completed = []
     for record in records:
         update: dict[str, Any] = {}
         if not record.roles:
             update["roles"] = roles_from_config({"id": record.model, **model}, main_is_oracle=record.is_oracle)
         if record.method_label is None:
-            update["method_label"] = method_label(method, program_tag=tag) if method else record.method
+            update["method_label"] = derived or record.method
         roles = update.get("roles", record.roles)
         if not record.is_oracle and any(m.oracle for m in roles.values()):
             update["is_oracle"] = True
