@@ -57,11 +57,12 @@ def test_a_setting_the_model_refuses_stops_the_run_in_one_line(overrides, messag
     ["model=gpt4o", "model.logprobs=true"],
     ["model=gpt4o", "method=saycan", "method.scoring=logprobs"],
     ["model=oracle", "model.steer=claude35", "method=saycan", "method.scoring=logprobs"],  # SayCan asks the task role
-    ["model=local", "runner.max_cost_usd=1", "model.input_cost_per_token=1e-7", "model.output_cost_per_token=2e-7"],
+    # Prices registered with LiteLLM last for the process, so models priced here get names of their own.
+    ["model=local", "model.name=openai/priced-local-model", "runner.max_cost_usd=1",
+     "model.input_cost_per_token=1e-7", "model.output_cost_per_token=2e-7"],
     ["model=local", "runner.max_cost_usd=1", "model.task=gpt4o", "model.check=gpt4o", "model.steer=gpt4o"],
     ["model=claude", "model.name=anthropic/claude-sonnet-9-8", "model.input_cost_per_token=1e-6",
-     "model.output_cost_per_token=5e-6"],  # a model LiteLLM does not list yet, used with its prices (a name of
-    # its own: registered prices last for the process, and the refusal above must still see 9-9 unknown)
+     "model.output_cost_per_token=5e-6"],  # a model LiteLLM does not list yet, used with its prices
 ])
 def test_the_nearest_accepted_setting_passes(overrides):
     assert all("no price" not in line for line in preflight(*overrides))
