@@ -5,6 +5,7 @@ import json
 import pytest
 from wire_support import settings_for
 
+from csp.report.aggregate import Stats
 from csp.runner import Evaluation
 from csp.summary import summary_markdown
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
@@ -46,5 +47,8 @@ def test_a_rerun_served_from_the_cache_costs_nothing_and_is_counted_apart(tmp_pa
     text = summary_markdown(second, title="cached", oracle=False)
     assert "cost: $0.0000" in text
     assert f"Cached calls (answered by DSPy's cache, $0 spent): {sent}; tokens in/out: {1000 * sent}/{100 * sent}" in text
+    stats = Stats.of(second)  # what the report's tables and CSV show
+    assert (stats.lm_calls, stats.cost_usd, stats.cached_calls) == (0, 0.0, sent)
+    assert stats.cached_cost_usd == pytest.approx(spent)
     first_calls = json.loads((tmp_path / "first" / "transcripts" / "t1_00.json").read_text())["calls"]
     assert first_calls and not any(c["cached"] for c in first_calls)
