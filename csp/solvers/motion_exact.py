@@ -6,6 +6,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
+from typing import Any
 
 from csp.geometry.tangent import TangentGraph, TangentPath, polyline
 from csp.geometry.timing import time_parameterise
@@ -37,6 +38,7 @@ class ExactPlanner:
         self.geom_tol = geom_tol
         self._graphs: dict[tuple[float, float, bool], TangentGraph] = {}
         self._paths: dict[str, TangentPath | None] = {}
+        self.memo: dict[str, Any] = {}  # task-specific values derived from the same geometry (bounds)
 
     def graph(self, robot: RobotSpec, bound: bool = False) -> TangentGraph:
         """The robot's tangent graph; `bound` shrinks the margin and grows the region by the validator's slack."""
@@ -119,6 +121,11 @@ def _delayed(timed: Trajectory, others: Sequence[Trajectory], limit: float, t_li
     """The timed path started after the least delay (DELAY_STEP steps) keeping `limit` from `others`."""
     duration = timed[-1][2]
     x, y = timed[0][0], timed[0][1]
+    # Robots that never come within `limit` of this path's box cannot conflict at any delay.
+    xs, ys = [p[0] for p in timed], [p[1] for p in timed]
+    box = (min(xs) - limit, min(ys) - limit, max(xs) + limit, max(ys) + limit)
+    others = [o for o in others if not (max(p[0] for p in o) < box[0] or min(p[0] for p in o) > box[2]
+                                        or max(p[1] for p in o) < box[1] or min(p[1] for p in o) > box[3])]
     k = 0
     while k * DELAY_STEP + duration <= t_limit + 1e-9:
         d = round(k * DELAY_STEP, 6)

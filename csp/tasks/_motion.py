@@ -437,7 +437,7 @@ def bind_time_limit(task: MotionTask, instance: MotionInstance) -> MotionInstanc
     bound_inst = instance.model_copy(update={"t_max": t_max, "reference": None})
     if len(instance.robots) > 1:
         problem = problem_of(bound_inst)
-        exact = ExactPlanner(problem, GEOM_TOL)
+        exact = task.exact_planner(bound_inst)
         sequential = sum(exact.path(r).length for r in problem.robots) / instance.v_max
         if sequential <= t_max:
             raise RejectedInstance(f"one robot at a time fits T ({sequential:.2f} s <= {t_max:g} s)")
@@ -469,6 +469,17 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
 
     def __init__(self) -> None:
         self._planners: dict[str, VisibilityPlanner] = {}
+        self._exact: dict[str, ExactPlanner] = {}
+
+    def exact_planner(self, instance: MotionInstance) -> ExactPlanner:
+        """The instance's exact planner, shared by its bound and its reference (a few kept)."""
+        key = repr((instance.workspace, instance.robots, instance.obstacles, instance.clearance,
+                    instance.separation, instance.v_max))
+        if key not in self._exact:
+            if len(self._exact) >= 4:
+                self._exact.pop(next(iter(self._exact)))
+            self._exact[key] = ExactPlanner(problem_of(instance), GEOM_TOL)
+        return self._exact[key]
 
     def parse(self, text: str) -> MotionPlan | ParseError:
         return parse_motion(text)
@@ -485,7 +496,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         prioritised space-time search; `exact` falls back to `visibility` when it finds no schedule."""
         started = time.perf_counter()
         if planner in ("exact", "exact:first"):
-            exact = ExactPlanner(problem_of(instance), GEOM_TOL)
+            exact = self.exact_planner(instance)
             plan = plan_exact(problem_of(instance), exact, self.order_hints(instance, exact),
                               max_orders=1 if planner == "exact:first" else None)
             if plan is None:
@@ -504,7 +515,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         """A sound makespan bound and how it was obtained: each robot's exact shortest path (tangent
         graph with arcs, validator slack applied) over v_max, the slowest robot's."""
         problem = problem_of(instance)
-        exact = ExactPlanner(problem, GEOM_TOL)
+        exact = self.exact_planner(instance)
         value = max(exact.length_bound(r) for r in problem.robots) / instance.v_max
         return value, ("max over robots of the exact shortest path of the disk among the obstacles (tangent graph "
                        "with circular arcs, margin and goal widened by the validator's 1e-6 m slack) over v_max")

@@ -109,6 +109,11 @@ class PathDrones(MotionTask):
         return [xc, lo + m, xc, hi - m], max(0.0, hi - lo - 2 * m), (x1 - x0) / 2
 
     def _turns(self, instance: MotionInstance, exact: ExactPlanner) -> tuple[float, list[str]]:
+        if "turns" not in exact.memo:
+            exact.memo["turns"] = self._turn_taking(instance, exact)
+        return exact.memo["turns"]
+
+    def _turn_taking(self, instance: MotionInstance, exact: ExactPlanner) -> tuple[float, list[str]]:
         problem = problem_of(instance)
         gate, width, half = self.gate(instance)
         speed = instance.v_max * (1 + SPEED_TOL)
@@ -121,7 +126,7 @@ class PathDrones(MotionTask):
     def lower_bound(self, instance: MotionInstance) -> tuple[float, str]:
         """The larger of the slowest drone's exact path time and the hole's turn-taking bound."""
         single, method = super().lower_bound(instance)
-        turns, _order = self._turns(instance, ExactPlanner(problem_of(instance), GEOM_TOL))
+        turns, _order = self._turns(instance, self.exact_planner(instance))
         if turns <= single:
             return single, method
         return turns, ("turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole's centre "

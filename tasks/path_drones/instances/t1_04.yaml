@@ -2,14 +2,19 @@ task: path_drones
 id: t1_04
 tier: 1
 seed: 5300005
-reference: {answer: "{\n  \"drone_1\": [[1.33, 1.41, 0], [9.05, 4.96, 4.2486]],\n  \"drone_2\": [[0.98,\
-    \ 3.78, 0], [0.98, 3.78, 0.3], [4.8506, 3.1866, 2.258], [4.9, 3.1818, 2.2829], [7.31, 3.1818, 3.4879]]\n\
-    }", cost: 4.2486, lower_bound: 4.248556, bound_method: max over robots of the shortest path among
-    inscribed inflated obstacles (walls and other robots ignored) divided by v_max, proven: false, solver: visibility,
-  seconds: 0.051}
+reference: {answer: "{\n  \"drone_1\": [[1.33, 1.41, 0], [9.05, 4.96, 4.2485556]],\n  \"drone_2\": [[0.98,\
+    \ 3.78, 0], [0.98, 3.78, 0.26], [4.8623051, 3.1878581, 2.2236016], [4.8639001, 3.1876149, 2.2244083],\
+    \ [4.8670961, 3.1871695, 2.2260218], [4.8702976, 3.1867655, 2.2276352], [4.873504, 3.1864028, 2.2292486],\
+    \ [4.8767149, 3.1860815, 2.2308621], [4.8799296, 3.1858017, 2.2324755], [4.8831476, 3.1855634, 2.2340889],\
+    \ [4.8863685, 3.1853667, 2.2357024], [4.8895917, 3.1852116, 2.2373158], [4.8912041, 3.1851548, 2.2381225],\
+    \ [4.8920776, 3.185124, 2.2385596], [4.8929513, 3.1850994, 2.2389966], [4.894713, 3.1850497, 2.2398778],\
+    \ [4.8982376, 3.185, 2.2416402], [4.9, 3.185, 2.2425215], [7.31, 3.185, 3.4475215]]\n}", cost: 4.248555636919447,
+  lower_bound: 4.248554973, bound_method: 'max over robots of the exact shortest path of the disk among
+    the obstacles (tangent graph with circular arcs, margin and goal widened by the validator''s 1e-6
+    m slack) over v_max', proven: true, solver: exact, seconds: 0.039}
 workspace: [0.0, 0.0, 10.0, 6.0]
 v_max: 2.0
-t_max: 8.0
+t_max: 5.31
 robots:
   drone_1:
     start: [1.33, 1.41]

@@ -2,13 +2,14 @@ task: path_drones
 id: t1_19
 tier: 1
 seed: 5300020
-reference: {answer: "{\n  \"drone_1\": [[2.68, 3.2, 0], [6.35, 3.03, 1.837]],\n  \"drone_2\": [[1.36,\
-    \ 1.26, 0], [7.41, 4.31, 3.3877]]\n}", cost: 3.3877, lower_bound: 3.387661, bound_method: max over
-    robots of the shortest path among inscribed inflated obstacles (walls and other robots ignored) divided
-    by v_max, proven: false, solver: visibility, seconds: 0.025}
+reference: {answer: "{\n  \"drone_1\": [[2.68, 3.2, 0], [6.35, 3.03, 1.8369676]],\n  \"drone_2\": [[1.36,\
+    \ 1.26, 0], [7.41, 4.31, 3.3876614]]\n}", cost: 3.387661435267698, lower_bound: 3.387660763, bound_method: 'max
+    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
+    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: true, solver: exact,
+  seconds: 0.032}
 workspace: [0.0, 0.0, 10.0, 6.0]
 v_max: 2.0
-t_max: 8.0
+t_max: 4.23
 robots:
   drone_1:
     start: [2.68, 3.2]
