@@ -26,8 +26,10 @@ class Entry:
 
     @property
     def model(self) -> str:
-        """The role assignment (one model, or each role's model): runs are grouped by all of it."""
-        return assignment(self.record.roles) if self.record.roles else self.record.model
+        """The role assignment (one model, or each role's model): runs are grouped by all of it. Results on
+        another split than `test` are other instances, so the split is part of the row (`gpt4o · split=dev`)."""
+        roles = assignment(self.record.roles) if self.record.roles else self.record.model
+        return roles if self.record.split == "test" else f"{roles} · split={self.record.split}"
 
     @property
     def is_oracle(self) -> bool:

@@ -44,12 +44,12 @@ def write_run(folder: Path, *, task: str, method: str, model: str, insts: list[I
     """
     results = ResultsFile(folder / "results.jsonl")
     for inst in insts:
-        results.append(ResultRecord(**(record or {}),
-            instance_id=inst.id, task=task, tier=inst.tier, split="test", method=method, model=model,
-            is_oracle=is_oracle, strict=verdict(inst.strict, inst.ratio), paper=verdict(inst.paper, inst.ratio),
-            success_strict=inst.strict, success_paper=inst.paper, ratio=inst.ratio if inst.strict else None,
-            rounds=1, stop_reason="returned", lm_calls=3, tokens_in=inst.tokens_in, tokens_out=inst.tokens_out,
-            cost_usd=inst.cost, error=inst.error))
+        results.append(ResultRecord(**{
+            "instance_id": inst.id, "task": task, "tier": inst.tier, "split": "test", "method": method, "model": model,
+            "is_oracle": is_oracle, "strict": verdict(inst.strict, inst.ratio), "paper": verdict(inst.paper, inst.ratio),
+            "success_strict": inst.strict, "success_paper": inst.paper, "ratio": inst.ratio if inst.strict else None,
+            "rounds": 1, "stop_reason": "returned", "lm_calls": 3, "tokens_in": inst.tokens_in,
+            "tokens_out": inst.tokens_out, "cost_usd": inst.cost, "error": inst.error, **(record or {})}))
     (folder / ".hydra").mkdir(parents=True, exist_ok=True)
     config = {"task": {"name": task},
               "model": {"id": model, "provider": "oracle" if is_oracle else "litellm", **(model_cfg or {})},

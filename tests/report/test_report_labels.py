@@ -140,3 +140,12 @@ def test_an_old_run_that_loaded_a_program_is_labelled_from_its_config(tmp_path: 
     text = report(tmp_path / "m")
     assert "csp[program=unknown@opt7]" in markdown_table(text, "Table I, strict scoring: success % of gpt4o")[0]
     assert "program `gone/opt7/program.json` (provenance not recorded in these results)" in text
+
+
+def test_results_on_another_split_are_never_pooled_with_the_test_split(tmp_path: Path) -> None:
+    write_run(tmp_path / "m" / "test", task="gridworld", method="csp", model="gpt4o", insts=TWO)
+    write_run(tmp_path / "m" / "dev", task="gridworld", method="csp", model="gpt4o", insts=ONE_OF_TWO,
+              record={"split": "dev"})
+    text = report(tmp_path / "m")
+    models = {r["model"]: r["csp"] for r in markdown_table(llm_part(text), LLM_TABLE)}
+    assert models == {"gpt4o": "100.0 (1 tasks)", "gpt4o · split=dev": "50.0 (1 tasks)"}
