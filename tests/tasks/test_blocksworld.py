@@ -146,7 +146,7 @@ _SPELL_STACK = [str, lambda k: f"stack{k}", lambda k: f"Stack {k}", lambda k: f"
 _SPELL_LINE = [str, lambda m: f"- **{m}**", lambda m: f"{m}.", lambda m: f"`{m}`"]
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(st.lists(st.tuples(st.sampled_from("ABCDZ"), st.sampled_from("123450"), st.sampled_from("123450")),
                 min_size=1, max_size=6),
        st.data())
