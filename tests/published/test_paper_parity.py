@@ -206,7 +206,8 @@ def released_gridworld(inst, text: str) -> tuple[bool, float | None]:
 # -- legal answers ----------------------------------------------------------------------------
 def legal_blocksworld(inst) -> list[str]:
     ints = lambda stacks: tuple(tuple(ord(b) - 65 for b in s) for s in stacks)  # noqa: E731
-    found = blocksworld_search.solve(ints(inst.initial), ints(inst.goal_stacks()), time_limit=0.05)
+    # Weighted A* returns its first plan, so the answer (and the test) does not depend on the machine's speed.
+    found = blocksworld_search.astar(ints(inst.initial), ints(inst.goal_stacks()), time_limit=30.0, weight=3.0)
     return [f"Move {chr(65 + b)} from {s + 1} to {d + 1}" for b, s, d in found.moves]
 
 
