@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -37,6 +38,32 @@ def sandboxed(code: str) -> Callable[[], None]:
             raise RuntimeError(f"sandboxed program {code!r} failed: {result.stderr.strip()}")
 
     return job
+
+
+def _tree_cpu_s(pid: int) -> float:
+    """CPU seconds of `pid` and of its reaped children (utime, stime, cutime, cstime in /proc/<pid>/stat)."""
+    with open(f"/proc/{pid}/stat") as stat:
+        fields = stat.read().rpartition(")")[2].split()
+    return sum(int(f) for f in fields[11:15]) / os.sysconf("SC_CLK_TCK")
+
+
+def cpu_ms(runs: int) -> tuple[float, float, float]:
+    """CPU per trivial program, which background load barely moves: plain python, the whole sandboxed
+    tree (the spawner, and bubblewrap, supervisor and program as it reaps them) and the harness's own share."""
+    from csp.sandbox.spawner import SPAWNER
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    for _ in range(runs):
+        plain(TRIVIAL)()
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    plain_s = (after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime) / runs
+    sandboxed(TRIVIAL)()
+    spawner = SPAWNER._proc.pid if SPAWNER._proc else None
+    tree0, own0 = _tree_cpu_s(spawner) if spawner else 0.0, time.process_time()
+    for _ in range(runs):
+        sandboxed(TRIVIAL)()
+    tree = ((_tree_cpu_s(spawner) if spawner else 0.0) - tree0) / runs
+    return plain_s * 1000, tree * 1000, (time.process_time() - own0) / runs * 1000
 
 
 def _paired_ms(jobs: list[Callable[[], None]], runs: int) -> list[list[float]]:
@@ -79,6 +106,9 @@ def main(argv: list[str]) -> int:
           f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     latency("a trivial program", TRIVIAL, args.runs)
     latency("a program importing numpy and networkx", IMPORTS, args.runs)
+    plain_cpu, tree_cpu, own_cpu = cpu_ms(args.runs)
+    print(f"CPU per trivial program (user + system): plain {plain_cpu:.1f} ms; sandboxed {tree_cpu:.1f} ms in "
+          f"spawner, bubblewrap, supervisor and program + {own_cpu:.1f} ms in this process")
     plain_rate = _throughput(plain(TRIVIAL), args.programs, workers)
     boxed_rate = _throughput(sandboxed(TRIVIAL), args.programs, workers)
     print(f"throughput, {args.programs} trivial programs on {workers} workers: "
