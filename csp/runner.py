@@ -11,6 +11,7 @@ import json
 import logging
 import threading
 import time
+import traceback
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from datetime import UTC, datetime
@@ -282,6 +283,7 @@ class Evaluator:
         for name, predictor in program.named_predictors():
             predictor.lm = lms[role_of(name, program)]
         error = None
+        error_trace: str | None = None
         pred: dspy.Prediction | None = None
         trial: ClosedLoop | None = None
         self.timer.take()
@@ -295,6 +297,8 @@ class Evaluator:
                     pred = program(question=question, problem=instance)
         except Exception as exc:  # recorded, never fatal: the run goes on with the next instance
             error = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+            # The transcript keeps where it failed (the innermost frames: a RecursionError has a thousand).
+            error_trace = traceback.format_exc(limit=-20)[-20000:]
             log.warning("instance %s failed: %s", instance.id, error)
         timing["method_s"] = time.perf_counter() - t0
         timing["lm_s"] = self.timer.take()
@@ -336,7 +340,7 @@ class Evaluator:
                       "program_output": pred.get("program_output") if pred else None,
                       "response_text": pred.get("response_text") if pred else None,
                       "trace": trace, "calls": calls, "strict": strict.model_dump(), "paper": paper.model_dump(),
-                      "error": error}
+                      "error": error, "error_trace": error_trace}
         record.seconds = time.perf_counter() - started
         return record, transcript
 

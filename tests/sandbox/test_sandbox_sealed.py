@@ -371,3 +371,22 @@ def test_deep_nesting_becomes_an_answer_verdict_not_a_fault(task_name):
     assert step["execution"]["stdout"].startswith("<<<[[[") and step["answer_source"] == "response_text"
     verdict = task.check(instance, step["execution"]["stdout"])
     assert not verdict.valid
+
+
+def test_a_method_fault_keeps_where_it_failed(monkeypatch):
+    from csp.bench.runner import settings
+    from csp.runner import Evaluator
+
+    evaluator = Evaluator(settings("+task=gridworld", "model=oracle", "method=code_answer", "n=1",
+                                   "runner.progress=false"))
+
+    def endless(self, question, **_):
+        def deeper(n):
+            return deeper(n + 1)
+
+        return deeper(0)
+
+    monkeypatch.setattr(type(evaluator.program), "forward", endless)
+    record, transcript = evaluator.evaluate(evaluator.instances[0])
+    assert record.error.startswith("RecursionError") and record.strict.code == "lm_error"
+    assert "in deeper" in transcript["error_trace"] and len(transcript["error_trace"]) <= 20000
