@@ -70,7 +70,13 @@ def least_separation(a: Sequence[Waypoint], b: Sequence[Waypoint]) -> float:
     closed form on every interval between merged waypoint times, vectorised."""
     import numpy as np
 
-    pa, pb = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return least_separation_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+
+
+def least_separation_arrays(pa, pb) -> float:
+    """`least_separation` on (n, 3) float arrays of [x, y, t] rows."""
+    import numpy as np
+
     ts = np.union1d(pa[:, 2], pb[:, 2])
     dx = np.interp(ts, pa[:, 2], pa[:, 0]) - np.interp(ts, pb[:, 2], pb[:, 0])
     dy = np.interp(ts, pa[:, 2], pa[:, 1]) - np.interp(ts, pb[:, 2], pb[:, 1])

@@ -8,9 +8,11 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
+
 from csp.geometry.tangent import TangentGraph, TangentPath, polyline
 from csp.geometry.timing import time_parameterise
-from csp.geometry.trajectory import least_separation
+from csp.geometry.trajectory import least_separation_arrays
 from csp.solvers.motion_prioritised import (
     Roadmap,
     chain_roadmap,
@@ -126,12 +128,20 @@ def _delayed(timed: Trajectory, others: Sequence[Trajectory], limit: float, t_li
     box = (min(xs) - limit, min(ys) - limit, max(xs) + limit, max(ys) + limit)
     others = [o for o in others if not (max(p[0] for p in o) < box[0] or min(p[0] for p in o) > box[2]
                                         or max(p[1] for p in o) < box[1] or min(p[1] for p in o) > box[3])]
+    arrays = [np.asarray(o, dtype=float) for o in others]
+    base = np.asarray(timed, dtype=float)
+    head = np.asarray([[x, y, 0.0]])
     k = 0
     while k * DELAY_STEP + duration <= t_limit + 1e-9:
         d = round(k * DELAY_STEP, 6)
-        traj = timed if d == 0 else [(x, y, 0.0)] + [(p[0], p[1], p[2] + d) for p in timed]
-        if all(least_separation(traj, o) >= limit for o in others):
-            return traj
+        mine = base if d == 0 else np.vstack([head, base + np.asarray([0.0, 0.0, d])])
+        for j, other in enumerate(arrays):
+            if least_separation_arrays(mine, other) < limit:
+                # The robot in the way is likely in the way of the next delay too: check it first.
+                arrays.insert(0, arrays.pop(j))
+                break
+        else:
+            return timed if d == 0 else [(x, y, 0.0)] + [(p[0], p[1], p[2] + d) for p in timed]
         k += 1
     return None
 

@@ -118,13 +118,15 @@ class _Obstacle:
             t1 = max(t0, self.t[-1])
             q = p
         ts = self.t
-        times = [t0] + ts[bisect.bisect_right(ts, t0):bisect.bisect_left(ts, t1)] + [t1]
+        lo, hi = bisect.bisect_right(ts, t0), bisect.bisect_left(ts, t1)
+        times = [t0] + ts[lo:hi] + [t1]
+        # At its own waypoint times this robot is exactly at its waypoints (what `at` would return).
+        where = [self.at(t0)] + list(zip(self.x[lo:hi], self.y[lo:hi], strict=True)) + [self.at(t1)]
         span = t1 - t0
         lim2 = limit * limit
         prev = None
-        for t in times:
+        for t, (bx, by) in zip(times, where, strict=True):
             s = (t - t0) / span if span > 0 else 0.0
-            bx, by = self.at(t)
             cur = (p[0] + s * (q[0] - p[0]) - bx, p[1] + s * (q[1] - p[1]) - by)
             if cur[0] * cur[0] + cur[1] * cur[1] < lim2:
                 return False
