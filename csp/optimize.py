@@ -84,6 +84,7 @@ def run(cfg: Any) -> float:
 
     from csp.__main__ import settings_from
     from csp.lm import MissingAPIKey, build_lm, check_credentials
+    from csp.lm_check import check_run_models
     from csp.methods import build_method
     from csp.methods.base import method_label
     from csp.provenance import ProgramProvenance, check_program_roles, read_program, role_models
@@ -105,6 +106,8 @@ def run(cfg: Any) -> float:
         dev = [i for i in load_instances(task.name, "dev", per_tier=dev_n) if not tiers or i.tier in tiers]
         roles = {role: settings.roles.get(role, settings.model) for role in ("task", "check", "steer")}
         check_credentials(list(roles.values()))
+        for line in check_run_models(settings):  # the run's preflight: parameters, names, prices
+            print(line, file=sys.stderr)
         start = read_program(settings.method.program)[0] if settings.method.program else None
         if start:  # a starting program obeys the rule a run's program does
             check_program_roles(start, role_models(roles), allow=settings.method.allow_oracle_program)
