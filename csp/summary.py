@@ -62,6 +62,12 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, p
         lines += ["", f"Cached calls (answered by DSPy's cache, $0 spent): {cached}; tokens in/out: "
                   f"{sum(r.cached_tokens_in for r in records)}/{sum(r.cached_tokens_out for r in records)}; "
                   f"first cost ${sum(r.cached_cost_usd for r in records):.4f}, not spent again."]
+    variants = sorted({r.variant for r in records})
+    if variants != ["plain"] and variants:  # a renamed vocabulary is a different experiment; say so up front
+        lines += ["", "Variant: " + ", ".join(f"`{v}`" for v in variants) + "."]
+    versions = sorted({(r.benchmark_version, r.instances_hash) for r in records if r.benchmark_version is not None})
+    if versions:  # which benchmark produced these numbers
+        lines += ["", "Benchmark: " + ", ".join(f"version {v} (instances {h})" for v, h in versions) + "."]
     isolations = sorted({r.isolation for r in records if r.isolation})
     if isolations:  # how the programs were sandboxed, as every result line records it
         lines += ["", "Sandbox: " + ", ".join(f"`{i}`" for i in isolations) + "."]
