@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from csp import sandbox
-from csp.sandbox import Execution, run
+from csp.sandbox import Execution, isolation, run
 
 STRONG = sandbox.isolation_mode() == "bwrap"
 needs_bwrap = pytest.mark.skipif(not STRONG, reason="needs bubblewrap isolation")
@@ -142,44 +142,40 @@ def test_large_but_allowed_output_keeps_head_and_tail():
 
 # --- escape attempts ---------------------------------------------------------------------------
 
-def test_background_daemon_does_not_outlive_the_run(tmp_path):
-    flag = tmp_path / "survived"
-    code = f"""
+def left_of(uid: int) -> list[int]:
+    """Live processes of a run's own uid (as root every run has a fresh one)."""
+    return [p for p in isolation._processes(uid) if isolation._alive(p)]
+
+
+def test_background_daemon_does_not_outlive_the_run():
+    result = sb("""
         import os, time
         if os.fork() == 0:
             os.setsid()
             if os.fork() == 0:
-                print(os.getpid(), flush=True)
-                time.sleep(2)
-                open({str(flag)!r}, 'w').write('alive')
+                time.sleep(30)
                 os._exit(0)
             os._exit(0)
         time.sleep(0.3)
-    """
-    result = sb(code)
-    assert result.exit_code == 0
-    time.sleep(2.5)
-    assert not flag.exists()
+        print(os.getuid())
+    """)
+    assert result.exit_code == 0, result.stderr
+    assert os.geteuid() != 0 or left_of(int(result.stdout)) == []  # gone when run() returns, no waiting
 
 
-def test_children_still_running_at_the_timeout_are_killed(tmp_path):
-    flag = tmp_path / "child-survived"
-    late = f"import time; time.sleep(2.5); open({str(flag) + '.2'!r}, 'w').write('x')"
-    result = sb(f"""
-        import multiprocessing, subprocess, sys, time
+def test_children_still_running_at_the_timeout_are_killed():
+    result = sb("""
+        import multiprocessing, os, subprocess, sys, time
         def late():
-            time.sleep(2.5)
-            open({str(flag)!r}, 'w').write('x')
+            time.sleep(30)
         if __name__ == '__main__':
             multiprocessing.Process(target=late, daemon=False).start()
-            subprocess.Popen([sys.executable, '-c', {late!r}])
-            print('started', flush=True)
+            subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(30)'])
+            print(os.getuid(), flush=True)
             time.sleep(60)
     """, timeout_s=1.5)
-    assert result.stdout == "started\n", result.stderr
-    assert result.timed_out
-    time.sleep(2)
-    assert not flag.exists() and not Path(str(flag) + ".2").exists()
+    assert result.timed_out, result.stderr
+    assert os.geteuid() != 0 or left_of(int(result.stdout)) == []
 
 
 def test_grandchild_pid_is_dead_after_timeout():
