@@ -119,7 +119,8 @@ class PathDrones(MotionTask):
         speed = instance.v_max * (1 + SPEED_TOL)
         releases = [exact.point_bound(r, gate) / speed - TIME_TOL for r in problem.robots]
         tails = [exact.from_rect_bound(r, gate, r.goal) / speed for r in problem.robots]
-        spacing = gate_spacing(instance.separation - GEOM_TOL, width, half) / speed
+        margin = RADIUS + instance.clearance - GEOM_TOL
+        spacing = gate_spacing(instance.separation - GEOM_TOL, width, half, margin) / speed
         value, order = turn_taking_bound(releases, tails, spacing)
         return value, [problem.robots[i].name for i in order]
 

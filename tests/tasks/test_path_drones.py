@@ -5,6 +5,7 @@ import json
 import math
 
 import pytest
+import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -207,17 +208,22 @@ def test_turn_taking_bound_is_the_least_makespan_over_all_crossing_orders(jobs, 
 
 
 def test_gate_spacing_is_the_least_distance_to_the_gate():
-    # Brute force over a fine grid of waiting positions left of a 0.2 m thick wall with a 0.3 m gate.
-    s, g, h = 0.5, 0.3, 0.1
-    want = gate_spacing(s, g, h)
+    # Brute force over a fine grid of free waiting points left of a 0.2 m thick wall (margin 0.25)
+    # whose gate for the centre is x = 5, y in [0, 0.15]; the walls' faces are at x = 4.9.
+    s, g, h, m = 0.5, 0.15, 0.1, 0.25
+    want = gate_spacing(s, g, h, m)
+    wall_upper = shapely.box(4.9, g + m, 5.1, 9.0)
+    wall_lower = shapely.box(4.9, -9.0, 5.1, -m)
     worst = math.inf
-    for yi in (0.0, 0.15, 0.3):
-        for ix in range(0, 161):
-            for iy in range(-120, 121):
-                x, y = 5.0 - ix * 0.005, 0.15 + iy * 0.005
-                if 0 <= y <= g or x <= 5.0 - h:
-                    if math.hypot(5.0 - x, y - yi) >= s:
-                        worst = min(worst, math.hypot(5.0 - x, max(0.0, y - g, -y)))
+    for ix in range(0, 161):
+        for iy in range(-160, 161):
+            x, y = 5.0 - ix * 0.005, g / 2 + iy * 0.005
+            q = shapely.Point(x, y)
+            if x >= 5.0 or wall_upper.distance(q) < m or wall_lower.distance(q) < m:
+                continue
+            # The robot on the gate may be anywhere on it: Q only has to clear one of its positions.
+            if any(math.hypot(5.0 - x, y - yi) >= s for yi in (0.0, g / 2, g)):
+                worst = min(worst, math.hypot(5.0 - x, max(0.0, y - g, -y)))
     assert want <= worst + 1e-9 and worst - want < 0.01
 
 
@@ -233,3 +239,12 @@ def compression(traj, v_max: float) -> float:
     """The largest time compression the speed slack (0.1 %) still accepts for this trajectory."""
     fastest = max(math.dist(a[:2], b[:2]) / (b[2] - a[2]) for a, b in zip(traj, traj[1:], strict=False)) / v_max
     return 1.000999 / max(fastest, 1.0)
+
+
+@pytest.mark.parametrize("spelling", ["drone_1", "Drone-01", " DRONE1 ", "drone_\uff11", "\uff44rone 1"])
+def test_drone_names_read_canonically_without_changing_the_verdict(spelling):
+    legal = TASK.check(room(), json.dumps({spelling: D1, "drone_2": D2}, ensure_ascii=False))
+    assert legal.valid and legal.metrics["cost"] == TASK.check(room(), answer(D1, D2)).metrics["cost"]
+    crash = [[1.0, 3.1, 0], [9.0, 3.1, 4.0]]
+    assert TASK.check(room(), json.dumps({spelling: D1, "drone_2": crash}, ensure_ascii=False)).code == \
+        TASK.check(room(), answer(D1, crash)).code

@@ -107,13 +107,14 @@ reference: {answer: "{\n  \"drone_1\": [[1.03, 5.33, 0], [1.03, 5.33, 0.38], [4.
     \ [2.2449333, 3.799668, 0.9144832], [2.2461077, 3.7996016, 0.9150713], [2.247374, 3.7995301, 0.9157055],\
     \ [2.249905, 3.7993612, 0.9169738], [2.2524341, 3.7991667, 0.918242], [2.2549611, 3.7989466, 0.9195103],\
     \ [2.2562234, 3.7988237, 0.9201445], [2.2572839, 3.7987204, 0.9206772], [2.2583434, 3.7986082, 0.9212099],\
-    \ [9.04, 3.08, 4.3310217]]\n}", cost: 4.5625317587749326, lower_bound: 4.331020513, bound_method: 'max
-    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
-    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: false, solver: exact,
-  seconds: 0.89}
+    \ [9.04, 3.08, 4.3310217]]\n}", cost: 4.5625317587749326, lower_bound: 4.34627032, bound_method: 'turn-taking
+    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
+    free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
+    over subsets', proven: false, solver: exact, seconds: 0.142}
 workspace: [0.0, 0.0, 10.0, 6.0]
 v_max: 2.0
-t_max: 5.41
+t_max: 5.43
 robots:
   drone_1:
     start: [1.03, 5.33]

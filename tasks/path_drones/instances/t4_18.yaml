@@ -73,13 +73,14 @@ reference: {answer: "{\n  \"drone_1\": [[2.49, 3.69, 0], [5.1237301, 3.4388712, 
     \ [5.2214305, 3.4085283, 2.6127535], [5.2221902, 3.4081062, 2.6131881], [5.222947, 3.4076787, 2.6136227],\
     \ [5.2255137, 3.406229, 2.6150966], [5.2280456, 3.4047192, 2.6165705], [5.2297945, 3.4036762, 2.6175887],\
     \ [5.2332579, 3.4015336, 2.619625], [5.236686, 3.3993349, 2.6216613], [5.2383818, 3.3982077, 2.6226794],\
-    \ [8.29, 1.37, 4.4547547]]\n}", cost: 4.454754789241358, lower_bound: 4.134753292, bound_method: 'max
-    over robots of the exact shortest path of the disk among the obstacles (tangent graph with circular
-    arcs, margin and goal widened by the validator''s 1e-6 m slack) over v_max', proven: false, solver: exact,
-  seconds: 1.132}
+    \ [8.29, 1.37, 4.4547547]]\n}", cost: 4.454754789241358, lower_bound: 4.157572999, bound_method: 'turn-taking
+    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
+    free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
+    over subsets', proven: false, solver: exact, seconds: 0.516}
 workspace: [0.0, 0.0, 10.0, 6.0]
 v_max: 2.0
-t_max: 5.16
+t_max: 5.19
 robots:
   drone_1:
     start: [2.49, 3.69]
