@@ -45,6 +45,7 @@ from csp.provenance import (
     read_program,
     role_models,
 )
+from csp.published.paper.reading import PaperReading, released_verdict
 from csp.results import BenchmarkId, ResultRecord, ResultsFile, write_json_atomic
 from csp.settings import RunSettings
 from csp.tasks.base import Instance, Scoring, Task, Verdict, get_task
@@ -192,7 +193,16 @@ def transcript_calls(role: str, history: list[dict[str, Any]]) -> list[dict[str,
 
 
 def paper_verdict(task: Task, instance: Instance, pred: dspy.Prediction) -> Verdict:
-    """The published evaluation: solved when any of the program output or the response text passes."""
+    """The published evaluation of a prediction under `paper` scoring.
+
+    A task with a released checker declares (`paper_reading`) which texts its released evaluation
+    judges: the program's output after the too-long rule, and for most tasks the last response
+    too (csp.published.paper.reading). A task without one is solved when any of the final answer,
+    the program output or the response text passes.
+    """
+    reading: PaperReading | None = getattr(task, "paper_reading", None)
+    if reading is not None:
+        return released_verdict(reading, pred, lambda text: task.check(instance, text, Scoring.PAPER))
     first: Verdict | None = None
     for text in candidate_answers(pred):
         verdict = task.check(instance, text, Scoring.PAPER)

@@ -35,6 +35,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict
 
 from csp.published.paper import blocksworld as paper
+from csp.published.paper.reading import PaperReading
 from csp.solvers import blocksworld_search as search
 from csp.tasks.base import (
     Action,
@@ -169,6 +170,8 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
     name = "blocksworld"
     instance_model = BlocksworldInstance
     plan_model = BlocksworldPlan
+    # The texts the released evaluation hands its checker (tasks/blocksworld.md, `paper`).
+    paper_reading = PaperReading(script="run_Blocksworld_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="empty")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BlocksworldInstance:
         """Blocks in random order on uniform initial stacks; alphabetical towers on uniform goal stacks."""

@@ -36,6 +36,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from csp.published.paper import boxlift as paper
+from csp.published.paper.reading import PaperReading
 from csp.solvers.boxlift_cpsat import solve_boxlift
 from csp.solvers.boxlift_greedy import greedy_estimate
 from csp.tasks.base import (
@@ -108,6 +109,8 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
     instance_model = BoxLiftInstance
     plan_model = BoxLiftPlan
     multi_robot = True
+    # The texts the released evaluation hands its checker (tasks/boxlift.md, `paper`).
+    paper_reading = PaperReading(script="run_BoxLift_RoboSteer_test.py", judges_response=False, token_limit=2000, on_timeout="empty")
 
     # -- generate ---------------------------------------------------------------------------
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxLiftInstance:

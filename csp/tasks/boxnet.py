@@ -55,6 +55,7 @@ from typing import Any
 from pydantic import Field, model_validator
 
 from csp.published.paper import boxnet as paper
+from csp.published.paper.reading import PaperReading
 from csp.solvers.boxnet_search import GridProblem, solve_boxnet
 from csp.tasks.base import (
     Action,
@@ -302,6 +303,8 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
     instance_model = BoxnetInstance
     plan_model = BoxnetPlan
     multi_robot = True
+    # The texts the released evaluation hands its checker (tasks/boxnet.md, `paper`).
+    paper_reading = PaperReading(script="run_BoxNet1_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetInstance:
         params = spec.tiers[tier - 1]

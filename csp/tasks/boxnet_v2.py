@@ -47,6 +47,7 @@ import time
 from pydantic import Field, model_validator
 
 from csp.published.paper import boxnet_v2 as paper
+from csp.published.paper.reading import PaperReading
 from csp.solvers.boxnet_v2_cpsat import SlideProblem, manhattan, solve_slide
 from csp.tasks.base import (
     Action,
@@ -172,6 +173,8 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
     instance_model = BoxnetV2Instance
     plan_model = BoxnetV2Plan
     multi_robot = True
+    # The texts the released evaluation hands its checker (tasks/boxnet_v2.md, `paper`).
+    paper_reading = PaperReading(script="run_Boxnet_v2_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetV2Instance:
         params = spec.tiers[tier - 1]

@@ -48,6 +48,7 @@ import networkx as nx
 from pydantic import BaseModel, Field, ValidationError
 
 from csp.published.paper import gridworld as paper
+from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
     Action,
     IllegalAction,
@@ -154,6 +155,8 @@ class Gridworld(Task[GridworldInstance, GridworldPlan]):
     name = "gridworld"
     instance_model = GridworldInstance
     plan_model = GridworldPlan
+    # The texts the released evaluation hands its checker (tasks/gridworld.md, `paper`).
+    paper_reading = PaperReading(script="run_Gridworld_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> GridworldInstance:
         params = GridworldTier.model_validate(spec.tiers[tier - 1])
