@@ -95,7 +95,7 @@ def parse_safely(task: Task, text: str) -> Any:
 
 
 def candidate_answers(pred: dspy.Prediction) -> list[str]:
-    """Every answer the published evaluation would have tried (program output and response text)."""
+    """Every answer text of a prediction (final answer, program output, response), for `paper` on tasks without a released evaluation."""
     seen: list[str] = []
     for text in (pred.answer, pred.get("program_output"), pred.get("response_text")):
         if text and text not in seen:
