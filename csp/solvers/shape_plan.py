@@ -1,4 +1,5 @@
-"""Reference planner for Shape Formation: even slots with bowl-free phases, Hungarian assignment, tour."""
+"""Shape Formation's phase grids and a fast planner: per shape the cheapest legal phase by Hungarian
+assignment, then a nearest-ready tour improved by 2-opt (the exact planner's hint and fallback)."""
 
 from __future__ import annotations
 
@@ -12,8 +13,6 @@ from csp.solvers.shape_outline import Outline
 
 Point2 = tuple[float, float]
 
-PHASES = 48  # candidate rotations per closed outline, as fractions of the even gap
-MARGIN = 0.004  # clearance the reference keeps beyond the rules, so rounded answers stay legal
 CONFLICT_PENALTY = 0.05  # metres of assignment cost charged per slot that covers a box's start
 
 
@@ -59,50 +58,30 @@ def overlaps(p: Point2, q: Point2, size: float, margin: float = 0.0) -> bool:
     return abs(p[0] - q[0]) < lim and abs(p[1] - q[1]) < lim
 
 
-def even_slots(outline: Outline, n: int, phase: float) -> list[Point2]:
-    """n points spread evenly along the outline, the first at arc parameter `phase` (closed) or at
-    both ends (line)."""
-    return [(float(x), float(y)) for x, y in slot_grid(outline, n, [phase])[0]]
-
-
-def slot_grid(outline: Outline, n: int, phases: list[float]) -> np.ndarray:
-    """Even slots for each phase at once: array (phases, n, 2)."""
+def grid_points(outline: Outline, n: int, phases: int) -> np.ndarray:
+    """The phase grid, array (phases, n, 2): on a closed outline phase j's first point sits at arc
+    parameter (j + 1/2) / phases of the even gap and the others follow one even gap apart; a line
+    has one phase, its n points spread from end to end (one point: the middle)."""
     if not outline.closed:
         ks = np.array([0.5]) if n == 1 else np.arange(n) / (n - 1)
-        return outline.points_at(outline.length * ks)[None].repeat(len(phases), 0)
-    params = np.asarray(phases, dtype=float)[:, None] + np.arange(n)[None, :] * (outline.length / n)
+        return outline.points_at(outline.length * ks)[None]
+    gap = outline.even_gap(n)
+    params = (np.arange(phases)[:, None] + 0.5) * (gap / phases) + np.arange(n)[None, :] * gap
     return outline.points_at(params)
 
 
-def legal_mask(scene: Scene, grid: np.ndarray) -> np.ndarray:
-    """For slot sets (P, n, 2): on the table and clear of bowls and of each other, with MARGIN to spare."""
-    xmin, ymin, xmax, ymax = scene.table
-    h, eps = scene.size / 2 + MARGIN, 1e-9
-    x, y = grid[..., 0], grid[..., 1]
-    ok = ((x >= xmin + h - eps) & (x <= xmax - h + eps) & (y >= ymin + h - eps) & (y <= ymax - h + eps)).all(-1)
-    for (cx, cy), r in scene.bowls:
-        dx = np.maximum(np.abs(cx - x) - scene.size / 2, 0.0)
-        dy = np.maximum(np.abs(cy - y) - scene.size / 2, 0.0)
-        ok &= (np.hypot(dx, dy) > r + MARGIN + 1e-9).all(-1)
-    n = grid.shape[1]
-    if n > 1:
-        d = np.abs(grid[:, :, None, :] - grid[:, None, :, :])
-        hit = (d < scene.size + MARGIN - 1e-9).all(-1)
-        hit[:, np.arange(n), np.arange(n)] = False
-        ok &= ~hit.any((1, 2))
-    return ok
-
-
-def candidate_phases(outline: Outline, n: int) -> list[float]:
-    """The rotations tried on a closed outline (fractions of the even gap); a line has only one."""
-    return [outline.even_gap(n) * k / PHASES for k in range(PHASES)] if outline.closed else [0.0]
-
-
-def legal_phases(scene: Scene, outline: Outline, n: int) -> list[float]:
-    """The candidate phases whose n even slots are on the table and clear of bowls and each other."""
-    phases = candidate_phases(outline, n)
-    mask = legal_mask(scene, slot_grid(outline, n, phases))
-    return [ph for ph, ok in zip(phases, mask, strict=True) if ok]
+def phase_grids(scene: Scene, outline: Outline, n: int, phases: int) -> dict[int, list[Point2]]:
+    """The phases whose n points all satisfy the static rules exactly (footprint on the table, not
+    touching a bowl, no two overlapping), each with its points; the only phases a valid plan can use."""
+    found: dict[int, list[Point2]] = {}
+    for j, pts in enumerate(grid_points(outline, n, phases)):
+        points = [(float(px), float(py)) for px, py in pts]
+        if not all(on_table(scene, q) and touches_bowl(scene, q) is None for q in points):
+            continue
+        if any(overlaps(points[u], points[v], scene.size) for u in range(n) for v in range(u + 1, n)):
+            continue
+        found[j] = points
+    return found
 
 
 def _assign(starts: list[Point2], slots: list[Point2]) -> tuple[list[int], float]:
@@ -115,8 +94,8 @@ def _assign(starts: list[Point2], slots: list[Point2]) -> tuple[list[int], float
     return order, float(cost[rows, cols].sum())
 
 
-def choose_slots(scene: Scene) -> dict[str, Point2] | None:
-    """Each box's slot: per shape, the legal phase of least assignment cost (slots that cover some
+def choose_slots(scene: Scene, phases: int) -> dict[str, Point2] | None:
+    """Each box's point: per shape, the legal phase of least assignment cost (points that cover some
     box's start are penalised, as they force an order); None when some shape has no legal phase."""
     placement: dict[str, Point2] = {}
     others = np.array([start for _c, start in scene.boxes.values()], dtype=float).reshape(-1, 2)
@@ -124,11 +103,8 @@ def choose_slots(scene: Scene) -> dict[str, Point2] | None:
         names = [n for n, (c, _p) in scene.boxes.items() if c == colour]
         starts = [scene.boxes[n][1] for n in names]
         best: tuple[float, list[Point2], list[int]] | None = None
-        grid = slot_grid(outline, len(names), candidate_phases(outline, len(names)))
-        for g, ok in zip(grid, legal_mask(scene, grid), strict=True):
-            if not ok:
-                continue
-            slots = [(float(x), float(y)) for x, y in g]
+        for slots in phase_grids(scene, outline, len(names), phases).values():
+            g = np.asarray(slots)
             cols, dist = _assign(starts, slots)
             conflicts = int((np.abs(g[:, None, :] - others[None, :, :]) < scene.size - 1e-9).all(-1).sum())
             score = dist + CONFLICT_PENALTY * conflicts
@@ -140,7 +116,7 @@ def choose_slots(scene: Scene) -> dict[str, Point2] | None:
         for name, col in zip(names, cols, strict=True):
             placement[name] = slots[col]
     chosen = list(placement.values())
-    if any(overlaps(chosen[i], chosen[j], scene.size, MARGIN)
+    if any(overlaps(chosen[i], chosen[j], scene.size)
            for i in range(len(chosen)) for j in range(i + 1, len(chosen))):
         return None
     return placement
@@ -243,9 +219,9 @@ def plan_time(scene: Scene, order: list[str], placement: dict[str, Point2]) -> f
     return (_empty_travel(scene, order, placement) + loaded) / scene.v_max + 2 * scene.handle * len(order)
 
 
-def reference(scene: Scene) -> tuple[list[str], dict[str, Point2]] | None:
-    """The reference plan (move order and places), or None when this planner finds none."""
-    placement = choose_slots(scene)
+def reference(scene: Scene, phases: int) -> tuple[list[str], dict[str, Point2]] | None:
+    """A fast plan (move order and points), or None when this planner finds none."""
+    placement = choose_slots(scene, phases)
     if placement is None:
         return None
     order = order_moves(scene, placement)

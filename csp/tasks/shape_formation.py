@@ -1,4 +1,4 @@
-"""Shape Formation: one arm moves colour boxes onto target outlines, spread evenly, within a time limit.
+"""Shape Formation: one arm moves colour boxes onto grid points of target outlines, within a time limit.
 
 A table holds colour boxes (axis-aligned square footprints of side `box_size`), bowls (disks)
 and one target shape per colour: a circle, a polygon or a line. The arm's gripper starts at
@@ -7,43 +7,55 @@ and on each place. Answer: a JSON list of moves `{"box": "red_1", "place": [x, y
 order; each move travels from the gripper's position to the box, picks it, carries it to
 `place` and puts it down there. The arm does not return home. Cost: the plan's total time.
 
-Rules. Every box belongs to the shape of its colour (each colour in the instance has exactly one
-shape); a box never moved stays where it started. A box is moved at most once. Each placement is
-judged against the table at that moment: boxes already placed sit at their places and boxes not
-yet moved at their starts (start positions are legal footprints by construction).
+Grid points. A shape whose colour has n boxes has a grid of points spread one even gap apart along
+its outline: on a line the n points from end to end (gap length / (n - 1); one box: the middle);
+on a circle or polygon (gap perimeter / n) `phases` phases, phase j's points at arc lengths
+(j + 1/2) / phases x gap + i x gap from the outline's origin (a circle's point at angle 0 running
+counter-clockwise, a polygon's first vertex running through the vertices in order). Every box
+ends on a point of its shape, all boxes of a shape on one phase and each on its own point, so the
+boxes are spread exactly evenly.
 
-Validator codes, checked move by move in order, then on the final layout (first violation wins;
-`step` is the 0-based index of the move, None for a box never moved):
+Canonical reading: a place within `on_shape_tolerance` of a grid point of its box's shape (the
+nearest, if several) is read as that point before any rule runs; every rule and the time are
+judged at the point, so how the coordinates are written (digits, exponent, an error inside the
+tolerance) never changes legality or cost. A place farther from every grid point is `off_grid`.
+Box names are read exactly as the instance spells them (any other spelling is `unknown_box`).
+
+Rules, checked move by move in order, then on the final layout (first violation wins; `step` is
+the 0-based index of the move, None for a box never moved). Each placement is judged against the
+table at that moment: boxes already placed sit at their points, boxes not yet moved at their starts.
 - `unknown_box`: a move names a box not in the instance.
 - `box_moved_twice`: a move picks a box that an earlier move already placed.
-- `off_table`: the placed footprint is not entirely on the table.
-- `on_bowl`: the placed footprint touches a bowl (its distance to the bowl's centre <= radius).
-- `overlap`: the placed footprint's interior meets another box's footprint (edges may touch).
+- `off_grid`: the place is not within the tolerance of any grid point of the box's shape.
+- `uneven_spacing`: the point is on another phase than an earlier box's on the same shape.
+- `off_table`: the point's footprint is not entirely on the table.
+- `on_bowl`: the point's footprint touches a bowl (its distance to the bowl's centre <= radius).
+- `overlap`: the point's footprint interior meets another box's footprint (edges may touch);
+  also two boxes on one point.
 - `over_time`: the move ends after `t_max`.
-- `off_shape`: after the last move, a box's centre is farther than `on_shape_tolerance` from
-  the outline of its colour's shape.
-- `uneven_spacing`: along some outline, a gap between neighbouring boxes (by arc length of
-  their nearest outline points; cyclic on circles and polygons) divided by the even gap
-  (perimeter / n, or length / (n - 1) on a line) lies outside `spacing_band`.
-Parse failures: `malformed` (no JSON list of moves), `wrong_type` (a move that is not an
-object with a string `box` and a `place` of two finite numbers), `duplicate_key` (an object
-repeating a key).
+- `off_shape`: after the last move, a box never moved is not on a grid point of its shape's phase
+  (starts are drawn off every grid point, so every box has to be moved).
+Parse failures: `malformed` (no JSON list of moves), `wrong_type` (a move that is not an object
+with a string `box` and a `place` of two finite numbers), `duplicate_key` (an object repeating a key).
 
 Scorings: nothing was published for this task, so `paper` applies exactly the `strict` rules.
 
-Reference solver: per shape, n even slots (a line's include both ends); on circles and polygons
-the phase (rotation) is chosen among 48 fractions of the even gap as the one whose slots are all
-on the table and clear of bowls and of each other with 4 mm to spare and whose optimal
-box-to-slot assignment (Hungarian, scipy `linear_sum_assignment`, on straight-line distance)
-is cheapest, with 5 cm charged per slot covering some box's start (such slots force an order).
-Moves are ordered nearest-ready-box first (a box goes only once every box whose start lies under
-its slot has left), then improved by 2-opt reversals and single-box relocations that keep those
-precedences. Lower bound (holds for every valid plan): each box whose start is farther than the
-tolerance d_b from its outline must be moved once, costing 2 handle_time plus at least
-(d_b - tolerance) / v_max of loaded travel; the first empty leg is at least the nearest box's
-distance from home; each later empty leg runs from a placed box (within the tolerance of an
-outline) to a start, so it is at least min over boxes of (distance of its start to the nearest
-outline - tolerance). `proven` is true only when the reference meets that bound.
+Time limit: tiers with `t_max` use it; tiers with `t_factor` (tier 3 on) set t_max to the
+reference's time times the factor, rounded up to 0.1 s, so T fits the reference with a margin
+and a plan 25% slower than the reference misses it.
+
+Reference solver (`csp.solvers.shape_exact`): A* over (boxes moved, points filled, gripper's
+point), each shape's phase fixed by its first box, a point covering a waiting box's start filled
+only after that box has left; the heuristic is the sum of two optimal assignments (each waiting
+box carried to its own free point; each reached from its own source: the gripper's point or a
+point still to be filled), which is admissible. It starts from the fast planner's plan
+(`csp.solvers.shape_plan`: per shape the legal phase of least Hungarian assignment cost, then a
+nearest-ready tour improved by 2-opt and relocations) and runs to the end on up to 10 boxes
+(tiers 1-3: optimal, `proven`); on larger instances it stops after a fixed number of expansions
+and keeps the better plan, with the least f-value left open as the bound (never below the
+closed-form bound: each box moved once at least its distance to its outline, home to the nearest
+box, the least start-to-outline distance per later empty leg). Deterministic: the same on every
+machine.
 """
 
 from __future__ import annotations
@@ -57,7 +69,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError
 
-from csp.solvers import shape_plan
+from csp.solvers import shape_exact, shape_plan
 from csp.solvers.shape_outline import Outline
 from csp.tasks import _shape_slots
 from csp.tasks.base import (
@@ -136,8 +148,8 @@ class ShapeFormationInstance(Instance):
     shapes: list[Shape]
     arm: ArmSpec
     t_max: float = Field(gt=0)
-    on_shape_tolerance: float = Field(ge=0)
-    spacing_band: tuple[float, float]
+    phases: int = Field(gt=0, description="phases of each closed outline's grid of points")
+    on_shape_tolerance: float = Field(ge=0, description="a place this close to a grid point is read as that point")
     _slots: list[list[XY]] | None = PrivateAttr(default=None)  # candidate slots, computed once
 
 
@@ -163,8 +175,8 @@ class _Limits(BaseModel):
     v_max: float
     handle_time: float
     on_shape_tolerance: float
-    spacing_band: tuple[float, float]
-    gap: tuple[float, float]  # range of the even gap between neighbouring slots
+    phases: int
+    gap: tuple[float, float]  # range of the even gap between neighbouring points
     bowl_radius: tuple[float, float]
     shape_clearance: float  # least distance between two filled shapes
 
@@ -174,7 +186,8 @@ class _Tier(BaseModel):
     shapes: list[Literal["circle", "triangle", "square", "line"]]
     boxes: list[int]
     bowls: int
-    t_max: float
+    t_max: float | None = None  # a fixed time limit, or
+    t_factor: float | None = None  # the limit as this factor of the reference's time (rounded up to 0.1 s)
 
 
 # -- geometry of an instance -------------------------------------------------------------------
@@ -240,10 +253,49 @@ class Finding:
     boxes: list[str]
 
 
+def grids_of(inst: ShapeFormationInstance) -> list[list[list[XY]]]:
+    """Per shape (instance order), per phase, its points: the only places the rules allow."""
+    scene_points = []
+    for sh in inst.shapes:
+        n = sum(b.color == sh.color for b in inst.boxes.values())
+        grid = shape_plan.grid_points(outline_of(sh), n, inst.phases)
+        scene_points.append([[(float(x), float(y)) for x, y in phase] for phase in grid])
+    return scene_points
+
+
+def read_place(inst: ShapeFormationInstance, grid: list[list[XY]], p: XY) -> tuple[int, int] | None:
+    """The canonical reading of a place: the (phase, index) of the nearest grid point of the shape,
+    when it lies within the tolerance; None otherwise."""
+    best = min(((math.dist(p, q), j, k) for j, phase in enumerate(grid) for k, q in enumerate(phase)), default=None)
+    if best is None or best[0] > inst.on_shape_tolerance + 1e-9:
+        return None
+    return best[1], best[2]
+
+
+def canonical_moves(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> list[Move]:
+    """The plan with every place read as its grid point (places not read stay as written)."""
+    grids = grids_of(inst)
+    shape_of = {s.color: i for i, s in enumerate(inst.shapes)}
+    moves = []
+    for m in plan.moves:
+        box = inst.boxes.get(m.box)
+        if box is None:
+            moves.append(m)
+            continue
+        i = shape_of[box.color]
+        at = read_place(inst, grids[i], m.place)
+        moves.append(m if at is None else Move(box=m.box, place=grids[i][at[0]][at[1]]))
+    return moves
+
+
 def examine(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> Finding:
-    """Apply every rule in the documented order; the first violation wins."""
+    """Read every place as its grid point, then apply every rule in the documented order; the first
+    violation wins."""
     scene = scene_of(inst)
+    grids = grids_of(inst)
+    shape_of = {s.color: i for i, s in enumerate(inst.shapes)}
     where = {n: b.position for n, b in inst.boxes.items()}
+    phase_of: dict[int, tuple[int, str]] = {}  # shape index -> (phase, the box that fixed it)
     placed_at: dict[str, int] = {}
     t, pos = 0.0, inst.arm.home
     v, h = inst.arm.v_max, inst.arm.handle_time
@@ -255,50 +307,48 @@ def examine(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> Finding:
         if name in placed_at:
             return Finding(Verdict.fail("box_moved_twice", f"move {k} picks {name} again (already placed by move "
                                         f"{placed_at[name]}); each box is moved at most once", step=k), [name])
-        if not shape_plan.on_table(scene, m.place):
-            return Finding(Verdict.fail("off_table", f"move {k}: {name} placed at {_fmt(m.place)} is not entirely on "
+        i = shape_of[inst.boxes[name].color]
+        at = read_place(inst, grids[i], m.place)
+        if at is None:
+            return Finding(Verdict.fail("off_grid", f"move {k}: {name} placed at {_fmt(m.place)} is not within "
+                                        f"{inst.on_shape_tolerance:g} m of any grid point of the {inst.shapes[i].color} "
+                                        f"{inst.shapes[i].type}", step=k), [name])
+        if i in phase_of and phase_of[i][0] != at[0]:
+            first = phase_of[i][1]
+            return Finding(Verdict.fail("uneven_spacing", f"move {k}: {name} goes to phase {at[0]} of the "
+                                        f"{inst.shapes[i].color} {inst.shapes[i].type}, but {first} is on phase "
+                                        f"{phase_of[i][0]}; all boxes of a shape share one phase", step=k),
+                           [name, first])
+        place = grids[i][at[0]][at[1]]
+        if not shape_plan.on_table(scene, place):
+            return Finding(Verdict.fail("off_table", f"move {k}: {name} placed at {_fmt(place)} is not entirely on "
                                         f"the table {list(inst.table)}", step=k), [name])
-        bowl = shape_plan.touches_bowl(scene, m.place)
+        bowl = shape_plan.touches_bowl(scene, place)
         if bowl is not None:
             bname = list(inst.bowls)[bowl]
-            return Finding(Verdict.fail("on_bowl", f"move {k}: {name} placed at {_fmt(m.place)} touches {bname}",
+            return Finding(Verdict.fail("on_bowl", f"move {k}: {name} placed at {_fmt(place)} touches {bname}",
                                         step=k), [name])
-        for other, p in where.items():
-            if other != name and shape_plan.overlaps(m.place, p, inst.box_size):
-                return Finding(Verdict.fail("overlap", f"move {k}: {name} placed at {_fmt(m.place)} overlaps {other} "
-                                            f"at {_fmt(p)}", step=k), [name, other])
+        for other, q in where.items():
+            if other != name and shape_plan.overlaps(place, q, inst.box_size):
+                return Finding(Verdict.fail("overlap", f"move {k}: {name} placed at {_fmt(place)} overlaps {other} "
+                                            f"at {_fmt(q)}", step=k), [name, other])
         start = where[name]
-        t += (math.dist(pos, start) + math.dist(start, m.place)) / v + 2 * h
+        t += (math.dist(pos, start) + math.dist(start, place)) / v + 2 * h
         if t > inst.t_max + 1e-9:
             return Finding(Verdict.fail("over_time", f"move {k} ({name}) ends at {t:.2f} s, after the time limit "
                                         f"{inst.t_max:g} s", step=k), [name])
-        where[name] = m.place
+        where[name] = place
         placed_at[name] = k
-        pos = m.place
-    outlines = {s.color: (i, outline_of(s)) for i, s in enumerate(inst.shapes)}
+        phase_of.setdefault(i, (at[0], name))
+        pos = place
     for name, b in inst.boxes.items():
-        i, outline = outlines[b.color]
-        d = outline.distance(where[name])
-        if d > inst.on_shape_tolerance + 1e-9:
-            moved = f"placed by move {placed_at[name]}" if name in placed_at else "never moved"
-            return Finding(Verdict.fail("off_shape", f"{name} at {_fmt(where[name])} ({moved}) is {d:.3f} m from the "
-                                        f"{inst.shapes[i].type} of colour {b.color}, more than the tolerance "
-                                        f"{inst.on_shape_tolerance:g} m", step=placed_at.get(name)), [name])
-    lo, hi = inst.spacing_band
-    for shape in inst.shapes:
-        outline = outline_of(shape)
-        names = [n for n, b in inst.boxes.items() if b.color == shape.color]
-        params = {n: outline.project(where[n]) for n in names}
-        even = outline.even_gap(len(names))
-        ordered = sorted(names, key=lambda n: params[n])
-        gaps = outline.gaps([params[n] for n in ordered])
-        for j, g in enumerate(gaps):
-            ratio = g / even
-            if not lo - 1e-9 <= ratio <= hi + 1e-9:
-                a, b = ordered[j], ordered[(j + 1) % len(ordered)]
-                return Finding(Verdict.fail("uneven_spacing", f"on the {shape.color} {shape.type}, the gap between {a} "
-                                            f"and {b} is {g:.3f} m, {ratio:.2f} times the even gap {even:.3f} m "
-                                            f"(allowed {lo:g} to {hi:g})"), [a, b])
+        if name in placed_at:
+            continue
+        i = shape_of[b.color]
+        at = read_place(inst, grids[i], b.position)
+        if at is None or (i in phase_of and phase_of[i][0] != at[0]):
+            return Finding(Verdict.fail("off_shape", f"{name} at {_fmt(b.position)} is never moved and is not on a "
+                                        f"point of the {inst.shapes[i].color} {inst.shapes[i].type}'s phase"), [name])
     return Finding(Verdict.ok(cost=round(t, 6), moves=float(len(plan.moves))), [])
 
 
@@ -406,19 +456,23 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
             trial = shape_plan.Scene(table=table, size=s, boxes={}, home=lim.home, v_max=lim.v_max,
                                      handle=lim.handle_time, outlines=[],
                                      bowls=[(b.center, b.radius) for b in bowls.values()] + [(center, radius)])
-            if all(shape_plan.legal_phases(trial, outline_of(sh), n) for sh, n in zip(shapes, params.boxes, strict=True)):
+            if all(shape_plan.phase_grids(trial, outline_of(sh), n, lim.phases)
+                   for sh, n in zip(shapes, params.boxes, strict=True)):
                 break
         else:
             raise RejectedInstance("no room for a bowl")
         bowls[f"bowl_{k + 1}"] = BowlSpec(center=center, radius=radius)
     boxes: dict[str, BoxSpec] = {}
     for shape, n in zip(shapes, params.boxes, strict=True):
+        # A start is never read as a point of its own shape, so every box has to be moved.
+        own = shape_plan.grid_points(outline_of(shape), n, lim.phases).reshape(-1, 2)
         for j in range(n):
             for _try in range(_TRIES):
                 p = _uniform_point(rng, table, s / 2)
                 clear = all(shape_plan.square_disk_distance(p, s, b.center) > b.radius + 0.005 for b in bowls.values())
                 apart = all(not shape_plan.overlaps(p, q.position, s, 0.005) for q in boxes.values())
-                if clear and apart:
+                off = min(math.dist(p, q) for q in own) > 2 * lim.on_shape_tolerance
+                if clear and apart and off:
                     break
             else:
                 raise RejectedInstance("no room for a box")
@@ -426,22 +480,81 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
     inst = ShapeFormationInstance(
         task="shape_formation", id=instance_id, tier=tier, seed=seed, table=table, box_size=s, boxes=boxes,
         bowls=bowls, shapes=shapes, arm=ArmSpec(home=lim.home, v_max=lim.v_max, handle_time=lim.handle_time),
-        t_max=params.t_max, on_shape_tolerance=lim.on_shape_tolerance, spacing_band=lim.spacing_band)
-    ref = _reference_moves(inst)
-    if ref is None:
-        raise RejectedInstance("the reference finds no legal slots or order")
-    verdict = examine(inst, ShapeFormationPlan(moves=ref)).verdict
+        t_max=params.t_max or 1e6, phases=lim.phases, on_shape_tolerance=lim.on_shape_tolerance)
+    if _points_of_two_shapes_overlap(inst):
+        raise RejectedInstance("grid points of two shapes overlap")
+    found = solve_reference(inst)
+    if found is None:
+        raise RejectedInstance("the reference finds no legal phase or order")
+    if params.t_factor is not None:
+        # T binds: a fixed factor of the reference's time, rounded up to a tenth of a second.
+        inst.t_max = math.ceil(found.cost * params.t_factor * 10 - 1e-9) / 10
+    verdict = examine(inst, ShapeFormationPlan(moves=found.moves)).verdict
     if not verdict.valid:
         raise RejectedInstance(f"the reference plan fails: {verdict.code}")
     return inst
 
 
-def _reference_moves(inst: ShapeFormationInstance) -> list[Move] | None:
-    found = shape_plan.reference(scene_of(inst))
-    if found is None:
+def _points_of_two_shapes_overlap(inst: ShapeFormationInstance) -> bool:
+    grids = [[q for phase in g for q in phase] for g in grids_of(inst)]
+    return any(shape_plan.overlaps(p, q, inst.box_size)
+               for i in range(len(grids)) for j in range(i + 1, len(grids)) for p in grids[i] for q in grids[j])
+
+
+@dataclass(frozen=True)
+class Solved:
+    """A reference plan on grid points with its cost, a lower bound on every valid plan and the proof status."""
+
+    moves: list[Move]
+    cost: float
+    lower_bound: float
+    proven: bool
+    status: str
+    seconds: float
+
+
+_SOLVED: dict[str, Solved] = {}  # the generator's solve, reused when the CLI stores the reference
+
+
+def _problem_key(inst: ShapeFormationInstance) -> str:
+    # The time limit is left out: the reference is solved before the limit is set from it.
+    data = inst.model_dump(mode="json", exclude={"id", "seed", "tier", "reference", "t_max"})
+    return repr(sorted(data.items()))
+
+
+def solve_reference(inst: ShapeFormationInstance) -> Solved | None:
+    """The exact planner (CP-SAT, hinted with the fast planner's plan) on grid points; deterministic."""
+    key = _problem_key(inst)
+    if key in _SOLVED:
+        return _SOLVED[key]
+    began = time.perf_counter()
+    scene = scene_of(inst)
+    hint = shape_plan.reference(scene, inst.phases)
+    exact = shape_exact.solve_exact(scene, inst.phases, hint)
+    if exact is not None:
+        order, placement = exact.order, exact.placement
+    elif hint is not None:
+        order, placement = hint
+    else:
         return None
-    order, placement = found
-    return [Move(box=n, place=(round(placement[n][0], 4), round(placement[n][1], 4))) for n in order]
+    moves = [Move(box=n, place=placement[n]) for n in order]
+    travel = sum(math.dist(a, b) for a, b in _legs(inst, moves))
+    cost = travel / inst.arm.v_max + 2 * inst.arm.handle_time * len(moves)
+    bound = max(exact.lower_bound if exact else 0.0, shape_plan.lower_bound(scene, 0.0))
+    proven = exact is not None and exact.optimal and cost - bound <= 1e-6
+    solved = Solved(moves=moves, cost=cost, lower_bound=min(bound, cost), proven=proven,
+                    status=exact.status if exact else "no CP-SAT plan", seconds=time.perf_counter() - began)
+    _SOLVED[key] = solved
+    return solved
+
+
+def _legs(inst: ShapeFormationInstance, moves: list[Move]) -> list[tuple[XY, XY]]:
+    legs, pos = [], inst.arm.home
+    for m in moves:
+        start = inst.boxes[m.box].position
+        legs += [(pos, start), (start, m.place)]
+        pos = m.place
+    return legs
 
 
 # -- incremental interface ---------------------------------------------------------------------
@@ -484,6 +597,17 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> ShapeFormationInstance:
         return generate_instance(spec, tier, seed, instance_id)
 
+    def symmetry_key(self, instance: ShapeFormationInstance) -> str:
+        """Each shape's geometry with the starts of its boxes, and the bowls, all without names:
+        colours, boxes and bowls are only names."""
+        inst = instance
+        shapes = sorted(repr((sh.model_dump(mode="json", exclude={"color"}),
+                              sorted(b.position for b in inst.boxes.values() if b.color == sh.color)))
+                        for sh in inst.shapes)
+        bowls = sorted((b.center, b.radius) for b in inst.bowls.values())
+        rest = inst.model_dump(mode="json", exclude={"id", "seed", "tier", "reference", "boxes", "bowls", "shapes"})
+        return repr((shapes, bowls, sorted(rest.items())))
+
     def mystery_vocabulary(self, instance: ShapeFormationInstance) -> list[str]:
         """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
         return ["robot", "arm", "box", "bowl", "table", "gripper", "pick", "place", "placed", "move", "moved", "colour",
@@ -511,7 +635,7 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
             else:
                 what = f"line segment from {_fmt(sh.start)} to {_fmt(sh.end)}"
             lines.append(f"- {sh.color} ({n} boxes): {what}")
-        lo, hi = inst.spacing_band
+        p = inst.phases
         lines += [
             "",
             f"The arm's gripper starts at {_fmt(inst.arm.home)} and moves in straight lines at {inst.arm.v_max:g} m/s. "
@@ -519,11 +643,18 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
             "to the box, picks it, carries it to its new place and puts it down. Time limit: "
             f"{inst.t_max:g} s for the whole plan.",
             "",
+            "Grid points: the boxes of a shape with n boxes end on n points spread evenly along its outline.",
+            "- On a line the n points run from one end to the other, one even gap (length / (n - 1)) apart.",
+            "- On a circle or polygon the even gap is perimeter / n. Arc length is measured along the outline from its "
+            "origin: on a circle the point at angle 0 (centre + [radius, 0]), running counter-clockwise; on a polygon "
+            "its first vertex, running through the vertices in the order listed. For a phase j in "
+            f"0..{p - 1}, the points sit at arc lengths (j + 0.5) / {p} x even gap + i x even gap, i = 0..n-1. "
+            "All boxes of a shape use the same phase, each on its own point.",
+            "",
             "Rules:",
-            f"- At the end every box's centre lies within {inst.on_shape_tolerance:g} of its colour's outline.",
-            f"- The boxes on an outline are spread evenly: each gap between neighbours along the outline (cyclic for "
-            f"circles and polygons; a line's boxes run from end to end) is between {lo:g} and {hi:g} times the even gap "
-            "(perimeter / n for a closed outline, length / (n - 1) for a line).",
+            f"- Every place is a grid point of the box's colour: a place within {inst.on_shape_tolerance:g} of a grid "
+            "point is read as that point (rules and time are judged at the point).",
+            "- At the end every box is on its shape's grid, all boxes of a shape on one phase.",
             "- Each box is moved at most once; boxes never moved stay where they are.",
             "- A placed footprint lies entirely on the table, never touches a bowl and never overlaps a footprint "
             "of another box where that box is at that moment (edges may touch).",
@@ -548,20 +679,28 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
         return examine(instance, plan).verdict
 
     def solve(self, instance: ShapeFormationInstance, budget_s: float | None = None) -> Reference:
+        """The exact planner within its deterministic time (the same result on every machine, so the
+        wall budget is not used)."""
         began = time.perf_counter()
-        moves = _reference_moves(instance)
-        if moves is None:
+        found = solve_reference(instance)
+        if found is None:
             raise RejectedInstance(f"{instance.id}: the reference planner finds no plan")
-        plan = ShapeFormationPlan(moves=moves)
-        verdict = examine(instance, plan).verdict
-        cost = verdict.metrics.get("cost", math.inf)
-        bound = shape_plan.lower_bound(scene_of(instance), instance.on_shape_tolerance)
+        # Places are the grid points exactly (the step-wise library offers the same points).
+        plan = ShapeFormationPlan(moves=found.moves)
+        cost = examine(instance, plan).verdict.metrics.get("cost", math.inf)
+        # Proven: CP-SAT's bound lies within 4e-7 s of the optimum, under the 1e-6 s resolution of stored
+        # costs, so the bound is stored as the cost; otherwise it is rounded down to that resolution.
+        proven = found.proven and abs(cost - found.lower_bound) <= 1e-6
+        bound = cost if proven else min(math.floor(found.lower_bound * 1e6) / 1e6, cost)
         return Reference(
-            answer=self.format_answer(instance, plan), cost=cost, lower_bound=round(bound, 6),
-            bound_method="each box off its outline moved once (2 handling + distance to its outline band / v_max), "
-                         "plus home to the nearest box and the least start-to-outline gap per later empty leg",
-            proven=abs(cost - bound) <= 1e-6, solver="even-slots+hungarian+2opt",
-            seconds=round(time.perf_counter() - began, 4))
+            answer=self.format_answer(instance, plan), cost=cost, lower_bound=bound,
+            bound_method=("A* over phase, assignment of boxes to grid points and move order, search exhausted "
+                          "(admissible heuristic)" if proven else
+                          f"the larger of the least f-value left open by A* after {shape_exact.EXPANSIONS} "
+                          "expansions and: each box moved once (2 handling + distance to its outline / v_max), home "
+                          "to the nearest box, the least start-to-outline distance per later empty leg"),
+            proven=proven, solver=f"A* ({found.status}) from the phase+hungarian+2opt plan",
+            seconds=round(found.seconds if found.seconds else time.perf_counter() - began, 4))
 
     def format_answer(self, instance: ShapeFormationInstance, plan: ShapeFormationPlan) -> str:
         return json.dumps([{"box": m.box, "place": [m.place[0], m.place[1]]} for m in plan.moves])
@@ -677,7 +816,8 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
         slots = candidate_slots(instance)
         steps = []
         for m in plan.moves:
-            found = [(i, k) for i, row in enumerate(slots) for k, p in enumerate(row) if math.dist(p, m.place) < 1e-6]
+            found = [(i, k) for i, row in enumerate(slots) for k, p in enumerate(row)
+                     if math.dist(p, m.place) <= instance.on_shape_tolerance]  # the canonical reading
             i, k = found[0] if found else (-1, -1)
             steps.append([_action(m.box, i, k, m.place)])
         return steps

@@ -3,21 +3,23 @@ the incremental interface and the drawer."""
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import pickle
 import random
+import statistics
 
 import pytest
 
 from csp.solvers import shape_plan
 from csp.tasks.base import IllegalAction, Scoring, get_task
-from csp.tasks.shape_formation import ShapeFormationInstance, ShapeFormationPlan, scene_of
-from csp.tasks.store import generate_instances, load_instances, load_spec
+from csp.tasks.shape_formation import ShapeFormationInstance, ShapeFormationPlan, grids_of, scene_of
+from csp.tasks.store import load_instances, load_spec
 
 TASK = get_task("shape_formation")
 
-# A hand-made table: a red circle of 4 boxes (slots at 0, 90, 180, 270 degrees), a blue line of 3.
+# A hand-made table: a red circle of 4 boxes (phase j's points at 9 + 18 j + 90 i degrees), a blue line of 3.
 SMALL = {
     "task": "shape_formation", "id": "hand", "tier": 1, "seed": 0,
     "table": [0.0, 0.0, 1.0, 1.0], "box_size": 0.04,
@@ -29,11 +31,18 @@ SMALL = {
     "shapes": [{"type": "circle", "color": "red", "center": [0.3, 0.6], "radius": 0.12},
                {"type": "line", "color": "blue", "start": [0.6, 0.4], "end": [0.9, 0.4]}],
     "arm": {"home": [0.5, 0.0], "v_max": 1.0, "handle_time": 0.25},
-    "t_max": 25.0, "on_shape_tolerance": 0.01, "spacing_band": [0.8, 1.2],
+    "t_max": 25.0, "phases": 5, "on_shape_tolerance": 0.004,
 }
-GOOD = [
-    {"box": "red_1", "place": [0.42, 0.6]}, {"box": "red_2", "place": [0.3, 0.72]},
-    {"box": "red_3", "place": [0.18, 0.6]}, {"box": "red_4", "place": [0.3, 0.48]},
+
+
+def at_angle(deg: float, radius: float = 0.12) -> list[float]:
+    a = math.radians(deg)
+    return [0.3 + radius * math.cos(a), 0.6 + radius * math.sin(a)]
+
+
+GOOD = [  # phase 2 on the circle (45, 135, 225, 315 degrees), the line's three points
+    {"box": "red_1", "place": at_angle(45)}, {"box": "red_2", "place": at_angle(135)},
+    {"box": "red_3", "place": at_angle(225)}, {"box": "red_4", "place": at_angle(315)},
     {"box": "blue_1", "place": [0.6, 0.4]}, {"box": "blue_2", "place": [0.75, 0.4]},
     {"box": "blue_3", "place": [0.9, 0.4]},
 ]
@@ -53,9 +62,9 @@ def with_move(k: int, **change) -> list[dict]:
     return moves
 
 
-def at_angle(deg: float) -> list[float]:
-    a = math.radians(deg)
-    return [0.3 + 0.12 * math.cos(a), 0.6 + 0.12 * math.sin(a)]
+def moved_start(name: str, position: list[float]) -> dict:
+    boxes = {**SMALL["boxes"], name: {**SMALL["boxes"][name], "position": position}}
+    return {"boxes": boxes}
 
 
 @pytest.fixture(scope="module")
@@ -75,36 +84,68 @@ def test_good_plan_is_valid_and_costs_its_timeline():
     assert verdict.metrics["cost"] == pytest.approx(total)
 
 
-@pytest.mark.parametrize(("moves", "code", "step"), [
-    (GOOD + [{"box": "purple_1", "place": [0.5, 0.9]}], "unknown_box", 7),
-    (GOOD + [{"box": "red_1", "place": [0.42, 0.6]}], "box_moved_twice", 7),
-    (with_move(0, place=[-0.1, 0.5]), "off_table", 0),
-    (with_move(0, place=[0.99, 0.5]), "off_table", 0),  # centre on the table, footprint not
-    (with_move(0, place=[0.8, 0.74]), "on_bowl", 0),
-    (with_move(0, place=[0.21, 0.11]), "overlap", 0),  # onto red_2, which has not moved yet
-    (with_move(1, place=[0.43, 0.61]), "overlap", 1),  # onto red_1, already placed
-    (with_move(0, place=[0.44, 0.6]), "off_shape", 0),
-    (GOOD[:-1], "off_shape", None),  # blue_3 never moved
-    (with_move(0, place=at_angle(25)), "uneven_spacing", None),
-    (with_move(5, place=[0.70, 0.4]), "uneven_spacing", None),  # the line's middle box off centre
-])
-def test_each_rule_broken_once(moves, code, step):
+BROKEN = [  # (instance changes, moves, code, step): each breaks exactly one rule
+    ({}, GOOD + [{"box": "purple_1", "place": [0.6, 0.4]}], "unknown_box", 7),
+    ({}, GOOD + [{"box": "red_1", "place": at_angle(45)}], "box_moved_twice", 7),
+    ({}, with_move(0, place=at_angle(0)), "off_grid", 0),  # on the outline, between two phases
+    ({}, with_move(0, place=at_angle(45, 0.128)), "off_grid", 0),  # 8 mm outside the point
+    ({}, with_move(1, place=at_angle(117)), "uneven_spacing", 1),  # phase 1 after red_1 took phase 2
+    ({"table": [0.0, 0.0, 1.0, 0.7]}, GOOD, "off_table", 0),  # the 45-degree point's footprint leaves the table
+    ({"bowls": {"bowl_1": {"center": [0.42, 0.72], "radius": 0.04}}}, GOOD, "on_bowl", 0),
+    (moved_start("red_2", [0.4, 0.7]), GOOD, "overlap", 0),  # red_2 still waits under the point
+    ({}, with_move(1, place=at_angle(45)), "overlap", 1),  # onto red_1, already placed there
+    ({"t_max": 4.0}, GOOD, "over_time", 2),
+    ({}, GOOD[:-1], "off_shape", None),  # blue_3 never moved
+]
+
+
+@pytest.mark.parametrize(("changes", "moves", "code", "step"), BROKEN)
+def test_each_rule_broken_once(changes, moves, code, step):
     for scoring in (Scoring.STRICT, Scoring.PAPER):
-        verdict = TASK.check(small(), answer(moves), scoring)
+        verdict = TASK.check(small(**changes), answer(moves), scoring)
         assert (verdict.valid, verdict.code, verdict.step) == (False, code, step), verdict.message
 
 
-def test_over_time():
-    verdict = TASK.check(small(t_max=4.0), answer(GOOD))
-    assert (verdict.code, verdict.valid) == ("over_time", False)
-    assert 0 < verdict.step < len(GOOD)
+def test_good_plan_breaks_nothing_on_the_changed_instances():
+    # The instance changes above break only the rule they are listed for: with the plan fitted they pass.
+    assert TASK.check(small(t_max=4.0), answer(GOOD[:2])).code == "off_shape"
+    assert TASK.check(small(**moved_start("red_2", [0.4, 0.7])), answer([GOOD[1], GOOD[0], *GOOD[2:]])).valid
 
 
-def test_within_tolerances_is_valid():
-    # 8 mm off the outline and a gap 1.1 times the even gap are both allowed.
-    moves = with_move(0, place=[0.428, 0.6])
-    moves = [*moves[:5], {"box": "blue_2", "place": [0.765, 0.4]}, moves[6]]
-    assert TASK.check(small(), answer(moves)).valid
+def _spell(x: float, rng: random.Random) -> str:
+    """One of the number spellings JSON allows for x."""
+    return rng.choice([repr(x), f"{x:.6f}", f"{x:.4e}", f"{x * 10:.5f}e-1"])
+
+
+def _text(moves: list[dict], rng: random.Random, jitter: float) -> str:
+    items = []
+    for m in moves:
+        a = rng.uniform(0, 2 * math.pi)
+        r = jitter * math.sqrt(rng.random())
+        x, y = m["place"][0] + r * math.cos(a), m["place"][1] + r * math.sin(a)
+        items.append(f'{{"box": "{m["box"]}", "place": [{_spell(x, rng)}, {_spell(y, rng)}]}}')
+    return "<<<[" + ", ".join(items) + "]>>>"
+
+
+def test_every_spelling_read_keeps_the_verdict_and_the_cost():
+    # Canonical reading: a place within the tolerance of a grid point is that point, whatever its digits.
+    rng = random.Random(11)
+    cases = [({}, GOOD, "ok", None)] + [c for c in BROKEN if c[2] != "off_grid"]
+    for changes, moves, code, step in cases:
+        inst = small(**changes)
+        canonical = TASK.check(inst, answer(moves))
+        assert canonical.code == code
+        for _ in range(15):
+            verdict = TASK.check(inst, _text(moves, rng, 0.9 * inst.on_shape_tolerance))
+            assert (verdict.code, verdict.step) == (code, step)
+            assert verdict.metrics.get("cost") == canonical.metrics.get("cost")
+
+
+def test_a_place_beyond_the_tolerance_is_off_grid():
+    rng = random.Random(5)
+    for _ in range(10):
+        moves = with_move(0, place=at_angle(45, 0.12 + rng.uniform(1.05, 3.0) * 0.004))
+        assert TASK.check(small(), answer(moves)).code == "off_grid"
 
 
 def test_footprint_contact_rules():
@@ -117,7 +158,7 @@ def test_footprint_contact_rules():
 
 
 def test_paper_scoring_equals_strict():
-    for moves in (GOOD, GOOD[:-1], with_move(0, place=[0.8, 0.74]), with_move(0, place=at_angle(25))):
+    for moves in (GOOD, GOOD[:-1], with_move(0, place=at_angle(0)), with_move(1, place=at_angle(117))):
         strict = TASK.check(small(), answer(moves), Scoring.STRICT)
         paper = TASK.check(small(), answer(moves), Scoring.PAPER)
         assert strict.model_dump() == paper.model_dump()
@@ -136,7 +177,7 @@ def test_paper_scoring_equals_strict():
     ('[{"box": "red_1", "place": [NaN, 0.6]}]', "wrong_type"),
     ('[{"box": "red_1", "box": "red_2", "place": [0.42, 0.6]}]', "duplicate_key"),
     ('[{"box": "red_9", "place": [0.42, 0.6]}]', "unknown_box"),
-    ('[{"box": "red_1", "place": [-1, -1]}]', "off_table"),
+    ('[{"box": "red_1", "place": [-1, -1]}]', "off_grid"),
     ("[]", "off_shape"),
 ])
 def test_malformed_answers_give_invalid_verdicts(text, code):
@@ -168,22 +209,71 @@ def test_frozen_references_are_valid_with_true_bounds(frozen):
             verdict = TASK.check(inst, ref.answer, scoring)
             assert verdict.valid, (inst.id, verdict.message)
             assert verdict.metrics["cost"] == pytest.approx(ref.cost)
-        assert ref.lower_bound <= ref.cost
-        assert ref.lower_bound == pytest.approx(shape_plan.lower_bound(scene_of(inst), inst.on_shape_tolerance),
-                                                abs=1e-6)
+        assert shape_plan.lower_bound(scene_of(inst), 0.0) - 1e-6 <= ref.lower_bound <= ref.cost
+        assert ref.proven == (ref.lower_bound == ref.cost)
         assert ref.cost <= inst.t_max
 
 
+def test_tiers_1_to_3_are_proven_and_the_others_close(frozen):
+    assert all(i.reference.proven for i in frozen if i.tier <= 3)
+    for tier in range(4, 8):
+        gaps = [i.reference.cost / i.reference.lower_bound for i in frozen if i.tier == tier]
+        assert statistics.median(gaps) <= 1.10, tier
+
+
+def test_the_time_limit_binds_from_tier_3(frozen):
+    # T fits the reference with a margin and a plan 25% slower than the reference breaks it.
+    for inst in frozen:
+        if inst.tier >= 3:
+            assert 1.15 * inst.reference.cost <= inst.t_max <= 1.25 * inst.reference.cost, inst.id
+
+
+def _brute_force(inst) -> float:
+    """The least total time over every phase, assignment and order (small instances only)."""
+    grids = grids_of(inst)
+    names = list(inst.boxes)
+    shape_of = {s.color: i for i, s in enumerate(inst.shapes)}
+    best = math.inf
+    for phases in itertools.product(*[range(len(g)) for g in grids]):
+        choices = [itertools.permutations(grids[i][j]) for i, j in enumerate(phases)]
+        for points in itertools.product(*choices):
+            place, used = {}, [0] * len(grids)
+            for n in names:
+                i = shape_of[inst.boxes[n].color]
+                place[n] = points[i][used[i]]
+                used[i] += 1
+            for order in itertools.permutations(names):
+                moves = [{"box": n, "place": list(place[n])} for n in order]
+                verdict = TASK.check(inst, json.dumps(moves))
+                if verdict.valid:
+                    best = min(best, verdict.metrics["cost"])
+    return best
+
+
+def test_the_exact_planner_matches_brute_force():
+    boxes = {"red_1": {"color": "red", "position": [0.1, 0.1]}, "red_2": {"color": "red", "position": [0.5, 0.3]},
+             "red_3": {"color": "red", "position": [0.37, 0.714]},  # under phase 1's 60-degree point
+             "blue_1": {"color": "blue", "position": [0.95, 0.6]}}
+    inst = small(boxes=boxes, shapes=[SMALL["shapes"][0], {"type": "line", "color": "blue", "start": [0.6, 0.4],
+                                                            "end": [0.8, 0.4]}], phases=3)
+    ref = TASK.solve(inst)
+    assert ref.proven and ref.cost == pytest.approx(_brute_force(inst), abs=1e-6)
+    assert TASK.check(inst, ref.answer).metrics["cost"] == ref.cost
+
+
 def test_regeneration_reproduces_frozen_files(frozen):
+    # A sample (the first instance of tiers 1, 4 and 7; `python -m csp.tasks generate shape_formation
+    # --check` does all 140): each instance is redrawn from its seed, reference-derived time limit included.
     spec = load_spec("shape_formation")
-    fresh = list(generate_instances(TASK, spec))
-    assert [i.model_dump(exclude={"reference"}) for i in fresh] == [i.model_dump(exclude={"reference"}) for i in frozen]
+    for inst in (frozen[0], frozen[60], frozen[120]):
+        fresh = TASK.generate(spec, inst.tier, inst.seed, inst.id)
+        assert fresh.model_dump(exclude={"reference"}) == inst.model_dump(exclude={"reference"})
 
 
 def test_generator_deterministic_distinct_and_follows_tiers(frozen):
     spec = load_spec("shape_formation")
-    a = TASK.generate(spec, 3, 12345, "x")
-    b = TASK.generate(spec, 3, 12345, "x")
+    a = TASK.generate(spec, 1, 12345, "x")
+    b = TASK.generate(spec, 1, 12345, "x")
     assert a == b
     assert len({i.content_key() for i in frozen}) == len(frozen)
     kinds = {"circle": ("circle", 0), "triangle": ("polygon", 3), "square": ("polygon", 4), "line": ("line", 0)}
@@ -191,7 +281,9 @@ def test_generator_deterministic_distinct_and_follows_tiers(frozen):
         tier = spec.tiers[inst.tier - 1]
         assert [(s.type, len(getattr(s, "vertices", []))) for s in inst.shapes] == [kinds[k] for k in tier["shapes"]]
         counts = [sum(b.color == s.color for b in inst.boxes.values()) for s in inst.shapes]
-        assert counts == tier["boxes"] and len(inst.bowls) == tier["bowls"] and inst.t_max == tier["t_max"]
+        assert counts == tier["boxes"] and len(inst.bowls) == tier["bowls"]
+        assert inst.t_max == tier["t_max"] if "t_max" in tier else math.ceil(inst.reference.cost * tier["t_factor"]
+                                                                             * 10 - 1e-9) / 10 == inst.t_max
         assert len({s.color for s in inst.shapes}) == len(inst.shapes)
     assert sum(len(i.boxes) for i in frozen if i.tier == 7) > sum(len(i.boxes) for i in frozen if i.tier == 1)
 
@@ -209,7 +301,7 @@ def _replay(inst, order_of_places):
     steps = []
     for box, place in order_of_places:
         match = [a for a in TASK.legal_actions(inst, state)
-                 if a.data["box"] == box and math.dist(a.data["place"], place) < 1e-9]
+                 if a.data["box"] == box and math.dist(a.data["place"], place) <= inst.on_shape_tolerance]
         assert len(match) == 1, (inst.id, box)
         state = TASK.apply_step(inst, state, match)
         steps.append(match)
@@ -224,7 +316,8 @@ def test_incremental_interface_replays_the_reference(frozen):
         assert pickle.loads(pickle.dumps(state)) == state
         verdict = TASK.check(inst, TASK.assemble(inst, steps))
         assert verdict.valid and verdict.metrics["cost"] == pytest.approx(inst.reference.cost)
-        assert state.time == pytest.approx(inst.reference.cost)
+        # The library's points are the grid points rounded to 0.1 mm: the state's clock is that close.
+        assert state.time == pytest.approx(inst.reference.cost, abs=1e-3)
         with pytest.raises(IllegalAction) as err:
             TASK.apply_step(inst, state, [steps[0][0]])
         assert err.value.code == "box_moved_twice"

@@ -43,8 +43,22 @@ def rename_blocksworld(inst: Instance, rng: random.Random) -> Instance:
                                    "goal": [[perm[b] for b in s] for s in inst.goal]})  # type: ignore[attr-defined]
 
 
+def rename_shape_formation(inst: Instance, rng: random.Random) -> Instance:
+    colours = [s.color for s in inst.shapes]  # type: ignore[attr-defined]
+    perm = dict(zip(colours, rng.sample(colours, len(colours)), strict=True))
+    items = list(inst.boxes.items())  # type: ignore[attr-defined]
+    rng.shuffle(items)
+    boxes = {f"box_{k}": b.model_copy(update={"color": perm[b.color]}) for k, (_n, b) in enumerate(items)}
+    bowls = list(inst.bowls.values())  # type: ignore[attr-defined]
+    rng.shuffle(bowls)
+    shapes = [s.model_copy(update={"color": perm[s.color]}) for s in inst.shapes]  # type: ignore[attr-defined]
+    rng.shuffle(shapes)
+    return inst.model_copy(update={"boxes": boxes, "bowls": {f"b{k}": b for k, b in enumerate(bowls)}, "shapes": shapes})
+
+
 RENAMINGS = {"boxnet": rename_boxnet, "boxnet_v2": rename_boxnet_v2, "boxlift": rename_boxlift,
-             "gridworld": rename_gridworld, "blocksworld": rename_blocksworld}
+             "gridworld": rename_gridworld, "blocksworld": rename_blocksworld,
+             "shape_formation": rename_shape_formation}
 
 
 @pytest.mark.parametrize("name", sorted(RENAMINGS))

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_00
 tier: 1
 seed: 7100001
-reference: {answer: '[{"box": "red_2", "place": [0.8937, 0.7324]}, {"box": "blue_3", "place": [0.9701,
-    0.3037]}, {"box": "red_3", "place": [0.9112, 0.6335]}, {"box": "blue_1", "place": [0.9476, 0.3874]},
-    {"box": "blue_2", "place": [1.0313, 0.3649]}, {"box": "red_1", "place": [0.9881, 0.6981]}]', cost: 6.730744,
-  lower_bound: 5.383836, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0265}
+reference: {answer: '[{"box": "red_2", "place": [0.8780143634567292, 0.7115907252983964]}, {"box": "blue_3",
+    "place": [0.949543469682057, 0.31484275872613027]}, {"box": "red_3", "place": [0.937062650869524,
+    0.6303177300686401]}, {"box": "blue_1", "place": [0.9675491502812527, 0.39955282581475765]}, {"box":
+    "blue_2", "place": [1.0319073800366902, 0.34160441545911197]}, {"box": "red_1", "place": [0.977922985673747,
+    0.7220915446329634]}]', cost: 6.710427, lower_bound: 6.710427, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 52 expansions) from the phase+hungarian+2opt plan, seconds: 0.1972}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_01
 tier: 1
 seed: 7100002
-reference: {answer: '[{"box": "red_1", "place": [0.6154, 0.3552]}, {"box": "red_2", "place": [0.6727,
-    0.4177]}, {"box": "blue_3", "place": [0.1859, 0.1269]}, {"box": "red_3", "place": [0.5899, 0.4361]},
-    {"box": "blue_2", "place": [0.2197, 0.2196]}, {"box": "blue_1", "place": [0.1224, 0.2025]}]', cost: 8.886342,
-  lower_bound: 7.665702, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0019}
+reference: {answer: '[{"box": "red_1", "place": [0.6108581672756276, 0.3563982307015375]}, {"box": "red_2",
+    "place": [0.6739292324359565, 0.41318767285007024]}, {"box": "blue_3", "place": [0.2317544132418269,
+    0.17114903362338768]}, {"box": "red_3", "place": [0.5932126002884159, 0.43941409644839236]}, {"box":
+    "blue_2", "place": [0.15838603132062798, 0.23721022142882375]}, {"box": "blue_1", "place": [0.13785955543754505,
+    0.14064074494778853]}]', cost: 8.845175, lower_bound: 8.845175, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 127 expansions) from the phase+hungarian+2opt plan, seconds: 0.1307}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_02
 tier: 1
 seed: 7100003
-reference: {answer: '[{"box": "red_2", "place": [0.839, 0.6386]}, {"box": "red_1", "place": [0.9215, 0.7018]},
-    {"box": "blue_1", "place": [0.1105, 0.2981]}, {"box": "red_3", "place": [0.8255, 0.7416]}, {"box":
-    "blue_3", "place": [0.1561, 0.3856]}, {"box": "blue_2", "place": [0.0574, 0.3813]}]', cost: 8.724598,
-  lower_bound: 6.782862, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.018}
+reference: {answer: '[{"box": "red_2", "place": [0.8218521636184685, 0.6494113104713564]}, {"box": "red_1",
+    "place": [0.9206888560440283, 0.6815252985509344]}, {"box": "blue_1", "place": [0.1365, 0.30563655198428696]},
+    {"box": "red_3", "place": [0.8434589803375032, 0.7510633909777091]}, {"box": "blue_3", "place": [0.13649999999999998,
+    0.404363448015713]}, {"box": "blue_2", "place": [0.051, 0.355]}]', cost: 8.69808, lower_bound: 8.69808,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 56 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.0692}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

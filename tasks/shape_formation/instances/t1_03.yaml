@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_03
 tier: 1
 seed: 7100004
-reference: {answer: '[{"box": "red_3", "place": [0.794, 0.5825]}, {"box": "blue_3", "place": [0.6568,
-    0.5134]}, {"box": "blue_2", "place": [0.5943, 0.5707]}, {"box": "blue_1", "place": [0.5759, 0.4879]},
-    {"box": "red_2", "place": [0.7296, 0.6663]}, {"box": "red_1", "place": [0.8344, 0.6801]}]', cost: 7.559161,
-  lower_bound: 6.396387, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0185}
+reference: {answer: '[{"box": "red_2", "place": [0.7671499633431282, 0.7010144474940044]}, {"box": "red_1",
+    "place": [0.8456670036447622, 0.6303173868601166]}, {"box": "blue_3", "place": [0.6569292324359565,
+    0.5341876728500702]}, {"box": "blue_2", "place": [0.5762126002884159, 0.5604140964483924]}, {"box":
+    "blue_1", "place": [0.5938581672756276, 0.4773982307015375]}, {"box": "red_3", "place": [0.7451830330121096,
+    0.597668165645879]}]', cost: 7.470256, lower_bound: 7.470256, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 451 expansions) from the phase+hungarian+2opt plan, seconds: 0.2614}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

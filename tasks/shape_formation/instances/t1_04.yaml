@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_04
 tier: 1
 seed: 7100005
-reference: {answer: '[{"box": "red_1", "place": [0.9687, 0.1473]}, {"box": "blue_2", "place": [1.1284,
-    0.5103]}, {"box": "red_3", "place": [0.9871, 0.2301]}, {"box": "red_2", "place": [0.9062, 0.2046]},
-    {"box": "blue_1", "place": [1.0363, 0.5265]}, {"box": "blue_3", "place": [1.0964, 0.5982]}]', cost: 9.610304,
-  lower_bound: 7.309132, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0186}
+reference: {answer: '[{"box": "red_1", "place": [0.9784999999999999, 0.15156475521456253]}, {"box": "blue_2",
+    "place": [1.0926445370164533, 0.49129581765011326]}, {"box": "red_3", "place": [0.9784999999999999,
+    0.23643524478543748]}, {"box": "red_2", "place": [0.9049999999999999, 0.194]}, {"box": "blue_1", "place":
+    [1.0376685452872996, 0.5669637787260933]}, {"box": "blue_3", "place": [1.130686917696247, 0.5767404036237936]}]',
+  cost: 9.587555, lower_bound: 9.587555, bound_method: 'A* over phase, assignment of boxes to grid points
+    and move order, search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after
+    150 expansions) from the phase+hungarian+2opt plan, seconds: 0.2347}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

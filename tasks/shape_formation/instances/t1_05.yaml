@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_05
 tier: 1
 seed: 7100006
-reference: {answer: '[{"box": "red_2", "place": [0.9086, 0.1634]}, {"box": "red_3", "place": [1.009, 0.1365]},
-    {"box": "blue_3", "place": [0.2481, 0.3738]}, {"box": "red_1", "place": [0.9355, 0.063]}, {"box":
-    "blue_2", "place": [0.2777, 0.2633]}, {"box": "blue_1", "place": [0.1672, 0.2929]}]', cost: 7.925025,
-  lower_bound: 6.085381, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.002}
+reference: {answer: '[{"box": "blue_3", "place": [0.264, 0.36715767664977295]}, {"box": "red_1", "place":
+    [0.8961872725414439, 0.14540419858454803]}, {"box": "red_2", "place": [0.9995410196624968, 0.15626711513754837]},
+    {"box": "red_3", "place": [0.9572717077960592, 0.061328686277903596]}, {"box": "blue_2", "place":
+    [0.264, 0.25284232335022705]}, {"box": "blue_1", "place": [0.165, 0.31]}]', cost: 7.799975, lower_bound: 7.799975,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 215 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.1895}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_06
 tier: 1
 seed: 7100007
-reference: {answer: '[{"box": "red_3", "place": [0.483, 0.352]}, {"box": "blue_1", "place": [0.357, 0.6777]},
-    {"box": "blue_2", "place": [0.2847, 0.75]}, {"box": "red_2", "place": [0.4354, 0.4345]}, {"box": "blue_3",
-    "place": [0.2583, 0.6513]}, {"box": "red_1", "place": [0.5306, 0.4345]}]', cost: 6.37719, lower_bound: 5.057372,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0223}
+reference: {answer: '[{"box": "red_3", "place": [0.4660040653093779, 0.3546918916037665]}, {"box": "blue_1",
+    "place": [0.3577107084432945, 0.6807332102417522]}, {"box": "blue_2", "place": [0.2817679973318781,
+    0.749112334461414]}, {"box": "red_1", "place": [0.44619781665026276, 0.44787296540125665]}, {"box":
+    "blue_3", "place": [0.26052129422482734, 0.6491544552968337]}, {"box": "red_2", "place": [0.5367981180403593,
+    0.41843514299497675]}]', cost: 6.313869, lower_bound: 6.313869, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 141 expansions) from the phase+hungarian+2opt plan, seconds: 0.1187}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_07
 tier: 1
 seed: 7100008
-reference: {answer: '[{"box": "blue_2", "place": [0.8431, 0.3071]}, {"box": "red_2", "place": [0.193,
-    0.545]}, {"box": "red_3", "place": [0.2888, 0.5897]}, {"box": "red_1", "place": [0.2022, 0.6503]},
-    {"box": "blue_1", "place": [0.7511, 0.3657]}, {"box": "blue_3", "place": [0.8478, 0.4161]}]', cost: 7.649947,
-  lower_bound: 5.68479, bound_method: 'each box off its outline moved once (2 handling + distance to its
-    outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later empty
-    leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0224}
+reference: {answer: '[{"box": "blue_2", "place": [0.7718447717993918, 0.31618187599492414]}, {"box": "red_2",
+    "place": [0.18718303301210965, 0.549668165645879]}, {"box": "red_3", "place": [0.20914996334312821,
+    0.6530144474940044]}, {"box": "red_1", "place": [0.28766700364476216, 0.5823173868601166]}, {"box":
+    "blue_1", "place": [0.7945319293543782, 0.42291656052659465]}, {"box": "blue_3", "place": [0.8756232988462297,
+    0.3499015634784811]}]', cost: 7.548588, lower_bound: 7.548588, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 725 expansions) from the phase+hungarian+2opt plan, seconds: 0.5635}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_08
 tier: 1
 seed: 7100009
-reference: {answer: '[{"box": "blue_2", "place": [0.5205, 0.1035]}, {"box": "red_2", "place": [0.3465,
-    0.3911]}, {"box": "blue_1", "place": [0.4998, 0.1966]}, {"box": "red_1", "place": [0.4313, 0.356]},
-    {"box": "red_3", "place": [0.4193, 0.447]}, {"box": "blue_3", "place": [0.5907, 0.1679]}]', cost: 6.319701,
-  lower_bound: 4.980766, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0266}
+reference: {answer: '[{"box": "blue_2", "place": [0.5200040653093779, 0.10369189160376655]}, {"box": "red_2",
+    "place": [0.3505820907449422, 0.3764429579169826]}, {"box": "blue_1", "place": [0.5001978166502629,
+    0.19687296540125668]}, {"box": "red_1", "place": [0.4418779007018722, 0.36684738162849895]}, {"box":
+    "red_3", "place": [0.40454000855318567, 0.4507096604545185]}, {"box": "blue_3", "place": [0.5907981180403593,
+    0.16743514299497675]}]', cost: 6.319125, lower_bound: 6.319125, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 33 expansions) from the phase+hungarian+2opt plan, seconds: 0.065}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

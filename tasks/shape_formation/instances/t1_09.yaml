@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_09
 tier: 1
 seed: 7100010
-reference: {answer: '[{"box": "blue_1", "place": [0.3516, 0.49]}, {"box": "blue_2", "place": [0.407, 0.586]},
-    {"box": "red_1", "place": [0.5103, 0.1978]}, {"box": "red_2", "place": [0.5639, 0.1212]}, {"box":
-    "blue_3", "place": [0.4624, 0.49]}, {"box": "red_3", "place": [0.4708, 0.113]}]', cost: 8.121305,
-  lower_bound: 6.347179, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0224}
+reference: {answer: '[{"box": "blue_3", "place": [0.34299999999999997, 0.522]}, {"box": "blue_2", "place":
+    [0.43899999999999995, 0.5774256258422041]}, {"box": "red_1", "place": [0.5206445370164533, 0.19770418234988674]},
+    {"box": "red_2", "place": [0.5586869176962471, 0.11225959637620643]}, {"box": "blue_1", "place": [0.439,
+    0.46657437415779596]}, {"box": "red_3", "place": [0.46566854528729956, 0.1220362212739068]}]', cost: 8.085695,
+  lower_bound: 8.085695, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 109 expansions)
+    from the phase+hungarian+2opt plan, seconds: 0.246}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

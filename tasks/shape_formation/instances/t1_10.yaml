@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_10
 tier: 1
 seed: 7100011
-reference: {answer: '[{"box": "red_2", "place": [0.7358, 0.6168]}, {"box": "blue_3", "place": [0.1425,
-    0.6258]}, {"box": "red_3", "place": [0.627, 0.646]}, {"box": "red_1", "place": [0.6562, 0.5372]},
-    {"box": "blue_1", "place": [0.1886, 0.5269]}, {"box": "blue_2", "place": [0.0799, 0.5364]}]', cost: 7.589942,
-  lower_bound: 6.345382, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0023}
+reference: {answer: '[{"box": "red_2", "place": [0.7255861046343717, 0.6382060413990107]}, {"box": "blue_3",
+    "place": [0.19862329884622976, 0.5760984365215188]}, {"box": "blue_2", "place": [0.11753192935437837,
+    0.5030834394734053]}, {"box": "red_3", "place": [0.613619545253231, 0.626437881799927]}, {"box": "red_1",
+    "place": [0.6797943501123975, 0.5353560768010622]}, {"box": "blue_1", "place": [0.09484477179939194,
+    0.6098181240050757]}]', cost: 7.49047, lower_bound: 7.49047, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 64 expansions) from the phase+hungarian+2opt plan, seconds: 0.1399}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

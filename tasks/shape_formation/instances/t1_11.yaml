@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_11
 tier: 1
 seed: 7100012
-reference: {answer: '[{"box": "blue_3", "place": [0.1918, 0.3929]}, {"box": "red_3", "place": [0.9529,
-    0.5459]}, {"box": "blue_2", "place": [0.2809, 0.4497]}, {"box": "red_2", "place": [1.0241, 0.461]},
-    {"box": "blue_1", "place": [0.1872, 0.4984]}, {"box": "red_1", "place": [1.062, 0.5651]}]', cost: 8.265649,
-  lower_bound: 7.212039, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0185}
+reference: {answer: '[{"box": "blue_3", "place": [0.2011499633431282, 0.38898555250599565]}, {"box": "red_3",
+    "place": [0.9932229123600033, 0.5848676170428898]}, {"box": "blue_2", "place": [0.27966700364476216,
+    0.45968261313988334]}, {"box": "blue_1", "place": [0.17918303301210964, 0.49233183435412103]}, {"box":
+    "red_1", "place": [0.970175641193033, 0.4764387311694468]}, {"box": "red_2", "place": [1.0756014464469634,
+    0.5106936517876635]}]', cost: 8.227949, lower_bound: 8.227949, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 83 expansions) from the phase+hungarian+2opt plan, seconds: 0.1399}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_12
 tier: 1
 seed: 7100013
-reference: {answer: '[{"box": "red_1", "place": [0.9304, 0.0892]}, {"box": "red_2", "place": [0.8836,
-    0.1897]}, {"box": "blue_1", "place": [0.6769, 0.3719]}, {"box": "blue_2", "place": [0.5965, 0.4456]},
-    {"box": "blue_3", "place": [0.7006, 0.4784]}, {"box": "red_3", "place": [0.994, 0.18]}]', cost: 8.340361,
-  lower_bound: 6.523129, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0014}
+reference: {answer: '[{"box": "red_1", "place": [0.9162229123600034, 0.09213238295711017]}, {"box": "red_2",
+    "place": [0.8931756411930332, 0.20056126883055322]}, {"box": "blue_1", "place": [0.6385319293543784,
+    0.37208343947340533]}, {"box": "blue_2", "place": [0.615844771799392, 0.47881812400507584]}, {"box":
+    "blue_3", "place": [0.7196232988462298, 0.4450984365215188]}, {"box": "red_3", "place": [0.9986014464469636,
+    0.16630634821233659]}]', cost: 8.320255, lower_bound: 8.320255, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 94 expansions) from the phase+hungarian+2opt plan, seconds: 0.0836}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

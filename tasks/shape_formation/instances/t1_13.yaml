@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_13
 tier: 1
 seed: 7100014
-reference: {answer: '[{"box": "red_1", "place": [0.6452, 0.5823]}, {"box": "blue_2", "place": [0.4684,
-    0.4474]}, {"box": "blue_1", "place": [0.4096, 0.3886]}, {"box": "blue_3", "place": [0.3881, 0.4689]},
-    {"box": "red_2", "place": [0.5639, 0.5527]}, {"box": "red_3", "place": [0.5789, 0.638]}]', cost: 6.889059,
-  lower_bound: 5.795743, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0185}
+reference: {answer: '[{"box": "red_1", "place": [0.6364508497187473, 0.5616107373853763]}, {"box": "blue_2",
+    "place": [0.46895108483522263, 0.4449797611592524]}, {"box": "blue_1", "place": [0.4071671842700025,
+    0.38934928721783263]}, {"box": "blue_3", "place": [0.3898817308947748, 0.47067095162291495]}, {"box":
+    "red_2", "place": [0.5503227271178699, 0.57066316784621]}, {"box": "red_3", "place": [0.6012264231633827,
+    0.6407260947684137]}]', cost: 6.878363, lower_bound: 6.878363, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 274 expansions) from the phase+hungarian+2opt plan, seconds: 0.323}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_14
 tier: 1
 seed: 7100015
-reference: {answer: '[{"box": "red_1", "place": [0.4204, 0.3922]}, {"box": "blue_3", "place": [0.3307,
-    0.6108]}, {"box": "blue_2", "place": [0.3352, 0.7146]}, {"box": "red_3", "place": [0.4156, 0.503]},
-    {"box": "red_2", "place": [0.5139, 0.4518]}, {"box": "blue_1", "place": [0.2431, 0.6666]}]', cost: 6.626347,
-  lower_bound: 5.115098, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0184}
+reference: {answer: '[{"box": "red_1", "place": [0.4071756411930331, 0.4014387311694467]}, {"box": "blue_3",
+    "place": [0.33299999999999996, 0.6120384757729337]}, {"box": "blue_2", "place": [0.333, 0.7159615242270664]},
+    {"box": "red_3", "place": [0.4302229123600034, 0.5098676170428899]}, {"box": "red_2", "place": [0.5126014464469636,
+    0.43569365178766345]}, {"box": "blue_1", "place": [0.243, 0.664]}]', cost: 6.616579, lower_bound: 6.616579,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 104 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2139}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

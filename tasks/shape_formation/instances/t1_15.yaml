@@ -2,12 +2,12 @@ task: shape_formation
 id: t1_15
 tier: 1
 seed: 7100016
-reference: {answer: '[{"box": "red_3", "place": [0.1477, 0.5836]}, {"box": "blue_1", "place": [0.1735,
-    0.4615]}, {"box": "blue_2", "place": [0.2349, 0.3651]}, {"box": "red_1", "place": [0.0598, 0.6156]},
-    {"box": "blue_3", "place": [0.2877, 0.4665]}, {"box": "red_2", "place": [0.1315, 0.6757]}]', cost: 7.256093,
-  lower_bound: 5.702608, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0286}
+reference: {answer: '[{"box": "red_3", "place": [0.14, 0.5782346281956403]}, {"box": "blue_1", "place":
+    [0.166, 0.431]}, {"box": "blue_2", "place": [0.265, 0.37384232335022705]}, {"box": "red_1", "place":
+    [0.059000000000000004, 0.625]}, {"box": "blue_3", "place": [0.265, 0.48815767664977294]}, {"box":
+    "red_2", "place": [0.14, 0.6717653718043597]}]', cost: 7.226373, lower_bound: 7.226373, bound_method: 'A*
+    over phase, assignment of boxes to grid points and move order, search exhausted (admissible heuristic)',
+  proven: true, solver: A* (optimal after 161 expansions) from the phase+hungarian+2opt plan, seconds: 0.1074}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +47,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

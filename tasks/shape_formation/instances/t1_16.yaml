@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_16
 tier: 1
 seed: 7100017
-reference: {answer: '[{"box": "red_3", "place": [0.611, 0.352]}, {"box": "blue_1", "place": [0.4299, 0.7335]},
-    {"box": "red_1", "place": [0.6647, 0.445]}, {"box": "blue_2", "place": [0.4632, 0.6278]}, {"box":
-    "blue_3", "place": [0.355, 0.6518]}, {"box": "red_2", "place": [0.5573, 0.445]}]', cost: 8.191679,
-  lower_bound: 6.517517, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.003}
+reference: {answer: '[{"box": "blue_2", "place": [0.4226898216491298, 0.6073505986964305]}, {"box": "blue_3",
+    "place": [0.3575330907108735, 0.6970311451568513]}, {"box": "red_2", "place": [0.5489999999999999,
+    0.414]}, {"box": "red_3", "place": [0.642, 0.3603064249653648]}, {"box": "blue_1", "place": [0.4677770876399966,
+    0.7086182561467184]}, {"box": "red_1", "place": [0.642, 0.46769357503463516]}]', cost: 8.130139, lower_bound: 8.130139,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 73 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.1396}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

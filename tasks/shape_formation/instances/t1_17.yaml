@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_17
 tier: 1
 seed: 7100018
-reference: {answer: '[{"box": "blue_2", "place": [0.4025, 0.4611]}, {"box": "blue_3", "place": [0.323,
-    0.507]}, {"box": "red_3", "place": [0.7415, 0.4749]}, {"box": "red_1", "place": [0.8295, 0.5424]},
-    {"box": "blue_1", "place": [0.4025, 0.5529]}, {"box": "red_2", "place": [0.727, 0.5848]}]', cost: 6.164816,
-  lower_bound: 5.100499, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0146}
+reference: {answer: '[{"box": "blue_2", "place": [0.4025, 0.46110065359942476]}, {"box": "blue_3", "place":
+    [0.323, 0.507]}, {"box": "red_3", "place": [0.7462229123600034, 0.4731323829571102]}, {"box": "red_1",
+    "place": [0.8286014464469635, 0.5473063482123366]}, {"box": "blue_1", "place": [0.4025, 0.5528993464005753]},
+    {"box": "red_2", "place": [0.7231756411930331, 0.5815612688305533]}]', cost: 6.165044, lower_bound: 6.165044,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 46 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.0555}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

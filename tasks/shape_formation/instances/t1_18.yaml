@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_18
 tier: 1
 seed: 7100019
-reference: {answer: '[{"box": "blue_3", "place": [0.3326, 0.1985]}, {"box": "red_2", "place": [0.1667,
-    0.5812]}, {"box": "red_1", "place": [0.2062, 0.666]}, {"box": "red_3", "place": [0.1131, 0.6578]},
-    {"box": "blue_1", "place": [0.2639, 0.2512]}, {"box": "blue_2", "place": [0.2526, 0.1653]}]', cost: 7.514723,
-  lower_bound: 5.951168, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0224}
+reference: {answer: '[{"box": "blue_3", "place": [0.3319073800366903, 0.21539558454088795]}, {"box": "red_2",
+    "place": [0.2148199704396255, 0.623772768695841]}, {"box": "red_1", "place": [0.14531308230375287,
+    0.6863570518799383]}, {"box": "red_3", "place": [0.12586694725662165, 0.5948701794242207]}, {"box":
+    "blue_1", "place": [0.24954346968205707, 0.24215724127386973]}, {"box": "blue_2", "place": [0.26754915028125253,
+    0.15744717418524232]}]', cost: 7.413439, lower_bound: 7.413439, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 578 expansions) from the phase+hungarian+2opt plan, seconds: 0.3041}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,12 +2,13 @@ task: shape_formation
 id: t1_19
 tier: 1
 seed: 7100020
-reference: {answer: '[{"box": "red_3", "place": [0.7548, 0.0666]}, {"box": "red_2", "place": [0.7758,
-    0.1613]}, {"box": "red_1", "place": [0.6833, 0.1321]}, {"box": "blue_1", "place": [0.2658, 0.2862]},
-    {"box": "blue_3", "place": [0.3135, 0.3543]}, {"box": "blue_2", "place": [0.2307, 0.3615]}]', cost: 7.630527,
-  lower_bound: 5.59738, bound_method: 'each box off its outline moved once (2 handling + distance to its
-    outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later empty
-    leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0269}
+reference: {answer: '[{"box": "red_3", "place": [0.7438535939429886, 0.06430677385937669]}, {"box": "red_2",
+    "place": [0.783304951684997, 0.15291597412837848]}, {"box": "red_1", "place": [0.6868414543720144,
+    0.1427772520122448]}, {"box": "blue_1", "place": [0.29400000000000004, 0.292430780618347]}, {"box":
+    "blue_3", "place": [0.29400000000000004, 0.37556921938165305]}, {"box": "blue_2", "place": [0.22200000000000003,
+    0.334]}]', cost: 7.622122, lower_bound: 7.622122, bound_method: 'A* over phase, assignment of boxes
+    to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 302 expansions) from the phase+hungarian+2opt plan, seconds: 0.6707}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -47,5 +48,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_00
 tier: 2
 seed: 7200001
-reference: {answer: '[{"box": "blue_3", "place": [0.3176, 0.4608]}, {"box": "blue_2", "place": [0.2124,
-    0.5532]}, {"box": "blue_4", "place": [0.3112, 0.5596]}, {"box": "red_1", "place": [0.1297, 0.1657]},
-    {"box": "red_4", "place": [0.2683, 0.1083]}, {"box": "blue_1", "place": [0.2188, 0.4544]}, {"box":
-    "red_2", "place": [0.2277, 0.2063]}, {"box": "red_3", "place": [0.1703, 0.0677]}]', cost: 14.198822,
-  lower_bound: 10.526846, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0018}
+reference: {answer: '[{"box": "blue_1", "place": [0.2155025253169417, 0.4575025253169417]}, {"box": "blue_2",
+    "place": [0.2155025253169417, 0.5564974746830583]}, {"box": "blue_4", "place": [0.31449747468305833,
+    0.5564974746830583]}, {"box": "red_1", "place": [0.1872674151219827, 0.21107662554463535]}, {"box":
+    "red_4", "place": [0.27307662554463535, 0.14873258487801733]}, {"box": "red_3", "place": [0.2107325848780173,
+    0.06292337445536468]}, {"box": "blue_3", "place": [0.31449747468305833, 0.4575025253169417]}, {"box":
+    "red_2", "place": [0.12492337445536468, 0.1252674151219827]}]', cost: 14.128623, lower_bound: 14.128623,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 902 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.6061}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_01
 tier: 2
 seed: 7200002
-reference: {answer: '[{"box": "red_2", "place": [0.8207, 0.4433]}, {"box": "red_3", "place": [0.7033,
-    0.4433]}, {"box": "red_4", "place": [0.7033, 0.5607]}, {"box": "blue_4", "place": [0.962, 0.6268]},
-    {"box": "blue_3", "place": [1.0048, 0.73]}, {"box": "red_1", "place": [0.8207, 0.5607]}, {"box": "blue_1",
-    "place": [1.0652, 0.584]}, {"box": "blue_2", "place": [1.108, 0.6872]}]', cost: 10.825624, lower_bound: 7.933364,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0228}
+reference: {answer: '[{"box": "red_2", "place": [0.8206898628384834, 0.44331013716151646]}, {"box": "red_3",
+    "place": [0.7033101371615166, 0.44331013716151657]}, {"box": "red_4", "place": [0.7033101371615166,
+    0.5606898628384834]}, {"box": "blue_1", "place": [1.0226416772618216, 0.5789726210929842]}, {"box":
+    "blue_2", "place": [0.9569726210929841, 0.6693583227381783]}, {"box": "blue_3", "place": [1.0473583227381782,
+    0.7350273789070159]}, {"box": "red_1", "place": [0.8206898628384834, 0.5606898628384834]}, {"box":
+    "blue_4", "place": [1.1130273789070158, 0.6446416772618218]}]', cost: 10.814962, lower_bound: 10.814962,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 864 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.6229}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_02
 tier: 2
 seed: 7200003
-reference: {answer: '[{"box": "red_1", "place": [0.5827, 0.3544]}, {"box": "blue_1", "place": [0.2136,
-    0.5321]}, {"box": "blue_4", "place": [0.1261, 0.5684]}, {"box": "red_3", "place": [0.5064, 0.4473]},
-    {"box": "red_2", "place": [0.6756, 0.4307]}, {"box": "blue_3", "place": [0.2499, 0.6196]}, {"box":
-    "red_4", "place": [0.5993, 0.5236]}, {"box": "blue_2", "place": [0.1624, 0.6559]}]', cost: 11.059806,
-  lower_bound: 7.91725, bound_method: 'each box off its outline moved once (2 handling + distance to its
-    outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later empty
-    leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0236}
+reference: {answer: '[{"box": "red_1", "place": [0.5777030704715803, 0.3550464910494133]}, {"box": "blue_1",
+    "place": [0.19848110915769546, 0.5278248811801257]}, {"box": "blue_4", "place": [0.12182488118012577,
+    0.5835188908423046]}, {"box": "red_3", "place": [0.5070464910494132, 0.4522969295284196]}, {"box":
+    "red_2", "place": [0.6749535089505867, 0.42570307047158035]}, {"box": "blue_3", "place": [0.2541751188198742,
+    0.6044811091576955]}, {"box": "red_4", "place": [0.6042969295284196, 0.5229535089505867]}, {"box":
+    "blue_2", "place": [0.17751889084230454, 0.6601751188198742]}]', cost: 11.062907, lower_bound: 11.062907,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 932 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.3939}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_03
 tier: 2
 seed: 7200004
-reference: {answer: '[{"box": "blue_2", "place": [0.2085, 0.1074]}, {"box": "red_3", "place": [0.386,
-    0.4762]}, {"box": "red_1", "place": [0.4678, 0.548]}, {"box": "blue_3", "place": [0.1415, 0.2326]},
-    {"box": "red_2", "place": [0.3142, 0.558]}, {"box": "red_4", "place": [0.396, 0.6298]}, {"box": "blue_4",
-    "place": [0.2376, 0.2035]}, {"box": "blue_1", "place": [0.1124, 0.1365]}]', cost: 8.628838, lower_bound: 6.818114,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0158}
+reference: {answer: '[{"box": "blue_2", "place": [0.22520458146424482, 0.1197954185357551]}, {"box": "red_3",
+    "place": [0.40304545380809775, 0.47694799777417446]}, {"box": "red_1", "place": [0.4670520022258256,
+    0.5650454538080978]}, {"box": "blue_4", "place": [0.22520458146424485, 0.22020458146424488]}, {"box":
+    "red_2", "place": [0.3149479977741744, 0.5409545461919023]}, {"box": "red_4", "place": [0.3789545461919022,
+    0.6290520022258257]}, {"box": "blue_3", "place": [0.12479541853575513, 0.22020458146424488]}, {"box":
+    "blue_1", "place": [0.1247954185357551, 0.11979541853575515]}]', cost: 8.55713, lower_bound: 8.55713,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 1785 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.8411}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

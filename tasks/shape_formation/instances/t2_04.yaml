@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_04
 tier: 2
 seed: 7200005
-reference: {answer: '[{"box": "blue_3", "place": [0.1404, 0.1292]}, {"box": "red_3", "place": [0.7523,
-    0.4037]}, {"box": "blue_4", "place": [0.2308, 0.2084]}, {"box": "blue_2", "place": [0.0612, 0.2196]},
-    {"box": "red_4", "place": [0.6957, 0.5017]}, {"box": "blue_1", "place": [0.1516, 0.2988]}, {"box":
-    "red_1", "place": [0.7937, 0.5583]}, {"box": "red_2", "place": [0.8503, 0.4603]}]', cost: 10.179148,
-  lower_bound: 8.041048, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0188}
+reference: {answer: '[{"box": "blue_3", "place": [0.15929692952841967, 0.1300464910494133]}, {"box": "red_3",
+    "place": [0.7017194780649306, 0.44468076002083623]}, {"box": "blue_4", "place": [0.2299535089505867,
+    0.22729692952841962]}, {"box": "red_1", "place": [0.7366807600208363, 0.5522805219350694]}, {"box":
+    "blue_1", "place": [0.13270307047158036, 0.2979535089505867]}, {"box": "blue_2", "place": [0.06204649104941329,
+    0.20070307047158034]}, {"box": "red_4", "place": [0.8093192399791638, 0.40971947806493053]}, {"box":
+    "red_2", "place": [0.8442805219350694, 0.5173192399791637]}]', cost: 10.090778, lower_bound: 10.090778,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 894 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.9456}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_05
 tier: 2
 seed: 7200006
-reference: {answer: '[{"box": "blue_2", "place": [0.3224, 0.4554]}, {"box": "blue_4", "place": [0.2274,
-    0.4776]}, {"box": "red_4", "place": [0.656, 0.127]}, {"box": "red_1", "place": [0.734, 0.205]}, {"box":
-    "red_2", "place": [0.812, 0.127]}, {"box": "blue_1", "place": [0.3446, 0.5504]}, {"box": "red_3",
-    "place": [0.734, 0.049]}, {"box": "blue_3", "place": [0.2496, 0.5726]}]', cost: 10.62086, lower_bound: 7.854069,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0024}
+reference: {answer: '[{"box": "red_3", "place": [0.7217981117268619, 0.049960309433579264]}, {"box": "blue_2",
+    "place": [0.29679397808777586, 0.4458495044989355]}, {"box": "blue_4", "place": [0.21784950449893548,
+    0.5032060219122241]}, {"box": "red_4", "place": [0.6569603094335792, 0.139201888273138]}, {"box":
+    "blue_3", "place": [0.3541504955010645, 0.524793978087776]}, {"box": "red_1", "place": [0.746201888273138,
+    0.20403969056642074]}, {"box": "red_2", "place": [0.8110396905664208, 0.11479811172686197]}, {"box":
+    "blue_1", "place": [0.27520602191222404, 0.5821504955010646]}]', cost: 10.476907, lower_bound: 10.476907,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 332 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.9997}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

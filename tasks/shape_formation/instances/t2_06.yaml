@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_06
 tier: 2
 seed: 7200007
-reference: {answer: '[{"box": "blue_3", "place": [0.9242, 0.2133]}, {"box": "blue_4", "place": [0.8567,
-    0.1122]}, {"box": "red_1", "place": [0.8731, 0.4389]}, {"box": "red_3", "place": [0.9081, 0.5421]},
-    {"box": "red_4", "place": [0.8049, 0.5771]}, {"box": "red_2", "place": [0.7699, 0.4739]}, {"box":
-    "blue_2", "place": [0.9578, 0.0447]}, {"box": "blue_1", "place": [1.0253, 0.1458]}]', cost: 9.587674,
-  lower_bound: 7.139, bound_method: 'each box off its outline moved once (2 handling + distance to its
-    outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later empty
-    leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0388}
+reference: {answer: '[{"box": "blue_2", "place": [0.8643734389198003, 0.16804318297760107]}, {"box": "blue_4",
+    "place": [0.9019568170223989, 0.05237343891980038]}, {"box": "red_1", "place": [0.8934472221513641,
+    0.45355277784863585]}, {"box": "red_3", "place": [0.7845527778486359, 0.5624472221513641]}, {"box":
+    "red_4", "place": [0.8934472221513641, 0.5624472221513641]}, {"box": "red_2", "place": [0.7845527778486358,
+    0.45355277784863585]}, {"box": "blue_3", "place": [0.980043182977601, 0.2056265610801996]}, {"box":
+    "blue_1", "place": [1.0176265610801996, 0.0899568170223989]}]', cost: 9.463467, lower_bound: 9.463467,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 6645 expansions) from the phase+hungarian+2opt
+    plan, seconds: 5.3842}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

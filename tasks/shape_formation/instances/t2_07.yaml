@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_07
 tier: 2
 seed: 7200008
-reference: {answer: '[{"box": "red_1", "place": [1.071, 0.3256]}, {"box": "blue_3", "place": [0.2549,
-    0.3497]}, {"box": "red_2", "place": [0.9746, 0.39]}, {"box": "blue_4", "place": [0.2853, 0.4499]},
-    {"box": "red_4", "place": [1.1354, 0.422]}, {"box": "blue_1", "place": [0.1547, 0.3801]}, {"box":
-    "blue_2", "place": [0.1851, 0.4803]}, {"box": "red_3", "place": [1.039, 0.4864]}]', cost: 11.063923,
-  lower_bound: 9.177007, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0147}
+reference: {answer: '[{"box": "red_1", "place": [1.017772779021357, 0.33293746501655386]}, {"box": "blue_1",
+    "place": [0.1676740981921955, 0.3626740981921954]}, {"box": "red_2", "place": [1.128062534983446,
+    0.36877277902135724]}, {"box": "blue_3", "place": [0.27232590180780447, 0.3626740981921954]}, {"box":
+    "red_4", "place": [0.9819374650165538, 0.44322722097864287]}, {"box": "blue_4", "place": [0.2723259018078045,
+    0.4673259018078045]}, {"box": "blue_2", "place": [0.16767409819219548, 0.4673259018078045]}, {"box":
+    "red_3", "place": [1.0922272209786428, 0.4790625349834462]}]', cost: 11.000831, lower_bound: 11.000831,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 266 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3644}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

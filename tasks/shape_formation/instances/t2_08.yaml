@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_08
 tier: 2
 seed: 7200009
-reference: {answer: '[{"box": "blue_4", "place": [0.9661, 0.4584]}, {"box": "blue_3", "place": [0.9134,
-    0.5569]}, {"box": "blue_2", "place": [1.0119, 0.6096]}, {"box": "red_3", "place": [0.815, 0.2781]},
-    {"box": "red_4", "place": [0.9141, 0.255]}, {"box": "red_2", "place": [0.891, 0.1559]}, {"box": "red_1",
-    "place": [0.7919, 0.179]}, {"box": "blue_1", "place": [1.0646, 0.5111]}]', cost: 10.92599, lower_bound: 6.969687,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0021}
+reference: {answer: '[{"box": "blue_4", "place": [0.9331385642862627, 0.4781385642862628]}, {"box": "blue_3",
+    "place": [1.0448614357137374, 0.5898614357137373]}, {"box": "blue_2", "place": [0.9331385642862627,
+    0.5898614357137373]}, {"box": "red_3", "place": [0.8642632814828966, 0.2881135605228499]}, {"box":
+    "red_4", "place": [0.9241135605228499, 0.20573671851710343]}, {"box": "red_2", "place": [0.8417367185171033,
+    0.1458864394771501]}, {"box": "red_1", "place": [0.7818864394771501, 0.22826328148289662]}, {"box":
+    "blue_1", "place": [1.0448614357137371, 0.4781385642862627]}]', cost: 10.813159, lower_bound: 10.813159,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 3654 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.2134}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_09
 tier: 2
 seed: 7200010
-reference: {answer: '[{"box": "red_4", "place": [0.9058, 0.1944]}, {"box": "blue_2", "place": [0.341,
-    0.4634]}, {"box": "red_1", "place": [0.9856, 0.2598]}, {"box": "blue_4", "place": [0.3306, 0.569]},
-    {"box": "red_2", "place": [0.8404, 0.2742]}, {"box": "blue_3", "place": [0.2354, 0.453]}, {"box":
-    "blue_1", "place": [0.225, 0.5586]}, {"box": "red_3", "place": [0.9202, 0.3396]}]', cost: 11.397542,
-  lower_bound: 9.512823, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0022}
+reference: {answer: '[{"box": "blue_3", "place": [0.2299669914110089, 0.45796699141100894]}, {"box": "red_2",
+    "place": [0.8479565237342492, 0.30014130648098697]}, {"box": "red_1", "place": [0.8798586935190131,
+    0.20195652373424916]}, {"box": "blue_2", "place": [0.33603300858899104, 0.45796699141100894]}, {"box":
+    "red_4", "place": [0.9780434762657508, 0.2338586935190131]}, {"box": "blue_4", "place": [0.33603300858899104,
+    0.5640330085889911]}, {"box": "blue_1", "place": [0.2299669914110089, 0.5640330085889911]}, {"box":
+    "red_3", "place": [0.9461413064809869, 0.33204347626575087]}]', cost: 11.263283, lower_bound: 11.263283,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 308 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.6381}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,14 @@ task: shape_formation
 id: t2_10
 tier: 2
 seed: 7200011
-reference: {answer: '[{"box": "red_3", "place": [0.5814, 0.6912]}, {"box": "blue_2", "place": [0.7308,
-    0.2528]}, {"box": "red_1", "place": [0.6388, 0.6054]}, {"box": "blue_3", "place": [0.8168, 0.2852]},
-    {"box": "blue_1", "place": [0.8492, 0.1992]}, {"box": "red_4", "place": [0.7246, 0.6628]}, {"box":
-    "red_2", "place": [0.6672, 0.7486]}, {"box": "blue_4", "place": [0.7632, 0.1668]}]', cost: 9.526027,
-  lower_bound: 7.186261, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0309}
+reference: {answer: '[{"box": "blue_4", "place": [0.800168240227615, 0.16180025786131605]}, {"box": "blue_1",
+    "place": [0.854199742138684, 0.236168240227615]}, {"box": "red_4", "place": [0.7251012488634451, 0.6655802840520632]},
+    {"box": "red_2", "place": [0.6644197159479369, 0.7491012488634451]}, {"box": "blue_3", "place": [0.7798317597723851,
+    0.29019974213868394]}, {"box": "red_1", "place": [0.6415802840520631, 0.604898751136555]}, {"box":
+    "red_3", "place": [0.580898751136555, 0.6884197159479369]}, {"box": "blue_2", "place": [0.7258002578613161,
+    0.215831759772385]}]', cost: 9.244015, lower_bound: 9.244015, bound_method: 'A* over phase, assignment
+    of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
+    (optimal after 371 expansions) from the phase+hungarian+2opt plan, seconds: 1.0674}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +58,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

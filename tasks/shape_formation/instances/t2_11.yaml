@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_11
 tier: 2
 seed: 7200012
-reference: {answer: '[{"box": "red_2", "place": [0.9644, 0.6502]}, {"box": "blue_1", "place": [1.0672,
-    0.3267]}, {"box": "red_4", "place": [1.1316, 0.6338]}, {"box": "blue_4", "place": [0.9743, 0.3082]},
-    {"box": "blue_2", "place": [1.0857, 0.2338]}, {"box": "blue_3", "place": [0.9928, 0.2153]}, {"box":
-    "red_1", "place": [1.0398, 0.5584]}, {"box": "red_3", "place": [1.0562, 0.7256]}]', cost: 12.043806,
-  lower_bound: 8.193078, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0107}
+reference: {answer: '[{"box": "red_2", "place": [0.9731554519681771, 0.6038647980218781]}, {"box": "red_3",
+    "place": [1.0098647980218782, 0.716844548031823]}, {"box": "blue_1", "place": [0.9826238456605013,
+    0.31837615433949873]}, {"box": "blue_4", "place": [1.0773761543394986, 0.31837615433949873]}, {"box":
+    "blue_2", "place": [1.0773761543394986, 0.2236238456605013]}, {"box": "blue_3", "place": [0.9826238456605013,
+    0.22362384566050134]}, {"box": "red_1", "place": [1.0861352019781219, 0.5671554519681771]}, {"box":
+    "red_4", "place": [1.122844548031823, 0.6801352019781219]}]', cost: 11.990271, lower_bound: 11.990271,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 982 expansions) from the phase+hungarian+2opt
+    plan, seconds: 2.7005}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

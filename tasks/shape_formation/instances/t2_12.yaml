@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_12
 tier: 2
 seed: 7200013
-reference: {answer: '[{"box": "red_4", "place": [0.4088, 0.4954]}, {"box": "red_1", "place": [0.3304,
-    0.4502]}, {"box": "red_3", "place": [0.2852, 0.5286]}, {"box": "red_2", "place": [0.3636, 0.5738]},
-    {"box": "blue_3", "place": [0.8789, 0.7182]}, {"box": "blue_2", "place": [0.7638, 0.6749]}, {"box":
-    "blue_1", "place": [0.8071, 0.5598]}, {"box": "blue_4", "place": [0.9222, 0.6031]}]', cost: 9.705795,
-  lower_bound: 7.541673, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0026}
+reference: {answer: '[{"box": "blue_1", "place": [0.8035028265226594, 0.561482432395612]}, {"box": "blue_4",
+    "place": [0.920517567604388, 0.5995028265226594]}, {"box": "red_4", "place": [0.4040244175480555,
+    0.482944608016669]}, {"box": "red_1", "place": [0.31794460801666896, 0.45497558245194447]}, {"box":
+    "red_3", "place": [0.28997558245194444, 0.541055391983331]}, {"box": "red_2", "place": [0.376055391983331,
+    0.5690244175480555]}, {"box": "blue_3", "place": [0.765482432395612, 0.6784971734773406]}, {"box":
+    "blue_2", "place": [0.8824971734773406, 0.716517567604388]}]', cost: 9.590057, lower_bound: 9.590057,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 1771 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.4928}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

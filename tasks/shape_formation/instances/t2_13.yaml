@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_13
 tier: 2
 seed: 7200014
-reference: {answer: '[{"box": "blue_3", "place": [0.5701, 0.3943]}, {"box": "red_4", "place": [0.346,
-    0.6607]}, {"box": "red_1", "place": [0.2727, 0.592]}, {"box": "red_2", "place": [0.204, 0.6653]},
-    {"box": "blue_2", "place": [0.5223, 0.4999]}, {"box": "blue_4", "place": [0.6279, 0.5477]}, {"box":
-    "blue_1", "place": [0.6757, 0.4421]}, {"box": "red_3", "place": [0.2773, 0.734]}]', cost: 11.435127,
-  lower_bound: 8.632725, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0181}
+reference: {answer: '[{"box": "blue_3", "place": [0.5259374650165538, 0.5082272209786428]}, {"box": "red_3",
+    "place": [0.3252045814642449, 0.7132045814642449]}, {"box": "blue_4", "place": [0.6362272209786428,
+    0.5440625349834461]}, {"box": "blue_1", "place": [0.6720625349834461, 0.4337727790213572]}, {"box":
+    "red_4", "place": [0.32520458146424486, 0.6127954185357551]}, {"box": "blue_2", "place": [0.5617727790213571,
+    0.3979374650165538]}, {"box": "red_1", "place": [0.22479541853575513, 0.6127954185357551]}, {"box":
+    "red_2", "place": [0.22479541853575516, 0.7132045814642449]}]', cost: 11.408155, lower_bound: 11.408155,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 714 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.567}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

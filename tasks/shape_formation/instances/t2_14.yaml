@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_14
 tier: 2
 seed: 7200015
-reference: {answer: '[{"box": "red_3", "place": [0.3201, 0.1006]}, {"box": "red_2", "place": [0.2466,
-    0.0479]}, {"box": "red_1", "place": [0.1939, 0.1214]}, {"box": "blue_3", "place": [0.245, 0.6695]},
-    {"box": "red_4", "place": [0.2674, 0.1741]}, {"box": "blue_2", "place": [0.3225, 0.597]}, {"box":
-    "blue_4", "place": [0.395, 0.6745]}, {"box": "blue_1", "place": [0.3175, 0.747]}]', cost: 10.036885,
-  lower_bound: 7.532213, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0149}
+reference: {answer: '[{"box": "red_3", "place": [0.28605539198333096, 0.05397558245194445]}, {"box": "red_2",
+    "place": [0.31402441754805555, 0.140055391983331]}, {"box": "blue_2", "place": [0.3082674151219827,
+    0.5979233744553647]}, {"box": "blue_4", "place": [0.3940766255446353, 0.6602674151219827]}, {"box":
+    "blue_1", "place": [0.3317325848780173, 0.7460766255446354]}, {"box": "red_4", "place": [0.19997558245194447,
+    0.08194460801666902]}, {"box": "red_1", "place": [0.22794460801666902, 0.16802441754805555]}, {"box":
+    "blue_3", "place": [0.24592337445536466, 0.6837325848780174]}]', cost: 9.938845, lower_bound: 9.938845,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 3932 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.9653}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

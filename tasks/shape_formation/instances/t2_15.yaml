@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_15
 tier: 2
 seed: 7200016
-reference: {answer: '[{"box": "blue_1", "place": [0.9729, 0.3058]}, {"box": "blue_3", "place": [1.0722,
-    0.3469]}, {"box": "red_4", "place": [0.8118, 0.6294]}, {"box": "blue_4", "place": [0.9318, 0.4051]},
-    {"box": "red_3", "place": [0.7214, 0.5502]}, {"box": "red_2", "place": [0.6422, 0.6406]}, {"box":
-    "red_1", "place": [0.7326, 0.7198]}, {"box": "blue_2", "place": [1.0311, 0.4462]}]', cost: 10.143583,
-  lower_bound: 7.584008, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0016}
+reference: {answer: '[{"box": "red_3", "place": [0.7402969295284196, 0.5510464910494133]}, {"box": "red_2",
+    "place": [0.7137030704715803, 0.7189535089505867]}, {"box": "red_1", "place": [0.6430464910494132,
+    0.6217030704715804]}, {"box": "blue_4", "place": [0.934283504161684, 0.4105032779802056]}, {"box":
+    "blue_1", "place": [0.9674967220197944, 0.30828350416168404]}, {"box": "blue_3", "place": [1.0697164958383159,
+    0.3414967220197944]}, {"box": "red_4", "place": [0.8109535089505867, 0.6482969295284197]}, {"box":
+    "blue_2", "place": [1.0365032779802055, 0.44371649583831596]}]', cost: 9.962026, lower_bound: 9.962026,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 66 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.1343}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_16
 tier: 2
 seed: 7200017
-reference: {answer: '[{"box": "blue_3", "place": [0.7534, 0.0948]}, {"box": "blue_1", "place": [0.7188,
-    0.1966]}, {"box": "red_4", "place": [0.8756, 0.3756]}, {"box": "red_1", "place": [0.9416, 0.4744]},
-    {"box": "red_3", "place": [1.0404, 0.4084]}, {"box": "blue_2", "place": [0.8206, 0.2312]}, {"box":
-    "red_2", "place": [0.9744, 0.3096]}, {"box": "blue_4", "place": [0.8552, 0.1294]}]', cost: 9.950427,
-  lower_bound: 7.493039, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0022}
+reference: {answer: '[{"box": "blue_3", "place": [0.7332598846298224, 0.10925988462982239]}, {"box": "blue_1",
+    "place": [0.7332598846298224, 0.21674011537017762]}, {"box": "red_4", "place": [0.883155451968177,
+    0.3538647980218781]}, {"box": "red_1", "place": [0.919864798021878, 0.4668445480318229]}, {"box":
+    "red_3", "place": [1.032844548031823, 0.43013520197812194]}, {"box": "blue_2", "place": [0.8407401153701777,
+    0.21674011537017762]}, {"box": "red_2", "place": [0.9961352019781219, 0.31715545196817707]}, {"box":
+    "blue_4", "place": [0.8407401153701777, 0.10925988462982239]}]', cost: 9.922616, lower_bound: 9.922616,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 118 expansions) from the phase+hungarian+2opt
+    plan, seconds: 6.0472}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

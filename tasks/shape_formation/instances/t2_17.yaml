@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_17
 tier: 2
 seed: 7200018
-reference: {answer: '[{"box": "blue_4", "place": [0.5748, 0.5865]}, {"box": "red_1", "place": [0.9502,
-    0.5316]}, {"box": "blue_1", "place": [0.5395, 0.7028]}, {"box": "red_4", "place": [0.7738, 0.5084]},
-    {"box": "red_3", "place": [0.8736, 0.4318]}, {"box": "blue_2", "place": [0.4585, 0.5512]}, {"box":
-    "blue_3", "place": [0.4232, 0.6675]}, {"box": "red_2", "place": [0.8504, 0.6082]}]', cost: 11.090818,
-  lower_bound: 8.701054, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0019}
+reference: {answer: '[{"box": "blue_2", "place": [0.459956817022399, 0.5503734389198004]}, {"box": "red_4",
+    "place": [0.7740957376870328, 0.5060773326114195]}, {"box": "red_3", "place": [0.8759226673885805,
+    0.43209573768703274]}, {"box": "blue_4", "place": [0.5756265610801996, 0.5879568170223989]}, {"box":
+    "blue_3", "place": [0.4223734389198004, 0.666043182977601]}, {"box": "red_1", "place": [0.9499042623129672,
+    0.5339226673885805]}, {"box": "blue_1", "place": [0.538043182977601, 0.7036265610801996]}, {"box":
+    "red_2", "place": [0.8480773326114195, 0.6079042623129672]}]', cost: 10.979748, lower_bound: 10.979748,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 197 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.2625}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_18
 tier: 2
 seed: 7200019
-reference: {answer: '[{"box": "blue_4", "place": [0.3453, 0.2407]}, {"box": "blue_2", "place": [0.2887,
-    0.3467]}, {"box": "blue_1", "place": [0.3947, 0.4033]}, {"box": "red_2", "place": [0.684, 0.3301]},
-    {"box": "red_1", "place": [0.6591, 0.423]}, {"box": "red_4", "place": [0.752, 0.4479]}, {"box": "red_3",
-    "place": [0.7769, 0.355]}, {"box": "blue_3", "place": [0.4513, 0.2973]}]', cost: 8.570092, lower_bound: 7.013234,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0108}
+reference: {answer: '[{"box": "blue_4", "place": [0.33141080752213853, 0.24626444544398873]}, {"box":
+    "blue_2", "place": [0.2942644454439887, 0.3605891924778615]}, {"box": "blue_1", "place": [0.40858919247786146,
+    0.3977355545560113]}, {"box": "red_2", "place": [0.6574115563551909, 0.3581286460177109]}, {"box":
+    "red_1", "place": [0.6871286460177108, 0.44958844364480904]}, {"box": "red_4", "place": [0.778588443644809,
+    0.4198713539822892]}, {"box": "red_3", "place": [0.7488713539822891, 0.328411556355191]}, {"box":
+    "blue_3", "place": [0.44573555455601127, 0.2834108075221386]}]', cost: 8.514009, lower_bound: 8.514009,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 917 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.5915}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,13 +2,15 @@ task: shape_formation
 id: t2_19
 tier: 2
 seed: 7200020
-reference: {answer: '[{"box": "blue_3", "place": [0.2314, 0.284]}, {"box": "red_3", "place": [0.9261,
-    0.2141]}, {"box": "blue_4", "place": [0.3246, 0.154]}, {"box": "red_4", "place": [1.0439, 0.1741]},
-    {"box": "blue_1", "place": [0.343, 0.2656]}, {"box": "red_2", "place": [0.9661, 0.3319]}, {"box":
-    "red_1", "place": [1.0839, 0.2919]}, {"box": "blue_2", "place": [0.213, 0.1724]}]', cost: 10.981935,
-  lower_bound: 8.451239, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0066}
+reference: {answer: '[{"box": "blue_4", "place": [0.33456854249492385, 0.16243145750507623]}, {"box":
+    "red_4", "place": [0.9427746032555837, 0.19077460325558387]}, {"box": "blue_1", "place": [0.33456854249492385,
+    0.2755685424949238]}, {"box": "red_2", "place": [0.9427746032555837, 0.3152253967444162]}, {"box":
+    "blue_3", "place": [0.22143145750507623, 0.2755685424949238]}, {"box": "red_3", "place": [1.067225396744416,
+    0.19077460325558382]}, {"box": "red_1", "place": [1.067225396744416, 0.3152253967444162]}, {"box":
+    "blue_2", "place": [0.2214314575050762, 0.1624314575050762]}]', cost: 10.774928, lower_bound: 10.774928,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 313 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.4675}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -57,5 +59,5 @@ arm:
   v_max: 1.0
   handle_time: 0.25
 t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+phases: 5
+on_shape_tolerance: 0.004

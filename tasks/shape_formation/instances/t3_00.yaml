@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_00
 tier: 3
 seed: 7300001
-reference: {answer: '[{"box": "blue_5", "place": [0.8246, 0.2992]}, {"box": "blue_2", "place": [0.9272,
-    0.3296]}, {"box": "blue_3", "place": [0.93, 0.4365]}, {"box": "red_2", "place": [0.336, 0.3884]},
-    {"box": "red_3", "place": [0.2462, 0.3301]}, {"box": "blue_1", "place": [0.764, 0.3874]}, {"box":
-    "red_4", "place": [0.3083, 0.4917]}, {"box": "blue_4", "place": [0.8292, 0.4723]}, {"box": "red_1",
-    "place": [0.2014, 0.4973]}, {"box": "red_5", "place": [0.1631, 0.3974]}]', cost: 10.710311, lower_bound: 8.585789,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0125}
+reference: {answer: '[{"box": "blue_5", "place": [0.8062397616569111, 0.3081661587793167]}, {"box": "blue_2",
+    "place": [0.9130055830671308, 0.3148832949074032]}, {"box": "blue_3", "place": [0.9396096602158308,
+    0.4184993342943057]}, {"box": "red_2", "place": [0.2680516996273009, 0.3316118601836893]}, {"box":
+    "red_3", "place": [0.3412824378196175, 0.4095946757456483]}, {"box": "blue_1", "place": [0.7668589323372945,
+    0.4076307797320018]}, {"box": "red_4", "place": [0.2897459155324216, 0.5033392617744078]}, {"box":
+    "blue_4", "place": [0.8492860627228325, 0.47582043228697274]}, {"box": "red_1", "place": [0.1846638549046516,
+    0.48329378663951067]}, {"box": "red_5", "place": [0.1712560921160084, 0.37716041565674396]}]', cost: 10.648302,
+  lower_bound: 10.648302, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 5421 expansions)
+    from the phase+hungarian+2opt plan, seconds: 14.5129}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 12.8
+phases: 5
+on_shape_tolerance: 0.004

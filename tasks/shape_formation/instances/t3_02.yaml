@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_02
 tier: 3
 seed: 7300003
-reference: {answer: '[{"box": "red_2", "place": [0.4263, 0.3981]}, {"box": "blue_5", "place": [0.6654,
-    0.6597]}, {"box": "red_4", "place": [0.476, 0.5837]}, {"box": "red_1", "place": [0.3574, 0.5775]},
-    {"box": "red_5", "place": [0.3267, 0.4628]}, {"box": "blue_2", "place": [0.649, 0.5349]}, {"box":
-    "blue_4", "place": [0.7625, 0.4808]}, {"box": "blue_1", "place": [0.8491, 0.572]}, {"box": "red_3",
-    "place": [0.5186, 0.4729]}, {"box": "blue_3", "place": [0.7891, 0.6826]}]', cost: 11.850419, lower_bound: 8.852178,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0026}
+reference: {answer: '[{"box": "red_2", "place": [0.4399255127731581, 0.3997889876764024]}, {"box": "blue_2",
+    "place": [0.6393616017592365, 0.5593901820733604]}, {"box": "blue_3", "place": [0.8112043669031098,
+    0.6684449169770095]}, {"box": "red_4", "place": [0.5212035848327623, 0.48634134341000523]}, {"box":
+    "blue_4", "place": [0.7362814144103634, 0.4792111400581749]}, {"box": "blue_1", "place": [0.8424860839900429,
+    0.5466106728627395]}, {"box": "red_3", "place": [0.4640037084480723, 0.5903875322990679]}, {"box":
+    "red_1", "place": [0.3473741686304374, 0.5681392576987976]}, {"box": "red_5", "place": [0.3324930253155698,
+    0.4503428789157267]}, {"box": "blue_5", "place": [0.6856665329372473, 0.6763430880287156]}]', cost: 11.750787,
+  lower_bound: 11.750787, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 1541 expansions)
+    from the phase+hungarian+2opt plan, seconds: 13.2854}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.2
+phases: 5
+on_shape_tolerance: 0.004

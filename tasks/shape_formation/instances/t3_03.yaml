@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_03
 tier: 3
 seed: 7300004
-reference: {answer: '[{"box": "red_1", "place": [0.483, 0.0763]}, {"box": "red_5", "place": [0.4425, 0.174]},
-    {"box": "red_3", "place": [0.5229, 0.2427]}, {"box": "blue_4", "place": [0.8895, 0.577]}, {"box":
-    "blue_3", "place": [0.9645, 0.6482]}, {"box": "blue_1", "place": [1.0554, 0.5989]}, {"box": "red_2",
-    "place": [0.6131, 0.1874]}, {"box": "red_4", "place": [0.5885, 0.0846]}, {"box": "blue_2", "place":
-    [1.0366, 0.4972]}, {"box": "blue_5", "place": [0.934, 0.4837]}]', cost: 10.170213, lower_bound: 7.799344,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0166}
+reference: {answer: '[{"box": "blue_2", "place": [0.9488065044950046, 0.4773070265660265]}, {"box": "blue_5",
+    "place": [1.0471934955049953, 0.5092748977982624]}, {"box": "blue_1", "place": [1.0471934955049953,
+    0.6127251022017377]}, {"box": "red_2", "place": [0.619290323118303, 0.14172000897921258]}, {"box":
+    "red_4", "place": [0.5468643183127153, 0.06459414743441802]}, {"box": "red_1", "place": [0.4511323987960523,
+    0.10964216933084561]}, {"box": "red_5", "place": [0.464392823532073, 0.214609239533582]}, {"box":
+    "red_3", "place": [0.5683201362408565, 0.23443443472194175]}, {"box": "blue_4", "place": [0.888, 0.561]},
+    {"box": "blue_3", "place": [0.9488065044950046, 0.6446929734339736]}]', cost: 9.95773, lower_bound: 9.95773,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 1668 expansions) from the phase+hungarian+2opt
+    plan, seconds: 14.9446}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 12.0
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_04
 tier: 3
 seed: 7300005
-reference: {answer: '[{"box": "red_3", "place": [0.1041, 0.3495]}, {"box": "blue_2", "place": [0.9915,
-    0.3933]}, {"box": "red_4", "place": [0.2879, 0.3988]}, {"box": "blue_4", "place": [1.1197, 0.4102]},
-    {"box": "red_1", "place": [0.2139, 0.3074]}, {"box": "blue_1", "place": [0.9358, 0.51]}, {"box": "blue_3",
-    "place": [1.0296, 0.5991]}, {"box": "blue_5", "place": [1.1433, 0.5374]}, {"box": "red_5", "place":
-    [0.2238, 0.4974]}, {"box": "red_2", "place": [0.1103, 0.4669]}]', cost: 13.450989, lower_bound: 11.239085,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0113}
+reference: {answer: '[{"box": "red_4", "place": [0.28721147013144777, 0.39146667664356954]}, {"box": "blue_4",
+    "place": [0.9638134509836448, 0.41469981834784425]}, {"box": "red_2", "place": [0.23057792915650727,
+    0.494482705246602]}, {"box": "blue_1", "place": [0.9476062651951751, 0.5429929041511886]}, {"box":
+    "blue_3", "place": [1.0646119446044298, 0.5980515975801557]}, {"box": "blue_5", "place": [1.1531326171445926,
+    0.5037866556920735]}, {"box": "red_5", "place": [0.11510313725785883, 0.47245471059286887]}, {"box":
+    "blue_2", "place": [1.090835722072158, 0.39046902422873786]}, {"box": "red_1", "place": [0.20673813145857242,
+    0.30577127492713113]}, {"box": "red_3", "place": [0.10036933199561365, 0.3558246325898285]}]', cost: 13.123999,
+  lower_bound: 13.123999, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 646 expansions)
+    from the phase+hungarian+2opt plan, seconds: 4.476}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_05
 tier: 3
 seed: 7300006
-reference: {answer: '[{"box": "red_2", "place": [0.9811, 0.3913]}, {"box": "red_3", "place": [0.9989,
-    0.4872]}, {"box": "blue_1", "place": [0.528, 0.3065]}, {"box": "blue_3", "place": [0.6257, 0.25]},
-    {"box": "blue_5", "place": [0.4441, 0.231]}, {"box": "blue_2", "place": [0.49, 0.1279]}, {"box": "red_5",
-    "place": [1.0668, 0.3447]}, {"box": "blue_4", "place": [0.6022, 0.1397]}, {"box": "red_4", "place":
-    [1.0956, 0.4999]}, {"box": "red_1", "place": [1.1376, 0.4119]}]', cost: 13.342446, lower_bound: 9.366012,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0078}
+reference: {answer: '[{"box": "red_5", "place": [1.050788386879067, 0.34416378154045346]}, {"box": "blue_4",
+    "place": [0.6272585426452721, 0.17566004294227083]}, {"box": "blue_3", "place": [0.5991927030158742,
+    0.28496927130647576]}, {"box": "blue_5", "place": [0.5319721101251859, 0.11518943407088592]}, {"box":
+    "blue_2", "place": [0.44501601653165146, 0.18712577083217397]}, {"box": "red_2", "place": [0.9756075976263237,
+    0.40635873936531713]}, {"box": "red_3", "place": [1.0115263760167434, 0.49707921781666725]}, {"box":
+    "blue_1", "place": [0.48656062768201636, 0.29205548084819344]}, {"box": "red_4", "place": [1.1089061911491414,
+    0.49095259915039047]}, {"box": "red_1", "place": [1.133171448328725, 0.39644566212717164]}]', cost: 13.305351,
+  lower_bound: 13.305351, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 12895 expansions)
+    from the phase+hungarian+2opt plan, seconds: 31.1789}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.0
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_06
 tier: 3
 seed: 7300007
-reference: {answer: '[{"box": "red_5", "place": [0.5321, 0.3596]}, {"box": "blue_2", "place": [0.7986,
-    0.1871]}, {"box": "red_2", "place": [0.638, 0.4207]}, {"box": "blue_3", "place": [0.8688, 0.37]},
-    {"box": "blue_5", "place": [0.9002, 0.2531]}, {"box": "red_1", "place": [0.4413, 0.4414]}, {"box":
-    "blue_4", "place": [0.7479, 0.3764]}, {"box": "red_3", "place": [0.6126, 0.5403]}, {"box": "red_4",
-    "place": [0.491, 0.5531]}, {"box": "blue_1", "place": [0.7045, 0.2633]}]', cost: 13.752762, lower_bound: 10.029042,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0111}
+reference: {answer: '[{"box": "red_5", "place": [0.45186410527543824, 0.4128976178934216]}, {"box": "blue_1",
+    "place": [0.7137404119554821, 0.3396206284324767]}, {"box": "red_2", "place": [0.6461799289367057,
+    0.4499653437093124]}, {"box": "red_4", "place": [0.5872810463227676, 0.557102013456466]}, {"box":
+    "blue_3", "place": [0.8233002754023298, 0.39117558682505493]}, {"box": "blue_5", "place": [0.9061878142353913,
+    0.3029093230571233]}, {"box": "red_3", "place": [0.46718726274817324, 0.5341928990165836]}, {"box":
+    "blue_4", "place": [0.8478552670312025, 0.19680281359599996]}, {"box": "red_1", "place": [0.5624876567169155,
+    0.3608421259242164]}, {"box": "blue_2", "place": [0.7289162313755946, 0.21949164808934513]}]', cost: 13.611052,
+  lower_bound: 13.611052, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 2007 expansions)
+    from the phase+hungarian+2opt plan, seconds: 8.133}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.4
+phases: 5
+on_shape_tolerance: 0.004

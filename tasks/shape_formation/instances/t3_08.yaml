@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_08
 tier: 3
 seed: 7300009
-reference: {answer: '[{"box": "blue_5", "place": [0.5482, 0.1983]}, {"box": "red_3", "place": [0.8089,
-    0.2738]}, {"box": "blue_1", "place": [0.6475, 0.2591]}, {"box": "red_5", "place": [0.8684, 0.1643]},
-    {"box": "red_1", "place": [0.8947, 0.3642]}, {"box": "red_2", "place": [1.0072, 0.3106]}, {"box":
-    "blue_4", "place": [0.6203, 0.3723]}, {"box": "blue_3", "place": [0.5043, 0.3814]}, {"box": "blue_2",
-    "place": [0.4597, 0.2739]}, {"box": "red_4", "place": [0.9909, 0.187]}]', cost: 12.263603, lower_bound: 9.197325,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.025}
+reference: {answer: '[{"box": "blue_5", "place": [0.549783738566598, 0.1981953538856011]}, {"box": "red_4",
+    "place": [0.8113301849203651, 0.2863611280394746]}, {"box": "blue_1", "place": [0.648047872102937,
+    0.260555669284217]}, {"box": "red_1", "place": [0.9073442049298928, 0.3657908332133968]}, {"box":
+    "red_2", "place": [1.0125563075041546, 0.2990212025845759]}, {"box": "blue_4", "place": [0.6191049749851203,
+    0.37328081103480315]}, {"box": "blue_3", "place": [0.5029531472970794, 0.3805884646246995]}, {"box":
+    "blue_2", "place": [0.4601102670482656, 0.27237970117067933]}, {"box": "red_3", "place": [0.8572023597322265,
+    0.1705012398967864]}, {"box": "red_5", "place": [0.9815669429133612, 0.17832559626576638]}]', cost: 12.205146,
+  lower_bound: 12.205146, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 833 expansions)
+    from the phase+hungarian+2opt plan, seconds: 5.2063}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.7
+phases: 5
+on_shape_tolerance: 0.004

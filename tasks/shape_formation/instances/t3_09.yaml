@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_09
 tier: 3
 seed: 7300010
-reference: {answer: '[{"box": "blue_1", "place": [0.5168, 0.0963]}, {"box": "red_4", "place": [0.2698,
-    0.6341]}, {"box": "red_2", "place": [0.322, 0.5381]}, {"box": "red_3", "place": [0.4437, 0.6664]},
-    {"box": "red_5", "place": [0.3451, 0.7134]}, {"box": "blue_5", "place": [0.4535, 0.2492]}, {"box":
-    "red_1", "place": [0.4295, 0.558]}, {"box": "blue_3", "place": [0.5555, 0.2572]}, {"box": "blue_4",
-    "place": [0.5946, 0.1627]}, {"box": "blue_2", "place": [0.4296, 0.1497]}]', cost: 13.6545, lower_bound: 9.621774,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0151}
+reference: {answer: '[{"box": "blue_1", "place": [0.5045372248009496, 0.09617167462674038]}, {"box": "blue_4",
+    "place": [0.5908905542722779, 0.15097316391643295]}, {"box": "red_3", "place": [0.44846921318760735,
+    0.656235583399675]}, {"box": "red_5", "place": [0.35616048168377384, 0.7148164857438293]}, {"box":
+    "blue_5", "place": [0.46338306883682734, 0.2564565295186753]}, {"box": "red_1", "place": [0.42128043104662805,
+    0.5503422684218515]}, {"box": "blue_3", "place": [0.565455887108136, 0.2500346521214937]}, {"box":
+    "blue_2", "place": [0.4257332649818091, 0.16136397981665765]}, {"box": "red_4", "place": [0.3121681080669533,
+    0.5434775029283127]}, {"box": "red_2", "place": [0.2719217660150373, 0.6451281595063315]}]', cost: 13.294799,
+  lower_bound: 13.294799, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 5469 expansions)
+    from the phase+hungarian+2opt plan, seconds: 29.9499}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.0
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_10
 tier: 3
 seed: 7300011
-reference: {answer: '[{"box": "red_5", "place": [0.434, 0.5543]}, {"box": "blue_5", "place": [0.8204,
-    0.3157]}, {"box": "blue_4", "place": [0.942, 0.3029]}, {"box": "blue_1", "place": [0.9917, 0.4146]},
-    {"box": "red_3", "place": [0.496, 0.6444]}, {"box": "blue_2", "place": [0.9009, 0.4964]}, {"box":
-    "red_2", "place": [0.4294, 0.7312]}, {"box": "red_1", "place": [0.3292, 0.5854]}, {"box": "red_4",
-    "place": [0.3264, 0.6947]}, {"box": "blue_3", "place": [0.795, 0.4353]}]', cost: 11.94643, lower_bound: 9.359391,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.015}
+reference: {answer: '[{"box": "red_5", "place": [0.4425974741155517, 0.5578510841206602]}, {"box": "red_1",
+    "place": [0.33520591764980867, 0.5783371191486321]}, {"box": "red_4", "place": [0.3215034787559207,
+    0.6868030916914596]}, {"box": "blue_3", "place": [0.7892673512426224, 0.4188637482651449]}, {"box":
+    "blue_2", "place": [0.8834697859689514, 0.49679477975654024]}, {"box": "red_2", "place": [0.49526666722224644,
+    0.6536559907214803]}, {"box": "blue_5", "place": [0.8342740133221844, 0.30518989574779043]}, {"box":
+    "blue_4", "place": [0.9562920949338638, 0.31286662275131794]}, {"box": "blue_1", "place": [0.9866967545323782,
+    0.43128495347920653]}, {"box": "red_3", "place": [0.4204264622564724, 0.733352714317768]}]', cost: 11.663381,
+  lower_bound: 11.663381, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 987 expansions)
+    from the phase+hungarian+2opt plan, seconds: 3.5352}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.0
+phases: 5
+on_shape_tolerance: 0.004

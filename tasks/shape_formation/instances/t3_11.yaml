@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_11
 tier: 3
 seed: 7300012
-reference: {answer: '[{"box": "red_4", "place": [0.8473, 0.4158]}, {"box": "blue_3", "place": [0.2587,
-    0.2556]}, {"box": "red_2", "place": [0.8272, 0.5245]}, {"box": "blue_2", "place": [0.2445, 0.364]},
-    {"box": "blue_4", "place": [0.137, 0.3839]}, {"box": "blue_1", "place": [0.0848, 0.2879]}, {"box":
-    "red_3", "place": [0.9243, 0.5772]}, {"box": "red_1", "place": [0.9569, 0.4014]}, {"box": "blue_5",
-    "place": [0.1601, 0.2086]}, {"box": "red_5", "place": [1.0044, 0.5011]}]', cost: 13.133144, lower_bound: 10.27989,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0226}
+reference: {answer: '[{"box": "red_5", "place": [0.9296138435710581, 0.39166499843150326]}, {"box": "red_1",
+    "place": [1.005258781923561, 0.4722186760449554]}, {"box": "blue_5", "place": [0.25223858047687003,
+    0.2453359715367999]}, {"box": "red_4", "place": [0.8296271720758769, 0.4387151546344387]}, {"box":
+    "blue_3", "place": [0.1482614195231298, 0.21155174398455073]}, {"box": "blue_4", "place": [0.14826141952312993,
+    0.3884482560154493]}, {"box": "blue_1", "place": [0.08399999999999999, 0.3]}, {"box": "red_3", "place":
+    [0.8434769490223873, 0.5483474279572967]}, {"box": "blue_2", "place": [0.2522385804768701, 0.3546640284632]},
+    {"box": "red_2", "place": [0.9520232534071169, 0.5690537429318059]}]', cost: 12.95115, lower_bound: 12.95115,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 587 expansions) from the phase+hungarian+2opt
+    plan, seconds: 2.1716}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.6
+phases: 5
+on_shape_tolerance: 0.004

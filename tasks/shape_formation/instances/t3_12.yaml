@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_12
 tier: 3
 seed: 7300013
-reference: {answer: '[{"box": "red_3", "place": [0.329, 0.5824]}, {"box": "blue_2", "place": [0.6243,
-    0.223]}, {"box": "red_1", "place": [0.2854, 0.6737]}, {"box": "blue_5", "place": [0.58, 0.136]}, {"box":
-    "blue_4", "place": [0.649, 0.067]}, {"box": "blue_3", "place": [0.736, 0.1113]}, {"box": "red_5",
-    "place": [0.4292, 0.5956]}, {"box": "blue_1", "place": [0.7207, 0.2077]}, {"box": "red_4", "place":
-    [0.4476, 0.695]}, {"box": "red_2", "place": [0.3588, 0.7433]}]', cost: 12.190418, lower_bound: 9.231737,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0026}
+reference: {answer: '[{"box": "red_3", "place": [0.28400000000000003, 0.658]}, {"box": "blue_5", "place":
+    [0.5816075976263236, 0.12835873936531714]}, {"box": "red_1", "place": [0.3434245384837545, 0.5762091395986169]},
+    {"box": "blue_4", "place": [0.6567883868790669, 0.06616378154045345]}, {"box": "blue_3", "place":
+    [0.7391714483287248, 0.11844566212717166]}, {"box": "red_5", "place": [0.4395754615162455, 0.6074504683028473]},
+    {"box": "blue_2", "place": [0.6175263760167433, 0.21907921781666725]}, {"box": "blue_1", "place":
+    [0.7149061911491413, 0.2129525991503905]}, {"box": "red_4", "place": [0.4395754615162455, 0.7085495316971527]},
+    {"box": "red_2", "place": [0.3434245384837545, 0.7397908604013832]}]', cost: 12.132742, lower_bound: 12.132742,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 2046 expansions) from the phase+hungarian+2opt
+    plan, seconds: 7.2734}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.6
+phases: 5
+on_shape_tolerance: 0.004

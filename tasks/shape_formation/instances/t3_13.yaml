@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_13
 tier: 3
 seed: 7300014
-reference: {answer: '[{"box": "red_2", "place": [0.3139, 0.2548]}, {"box": "red_3", "place": [0.248, 0.3406]},
-    {"box": "blue_3", "place": [0.7629, 0.5222]}, {"box": "red_4", "place": [0.3093, 0.4297]}, {"box":
-    "blue_4", "place": [0.8912, 0.6575]}, {"box": "blue_5", "place": [0.7779, 0.6365]}, {"box": "blue_1",
-    "place": [0.8669, 0.4726]}, {"box": "blue_2", "place": [0.9462, 0.5562]}, {"box": "red_1", "place":
-    [0.413, 0.399]}, {"box": "red_5", "place": [0.4158, 0.2909]}]', cost: 10.381075, lower_bound: 8.232726,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0073}
+reference: {answer: '[{"box": "blue_1", "place": [0.8673633688294009, 0.4727358494285885]}, {"box": "blue_2",
+    "place": [0.9462272407288188, 0.5567173431106981]}, {"box": "red_1", "place": [0.431274552520932,
+    0.354530657487916]}, {"box": "red_5", "place": [0.3791716948239867, 0.25975591117312624]}, {"box":
+    "red_2", "place": [0.27293488627723017, 0.2800216662545607]}, {"box": "red_3", "place": [0.25937978543596457,
+    0.3873213380173578]}, {"box": "blue_3", "place": [0.7631219453557013, 0.521788139938032]}, {"box":
+    "red_4", "place": [0.3572390809418867, 0.4333704270670394]}, {"box": "blue_4", "place": [0.7775610745127016,
+    0.6360856163810115]}, {"box": "blue_5", "place": [0.8907263705733771, 0.6576730511416699]}]', cost: 10.176068,
+  lower_bound: 10.176068, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 4241 expansions)
+    from the phase+hungarian+2opt plan, seconds: 16.5097}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 12.3
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_14
 tier: 3
 seed: 7300015
-reference: {answer: '[{"box": "blue_3", "place": [0.3322, 0.2863]}, {"box": "blue_2", "place": [0.2113,
-    0.137]}, {"box": "blue_4", "place": [0.2175, 0.2556]}, {"box": "red_2", "place": [0.4792, 0.5886]},
-    {"box": "red_4", "place": [0.4728, 0.7106]}, {"box": "red_1", "place": [0.5869, 0.7545]}, {"box":
-    "red_5", "place": [0.6639, 0.6594]}, {"box": "red_3", "place": [0.5973, 0.5569]}, {"box": "blue_1",
-    "place": [0.3221, 0.0944]}, {"box": "blue_5", "place": [0.3969, 0.1867]}]', cost: 11.219727, lower_bound: 7.972655,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0031}
+reference: {answer: '[{"box": "blue_1", "place": [0.28965815752753926, 0.09119930042874456]}, {"box":
+    "blue_2", "place": [0.19817310072600824, 0.16688232139634968]}, {"box": "blue_4", "place": [0.24188149370712134,
+    0.2772771204757035]}, {"box": "red_2", "place": [0.46886410527543826, 0.6038976178934217]}, {"box":
+    "red_4", "place": [0.48418726274817325, 0.7251928990165837]}, {"box": "red_1", "place": [0.6042810463227676,
+    0.7481020134564661]}, {"box": "red_5", "place": [0.6631799289367057, 0.6409653437093125]}, {"box":
+    "red_3", "place": [0.5794876567169155, 0.5518421259242164]}, {"box": "blue_3", "place": [0.3899074250747133,
+    0.15481942017884745]}, {"box": "blue_5", "place": [0.3603798229646177, 0.2698218375203547]}]', cost: 10.937702,
+  lower_bound: 10.937702, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 15040 expansions)
+    from the phase+hungarian+2opt plan, seconds: 24.6508}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 13.2
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_15
 tier: 3
 seed: 7300016
-reference: {answer: '[{"box": "blue_4", "place": [0.5673, 0.5291]}, {"box": "blue_3", "place": [0.4465,
-    0.4827]}, {"box": "blue_1", "place": [0.3652, 0.5832]}, {"box": "blue_2", "place": [0.4356, 0.6917]},
-    {"box": "red_3", "place": [0.6304, 0.2541]}, {"box": "red_2", "place": [0.672, 0.1366]}, {"box": "blue_5",
-    "place": [0.5605, 0.6582]}, {"box": "red_1", "place": [0.7292, 0.33]}, {"box": "red_5", "place": [0.8319,
-    0.2594]}, {"box": "red_4", "place": [0.7965, 0.1399]}]', cost: 10.607425, lower_bound: 7.882372, bound_method: 'each
-    box off its outline moved once (2 handling + distance to its outline band / v_max), plus home to the
-    nearest box and the least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0191}
+reference: {answer: '[{"box": "blue_4", "place": [0.5451166388723558, 0.5042435432946631]}, {"box": "red_1",
+    "place": [0.6992441985962555, 0.3248119907272863]}, {"box": "red_5", "place": [0.8177558014037444,
+    0.2863052367430022]}, {"box": "red_4", "place": [0.8177558014037445, 0.16169476325699791]}, {"box":
+    "blue_5", "place": [0.5772754134477076, 0.6294937007953145]}, {"box": "blue_3", "place": [0.4160590525523103,
+    0.49612392819477835]}, {"box": "blue_1", "place": [0.36845585227585054, 0.616355887588134]}, {"box":
+    "blue_2", "place": [0.46809304285177555, 0.6987829401271098]}, {"box": "red_3", "place": [0.626, 0.22399999999999998]},
+    {"box": "red_2", "place": [0.6992441985962555, 0.12318800927271373]}]', cost: 10.476027, lower_bound: 10.476027,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 3374 expansions) from the phase+hungarian+2opt
+    plan, seconds: 10.8342}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 12.6
+phases: 5
+on_shape_tolerance: 0.004

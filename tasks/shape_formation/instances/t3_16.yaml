@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_16
 tier: 3
 seed: 7300017
-reference: {answer: '[{"box": "red_3", "place": [0.2117, 0.1601]}, {"box": "blue_2", "place": [0.9034,
-    0.1858]}, {"box": "blue_1", "place": [0.9763, 0.3386]}, {"box": "red_5", "place": [0.3397, 0.3183]},
-    {"box": "blue_3", "place": [0.8725, 0.3522]}, {"box": "red_4", "place": [0.1431, 0.2656]}, {"box":
-    "blue_5", "place": [0.8275, 0.2578]}, {"box": "red_1", "place": [0.3332, 0.1927]}, {"box": "red_2",
-    "place": [0.2223, 0.3634]}, {"box": "blue_4", "place": [0.9953, 0.2357]}]', cost: 13.273638, lower_bound: 10.649246,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0105}
+reference: {answer: '[{"box": "red_3", "place": [0.2432814144103635, 0.15321114005817496]}, {"box": "blue_5",
+    "place": [0.8287960986595518, 0.251866600042328]}, {"box": "red_4", "place": [0.14636160175923646,
+    0.2333901820733605]}, {"box": "blue_2", "place": [0.9094116437618911, 0.18517562116988384]}, {"box":
+    "red_1", "place": [0.3494860839900429, 0.22061067286273947]}, {"box": "blue_3", "place": [0.8673114152468694,
+    0.34914518536967937]}, {"box": "blue_1", "place": [0.9717307350876334, 0.34257567860704524]}, {"box":
+    "red_5", "place": [0.31820436690310977, 0.34244491697700946]}, {"box": "red_2", "place": [0.19266653293724734,
+    0.3503430880287156]}, {"box": "blue_4", "place": [0.9977501072440544, 0.24123691481106363]}]', cost: 13.007495,
+  lower_bound: 13.007495, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 180 expansions)
+    from the phase+hungarian+2opt plan, seconds: 1.2808}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.7
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_17
 tier: 3
 seed: 7300018
-reference: {answer: '[{"box": "red_2", "place": [0.3427, 0.1876]}, {"box": "blue_2", "place": [0.6336,
-    0.5406]}, {"box": "blue_4", "place": [0.7444, 0.5799]}, {"box": "red_4", "place": [0.405, 0.2687]},
-    {"box": "blue_5", "place": [0.816, 0.4866]}, {"box": "blue_3", "place": [0.7494, 0.3897]}, {"box":
-    "blue_1", "place": [0.6367, 0.4231]}, {"box": "red_3", "place": [0.347, 0.353]}, {"box": "red_1",
-    "place": [0.249, 0.324]}, {"box": "red_5", "place": [0.2463, 0.2217]}]', cost: 11.193821, lower_bound: 7.963423,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.002}
+reference: {answer: '[{"box": "red_2", "place": [0.373455887108136, 0.20396534787850634]}, {"box": "blue_1",
+    "place": [0.6431031372578588, 0.4155452894071311]}, {"box": "blue_3", "place": [0.7585779291565072,
+    0.39351729475339803]}, {"box": "blue_5", "place": [0.8152114701314478, 0.4965333233564304]}, {"box":
+    "blue_4", "place": [0.7347381314585725, 0.5822287250728688]}, {"box": "red_4", "place": [0.3988905542722779,
+    0.303026836083567]}, {"box": "blue_2", "place": [0.6283693319956136, 0.5321753674101715]}, {"box":
+    "red_3", "place": [0.31253722480094975, 0.35782832537325965]}, {"box": "red_1", "place": [0.23373326498180913,
+    0.29263602018334245]}, {"box": "red_5", "place": [0.2713830688368273, 0.19754347048132473]}]', cost: 11.029571,
+  lower_bound: 11.029571, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 2473 expansions)
+    from the phase+hungarian+2opt plan, seconds: 9.3905}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 13.3
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_18
 tier: 3
 seed: 7300019
-reference: {answer: '[{"box": "red_2", "place": [0.9122, 0.3769]}, {"box": "red_1", "place": [1.0265,
-    0.3919]}, {"box": "blue_1", "place": [0.4692, 0.36]}, {"box": "red_5", "place": [0.8626, 0.4809]},
-    {"box": "red_3", "place": [0.9462, 0.5602]}, {"box": "blue_5", "place": [0.4176, 0.455]}, {"box":
-    "blue_2", "place": [0.3113, 0.4353]}, {"box": "blue_3", "place": [0.2971, 0.3281]}, {"box": "blue_4",
-    "place": [0.3948, 0.2815]}, {"box": "red_4", "place": [1.0475, 0.5052]}]', cost: 13.10331, lower_bound: 8.449892,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.018}
+reference: {answer: '[{"box": "red_2", "place": [0.9064889740920582, 0.3802558633008026]}, {"box": "red_1",
+    "place": [1.0214675509953715, 0.38748970220797263]}, {"box": "blue_1", "place": [0.469274552520932,
+    0.36046934251208396]}, {"box": "blue_4", "place": [0.3952390809418867, 0.28162957293296065]}, {"box":
+    "red_4", "place": [0.8640788502093941, 0.4873716089421558]}, {"box": "red_3", "place": [0.9528465290861272,
+    0.5608066193859707]}, {"box": "blue_5", "place": [0.4171716948239867, 0.4552440888268738]}, {"box":
+    "blue_2", "place": [0.31093488627723015, 0.43497833374543937]}, {"box": "blue_3", "place": [0.29737978543596455,
+    0.32767866198264217]}, {"box": "red_5", "place": [1.0501180956170486, 0.49907620616309845]}]', cost: 13.095052,
+  lower_bound: 13.095052, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
+    search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 8994 expansions)
+    from the phase+hungarian+2opt plan, seconds: 25.4025}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,16 @@ task: shape_formation
 id: t3_19
 tier: 3
 seed: 7300020
-reference: {answer: '[{"box": "red_2", "place": [0.8979, 0.5838]}, {"box": "blue_5", "place": [0.5465,
-    0.5804]}, {"box": "red_4", "place": [0.7973, 0.5597]}, {"box": "blue_1", "place": [0.4346, 0.5375]},
-    {"box": "blue_2", "place": [0.3591, 0.6307]}, {"box": "red_1", "place": [0.7433, 0.6479]}, {"box":
-    "blue_4", "place": [0.4244, 0.7312]}, {"box": "red_5", "place": [0.8105, 0.7266]}, {"box": "red_3",
-    "place": [0.906, 0.687]}, {"box": "blue_3", "place": [0.5403, 0.7002]}]', cost: 11.925855, lower_bound: 9.556936,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0187}
+reference: {answer: '[{"box": "red_2", "place": [0.9021934955049953, 0.5892748977982624]}, {"box": "red_3",
+    "place": [0.9021934955049953, 0.6927251022017377]}, {"box": "blue_3", "place": [0.4294802665737554,
+    0.5389922353378943]}, {"box": "red_1", "place": [0.743, 0.641]}, {"box": "blue_1", "place": [0.5435197334262447,
+    0.5760459042661679]}, {"box": "red_4", "place": [0.8038065044950046, 0.5573070265660265]}, {"box":
+    "blue_5", "place": [0.5435197334262446, 0.6959540957338323]}, {"box": "blue_4", "place": [0.4294802665737554,
+    0.7330077646621057]}, {"box": "blue_2", "place": [0.35900000000000004, 0.6359999999999999]}, {"box":
+    "red_5", "place": [0.8038065044950046, 0.7246929734339735]}]', cost: 11.820737, lower_bound: 11.820737,
+  bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
+    heuristic)', proven: true, solver: A* (optimal after 2214 expansions) from the phase+hungarian+2opt
+    plan, seconds: 3.1129}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -66,6 +68,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.2
+phases: 5
+on_shape_tolerance: 0.004

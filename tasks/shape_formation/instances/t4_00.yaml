@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_00
 tier: 4
 seed: 7400001
-reference: {answer: '[{"box": "red_3", "place": [0.4377, 0.334]}, {"box": "blue_6", "place": [0.122, 0.5636]},
-    {"box": "red_1", "place": [0.3285, 0.3397]}, {"box": "blue_4", "place": [0.0771, 0.6585]}, {"box":
-    "red_5", "place": [0.3002, 0.4453]}, {"box": "blue_5", "place": [0.1767, 0.5897]}, {"box": "blue_2",
-    "place": [0.2362, 0.6762]}, {"box": "blue_1", "place": [0.1862, 0.7107]}, {"box": "red_2", "place":
-    [0.3919, 0.5049]}, {"box": "red_4", "place": [0.4768, 0.4361]}, {"box": "blue_3", "place": [0.0816,
-    0.7192]}]', cost: 12.903702, lower_bound: 9.218411, bound_method: 'each box off its outline moved
-    once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least
-    start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0131}
+reference: {answer: '[{"box": "red_3", "place": [0.4044264622564723, 0.3206472856822319]}, {"box": "blue_6",
+    "place": [0.1145288774191213, 0.5794390365596328]}, {"box": "red_1", "place": [0.30550347875592065,
+    0.3671969083085405]}, {"box": "blue_4", "place": [0.069586632257364, 0.6743171096788982]}, {"box":
+    "blue_1", "place": [0.2036887876868544, 0.7092549789919783]}, {"box": "red_2", "place": [0.42659747411555177,
+    0.4961489158793398]}, {"box": "blue_2", "place": [0.2262465755156639, 0.661745021547982]}, {"box":
+    "blue_5", "place": [0.1667488585052213, 0.575248340515994]}, {"box": "red_5", "place": [0.31920591764980877,
+    0.47566288085136804]}, {"box": "red_4", "place": [0.4792666672222464, 0.40034400927851965]}, {"box":
+    "blue_3", "place": [0.09905030270863638, 0.7177662433203501]}]', cost: 12.881778, lower_bound: 12.177815,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.1816}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.5
+phases: 5
+on_shape_tolerance: 0.004

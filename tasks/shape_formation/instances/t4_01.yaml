@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_01
 tier: 4
 seed: 7400002
-reference: {answer: '[{"box": "blue_2", "place": [0.7, 0.4496]}, {"box": "red_2", "place": [0.1108, 0.3096]},
-    {"box": "blue_5", "place": [0.5859, 0.55]}, {"box": "red_3", "place": [0.0828, 0.193]}, {"box": "blue_3",
-    "place": [0.6096, 0.499]}, {"box": "blue_1", "place": [0.7299, 0.5984]}, {"box": "blue_6", "place":
-    [0.674, 0.6035]}, {"box": "red_4", "place": [0.2762, 0.2082]}, {"box": "red_1", "place": [0.2303,
-    0.319]}, {"box": "blue_4", "place": [0.7324, 0.4953]}, {"box": "red_5", "place": [0.185, 0.1303]}]',
-  cost: 13.523391, lower_bound: 10.082892, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.1143}
+reference: {answer: '[{"box": "blue_2", "place": [0.7068292443845579, 0.44586135251894354]}, {"box": "blue_4",
+    "place": [0.7322508283296194, 0.5030658728196796]}, {"box": "blue_1", "place": [0.7297501911529891,
+    0.6060921244968491]}, {"box": "blue_6", "place": [0.6673581633167833, 0.5995245651982717]}, {"box":
+    "red_3", "place": [0.08761671863552593, 0.182861125241625]}, {"box": "red_1", "place": [0.2204294877396374,
+    0.324292359351534]}, {"box": "blue_5", "place": [0.5792983966264738, 0.5459882297672312]}, {"box":
+    "red_2", "place": [0.10264520000301597, 0.3018238048047262]}, {"box": "blue_3", "place": [0.6164136484003953,
+    0.49531518678652414]}, {"box": "red_4", "place": [0.27819569953407675, 0.21921601017644102]}, {"box":
+    "red_5", "place": [0.19611289408774396, 0.13180670042567377]}]', cost: 13.456303, lower_bound: 12.64014,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.196}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.2
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_02
 tier: 4
 seed: 7400003
-reference: {answer: '[{"box": "red_1", "place": [0.7449, 0.2878]}, {"box": "blue_6", "place": [0.629,
-    0.3208]}, {"box": "blue_2", "place": [0.5064, 0.1801]}, {"box": "blue_3", "place": [0.425, 0.251]},
-    {"box": "red_3", "place": [0.7946, 0.12]}, {"box": "blue_1", "place": [0.6085, 0.2148]}, {"box": "blue_4",
-    "place": [0.5271, 0.286]}, {"box": "red_2", "place": [0.7088, 0.1859]}, {"box": "red_4", "place":
-    [0.853, 0.285]}, {"box": "red_5", "place": [0.8837, 0.1813]}, {"box": "blue_5", "place": [0.5878,
-    0.1092]}]', cost: 14.364774, lower_bound: 9.933921, bound_method: 'each box off its outline moved
-    once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least
-    start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0239}
+reference: {answer: '[{"box": "red_1", "place": [0.7477039348619323, 0.2896781691461854]}, {"box": "blue_6",
+    "place": [0.5145459889650322, 0.17299061084027864]}, {"box": "blue_3", "place": [0.43314054445136657,
+    0.24390823734911624]}, {"box": "red_3", "place": [0.7912232722033032, 0.12018154098459902]}, {"box":
+    "blue_1", "place": [0.6105022863649601, 0.22535328559442747]}, {"box": "blue_2", "place": [0.6190261498077632,
+    0.3175776004242325]}, {"box": "blue_4", "place": [0.5169071235931509, 0.28253675809568907]}, {"box":
+    "red_2", "place": [0.707890349176166, 0.18912053038083337]}, {"box": "red_4", "place": [0.8556430070568795,
+    0.2828872183353726]}, {"box": "red_5", "place": [0.8825394367017192, 0.17813254115300964]}, {"box":
+    "blue_5", "place": [0.5900023688961569, 0.11935371234110373]}]', cost: 14.390336, lower_bound: 13.633504,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.138}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 17.3
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_04
 tier: 4
 seed: 7400005
-reference: {answer: '[{"box": "red_4", "place": [0.594, 0.4704]}, {"box": "red_1", "place": [0.6942, 0.4836]},
-    {"box": "red_5", "place": [0.7126, 0.583]}, {"box": "blue_3", "place": [0.1903, 0.4968]}, {"box":
-    "red_3", "place": [0.5504, 0.5617]}, {"box": "blue_4", "place": [0.2176, 0.601]}, {"box": "red_2",
-    "place": [0.6238, 0.6313]}, {"box": "blue_2", "place": [0.2927, 0.5293]}, {"box": "blue_1", "place":
-    [0.0905, 0.4672]}, {"box": "blue_6", "place": [0.114, 0.572]}, {"box": "blue_5", "place": [0.1384,
-    0.6737]}]', cost: 14.567385, lower_bound: 10.36061, bound_method: 'each box off its outline moved
-    once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least
-    start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.016}
+reference: {answer: '[{"box": "red_4", "place": [0.5889188956318063, 0.47338779840682677]}, {"box": "red_1",
+    "place": [0.6898184631183872, 0.47973586112128214]}, {"box": "red_5", "place": [0.7149607777863896,
+    0.5776587115308823]}, {"box": "blue_3", "place": [0.20266776845144452, 0.5007239265821654]}, {"box":
+    "red_3", "place": [0.5517018481429378, 0.5673873302961776]}, {"box": "blue_4", "place": [0.20803287653602748,
+    0.6098116006473167]}, {"box": "red_2", "place": [0.629600015320479, 0.6318302986448314]}, {"box":
+    "blue_2", "place": [0.2871989524988369, 0.5371591891624599]}, {"box": "blue_1", "place": [0.10024252440467676,
+    0.4682476296892878]}, {"box": "blue_6", "place": [0.11112110719954904, 0.5593709045086234]}, {"box":
+    "blue_5", "place": [0.13458900408793686, 0.6642274650737604]}]', cost: 14.578368, lower_bound: 13.687885,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.193}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 17.5
+phases: 5
+on_shape_tolerance: 0.004

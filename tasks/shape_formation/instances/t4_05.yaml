@@ -2,15 +2,18 @@ task: shape_formation
 id: t4_05
 tier: 4
 seed: 7400006
-reference: {answer: '[{"box": "red_2", "place": [0.3398, 0.5613]}, {"box": "red_4", "place": [0.3002,
-    0.6732]}, {"box": "blue_5", "place": [0.4771, 0.2791]}, {"box": "blue_1", "place": [0.399, 0.1717]},
-    {"box": "blue_4", "place": [0.2749, 0.1807]}, {"box": "red_3", "place": [0.1478, 0.5563]}, {"box":
-    "blue_6", "place": [0.4147, 0.396]}, {"box": "red_5", "place": [0.1815, 0.6701]}, {"box": "blue_2",
-    "place": [0.345, 0.2933]}, {"box": "blue_3", "place": [0.5315, 0.1672]}, {"box": "red_1", "place":
-    [0.2456, 0.489]}]', cost: 14.62087, lower_bound: 10.469765, bound_method: 'each box off its outline
-    moved once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the
-    least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0201}
+reference: {answer: '[{"box": "red_2", "place": [0.3369074250747134, 0.5528194201788474]}, {"box": "blue_5",
+    "place": [0.48078078421345605, 0.2722423719524103]}, {"box": "blue_1", "place": [0.39125208805328643,
+    0.17194992908498272]}, {"box": "blue_4", "place": [0.2790019286850971, 0.1872530996724775]}, {"box":
+    "red_3", "place": [0.14517310072600825, 0.5648823213963496]}, {"box": "blue_2", "place": [0.34904128387239336,
+    0.29981634908063215]}, {"box": "blue_3", "place": [0.523750189823026, 0.16744999355318027]}, {"box":
+    "red_1", "place": [0.23665815752753927, 0.48919930042874454]}, {"box": "red_4", "place": [0.3073798229646177,
+    0.6678218375203546]}, {"box": "blue_6", "place": [0.41831498889507385, 0.38917834078842173]}, {"box":
+    "red_5", "place": [0.18888149370712135, 0.6752771204757035]}]', cost: 14.594572, lower_bound: 13.844586,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3112}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -72,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 17.6
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,15 +2,18 @@ task: shape_formation
 id: t4_06
 tier: 4
 seed: 7400007
-reference: {answer: '[{"box": "blue_3", "place": [0.1141, 0.6556]}, {"box": "red_2", "place": [0.8531,
-    0.1424]}, {"box": "blue_6", "place": [0.2634, 0.5637]}, {"box": "blue_2", "place": [0.2135, 0.5324]},
-    {"box": "blue_1", "place": [0.1152, 0.5966]}, {"box": "red_5", "place": [0.9095, 0.2292]}, {"box":
-    "red_1", "place": [0.9182, 0.062]}, {"box": "red_3", "place": [1.0148, 0.0991]}, {"box": "red_4",
-    "place": [1.0094, 0.2024]}, {"box": "blue_4", "place": [0.2699, 0.6809]}, {"box": "blue_5", "place":
-    [0.2185, 0.7091]}]', cost: 13.902576, lower_bound: 10.914915, bound_method: 'each box off its outline
-    moved once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the
-    least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0198}
+reference: {answer: '[{"box": "blue_3", "place": [0.21141216497339496, 0.5337308310377828]}, {"box": "blue_2",
+    "place": [0.2632778453709748, 0.56125335862916]}, {"box": "blue_1", "place": [0.11313738832446499,
+    0.5979102770125944]}, {"box": "red_5", "place": [0.9138065044950046, 0.2306929734339735]}, {"box":
+    "blue_6", "place": [0.11623944659706353, 0.6567445970616546]}, {"box": "red_2", "place": [0.853, 0.14700000000000005]},
+    {"box": "red_1", "place": [0.9138065044950046, 0.06330702656602649]}, {"box": "red_3", "place": [1.0121934955049954,
+    0.09527489779826234]}, {"box": "red_4", "place": [1.0121934955049954, 0.1987251022017376]}, {"box":
+    "blue_4", "place": [0.269761028098759, 0.6784493540929513]}, {"box": "blue_5", "place": [0.22071833979119035,
+    0.7102337911849634]}]', cost: 13.889335, lower_bound: 13.467897, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.2478}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -72,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.7
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,15 +2,18 @@ task: shape_formation
 id: t4_07
 tier: 4
 seed: 7400008
-reference: {answer: '[{"box": "blue_3", "place": [0.4773, 0.6147]}, {"box": "blue_1", "place": [0.3657,
-    0.6192]}, {"box": "red_1", "place": [0.2124, 0.2949]}, {"box": "blue_4", "place": [0.3873, 0.5394]},
-    {"box": "red_2", "place": [0.367, 0.3153]}, {"box": "blue_2", "place": [0.4974, 0.4988]}, {"box":
-    "red_3", "place": [0.3494, 0.2205]}, {"box": "blue_5", "place": [0.4393, 0.4405]}, {"box": "blue_6",
-    "place": [0.5569, 0.5933]}, {"box": "red_5", "place": [0.2823, 0.3613]}, {"box": "red_4", "place":
-    [0.2539, 0.2079]}]', cost: 13.3969, lower_bound: 9.608241, bound_method: 'each box off its outline
-    moved once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the
-    least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0154}
+reference: {answer: '[{"box": "blue_3", "place": [0.48982729648634316, 0.614154952159744]}, {"box": "red_1",
+    "place": [0.2676606064612543, 0.35798663433620265]}, {"box": "blue_4", "place": [0.38147845586561685,
+    0.5505506321019986]}, {"box": "blue_1", "place": [0.3782221787946264, 0.6186591945777954]}, {"box":
+    "red_2", "place": [0.35933939353874567, 0.32819839068798284]}, {"box": "blue_2", "place": [0.49065916779363034,
+    0.4881645606134129]}, {"box": "red_3", "place": [0.35933939353874567, 0.2318016093120172]}, {"box":
+    "red_4", "place": [0.2676606064612543, 0.20201336566379743]}, {"box": "blue_5", "place": [0.43341810519975776,
+    0.4516655304850766]}, {"box": "blue_6", "place": [0.5501722646416737, 0.5826853614897172]}, {"box":
+    "red_5", "place": [0.21099999999999997, 0.28]}]', cost: 13.368643, lower_bound: 12.896371, bound_method: 'the
+    larger of the least f-value left open by A* after 200000 expansions and: each box moved once (2 handling
+    + distance to its outline / v_max), home to the nearest box, the least start-to-outline distance per
+    later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2186}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -72,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.1
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_08
 tier: 4
 seed: 7400009
-reference: {answer: '[{"box": "red_5", "place": [0.905, 0.3182]}, {"box": "red_2", "place": [0.807, 0.247]},
-    {"box": "red_3", "place": [0.8675, 0.4333]}, {"box": "blue_5", "place": [0.2545, 0.5583]}, {"box":
-    "blue_6", "place": [0.1349, 0.5773]}, {"box": "blue_3", "place": [0.0693, 0.5525]}, {"box": "red_1",
-    "place": [0.7465, 0.4333]}, {"box": "blue_4", "place": [0.1123, 0.4394]}, {"box": "blue_1", "place":
-    [0.2429, 0.4892]}, {"box": "red_4", "place": [0.709, 0.3182]}, {"box": "blue_2", "place": [0.1665,
-    0.3953]}]', cost: 14.065035, lower_bound: 9.356903, bound_method: 'each box off its outline moved
-    once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least
-    start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0238}
+reference: {answer: '[{"box": "red_5", "place": [0.9027669780464899, 0.31208317107347805]}, {"box": "red_2",
+    "place": [0.8005325764884808, 0.247203246971888]}, {"box": "red_3", "place": [0.8726546709441151,
+    0.4293628640059063]}, {"box": "blue_5", "place": [0.23455269155736747, 0.5614518733088705]}, {"box":
+    "blue_6", "place": [0.07643130930591543, 0.5336805127542222]}, {"box": "blue_3", "place": [0.11502044794258517,
+    0.5804569999087102]}, {"box": "red_1", "place": [0.7518098401171635, 0.4369657763267075]}, {"box":
+    "blue_4", "place": [0.17919905822097137, 0.4109374048728276]}, {"box": "blue_1", "place": [0.2555971746629141,
+    0.5048122146184828]}, {"box": "red_4", "place": [0.707235934403751, 0.32438494162202003]}, {"box":
+    "blue_2", "place": [0.1194771031019718, 0.42056017091807407]}]', cost: 14.055158, lower_bound: 11.981336,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2745}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.9
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,15 +2,18 @@ task: shape_formation
 id: t4_09
 tier: 4
 seed: 7400010
-reference: {answer: '[{"box": "blue_1", "place": [0.9446, 0.2427]}, {"box": "red_5", "place": [0.856,
-    0.5]}, {"box": "red_1", "place": [0.7876, 0.5942]}, {"box": "blue_3", "place": [0.9645, 0.4192]},
-    {"box": "red_4", "place": [0.7876, 0.4058]}, {"box": "blue_6", "place": [0.8538, 0.2536]}, {"box":
-    "red_3", "place": [0.6769, 0.4418]}, {"box": "blue_4", "place": [0.9093, 0.3461]}, {"box": "red_2",
-    "place": [0.6769, 0.5582]}, {"box": "blue_5", "place": [1.017, 0.3251]}, {"box": "blue_2", "place":
-    [1.0524, 0.2412]}]', cost: 11.708923, lower_bound: 8.736366, bound_method: 'each box off its outline
-    moved once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the
-    least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0208}
+reference: {answer: '[{"box": "blue_6", "place": [0.8535488425168557, 0.2532480708614263]}, {"box": "blue_4",
+    "place": [0.909037267685413, 0.3457287794756884]}, {"box": "red_2", "place": [0.8552193554301333,
+    0.5124079901228661]}, {"box": "red_1", "place": [0.7755507501439868, 0.5972464378221402]}, {"box":
+    "blue_3", "place": [0.9642369735308675, 0.41962332358282767]}, {"box": "red_4", "place": [0.6702456386756575,
+    0.5476936137360698]}, {"box": "blue_1", "place": [0.9450557407288678, 0.24265200360098793]}, {"box":
+    "red_5", "place": [0.7991521498649421, 0.410422121805864]}, {"box": "red_3", "place": [0.6848321058852802,
+    0.4322298365130598]}, {"box": "blue_5", "place": [1.0168261096911335, 0.325463727410161]}, {"box":
+    "blue_2", "place": [1.052895452649832, 0.24115422982430787]}]', cost: 11.865703, lower_bound: 10.923093,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2875}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -72,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.3
+phases: 5
+on_shape_tolerance: 0.004

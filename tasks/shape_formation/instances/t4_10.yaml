@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_10
 tier: 4
 seed: 7400011
-reference: {answer: '[{"box": "blue_4", "place": [0.8852, 0.5216]}, {"box": "blue_2", "place": [0.7888,
-    0.4873]}, {"box": "blue_5", "place": [0.923, 0.656]}, {"box": "blue_6", "place": [1.0007, 0.5896]},
-    {"box": "red_5", "place": [0.2499, 0.4754]}, {"box": "red_2", "place": [0.2299, 0.3811]}, {"box":
-    "blue_1", "place": [0.7878, 0.6213]}, {"box": "blue_3", "place": [0.8064, 0.722]}, {"box": "red_1",
-    "place": [0.1664, 0.5236]}, {"box": "red_4", "place": [0.134, 0.371]}, {"box": "red_3", "place": [0.0948,
-    0.459]}]', cost: 11.449444, lower_bound: 8.164929, bound_method: 'each box off its outline moved once
-    (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0153}
+reference: {answer: '[{"box": "blue_4", "place": [0.8929082709153087, 0.5261754322271948]}, {"box": "blue_2",
+    "place": [0.7889000199664462, 0.4783973244962196]}, {"box": "blue_5", "place": [0.915180543818286,
+    0.6603826962059496]}, {"box": "blue_6", "place": [1.0083619052656516, 0.5941481347018556]}, {"box":
+    "red_5", "place": [0.25124167184283663, 0.4721862133201436]}, {"box": "red_2", "place": [0.22726876715939257,
+    0.3788179140923853]}, {"box": "blue_1", "place": [0.7879002196309074, 0.6123705694584153]}, {"box":
+    "blue_3", "place": [0.7986104502507049, 0.7264224058665535]}, {"box": "red_1", "place": [0.16985117739859631,
+    0.5238381917311182]}, {"box": "red_4", "place": [0.13106220281172223, 0.3727651101088348]}, {"box":
+    "red_3", "place": [0.09557618078745224, 0.4623925707475181]}]', cost: 11.459466, lower_bound: 10.578166,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2954}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 13.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_11
 tier: 4
 seed: 7400012
-reference: {answer: '[{"box": "blue_5", "place": [0.5257, 0.2898]}, {"box": "red_4", "place": [0.8464,
-    0.293]}, {"box": "blue_6", "place": [0.7067, 0.3104]}, {"box": "blue_1", "place": [0.6545, 0.2688]},
-    {"box": "red_1", "place": [0.8863, 0.17]}, {"box": "red_2", "place": [1.0157, 0.17]}, {"box": "red_3",
-    "place": [0.951, 0.369]}, {"box": "blue_3", "place": [0.6602, 0.4324]}, {"box": "blue_4", "place":
-    [0.5979, 0.4568]}, {"box": "blue_2", "place": [0.5153, 0.3557]}, {"box": "red_5", "place": [1.0556,
-    0.293]}]', cost: 11.526531, lower_bound: 8.494779, bound_method: 'each box off its outline moved once
-    (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0279}
+reference: {answer: '[{"box": "blue_5", "place": [0.5337171019597741, 0.2884646578205019]}, {"box": "blue_1",
+    "place": [0.6625778960935147, 0.26748731924059066]}, {"box": "red_1", "place": [0.8920590525523102,
+    0.1661239281947784]}, {"box": "red_2", "place": [1.0211166388723558, 0.1742435432946632]}, {"box":
+    "red_3", "place": [0.9440930428517755, 0.3687829401271099]}, {"box": "blue_3", "place": [0.6572492518679717,
+    0.4400019628410206]}, {"box": "blue_4", "place": [0.5927040599289527, 0.4504437582160512]}, {"box":
+    "blue_2", "place": [0.5101121797868581, 0.3493312746481535]}, {"box": "red_4", "place": [0.8444558522758505,
+    0.286355887588134]}, {"box": "blue_6", "place": [0.703747755603915, 0.3180058885230616]}, {"box":
+    "red_5", "place": [1.0532754134477076, 0.29949370079531457]}]', cost: 11.68463, lower_bound: 10.991174,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3324}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.1
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,15 +2,18 @@ task: shape_formation
 id: t4_12
 tier: 4
 seed: 7400013
-reference: {answer: '[{"box": "blue_6", "place": [0.9036, 0.0874]}, {"box": "red_3", "place": [0.9302,
-    0.3835]}, {"box": "blue_5", "place": [0.9557, 0.2601]}, {"box": "red_4", "place": [0.8525, 0.3016]},
-    {"box": "red_2", "place": [0.8763, 0.4826]}, {"box": "red_1", "place": [0.7654, 0.4621]}, {"box":
-    "red_5", "place": [0.7506, 0.3502]}, {"box": "blue_1", "place": [0.8756, 0.1905]}, {"box": "blue_4",
-    "place": [0.8034, 0.1225]}, {"box": "blue_3", "place": [0.9781, 0.1631]}, {"box": "blue_2", "place":
-    [0.9981, 0.0589]}]', cost: 12.978187, lower_bound: 9.171716, bound_method: 'each box off its outline
-    moved once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the
-    least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0038}
+reference: {answer: '[{"box": "blue_6", "place": [0.9094148894323321, 0.08535478869868379]}, {"box": "red_3",
+    "place": [0.9302430113261898, 0.3839680095778268]}, {"box": "blue_5", "place": [0.950989959286907,
+    0.25604127713050046]}, {"box": "red_4", "place": [0.8529886062002295, 0.3017004239300459]}, {"box":
+    "red_2", "place": [0.875874811990247, 0.4828633970367379]}, {"box": "red_1", "place": [0.7650190117675445,
+    0.46171652216915415]}, {"box": "red_5", "place": [0.750874558715789, 0.3497516472862353]}, {"box":
+    "blue_1", "place": [0.8708895521559771, 0.18645404843550506]}, {"box": "blue_4", "place": [0.8092659686045179,
+    0.12040691098841874]}, {"box": "blue_3", "place": [0.9769508056430645, 0.16920704051498817]}, {"box":
+    "blue_2", "place": [0.9968961452464694, 0.06499264108719707]}]', cost: 12.993611, lower_bound: 11.758832,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2778}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -72,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.6
+phases: 5
+on_shape_tolerance: 0.004

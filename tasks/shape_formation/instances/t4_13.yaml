@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_13
 tier: 4
 seed: 7400014
-reference: {answer: '[{"box": "blue_3", "place": [0.4645, 0.576]}, {"box": "red_4", "place": [0.982, 0.1805]},
-    {"box": "blue_1", "place": [0.624, 0.705]}, {"box": "red_1", "place": [1.042, 0.365]}, {"box": "red_5",
-    "place": [1.139, 0.2945]}, {"box": "blue_4", "place": [0.5815, 0.5945]}, {"box": "blue_2", "place":
-    [0.507, 0.6865]}, {"box": "red_2", "place": [1.102, 0.1805]}, {"box": "blue_6", "place": [0.539, 0.484]},
-    {"box": "blue_5", "place": [0.3901, 0.668]}, {"box": "red_3", "place": [0.945, 0.2945]}]', cost: 14.83256,
-  lower_bound: 11.601732, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0099}
+reference: {answer: '[{"box": "blue_6", "place": [0.5432506314954147, 0.49505164188807826]}, {"box": "blue_2",
+    "place": [0.49531379988481594, 0.6846521820330692]}, {"box": "red_1", "place": [1.03559536700801,
+    0.3647987262996837]}, {"box": "red_5", "place": [1.1368372015606016, 0.3005487043738372]}, {"box":
+    "blue_1", "place": [0.6122696626126504, 0.703145203062684]}, {"box": "blue_5", "place": [0.397417603268059,
+    0.6588400067025312]}, {"box": "red_3", "place": [0.9432045175648797, 0.28836636849081515]}, {"box":
+    "blue_4", "place": [0.585756946449562, 0.6055680607688612]}, {"box": "red_4", "place": [0.9873456669121424,
+    0.17687855159879445]}, {"box": "blue_3", "place": [0.471934654179607, 0.5668189505433041]}, {"box":
+    "red_2", "place": [1.1070172469543664, 0.18440764923686953]}]', cost: 14.916737, lower_bound: 14.099049,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2548}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 18.0
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_14
 tier: 4
 seed: 7400015
-reference: {answer: '[{"box": "red_2", "place": [0.8253, 0.477]}, {"box": "red_1", "place": [0.8391, 0.5819]},
-    {"box": "blue_6", "place": [0.2755, 0.4557]}, {"box": "red_3", "place": [0.6708, 0.5507]}, {"box":
-    "blue_4", "place": [0.1906, 0.5211]}, {"box": "red_4", "place": [0.7436, 0.6275]}, {"box": "blue_3",
-    "place": [0.289, 0.5617]}, {"box": "blue_5", "place": [0.092, 0.48]}, {"box": "blue_1", "place": [0.1769,
-    0.4151]}, {"box": "red_5", "place": [0.7213, 0.4578]}, {"box": "blue_2", "place": [0.2618, 0.3502]}]',
-  cost: 13.521327, lower_bound: 10.392712, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0075}
+reference: {answer: '[{"box": "red_2", "place": [0.8328115294937453, 0.48609932729367744]}, {"box": "blue_6",
+    "place": [0.27411060229958656, 0.4450906550930502]}, {"box": "red_4", "place": [0.7321884705062548,
+    0.6245950864665639]}, {"box": "blue_4", "place": [0.2005112183181316, 0.5251671061019634]}, {"box":
+    "blue_5", "place": [0.1018646562107392, 0.4841061005547239]}, {"box": "blue_1", "place": [0.16839018340561146,
+    0.42158397739570885]}, {"box": "red_5", "place": [0.7321884705062547, 0.4534049135334362]}, {"box":
+    "blue_2", "place": [0.253268164967402, 0.35667728561316314]}, {"box": "red_3", "place": [0.67, 0.539]},
+    {"box": "red_1", "place": [0.8328115294937453, 0.5919006727063226]}, {"box": "blue_3", "place": [0.2876099522409839,
+    0.551085550929207]}]', cost: 13.567746, lower_bound: 12.903708, bound_method: 'the larger of the least
+    f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance to
+    its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.3068}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 16.3
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_15
 tier: 4
 seed: 7400016
-reference: {answer: '[{"box": "blue_6", "place": [0.604, 0.239]}, {"box": "red_3", "place": [0.3591, 0.3472]},
-    {"box": "blue_1", "place": [0.5605, 0.3635]}, {"box": "red_4", "place": [0.2627, 0.4955]}, {"box":
-    "red_2", "place": [0.257, 0.3863]}, {"box": "blue_2", "place": [0.517, 0.488]}, {"box": "blue_3",
-    "place": [0.7759, 0.4389]}, {"box": "red_5", "place": [0.3683, 0.5238]}, {"box": "blue_5", "place":
-    [0.6466, 0.4635]}, {"box": "blue_4", "place": [0.6899, 0.3389]}, {"box": "red_1", "place": [0.4279,
-    0.4321]}]', cost: 12.114869, lower_bound: 8.940513, bound_method: 'each box off its outline moved
-    once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least
-    start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0108}
+reference: {answer: '[{"box": "blue_4", "place": [0.6985432067788909, 0.3489339613708034]}, {"box": "red_1",
+    "place": [0.42726666722224643, 0.4253440092785197]}, {"box": "red_4", "place": [0.2672059176498088,
+    0.500662880851368]}, {"box": "red_2", "place": [0.25350347875592066, 0.39219690830854054]}, {"box":
+    "blue_2", "place": [0.521349228536744, 0.475552207981043]}, {"box": "blue_5", "place": [0.6336030998312087,
+    0.46593995408598754]}, {"box": "blue_3", "place": [0.7631620996436627, 0.44142879195930707]}, {"box":
+    "red_5", "place": [0.3745974741155518, 0.5211489158793399]}, {"box": "blue_6", "place": [0.6125671090110673,
+    0.2489617546640317]}, {"box": "red_3", "place": [0.3524264622564723, 0.3456472856822319]}, {"box":
+    "blue_1", "place": [0.5648415139041842, 0.3510742877914727]}]', cost: 12.246738, lower_bound: 11.460421,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.135}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 14.7
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,15 +2,18 @@ task: shape_formation
 id: t4_16
 tier: 4
 seed: 7400017
-reference: {answer: '[{"box": "red_5", "place": [0.3745, 0.1477]}, {"box": "red_2", "place": [0.3854,
-    0.3567]}, {"box": "red_1", "place": [0.2605, 0.3232]}, {"box": "blue_5", "place": [0.6639, 0.3177]},
-    {"box": "blue_2", "place": [0.8267, 0.1555]}, {"box": "red_4", "place": [0.2537, 0.1941]}, {"box":
-    "blue_1", "place": [0.5743, 0.2274]}, {"box": "blue_3", "place": [0.7039, 0.1879]}, {"box": "blue_6",
-    "place": [0.7629, 0.4101]}, {"box": "blue_4", "place": [0.7962, 0.2875]}, {"box": "red_3", "place":
-    [0.4558, 0.2482]}]', cost: 12.658427, lower_bound: 9.1545, bound_method: 'each box off its outline
-    moved once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the
-    least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0032}
+reference: {answer: '[{"box": "red_5", "place": [0.36661194460442964, 0.14594840241984425]}, {"box": "red_2",
+    "place": [0.39283572207215794, 0.35353097577126213]}, {"box": "red_1", "place": [0.2658134509836447,
+    0.32930018165215574]}, {"box": "blue_5", "place": [0.6383347736894722, 0.2937824905684463]}, {"box":
+    "blue_3", "place": [0.737357242477065, 0.17764779090467897]}, {"box": "red_4", "place": [0.24960626519517498,
+    0.20100709584881132]}, {"box": "blue_1", "place": [0.6077978015496901, 0.2171659215350366]}, {"box":
+    "blue_6", "place": [0.7373080246975705, 0.3862574978234876]}, {"box": "blue_4", "place": [0.788345975689053,
+    0.3216174166900003]}, {"box": "blue_2", "place": [0.8188402266734143, 0.18964229767571514]}, {"box":
+    "red_3", "place": [0.4551326171445925, 0.2402133443079266]}]', cost: 12.659603, lower_bound: 11.933245,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3318}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -72,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.2
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_17
 tier: 4
 seed: 7400018
-reference: {answer: '[{"box": "blue_3", "place": [0.479, 0.459]}, {"box": "red_4", "place": [0.2616, 0.4004]},
-    {"box": "blue_4", "place": [0.3103, 0.6351]}, {"box": "red_1", "place": [0.167, 0.4619]}, {"box":
-    "red_3", "place": [0.0793, 0.3908]}, {"box": "red_5", "place": [0.1197, 0.2855]}, {"box": "red_2",
-    "place": [0.2324, 0.2914]}, {"box": "blue_1", "place": [0.3944, 0.5471]}, {"box": "blue_2", "place":
-    [0.513, 0.5763]}, {"box": "blue_5", "place": [0.5469, 0.6937]}, {"box": "blue_6", "place": [0.4288,
-    0.6646]}]', cost: 14.135142, lower_bound: 10.014419, bound_method: 'each box off its outline moved
-    once (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least
-    start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0125}
+reference: {answer: '[{"box": "blue_3", "place": [0.4823951562835877, 0.47073326068592813]}, {"box": "red_4",
+    "place": [0.26125854264527215, 0.40133995705772907]}, {"box": "blue_4", "place": [0.3182591951343848,
+    0.6263987080257295]}, {"box": "red_1", "place": [0.1659721101251859, 0.46181056592911407]}, {"box":
+    "red_3", "place": [0.07901601653165141, 0.3898742291678261]}, {"box": "red_5", "place": [0.12056062768201627,
+    0.2849445191518066]}, {"box": "red_2", "place": [0.23319270301587416, 0.2920307286935242]}, {"box":
+    "blue_1", "place": [0.40285961874786647, 0.5382941248542928]}, {"box": "blue_2", "place": [0.5163467191194648,
+    0.5880658675452093]}, {"box": "blue_5", "place": [0.5354853580713513, 0.691133485764598]}, {"box":
+    "blue_6", "place": [0.4169569562347607, 0.6616264152651936]}]', cost: 14.150571, lower_bound: 13.836132,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.2809}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 17.0
+phases: 5
+on_shape_tolerance: 0.004

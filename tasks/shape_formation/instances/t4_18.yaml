@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_18
 tier: 4
 seed: 7400019
-reference: {answer: '[{"box": "blue_6", "place": [0.6089, 0.136]}, {"box": "red_3", "place": [0.4153,
-    0.2931]}, {"box": "red_1", "place": [0.3199, 0.2676]}, {"box": "red_2", "place": [0.2661, 0.3504]},
-    {"box": "red_4", "place": [0.3283, 0.4271]}, {"box": "blue_2", "place": [0.506, 0.129]}, {"box": "red_5",
-    "place": [0.4204, 0.3917]}, {"box": "blue_1", "place": [0.597, 0.3139]}, {"box": "blue_5", "place":
-    [0.5515, 0.2215]}, {"box": "blue_4", "place": [0.6546, 0.2284]}, {"box": "blue_3", "place": [0.7118,
-    0.143]}]', cost: 11.046162, lower_bound: 8.189498, bound_method: 'each box off its outline moved once
-    (2 handling + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0237}
+reference: {answer: '[{"box": "blue_6", "place": [0.6191705490872521, 0.13669120236515306]}, {"box": "red_3",
+    "place": [0.41795742752749554, 0.2966260388074322]}, {"box": "red_1", "place": [0.3240425724725043,
+    0.2661112526312071]}, {"box": "red_2", "place": [0.26599999999999996, 0.346]}, {"box": "red_4", "place":
+    [0.3240425724725044, 0.4258887473687929]}, {"box": "blue_2", "place": [0.5162882317352048, 0.1296992002150139]},
+    {"box": "blue_4", "place": [0.6488305553466591, 0.2369302177019243]}, {"box": "blue_3", "place": [0.706377004855121,
+    0.15136114930238526]}, {"box": "red_5", "place": [0.41795742752749554, 0.39537396119256774]}, {"box":
+    "blue_1", "place": [0.5924791167747048, 0.3048091934430811]}, {"box": "blue_5", "place": [0.5469637921564391,
+    0.21227803899935427]}]', cost: 11.029765, lower_bound: 10.55065, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.2263}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 13.3
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,14 +2,18 @@ task: shape_formation
 id: t4_19
 tier: 4
 seed: 7400020
-reference: {answer: '[{"box": "red_5", "place": [0.7991, 0.1653]}, {"box": "blue_6", "place": [0.2613,
-    0.3978]}, {"box": "blue_2", "place": [0.1681, 0.4759]}, {"box": "blue_3", "place": [0.2819, 0.518]},
-    {"box": "red_4", "place": [0.9154, 0.1206]}, {"box": "blue_5", "place": [0.3541, 0.3205]}, {"box":
-    "blue_1", "place": [0.396, 0.56]}, {"box": "red_2", "place": [0.8056, 0.2897]}, {"box": "red_1", "place":
-    [0.926, 0.322]}, {"box": "red_3", "place": [0.9939, 0.2175]}, {"box": "blue_4", "place": [0.375, 0.4403]}]',
-  cost: 13.126721, lower_bound: 10.184406, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0144}
+reference: {answer: '[{"box": "red_5", "place": [0.8813442049298928, 0.11720916678660322]}, {"box": "blue_6",
+    "place": [0.2705692479486731, 0.3899741791398226]}, {"box": "blue_2", "place": [0.17742744031793997,
+    0.46809311457205033]}, {"box": "blue_3", "place": [0.270523711011206, 0.5137718935304443]}, {"box":
+    "red_2", "place": [0.8312023597322263, 0.3124987601032136]}, {"box": "blue_4", "place": [0.37714018059962007,
+    0.4522296034264003]}, {"box": "blue_1", "place": [0.3845930646373824, 0.555797444866404]}, {"box":
+    "red_4", "place": [0.7853301849203651, 0.19663887196052537]}, {"box": "red_1", "place": [0.9555669429133611,
+    0.30467440373423366]}, {"box": "red_3", "place": [0.9865563075041547, 0.18397879741542417]}, {"box":
+    "blue_5", "place": [0.356184825710309, 0.3324847183446229]}]', cost: 13.118718, lower_bound: 12.673825,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.303}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,6 +75,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 15.8
+phases: 5
+on_shape_tolerance: 0.004

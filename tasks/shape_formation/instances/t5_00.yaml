@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_00
 tier: 5
 seed: 7500001
-reference: {answer: '[{"box": "green_4", "place": [0.6177, 0.376]}, {"box": "blue_1", "place": [0.6517,
-    0.537]}, {"box": "blue_4", "place": [0.741, 0.5303]}, {"box": "red_4", "place": [1.1059, 0.4065]},
-    {"box": "green_1", "place": [0.717, 0.396]}, {"box": "green_3", "place": [0.5183, 0.356]}, {"box":
-    "blue_5", "place": [0.665, 0.7157]}, {"box": "red_2", "place": [0.9194, 0.3349]}, {"box": "red_1",
-    "place": [1.0386, 0.303]}, {"box": "red_3", "place": [1.0282, 0.5024]}, {"box": "blue_6", "place":
-    [0.837, 0.613]}, {"box": "blue_2", "place": [0.7543, 0.709]}, {"box": "green_2", "place": [0.419,
-    0.336]}, {"box": "blue_3", "place": [0.569, 0.633]}, {"box": "red_5", "place": [0.9129, 0.4582]}]',
-  cost: 17.061905, lower_bound: 12.438295, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0248}
+reference: {answer: '[{"box": "green_4", "place": [0.6176666666666667, 0.376]}, {"box": "blue_1", "place":
+    [0.6516666666666666, 0.5369999999999999]}, {"box": "blue_4", "place": [0.741, 0.5303333333333333]},
+    {"box": "red_4", "place": [0.9447381865272053, 0.4896544321777116]}, {"box": "red_3", "place": [1.0679295189236122,
+    0.4819038904914579]}, {"box": "green_1", "place": [0.717, 0.396]}, {"box": "green_3", "place": [0.5183333333333333,
+    0.35600000000000004]}, {"box": "blue_5", "place": [0.6649999999999999, 0.7156666666666667]}, {"box":
+    "red_2", "place": [0.9944069954494219, 0.2962071935150315]}, {"box": "red_1", "place": [1.0986265310182664,
+    0.36234692196810886]}, {"box": "blue_6", "place": [0.837, 0.613]}, {"box": "blue_2", "place": [0.7543333333333333,
+    0.7090000000000001]}, {"box": "green_2", "place": [0.419, 0.336]}, {"box": "blue_3", "place": [0.569,
+    0.633]}, {"box": "red_5", "place": [0.8992987680814937, 0.3748875618476903]}]', cost: 16.915123, lower_bound: 15.836226,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.6884}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 20.3
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_01
 tier: 5
 seed: 7500002
-reference: {answer: '[{"box": "green_4", "place": [0.597, 0.627]}, {"box": "red_1", "place": [0.2756,
-    0.5042]}, {"box": "blue_5", "place": [0.595, 0.166]}, {"box": "green_2", "place": [0.4837, 0.6183]},
-    {"box": "red_5", "place": [0.3825, 0.507]}, {"box": "blue_2", "place": [0.671, 0.2367]}, {"box": "red_2",
-    "place": [0.3334, 0.341]}, {"box": "green_1", "place": [0.257, 0.601]}, {"box": "red_4", "place":
-    [0.2452, 0.4016]}, {"box": "green_3", "place": [0.3703, 0.6097]}, {"box": "red_3", "place": [0.4183,
-    0.4062]}, {"box": "blue_6", "place": [0.6657, 0.09]}, {"box": "blue_3", "place": [0.7443, 0.234]},
-    {"box": "blue_1", "place": [0.815, 0.158]}, {"box": "blue_4", "place": [0.739, 0.0873]}]', cost: 16.595184,
-  lower_bound: 12.678812, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0209}
+reference: {answer: '[{"box": "green_4", "place": [0.597, 0.627]}, {"box": "red_1", "place": [0.348051699627301,
+    0.5213881398163107]}, {"box": "blue_5", "place": [0.6020666666666666, 0.1584]}, {"box": "green_2",
+    "place": [0.4836666666666667, 0.6183333333333333]}, {"box": "blue_2", "place": [0.6634, 0.2296]},
+    {"box": "blue_3", "place": [0.7372666666666666, 0.2416]}, {"box": "red_5", "place": [0.4212824378196175,
+    0.4434053242543517]}, {"box": "red_3", "place": [0.36974591553242153, 0.3496607382255922]}, {"box":
+    "red_2", "place": [0.2646638549046515, 0.36970621336048937]}, {"box": "green_1", "place": [0.257,
+    0.601]}, {"box": "red_4", "place": [0.25125609211600847, 0.47583958434325613]}, {"box": "green_3",
+    "place": [0.37033333333333335, 0.6096666666666667]}, {"box": "blue_6", "place": [0.6727333333333333,
+    0.0824]}, {"box": "blue_1", "place": [0.8079333333333333, 0.1656]}, {"box": "blue_4", "place": [0.7465999999999999,
+    0.09439999999999998]}]', cost: 16.695645, lower_bound: 15.669215, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.5449}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 20.1
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_02
 tier: 5
 seed: 7500003
-reference: {answer: '[{"box": "blue_2", "place": [0.2972, 0.3834]}, {"box": "blue_1", "place": [0.1818,
-    0.4614]}, {"box": "green_2", "place": [0.5037, 0.1587]}, {"box": "red_2", "place": [0.8732, 0.4634]},
-    {"box": "red_3", "place": [0.9754, 0.458]}, {"box": "green_3", "place": [0.483, 0.044]}, {"box": "red_4",
-    "place": [1.012, 0.5535]}, {"box": "blue_3", "place": [0.3902, 0.5726]}, {"box": "green_4", "place":
-    [0.545, 0.388]}, {"box": "red_5", "place": [0.8468, 0.5622]}, {"box": "blue_6", "place": [0.2748,
-    0.6506]}, {"box": "blue_4", "place": [0.1914, 0.5635]}, {"box": "green_1", "place": [0.5243, 0.2733]},
-    {"box": "blue_5", "place": [0.3806, 0.4705]}, {"box": "red_1", "place": [0.9326, 0.6179]}]', cost: 17.619349,
-  lower_bound: 13.639944, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0168}
+reference: {answer: '[{"box": "green_3", "place": [0.483, 0.044]}, {"box": "blue_1", "place": [0.17559999999999998,
+    0.4656]}, {"box": "green_2", "place": [0.5036666666666667, 0.15866666666666668]}, {"box": "red_4",
+    "place": [1.008890554272278, 0.563026836083567]}, {"box": "blue_6", "place": [0.2810666666666667,
+    0.6464000000000001]}, {"box": "green_4", "place": [0.545, 0.388]}, {"box": "red_2", "place": [0.8813830688368273,
+    0.4575434704813247]}, {"box": "blue_5", "place": [0.3764, 0.4642666666666667]}, {"box": "red_1", "place":
+    [0.9225372248009498, 0.6178283253732596]}, {"box": "red_5", "place": [0.8437332649818091, 0.5526360201833425]},
+    {"box": "red_3", "place": [0.983455887108136, 0.46396534787850635]}, {"box": "blue_3", "place": [0.3964,
+    0.5684]}, {"box": "blue_4", "place": [0.19560000000000005, 0.5697333333333334]}, {"box": "green_1",
+    "place": [0.5243333333333333, 0.2733333333333333]}, {"box": "blue_2", "place": [0.2909333333333334,
+    0.3876]}]', cost: 17.844622, lower_bound: 16.416563, bound_method: 'the larger of the least f-value
+    left open by A* after 200000 expansions and: each box moved once (2 handling + distance to its outline
+    / v_max), home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.3869}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 21.5
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_03
 tier: 5
 seed: 7500004
-reference: {answer: '[{"box": "red_1", "place": [0.8416, 0.1566]}, {"box": "red_4", "place": [0.9567,
-    0.1089]}, {"box": "red_5", "place": [1.0377, 0.2037]}, {"box": "blue_2", "place": [0.627, 0.3859]},
-    {"box": "blue_3", "place": [0.4496, 0.4448]}, {"box": "green_4", "place": [0.393, 0.1957]}, {"box":
-    "blue_4", "place": [0.395, 0.3341]}, {"box": "green_2", "place": [0.293, 0.267]}, {"box": "blue_1",
-    "place": [0.4815, 0.2713]}, {"box": "blue_5", "place": [0.5405, 0.4487]}, {"box": "red_2", "place":
-    [0.9726, 0.3099]}, {"box": "blue_6", "place": [0.5724, 0.2752]}, {"box": "green_1", "place": [0.493,
-    0.1243]}, {"box": "red_3", "place": [0.8514, 0.2808]}, {"box": "green_3", "place": [0.593, 0.053]}]',
-  cost: 15.129164, lower_bound: 11.496991, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0214}
+reference: {answer: '[{"box": "red_1", "place": [0.8547293254933305, 0.13943800677155896]}, {"box": "red_4",
+    "place": [0.9771326049058977, 0.11608833243860192]}, {"box": "red_5", "place": [1.0371641583393347,
+    0.22528532275781624]}, {"box": "blue_2", "place": [0.6295333333333333, 0.39093333333333335]}, {"box":
+    "blue_3", "place": [0.4471333333333333, 0.43973333333333336]}, {"box": "green_4", "place": [0.39299999999999996,
+    0.19566666666666668]}, {"box": "blue_4", "place": [0.39246666666666663, 0.3290666666666666]}, {"box":
+    "green_2", "place": [0.293, 0.267]}, {"box": "blue_1", "place": [0.48660000000000003, 0.2688]}, {"box":
+    "blue_5", "place": [0.5354000000000001, 0.45119999999999993]}, {"box": "red_2", "place": [0.9518624193460868,
+    0.316122448577241]}, {"box": "blue_6", "place": [0.5748666666666666, 0.2802666666666666]}, {"box":
+    "green_1", "place": [0.493, 0.12433333333333335]}, {"box": "red_3", "place": [0.8391114919153505,
+    0.2630658894547818]}, {"box": "green_3", "place": [0.593, 0.05299999999999999]}]', cost: 15.143447,
+  lower_bound: 13.989192, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.472}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 18.2
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_05
 tier: 5
 seed: 7500006
-reference: {answer: '[{"box": "red_1", "place": [0.6167, 0.5437]}, {"box": "blue_6", "place": [0.922,
-    0.512]}, {"box": "blue_1", "place": [1.128, 0.4733]}, {"box": "blue_4", "place": [1.146, 0.342]},
-    {"box": "blue_3", "place": [1.0147, 0.324]}, {"box": "red_2", "place": [0.7332, 0.6665]}, {"box":
-    "red_5", "place": [0.6388, 0.7115]}, {"box": "blue_5", "place": [1.0533, 0.53]}, {"box": "green_4",
-    "place": [0.479, 0.342]}, {"box": "red_3", "place": [0.7196, 0.5627]}, {"box": "green_1", "place":
-    [0.3677, 0.386]}, {"box": "green_3", "place": [0.145, 0.474]}, {"box": "red_4", "place": [0.5668,
-    0.6356]}, {"box": "green_2", "place": [0.2563, 0.43]}, {"box": "blue_2", "place": [0.94, 0.3807]}]',
-  cost: 17.474192, lower_bound: 13.464242, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0209}
+reference: {answer: '[{"box": "red_1", "place": [0.6274974875006297, 0.5393559700497313]}, {"box": "blue_6",
+    "place": [0.922, 0.512]}, {"box": "blue_1", "place": [1.128, 0.4733333333333334]}, {"box": "blue_4",
+    "place": [1.146, 0.342]}, {"box": "blue_3", "place": [1.0146666666666666, 0.324]}, {"box": "red_2",
+    "place": [0.7270025124993703, 0.6763128874540301]}, {"box": "red_5", "place": [0.6274974875006297,
+    0.7086440299502687]}, {"box": "blue_5", "place": [1.0533333333333335, 0.53]}, {"box": "green_4", "place":
+    [0.479, 0.342]}, {"box": "red_3", "place": [0.7270025124993703, 0.5716871125459698]}, {"box": "green_1",
+    "place": [0.3676666666666667, 0.386]}, {"box": "green_3", "place": [0.14500000000000002, 0.474]},
+    {"box": "red_4", "place": [0.5660000000000001, 0.624]}, {"box": "green_2", "place": [0.25633333333333336,
+    0.43]}, {"box": "blue_2", "place": [0.94, 0.3806666666666667]}]', cost: 17.466772, lower_bound: 16.321752,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.6138}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 21.0
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_06
 tier: 5
 seed: 7500007
-reference: {answer: '[{"box": "red_2", "place": [0.471, 0.3943]}, {"box": "blue_5", "place": [0.8046,
-    0.6389]}, {"box": "blue_6", "place": [0.6471, 0.516]}, {"box": "red_1", "place": [0.5319, 0.488]},
-    {"box": "blue_3", "place": [0.7474, 0.4471]}, {"box": "green_4", "place": [0.252, 0.287]}, {"box":
-    "green_3", "place": [0.282, 0.153]}, {"box": "green_2", "place": [0.222, 0.421]}, {"box": "red_5",
-    "place": [0.3632, 0.4232]}, {"box": "red_3", "place": [0.4616, 0.5748]}, {"box": "green_1", "place":
-    [0.192, 0.555]}, {"box": "red_4", "place": [0.3573, 0.5347]}, {"box": "blue_1", "place": [0.7131,
-    0.6273]}, {"box": "blue_2", "place": [0.9049, 0.57]}, {"box": "blue_4", "place": [0.8389, 0.4587]}]',
-  cost: 14.642689, lower_bound: 11.114249, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0213}
+reference: {answer: '[{"box": "red_2", "place": [0.47744903269868183, 0.3970414300157281]}, {"box": "blue_5",
+    "place": [0.8088, 0.6364]}, {"box": "blue_6", "place": [0.6496, 0.5201333333333333]}, {"box": "red_1",
+    "place": [0.5312508966248755, 0.4949066571886089]}, {"box": "blue_3", "place": [0.7432000000000001,
+    0.4496]}, {"box": "green_4", "place": [0.252, 0.287]}, {"box": "green_3", "place": [0.282, 0.15300000000000002]},
+    {"box": "green_2", "place": [0.222, 0.42100000000000004]}, {"box": "red_5", "place": [0.36774798039496587,
+    0.41796802493677465]}, {"box": "red_3", "place": [0.4548012248856439, 0.5763172888192254]}, {"box":
+    "green_1", "place": [0.192, 0.555]}, {"box": "red_4", "place": [0.353750865395833, 0.5287665990396629]},
+    {"box": "blue_1", "place": [0.7156, 0.6314666666666666]}, {"box": "blue_2", "place": [0.9024000000000001,
+    0.5658666666666667]}, {"box": "blue_4", "place": [0.8364, 0.4545333333333333]}]', cost: 14.667068,
+  lower_bound: 13.747301, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.1211}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 17.7
+phases: 5
+on_shape_tolerance: 0.004

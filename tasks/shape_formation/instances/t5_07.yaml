@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_07
 tier: 5
 seed: 7500008
-reference: {answer: '[{"box": "blue_1", "place": [0.6042, 0.4028]}, {"box": "blue_5", "place": [0.5768,
-    0.5142]}, {"box": "green_2", "place": [0.916, 0.51]}, {"box": "red_5", "place": [0.608, 0.1404]},
-    {"box": "blue_4", "place": [0.7438, 0.5552]}, {"box": "green_3", "place": [0.9387, 0.3987]}, {"box":
-    "green_1", "place": [0.9613, 0.2873]}, {"box": "blue_2", "place": [0.7712, 0.4438]}, {"box": "red_1",
-    "place": [0.5428, 0.2253]}, {"box": "blue_3", "place": [0.6535, 0.5625]}, {"box": "red_3", "place":
-    [0.442, 0.1895]}, {"box": "green_4", "place": [0.984, 0.176]}, {"box": "red_2", "place": [0.5474,
-    0.0522]}, {"box": "blue_6", "place": [0.6945, 0.3955]}, {"box": "red_4", "place": [0.4448, 0.0826]}]',
-  cost: 16.395828, lower_bound: 12.670317, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.028}
+reference: {answer: '[{"box": "blue_1", "place": [0.6000666666666666, 0.41953333333333337]}, {"box": "blue_3",
+    "place": [0.6701999999999999, 0.5666]}, {"box": "green_2", "place": [0.916, 0.51]}, {"box": "red_1",
+    "place": [0.534051699627301, 0.22738813981631067]}, {"box": "red_4", "place": [0.4506638549046515,
+    0.0757062133604894]}, {"box": "green_4", "place": [0.984, 0.176]}, {"box": "blue_4", "place": [0.7479333333333333,
+    0.5384666666666666]}, {"box": "green_3", "place": [0.9386666666666666, 0.39866666666666667]}, {"box":
+    "green_1", "place": [0.9613333333333334, 0.28733333333333333]}, {"box": "red_2", "place": [0.5557459155324216,
+    0.0556607382255922]}, {"box": "blue_2", "place": [0.7752666666666667, 0.42713333333333336]}, {"box":
+    "red_5", "place": [0.6072824378196175, 0.14940532425435168]}, {"box": "blue_6", "place": [0.6778,
+    0.39139999999999997]}, {"box": "blue_5", "place": [0.5727333333333333, 0.5308666666666667]}, {"box":
+    "red_3", "place": [0.43725609211600847, 0.18183958434325614]}]', cost: 16.435869, lower_bound: 15.608544,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.5501}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 19.8
+phases: 5
+on_shape_tolerance: 0.004

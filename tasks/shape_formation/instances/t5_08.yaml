@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_08
 tier: 5
 seed: 7500009
-reference: {answer: '[{"box": "blue_3", "place": [1.0119, 0.1307]}, {"box": "blue_6", "place": [0.8908,
-    0.2933]}, {"box": "red_3", "place": [0.7999, 0.4624]}, {"box": "blue_4", "place": [0.9861, 0.3873]},
-    {"box": "red_5", "place": [0.7698, 0.5551]}, {"box": "blue_5", "place": [1.0803, 0.3196]}, {"box":
-    "blue_1", "place": [1.1072, 0.2247]}, {"box": "green_1", "place": [0.568, 0.191]}, {"box": "green_3",
-    "place": [0.444, 0.1917]}, {"box": "green_4", "place": [0.32, 0.1923]}, {"box": "green_2", "place":
-    [0.196, 0.193]}, {"box": "red_4", "place": [0.6421, 0.4624]}, {"box": "red_2", "place": [0.721, 0.405]},
-    {"box": "red_1", "place": [0.6722, 0.5551]}, {"box": "blue_2", "place": [0.9177, 0.1984]}]', cost: 16.273831,
-  lower_bound: 12.293471, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0414}
+reference: {answer: '[{"box": "blue_3", "place": [1.0075333333333334, 0.1264]}, {"box": "blue_6", "place":
+    [0.8951333333333333, 0.2976]}, {"box": "red_3", "place": [0.7981714483287248, 0.45744566212717164]},
+    {"box": "blue_4", "place": [0.9904666666666667, 0.3916]}, {"box": "red_5", "place": [0.7739061911491413,
+    0.5519525991503905]}, {"box": "blue_5", "place": [1.0846, 0.31520000000000004]}, {"box": "blue_1",
+    "place": [1.1028666666666667, 0.22040000000000004]}, {"box": "green_1", "place": [0.568, 0.191]},
+    {"box": "green_3", "place": [0.44399999999999995, 0.19166666666666668]}, {"box": "green_4", "place":
+    [0.32, 0.19233333333333333]}, {"box": "green_2", "place": [0.196, 0.193]}, {"box": "red_4", "place":
+    [0.6406075976263236, 0.46735873936531713]}, {"box": "red_2", "place": [0.7157883868790669, 0.40516378154045346]},
+    {"box": "red_1", "place": [0.6765263760167433, 0.5580792178166673]}, {"box": "blue_2", "place": [0.9134,
+    0.20279999999999998]}]', cost: 16.275519, lower_bound: 15.365912, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.6711}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 19.6
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_09
 tier: 5
 seed: 7500010
-reference: {answer: '[{"box": "blue_4", "place": [0.251, 0.267]}, {"box": "red_3", "place": [0.7726, 0.2877]},
-    {"box": "green_2", "place": [0.585, 0.624]}, {"box": "green_4", "place": [0.317, 0.6707]}, {"box":
-    "green_3", "place": [0.451, 0.6473]}, {"box": "blue_3", "place": [0.267, 0.529]}, {"box": "blue_1",
-    "place": [0.1733, 0.4593]}, {"box": "blue_2", "place": [0.1443, 0.3577]}, {"box": "red_5", "place":
-    [0.7251, 0.0898]}, {"box": "red_4", "place": [0.8505, 0.0996]}, {"box": "green_1", "place": [0.183,
-    0.694]}, {"box": "blue_6", "place": [0.3447, 0.3367]}, {"box": "red_2", "place": [0.677, 0.206]},
-    {"box": "red_1", "place": [0.8799, 0.2219]}, {"box": "blue_5", "place": [0.3737, 0.4383]}]', cost: 16.804256,
-  lower_bound: 12.241825, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0032}
+reference: {answer: '[{"box": "red_2", "place": [0.6773616017592365, 0.2076098179266394]}, {"box": "green_2",
+    "place": [0.585, 0.624]}, {"box": "green_4", "place": [0.31699999999999995, 0.6706666666666666]},
+    {"box": "green_3", "place": [0.45099999999999996, 0.6473333333333333]}, {"box": "blue_3", "place":
+    [0.24700000000000003, 0.546]}, {"box": "blue_1", "place": [0.15633333333333338, 0.43933333333333346]},
+    {"box": "blue_2", "place": [0.16433333333333322, 0.3406666666666668]}, {"box": "red_5", "place": [0.7236665329372474,
+    0.09065691197128437]}, {"box": "red_4", "place": [0.8492043669031099, 0.09855508302299057]}, {"box":
+    "red_1", "place": [0.8804860839900429, 0.22038932713726056]}, {"box": "green_1", "place": [0.183,
+    0.694]}, {"box": "blue_6", "place": [0.36166666666666647, 0.35666666666666647]}, {"box": "blue_4",
+    "place": [0.27099999999999985, 0.2500000000000001]}, {"box": "red_3", "place": [0.7742814144103635,
+    0.287788859941825]}, {"box": "blue_5", "place": [0.3536666666666667, 0.4553333333333333]}]', cost: 16.686959,
+  lower_bound: 15.74461, bound_method: 'the larger of the least f-value left open by A* after 200000 expansions
+    and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest box,
+    the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped after
+    30 expansions) from the phase+hungarian+2opt plan, seconds: 0.4992}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 20.1
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_10
 tier: 5
 seed: 7500011
-reference: {answer: '[{"box": "green_3", "place": [0.618, 0.684]}, {"box": "red_5", "place": [1.0188,
-    0.2617]}, {"box": "green_1", "place": [0.932, 0.758]}, {"box": "blue_5", "place": [0.4702, 0.2359]},
-    {"box": "red_4", "place": [0.9057, 0.0971]}, {"box": "red_2", "place": [0.9025, 0.2205]}, {"box":
-    "blue_3", "place": [0.4139, 0.1265]}, {"box": "blue_2", "place": [0.3569, 0.3119]}, {"box": "red_1",
-    "place": [1.024, 0.062]}, {"box": "red_3", "place": [1.094, 0.1637]}, {"box": "blue_1", "place": [0.3231,
-    0.0881]}, {"box": "blue_6", "place": [0.2098, 0.1641]}, {"box": "blue_4", "place": [0.2661, 0.2735]},
-    {"box": "green_4", "place": [0.7227, 0.7087]}, {"box": "green_2", "place": [0.8273, 0.7333]}]', cost: 17.263747,
-  lower_bound: 13.253686, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.003}
+reference: {answer: '[{"box": "green_3", "place": [0.618, 0.684]}, {"box": "red_5", "place": [1.0931720436380201,
+    0.17415998952425193]}, {"box": "green_1", "place": [0.932, 0.758]}, {"box": "blue_5", "place": [0.4706666666666667,
+    0.2356]}, {"box": "red_4", "place": [0.9124582941207517, 0.08912255387748773]}, {"box": "red_2", "place":
+    [0.8969877985953943, 0.21158413578068008]}, {"box": "red_3", "place": [1.008675038031501, 0.2641401613265123]},
+    {"box": "blue_3", "place": [0.41359999999999997, 0.126]}, {"box": "blue_2", "place": [0.35733333333333334,
+    0.3116]}, {"box": "red_1", "place": [1.0337068256143325, 0.06599315949106792]}, {"box": "blue_1",
+    "place": [0.3226666666666667, 0.08839999999999998]}, {"box": "blue_6", "place": [0.20933333333333334,
+    0.1644]}, {"box": "blue_4", "place": [0.2664, 0.274]}, {"box": "green_4", "place": [0.7226666666666667,
+    0.7086666666666667]}, {"box": "green_2", "place": [0.8273333333333334, 0.7333333333333334]}]', cost: 17.249206,
+  lower_bound: 15.776526, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.3783}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 20.7
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_11
 tier: 5
 seed: 7500012
-reference: {answer: '[{"box": "green_1", "place": [0.239, 0.176]}, {"box": "blue_6", "place": [0.3825,
-    0.3049]}, {"box": "red_5", "place": [0.6657, 0.5135]}, {"box": "green_4", "place": [0.185, 0.2973]},
-    {"box": "blue_3", "place": [0.3179, 0.3805]}, {"box": "green_3", "place": [0.131, 0.4187]}, {"box":
-    "blue_1", "place": [0.3115, 0.4831]}, {"box": "green_2", "place": [0.077, 0.54]}, {"box": "red_3",
-    "place": [0.6774, 0.6246]}, {"box": "blue_4", "place": [0.5025, 0.3489]}, {"box": "red_4", "place":
-    [0.7678, 0.4681]}, {"box": "blue_2", "place": [0.4961, 0.4515]}, {"box": "red_2", "place": [0.7866,
-    0.6478]}, {"box": "red_1", "place": [0.8425, 0.5511]}, {"box": "blue_5", "place": [0.4315, 0.5271]}]',
-  cost: 14.873362, lower_bound: 12.06511, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0208}
+reference: {answer: '[{"box": "green_1", "place": [0.239, 0.176]}, {"box": "blue_6", "place": [0.3980000000000001,
+    0.3106]}, {"box": "red_5", "place": [0.664750865395833, 0.5152334009603372]}, {"box": "green_4", "place":
+    [0.185, 0.29733333333333334]}, {"box": "blue_3", "place": [0.3236, 0.36499999999999994]}, {"box":
+    "green_3", "place": [0.13100000000000003, 0.41866666666666663]}, {"box": "blue_1", "place": [0.296,
+    0.4774]}, {"box": "green_2", "place": [0.07700000000000001, 0.54]}, {"box": "red_3", "place": [0.6787479803949659,
+    0.6260319750632255]}, {"box": "blue_4", "place": [0.5180000000000001, 0.3546]}, {"box": "red_4", "place":
+    [0.7658012248856437, 0.4676827111807746]}, {"box": "blue_2", "place": [0.4904, 0.467]}, {"box": "red_2",
+    "place": [0.7884490326986819, 0.6469585699842719]}, {"box": "red_1", "place": [0.8422508966248754,
+    0.5490933428113911]}, {"box": "blue_5", "place": [0.416, 0.5214]}]', cost: 14.900335, lower_bound: 14.235936,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3568}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 17.9
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_12
 tier: 5
 seed: 7500013
-reference: {answer: '[{"box": "green_2", "place": [0.662, 0.042]}, {"box": "green_1", "place": [0.6293,
-    0.1533]}, {"box": "red_1", "place": [0.2443, 0.3586]}, {"box": "blue_2", "place": [0.6861, 0.4668]},
-    {"box": "red_3", "place": [0.3386, 0.4435]}, {"box": "blue_6", "place": [0.7281, 0.5526]}, {"box":
-    "blue_3", "place": [0.8192, 0.5986]}, {"box": "blue_4", "place": [0.9019, 0.5052]}, {"box": "green_3",
-    "place": [0.5967, 0.2647]}, {"box": "blue_1", "place": [0.8599, 0.4194]}, {"box": "green_4", "place":
-    [0.564, 0.376]}, {"box": "red_2", "place": [0.287, 0.5595]}, {"box": "red_4", "place": [0.1607, 0.5463]},
-    {"box": "blue_5", "place": [0.7688, 0.3734]}, {"box": "red_5", "place": [0.1343, 0.4221]}]', cost: 17.912559,
-  lower_bound: 13.461087, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0198}
+reference: {answer: '[{"box": "green_2", "place": [0.662, 0.04199999999999998]}, {"box": "green_1", "place":
+    [0.6293333333333333, 0.15333333333333332]}, {"box": "red_1", "place": [0.2262186238908342, 0.3582131133297467]},
+    {"box": "blue_2", "place": [0.6868000000000001, 0.466]}, {"box": "red_3", "place": [0.3334158604759312,
+    0.4262425483100548]}, {"box": "blue_6", "place": [0.7273333333333334, 0.5518666666666666]}, {"box":
+    "blue_3", "place": [0.8185333333333333, 0.5993333333333333]}, {"box": "blue_4", "place": [0.9012,
+    0.506]}, {"box": "green_3", "place": [0.5966666666666667, 0.26466666666666666]}, {"box": "blue_1",
+    "place": [0.8606666666666667, 0.4201333333333333]}, {"box": "green_4", "place": [0.564, 0.376]}, {"box":
+    "red_2", "place": [0.3018417908928585, 0.5492154302197853]}, {"box": "red_4", "place": [0.1751307061422684,
+    0.5571874159542176]}, {"box": "blue_5", "place": [0.7694666666666667, 0.3726666666666666]}, {"box":
+    "red_5", "place": [0.12839301859810787, 0.43914149218619575]}]', cost: 17.974127, lower_bound: 16.799921,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.6026}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 21.6
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,20 @@ task: shape_formation
 id: t5_13
 tier: 5
 seed: 7500014
-reference: {answer: '[{"box": "red_5", "place": [0.9013, 0.553]}, {"box": "blue_3", "place": [0.6299,
-    0.2167]}, {"box": "red_2", "place": [0.6966, 0.5095]}, {"box": "red_1", "place": [0.7831, 0.6056]},
-    {"box": "blue_1", "place": [0.5519, 0.108]}, {"box": "green_2", "place": [0.277, 0.5197]}, {"box":
-    "green_4", "place": [0.193, 0.6203]}, {"box": "blue_2", "place": [0.4441, 0.302]}, {"box": "blue_6",
-    "place": [0.3661, 0.1933]}, {"box": "blue_5", "place": [0.4553, 0.1121]}, {"box": "red_4", "place":
-    [0.7613, 0.3975]}, {"box": "red_3", "place": [0.8877, 0.4244]}, {"box": "green_1", "place": [0.361,
-    0.419]}, {"box": "blue_4", "place": [0.5407, 0.2979]}, {"box": "green_3", "place": [0.109, 0.721]}]',
-  cost: 15.133262, lower_bound: 10.825055, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0526}
+reference: {answer: '[{"box": "red_4", "place": [0.7720081306187558, 0.3933837832075331]}, {"box": "red_3",
+    "place": [0.8949918693812443, 0.433343622247828]}, {"box": "blue_3", "place": [0.6302, 0.21713333333333337]},
+    {"box": "red_2", "place": [0.6960000000000001, 0.49799999999999994]}, {"box": "blue_1", "place": [0.5522,
+    0.10846666666666667]}, {"box": "red_5", "place": [0.7720081306187558, 0.6026162167924669]}, {"box":
+    "red_1", "place": [0.8949918693812443, 0.562656377752172]}, {"box": "green_1", "place": [0.361, 0.419]},
+    {"box": "green_2", "place": [0.277, 0.5196666666666666]}, {"box": "green_4", "place": [0.19300000000000003,
+    0.6203333333333333]}, {"box": "blue_2", "place": [0.4438, 0.3015333333333333]}, {"box": "blue_4",
+    "place": [0.5402, 0.29819999999999997]}, {"box": "green_3", "place": [0.10899999999999999, 0.721]},
+    {"box": "blue_6", "place": [0.36579999999999996, 0.19286666666666663]}, {"box": "blue_5", "place":
+    [0.4558, 0.1118]}]', cost: 14.984465, lower_bound: 13.798625, bound_method: 'the larger of the least
+    f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance to
+    its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.5645}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +94,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 18.0
+phases: 5
+on_shape_tolerance: 0.004

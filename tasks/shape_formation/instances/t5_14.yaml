@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_14
 tier: 5
 seed: 7500015
-reference: {answer: '[{"box": "blue_3", "place": [0.3863, 0.2773]}, {"box": "green_4", "place": [0.668,
-    0.588]}, {"box": "green_3", "place": [0.55, 0.582]}, {"box": "red_5", "place": [0.7835, 0.2718]},
-    {"box": "blue_1", "place": [0.501, 0.256]}, {"box": "red_4", "place": [0.8362, 0.123]}, {"box": "red_1",
-    "place": [0.9136, 0.1824]}, {"box": "green_2", "place": [0.786, 0.594]}, {"box": "red_3", "place":
-    [0.881, 0.2744]}, {"box": "blue_6", "place": [0.5223, 0.3707]}, {"box": "red_2", "place": [0.7558,
-    0.1783]}, {"box": "green_1", "place": [0.904, 0.6]}, {"box": "blue_2", "place": [0.4757, 0.4387]},
-    {"box": "blue_4", "place": [0.361, 0.46]}, {"box": "blue_5", "place": [0.3397, 0.3453]}]', cost: 16.451825,
-  lower_bound: 12.89429, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0281}
+reference: {answer: '[{"box": "blue_3", "place": [0.3863333333333332, 0.2773333333333333]}, {"box": "green_4",
+    "place": [0.668, 0.588]}, {"box": "green_3", "place": [0.55, 0.582]}, {"box": "red_5", "place": [0.7895263760167432,
+    0.2760792178166672]}, {"box": "blue_1", "place": [0.501, 0.256]}, {"box": "red_4", "place": [0.8287883868790669,
+    0.12316378154045345]}, {"box": "red_1", "place": [0.9111714483287248, 0.17544566212717166]}, {"box":
+    "green_2", "place": [0.786, 0.594]}, {"box": "red_3", "place": [0.8869061911491413, 0.2699525991503905]},
+    {"box": "blue_6", "place": [0.5223333333333333, 0.3706666666666666]}, {"box": "red_2", "place": [0.7536075976263236,
+    0.18535873936531713]}, {"box": "green_1", "place": [0.904, 0.6]}, {"box": "blue_2", "place": [0.4756666666666667,
+    0.43866666666666665]}, {"box": "blue_4", "place": [0.36100000000000004, 0.46]}, {"box": "blue_5",
+    "place": [0.3396666666666667, 0.3453333333333334]}]', cost: 16.463388, lower_bound: 15.621126, bound_method: 'the
+    larger of the least f-value left open by A* after 200000 expansions and: each box moved once (2 handling
+    + distance to its outline / v_max), home to the nearest box, the least start-to-outline distance per
+    later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3913}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 19.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_15
 tier: 5
 seed: 7500016
-reference: {answer: '[{"box": "green_3", "place": [0.053, 0.248]}, {"box": "red_1", "place": [0.5465,
-    0.4508]}, {"box": "blue_3", "place": [0.6633, 0.2722]}, {"box": "blue_1", "place": [0.6823, 0.1568]},
-    {"box": "blue_6", "place": [0.6347, 0.0818]}, {"box": "blue_4", "place": [0.4917, 0.1853]}, {"box":
-    "red_3", "place": [0.4523, 0.4255]}, {"box": "red_2", "place": [0.4605, 0.5832]}, {"box": "red_4",
-    "place": [0.5516, 0.5482]}, {"box": "green_1", "place": [0.1743, 0.428]}, {"box": "red_5", "place":
-    [0.3991, 0.5073]}, {"box": "green_2", "place": [0.235, 0.518]}, {"box": "blue_5", "place": [0.5393,
-    0.2602]}, {"box": "green_4", "place": [0.1137, 0.338]}, {"box": "blue_2", "place": [0.5108, 0.0698]}]',
-  cost: 16.734137, lower_bound: 11.84015, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0205}
+reference: {answer: '[{"box": "green_3", "place": [0.053, 0.248]}, {"box": "red_1", "place": [0.5491484105331206,
+    0.45421382405972466]}, {"box": "blue_3", "place": [0.6586, 0.2718]}, {"box": "blue_1", "place": [0.6818,
+    0.16140000000000007]}, {"box": "blue_6", "place": [0.6394, 0.0822]}, {"box": "blue_4", "place": [0.49219999999999997,
+    0.18060000000000004]}, {"box": "red_3", "place": [0.45635158946687926, 0.4240623091475023]}, {"box":
+    "red_2", "place": [0.45635158946687937, 0.5819376908524978]}, {"box": "red_4", "place": [0.5491484105331206,
+    0.5517861759402752]}, {"box": "green_1", "place": [0.1743333333333333, 0.428]}, {"box": "red_5", "place":
+    [0.39899999999999997, 0.503]}, {"box": "green_2", "place": [0.235, 0.518]}, {"box": "blue_5", "place":
+    [0.5346, 0.25980000000000003]}, {"box": "green_4", "place": [0.11366666666666667, 0.33799999999999997]},
+    {"box": "blue_2", "place": [0.5154, 0.07020000000000001]}]', cost: 16.752076, lower_bound: 15.689966,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.6637}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 20.2
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_16
 tier: 5
 seed: 7500017
-reference: {answer: '[{"box": "blue_4", "place": [0.6233, 0.449]}, {"box": "green_4", "place": [0.5033,
-    0.7153]}, {"box": "green_3", "place": [0.3667, 0.7227]}, {"box": "red_5", "place": [0.2, 0.2687]},
-    {"box": "green_1", "place": [0.23, 0.73]}, {"box": "red_3", "place": [0.1435, 0.171]}, {"box": "blue_5",
-    "place": [0.622, 0.5283]}, {"box": "blue_3", "place": [0.7, 0.609]}, {"box": "green_2", "place": [0.64,
-    0.708]}, {"box": "red_2", "place": [0.3103, 0.2452]}, {"box": "blue_2", "place": [0.704, 0.371]},
-    {"box": "blue_6", "place": [0.782, 0.4517]}, {"box": "blue_1", "place": [0.7807, 0.531]}, {"box":
-    "red_4", "place": [0.3221, 0.133]}, {"box": "red_1", "place": [0.219, 0.0871]}]', cost: 16.802839,
-  lower_bound: 12.566559, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0451}
+reference: {answer: '[{"box": "blue_4", "place": [0.6152666666666666, 0.4568]}, {"box": "green_4", "place":
+    [0.5033333333333334, 0.7153333333333333]}, {"box": "green_3", "place": [0.3666666666666667, 0.7226666666666667]},
+    {"box": "red_5", "place": [0.20933436854000506, 0.27230142556433473]}, {"box": "green_1", "place":
+    [0.23, 0.73]}, {"box": "red_3", "place": [0.143, 0.181]}, {"box": "blue_2", "place": [0.6959333333333333,
+    0.37879999999999997]}, {"box": "blue_6", "place": [0.7742, 0.4436]}, {"box": "green_2", "place": [0.64,
+    0.708]}, {"box": "blue_3", "place": [0.7080666666666666, 0.6012]}, {"box": "red_2", "place": [0.31666563145999493,
+    0.23742738422007742]}, {"box": "blue_1", "place": [0.7887333333333333, 0.5232]}, {"box": "red_4",
+    "place": [0.31666563145999493, 0.12457261577992254]}, {"box": "blue_5", "place": [0.6298, 0.5364]},
+    {"box": "red_1", "place": [0.20933436854000495, 0.08969857443566528]}]', cost: 16.911546, lower_bound: 15.837428,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.419}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 20.3
+phases: 5
+on_shape_tolerance: 0.004

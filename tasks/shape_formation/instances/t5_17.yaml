@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_17
 tier: 5
 seed: 7500018
-reference: {answer: '[{"box": "blue_5", "place": [0.422, 0.404]}, {"box": "red_4", "place": [0.9963, 0.5456]},
-    {"box": "red_5", "place": [1.0646, 0.6103]}, {"box": "green_2", "place": [0.687, 0.468]}, {"box":
-    "blue_4", "place": [0.538, 0.492]}, {"box": "blue_1", "place": [0.392, 0.564]}, {"box": "red_1", "place":
-    [1.1472, 0.5654]}, {"box": "blue_2", "place": [0.494, 0.55]}, {"box": "green_4", "place": [0.683,
-    0.076]}, {"box": "red_2", "place": [1.1301, 0.473]}, {"box": "blue_6", "place": [0.524, 0.39]}, {"box":
-    "red_3", "place": [1.0368, 0.4607]}, {"box": "green_1", "place": [0.6843, 0.2067]}, {"box": "blue_3",
-    "place": [0.378, 0.462]}, {"box": "green_3", "place": [0.6857, 0.3373]}]', cost: 18.816224, lower_bound: 14.387067,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0283}
+reference: {answer: '[{"box": "blue_5", "place": [0.4322, 0.4026]}, {"box": "red_4", "place": [0.9975133471097095,
+    0.5508951909731884]}, {"box": "red_5", "place": [1.069976758437655, 0.6108421382742617]}, {"box":
+    "green_2", "place": [0.687, 0.468]}, {"box": "blue_4", "place": [0.5394, 0.5022]}, {"box": "blue_1",
+    "place": [0.3906, 0.5538]}, {"box": "red_1", "place": [1.14938211887106, 0.5604499642147742]}, {"box":
+    "blue_2", "place": [0.48380000000000006, 0.5514]}, {"box": "green_4", "place": [0.683, 0.07600000000000001]},
+    {"box": "red_2", "place": [1.125993919179895, 0.46935894057793687]}, {"box": "blue_6", "place": [0.5254,
+    0.4002]}, {"box": "red_3", "place": [1.0321338564016802, 0.46345376595983884]}, {"box": "green_1",
+    "place": [0.6843333333333333, 0.20666666666666672]}, {"box": "blue_3", "place": [0.3766, 0.4518]},
+    {"box": "green_3", "place": [0.6856666666666668, 0.3373333333333334]}]', cost: 18.824605, lower_bound: 17.782128,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.1881}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.6
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_18
 tier: 5
 seed: 7500019
-reference: {answer: '[{"box": "green_1", "place": [0.927, 0.087]}, {"box": "red_2", "place": [0.6304,
-    0.2671]}, {"box": "blue_1", "place": [0.3461, 0.2187]}, {"box": "green_4", "place": [0.961, 0.2043]},
-    {"box": "blue_5", "place": [0.3793, 0.3194]}, {"box": "green_3", "place": [0.995, 0.3217]}, {"box":
-    "red_4", "place": [0.7255, 0.3441]}, {"box": "red_3", "place": [0.6816, 0.4582]}, {"box": "blue_4",
-    "place": [0.3473, 0.4133]}, {"box": "blue_3", "place": [0.2179, 0.4213]}, {"box": "red_1", "place":
-    [0.5279, 0.3337]}, {"box": "green_2", "place": [1.029, 0.439]}, {"box": "blue_6", "place": [0.1847,
-    0.3206]}, {"box": "red_5", "place": [0.5596, 0.4518]}, {"box": "blue_2", "place": [0.2167, 0.2267]}]',
-  cost: 17.784198, lower_bound: 13.582523, bound_method: 'each box off its outline moved once (2 handling
-    + distance to its outline band / v_max), plus home to the nearest box and the least start-to-outline
-    gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0281}
+reference: {answer: '[{"box": "green_1", "place": [0.927, 0.08700000000000002]}, {"box": "red_2", "place":
+    [0.6184697859689514, 0.2672052202434598]}, {"box": "blue_1", "place": [0.34713333333333324, 0.21860000000000002]},
+    {"box": "green_4", "place": [0.961, 0.20433333333333337]}, {"box": "blue_5", "place": [0.3794, 0.32046666666666657]},
+    {"box": "green_3", "place": [0.995, 0.32166666666666666]}, {"box": "red_4", "place": [0.7216967545323781,
+    0.3327150465207936]}, {"box": "red_3", "place": [0.6912920949338637, 0.4511333772486821]}, {"box":
+    "blue_4", "place": [0.3462, 0.4134]}, {"box": "blue_3", "place": [0.21686666666666674, 0.4214]}, {"box":
+    "red_1", "place": [0.5242673512426224, 0.345136251734855]}, {"box": "green_2", "place": [1.029, 0.439]},
+    {"box": "blue_6", "place": [0.1846, 0.3195333333333334]}, {"box": "red_5", "place": [0.5692740133221843,
+    0.4588101042522096]}, {"box": "blue_2", "place": [0.2178, 0.2266]}]', cost: 17.812343, lower_bound: 16.503978,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.3466}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 21.4
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,16 +2,19 @@ task: shape_formation
 id: t5_19
 tier: 5
 seed: 7500020
-reference: {answer: '[{"box": "green_4", "place": [0.743, 0.137]}, {"box": "green_2", "place": [0.6437,
-    0.2177]}, {"box": "green_1", "place": [0.5443, 0.2983]}, {"box": "red_4", "place": [0.7268, 0.3987]},
-    {"box": "blue_3", "place": [0.336, 0.289]}, {"box": "red_1", "place": [0.8466, 0.3925]}, {"box": "blue_2",
-    "place": [0.2153, 0.231]}, {"box": "blue_1", "place": [0.126, 0.2623]}, {"box": "red_3", "place":
-    [0.7963, 0.5799]}, {"box": "blue_5", "place": [0.1887, 0.441]}, {"box": "blue_4", "place": [0.068,
-    0.383]}, {"box": "green_3", "place": [0.445, 0.379]}, {"box": "red_5", "place": [0.6958, 0.5146]},
-    {"box": "red_2", "place": [0.8895, 0.5044]}, {"box": "blue_6", "place": [0.278, 0.4097]}]', cost: 16.621229,
-  lower_bound: 13.144171, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.011}
+reference: {answer: '[{"box": "green_2", "place": [0.6436666666666666, 0.21766666666666667]}, {"box":
+    "green_1", "place": [0.5443333333333333, 0.29833333333333334]}, {"box": "green_4", "place": [0.743,
+    0.137]}, {"box": "blue_2", "place": [0.22740000000000005, 0.2368]}, {"box": "blue_1", "place": [0.1318,
+    0.25026666666666664]}, {"box": "red_1", "place": [0.7363456669121424, 0.3918785515987944]}, {"box":
+    "blue_3", "place": [0.3302, 0.30106666666666665]}, {"box": "blue_4", "place": [0.0738, 0.37093333333333334]},
+    {"box": "red_3", "place": [0.78459536700801, 0.5797987262996837]}, {"box": "blue_5", "place": [0.17659999999999998,
+    0.4352]}, {"box": "green_3", "place": [0.445, 0.379]}, {"box": "red_5", "place": [0.6922045175648797,
+    0.5033663684908152]}, {"box": "red_4", "place": [0.8560172469543664, 0.3994076492368695]}, {"box":
+    "red_2", "place": [0.8858372015606016, 0.5155487043738372]}, {"box": "blue_6", "place": [0.2722, 0.4217333333333333]}]',
+  cost: 16.539852, lower_bound: 15.958306, bound_method: 'the larger of the least f-value left open by
+    A* after 200000 expansions and: each box moved once (2 handling + distance to its outline / v_max),
+    home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.2021}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -90,6 +93,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 19.9
+phases: 5
+on_shape_tolerance: 0.004

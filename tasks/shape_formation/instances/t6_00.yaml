@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_00
 tier: 6
 seed: 7600001
-reference: {answer: '[{"box": "green_3", "place": [0.3957, 0.511]}, {"box": "blue_1", "place": [0.889,
-    0.487]}, {"box": "red_4", "place": [0.6063, 0.2884]}, {"box": "blue_3", "place": [1.124, 0.416]},
-    {"box": "green_6", "place": [0.431, 0.5803]}, {"box": "green_1", "place": [0.397, 0.685]}, {"box":
-    "red_5", "place": [0.5334, 0.4412]}, {"box": "blue_2", "place": [1.0065, 0.4515]}, {"box": "green_4",
-    "place": [0.2923, 0.651]}, {"box": "red_2", "place": [0.4575, 0.3692]}, {"box": "green_5", "place":
-    [0.291, 0.477]}, {"box": "red_3", "place": [0.5025, 0.2748]}, {"box": "green_2", "place": [0.257,
-    0.5817]}, {"box": "blue_4", "place": [0.917, 0.3675]}, {"box": "red_1", "place": [0.6253, 0.3913]},
-    {"box": "blue_6", "place": [0.945, 0.248]}, {"box": "blue_5", "place": [1.0345, 0.332]}]', cost: 20.032432,
-  lower_bound: 15.830929, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0174}
+reference: {answer: '[{"box": "green_3", "place": [0.3956666666666666, 0.511]}, {"box": "blue_1", "place":
+    [0.900749675040661, 0.48345009817920453]}, {"box": "red_4", "place": [0.6017307350876334, 0.2844243213929547]},
+    {"box": "blue_2", "place": [1.0182464254472707, 0.44795107997125017]}, {"box": "green_6", "place":
+    [0.431, 0.5803333333333334]}, {"box": "green_1", "place": [0.397, 0.685]}, {"box": "red_5", "place":
+    [0.5394116437618912, 0.44182437883011616]}, {"box": "blue_3", "place": [1.1150551237546806, 0.4076048088870745]},
+    {"box": "green_4", "place": [0.2923333333333334, 0.651]}, {"box": "red_2", "place": [0.4587960986595519,
+    0.37513339995767203]}, {"box": "green_5", "place": [0.291, 0.47700000000000004]}, {"box": "red_3",
+    "place": [0.4973114152468693, 0.2778548146303207]}, {"box": "green_2", "place": [0.257, 0.5816666666666667]},
+    {"box": "blue_4", "place": [0.9142011848826443, 0.3794449430901427]}, {"box": "red_1", "place": [0.6277501072440544,
+    0.3857630851889363]}, {"box": "blue_6", "place": [0.9422025014189159, 0.2599393243014124]}, {"box":
+    "blue_5", "place": [1.0255568564467754, 0.3236064351008842]}]', cost: 19.998767, lower_bound: 18.875319,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.8794}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 24.0
+phases: 5
+on_shape_tolerance: 0.004

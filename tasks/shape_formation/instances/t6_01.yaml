@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_01
 tier: 6
 seed: 7600002
-reference: {answer: '[{"box": "green_5", "place": [0.5415, 0.4125]}, {"box": "blue_1", "place": [0.9858,
-    0.2764]}, {"box": "green_4", "place": [0.6452, 0.5702]}, {"box": "red_1", "place": [0.4304, 0.2558]},
-    {"box": "blue_4", "place": [0.887, 0.3519]}, {"box": "green_6", "place": [0.6228, 0.4782]}, {"box":
-    "blue_2", "place": [0.7853, 0.3165]}, {"box": "red_2", "place": [0.5513, 0.1215]}, {"box": "blue_6",
-    "place": [0.8713, 0.2286]}, {"box": "green_2", "place": [0.5465, 0.6475]}, {"box": "blue_5", "place":
-    [1.0061, 0.3825]}, {"box": "red_5", "place": [0.5396, 0.2326]}, {"box": "red_4", "place": [0.4492,
-    0.0761]}, {"box": "green_1", "place": [0.4428, 0.4898]}, {"box": "green_3", "place": [0.4652, 0.5818]},
-    {"box": "red_3", "place": [0.3745, 0.1591]}, {"box": "blue_3", "place": [0.9528, 0.158]}]', cost: 19.660729,
-  lower_bound: 14.491587, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0175}
+reference: {answer: '[{"box": "green_1", "place": [0.4416, 0.4908]}, {"box": "blue_4", "place": [0.8849717936461994,
+    0.3514171403883116]}, {"box": "green_4", "place": [0.6464000000000001, 0.5692]}, {"box": "red_1",
+    "place": [0.43964338553438, 0.25935036904803965]}, {"box": "red_3", "place": [0.374, 0.16900000000000007]},
+    {"box": "green_5", "place": [0.5402666666666667, 0.4134666666666667]}, {"box": "blue_2", "place":
+    [0.786762741688497, 0.3150334736210728]}, {"box": "red_2", "place": [0.54585661446562, 0.11316040103221497]},
+    {"box": "blue_6", "place": [0.8727082669074773, 0.2270892152574651]}, {"box": "green_6", "place":
+    [0.6218666666666667, 0.4769333333333333]}, {"box": "blue_5", "place": [1.0040883448769273, 0.3819470127625738]},
+    {"box": "green_2", "place": [0.5477333333333334, 0.6465333333333334]}, {"box": "green_3", "place":
+    [0.46613333333333334, 0.5830666666666667]}, {"box": "blue_1", "place": [0.9863102321214753, 0.27838674261802476]},
+    {"box": "red_5", "place": [0.54585661446562, 0.22483959896778494]}, {"box": "red_4", "place": [0.43964338553437987,
+    0.07864963095196045]}, {"box": "blue_3", "place": [0.9533216011453366, 0.1599275677491633]}]', cost: 19.581987,
+  lower_bound: 17.903783, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.8732}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 23.5
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_02
 tier: 6
 seed: 7600003
-reference: {answer: '[{"box": "blue_2", "place": [0.7749, 0.5337]}, {"box": "blue_6", "place": [0.8615,
-    0.6899]}, {"box": "green_3", "place": [0.5744, 0.2809]}, {"box": "green_6", "place": [0.4844, 0.2624]},
-    {"box": "red_3", "place": [1.0909, 0.0624]}, {"box": "blue_1", "place": [0.8369, 0.5186]}, {"box":
-    "red_1", "place": [1.1113, 0.217]}, {"box": "green_5", "place": [0.6284, 0.1803]}, {"box": "green_2",
-    "place": [0.5696, 0.1136]}, {"box": "green_1", "place": [0.4796, 0.0951]}, {"box": "green_4", "place":
-    [0.4256, 0.1957]}, {"box": "red_4", "place": [1.0039, 0.1039]}, {"box": "blue_5", "place": [0.8788,
-    0.6284]}, {"box": "blue_4", "place": [0.7455, 0.6709]}, {"box": "blue_3", "place": [0.7008, 0.6248]},
-    {"box": "red_5", "place": [1.0165, 0.1994]}, {"box": "red_2", "place": [1.1573, 0.1323]}]', cost: 18.891317,
-  lower_bound: 15.12005, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0385}
+reference: {answer: '[{"box": "blue_2", "place": [0.7693708685478278, 0.5404898778668603]}, {"box": "blue_6",
+    "place": [0.8702055011973685, 0.6913009010581896]}, {"box": "green_3", "place": [0.5728000000000001,
+    0.2838666666666666]}, {"box": "green_6", "place": [0.48146666666666676, 0.26080000000000003]}, {"box":
+    "red_3", "place": [1.0913652677960295, 0.062452445440247514]}, {"box": "blue_1", "place": [0.8337323962151794,
+    0.5103467519921365]}, {"box": "red_1", "place": [1.110913901908336, 0.2171958183022136]}, {"box":
+    "green_5", "place": [0.6268, 0.18319999999999995]}, {"box": "green_2", "place": [0.5725333333333332,
+    0.11519999999999997]}, {"box": "green_1", "place": [0.48119999999999996, 0.09213333333333337]}, {"box":
+    "green_4", "place": [0.42719999999999997, 0.1928]}, {"box": "red_4", "place": [1.0041428522364033,
+    0.10349619872365932]}, {"box": "blue_5", "place": [0.8756545160886033, 0.6201427802320563]}, {"box":
+    "blue_4", "place": [0.7542238385219303, 0.6723039045854886]}, {"box": "blue_3", "place": [0.6952213951564482,
+    0.6316736897400435]}, {"box": "red_5", "place": [1.0162245725514443, 0.1991328626861525]}, {"box":
+    "red_2", "place": [1.1573534055077872, 0.13272267484772707]}]', cost: 18.915426, lower_bound: 17.308474,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.101}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.7
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_03
 tier: 6
 seed: 7600004
-reference: {answer: '[{"box": "red_3", "place": [0.6571, 0.5118]}, {"box": "blue_3", "place": [0.3128,
-    0.4779]}, {"box": "green_5", "place": [0.7687, 0.4323]}, {"box": "green_6", "place": [0.9247, 0.4337]},
-    {"box": "blue_4", "place": [0.4428, 0.5249]}, {"box": "green_4", "place": [0.846, 0.511]}, {"box":
-    "blue_1", "place": [0.3376, 0.6139]}, {"box": "green_1", "place": [0.7693, 0.3543]}, {"box": "green_3",
-    "place": [0.9253, 0.3557]}, {"box": "red_2", "place": [0.6959, 0.6128]}, {"box": "blue_6", "place":
-    [0.232, 0.703]}, {"box": "blue_5", "place": [0.2075, 0.567]}, {"box": "blue_2", "place": [0.183, 0.4311]},
-    {"box": "red_5", "place": [0.5211, 0.622]}, {"box": "red_4", "place": [0.5491, 0.5175]}, {"box": "green_2",
-    "place": [0.848, 0.277]}, {"box": "red_1", "place": [0.6118, 0.6809]}]', cost: 20.880821, lower_bound: 15.951374,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0503}
+reference: {answer: '[{"box": "red_3", "place": [0.6656430070568795, 0.5181127816646274]}, {"box": "blue_3",
+    "place": [0.3258387905499175, 0.4826417165834317]}, {"box": "green_5", "place": [0.7686666666666666,
+    0.43233333333333335]}, {"box": "green_6", "place": [0.9246666666666666, 0.4336666666666667]}, {"box":
+    "blue_4", "place": [0.4326300595579314, 0.5337481014155839]}, {"box": "green_4", "place": [0.846,
+    0.511]}, {"box": "blue_1", "place": [0.32703529136954645, 0.6228280480389607]}, {"box": "green_1",
+    "place": [0.7693333333333333, 0.35433333333333333]}, {"box": "green_3", "place": [0.9253333333333333,
+    0.3556666666666667]}, {"box": "red_2", "place": [0.6925394367017191, 0.6228674588469904]}, {"box":
+    "blue_6", "place": [0.2295506902117743, 0.689403831379645]}, {"box": "blue_5", "place": [0.20505759232951712,
+    0.553442145176095]}, {"box": "blue_2", "place": [0.1959187786648778, 0.4356706353634558]}, {"box":
+    "red_5", "place": [0.5178903491761659, 0.6118794696191666]}, {"box": "red_4", "place": [0.5577039348619323,
+    0.5113218308538146]}, {"box": "green_2", "place": [0.848, 0.277]}, {"box": "red_1", "place": [0.6012232722033032,
+    0.680818459015401]}]', cost: 20.890357, lower_bound: 19.086249, bound_method: 'the larger of the least
+    f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance to
+    its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 1.0091}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 25.1
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_05
 tier: 6
 seed: 7600006
-reference: {answer: '[{"box": "red_3", "place": [0.656, 0.5363]}, {"box": "blue_2", "place": [0.5071,
-    0.5803]}, {"box": "blue_1", "place": [0.4405, 0.671]}, {"box": "blue_5", "place": [0.3456, 0.5014]},
-    {"box": "green_4", "place": [0.3128, 0.1249]}, {"box": "blue_3", "place": [0.4277, 0.4921]}, {"box":
-    "blue_4", "place": [0.3911, 0.6044]}, {"box": "green_1", "place": [0.3488, 0.2396]}, {"box": "green_3",
-    "place": [0.4117, 0.0807]}, {"box": "red_5", "place": [0.6781, 0.4173]}, {"box": "green_5", "place":
-    [0.5312, 0.2191]}, {"box": "blue_6", "place": [0.5396, 0.5046]}, {"box": "green_2", "place": [0.4323,
-    0.2632]}, {"box": "red_2", "place": [0.7981, 0.4015]}, {"box": "red_1", "place": [0.8503, 0.5108]},
-    {"box": "red_4", "place": [0.7624, 0.5941]}, {"box": "green_6", "place": [0.4952, 0.1044]}]', cost: 19.294684,
-  lower_bound: 13.948092, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.1326}
+reference: {answer: '[{"box": "red_2", "place": [0.7928552670312025, 0.398802813596]}, {"box": "blue_2",
+    "place": [0.5012991127275263, 0.5882470721527651]}, {"box": "blue_4", "place": [0.3870746784483373,
+    0.5953558654984339]}, {"box": "blue_1", "place": [0.43466355570250237, 0.6789315520138877]}, {"box":
+    "blue_5", "place": [0.3416020989464899, 0.49241793827447156]}, {"box": "green_1", "place": [0.3378,
+    0.20473333333333332]}, {"box": "green_3", "place": [0.3974000000000001, 0.27419999999999994]}, {"box":
+    "blue_3", "place": [0.4375210503044343, 0.493218867221477]}, {"box": "green_4", "place": [0.3319333333333333,
+    0.10580000000000002]}, {"box": "red_5", "place": [0.6739162313755945, 0.42149164808934514]}, {"box":
+    "red_1", "place": [0.8511878142353912, 0.5049093230571233]}, {"box": "red_4", "place": [0.7683002754023296,
+    0.5931755868250549]}, {"box": "green_5", "place": [0.4466, 0.0698]}, {"box": "blue_6", "place": [0.5493609746083926,
+    0.505701001630401]}, {"box": "green_2", "place": [0.5120666666666667, 0.2382]}, {"box": "red_3", "place":
+    [0.658740411955482, 0.5416206284324767]}, {"box": "green_6", "place": [0.5062, 0.13926666666666665]}]',
+  cost: 18.989646, lower_bound: 17.26412, bound_method: 'the larger of the least f-value left open by
+    A* after 200000 expansions and: each box moved once (2 handling + distance to its outline / v_max),
+    home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.6731}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_07
 tier: 6
 seed: 7600008
-reference: {answer: '[{"box": "blue_6", "place": [0.4421, 0.2951]}, {"box": "blue_2", "place": [0.4155,
-    0.3959]}, {"box": "red_1", "place": [0.6635, 0.3354]}, {"box": "green_4", "place": [0.9105, 0.55]},
-    {"box": "red_3", "place": [0.7889, 0.3452]}, {"box": "blue_1", "place": [0.5904, 0.4412]}, {"box":
-    "red_5", "place": [0.6341, 0.2131]}, {"box": "red_4", "place": [0.7414, 0.1473]}, {"box": "green_5",
-    "place": [0.9985, 0.614]}, {"box": "red_2", "place": [0.837, 0.229]}, {"box": "blue_4", "place": [0.5168,
-    0.3683]}, {"box": "green_1", "place": [0.839, 0.5905]}, {"box": "green_2", "place": [0.963, 0.6975]},
-    {"box": "blue_5", "place": [0.4897, 0.4691]}, {"box": "blue_3", "place": [0.389, 0.497]}, {"box":
-    "green_3", "place": [0.8035, 0.674]}, {"box": "green_6", "place": [0.8915, 0.738]}]', cost: 18.826281,
-  lower_bound: 14.501726, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.1334}
+reference: {answer: '[{"box": "blue_6", "place": [0.43939431950977836, 0.3049310841325428]}, {"box": "blue_2",
+    "place": [0.4128709934520003, 0.40601998722067817]}, {"box": "red_1", "place": [0.655000356865909,
+    0.3272465403343697]}, {"box": "green_4", "place": [0.9094, 0.5492]}, {"box": "red_3", "place": [0.7785583841974628,
+    0.3508164946138641]}, {"box": "blue_1", "place": [0.583962078433069, 0.43410378155186635]}, {"box":
+    "red_5", "place": [0.6392351852353066, 0.20245235687111646]}, {"box": "red_4", "place": [0.7530498006606726,
+    0.1488952641720303]}, {"box": "green_5", "place": [0.9973999999999998, 0.6132]}, {"box": "red_2",
+    "place": [0.8391562730406491, 0.2405893440086195]}, {"box": "blue_4", "place": [0.5093142995978773,
+    0.36095897812946365]}, {"box": "green_1", "place": [0.8382, 0.5916000000000001]}, {"box": "green_2",
+    "place": [0.9638, 0.6964]}, {"box": "blue_5", "place": [0.499783255596072, 0.4662878103298018]}, {"box":
+    "blue_3", "place": [0.39907120505418825, 0.49420798275725475]}, {"box": "green_3", "place": [0.8046000000000001,
+    0.6748000000000001]}, {"box": "green_6", "place": [0.8926000000000001, 0.7388]}]', cost: 18.868765,
+  lower_bound: 17.907544, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.7992}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.7
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_08
 tier: 6
 seed: 7600009
-reference: {answer: '[{"box": "blue_1", "place": [0.2461, 0.4443]}, {"box": "green_6", "place": [0.66,
-    0.353]}, {"box": "blue_4", "place": [0.1926, 0.5533]}, {"box": "green_3", "place": [0.6467, 0.4637]},
-    {"box": "green_5", "place": [0.6953, 0.5257]}, {"box": "red_3", "place": [0.9373, 0.2987]}, {"box":
-    "green_2", "place": [0.8193, 0.4283]}, {"box": "green_4", "place": [0.806, 0.539]}, {"box": "red_1",
-    "place": [1.0355, 0.2385]}, {"box": "green_1", "place": [0.7707, 0.3663]}, {"box": "red_4", "place":
-    [0.8938, 0.1174]}, {"box": "blue_6", "place": [0.2976, 0.5527]}, {"box": "red_2", "place": [0.8497,
-    0.2239]}, {"box": "red_5", "place": [1.0086, 0.1265]}, {"box": "blue_2", "place": [0.1933, 0.3534]},
-    {"box": "blue_5", "place": [0.1253, 0.4523]}, {"box": "blue_3", "place": [0.073, 0.5438]}]', cost: 18.466219,
-  lower_bound: 13.632691, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0475}
+reference: {answer: '[{"box": "blue_2", "place": [0.2040812974432503, 0.35570525772024575]}, {"box": "green_6",
+    "place": [0.6710666666666667, 0.35433333333333333]}, {"box": "blue_1", "place": [0.1706852096592057,
+    0.5515607488850415]}, {"box": "green_3", "place": [0.648, 0.4526]}, {"box": "green_5", "place": [0.6842666666666667,
+    0.5243333333333333]}, {"box": "red_3", "place": [0.8735610745127016, 0.26808561638101147]}, {"box":
+    "red_5", "place": [0.9633633688294009, 0.10473584942858852]}, {"box": "blue_6", "place": [0.2555494320075258,
+    0.46413812374401064]}, {"box": "blue_4", "place": [0.2903354426138787, 0.5610726920906431]}, {"box":
+    "red_2", "place": [0.9867263705733771, 0.28967305114166997]}, {"box": "green_2", "place": [0.818,
+    0.4394000000000001]}, {"box": "green_4", "place": [0.7949333333333334, 0.5376666666666667]}, {"box":
+    "red_1", "place": [1.0422272407288187, 0.18871734311069815]}, {"box": "green_1", "place": [0.7817333333333334,
+    0.36766666666666664]}, {"box": "blue_5", "place": [0.13775242220531503, 0.43416926767167374]}, {"box":
+    "blue_3", "place": [0.06979567474593773, 0.5331062970610613]}, {"box": "red_4", "place": [0.8591219453557013,
+    0.15378813993803198]}]', cost: 18.568172, lower_bound: 17.091079, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 1.1054}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.3
+phases: 5
+on_shape_tolerance: 0.004

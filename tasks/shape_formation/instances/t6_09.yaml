@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_09
 tier: 6
 seed: 7600010
-reference: {answer: '[{"box": "green_3", "place": [0.9586, 0.0749]}, {"box": "blue_2", "place": [0.905,
-    0.442]}, {"box": "blue_6", "place": [1.0506, 0.5408]}, {"box": "green_4", "place": [1.0434, 0.2331]},
-    {"box": "red_2", "place": [0.3358, 0.5406]}, {"box": "green_5", "place": [0.8789, 0.2354]}, {"box":
-    "green_2", "place": [1.0371, 0.1506]}, {"box": "blue_3", "place": [1.1078, 0.457]}, {"box": "blue_1",
-    "place": [1.0064, 0.4495]}, {"box": "red_4", "place": [0.4257, 0.6216]}, {"box": "red_3", "place":
-    [0.3765, 0.7322]}, {"box": "blue_4", "place": [0.9491, 0.5337]}, {"box": "blue_5", "place": [0.9932,
-    0.6247]}, {"box": "red_1", "place": [0.2561, 0.7195]}, {"box": "green_1", "place": [0.9574, 0.3111]},
-    {"box": "red_5", "place": [0.2309, 0.6011]}, {"box": "green_6", "place": [0.8726, 0.1529]}]', cost: 20.658177,
-  lower_bound: 15.097341, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0426}
+reference: {answer: '[{"box": "green_3", "place": [0.964, 0.07]}, {"box": "blue_2", "place": [0.909407407025891,
+    0.4511654032470232]}, {"box": "blue_6", "place": [1.0563842656243538, 0.5324038554357268]}, {"box":
+    "green_4", "place": [1.038, 0.238]}, {"box": "red_2", "place": [0.31853257648848066, 0.540203246971888]},
+    {"box": "green_5", "place": [0.874, 0.22999999999999998]}, {"box": "green_2", "place": [1.042, 0.15599999999999997]},
+    {"box": "blue_3", "place": [1.0977055232955273, 0.4562393243814429]}, {"box": "blue_1", "place": [0.9962815636663024,
+    0.4487449431280519]}, {"box": "red_4", "place": [0.4207669780464899, 0.6050831710734781]}, {"box":
+    "red_3", "place": [0.39065467094411505, 0.7223628640059063]}, {"box": "blue_4", "place": [0.9534814772848007,
+    0.5428194357172561]}, {"box": "blue_5", "place": [0.998937740180211, 0.6163257360845614]}, {"box":
+    "red_1", "place": [0.26980984011716336, 0.7299657763267076]}, {"box": "green_1", "place": [0.952,
+    0.316]}, {"box": "red_5", "place": [0.225235934403751, 0.6173849416220201]}, {"box": "green_6", "place":
+    [0.878, 0.14800000000000002]}]', cost: 20.657941, lower_bound: 18.626086, bound_method: 'the larger
+    of the least f-value left open by A* after 200000 expansions and: each box moved once (2 handling
+    + distance to its outline / v_max), home to the nearest box, the least start-to-outline distance per
+    later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.1602}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 24.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_10
 tier: 6
 seed: 7600011
-reference: {answer: '[{"box": "green_2", "place": [0.2822, 0.1076]}, {"box": "green_4", "place": [0.2363,
-    0.0458]}, {"box": "blue_2", "place": [0.9941, 0.2894]}, {"box": "green_1", "place": [0.2751, 0.2062]},
-    {"box": "green_6", "place": [0.1677, 0.2082]}, {"box": "green_5", "place": [0.1218, 0.1464]}, {"box":
-    "green_3", "place": [0.1289, 0.0478]}, {"box": "blue_1", "place": [1.1226, 0.2429]}, {"box": "red_4",
-    "place": [0.4625, 0.3215]}, {"box": "red_3", "place": [0.4161, 0.4126]}, {"box": "blue_4", "place":
-    [0.9944, 0.4282]}, {"box": "red_1", "place": [0.5795, 0.4385]}, {"box": "red_2", "place": [0.5635,
-    0.3375]}, {"box": "blue_5", "place": [0.8899, 0.3402]}, {"box": "blue_6", "place": [1.1145, 0.3585]},
-    {"box": "blue_3", "place": [1.0905, 0.493]}, {"box": "red_5", "place": [0.4884, 0.4849]}]', cost: 18.332095,
-  lower_bound: 14.65112, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0502}
+reference: {answer: '[{"box": "green_2", "place": [0.2824, 0.12013333333333324]}, {"box": "blue_2", "place":
+    [0.9946309027184486, 0.289156910689433]}, {"box": "green_1", "place": [0.2625333333333334, 0.2064]},
+    {"box": "green_5", "place": [0.1216, 0.1338666666666667]}, {"box": "blue_1", "place": [1.1231096835167247,
+    0.2426645892332474]}, {"box": "red_4", "place": [0.4751155214893796, 0.3162580830823217]}, {"box":
+    "red_3", "place": [0.41500000000000004, 0.399]}, {"box": "green_6", "place": [0.15520000000000006,
+    0.2084]}, {"box": "green_3", "place": [0.14146666666666666, 0.0476]}, {"box": "green_4", "place":
+    [0.24879999999999997, 0.0456]}, {"box": "red_2", "place": [0.5723844785106205, 0.34786268305055484]},
+    {"box": "blue_5", "place": [0.889451142980459, 0.3398009625098603]}, {"box": "blue_6", "place": [1.1144067227922312,
+    0.3590123243518716]}, {"box": "red_1", "place": [0.5723844785106205, 0.4501373169494452]}, {"box":
+    "blue_3", "place": [1.0904053836834002, 0.49351982894094526]}, {"box": "red_5", "place": [0.47511552148937963,
+    0.48174191691767837]}, {"box": "blue_4", "place": [0.9939625727850507, 0.42781058760846374]}]', cost: 18.643363,
+  lower_bound: 17.085452, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 1.0725}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.4
+phases: 5
+on_shape_tolerance: 0.004

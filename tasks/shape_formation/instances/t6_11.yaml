@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_11
 tier: 6
 seed: 7600012
-reference: {answer: '[{"box": "blue_5", "place": [0.1477, 0.4779]}, {"box": "red_2", "place": [1.0421,
-    0.2136]}, {"box": "blue_6", "place": [0.3149, 0.5753]}, {"box": "blue_1", "place": [0.2258, 0.6338]},
-    {"box": "green_6", "place": [0.776, 0.706]}, {"box": "red_4", "place": [0.988, 0.38]}, {"box": "green_3",
-    "place": [0.956, 0.582]}, {"box": "red_1", "place": [1.0755, 0.3164]}, {"box": "green_2", "place":
-    [0.8547, 0.5633]}, {"box": "red_5", "place": [0.9005, 0.3164]}, {"box": "blue_4", "place": [0.2428,
-    0.526]}, {"box": "green_1", "place": [0.7947, 0.6047]}, {"box": "green_4", "place": [0.8773, 0.7247]},
-    {"box": "green_5", "place": [0.9373, 0.6833]}, {"box": "blue_2", "place": [0.1472, 0.6716]}, {"box":
-    "blue_3", "place": [0.1413, 0.5653]}, {"box": "red_3", "place": [0.9339, 0.2136]}]', cost: 17.905401,
-  lower_bound: 14.576616, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0461}
+reference: {answer: '[{"box": "blue_5", "place": [0.136610434529704, 0.48283521290224607]}, {"box": "red_2",
+    "place": [1.0466430070568795, 0.21711278166462739]}, {"box": "blue_6", "place": [0.3164911333735433,
+    0.5631955200203166]}, {"box": "blue_1", "place": [0.2458756160851891, 0.6206660276293982]}, {"box":
+    "green_6", "place": [0.7778666666666667, 0.6958666666666666]}, {"box": "red_4", "place": [0.9822232722033032,
+    0.37981845901540096]}, {"box": "green_3", "place": [0.9541333333333333, 0.5921333333333334]}, {"box":
+    "red_1", "place": [1.073539436701719, 0.32186745884699036]}, {"box": "green_2", "place": [0.8648000000000001,
+    0.5652]}, {"box": "red_5", "place": [0.898890349176166, 0.3108794696191666]}, {"box": "blue_4", "place":
+    [0.22140246710897638, 0.5151507202234827]}, {"box": "green_1", "place": [0.7965333333333334, 0.5945333333333334]},
+    {"box": "green_4", "place": [0.8672000000000001, 0.7228]}, {"box": "green_5", "place": [0.9354666666666667,
+    0.6934666666666668]}, {"box": "blue_2", "place": [0.15684852284651032, 0.6791838361065073]}, {"box":
+    "blue_3", "place": [0.14260302298870653, 0.5892036580495409]}, {"box": "red_3", "place": [0.9387039348619323,
+    0.21032183085381462]}]', cost: 17.912129, lower_bound: 16.884074, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 1.2041}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 21.5
+phases: 5
+on_shape_tolerance: 0.004

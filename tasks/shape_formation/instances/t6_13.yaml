@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_13
 tier: 6
 seed: 7600014
-reference: {answer: '[{"box": "green_2", "place": [0.5971, 0.407]}, {"box": "blue_1", "place": [0.3857,
-    0.1779]}, {"box": "red_2", "place": [1.089, 0.4792]}, {"box": "blue_3", "place": [0.2615, 0.1545]},
-    {"box": "green_5", "place": [0.4876, 0.4262]}, {"box": "blue_2", "place": [0.221, 0.369]}, {"box":
-    "red_5", "place": [0.9392, 0.6141]}, {"box": "red_3", "place": [1.1397, 0.593]}, {"box": "blue_4",
-    "place": [0.3036, 0.2734]}, {"box": "red_4", "place": [0.9651, 0.4922]}, {"box": "green_6", "place":
-    [0.6784, 0.5898]}, {"box": "red_1", "place": [1.0471, 0.6764]}, {"box": "blue_6", "place": [0.1789,
-    0.2498]}, {"box": "green_4", "place": [0.4763, 0.5615]}, {"box": "green_3", "place": [0.5689, 0.609]},
-    {"box": "green_1", "place": [0.6897, 0.4545]}, {"box": "blue_5", "place": [0.1373, 0.1311]}]', cost: 21.53631,
-  lower_bound: 16.48183, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0467}
+reference: {answer: '[{"box": "green_2", "place": [0.5847333333333333, 0.4059333333333333]}, {"box": "blue_1",
+    "place": [0.27392300674908976, 0.1568449048883824]}, {"box": "red_2", "place": [1.0811326049058978,
+    0.4750883324386019]}, {"box": "blue_3", "place": [0.37795381607155193, 0.18731406745656715]}, {"box":
+    "red_4", "place": [0.9587293254933305, 0.4984380067715589]}, {"box": "red_3", "place": [1.1411641583393346,
+    0.5842853227578162]}, {"box": "blue_4", "place": [0.2953465444549457, 0.2829382424794265]}, {"box":
+    "red_5", "place": [0.9431114919153505, 0.6220658894547818]}, {"box": "red_1", "place": [1.0558624193460868,
+    0.6751224485772409]}, {"box": "blue_6", "place": [0.17473774929268338, 0.23792362299593625]}, {"box":
+    "green_5", "place": [0.4866, 0.4386]}, {"box": "blue_2", "place": [0.2167943408447894, 0.3570839657269033]},
+    {"box": "green_4", "place": [0.47526666666666667, 0.5739333333333333]}, {"box": "green_3", "place":
+    [0.5812666666666666, 0.6100666666666666]}, {"box": "green_6", "place": [0.6794, 0.5774]}, {"box":
+    "green_1", "place": [0.6907333333333333, 0.44206666666666666]}, {"box": "blue_5", "place": [0.14975133878506539,
+    0.133406879208426]}]', cost: 21.562084, lower_bound: 19.13744, bound_method: 'the larger of the least
+    f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance to
+    its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.9634}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 25.9
+phases: 5
+on_shape_tolerance: 0.004

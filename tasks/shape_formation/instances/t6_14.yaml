@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_14
 tier: 6
 seed: 7600015
-reference: {answer: '[{"box": "red_5", "place": [0.6622, 0.4624]}, {"box": "blue_4", "place": [0.2734,
-    0.2361]}, {"box": "red_3", "place": [0.5617, 0.3971]}, {"box": "green_3", "place": [1.1039, 0.5934]},
-    {"box": "blue_1", "place": [0.1954, 0.2419]}, {"box": "green_1", "place": [0.9361, 0.5186]}, {"box":
-    "blue_6", "place": [0.2914, 0.3746]}, {"box": "green_5", "place": [0.9454, 0.6252]}, {"box": "red_4",
-    "place": [0.5114, 0.5845]}, {"box": "green_4", "place": [1.0041, 0.4768]}, {"box": "green_2", "place":
-    [1.0946, 0.4868]}, {"box": "red_1", "place": [0.6312, 0.5783]}, {"box": "blue_3", "place": [0.2572,
-    0.445]}, {"box": "blue_2", "place": [0.1282, 0.3915]}, {"box": "red_2", "place": [0.4685, 0.4726]},
-    {"box": "blue_5", "place": [0.0844, 0.3268]}, {"box": "green_6", "place": [1.0359, 0.6352]}]', cost: 20.686029,
-  lower_bound: 16.483349, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0256}
+reference: {answer: '[{"box": "red_5", "place": [0.6618372015606016, 0.4614512956261629]}, {"box": "blue_4",
+    "place": [0.2724016946716605, 0.22856303955694302]}, {"box": "red_3", "place": [0.56059536700801,
+    0.3972012737003163]}, {"box": "green_3", "place": [1.1042, 0.597]}, {"box": "blue_1", "place": [0.18935468842830327,
+    0.24645812147382185]}, {"box": "green_1", "place": [0.9358000000000001, 0.515]}, {"box": "blue_6",
+    "place": [0.29040734357719533, 0.367106504746753]}, {"box": "green_5", "place": [0.9451333333333333,
+    0.6216666666666667]}, {"box": "red_1", "place": [0.6320172469543662, 0.5775923507631305]}, {"box":
+    "green_4", "place": [1.0076666666666667, 0.47646666666666665]}, {"box": "green_2", "place": [1.0948666666666667,
+    0.4903333333333333]}, {"box": "red_4", "place": [0.5123456669121422, 0.5851214484012055]}, {"box":
+    "blue_3", "place": [0.2642039037334909, 0.4479101461220292]}, {"box": "blue_2", "place": [0.13515349575513716,
+    0.39438924048759566]}, {"box": "red_2", "place": [0.4682045175648796, 0.4736336315091848]}, {"box":
+    "blue_5", "place": [0.07843281475445055, 0.33139829500785317]}, {"box": "green_6", "place": [1.0323333333333333,
+    0.6355333333333334]}]', cost: 20.610082, lower_bound: 18.804667, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 0.8968}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 24.8
+phases: 5
+on_shape_tolerance: 0.004

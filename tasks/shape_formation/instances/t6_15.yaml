@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_15
 tier: 6
 seed: 7600016
-reference: {answer: '[{"box": "red_1", "place": [0.507, 0.064]}, {"box": "green_2", "place": [0.3054,
-    0.4044]}, {"box": "red_5", "place": [0.4423, 0.263]}, {"box": "red_3", "place": [0.5717, 0.263]},
-    {"box": "green_1", "place": [0.2537, 0.466]}, {"box": "blue_1", "place": [1.0046, 0.3181]}, {"box":
-    "red_4", "place": [0.6116, 0.14]}, {"box": "blue_6", "place": [0.8991, 0.3248]}, {"box": "blue_3",
-    "place": [0.9572, 0.413]}, {"box": "blue_4", "place": [1.0627, 0.406]}, {"box": "green_6", "place":
-    [0.3983, 0.522]}, {"box": "blue_5", "place": [0.8522, 0.4197]}, {"box": "green_5", "place": [0.4027,
-    0.4391]}, {"box": "green_4", "place": [0.3466, 0.5836]}, {"box": "green_3", "place": [0.2493, 0.5489]},
-    {"box": "red_2", "place": [0.4024, 0.14]}, {"box": "blue_2", "place": [0.946, 0.23]}]', cost: 18.636232,
-  lower_bound: 14.391041, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0323}
+reference: {answer: '[{"box": "red_1", "place": [0.5000930428517755, 0.06421705987289011]}, {"box": "green_2",
+    "place": [0.2755333333333334, 0.4047333333333333]}, {"box": "red_5", "place": [0.4480590525523104,
+    0.26687607180522166]}, {"box": "blue_6", "place": [0.9987133739184703, 0.3092953317064168]}, {"box":
+    "red_4", "place": [0.6092754134477076, 0.13350629920468543]}, {"box": "blue_2", "place": [0.9413085535848531,
+    0.2394827108391266]}, {"box": "green_6", "place": [0.37646666666666667, 0.5832666666666667]}, {"box":
+    "blue_5", "place": [0.8621716150239486, 0.41932510611215507]}, {"box": "green_5", "place": [0.4111333333333333,
+    0.48593333333333333]}, {"box": "green_4", "place": [0.2854, 0.5618]}, {"box": "green_3", "place":
+    [0.2408666666666667, 0.5020666666666667]}, {"box": "blue_1", "place": [0.8943940894333853, 0.33430981923039144]},
+    {"box": "blue_3", "place": [0.967737170572843, 0.4123207564548825]}, {"box": "blue_4", "place": [1.0572837893834373,
+    0.39740125582465774]}, {"box": "red_3", "place": [0.5771166388723559, 0.2587564567053368]}, {"box":
+    "green_1", "place": [0.36660000000000004, 0.4262]}, {"box": "red_2", "place": [0.40045585227585057,
+    0.14664411241186592]}]', cost: 18.771645, lower_bound: 17.161156, bound_method: 'the larger of the
+    least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
+    to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
+    leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
+  seconds: 1.1534}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 22.6
+phases: 5
+on_shape_tolerance: 0.004

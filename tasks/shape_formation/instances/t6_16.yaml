@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_16
 tier: 6
 seed: 7600017
-reference: {answer: '[{"box": "blue_2", "place": [0.8042, 0.195]}, {"box": "blue_6", "place": [1.021,
-    0.232]}, {"box": "red_5", "place": [0.502, 0.122]}, {"box": "blue_5", "place": [0.842, 0.298]}, {"box":
-    "green_4", "place": [0.4628, 0.5896]}, {"box": "red_2", "place": [0.4919, 0.2179]}, {"box": "blue_4",
-    "place": [0.9126, 0.2135]}, {"box": "green_6", "place": [0.5093, 0.4415]}, {"box": "red_4", "place":
-    [0.3976, 0.2379]}, {"box": "red_1", "place": [0.3494, 0.1544]}, {"box": "red_3", "place": [0.414,
-    0.0828]}, {"box": "green_2", "place": [0.4232, 0.4364]}, {"box": "green_1", "place": [0.356, 0.4811]},
-    {"box": "green_3", "place": [0.3767, 0.5845]}, {"box": "blue_1", "place": [0.8801, 0.4009]}, {"box":
-    "blue_3", "place": [0.9506, 0.3164]}, {"box": "green_5", "place": [0.53, 0.5449]}]', cost: 19.971906,
-  lower_bound: 15.012243, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0503}
+reference: {answer: '[{"box": "blue_4", "place": [0.9234381003266854, 0.2153650217146883]}, {"box": "blue_6",
+    "place": [1.0139551974133811, 0.24044377047616006]}, {"box": "red_5", "place": [0.5072416718428366,
+    0.1328137866798564]}, {"box": "blue_5", "place": [0.838187464790297, 0.28766602298422606]}, {"box":
+    "blue_3", "place": [0.9435071715471938, 0.3248814752377606]}, {"box": "green_5", "place": [0.5298,
+    0.5439999999999999]}, {"box": "red_2", "place": [0.48326876715939254, 0.22618208590761474]}, {"box":
+    "blue_2", "place": [0.815035989578558, 0.19688171250878642]}, {"box": "green_6", "place": [0.5091333333333333,
+    0.4406666666666666]}, {"box": "red_4", "place": [0.38706220281172227, 0.23223488989116525]}, {"box":
+    "red_1", "place": [0.35157618078745223, 0.1426074292524819]}, {"box": "red_3", "place": [0.4258511773985963,
+    0.08116180826888174]}, {"box": "green_2", "place": [0.42233333333333334, 0.43653333333333333]}, {"box":
+    "green_1", "place": [0.35619999999999996, 0.482]}, {"box": "green_3", "place": [0.3768666666666667,
+    0.5853333333333334]}, {"box": "blue_1", "place": [0.8762499171081957, 0.39083530163537256]}, {"box":
+    "green_4", "place": [0.46366666666666667, 0.5894666666666666]}]', cost: 19.892536, lower_bound: 18.39497,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.0796}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 23.9
+phases: 5
+on_shape_tolerance: 0.004

@@ -2,17 +2,22 @@ task: shape_formation
 id: t6_17
 tier: 6
 seed: 7600018
-reference: {answer: '[{"box": "green_3", "place": [0.3536, 0.1531]}, {"box": "blue_1", "place": [0.6,
-    0.227]}, {"box": "blue_6", "place": [0.7255, 0.2405]}, {"box": "red_1", "place": [1.0217, 0.4479]},
-    {"box": "red_5", "place": [1.0885, 0.5221]}, {"box": "green_2", "place": [0.4452, 0.2773]}, {"box":
-    "green_4", "place": [0.2968, 0.2087]}, {"box": "red_3", "place": [0.9304, 0.4885]}, {"box": "blue_4",
-    "place": [0.851, 0.254]}, {"box": "green_5", "place": [0.4569, 0.1844]}, {"box": "blue_5", "place":
-    [0.6514, 0.3423]}, {"box": "blue_2", "place": [0.7028, 0.4576]}, {"box": "green_6", "place": [0.2851,
-    0.3016]}, {"box": "red_2", "place": [1.0386, 0.6087]}, {"box": "blue_3", "place": [0.7769, 0.3562]},
-    {"box": "green_1", "place": [0.3884, 0.3329]}, {"box": "red_4", "place": [0.9408, 0.5879]}]', cost: 21.231237,
-  lower_bound: 15.799206, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0285}
+reference: {answer: '[{"box": "green_3", "place": [0.3583333333333333, 0.1545333333333333]}, {"box": "blue_1",
+    "place": [0.6051407280717195, 0.2385292056754097]}, {"box": "blue_6", "place": [0.7129587438004819,
+    0.23915094056817934]}, {"box": "red_1", "place": [1.0199274117397865, 0.4475055836880615]}, {"box":
+    "red_5", "place": [1.0883297496117306, 0.5203466751470343]}, {"box": "green_2", "place": [0.4438,
+    0.2819999999999999]}, {"box": "green_4", "place": [0.2982, 0.20400000000000001]}, {"box": "red_3",
+    "place": [0.9295139321962715, 0.4900509377013542]}, {"box": "blue_4", "place": [0.8384684591343506,
+    0.25265198564393415]}, {"box": "green_5", "place": [0.46166666666666667, 0.18586666666666665]}, {"box":
+    "blue_5", "place": [0.6565480087889141, 0.3538212624295064]}, {"box": "blue_2", "place": [0.7101453984917255,
+    0.44815093721410804]}, {"box": "green_6", "place": [0.2803333333333333, 0.3001333333333333]}, {"box":
+    "red_2", "place": [1.0401912397830313, 0.6079102994596117]}, {"box": "blue_3", "place": [0.7842733592592087,
+    0.34597455885892847]}, {"box": "green_1", "place": [0.3836666666666667, 0.3314666666666667]}, {"box":
+    "red_4", "place": [0.94203766666918, 0.5891865040039386]}]', cost: 21.307867, lower_bound: 20.575622,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 0.7967}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +107,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 25.6
+phases: 5
+on_shape_tolerance: 0.004

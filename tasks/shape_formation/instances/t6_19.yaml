@@ -2,17 +2,21 @@ task: shape_formation
 id: t6_19
 tier: 6
 seed: 7600020
-reference: {answer: '[{"box": "red_3", "place": [0.8591, 0.4063]}, {"box": "green_2", "place": [0.6296,
-    0.2903]}, {"box": "blue_6", "place": [0.2581, 0.351]}, {"box": "green_6", "place": [0.5304, 0.4677]},
-    {"box": "green_4", "place": [0.6184, 0.4556]}, {"box": "blue_5", "place": [0.1865, 0.1985]}, {"box":
-    "red_5", "place": [0.7935, 0.5644]}, {"box": "red_2", "place": [0.899, 0.5727]}, {"box": "blue_4",
-    "place": [0.1427, 0.3684]}, {"box": "red_4", "place": [0.7689, 0.4616]}, {"box": "blue_1", "place":
-    [0.1318, 0.2271]}, {"box": "green_3", "place": [0.4764, 0.3671]}, {"box": "green_1", "place": [0.5416,
-    0.3024]}, {"box": "red_1", "place": [0.9395, 0.475]}, {"box": "green_5", "place": [0.6836, 0.3909]},
-    {"box": "blue_2", "place": [0.2598, 0.2893]}, {"box": "blue_3", "place": [0.0897, 0.3359]}]', cost: 19.552539,
-  lower_bound: 14.200755, bound_method: 'each box off its outline moved once (2 handling + distance to
-    its outline band / v_max), plus home to the nearest box and the least start-to-outline gap per later
-    empty leg', proven: false, solver: even-slots+hungarian+2opt, seconds: 0.0348}
+reference: {answer: '[{"box": "red_3", "place": [0.8688643183127153, 0.407594147434418]}, {"box": "green_2",
+    "place": [0.6312, 0.2932]}, {"box": "blue_6", "place": [0.22301476012473315, 0.3562704908901919]},
+    {"box": "green_6", "place": [0.5288, 0.46479999999999994]}, {"box": "green_4", "place": [0.6154666666666666,
+    0.4572]}, {"box": "blue_5", "place": [0.1446256083305939, 0.19396717847929906]}, {"box": "green_3",
+    "place": [0.4748, 0.3641333333333333]}, {"box": "red_4", "place": [0.7731323987960522, 0.4526421693308456]},
+    {"box": "red_1", "place": [0.941290323118303, 0.4847200089792126]}, {"box": "blue_4", "place": [0.10761879079801542,
+    0.37375472866696735]}, {"box": "blue_3", "place": [0.2821316889399317, 0.3169249482113439]}, {"box":
+    "green_1", "place": [0.5445333333333333, 0.3008]}, {"box": "blue_1", "place": [0.208796569558777,
+    0.2261290861203906]}, {"box": "red_5", "place": [0.786392823532073, 0.557609239533582]}, {"box": "red_2",
+    "place": [0.8903201362408565, 0.5774344347219418]}, {"box": "green_5", "place": [0.6851999999999999,
+    0.39386666666666664]}, {"box": "blue_2", "place": [0.1024928975478916, 0.30281001466794666]}]', cost: 19.624075,
+  lower_bound: 18.056826, bound_method: 'the larger of the least f-value left open by A* after 200000
+    expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
+    box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.9138}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -102,6 +106,6 @@ arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 23.6
+phases: 5
+on_shape_tolerance: 0.004

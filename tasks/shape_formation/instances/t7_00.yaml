@@ -1,125 +1,129 @@
 task: shape_formation
 id: t7_00
 tier: 7
-seed: 7700002
-reference: {answer: '[{"box": "blue_6", "place": [0.908, 0.192]}, {"box": "red_4", "place": [0.6712, 0.1845]},
-    {"box": "green_6", "place": [0.7831, 0.4996]}, {"box": "green_3", "place": [0.866, 0.6721]}, {"box":
-    "blue_4", "place": [0.9755, 0.359]}, {"box": "green_1", "place": [0.9027, 0.5421]}, {"box": "green_2",
-    "place": [0.7769, 0.7084]}, {"box": "yellow_1", "place": [0.165, 0.443]}, {"box": "yellow_4", "place":
-    [0.059, 0.513]}, {"box": "green_5", "place": [0.6573, 0.6659]}, {"box": "blue_5", "place": [0.879,
-    0.398]}, {"box": "blue_2", "place": [1.072, 0.32]}, {"box": "red_1", "place": [0.7262, 0.2858]}, {"box":
-    "red_3", "place": [0.6469, 0.3694]}, {"box": "red_2", "place": [0.5429, 0.3198]}, {"box": "red_5",
-    "place": [0.5579, 0.2055]}, {"box": "yellow_3", "place": [0.271, 0.373]}, {"box": "blue_1", "place":
-    [0.8935, 0.295]}, {"box": "yellow_2", "place": [0.377, 0.303]}, {"box": "green_4", "place": [0.694,
-    0.5359]}, {"box": "blue_3", "place": [0.99, 0.256]}]', cost: 23.715276, lower_bound: 17.991759, bound_method: 'each
-    box off its outline moved once (2 handling + distance to its outline band / v_max), plus home to the
-    nearest box and the least start-to-outline gap per later empty leg', proven: false, solver: even-slots+hungarian+2opt,
-  seconds: 0.0455}
+seed: 7700001
+reference: {answer: '[{"box": "blue_4", "place": [0.41904383620237107, 0.19882614164202891]}, {"box":
+    "blue_2", "place": [0.3260542861338523, 0.19446929583931474]}, {"box": "red_5", "place": [0.19617598751481524,
+    0.2137181366793172]}, {"box": "yellow_4", "place": [0.882, 0.152]}, {"box": "blue_1", "place": [0.4764395640958893,
+    0.2938382083182696]}, {"box": "red_2", "place": [0.21930059128181204, 0.39676822408920387]}, {"box":
+    "red_1", "place": [0.09299825203574523, 0.2622698936121336]}, {"box": "green_3", "place": [0.16293333333333335,
+    0.5868]}, {"box": "red_4", "place": [0.10729004314012305, 0.37540106927508277]}, {"box": "green_2",
+    "place": [0.25520000000000004, 0.5316]}, {"box": "yellow_2", "place": [1.114, 0.2]}, {"box": "blue_6",
+    "place": [0.5271858032911247, 0.21534783105836627]}, {"box": "green_4", "place": [0.2968, 0.7084]},
+    {"box": "blue_5", "place": [0.40803907975798837, 0.37921399533856925]}, {"box": "red_3", "place":
+    [0.27423512602750433, 0.29684267634426253]}, {"box": "yellow_3", "place": [0.998, 0.176]}, {"box":
+    "green_1", "place": [0.38906666666666667, 0.6532]}, {"box": "blue_3", "place": [0.36555990038042874,
+    0.29648379338743625]}, {"box": "yellow_1", "place": [0.766, 0.128]}, {"box": "green_6", "place": [0.3397333333333334,
+    0.5452]}, {"box": "green_5", "place": [0.2122666666666667, 0.6948]}]', cost: 25.70066, lower_bound: 24.167666,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.6329}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
   red_1:
     color: red
-    position: [1.066, 0.199]
+    position: [0.333, 0.393]
   red_2:
     color: red
-    position: [0.321, 0.434]
+    position: [0.91, 0.558]
   red_3:
     color: red
-    position: [0.633, 0.459]
+    position: [0.759, 0.398]
   red_4:
     color: red
-    position: [1.063, 0.033]
+    position: [0.071, 0.572]
   red_5:
     color: red
-    position: [0.229, 0.231]
+    position: [0.347, 0.141]
   blue_1:
     color: blue
-    position: [0.267, 0.635]
+    position: [0.896, 0.212]
   blue_2:
     color: blue
-    position: [1.091, 0.742]
+    position: [0.367, 0.07]
   blue_3:
     color: blue
-    position: [0.502, 0.596]
+    position: [1.076, 0.692]
   blue_4:
     color: blue
-    position: [0.775, 0.741]
+    position: [0.785, 0.04]
   blue_5:
     color: blue
-    position: [0.57, 0.656]
+    position: [0.856, 0.727]
   blue_6:
     color: blue
-    position: [0.702, 0.031]
+    position: [1.062, 0.165]
   green_1:
     color: green
-    position: [1.033, 0.444]
+    position: [1.073, 0.28]
   green_2:
     color: green
-    position: [0.72, 0.606]
+    position: [0.234, 0.146]
   green_3:
     color: green
-    position: [0.734, 0.544]
+    position: [0.123, 0.083]
   green_4:
     color: green
-    position: [0.054, 0.179]
+    position: [0.771, 0.462]
   green_5:
     color: green
-    position: [0.094, 0.73]
+    position: [0.455, 0.586]
   green_6:
     color: green
-    position: [0.17, 0.176]
+    position: [0.958, 0.024]
   yellow_1:
     color: yellow
-    position: [0.65, 0.707]
+    position: [0.608, 0.144]
   yellow_2:
     color: yellow
-    position: [0.9, 0.592]
+    position: [0.522, 0.768]
   yellow_3:
     color: yellow
-    position: [0.207, 0.076]
+    position: [0.991, 0.206]
   yellow_4:
     color: yellow
-    position: [0.308, 0.558]
+    position: [0.21, 0.272]
 bowls:
   bowl_1:
-    center: [0.113, 0.064]
-    radius: 0.055
+    center: [0.583, 0.406]
+    radius: 0.056
   bowl_2:
-    center: [0.472, 0.453]
-    radius: 0.059
+    center: [0.82, 0.611]
+    radius: 0.066
   bowl_3:
-    center: [0.993, 0.647]
-    radius: 0.065
+    center: [0.592, 0.612]
+    radius: 0.064
   bowl_4:
-    center: [0.364, 0.681]
-    radius: 0.069
+    center: [1.02, 0.391]
+    radius: 0.043
 shapes:
 - type: circle
   color: red
-  center: [0.629, 0.273]
-  radius: 0.098
+  center: [0.178, 0.309]
+  radius: 0.097
 - type: polygon
   color: blue
   vertices:
-  - [0.908, 0.192]
-  - [1.072, 0.32]
-  - [0.879, 0.398]
+  - [0.538, 0.217]
+  - [0.401, 0.388]
+  - [0.322, 0.184]
 - type: polygon
   color: green
   vertices:
-  - [0.655, 0.674]
-  - [0.71, 0.479]
-  - [0.905, 0.534]
-  - [0.85, 0.729]
+  - [0.394, 0.664]
+  - [0.232, 0.738]
+  - [0.158, 0.576]
+  - [0.32, 0.502]
 - type: line
   color: yellow
-  start: [0.059, 0.513]
-  end: [0.377, 0.303]
+  start: [0.766, 0.128]
+  end: [1.114, 0.2]
 arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 30.9
+phases: 5
+on_shape_tolerance: 0.004

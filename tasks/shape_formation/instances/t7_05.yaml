@@ -1,125 +1,129 @@
 task: shape_formation
 id: t7_05
 tier: 7
-seed: 7700007
-reference: {answer: '[{"box": "blue_5", "place": [0.377, 0.55]}, {"box": "blue_4", "place": [0.493, 0.546]},
-    {"box": "red_2", "place": [0.2293, 0.4368]}, {"box": "yellow_3", "place": [0.467, 0.435]}, {"box":
-    "green_4", "place": [0.7527, 0.5017]}, {"box": "red_5", "place": [0.1319, 0.2868]}, {"box": "blue_2",
-    "place": [0.261, 0.554]}, {"box": "yellow_4", "place": [0.4163, 0.3437]}, {"box": "yellow_1", "place":
-    [0.315, 0.161]}, {"box": "green_6", "place": [0.9193, 0.5377]}, {"box": "red_4", "place": [0.2387,
-    0.2582]}, {"box": "green_5", "place": [0.872, 0.353]}, {"box": "green_2", "place": [0.9373, 0.4543]},
-    {"box": "blue_1", "place": [0.4385, 0.6485]}, {"box": "blue_6", "place": [0.384, 0.751]}, {"box":
-    "green_3", "place": [0.818, 0.603]}, {"box": "red_1", "place": [0.2989, 0.3509]}, {"box": "yellow_2",
-    "place": [0.3657, 0.2523]}, {"box": "green_1", "place": [0.7707, 0.4183]}, {"box": "blue_3", "place":
-    [0.3225, 0.6525]}, {"box": "red_3", "place": [0.1262, 0.3972]}]', cost: 23.951661, lower_bound: 17.788518,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0494}
+seed: 7700006
+reference: {answer: '[{"box": "red_2", "place": [0.4759531472970794, 0.1744115353753005]}, {"box": "green_2",
+    "place": [0.841, 0.21666666666666676]}, {"box": "blue_5", "place": [0.7077388143024013, 0.4866686415809546]},
+    {"box": "green_4", "place": [0.989, 0.3493333333333333]}, {"box": "red_5", "place": [0.6210478721029369,
+    0.29444433071578313]}, {"box": "red_1", "place": [0.522783738566598, 0.3568046461143989]}, {"box":
+    "blue_2", "place": [0.5131030426890588, 0.5582508172511935]}, {"box": "green_6", "place": [0.791,
+    0.332]}, {"box": "blue_4", "place": [0.634133469579646, 0.590758989763128]}, {"box": "yellow_1", "place":
+    [0.2516666666666667, 0.21233333333333332]}, {"box": "blue_6", "place": [0.5809776088931045, 0.47547170351640744]},
+    {"box": "red_4", "place": [0.5921049749851204, 0.1817191889651969]}, {"box": "green_1", "place": [0.9236666666666666,
+    0.184]}, {"box": "blue_1", "place": [0.6698416187743317, 0.3871069296457489]}, {"box": "green_3",
+    "place": [0.9063333333333333, 0.38199999999999995]}, {"box": "blue_3", "place": [0.7397797921005888,
+    0.607823588880351]}, {"box": "green_5", "place": [1.039, 0.234]}, {"box": "yellow_3", "place": [0.325,
+    0.107]}, {"box": "yellow_4", "place": [0.10499999999999998, 0.423]}, {"box": "yellow_2", "place":
+    [0.17833333333333337, 0.3176666666666666]}, {"box": "red_3", "place": [0.43311026704826555, 0.28262029882932066]}]',
+  cost: 20.585746, lower_bound: 18.979249, bound_method: 'the larger of the least f-value left open by
+    A* after 200000 expansions and: each box moved once (2 handling + distance to its outline / v_max),
+    home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 1.2679}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
   red_1:
     color: red
-    position: [1.173, 0.664]
+    position: [0.514, 0.35]
   red_2:
     color: red
-    position: [0.667, 0.544]
+    position: [0.551, 0.062]
   red_3:
     color: red
-    position: [0.326, 0.696]
+    position: [0.193, 0.628]
   red_4:
     color: red
-    position: [0.743, 0.288]
+    position: [0.608, 0.166]
   red_5:
     color: red
-    position: [0.702, 0.362]
+    position: [1.084, 0.413]
   blue_1:
     color: blue
-    position: [1.128, 0.657]
+    position: [0.968, 0.063]
   blue_2:
     color: blue
-    position: [0.059, 0.229]
+    position: [0.352, 0.438]
   blue_3:
     color: blue
-    position: [1.11, 0.119]
+    position: [0.98, 0.548]
   blue_4:
     color: blue
-    position: [0.595, 0.48]
+    position: [1.027, 0.508]
   blue_5:
     color: blue
-    position: [0.704, 0.069]
+    position: [0.85, 0.381]
   blue_6:
     color: blue
-    position: [0.49, 0.767]
+    position: [0.255, 0.377]
   green_1:
     color: green
-    position: [0.473, 0.216]
+    position: [0.708, 0.105]
   green_2:
     color: green
-    position: [1.092, 0.044]
+    position: [0.485, 0.046]
   green_3:
     color: green
-    position: [0.558, 0.63]
+    position: [0.791, 0.485]
   green_4:
     color: green
-    position: [0.702, 0.447]
+    position: [0.714, 0.555]
   green_5:
     color: green
-    position: [0.73, 0.142]
+    position: [1.033, 0.562]
   green_6:
     color: green
-    position: [0.515, 0.073]
+    position: [0.571, 0.66]
   yellow_1:
     color: yellow
-    position: [0.841, 0.082]
+    position: [0.326, 0.513]
   yellow_2:
     color: yellow
-    position: [0.271, 0.417]
+    position: [0.058, 0.416]
   yellow_3:
     color: yellow
-    position: [0.381, 0.428]
+    position: [1.11, 0.324]
   yellow_4:
     color: yellow
-    position: [0.404, 0.356]
+    position: [0.02, 0.519]
 bowls:
   bowl_1:
-    center: [0.824, 0.683]
-    radius: 0.05
+    center: [0.365, 0.717]
+    radius: 0.061
   bowl_2:
-    center: [1.126, 0.494]
-    radius: 0.066
+    center: [0.89, 0.589]
+    radius: 0.063
   bowl_3:
-    center: [0.976, 0.257]
-    radius: 0.058
+    center: [0.298, 0.301]
+    radius: 0.045
   bowl_4:
-    center: [0.161, 0.094]
-    radius: 0.055
+    center: [0.091, 0.318]
+    radius: 0.056
 shapes:
 - type: circle
   color: red
-  center: [0.205, 0.346]
-  radius: 0.094
+  center: [0.529, 0.258]
+  radius: 0.099
 - type: polygon
   color: blue
   vertices:
-  - [0.261, 0.554]
-  - [0.493, 0.546]
-  - [0.384, 0.751]
+  - [0.501, 0.555]
+  - [0.679, 0.378]
+  - [0.743, 0.62]
 - type: polygon
   color: green
   vertices:
-  - [0.872, 0.353]
-  - [0.97, 0.505]
-  - [0.818, 0.603]
-  - [0.72, 0.451]
+  - [0.866, 0.159]
+  - [1.039, 0.234]
+  - [0.964, 0.407]
+  - [0.791, 0.332]
 - type: line
   color: yellow
-  start: [0.467, 0.435]
-  end: [0.315, 0.161]
+  start: [0.325, 0.107]
+  end: [0.105, 0.423]
 arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 24.8
+phases: 5
+on_shape_tolerance: 0.004

@@ -1,125 +1,130 @@
 task: shape_formation
 id: t7_14
 tier: 7
-seed: 7700016
-reference: {answer: '[{"box": "blue_5", "place": [0.4552, 0.3923]}, {"box": "blue_4", "place": [0.4026,
-    0.4793]}, {"box": "blue_6", "place": [0.554, 0.571]}, {"box": "green_3", "place": [0.26, 0.562]},
-    {"box": "green_6", "place": [0.1627, 0.5313]}, {"box": "green_2", "place": [0.1293, 0.4673]}, {"box":
-    "blue_3", "place": [0.3501, 0.5668]}, {"box": "blue_1", "place": [0.4519, 0.569]}, {"box": "yellow_3",
-    "place": [0.685, 0.529]}, {"box": "red_1", "place": [0.7893, 0.4406]}, {"box": "red_5", "place": [0.9349,
-    0.3847]}, {"box": "yellow_1", "place": [0.619, 0.4203]}, {"box": "blue_2", "place": [0.5046, 0.4816]},
-    {"box": "green_4", "place": [0.2907, 0.4647]}, {"box": "red_4", "place": [0.7842, 0.3443]}, {"box":
-    "green_1", "place": [0.2573, 0.4007]}, {"box": "green_5", "place": [0.16, 0.37]}, {"box": "yellow_4",
-    "place": [0.487, 0.203]}, {"box": "yellow_2", "place": [0.553, 0.3117]}, {"box": "red_3", "place":
-    [0.8824, 0.4656]}, {"box": "red_2", "place": [0.8742, 0.3098]}]', cost: 21.086373, lower_bound: 15.655381,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0524}
+seed: 7700015
+reference: {answer: '[{"box": "red_2", "place": [0.9995532155906305, 0.09313906578900892]}, {"box": "green_3",
+    "place": [0.8848, 0.4922]}, {"box": "blue_5", "place": [0.2412180815370882, 0.46679855363050415]},
+    {"box": "yellow_4", "place": [0.269, 0.11199999999999999]}, {"box": "green_1", "place": [0.7758666666666667,
+    0.45753333333333335]}, {"box": "green_2", "place": [0.7245333333333334, 0.5728666666666666]}, {"box":
+    "yellow_3", "place": [0.3756666666666667, 0.172]}, {"box": "red_5", "place": [0.927, 0.193]}, {"box":
+    "yellow_1", "place": [0.48233333333333334, 0.23199999999999998]}, {"box": "blue_1", "place": [0.3081270610227418,
+    0.34546361321995334]}, {"box": "red_3", "place": [1.1169467844093695, 0.2547174514907097]}, {"box":
+    "red_4", "place": [1.1169467844093695, 0.13128254850929022]}, {"box": "yellow_2", "place": [0.589,
+    0.292]}, {"box": "green_6", "place": [0.9334666666666667, 0.5691333333333334]}, {"box": "blue_6",
+    "place": [0.4508128817621525, 0.5580884823610499]}, {"box": "blue_2", "place": [0.33338067648928915,
+    0.5726993355273078]}, {"box": "blue_4", "place": [0.1948527887717536, 0.5756999395933916]}, {"box":
+    "green_5", "place": [0.7731999999999999, 0.6497999999999999]}, {"box": "green_4", "place": [0.8821333333333333,
+    0.6844666666666667]}, {"box": "blue_3", "place": [0.3792299136383352, 0.4394509757502478]}, {"box":
+    "red_1", "place": [0.9995532155906306, 0.29286093421099113]}]', cost: 23.474887, lower_bound: 20.82368,
+  bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
+    moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
+    distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
+    plan, seconds: 1.8966}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
   red_1:
     color: red
-    position: [0.804, 0.514]
+    position: [0.439, 0.502]
   red_2:
     color: red
-    position: [1.074, 0.468]
+    position: [0.624, 0.039]
   red_3:
     color: red
-    position: [1.053, 0.684]
+    position: [0.256, 0.324]
   red_4:
     color: red
-    position: [0.561, 0.336]
+    position: [1.142, 0.055]
   red_5:
     color: red
-    position: [0.981, 0.43]
+    position: [0.359, 0.078]
   blue_1:
     color: blue
-    position: [0.665, 0.713]
+    position: [0.247, 0.272]
   blue_2:
     color: blue
-    position: [0.645, 0.466]
+    position: [0.365, 0.642]
   blue_3:
     color: blue
-    position: [0.041, 0.327]
+    position: [1.161, 0.446]
   blue_4:
     color: blue
-    position: [0.633, 0.401]
+    position: [0.397, 0.759]
   blue_5:
     color: blue
-    position: [0.426, 0.219]
+    position: [0.928, 0.489]
   blue_6:
     color: blue
-    position: [0.77, 0.651]
+    position: [1.111, 0.654]
   green_1:
     color: green
-    position: [0.935, 0.636]
+    position: [0.319, 0.171]
   green_2:
     color: green
-    position: [0.177, 0.461]
+    position: [0.594, 0.554]
   green_3:
     color: green
-    position: [0.694, 0.626]
+    position: [0.615, 0.297]
   green_4:
     color: green
-    position: [0.617, 0.547]
+    position: [0.688, 0.694]
   green_5:
     color: green
-    position: [0.142, 0.088]
+    position: [0.205, 0.663]
   green_6:
     color: green
-    position: [0.169, 0.581]
+    position: [0.182, 0.327]
   yellow_1:
     color: yellow
-    position: [1.128, 0.333]
+    position: [0.527, 0.311]
   yellow_2:
     color: yellow
-    position: [0.703, 0.109]
+    position: [1.161, 0.194]
   yellow_3:
     color: yellow
-    position: [0.644, 0.762]
+    position: [0.518, 0.577]
   yellow_4:
     color: yellow
-    position: [0.039, 0.148]
+    position: [0.178, 0.564]
 bowls:
   bowl_1:
-    center: [0.837, 0.71]
-    radius: 0.053
-  bowl_2:
-    center: [0.266, 0.046]
-    radius: 0.044
-  bowl_3:
-    center: [0.278, 0.285]
-    radius: 0.04
-  bowl_4:
-    center: [0.253, 0.654]
+    center: [1.01, 0.436]
     radius: 0.061
+  bowl_2:
+    center: [0.764, 0.309]
+    radius: 0.067
+  bowl_3:
+    center: [0.139, 0.075]
+    radius: 0.053
+  bowl_4:
+    center: [0.75, 0.135]
+    radius: 0.062
 shapes:
 - type: circle
   color: red
-  center: [0.853, 0.389]
-  radius: 0.082
+  center: [1.032, 0.193]
+  radius: 0.105
 - type: polygon
   color: blue
   vertices:
-  - [0.554, 0.571]
-  - [0.35, 0.567]
-  - [0.455, 0.392]
+  - [0.181, 0.576]
+  - [0.315, 0.333]
+  - [0.458, 0.57]
 - type: polygon
   color: green
   vertices:
-  - [0.16, 0.37]
-  - [0.306, 0.416]
-  - [0.26, 0.562]
-  - [0.114, 0.516]
+  - [0.781, 0.446]
+  - [0.954, 0.523]
+  - [0.877, 0.696]
+  - [0.704, 0.619]
 - type: line
   color: yellow
-  start: [0.487, 0.203]
-  end: [0.685, 0.529]
+  start: [0.589, 0.292]
+  end: [0.269, 0.112]
 arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 28.2
+phases: 5
+on_shape_tolerance: 0.004

@@ -1,125 +1,129 @@
 task: shape_formation
 id: t7_18
 tier: 7
-seed: 7700021
-reference: {answer: '[{"box": "red_5", "place": [0.6804, 0.3193]}, {"box": "green_5", "place": [1.0177,
-    0.1467]}, {"box": "red_3", "place": [0.7716, 0.3571]}, {"box": "yellow_2", "place": [0.8043, 0.616]},
-    {"box": "green_6", "place": [0.9363, 0.3353]}, {"box": "green_4", "place": [1.0857, 0.216]}, {"box":
-    "blue_4", "place": [0.5047, 0.5655]}, {"box": "blue_2", "place": [0.3345, 0.7047]}, {"box": "blue_1",
-    "place": [0.3102, 0.6102]}, {"box": "yellow_3", "place": [0.665, 0.62]}, {"box": "green_2", "place":
-    [0.8683, 0.266]}, {"box": "yellow_4", "place": [1.083, 0.608]}, {"box": "blue_6", "place": [0.4351,
-    0.6337]}, {"box": "red_1", "place": [0.6679, 0.4786]}, {"box": "green_3", "place": [0.897, 0.1347]},
-    {"box": "yellow_1", "place": [0.9437, 0.612]}, {"box": "green_1", "place": [1.057, 0.3473]}, {"box":
-    "red_4", "place": [0.7639, 0.4556]}, {"box": "blue_3", "place": [0.3928, 0.5141]}, {"box": "blue_5",
-    "place": [0.2986, 0.4876]}, {"box": "red_2", "place": [0.6163, 0.3944]}]', cost: 21.817384, lower_bound: 17.121809,
-  bound_method: 'each box off its outline moved once (2 handling + distance to its outline band / v_max),
-    plus home to the nearest box and the least start-to-outline gap per later empty leg', proven: false,
-  solver: even-slots+hungarian+2opt, seconds: 0.0665}
+seed: 7700019
+reference: {answer: '[{"box": "yellow_4", "place": [0.272, 0.4816666666666667]}, {"box": "red_4", "place":
+    [0.47934885324236176, 0.6598224055585444]}, {"box": "green_2", "place": [1.0562666666666667, 0.6687333333333333]},
+    {"box": "blue_1", "place": [1.1387366924571605, 0.12932193083059973]}, {"box": "green_4", "place":
+    [1.0910666666666666, 0.49406666666666654]}, {"box": "yellow_3", "place": [0.292, 0.5803333333333334]},
+    {"box": "red_2", "place": [0.43677558845189024, 0.4940104867048186]}, {"box": "green_1", "place":
+    [0.9917333333333334, 0.4992666666666667]}, {"box": "blue_2", "place": [1.0141964502937082, 0.3144435432066589]},
+    {"box": "yellow_2", "place": [0.312, 0.679]}, {"box": "green_5", "place": [0.9569333333333333, 0.6739333333333334]},
+    {"box": "blue_4", "place": [1.0762436964270758, 0.2323103882881789]}, {"box": "blue_6", "place": [0.9161913158111441,
+    0.11425293186330175]}, {"box": "red_3", "place": [0.5423681590773821, 0.5006538081501789]}, {"box":
+    "green_6", "place": [0.9216, 0.5586]}, {"box": "red_5", "place": [0.5686798837299426, 0.6031312097416209]},
+    {"box": "blue_3", "place": [0.9561609532307903, 0.20887897527324784]}, {"box": "yellow_1", "place":
+    [0.252, 0.383]}, {"box": "red_1", "place": [0.3978275154984232, 0.5923820898448369]}, {"box": "green_3",
+    "place": [1.1264, 0.6093999999999999]}, {"box": "blue_5", "place": [1.0366311479358623, 0.11675168356713407]}]',
+  cost: 28.249102, lower_bound: 25.052428, bound_method: 'the larger of the least f-value left open by
+    A* after 200000 expansions and: each box moved once (2 handling + distance to its outline / v_max),
+    home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 1.4224}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
   red_1:
     color: red
-    position: [0.456, 0.514]
+    position: [0.047, 0.404]
   red_2:
     color: red
-    position: [0.023, 0.691]
+    position: [0.111, 0.384]
   red_3:
     color: red
-    position: [0.938, 0.16]
+    position: [0.252, 0.081]
   red_4:
     color: red
-    position: [1.09, 0.404]
+    position: [0.071, 0.539]
   red_5:
     color: red
-    position: [0.727, 0.046]
+    position: [0.834, 0.592]
   blue_1:
     color: blue
-    position: [0.136, 0.601]
+    position: [1.106, 0.613]
   blue_2:
     color: blue
-    position: [0.477, 0.653]
+    position: [0.932, 0.482]
   blue_3:
     color: blue
-    position: [0.494, 0.264]
+    position: [0.527, 0.681]
   blue_4:
     color: blue
-    position: [1.009, 0.265]
+    position: [0.874, 0.66]
   blue_5:
     color: blue
-    position: [0.193, 0.035]
+    position: [0.35, 0.766]
   blue_6:
     color: blue
-    position: [0.933, 0.595]
+    position: [0.638, 0.282]
   green_1:
     color: green
-    position: [0.788, 0.749]
+    position: [0.074, 0.333]
   green_2:
     color: green
-    position: [0.682, 0.498]
+    position: [0.331, 0.643]
   green_3:
     color: green
-    position: [0.509, 0.171]
+    position: [0.221, 0.558]
   green_4:
     color: green
-    position: [1.111, 0.303]
+    position: [0.438, 0.321]
   green_5:
     color: green
-    position: [0.589, 0.223]
+    position: [0.245, 0.76]
   green_6:
     color: green
-    position: [0.698, 0.68]
+    position: [0.398, 0.552]
   yellow_1:
     color: yellow
-    position: [0.855, 0.224]
+    position: [0.22, 0.032]
   yellow_2:
     color: yellow
-    position: [0.789, 0.415]
+    position: [0.707, 0.592]
   yellow_3:
     color: yellow
-    position: [0.066, 0.492]
+    position: [1.12, 0.538]
   yellow_4:
     color: yellow
-    position: [0.995, 0.486]
+    position: [0.289, 0.027]
 bowls:
   bowl_1:
-    center: [0.588, 0.581]
-    radius: 0.044
+    center: [0.644, 0.415]
+    radius: 0.064
   bowl_2:
-    center: [0.184, 0.172]
-    radius: 0.066
+    center: [0.688, 0.126]
+    radius: 0.059
   bowl_3:
-    center: [0.175, 0.451]
-    radius: 0.063
+    center: [0.34, 0.307]
+    radius: 0.069
   bowl_4:
-    center: [0.42, 0.081]
-    radius: 0.068
+    center: [0.492, 0.155]
+    radius: 0.046
 shapes:
 - type: circle
   color: red
-  center: [0.7, 0.401]
-  radius: 0.084
+  center: [0.485, 0.57]
+  radius: 0.09
 - type: polygon
   color: blue
   vertices:
-  - [0.521, 0.573]
-  - [0.32, 0.715]
-  - [0.297, 0.47]
+  - [1.02, 0.325]
+  - [0.904, 0.114]
+  - [1.145, 0.119]
 - type: polygon
   color: green
   vertices:
-  - [1.054, 0.361]
-  - [0.857, 0.318]
-  - [0.9, 0.121]
-  - [1.097, 0.164]
+  - [0.911, 0.524]
+  - [1.084, 0.471]
+  - [1.137, 0.644]
+  - [0.964, 0.697]
 - type: line
   color: yellow
-  start: [0.665, 0.62]
-  end: [1.083, 0.608]
+  start: [0.312, 0.679]
+  end: [0.252, 0.383]
 arm:
   home: [0.6, 0.0]
   v_max: 1.0
   handle_time: 0.25
-t_max: 25.0
-on_shape_tolerance: 0.01
-spacing_band: [0.8, 1.2]
+t_max: 33.9
+phases: 5
+on_shape_tolerance: 0.004
