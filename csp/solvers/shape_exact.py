@@ -77,9 +77,30 @@ def solve_exact(scene: Scene, phases: int, incumbent: tuple[list[str], dict[str,
     empty_np = np.array(empty)
     home_np = np.array(home)
 
+    box_mask = [sum(1 << b for b in range(n) if shape_of[b] == i) for i in range(len(grids))]
+    point_mask = [sum(1 << q for q in range(len(points)) if point_shape[q] == i) for i in range(len(grids))]
+    carried: dict[tuple[int, int, int, int], float] = {}  # a shape's loaded-leg matching depends on it alone
+
     def free_points(i: int, used: int, phase: tuple[int, ...]) -> list[int]:
         pts = by_phase[i, phase[i]] if phase[i] >= 0 else allowed[i]
         return [q for q in pts if not used >> q & 1]
+
+    def carry(moved: int, used: int, phase: tuple[int, ...]) -> float:
+        """The loaded legs still to come: per shape, waiting boxes matched to free points."""
+        total = 0.0
+        for i in range(len(grids)):
+            key = (i, moved & box_mask[i], used & point_mask[i], phase[i])
+            part = carried.get(key)
+            if part is None:
+                rows = [b for b in range(n) if shape_of[b] == i and not moved >> b & 1]
+                part = 0.0
+                if rows:
+                    sub = load_np.take(rows, 0).take(free_points(i, used, phase), 1)
+                    r, c = linear_sum_assignment(sub)
+                    part = float(sub[r, c].sum())
+                carried[key] = part
+            total += part
+        return total
 
     def h(moved: int, used: int, phase: tuple[int, ...], last: int) -> float:
         # Two matchings bound what is left: each waiting box is carried to its own free point of its
@@ -87,16 +108,10 @@ def solve_exact(scene: Scene, phases: int, incumbent: tuple[list[str], dict[str,
         waiting = [b for b in range(n) if not moved >> b & 1]
         if not waiting:
             return 0.0
-        total = 0.0
+        total = carry(moved, used, phase)
         sources: list[int] = [] if last < 0 else [last]
         for i in range(len(grids)):
-            rows = [b for b in waiting if shape_of[b] == i]
-            cols = free_points(i, used, phase)
-            sources += cols
-            if rows:
-                sub = load_np.take(rows, 0).take(cols, 1)
-                r, c = linear_sum_assignment(sub)
-                total += sub[r, c].sum()
+            sources += free_points(i, used, phase)
         reach = empty_np.take(sources, 0).take(waiting, 1).T if last >= 0 else \
             np.hstack([home_np.take(waiting)[:, None], empty_np.take(sources, 0).take(waiting, 1).T])
         r, c = linear_sum_assignment(reach)
@@ -107,9 +122,9 @@ def solve_exact(scene: Scene, phases: int, incumbent: tuple[list[str], dict[str,
     root = (0, 0, -1, no_phase)
     best_g = {root[:3]: 0.0}
     parent: dict[tuple[int, int, int], tuple[tuple[int, int, int], int, int]] = {}
-    # Entries (f, evaluated, g, moved, used, last, phase): children enter with their parent's f (a valid
-    # bound: the parent's heuristic bounds every completion through them) and get their own heuristic
-    # only when they reach the top, since most never do.
+    # Entries (f, evaluated, g, moved, used, last, phase): children enter with the larger of their
+    # parent's f (the parent's heuristic bounds every completion through them) and their g plus the
+    # loaded legs still to come (cached per shape), and get the full heuristic only at the top.
     heap = [(h(0, 0, no_phase, -1), 1, 0.0, 0, 0, -1, no_phase)]
     bound_cap = math.inf
     if incumbent is not None:
@@ -148,7 +163,7 @@ def solve_exact(scene: Scene, phases: int, incumbent: tuple[list[str], dict[str,
                 k2 = (moved | 1 << b, used | 1 << q, q)
                 if g2 < best_g.get(k2, math.inf) - 1e-12:
                     ph2 = phase if phase[i] >= 0 else tuple(point_phase[q] if s == i else p for s, p in enumerate(phase))
-                    f2 = max(f, g2)
+                    f2 = max(f, g2 + carry(k2[0], k2[1], ph2))
                     if f2 > bound_cap + 1e-9:
                         continue  # cannot beat the incumbent
                     best_g[k2] = g2

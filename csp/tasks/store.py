@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import logging
 import os
 from collections.abc import Iterable, Iterator
 from pathlib import Path
@@ -13,6 +14,8 @@ from pydantic import ValidationError
 
 from csp.results import BenchmarkId
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
+
+log = logging.getLogger(__name__)
 
 # libyaml's loader reads the frozen instances several times faster than the pure-Python one.
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -151,7 +154,8 @@ def generate_instances(task: Task, spec: TaskSpec, split: str = "test", per_tier
     """Every instance of a split: per tier, seeds counted up from the split seed, rejecting
     draws the generator refuses and draws equal to an earlier one up to renaming of colours, agents
     or blocks (`Task.symmetry_key`; also across splits: train and dev never repeat a test instance,
-    and dev never repeats a train instance)."""
+    and dev never repeats a train instance). A train or dev tier whose distinct problems run out
+    (BoxNet's 1 x 2 grid has 20 up to renaming colours, all in the test split) ends early."""
     split_spec = spec.split(split)
     seen: set[str] = set()
     if split != "test":
@@ -162,6 +166,7 @@ def generate_instances(task: Task, spec: TaskSpec, split: str = "test", per_tier
     for tier in range(1, len(spec.tiers) + 1):
         seed = split_spec.seed + tier * 100_000
         for index in range(count):
+            found = False
             for _attempt in range(spec.max_attempts_per_instance):
                 seed += 1
                 try:
@@ -172,9 +177,15 @@ def generate_instances(task: Task, spec: TaskSpec, split: str = "test", per_tier
                 if key in seen:
                     continue
                 seen.add(key)
+                found = True
                 yield inst
                 break
-            else:
+            if found:
+                continue
+            if split == "test":
                 raise SpecError(
                     f"{task.name} tier {tier}: no acceptable instance after {spec.max_attempts_per_instance} draws"
                 )
+            log.warning("%s %s tier %d: no new distinct instance after %d draws; the tier has %d",
+                        task.name, split, tier, spec.max_attempts_per_instance, index)
+            break

@@ -90,3 +90,12 @@ def test_the_generator_rejects_renamed_repeats():
     assert len(list(generate_instances(task, tier1.model_copy(update={"per_tier": 20})))) == 20
     with pytest.raises(SpecError, match="tier 1: no acceptable instance"):
         list(generate_instances(task, tier1.model_copy(update={"per_tier": 21})))
+
+
+def test_train_and_dev_never_repeat_a_test_problem_and_end_a_tier_that_has_none_left():
+    task = get_task("boxnet")
+    test_keys = {task.symmetry_key(i) for i in load_instances("boxnet")}
+    train = load_instances("boxnet", "train")
+    assert not test_keys & {task.symmetry_key(i) for i in train}
+    assert not [i for i in train if i.tier == 1]  # all 20 tier-1 problems are test problems
+    assert len([i for i in train if i.tier == 2]) == load_spec("boxnet").splits["train"].per_tier
