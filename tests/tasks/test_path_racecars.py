@@ -303,3 +303,8 @@ def test_two_spellings_of_one_robot_are_a_duplicate():
 
 def test_numbers_written_as_strings_are_malformed_not_read():
     assert TASK.check(scene(), json.dumps({"car_1": [["1", 2, 0], [19, 2, 9]], "car_2": STRAIGHT_2})).code == "malformed"
+
+
+def test_a_bracketed_list_in_prose_before_the_answer_is_skipped():
+    text = "Speeds scale in [1, 1.05]; the plan:\n" + json.dumps({"car_1": [[1, 2, 0], [19, 2, 9]], "car_2": STRAIGHT_2})
+    assert TASK.check(scene(), text).valid
