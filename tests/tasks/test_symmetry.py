@@ -8,7 +8,7 @@ import random
 import pytest
 
 from csp.tasks.base import Instance, get_task, task_names
-from csp.tasks.store import SpecError, generate_instances, load_instances, load_spec
+from csp.tasks.store import SpecError, generate_instances, instances_dir, load_instances, load_spec
 
 
 def rename_boxnet(inst: Instance, rng: random.Random) -> Instance:
@@ -76,7 +76,9 @@ def test_a_renamed_instance_keeps_its_key_and_another_problem_does_not(name):
 
 
 def test_every_frozen_set_is_distinct_up_to_symmetry():
-    for name in task_names():
+    frozen = [name for name in task_names() if instances_dir(name).is_dir()]
+    assert {"boxnet", "blocksworld", "shape_formation", "path_drones"} <= set(frozen)
+    for name in frozen:
         task = get_task(name)
         instances = load_instances(name)
         assert len({task.symmetry_key(i) for i in instances}) == len(instances), name
