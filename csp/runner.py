@@ -223,6 +223,11 @@ class Evaluator:
                  limiter: BaseCallback | None = None):
         self.settings = settings
         self.task = get_task(settings.task.name)
+        # Options of conf/task that change the question (e.g. pddl_in_prompt) are applied by tasks that
+        # take them, and recorded with every result of such a task.
+        self.task_options = dict(settings.task.model_extra or {}) if hasattr(self.task, "configure") else {}
+        if self.task_options:
+            self.task = self.task.configure(**self.task_options)
         self.all_instances = load_instances(settings.task.name, settings.split)
         self.benchmark = benchmark_id(settings.task.name, self.all_instances)
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
@@ -341,7 +346,8 @@ class Evaluator:
             seconds=0.0, timing=timing, error=error,
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             isolation=sandbox.isolation_label(),
-            extra=dict(pred.get("extra") or {}) if pred is not None else {})
+            extra={**(dict(pred.get("extra") or {}) if pred is not None else {}),
+                   **({"task_options": self.task_options} if self.task_options else {})})
         transcript = {"instance_id": instance.id, "task": self.task.name, "method": self.settings.method.name,
                       "model": self.model_label, "is_oracle": self.is_oracle, "method_label": self.method_label,
                       "roles": {r: m.model_dump() for r, m in self.role_models.items()}, "prompt": question,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib
 import pkgutil
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from enum import StrEnum
 from typing import Any, ClassVar, Generic, TypeVar
 
@@ -266,6 +267,24 @@ def register(cls: type[Task]) -> type[Task]:
     return cls
 
 
+# Spec-driven families (e.g. csp.tasks.pddl): one class serves many tasks found in `tasks/`, so a
+# family registers how to list its task names and how to build a task by name (None if not its own).
+_FAMILIES: list[tuple[Callable[[], list[str]], Callable[[str], Task | None]]] = []
+
+
+def register_family(names: Callable[[], list[str]], make: Callable[[str], Task | None]) -> None:
+    """Make every task of a spec-driven family available: `names()` lists them, `make(name)` builds one."""
+    _FAMILIES.append((names, make))
+
+
+def _from_family(name: str) -> Task | None:
+    for _names, make in _FAMILIES:
+        task = make(name)
+        if task is not None:
+            return task
+    return None
+
+
 def _discover() -> None:
     # Importing every module of the package registers its tasks, so adding a task touches one module.
     global _DISCOVERED
@@ -281,7 +300,7 @@ def _discover() -> None:
 
 def task_names() -> list[str]:
     _discover()
-    return sorted(_REGISTRY)
+    return sorted(set(_REGISTRY).union(*(names() for names, _make in _FAMILIES)))
 
 
 class UnknownTask(KeyError):
@@ -302,5 +321,8 @@ def get_task(name: str) -> Task:
     if name not in _REGISTRY:
         _discover()
     if name not in _REGISTRY:
-        raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(sorted(_REGISTRY))}")
+        task = _from_family(name)
+        if task is not None:
+            return task
+        raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(task_names())}")
     return _REGISTRY[name]()

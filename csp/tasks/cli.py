@@ -506,3 +506,32 @@ def cmd_import_published(args: argparse.Namespace) -> int:
     total = sum(r.written for r in reports)
     print(f"imported {total} instances into {len(reports)} tasks in {time.perf_counter() - began:.1f} s")
     return EXIT_FAIL if any(r.errors for r in reports) else EXIT_OK
+
+
+# -- import-pddl ------------------------------------------------------------------------------
+@command(
+    "import-pddl",
+    "build a task family from a PDDL domain and problem files (or folders): references by Fast Downward, "
+    "tiers by object count; prints a one-line summary",
+    arg("domain", metavar="DOMAIN", help="the domain file"),
+    arg("problems", nargs="+", metavar="PROBLEM", help="problem files, or folders of *.pddl files"),
+    arg("--name", required=True, help="the task name to create (an identifier)"),
+    arg("--budget", type=float, default=2.0, metavar="S", help="A* with LM-cut budget per problem (default 2)"),
+    arg("--skip-bad", action="store_true", help="reject malformed or unsupported problems instead of stopping"),
+)
+def cmd_import_pddl(args: argparse.Namespace) -> int:
+    from csp.tasks.pddl.importer import import_pddl
+    from csp.tasks.pddl.reader import PddlError
+
+    existing = get_task(args.name) if args.name in task_names() else None
+    if existing is not None and not hasattr(existing, "domain_text"):
+        raise UsageError(f"{args.name!r} is a built-in task; choose another --name")
+    if not Path(args.domain).is_file():
+        raise UsageError(f"domain file not found: {args.domain}")
+    try:
+        report = import_pddl(Path(args.domain), args.problems, args.name, args.budget, skip_bad=args.skip_bad,
+                             progress=progress)
+    except PddlError as exc:
+        raise UsageError(str(exc)) from exc
+    print(report.summary())
+    return EXIT_OK if report.imported else EXIT_FAIL

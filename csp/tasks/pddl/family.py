@@ -1,0 +1,212 @@
+"""A PDDL task family: a domain file beside its instances, each instance a problem text."""
+
+from __future__ import annotations
+
+import functools
+import random
+import re
+from pathlib import Path
+from typing import Any
+
+from csp.tasks.base import (
+    Action,
+    IllegalAction,
+    Instance,
+    ParseError,
+    Reference,
+    RejectedInstance,
+    Scoring,
+    Task,
+    TaskSpec,
+    Verdict,
+)
+from csp.tasks.pddl import grounding, prompt, references
+from csp.tasks.pddl.answer import PddlPlan, parse_plan, plan_text, read_action
+from csp.tasks.pddl.grounding import Illegal, State
+from csp.tasks.pddl.models import Domain, GroundAction, Problem
+from csp.tasks.pddl.reader import read, read_domain
+from csp.tasks.pddl.validator import validate
+from csp.tasks.store import SpecError
+
+_KEYWORDS = {"define", "domain", "problem", "action", "parameters", "precondition", "effect", "and", "not",
+             "object", "either", "types", "objects", "init", "goal", "predicates", "requirements", "constants"}
+_WORD = re.compile(r"[A-Za-z]+")
+
+
+class UnknownGenerator(SpecError):
+    """A family whose spec names no generator (an imported family): it cannot be regenerated."""
+
+
+class PddlInstance(Instance):
+    """One problem of a PDDL family: its problem text and how many objects it has (the tier measure)."""
+
+    problem: str
+    objects: int
+
+
+def domain_file(task_name: str) -> Path:
+    """Where a family's domain lives: `tasks/<name>/domain.pddl`."""
+    from csp.tasks.store import tasks_root
+
+    return tasks_root() / task_name / "domain.pddl"
+
+
+@functools.lru_cache(maxsize=32)
+def _domain_text(path: str, mtime: float) -> str:
+    return Path(path).read_text()
+
+
+class PddlTask(Task[PddlInstance, PddlPlan]):
+    """Any STRIPS domain with typing, negative preconditions and equality, as a task family."""
+
+    instance_model = PddlInstance
+    plan_model = PddlPlan
+
+    def __init__(self, name: str, *, pddl_in_prompt: bool = False):
+        self.name = name  # type: ignore[misc]  # one class serves every PDDL family
+        self.pddl_in_prompt = pddl_in_prompt
+
+    def configure(self, **options: Any) -> PddlTask:
+        """The family with run options of `conf/task` applied (`pddl_in_prompt`)."""
+        return PddlTask(self.name, pddl_in_prompt=bool(options.get("pddl_in_prompt", self.pddl_in_prompt)))
+
+    # -- the domain and problem ---------------------------------------------------------------
+    @property
+    def domain_text(self) -> str:
+        path = domain_file(self.name)
+        return _domain_text(str(path), path.stat().st_mtime)
+
+    @property
+    def domain(self) -> Domain:
+        return read_domain(self.domain_text, str(domain_file(self.name)))
+
+    def model(self, instance: PddlInstance) -> tuple[Domain, Problem]:
+        """The typed domain and problem of an instance."""
+        return read(self.domain_text, instance.problem)
+
+    # -- the six questions ----------------------------------------------------------------------
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> PddlInstance:
+        from csp.tasks.pddl.generators import GENERATORS
+
+        name = spec.limits.get("generator")
+        if name == "native_blocksworld":
+            # The native instance of the same id, in PDDL: same problem, so the same optimal cost.
+            from csp.tasks.pddl.generators.blocksworld import from_native
+            from csp.tasks.store import find_instance
+
+            native = find_instance("blocksworld", instance_id)
+            seed, text = native.seed, from_native(native)  # type: ignore[arg-type]
+        elif name in GENERATORS:
+            text = GENERATORS[name](dict(spec.tiers[tier - 1]), random.Random(seed))
+        else:
+            raise UnknownGenerator(f"{self.name} has no generator (limits.generator); its instances are "
+                                   f"imported problem files")
+        inst = PddlInstance(task=self.name, id=instance_id, tier=tier, seed=seed, problem=text, objects=0)
+        domain, problem = self.model(inst)
+        if grounding.goal_unmet(problem, frozenset(problem.init)) is None:
+            raise RejectedInstance("the initial state already satisfies the goal")
+        return inst.model_copy(update={"objects": len(problem.objects)})
+
+    def prompt(self, instance: PddlInstance) -> str:
+        domain, problem = self.model(instance)
+        raw = (self.domain_text, instance.problem) if self.pddl_in_prompt else (None, None)
+        return prompt.render(domain, problem, self.name, domain_text=raw[0], problem_text=raw[1])
+
+    def mystery_vocabulary(self, instance: PddlInstance) -> list[str]:
+        """The words of predicate, action, type and object names (PDDL keywords kept)."""
+        domain, problem = self.model(instance)
+        names = [p.name for p in domain.predicates] + [s.name for s in domain.schemas]
+        names += [t for t in domain.types if t != "object"] + list(problem.objects)
+        return sorted({w for n in names for w in _WORD.findall(n) if w.lower() not in _KEYWORDS})
+
+    def parse(self, text: str) -> PddlPlan | ParseError:
+        return parse_plan(text)
+
+    def validate(self, instance: PddlInstance, plan: PddlPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
+        # PDDL families have no published checker: paper scoring is the strict validator.
+        domain, problem = self.model(instance)
+        return validate(domain, problem, plan.steps)
+
+    def solve(self, instance: PddlInstance, budget_s: float | None = None) -> Reference:
+        from csp.tasks.store import load_spec
+
+        limits = load_spec(self.name).limits
+        if budget_s is None:
+            budget_s = float(limits.get("reference_budget_s", references.DEFAULT_BUDGET_S))
+        proof = limits.get("proof_fallback")
+        fallback = (str(proof["search"]), float(proof["budget_s"])) if isinstance(proof, dict) else None
+        reference, _steps = references.solve(self.domain_text, instance.problem, budget_s, fallback)
+        return reference
+
+    def format_answer(self, instance: PddlInstance, plan: PddlPlan) -> str:
+        return plan_text(plan.steps)
+
+    # -- incremental interface ------------------------------------------------------------------
+    def initial_state(self, instance: PddlInstance) -> State:
+        return frozenset(self.model(instance)[1].init)
+
+    def legal_actions(self, instance: PddlInstance, state: State) -> list[Action]:
+        domain, problem = self.model(instance)
+        return [Action(text=a.text(), data=(a.name, *a.args)) for a in grounding.applicable(domain, problem, state)]
+
+    def apply_step(self, instance: PddlInstance, state: State, actions: list[Action]) -> State:
+        if len(actions) != 1:
+            raise IllegalAction("malformed", f"one action per step, got {len(actions)}")
+        action = _ground(actions[0])
+        if action is None:
+            raise IllegalAction("malformed", f"not an action of the form (action obj1 ...): {actions[0].text!r}")
+        domain, problem = self.model(instance)
+        try:
+            return grounding.apply(domain, problem, state, action)
+        except Illegal as err:
+            raise IllegalAction(err.code, err.message) from err
+
+    def is_goal(self, instance: PddlInstance, state: State) -> bool:
+        return grounding.goal_unmet(self.model(instance)[1], state) is None
+
+    def distance_to_goal(self, instance: PddlInstance, state: State) -> float:
+        """Goal literals that do not hold yet."""
+        problem = self.model(instance)[1]
+        return float(sum(not grounding.holds(lit, {}, state) for lit in problem.goal))
+
+    def assemble(self, instance: PddlInstance, steps: list[list[Action]]) -> str:
+        return "\n".join(a.text for step in steps for a in step)
+
+    def describe_state(self, instance: PddlInstance, state: State) -> str:
+        return "true facts: " + ", ".join(prompt.fact(a) for a in sorted(state))
+
+    def plan_steps(self, instance: PddlInstance, plan: PddlPlan) -> list[list[Action]]:
+        return [[Action(text=a.text(), data=(a.name, *a.args))] for a in plan.steps]
+
+    def states_of(self, instance: PddlInstance, plan: PddlPlan) -> list[list[str]]:
+        """The facts true before the plan and after each legal step (for drawing a plan)."""
+        domain, problem = self.model(instance)
+        state = frozenset(problem.init)
+        out = [[prompt.fact(a) for a in sorted(state)]]
+        for action in plan.steps:
+            try:
+                state = grounding.apply(domain, problem, state, action)
+            except Illegal:
+                break
+            out.append([prompt.fact(a) for a in sorted(state)])
+        return out
+
+
+def _ground(action: Action) -> GroundAction | None:
+    data = action.data
+    if isinstance(data, tuple | list) and data and all(isinstance(x, str) for x in data):
+        return GroundAction(name=data[0].lower(), args=tuple(x.lower() for x in data[1:]))
+    return read_action(action.text)
+
+
+def family_names() -> list[str]:
+    """Every family with a spec and a domain file under `tasks/`."""
+    from csp.tasks.store import tasks_root
+
+    root = tasks_root()
+    return sorted(p.parent.name for p in root.glob("*/domain.pddl") if (root / f"{p.parent.name}.yaml").is_file())
+
+
+def family(name: str) -> PddlTask | None:
+    """The PDDL family `name`, or None when `tasks/` holds no such family."""
+    return PddlTask(name) if name in family_names() else None

@@ -1,0 +1,14 @@
+task: pddl_ferry
+id: t1_14
+tier: 1
+seed: 103220
+reference: {answer: '(board car1 loc2)
+
+    (sail loc2 loc1)
+
+    (debark car1 loc1)', cost: 3.0, lower_bound: 3.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.352}
+problem: "(define (problem ferry)\n  (:domain ferry)\n  (:objects\n    car1 car2 - car\n    loc1 loc2\
+  \ - location)\n  (:init\n    (at-ferry loc2)\n    (empty-ferry)\n    (at car1 loc2)\n    (at car2 loc1))\n\
+  \  (:goal (and\n      (at car1 loc1)\n      (at car2 loc1))))\n"
+objects: 4

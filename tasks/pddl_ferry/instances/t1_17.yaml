@@ -1,0 +1,16 @@
+task: pddl_ferry
+id: t1_17
+tier: 1
+seed: 103227
+reference: {answer: '(sail loc2 loc1)
+
+    (board car1 loc1)
+
+    (sail loc1 loc2)
+
+    (debark car1 loc2)', cost: 4.0, lower_bound: 4.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.352}
+problem: "(define (problem ferry)\n  (:domain ferry)\n  (:objects\n    car1 car2 - car\n    loc1 loc2\
+  \ - location)\n  (:init\n    (at-ferry loc2)\n    (empty-ferry)\n    (at car1 loc1)\n    (at car2 loc2))\n\
+  \  (:goal (and\n      (at car1 loc2)\n      (at car2 loc2))))\n"
+objects: 4

@@ -1,0 +1,35 @@
+task: pddl_ferry
+id: t3_02
+tier: 3
+seed: 303203
+reference: {answer: '(sail loc3 loc4)
+
+    (board car4 loc4)
+
+    (sail loc4 loc2)
+
+    (debark car4 loc2)
+
+    (board car2 loc2)
+
+    (sail loc2 loc1)
+
+    (debark car2 loc1)
+
+    (board car3 loc1)
+
+    (sail loc1 loc3)
+
+    (debark car3 loc3)
+
+    (board car1 loc3)
+
+    (sail loc3 loc1)
+
+    (debark car1 loc1)', cost: 13.0, lower_bound: 13.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.369}
+problem: "(define (problem ferry)\n  (:domain ferry)\n  (:objects\n    car1 car2 car3 car4 - car\n   \
+  \ loc1 loc2 loc3 loc4 - location)\n  (:init\n    (at-ferry loc3)\n    (empty-ferry)\n    (at car1 loc3)\n\
+  \    (at car2 loc2)\n    (at car3 loc1)\n    (at car4 loc4))\n  (:goal (and\n      (at car1 loc1)\n\
+  \      (at car2 loc1)\n      (at car3 loc3)\n      (at car4 loc2))))\n"
+objects: 8

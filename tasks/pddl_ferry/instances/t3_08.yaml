@@ -1,0 +1,17 @@
+task: pddl_ferry
+id: t3_08
+tier: 3
+seed: 303209
+reference: {answer: '(sail loc1 loc2)
+
+    (board car1 loc2)
+
+    (sail loc2 loc4)
+
+    (debark car1 loc4)', cost: 4.0, lower_bound: 4.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.342}
+problem: "(define (problem ferry)\n  (:domain ferry)\n  (:objects\n    car1 car2 car3 car4 - car\n   \
+  \ loc1 loc2 loc3 loc4 - location)\n  (:init\n    (at-ferry loc1)\n    (empty-ferry)\n    (at car1 loc2)\n\
+  \    (at car2 loc1)\n    (at car3 loc1)\n    (at car4 loc2))\n  (:goal (and\n      (at car1 loc4)\n\
+  \      (at car2 loc1)\n      (at car3 loc1)\n      (at car4 loc2))))\n"
+objects: 8

@@ -1,0 +1,48 @@
+task: pddl_ferry
+id: t5_15
+tier: 5
+seed: 503216
+reference: {answer: '(sail loc4 loc5)
+
+    (board car6 loc5)
+
+    (sail loc5 loc4)
+
+    (debark car6 loc4)
+
+    (sail loc4 loc1)
+
+    (board car1 loc1)
+
+    (sail loc1 loc5)
+
+    (debark car1 loc5)
+
+    (board car5 loc5)
+
+    (sail loc5 loc2)
+
+    (debark car5 loc2)
+
+    (sail loc2 loc1)
+
+    (board car3 loc1)
+
+    (sail loc1 loc2)
+
+    (debark car3 loc2)
+
+    (sail loc2 loc3)
+
+    (board car2 loc3)
+
+    (sail loc3 loc2)
+
+    (debark car2 loc2)', cost: 19.0, lower_bound: 19.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.4}
+problem: "(define (problem ferry)\n  (:domain ferry)\n  (:objects\n    car1 car2 car3 car4 car5 car6 -\
+  \ car\n    loc1 loc2 loc3 loc4 loc5 - location)\n  (:init\n    (at-ferry loc4)\n    (empty-ferry)\n\
+  \    (at car1 loc1)\n    (at car2 loc3)\n    (at car3 loc1)\n    (at car4 loc3)\n    (at car5 loc5)\n\
+  \    (at car6 loc5))\n  (:goal (and\n      (at car1 loc5)\n      (at car2 loc2)\n      (at car3 loc2)\n\
+  \      (at car4 loc3)\n      (at car5 loc2)\n      (at car6 loc4))))\n"
+objects: 11

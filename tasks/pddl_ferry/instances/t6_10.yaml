@@ -1,0 +1,47 @@
+task: pddl_ferry
+id: t6_10
+tier: 6
+seed: 603211
+reference: {answer: '(board car6 loc4)
+
+    (sail loc4 loc3)
+
+    (debark car6 loc3)
+
+    (sail loc3 loc1)
+
+    (board car2 loc1)
+
+    (sail loc1 loc3)
+
+    (debark car2 loc3)
+
+    (board car7 loc3)
+
+    (sail loc3 loc2)
+
+    (debark car7 loc2)
+
+    (sail loc2 loc1)
+
+    (board car4 loc1)
+
+    (sail loc1 loc2)
+
+    (debark car4 loc2)
+
+    (sail loc2 loc1)
+
+    (board car5 loc1)
+
+    (sail loc1 loc2)
+
+    (debark car5 loc2)', cost: 18.0, lower_bound: 18.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.382}
+problem: "(define (problem ferry)\n  (:domain ferry)\n  (:objects\n    car1 car2 car3 car4 car5 car6 car7\
+  \ - car\n    loc1 loc2 loc3 loc4 loc5 - location)\n  (:init\n    (at-ferry loc4)\n    (empty-ferry)\n\
+  \    (at car1 loc3)\n    (at car2 loc1)\n    (at car3 loc2)\n    (at car4 loc1)\n    (at car5 loc1)\n\
+  \    (at car6 loc4)\n    (at car7 loc3))\n  (:goal (and\n      (at car1 loc3)\n      (at car2 loc3)\n\
+  \      (at car3 loc2)\n      (at car4 loc2)\n      (at car5 loc2)\n      (at car6 loc3)\n      (at car7\
+  \ loc2))))\n"
+objects: 12

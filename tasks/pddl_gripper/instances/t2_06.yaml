@@ -1,0 +1,18 @@
+task: pddl_gripper
+id: t2_06
+tier: 2
+seed: 203107
+reference: {answer: '(move room1 room2)
+
+    (pick ball1 room2 left)
+
+    (move room2 room1)
+
+    (drop ball1 room1 left)', cost: 4.0, lower_bound: 4.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.505}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 - room\n    ball1\
+  \ ball2 ball3 ball4 - ball\n    left right - gripper)\n  (:init\n    (at-robby room1)\n    (free left)\n\
+  \    (free right)\n    (at ball1 room2)\n    (at ball2 room1)\n    (at ball3 room2)\n    (at ball4 room1))\n\
+  \  (:goal (and\n      (at ball1 room1)\n      (at ball2 room1)\n      (at ball3 room2)\n      (at ball4\
+  \ room1))))\n"
+objects: 8

@@ -1,0 +1,26 @@
+task: pddl_gripper
+id: t3_00
+tier: 3
+seed: 303101
+reference: {answer: '(pick ball1 room1 left)
+
+    (pick ball3 room1 right)
+
+    (move room1 room2)
+
+    (drop ball3 room2 right)
+
+    (pick ball4 room2 right)
+
+    (move room2 room3)
+
+    (drop ball1 room3 left)
+
+    (drop ball4 room3 right)', cost: 8.0, lower_bound: 8.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.507}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 - room\n\
+  \    ball1 ball2 ball3 ball4 - ball\n    left right - gripper)\n  (:init\n    (at-robby room1)\n   \
+  \ (free left)\n    (free right)\n    (at ball1 room1)\n    (at ball2 room2)\n    (at ball3 room1)\n\
+  \    (at ball4 room2))\n  (:goal (and\n      (at ball1 room3)\n      (at ball2 room2)\n      (at ball3\
+  \ room2)\n      (at ball4 room3))))\n"
+objects: 9

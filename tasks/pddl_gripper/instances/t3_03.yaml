@@ -1,0 +1,24 @@
+task: pddl_gripper
+id: t3_03
+tier: 3
+seed: 303104
+reference: {answer: '(pick ball3 room2 left)
+
+    (move room2 room3)
+
+    (pick ball4 room3 right)
+
+    (move room3 room1)
+
+    (drop ball3 room1 left)
+
+    (move room1 room2)
+
+    (drop ball4 room2 right)', cost: 7.0, lower_bound: 7.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.941}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 - room\n\
+  \    ball1 ball2 ball3 ball4 - ball\n    left right - gripper)\n  (:init\n    (at-robby room2)\n   \
+  \ (free left)\n    (free right)\n    (at ball1 room1)\n    (at ball2 room1)\n    (at ball3 room2)\n\
+  \    (at ball4 room3))\n  (:goal (and\n      (at ball1 room1)\n      (at ball2 room1)\n      (at ball3\
+  \ room1)\n      (at ball4 room2))))\n"
+objects: 9

@@ -1,0 +1,28 @@
+task: pddl_gripper
+id: t3_18
+tier: 3
+seed: 303119
+reference: {answer: '(pick ball4 room3 left)
+
+    (move room3 room2)
+
+    (drop ball4 room2 left)
+
+    (pick ball2 room2 left)
+
+    (move room2 room1)
+
+    (drop ball2 room1 left)
+
+    (pick ball3 room1 left)
+
+    (move room1 room3)
+
+    (drop ball3 room3 left)', cost: 9.0, lower_bound: 9.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.378}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 - room\n\
+  \    ball1 ball2 ball3 ball4 - ball\n    left right - gripper)\n  (:init\n    (at-robby room3)\n   \
+  \ (free left)\n    (free right)\n    (at ball1 room2)\n    (at ball2 room2)\n    (at ball3 room1)\n\
+  \    (at ball4 room3))\n  (:goal (and\n      (at ball1 room2)\n      (at ball2 room1)\n      (at ball3\
+  \ room3)\n      (at ball4 room2))))\n"
+objects: 9

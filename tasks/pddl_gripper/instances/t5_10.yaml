@@ -1,0 +1,41 @@
+task: pddl_gripper
+id: t5_10
+tier: 5
+seed: 503111
+reference: {answer: '(move room4 room1)
+
+    (pick ball2 room1 left)
+
+    (pick ball4 room1 right)
+
+    (move room1 room3)
+
+    (drop ball2 room3 left)
+
+    (pick ball3 room3 left)
+
+    (drop ball4 room3 right)
+
+    (move room3 room2)
+
+    (drop ball3 room2 left)
+
+    (pick ball5 room2 left)
+
+    (move room2 room1)
+
+    (drop ball5 room1 left)
+
+    (pick ball1 room1 left)
+
+    (move room1 room4)
+
+    (drop ball1 room4 left)', cost: 15.0, lower_bound: 15.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.448}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 room4 - room\n\
+  \    ball1 ball2 ball3 ball4 ball5 ball6 - ball\n    left right - gripper)\n  (:init\n    (at-robby\
+  \ room4)\n    (free left)\n    (free right)\n    (at ball1 room1)\n    (at ball2 room1)\n    (at ball3\
+  \ room3)\n    (at ball4 room1)\n    (at ball5 room2)\n    (at ball6 room2))\n  (:goal (and\n      (at\
+  \ ball1 room4)\n      (at ball2 room3)\n      (at ball3 room2)\n      (at ball4 room3)\n      (at ball5\
+  \ room1)\n      (at ball6 room2))))\n"
+objects: 12

@@ -1,0 +1,58 @@
+task: pddl_gripper
+id: t7_08
+tier: 7
+seed: 703109
+reference: {answer: '(pick ball3 room5 left)
+
+    (move room5 room2)
+
+    (drop ball3 room2 left)
+
+    (pick ball5 room2 left)
+
+    (pick ball9 room2 right)
+
+    (move room2 room5)
+
+    (drop ball9 room5 right)
+
+    (pick ball2 room5 right)
+
+    (move room5 room3)
+
+    (drop ball2 room3 right)
+
+    (pick ball1 room3 right)
+
+    (move room3 room4)
+
+    (drop ball5 room4 left)
+
+    (drop ball1 room4 right)
+
+    (move room4 room1)
+
+    (pick ball6 room1 left)
+
+    (pick ball8 room1 right)
+
+    (move room1 room4)
+
+    (drop ball6 room4 left)
+
+    (pick ball7 room4 left)
+
+    (move room4 room2)
+
+    (drop ball7 room2 left)
+
+    (drop ball8 room2 right)', cost: 23.0, lower_bound: 23.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.779}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 room4 room5\
+  \ - room\n    ball1 ball2 ball3 ball4 ball5 ball6 ball7 ball8 ball9 - ball\n    left right - gripper)\n\
+  \  (:init\n    (at-robby room5)\n    (free left)\n    (free right)\n    (at ball1 room3)\n    (at ball2\
+  \ room5)\n    (at ball3 room5)\n    (at ball4 room1)\n    (at ball5 room2)\n    (at ball6 room1)\n \
+  \   (at ball7 room4)\n    (at ball8 room1)\n    (at ball9 room2))\n  (:goal (and\n      (at ball1 room4)\n\
+  \      (at ball2 room3)\n      (at ball3 room2)\n      (at ball4 room1)\n      (at ball5 room4)\n  \
+  \    (at ball6 room4)\n      (at ball7 room2)\n      (at ball8 room2)\n      (at ball9 room5))))\n"
+objects: 16

@@ -1,0 +1,58 @@
+task: pddl_gripper
+id: t7_12
+tier: 7
+seed: 703113
+reference: {answer: '(pick ball2 room3 left)
+
+    (move room3 room4)
+
+    (drop ball2 room4 left)
+
+    (move room4 room1)
+
+    (pick ball1 room1 left)
+
+    (pick ball9 room1 right)
+
+    (move room1 room3)
+
+    (drop ball9 room3 right)
+
+    (pick ball3 room3 right)
+
+    (move room3 room2)
+
+    (drop ball1 room2 left)
+
+    (pick ball6 room2 left)
+
+    (drop ball3 room2 right)
+
+    (move room2 room1)
+
+    (drop ball6 room1 left)
+
+    (pick ball8 room1 left)
+
+    (move room1 room5)
+
+    (drop ball8 room5 left)
+
+    (pick ball5 room5 left)
+
+    (pick ball7 room5 right)
+
+    (move room5 room2)
+
+    (drop ball5 room2 left)
+
+    (drop ball7 room2 right)', cost: 23.0, lower_bound: 23.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.77}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 room4 room5\
+  \ - room\n    ball1 ball2 ball3 ball4 ball5 ball6 ball7 ball8 ball9 - ball\n    left right - gripper)\n\
+  \  (:init\n    (at-robby room3)\n    (free left)\n    (free right)\n    (at ball1 room1)\n    (at ball2\
+  \ room3)\n    (at ball3 room3)\n    (at ball4 room1)\n    (at ball5 room5)\n    (at ball6 room2)\n \
+  \   (at ball7 room5)\n    (at ball8 room1)\n    (at ball9 room1))\n  (:goal (and\n      (at ball1 room2)\n\
+  \      (at ball2 room4)\n      (at ball3 room2)\n      (at ball4 room1)\n      (at ball5 room2)\n  \
+  \    (at ball6 room1)\n      (at ball7 room2)\n      (at ball8 room5)\n      (at ball9 room3))))\n"
+objects: 16

@@ -1,0 +1,52 @@
+task: pddl_gripper
+id: t7_17
+tier: 7
+seed: 703118
+reference: {answer: '(move room4 room3)
+
+    (pick ball3 room3 left)
+
+    (pick ball4 room3 right)
+
+    (move room3 room2)
+
+    (drop ball3 room2 left)
+
+    (pick ball7 room2 left)
+
+    (move room2 room5)
+
+    (drop ball7 room5 left)
+
+    (pick ball6 room5 left)
+
+    (drop ball4 room5 right)
+
+    (pick ball9 room5 right)
+
+    (move room5 room3)
+
+    (drop ball6 room3 left)
+
+    (pick ball5 room3 left)
+
+    (move room3 room2)
+
+    (drop ball5 room2 left)
+
+    (pick ball1 room2 left)
+
+    (drop ball9 room2 right)
+
+    (move room2 room1)
+
+    (drop ball1 room1 left)', cost: 20.0, lower_bound: 20.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.613}
+problem: "(define (problem gripper)\n  (:domain gripper)\n  (:objects\n    room1 room2 room3 room4 room5\
+  \ - room\n    ball1 ball2 ball3 ball4 ball5 ball6 ball7 ball8 ball9 - ball\n    left right - gripper)\n\
+  \  (:init\n    (at-robby room4)\n    (free left)\n    (free right)\n    (at ball1 room2)\n    (at ball2\
+  \ room2)\n    (at ball3 room3)\n    (at ball4 room3)\n    (at ball5 room3)\n    (at ball6 room5)\n \
+  \   (at ball7 room2)\n    (at ball8 room1)\n    (at ball9 room5))\n  (:goal (and\n      (at ball1 room1)\n\
+  \      (at ball2 room2)\n      (at ball3 room2)\n      (at ball4 room5)\n      (at ball5 room2)\n  \
+  \    (at ball6 room3)\n      (at ball7 room5)\n      (at ball8 room1)\n      (at ball9 room2))))\n"
+objects: 16

@@ -1,0 +1,12 @@
+task: pddl_hanoi
+id: t1_07
+tier: 1
+seed: 103411
+reference: {answer: (move d2 peg2 peg1), cost: 1.0, lower_bound: 1.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.382}
+problem: "(define (problem hanoi)\n  (:domain hanoi)\n  (:objects\n    d1 d2 - disc\n    peg1 peg2 peg3\
+  \ - peg)\n  (:init\n    (clear peg1)\n    (on d2 peg2)\n    (clear d2)\n    (on d1 peg3)\n    (clear\
+  \ d1)\n    (smaller d1 peg1)\n    (smaller d1 peg2)\n    (smaller d1 peg3)\n    (smaller d2 peg1)\n\
+  \    (smaller d2 peg2)\n    (smaller d2 peg3)\n    (smaller d1 d2))\n  (:goal (and\n      (on d2 peg1)\n\
+  \      (on d1 peg3))))\n"
+objects: 5

@@ -1,0 +1,27 @@
+task: pddl_hanoi
+id: t4_03
+tier: 4
+seed: 403404
+reference: {answer: '(move d1 d2 d3)
+
+    (move d2 d4 peg1)
+
+    (move d1 d3 d2)
+
+    (move d3 peg3 d4)
+
+    (move d1 d2 peg3)
+
+    (move d2 peg1 d3)
+
+    (move d1 peg3 peg1)', cost: 7.0, lower_bound: 7.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.475}
+problem: "(define (problem hanoi)\n  (:domain hanoi)\n  (:objects\n    d1 d2 d3 d4 - disc\n    peg1 peg2\
+  \ peg3 - peg)\n  (:init\n    (clear peg1)\n    (on d4 peg2)\n    (on d2 d4)\n    (on d1 d2)\n    (clear\
+  \ d1)\n    (on d3 peg3)\n    (clear d3)\n    (smaller d1 peg1)\n    (smaller d1 peg2)\n    (smaller\
+  \ d1 peg3)\n    (smaller d2 peg1)\n    (smaller d2 peg2)\n    (smaller d2 peg3)\n    (smaller d3 peg1)\n\
+  \    (smaller d3 peg2)\n    (smaller d3 peg3)\n    (smaller d4 peg1)\n    (smaller d4 peg2)\n    (smaller\
+  \ d4 peg3)\n    (smaller d1 d2)\n    (smaller d1 d3)\n    (smaller d1 d4)\n    (smaller d2 d3)\n   \
+  \ (smaller d2 d4)\n    (smaller d3 d4))\n  (:goal (and\n      (on d1 peg1)\n      (on d4 peg2)\n   \
+  \   (on d3 d4)\n      (on d2 d3))))\n"
+objects: 7

@@ -1,0 +1,45 @@
+task: pddl_miconic
+id: t4_11
+tier: 4
+seed: 403312
+reference: {answer: '(board f2 p3)
+
+    (down f2 f1)
+
+    (board f1 p5)
+
+    (up f1 f3)
+
+    (board f3 p2)
+
+    (up f3 f5)
+
+    (board f5 p4)
+
+    (depart f5 p3)
+
+    (depart f5 p2)
+
+    (board f5 p1)
+
+    (down f5 f2)
+
+    (depart f2 p4)
+
+    (up f2 f4)
+
+    (depart f4 p1)
+
+    (up f4 f6)
+
+    (depart f6 p5)', cost: 16.0, lower_bound: 16.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.403}
+problem: "(define (problem miconic)\n  (:domain miconic)\n  (:objects\n    p1 p2 p3 p4 p5 - passenger\n\
+  \    f1 f2 f3 f4 f5 f6 - floor)\n  (:init\n    (above f1 f2)\n    (above f1 f3)\n    (above f1 f4)\n\
+  \    (above f1 f5)\n    (above f1 f6)\n    (above f2 f3)\n    (above f2 f4)\n    (above f2 f5)\n   \
+  \ (above f2 f6)\n    (above f3 f4)\n    (above f3 f5)\n    (above f3 f6)\n    (above f4 f5)\n    (above\
+  \ f4 f6)\n    (above f5 f6)\n    (lift-at f2)\n    (origin p1 f5)\n    (destin p1 f4)\n    (origin p2\
+  \ f3)\n    (destin p2 f5)\n    (origin p3 f2)\n    (destin p3 f5)\n    (origin p4 f5)\n    (destin p4\
+  \ f2)\n    (origin p5 f1)\n    (destin p5 f6))\n  (:goal (and\n      (served p1)\n      (served p2)\n\
+  \      (served p3)\n      (served p4)\n      (served p5))))\n"
+objects: 11

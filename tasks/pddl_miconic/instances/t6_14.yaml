@@ -1,0 +1,61 @@
+task: pddl_miconic
+id: t6_14
+tier: 6
+seed: 603315
+reference: {answer: '(up f5 f7)
+
+    (board f7 p3)
+
+    (up f7 f8)
+
+    (board f8 p2)
+
+    (down f8 f3)
+
+    (board f3 p6)
+
+    (board f3 p5)
+
+    (depart f3 p2)
+
+    (up f3 f4)
+
+    (depart f4 p6)
+
+    (up f4 f6)
+
+    (depart f6 p5)
+
+    (board f6 p4)
+
+    (depart f6 p3)
+
+    (down f6 f1)
+
+    (depart f1 p4)
+
+    (board f1 p1)
+
+    (up f1 f2)
+
+    (board f2 p7)
+
+    (depart f2 p1)
+
+    (up f2 f3)
+
+    (depart f3 p7)', cost: 22.0, lower_bound: 22.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.584}
+problem: "(define (problem miconic)\n  (:domain miconic)\n  (:objects\n    p1 p2 p3 p4 p5 p6 p7 - passenger\n\
+  \    f1 f2 f3 f4 f5 f6 f7 f8 - floor)\n  (:init\n    (above f1 f2)\n    (above f1 f3)\n    (above f1\
+  \ f4)\n    (above f1 f5)\n    (above f1 f6)\n    (above f1 f7)\n    (above f1 f8)\n    (above f2 f3)\n\
+  \    (above f2 f4)\n    (above f2 f5)\n    (above f2 f6)\n    (above f2 f7)\n    (above f2 f8)\n   \
+  \ (above f3 f4)\n    (above f3 f5)\n    (above f3 f6)\n    (above f3 f7)\n    (above f3 f8)\n    (above\
+  \ f4 f5)\n    (above f4 f6)\n    (above f4 f7)\n    (above f4 f8)\n    (above f5 f6)\n    (above f5\
+  \ f7)\n    (above f5 f8)\n    (above f6 f7)\n    (above f6 f8)\n    (above f7 f8)\n    (lift-at f5)\n\
+  \    (origin p1 f1)\n    (destin p1 f2)\n    (origin p2 f8)\n    (destin p2 f3)\n    (origin p3 f7)\n\
+  \    (destin p3 f6)\n    (origin p4 f6)\n    (destin p4 f1)\n    (origin p5 f3)\n    (destin p5 f6)\n\
+  \    (origin p6 f3)\n    (destin p6 f4)\n    (origin p7 f2)\n    (destin p7 f3))\n  (:goal (and\n  \
+  \    (served p1)\n      (served p2)\n      (served p3)\n      (served p4)\n      (served p5)\n     \
+  \ (served p6)\n      (served p7))))\n"
+objects: 15

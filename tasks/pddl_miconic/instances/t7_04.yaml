@@ -1,0 +1,67 @@
+task: pddl_miconic
+id: t7_04
+tier: 7
+seed: 703305
+reference: {answer: '(board f8 p5)
+
+    (board f8 p2)
+
+    (down f8 f2)
+
+    (board f2 p3)
+
+    (up f2 f3)
+
+    (board f3 p1)
+
+    (up f3 f4)
+
+    (board f4 p8)
+
+    (up f4 f5)
+
+    (depart f5 p5)
+
+    (board f5 p4)
+
+    (up f5 f6)
+
+    (board f6 p6)
+
+    (down f6 f1)
+
+    (depart f1 p6)
+
+    (depart f1 p2)
+
+    (up f1 f7)
+
+    (depart f7 p8)
+
+    (board f7 p7)
+
+    (depart f7 p4)
+
+    (depart f7 p1)
+
+    (up f7 f9)
+
+    (depart f9 p7)
+
+    (depart f9 p3)', cost: 24.0, lower_bound: 24.0, bound_method: 'A* with LM-cut (admissible) completed:
+    the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.744}
+problem: "(define (problem miconic)\n  (:domain miconic)\n  (:objects\n    p1 p2 p3 p4 p5 p6 p7 p8 - passenger\n\
+  \    f1 f2 f3 f4 f5 f6 f7 f8 f9 - floor)\n  (:init\n    (above f1 f2)\n    (above f1 f3)\n    (above\
+  \ f1 f4)\n    (above f1 f5)\n    (above f1 f6)\n    (above f1 f7)\n    (above f1 f8)\n    (above f1\
+  \ f9)\n    (above f2 f3)\n    (above f2 f4)\n    (above f2 f5)\n    (above f2 f6)\n    (above f2 f7)\n\
+  \    (above f2 f8)\n    (above f2 f9)\n    (above f3 f4)\n    (above f3 f5)\n    (above f3 f6)\n   \
+  \ (above f3 f7)\n    (above f3 f8)\n    (above f3 f9)\n    (above f4 f5)\n    (above f4 f6)\n    (above\
+  \ f4 f7)\n    (above f4 f8)\n    (above f4 f9)\n    (above f5 f6)\n    (above f5 f7)\n    (above f5\
+  \ f8)\n    (above f5 f9)\n    (above f6 f7)\n    (above f6 f8)\n    (above f6 f9)\n    (above f7 f8)\n\
+  \    (above f7 f9)\n    (above f8 f9)\n    (lift-at f8)\n    (origin p1 f3)\n    (destin p1 f7)\n  \
+  \  (origin p2 f8)\n    (destin p2 f1)\n    (origin p3 f2)\n    (destin p3 f9)\n    (origin p4 f5)\n\
+  \    (destin p4 f7)\n    (origin p5 f8)\n    (destin p5 f5)\n    (origin p6 f6)\n    (destin p6 f1)\n\
+  \    (origin p7 f7)\n    (destin p7 f9)\n    (origin p8 f4)\n    (destin p8 f7))\n  (:goal (and\n  \
+  \    (served p1)\n      (served p2)\n      (served p3)\n      (served p4)\n      (served p5)\n     \
+  \ (served p6)\n      (served p7)\n      (served p8))))\n"
+objects: 17
