@@ -10,7 +10,11 @@ what results record):
   and inodes. Root: a fresh unprivileged uid per program.
 * ``unshare`` (util-linux): no network, own pid and IPC namespaces, but the host filesystem stays
   visible. A loud warning is logged.
-* ``subprocess``: no namespaces. A loud warning is logged.
+* ``subprocess``: no namespaces of its own. A loud warning is logged.
+
+In both fallbacks as root the spawner adds a mount, IPC and network namespace: the checkout, the
+folder beside it, the harness's cwd, homes and /run are hidden, and /tmp, /var/tmp and /dev/shm are
+private per run.
 
 Every backend: a per-program cgroup where the host allows one (`cgroups`: memory including shared
 pages, and processes, for the whole tree); the seccomp filter of `seccomp`; a minimal environment

@@ -21,6 +21,7 @@ import sys
 LIBC = ctypes.CDLL(None, use_errno=True)
 CLONE_NEWNS, MS_NOSUID, MS_NODEV, MS_RDONLY, MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE, MS_SLAVE = (
     0x20000, 2, 4, 1, 32, 4096, 16384, 1 << 18, 1 << 19)
+CLONE_NEWIPC, CLONE_NEWNET = 0x08000000, 0x40000000
 
 SOCK = socket.socket(fileno=int(sys.argv[1]))
 SOCK.set_inheritable(False)
@@ -44,7 +45,9 @@ def _prepare(setup):
     tmpfs, view = setup.get("tmpfs"), setup.get("view")
     if not (tmpfs or view):
         return
-    _check(LIBC.unshare(CLONE_NEWNS), "unshare")
+    # Fallbacks (view): own IPC and network namespaces too, so SysV/POSIX IPC objects die with the run
+    # and no host service (loopback included) is reachable, whatever the backend.
+    _check(LIBC.unshare(CLONE_NEWNS | (CLONE_NEWIPC | CLONE_NEWNET if view else 0)), "unshare")
     _mount(None, "/", None, MS_REC | MS_PRIVATE, None)  # nothing below propagates back to the host
     if tmpfs:
         at = tmpfs["at"]
@@ -57,13 +60,23 @@ def _prepare(setup):
         os.chown(f"{at}/tmp/work", tmpfs["uid"], tmpfs["uid"])
     if view:
         # Hold the folders to bind back before the masks hide them.
-        held = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path) for path in view["rebinds"]]
+        held = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path, True) for path in view["rebinds"]]
+        held += [(os.open(path, os.O_PATH | os.O_CLOEXEC), path, False) for path in view.get("writable", [])]
         for mask in view["masks"]:
             _mount("tmpfs", mask, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=1m")
-        for fd, path in held:
-            os.makedirs(path, exist_ok=True)
+        limits = view.get("scratch_limits", {"size": 1 << 20, "inodes": 1024})
+        for folder in view.get("scratch", []):  # a private, bounded /tmp, /var/tmp and /dev/shm per run
+            _mount("tmpfs", folder, "tmpfs", MS_NOSUID | MS_NODEV,
+                   f"mode=1777,size={limits['size']},nr_inodes={limits['inodes']}")
+        for fd, path, readonly in sorted(held, key=lambda h: h[1]):  # outer folders first
+            if os.path.isdir(f"/proc/self/fd/{fd}"):
+                os.makedirs(path, exist_ok=True)
+            elif not os.path.exists(path):
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                open(path, "w").close()
             _mount(f"/proc/self/fd/{fd}", path, None, MS_BIND | MS_REC, None)
-            _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY, None)
+            if readonly:
+                _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY, None)
 
 
 def spawn(path, argv, env, cwd, targets, limits, setup, fds):

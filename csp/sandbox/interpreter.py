@@ -42,6 +42,18 @@ if len(_cells) > 1:
     _s.stdout.flush()
     _s.stderr.flush()
     _ct.CDLL(None).fflush(None)  # C stdio buffers of the replayed cells go to /dev/null too
+    import threading as _t
+    if _t.active_count() > 1:
+        # A thread a replayed cell started would keep printing into this call's output (it shares the
+        # fds): run this call's cell in a fork, which has no such thread, while they write to /dev/null.
+        _child = _o.fork()
+        if _child:
+            _code = _o.waitstatus_to_exitcode(_o.waitpid(_child, 0)[1])
+            if _code < 0:
+                import signal as _sig
+                _sig.signal(-_code, _sig.SIG_DFL)
+                _o.kill(_o.getpid(), -_code)  # end as the cell did, so the supervisor sees the same signal
+            _o._exit(_code)
     _o.dup2(_saved[0], 1)
     _o.dup2(_saved[1], 2)
     for _fd in (*_saved, _null):
@@ -91,7 +103,13 @@ class SandboxInterpreter:
         self._variables = merged
         stdout, _, submitted = result.stdout.partition(marker)
         if submitted:
-            return FinalOutput(json.loads(submitted.splitlines()[0]))
+            try:
+                return FinalOutput(json.loads(submitted.splitlines()[0]))
+            except (ValueError, IndexError):
+                # A submission cut by the output cap (or a marker printed by hand with junk after it) is
+                # the program's error, never an exception that escapes into the harness.
+                raise CodeExecutionError(f"SUBMIT's value could not be read back ({len(submitted)} characters"
+                                         f"{', output truncated' if result.stdout_truncated else ''})") from None
         self._cells.append(code)
         return stdout or None
 

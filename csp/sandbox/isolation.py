@@ -94,15 +94,17 @@ def _choose() -> Isolation:
         if why is None:
             _warn(
                 "csp.sandbox: using 'unshare' (no network, own pid and IPC namespaces) but the host "
-                "filesystem stays visible to the program, and "
-                + ("world-writable folders writable. " if os.geteuid() == 0 else "writable. ") + " ".join(reasons)
+                "filesystem stays visible to the program"
+                + (" (except the checkout and its siblings, homes and /run; /tmp is private). " if os.geteuid() == 0
+                   else ", and writable. ") + " ".join(reasons)
             )
             return "unshare"
         reasons.append(f"unshare unusable ({why})")
     _warn(
         "csp.sandbox: NO ISOLATION - generated programs run as plain subprocesses (seccomp, cgroup or rlimits, "
-        "another uid when root); they can use the network, read the host's files and write "
-        + ("world-writable folders. " if os.geteuid() == 0 else "your files. ") + " ".join(reasons)
+        + ("another uid, no network, own IPC, private /tmp; the checkout, its siblings, homes and /run hidden); "
+           "they can read the host's other files. " if os.geteuid() == 0 else
+           "); they can use the network, read the host's files and write your files. ") + " ".join(reasons)
     )
     return "subprocess"
 
@@ -144,16 +146,37 @@ def _homes() -> list[Path]:
     return [h for h in homes if h.is_dir() and h != Path("/")]
 
 
+# Folders a mask must never cover (the system runtime the fallbacks run from).
+_SYSTEM = {Path(p) for p in ("/", "/usr", "/bin", "/sbin", "/lib", "/lib64", "/etc", "/proc", "/sys", "/dev")}
+# World-writable host folders: in the fallbacks as root each run gets its own empty tmpfs there, so
+# nothing a program leaves is seen by a later one (and nothing lands on the host).
+SCRATCH = ("/tmp", "/var/tmp", "/dev/shm")
+
+
+def _benchmark_dirs() -> list[Path]:
+    """The checkout (instances with stored references, sources, outputs/, multirun/, .git), the folder
+    beside it (the published data lives at ../shared) and the harness's cwd: hidden in the fallbacks."""
+    found = [Path.cwd()]
+    checkout = Path(__file__).resolve().parents[2]
+    if (checkout / "pyproject.toml").exists():
+        found += [checkout, checkout.parent]
+    return [d for d in found if d.is_dir() and not any(s.is_relative_to(d) for s in _SYSTEM)]
+
+
 @functools.cache
 def _fallback_view() -> dict:
-    """Fallbacks as root: homes and /run hidden behind empty tmpfs, what the program needs bound back."""
-    masks = [Path("/run"), *_homes()]
+    """Fallbacks as root: homes, /run and the benchmark's folders hidden behind empty tmpfs, private
+    scratch folders, and what the program needs bound back read-only."""
+    masks = [Path("/run"), *_homes(), *_benchmark_dirs()]
+    masks = [m for m in masks if m.is_dir() and not any(m != o and m.is_relative_to(o) for o in masks)]
+    scratch = [Path(s) for s in SCRATCH if Path(s).is_dir() and not any(Path(s).is_relative_to(m) for m in masks)]
     needed = {site.base_prefix(), site.base_executable().parent, site.host_venv()}
     needed |= {Path(host).parent for host, _ in site.site_entries()}
+    hidden = [*masks, *scratch]
     rebinds = sorted({str(p.resolve()) for p in needed
-                      if any(p.resolve().is_relative_to(m) and p.resolve() != m for m in masks)})
+                      if any(p.resolve().is_relative_to(m) and p.resolve() != m for m in hidden)})
     outer = [p for p in rebinds if not any(p != q and Path(p).is_relative_to(q) for q in rebinds)]
-    return {"masks": [str(m) for m in masks if m.is_dir()], "rebinds": outer}
+    return {"masks": [str(m) for m in masks], "scratch": [str(s) for s in scratch], "rebinds": outer}
 
 
 def _memfd(name: str, data: bytes) -> int:
@@ -268,9 +291,24 @@ def _build_fallback(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], 
     if prefix and os.geteuid() != 0:
         prefix[1:1] = ["--user", "--map-root-user"]
     readonly = _readonly_names(cfg)
-    extra = {"PYTHONPATH": ":".join(str(Path(h).parent) for h, _ in readonly)} if readonly else {}
+    extra: dict[str, str] = {}
+    if readonly:
+        # A folder of links named like the read-only paths, so only they are importable (putting their
+        # parent folder on PYTHONPATH made the checkout, and so `import csp`, importable). Made after
+        # the chown above, which would follow the links.
+        links = Path(host_dir, ".readonly")
+        links.mkdir(mode=0o755)
+        for host, name in readonly:
+            (links / name).symlink_to(host)
+        extra["PYTHONPATH"] = str(links)
     argv = [*prefix, *_supervisor(str(venv / "bin" / "python"), uid, has_bpf, reaper=True)]
-    setup = {"view": _fallback_view()} if os.geteuid() == 0 else {}
+    setup: dict = {}
+    if os.geteuid() == 0:
+        view = _fallback_view()
+        # The run's own folder comes back writable; read-only paths come back from under the masks.
+        ro = sorted({h for h, _ in readonly} | set(view["rebinds"]))
+        setup = {"view": {**view, "rebinds": ro, "writable": [host_dir],
+                          "scratch_limits": {"size": cfg.disk_mb << 20, "inodes": cfg.max_files}}}
     return Launch(argv, scrubbed_env(host_dir, str(venv / "bin"), extra), host_dir, fds, setup=setup,
                   host_dir=host_dir, uid=uid)
 

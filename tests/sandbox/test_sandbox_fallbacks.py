@@ -55,11 +55,14 @@ def test_fallback_scrubs_environment_and_removes_its_dir(forced, monkeypatch):
 
 def test_fallback_kills_the_whole_group_at_timeout(forced, shared_dir):
     flag = shared_dir / "late"
-    late = f"import time; time.sleep(2); open({str(flag)!r}, 'w').write('x')"
-    result = run(f"import subprocess, sys, time\nsubprocess.Popen([sys.executable, '-c', {late!r}])\ntime.sleep(30)",
-                 timeout_s=1)
+    late = f"import time; time.sleep(4); open({str(flag)!r}, 'w').write('x')"
+    result = run(f"import os, subprocess, sys, time\nsubprocess.Popen([sys.executable, '-c', {late!r}])\n"
+                 "print(os.getuid(), flush=True)\ntime.sleep(30)", timeout_s=2)
     assert result.timed_out and result.killed_reason == "timeout"
-    time.sleep(2.5)
+    if os.geteuid() == 0:  # as root the fallbacks' /tmp is private, so the flag could never show: look for the uid
+        uid = int(result.stdout)
+        assert not [p for p in isolation._processes(uid) if isolation._alive(p)]
+    time.sleep(3.5)
     assert not flag.exists()
 
 
