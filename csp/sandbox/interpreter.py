@@ -105,7 +105,7 @@ class SandboxInterpreter:
         if submitted:
             try:
                 return FinalOutput(json.loads(submitted.splitlines()[0]))
-            except (ValueError, IndexError):
+            except (ValueError, IndexError, RecursionError):  # RecursionError: a deeply nested value
                 # A submission cut by the output cap (or a marker printed by hand with junk after it) is
                 # the program's error, never an exception that escapes into the harness.
                 raise CodeExecutionError(f"SUBMIT's value could not be read back ({len(submitted)} characters"

@@ -120,12 +120,13 @@ def test_a_broken_submission_is_the_programs_error():
     # Before: json.JSONDecodeError escaped execute() for a SUBMIT cut by the output cap, and for the
     # marker (readable in main.py) printed by hand with junk after it.
     interp = SandboxInterpreter(config=SandboxConfig(timeout_s=10, output_cap_bytes=1 << 16))
-    with pytest.raises(CodeExecutionError, match="SUBMIT"):
+    with pytest.raises(CodeExecutionError, match="SUBMIT.s value could not be read back"):
         interp.execute("SUBMIT('x' * 200_000)")
     forge = ("import re\nm = re.search(r\"'(\\\\x00csp-submit-[0-9a-f]+\\\\x00)'\", open(__file__).read())\n"
-             "print(m.group(1).encode().decode('unicode_escape') + '{junk')")
-    with pytest.raises(CodeExecutionError, match="SUBMIT"):
-        interp.execute(forge)
+             "print(m.group(1).encode().decode('unicode_escape')")
+    for junk in ("'{junk'", "'[' * 100_000"):  # unreadable, and nested too deep for the JSON reader
+        with pytest.raises(CodeExecutionError, match="SUBMIT.s value could not be read back"):
+            interp.execute(forge + " + " + junk + ")")
     assert interp.execute("SUBMIT(answer=1)") == FinalOutput({"answer": 1})
 
 
