@@ -61,7 +61,8 @@ def _prepare(setup):
     if view:
         # Hold the folders to bind back before the masks hide them.
         held = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path, True) for path in view["rebinds"]]
-        held += [(os.open(path, os.O_PATH | os.O_CLOEXEC), path, False) for path in view.get("writable", [])]
+        work = view.get("workdir")
+        work_fd = os.open(work["path"], os.O_PATH | os.O_CLOEXEC) if work else None
         for mask in view["masks"]:
             _mount("tmpfs", mask, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=1m")
         limits = view.get("scratch_limits", {"size": 1 << 20, "inodes": 1024})
@@ -77,6 +78,29 @@ def _prepare(setup):
             _mount(f"/proc/self/fd/{fd}", path, None, MS_BIND | MS_REC, None)
             if readonly:
                 _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY, None)
+        if work:
+            if any(work["path"].startswith(folder + "/") for folder in view.get("scratch", [])):
+                # A copy on the private, bounded tmpfs: the host folder is on the host's disk, where the
+                # program could write without a byte or inode limit.
+                _copy_tree(f"/proc/self/fd/{work_fd}", work["path"], work["uid"])
+            else:
+                _mount(f"/proc/self/fd/{work_fd}", work["path"], None, MS_BIND | MS_REC, None)
+
+
+def _copy_tree(src, dst, uid):
+    """The run's input files (and the links of its read-only paths) at `dst`, owned by the program's uid."""
+    os.makedirs(dst, mode=0o700, exist_ok=True)
+    os.chown(dst, uid, uid)
+    for entry in os.scandir(src):
+        source, target = f"{src}/{entry.name}", f"{dst}/{entry.name}"
+        if entry.is_symlink():
+            os.symlink(os.readlink(source), target)
+        elif entry.is_dir():
+            _copy_tree(source, target, uid)
+        else:
+            with open(source, "rb") as reader, open(target, "wb") as writer:
+                writer.write(reader.read())
+            os.chown(target, uid, uid)
 
 
 def spawn(path, argv, env, cwd, targets, limits, setup, fds):

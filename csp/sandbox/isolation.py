@@ -305,9 +305,10 @@ def _build_fallback(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], 
     setup: dict = {}
     if os.geteuid() == 0:
         view = _fallback_view()
-        # The run's own folder comes back writable; read-only paths come back from under the masks.
+        # The run's own folder comes back writable (copied onto the private /tmp); read-only paths come
+        # back from under the masks.
         ro = sorted({h for h, _ in readonly} | set(view["rebinds"]))
-        setup = {"view": {**view, "rebinds": ro, "writable": [host_dir],
+        setup = {"view": {**view, "rebinds": ro, "workdir": {"path": host_dir, "uid": uid},
                           "scratch_limits": {"size": cfg.disk_mb << 20, "inodes": cfg.max_files}}}
     return Launch(argv, scrubbed_env(host_dir, str(venv / "bin"), extra), host_dir, fds, setup=setup,
                   host_dir=host_dir, uid=uid)

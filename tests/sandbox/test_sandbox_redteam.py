@@ -189,3 +189,28 @@ def test_a_stopped_or_pipe_holding_program_does_not_hang_the_harness():
         os.close(1); os.close(2); os._exit(0)
     """, timeout_s=20)
     assert holder.exit_code == 0 and holder.killed_reason is None and time.monotonic() - start < 5
+
+
+def test_fallbacks_bound_the_working_folder_in_bytes_and_inodes(fallback):
+    # Before: the program's cwd was a folder on the host's disk, so many files or many 64 MB files
+    # (each under the per-file limit) filled the host without any byte or inode limit.
+    result = sb("""
+        import os
+        n = 0
+        try:
+            while n < 3000:
+                open(f'f{n}', 'w').close()
+                n += 1
+        except OSError as e:
+            print(n, e.errno)
+        try:
+            with open('big', 'wb') as f:
+                for _ in range(24):
+                    f.write(b'x' * (1 << 20))
+        except OSError as e:
+            print(e.errno)
+    """, config=SandboxConfig(max_files=1000, disk_mb=16))
+    assert result.ok, result.stderr
+    if ROOT:
+        count, first, second = result.stdout.split()
+        assert int(count) < 1000 and first == second == "28"  # ENOSPC on the run's own bounded tmpfs
