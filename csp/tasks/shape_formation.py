@@ -423,6 +423,8 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
         params = _Tier.model_validate(spec.tiers[tier - 1])
     except ValidationError as exc:
         raise ValueError(f"shape_formation spec: {exc.errors()[0]['msg']}") from exc
+    if (params.t_max is None) == (params.t_factor is None):
+        raise ValueError(f"shape_formation spec: tier {tier} needs exactly one of t_max and t_factor")
     rng = random.Random(seed)
     table, s = lim.table, lim.box_size
     shapes: list[CircleShape | PolygonShape | LineShape] = []
@@ -480,7 +482,7 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
     inst = ShapeFormationInstance(
         task="shape_formation", id=instance_id, tier=tier, seed=seed, table=table, box_size=s, boxes=boxes,
         bowls=bowls, shapes=shapes, arm=ArmSpec(home=lim.home, v_max=lim.v_max, handle_time=lim.handle_time),
-        t_max=params.t_max or 1e6, phases=lim.phases, on_shape_tolerance=lim.on_shape_tolerance)
+        t_max=params.t_max or math.inf, phases=lim.phases, on_shape_tolerance=lim.on_shape_tolerance)
     if _points_of_two_shapes_overlap(inst):
         raise RejectedInstance("grid points of two shapes overlap")
     found = solve_reference(inst)
