@@ -87,6 +87,7 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.parsing import DuplicateKey, first_json_value
+from csp.tasks.store import SpecError
 
 XY = tuple[float, float]
 COLOURS = ["red", "blue", "green", "yellow"]
@@ -422,9 +423,9 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
         lim = _Limits.model_validate(spec.limits)
         params = _Tier.model_validate(spec.tiers[tier - 1])
     except ValidationError as exc:
-        raise ValueError(f"shape_formation spec: {exc.errors()[0]['msg']}") from exc
+        raise SpecError(f"shape_formation spec: {exc.errors()[0]['msg']}") from exc
     if (params.t_max is None) == (params.t_factor is None):
-        raise ValueError(f"shape_formation spec: tier {tier} needs exactly one of t_max and t_factor")
+        raise SpecError(f"shape_formation spec: tier {tier} needs exactly one of t_max and t_factor")
     rng = random.Random(seed)
     table, s = lim.table, lim.box_size
     shapes: list[CircleShape | PolygonShape | LineShape] = []

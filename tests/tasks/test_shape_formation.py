@@ -15,7 +15,7 @@ import pytest
 from csp.solvers import shape_plan
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.shape_formation import ShapeFormationInstance, ShapeFormationPlan, grids_of, scene_of
-from csp.tasks.store import load_instances, load_spec
+from csp.tasks.store import SpecError, load_instances, load_spec
 
 TASK = get_task("shape_formation")
 
@@ -356,3 +356,12 @@ def test_drawer_renders_plans_and_violations(tmp_path, frozen):
     for text, name in ((inst.reference.answer, "ok.png"), (json.dumps(moves), "bad.png")):
         out = render("shape_formation", inst, text, tmp_path / name)
         assert out.stat().st_size > 1000
+
+
+def test_a_tier_with_both_or_neither_time_limit_rule_is_refused():
+    spec = load_spec("shape_formation")
+    for change in ({"t_max": 25}, {"t_factor": None}):
+        tiers = [{**spec.tiers[2], **change}] if "t_max" in change else [{k: v for k, v in spec.tiers[2].items()
+                                                                          if k != "t_factor"}]
+        with pytest.raises(SpecError, match="exactly one of t_max and t_factor"):
+            TASK.generate(spec.model_copy(update={"tiers": tiers}), 1, 1, "x")
