@@ -101,8 +101,8 @@ def _choose() -> Isolation:
             return "unshare"
         reasons.append(f"unshare unusable ({why})")
     _warn(
-        "csp.sandbox: NO ISOLATION - generated programs run as plain subprocesses (seccomp, cgroup or rlimits, "
-        + ("another uid, no network, own IPC, private /tmp; the checkout, its siblings, homes and /run hidden); "
+        "csp.sandbox: NO ISOLATION - generated programs run as plain subprocesses (seccomp, cgroup or rlimits"
+        + (", another uid, no network, own IPC, private /tmp; the checkout, its siblings, homes and /run hidden); "
            "they can read the host's other files. " if os.geteuid() == 0 else
            "); they can use the network, read the host's files and write your files. ") + " ".join(reasons)
     )
