@@ -21,7 +21,11 @@ GRID_I = load_instances("gridworld")[0]
 LIFT = get_task("boxlift")
 LIFT_I = load_instances("boxlift")[0]
 CARS = get_task("path_racecars")
-CARS_I = load_instances("path_racecars")[0]
+# One car with a clear straight run to its goal and an obstacle off its way (stored instances change).
+CARS_I = CARS.load_instance({"task": "path_racecars", "id": "t0_00", "tier": 1, "seed": 0, "workspace": [0, 0, 20, 10],
+                             "v_max": 2.0, "t_max": 30.0, "clearance": 0.1, "separation": 0.6,
+                             "obstacles": {"o": [[9.0, 7.0], [11.0, 7.0], [11.0, 9.0], [9.0, 9.0]]},
+                             "robots": {"car_1": {"start": [1, 5], "goal": [18.5, 4.5, 19.5, 5.5], "radius": 0.3}}})
 BLOCKS = get_task("blocksworld")
 BLOCKS_I = load_instances("blocksworld")[-1]
 STEPWISE_TASKS = ["blocksworld", "boxlift", "boxnet", "boxnet_v2", "gridworld", "path_racecars", "path_drones",
