@@ -36,8 +36,18 @@ if len(_cells) > 1:
     _null = _o.open(_o.devnull, _o.O_WRONLY)
     _o.dup2(_null, 1)
     _o.dup2(_null, 2)
+    import atexit as _ae
+    _exits, _register = [], _ae.register
+    def _recording(func, *args, **kwargs):
+        _exits.append(func)
+        return _register(func, *args, **kwargs)
+    _ae.register = _recording
     for _n, _cell in enumerate(_cells[:-1]):
         exec(compile(_cell, f"<cell {{_n}}>", "exec"), globals())
+    _ae.register = _register
+    for _func in _exits:  # exit handlers of replayed cells would print into this call's output at exit
+        if getattr(getattr(_func, "__code__", None), "co_filename", "").startswith("<cell"):
+            _ae.unregister(_func)
     import ctypes as _ct
     _s.stdout.flush()
     _s.stderr.flush()

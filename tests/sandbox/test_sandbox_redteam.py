@@ -137,6 +137,8 @@ def test_a_thread_of_an_earlier_cell_does_not_print_into_later_calls():
                            "threading.Thread(target=lambda: (time.sleep(0.3), print('late'))).start()\nx = 5")
     assert first == "late\n"
     assert interp.execute("print('second', x)") == "second 5\n"
+    assert interp.execute("import atexit\natexit.register(lambda: print('at exit'))") == "at exit\n"
+    assert interp.execute("print('third')") == "third\n"  # not the exit handler of the cell before
     with pytest.raises(CodeExecutionError, match="killed|signal"):
         interp.execute("import os, signal; os.kill(os.getpid(), signal.SIGKILL)")  # the cell's end is kept
 
