@@ -160,7 +160,8 @@ def _benchmark_dirs() -> list[Path]:
     checkout = Path(__file__).resolve().parents[2]
     if (checkout / "pyproject.toml").exists():
         found += [checkout, checkout.parent]
-    return [d for d in found if d.is_dir() and not any(s.is_relative_to(d) for s in _SYSTEM)]
+    # Never a system folder or a scratch folder itself (/tmp as cwd: it becomes the private /tmp anyway).
+    return [d for d in found if d.is_dir() and str(d) not in SCRATCH and not any(s.is_relative_to(d) for s in _SYSTEM)]
 
 
 @functools.cache
