@@ -216,3 +216,8 @@ def test_fallbacks_bound_the_working_folder_in_bytes_and_inodes(fallback):
     if ROOT:
         count, first, second = result.stdout.split()
         assert int(count) < 1000 and first == second == "28"  # ENOSPC on the run's own bounded tmpfs
+
+
+def test_killing_itself_is_reported_as_the_signal_not_a_limit():
+    result = sb("import os, signal; print('MemoryError', flush=True); os.kill(os.getpid(), signal.SIGKILL)")
+    assert (result.exit_code, result.killed_reason) == (-9, "signal:9"), result
