@@ -218,6 +218,12 @@ def test_fallbacks_bound_the_working_folder_in_bytes_and_inodes(fallback):
         assert int(count) < 1000 and first == second == "28"  # ENOSPC on the run's own bounded tmpfs
 
 
-def test_killing_itself_is_reported_as_the_signal_not_a_limit():
-    result = sb("import os, signal; print('MemoryError', flush=True); os.kill(os.getpid(), signal.SIGKILL)")
-    assert (result.exit_code, result.killed_reason) == (-9, "signal:9"), result
+@pytest.mark.parametrize("mode", ["bwrap", "unshare", "subprocess"])
+def test_killing_itself_is_reported_as_the_signal_not_a_limit(mode, monkeypatch):
+    monkeypatch.setenv("CSP_SANDBOX", mode)
+    isolation.isolation_mode.cache_clear()
+    try:
+        result = sb("import os, signal; print('MemoryError', flush=True); os.kill(os.getpid(), signal.SIGKILL)")
+    finally:
+        isolation.isolation_mode.cache_clear()
+    assert result.isolation == mode and (result.exit_code, result.killed_reason) == (-9, "signal:9"), result
