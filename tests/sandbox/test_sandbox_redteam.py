@@ -165,6 +165,10 @@ def test_other_abis_foreign_pids_and_the_supervisor_are_out_of_reach():
                 "ctypes.CFUNCTYPE(ctypes.c_int)(ctypes.addressof(ctypes.c_char.from_buffer(m)))()")
         out['int80'] = subprocess.run([sys.executable, '-c', i386]).returncode
         out['caps'] = [l.split()[1] for l in open('/proc/self/status') if l.startswith(('CapEff', 'CapPrm'))]
+        # unshare(2) with every other namespace flag, and chroot: no capability is left to allow them
+        out['unshare'] = {errno.errorcode[ctypes.get_errno()] if libc.unshare(flag) else 'ok'
+                          for flag in (0x20000, 0x40000000, 0x20000000, 0x08000000, 0x04000000, 0x02000000, 0x80)}
+        out['chroot'] = errno.errorcode[ctypes.get_errno()] if libc.chroot(b'/tmp') else 'ok'
         try:
             os.open('/dev/tty', os.O_RDWR)  # TIOCSTI needs a terminal; there is none
             out['tty'] = 'open'
@@ -178,6 +182,7 @@ def test_other_abis_foreign_pids_and_the_supervisor_are_out_of_reach():
     assert {got[n] for n in ("environ", "fd/3", "root/", "mem")} <= {"PermissionError", "FileNotFoundError"}
     assert got["x32"] == got["int80"] == -31  # SIGSYS: a call through another ABI kills the caller
     assert got["caps"] == ["0000000000000000"] * 2 and got["tty"] == "OSError"
+    assert got["unshare"] == {"EPERM"} and got["chroot"] == "EPERM"
 
 
 def test_a_stopped_or_pipe_holding_program_does_not_hang_the_harness():
