@@ -248,7 +248,10 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         ref = instance.reference
         if verdict.valid and ref is not None and "cost" in verdict.metrics:
             verdict.metrics["reference_cost"] = ref.cost
-            if ref.cost > 0:
+            # The reference is optimal under the strict rules, so the ratio is a strict metric: a
+            # released checker may accept a cheaper plan that breaks one (BoxNet's live-state pushes
+            # let a box move twice in a step), and a ratio below 1 there would misstate optimality.
+            if ref.cost > 0 and Scoring(scoring) is Scoring.STRICT:
                 verdict.metrics["ratio"] = verdict.metrics["cost"] / ref.cost
         return verdict
 

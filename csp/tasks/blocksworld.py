@@ -51,13 +51,14 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import canonical_text, extract_answer
+from csp.tasks.parsing import canonical_text, extract_answer, read_int
 
 Stacks = tuple[tuple[str, ...], ...]
 
 _MOVE = re.compile(
     r"move\s+(?:block\s+)?(?P<block>[^\s,;]+)\s+from\s+(?:stack\s*)?(?P<src>[^\s,;]+)\s+"
-    r"to\s+(?:stack\s*)?(?P<dst>[^\s,;]+?)(?=[\s,;.:]|$)",
+    # A `.` or `:` ends the destination only before a space or the line end: `2.5` is no stack 2.
+    r"to\s+(?:stack\s*)?(?P<dst>[^\s,;]+?)(?=[\s,;]|[.:](?!\S)|$)",
     re.IGNORECASE,
 )
 _LINE_START = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\b", re.IGNORECASE)
@@ -105,14 +106,16 @@ class BlocksworldPlan(Plan):
 
 def canonical_block(token: str) -> str:
     """A block name as the rules compare it: NFKC-normalised, upper case."""
-    return canonical_text(token).strip().upper()
+    text = canonical_text(token).strip()
+    # Only ASCII is upper-cased: `str.upper` maps other letters onto block names (dotless `ı` -> `I`).
+    return text.upper() if text.isascii() else text
 
 
 def canonical_stack(token: str) -> str:
     """A stack token as the rules compare it: its number without prefix or padding (`stack 02` -> `2`),
     or the token itself when it is no stack number (the validator reports it)."""
     body = canonical_text(token).strip().lower().removeprefix("stack").strip()
-    return str(int(body)) if body.isascii() and body.isdigit() else token
+    return str(read_int(body)) if body.isascii() and body.isdigit() else token
 
 
 def _stack_index(token: str, n_stacks: int) -> int | None:

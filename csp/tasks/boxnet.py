@@ -70,7 +70,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import canonical_text, extract_answer, first_value
+from csp.tasks.parsing import canonical_text, extract_answer, first_value, read_int
 
 COLOURS = ("blue", "red", "green")
 _NUM = r"(-?\d+(?:\.\d*)?|-?\.\d+)"
@@ -187,6 +187,24 @@ def square_of(instance: BoxnetInstance, centre: tuple[float, float]) -> Square |
     return rc[0], rc[1]
 
 
+def written_square(instance: BoxnetInstance, x: str, y: str) -> Square | None:
+    """The (row, col) whose centre the decimal numbers x, y (as matched by `_NUM`) name exactly, or None.
+
+    Read from the digits, not through float: `0.50000000000000001` is no centre (float would round
+    it to 0.5) and a 400-digit number is off the grid (float would make it inf, int(inf) raises).
+    """
+    rc = []
+    for text, size in ((x, instance.rows), (y, instance.cols)):
+        whole, _, fraction = text.partition(".")
+        if whole.startswith("-") or fraction.rstrip("0") != "5":
+            return None  # no centre: negative, or not exactly k + 0.5
+        index = read_int(whole or "0")
+        if not 0 <= index < size:
+            return None
+        rc.append(index)
+    return rc[0], rc[1]
+
+
 def centre_text(square: Square) -> str:
     return f"[{square[0] + 0.5}, {square[1] + 0.5}]"
 
@@ -230,7 +248,7 @@ def _strict_action(
     match = _AGENT.match(key)
     if not match:
         return Verdict.fail("bad_agent", f"step {step}: {key!r} is not an agent name like 'Agent[0.5, 0.5]'", step)
-    arm = square_of(instance, (float(match[1]), float(match[2])))
+    arm = written_square(instance, match[1], match[2])
     if arm is None:
         return Verdict.fail("agent_off_grid", f"step {step}: {key} is not the arm of a square of the grid", step)
     if arm in seen:
@@ -253,7 +271,7 @@ def _strict_action(
     moved[colour] = arm
     square_match = _SQUARE.match(dest_text)
     if square_match:
-        dest = square_of(instance, (float(square_match[1]), float(square_match[2])))
+        dest = written_square(instance, square_match[1], square_match[2])
         if dest is None:
             return Verdict.fail("destination_off_grid", f"step {step}: {agent_name(arm)}: {dest_text} is not a square of the grid", step)
         if not _adjacent(arm, dest):

@@ -88,7 +88,7 @@ def canonical_box(name: str) -> str:
     """A box name as the rules compare it: NFKC, lower case, no spaces, number unpadded (`Box 01` -> `box1`)."""
     text = "".join(canonical_text(name).lower().split())
     match = _BOX.match(text)
-    return f"{match[1]}{int(match[2])}" if match else text
+    return f"{match[1]}{match[2].lstrip('0') or '0'}" if match else text  # unpadded as text: no int() limit
 
 
 class BoxnetV2Instance(Instance):

@@ -63,7 +63,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import canonical_text, first_json_value
+from csp.tasks.parsing import canonical_text, first_json_value, read_int
 
 _CELL = re.compile(r"^\s*[Cc]\s*(-?[0-9]+)\s*,\s*(-?[0-9]+)\s*$")
 
@@ -100,7 +100,7 @@ def cell_name(r: int, c: int) -> str:
 def parse_cell(name: str) -> tuple[int, int] | None:
     """The canonical (row, col) of a cell name in any spelling the task reads, or None."""
     match = _CELL.match(canonical_text(name)) if isinstance(name, str) else None
-    return (int(match.group(1)), int(match.group(2))) if match else None
+    return (read_int(match.group(1)), read_int(match.group(2))) if match else None
 
 
 def _is_cell_list(value: object) -> bool:

@@ -43,6 +43,20 @@ def canonical_text(text: str) -> str:
     return unicodedata.normalize("NFKC", text)
 
 
+_INT_DIGITS = 18  # more significant digits than any grid, stack or box number; int() refuses > 4300
+
+
+def read_int(digits: str) -> int:
+    """An optionally signed ASCII decimal integer, exact up to 18 significant digits.
+
+    Longer magnitudes are read as +-10**18 (outside every grid and stack range), so a huge
+    number is judged like any other out-of-range number instead of raising in `int()`.
+    """
+    sign = -1 if digits.startswith("-") else 1
+    body = digits.lstrip("+-").lstrip("0") or "0"
+    return sign * 10**_INT_DIGITS if len(body) > _INT_DIGITS else sign * int(body)
+
+
 def answer_spans(text: str) -> list[str]:
     """The contents of every `<<<...>>>` span, innermost-opening, in order of appearance."""
     return _SPAN.findall(text)

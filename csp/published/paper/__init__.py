@@ -32,15 +32,32 @@ def reextract(text: str) -> str:
     return text.strip()
 
 
+def spans(text: str) -> list[str]:
+    """`_SPAN.findall(text)` (the released `re.findall(r'<<<(.*?)>>>', ..., re.DOTALL)`) in linear time.
+
+    The regex retries from every `<<<` and scans to the end each time, so text of many unclosed
+    `<<<` took minutes; the first `>>>` after the first `<<<` ends each match, as the lazy `.*?` does.
+    """
+    found: list[str] = []
+    pos = 0
+    while (start := text.find("<<<", pos)) >= 0:
+        end = text.find(">>>", start + 3)
+        if end < 0:
+            break  # no `>>>` after this `<<<`, so none after any later one either
+        found.append(text[start + 3 : end])
+        pos = end + 3
+    return found
+
+
 def extracted(text: str) -> str:
     """What the released `extract_and_check` yields, re-extraction included."""
-    matches = _SPAN.findall(text)
+    matches = spans(text)
     return matches[-1] if matches else reextract(text)
 
 
 def first_span(text: str) -> str | None:
     """The first `<<<...>>>` match, stripped, as the Gridworld and BoxNet-v2 scripts take it."""
-    matches = _SPAN.findall(text)
+    matches = spans(text)
     return matches[0].strip() if matches else None
 
 
