@@ -81,6 +81,25 @@ def _try_base(base: Path, enable: str | None) -> Path | None:
         return None
 
 
+def _cpu_base() -> Path | None:
+    """The v1 `cpu` folder for run groups (optional), weighted like as many sessions as there are CPUs.
+
+    Without it, each process a program moves to a session of its own (setsid) is a scheduling entity
+    of its own (autogroups): 40 such children slowed a concurrent honest program 7x, enough to push it
+    past its timeout. In a cpu group of its own, a program's whole tree is one entity, as fair as
+    today's one session per program."""
+    own = _own("cpu")
+    if own is None or not (ROOT / "cpu").is_dir():
+        return None
+    group = _try_base(ROOT / "cpu" / own, None)
+    if group is not None:
+        try:
+            _write(group / "cpu.shares", str(1024 * max(1, os.cpu_count() or 1)))
+        except OSError:
+            pass
+    return group
+
+
 @functools.cache
 def mode() -> tuple[CgroupMode, tuple[Path, ...]]:
     """Which cgroup interface this host offers for programs, and the parent folder(s) of run groups."""
@@ -92,7 +111,8 @@ def mode() -> tuple[CgroupMode, tuple[Path, ...]]:
         mem = _try_base(ROOT / "memory" / memory, None)
         pid = _try_base(ROOT / "pids" / pids, None)
         if mem is not None and pid is not None:
-            return "v1", (mem, pid)
+            cpu = _cpu_base()
+            return "v1", (mem, pid, *((cpu,) if cpu is not None else ()))
     log.warning("csp.sandbox: no cgroup can be made here (needs root or a delegated cgroup): memory and "
                 "process limits are per process only (rlimits), so a program's children together may exceed them")
     return "none", ()
@@ -151,7 +171,7 @@ class RunGroup:
                     _write(group / "memory.swap.max", "0")
                 _write(group / "pids.max", str(max_pids))
             else:
-                mem, pid = self.dirs
+                mem, pid = self.dirs[:2]  # a third folder, when there, is the cpu group (nothing to set)
                 _write(mem / "memory.limit_in_bytes", str(memory_bytes))
                 if (mem / "memory.memsw.limit_in_bytes").exists():
                     _write(mem / "memory.memsw.limit_in_bytes", str(memory_bytes))  # no escape into swap
@@ -171,7 +191,7 @@ class RunGroup:
             peak = _read(group / "memory.peak").strip()
             return Usage(int(peak) if peak.isdigit() else 0, _counter(_read(group / "memory.events"), "oom_kill"),
                          _counter(_read(group / "pids.events"), "max"))
-        mem, pid = self.dirs
+        mem, pid = self.dirs[:2]
         peak = _read(mem / "memory.max_usage_in_bytes").strip()
         return Usage(int(peak) if peak.isdigit() else 0, _counter(_read(mem / "memory.oom_control"), "oom_kill"),
                      _counter(_read(pid / "pids.events"), "max"))

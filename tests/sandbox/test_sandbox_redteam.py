@@ -232,3 +232,39 @@ def test_killing_itself_is_reported_as_the_signal_not_a_limit(mode, monkeypatch)
     finally:
         isolation.isolation_mode.cache_clear()
     assert result.isolation == mode and (result.exit_code, result.killed_reason) == (-9, "signal:9"), result
+
+
+# --- a program could starve the programs running beside it -------------------------------------------
+
+def test_a_cpu_hog_with_many_sessions_does_not_starve_a_concurrent_program():
+    # Before: each child that calls setsid() is a scheduling entity of its own (autogroups), so 40 busy
+    # children slowed an honest program running beside them 7x (0.99 s -> 6.86 s), enough to push it
+    # past its timeout. Now each program's tree is one cpu cgroup.
+    import threading
+
+    from csp.sandbox import cgroups, concurrency, set_concurrency
+
+    if ROOT and cgroups.mode()[0] == "v1" and Path("/sys/fs/cgroup/cpu").is_dir():
+        assert any("/cpu/" in str(folder) for folder in cgroups.mode()[1])
+    work = "s = 0\nfor i in range(3_000_000):\n    s += i"
+    start = time.monotonic()
+    assert sb(work).ok
+    alone = time.monotonic() - start
+    hog = ("import os, time\nfor _ in range(40):\n    if os.fork() == 0:\n        os.setsid()\n"
+           "        end = time.time() + 8\n        while time.time() < end:\n            pass\n        os._exit(0)\n"
+           "print('hogging', flush=True)\ntime.sleep(8)")
+    started = threading.Event()
+    hogger = threading.Thread(target=lambda: (started.set(), sb(hog, timeout_s=3 + 8)))
+    slots = concurrency()
+    set_concurrency(2)  # the two programs run side by side
+    try:
+        hogger.start()
+        started.wait()
+        time.sleep(1.5)  # the children are running
+        start = time.monotonic()
+        assert sb(work).ok
+        beside = time.monotonic() - start
+        hogger.join()
+    finally:
+        set_concurrency(slots)
+    assert beside < 3.5 * alone, (alone, beside)
