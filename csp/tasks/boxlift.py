@@ -13,7 +13,8 @@ Validator codes (the first violated rule is reported):
 Canonical reading (strict), before any rule: steps are lines `Step k:` in any case, markdown
 marks around the label allowed (`**Step 1:**`, `- Step 1:`); a step's list is a Python or JSON
 literal, a trailing `,`, `;` or `.` after it ignored; a weight is an integer, an integral number
-written as a float (`72.0`) read as that integer; lifter indices are integers. Rules compare
+written as a float (`72.0`) read as that integer when the numeral is exactly it (`72.00000000000000001`
+is not, though float rounds it to 72.0); lifter indices are integers. Rules compare
 these integers.
 
 `paper` is the released checker (csp.published.paper.boxlift), format included: steps split on
@@ -31,6 +32,7 @@ import itertools
 import random
 import re
 from collections import Counter
+from decimal import Decimal, InvalidOperation
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -349,14 +351,30 @@ def _parse_step(raw: str) -> LiftStep:
         if not (isinstance(item, (list, tuple)) and len(item) == 2):
             return LiftStep(raw=raw, error=f"{item!r} is not a (weight, [lifters]) pair")
         weight, lifters = item
-        if isinstance(weight, float) and weight.is_integer():
+        if isinstance(weight, float) and weight.is_integer() and not _rounded_float(body):
             weight = int(weight)  # `72.0` is a spelling of the box of 72
         if not _is_int(weight):
-            return LiftStep(raw=raw, error=f"box weight {weight!r} is not an integer")
+            exact = " (as written it is not exactly one)" if isinstance(weight, float) and weight.is_integer() else ""
+            return LiftStep(raw=raw, error=f"box weight {weight!r} is not an integer{exact}")
         if not isinstance(lifters, (list, tuple)) or not all(_is_int(j) for j in lifters):
             return LiftStep(raw=raw, error=f"lifters {lifters!r} is not a list of integer indices")
         assignments.append(Assignment(weight=weight, lifters=list(lifters)))
     return LiftStep(assignments=assignments, raw=raw)
+
+
+_FLOAT = re.compile(r"(?<![\w.])(?:\d+\.\d*|\.\d+|\d+(?=[eE]))(?:[eE][+-]?\d+)?")
+
+
+def _rounded_float(text: str) -> bool:
+    """Whether a float numeral of the text is not exactly its float value (`72.00000000000000001`
+    reads as 72.0, but it is no spelling of the box of 72)."""
+    for match in _FLOAT.finditer(text):
+        try:
+            if Decimal(match[0]) != Decimal(float(match[0])):
+                return True
+        except (InvalidOperation, OverflowError, ValueError):
+            return True
+    return False
 
 
 def _is_int(value: Any) -> bool:

@@ -17,6 +17,7 @@ from csp.published.paper import _SPAN, spans
 from csp.tasks import store
 from csp.tasks.base import Reference, Scoring, Verdict, get_task
 from csp.tasks.blocksworld import BlocksworldInstance
+from csp.tasks.boxlift import BoxLiftInstance
 from csp.tasks.boxnet import BoxnetInstance
 from csp.tasks.boxnet_v2 import BoxnetV2Instance
 from csp.tasks.gridworld import GridworldInstance
@@ -239,3 +240,14 @@ def test_hostile_text_gets_a_verdict_in_bounded_time(name, text) -> None:
 @given(st.text(alphabet="<>a\n", max_size=30))
 def test_linear_span_reading_equals_the_released_regex(text) -> None:
     assert spans(text) == _SPAN.findall(text)
+
+
+@pytest.mark.parametrize(("weight", "valid"), [
+    ("50", True), ("50.0", True), ("5e1", True), ("50.", True),
+    ("50.0000000000000001", False), ("49.99999999999999999", False), ("5.00000000000000001e1", False), ("1e400", False),
+])
+def test_boxlift_a_float_weight_is_read_only_when_it_is_exactly_an_integer(weight, valid) -> None:
+    # float() rounds 50.0000000000000001 onto 50.0; as written it is no box of 50.
+    instance = BoxLiftInstance(task="boxlift", id="x", tier=1, seed=0, boxes=[50, 30], lifters=[40, 20], step_budget=3)
+    verdict = check("boxlift", instance, f"<<<Step 1: [({weight}, [0, 1])]\nStep 2: [(30, [0])]>>>")
+    assert (verdict.valid, verdict.code) == (valid, "ok" if valid else "malformed"), verdict.message
