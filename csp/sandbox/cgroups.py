@@ -76,6 +76,11 @@ def _try_base(base: Path, enable: str | None) -> Path | None:
         atexit.register(_remove_quietly, group)
         if enable:
             (group / "cgroup.subtree_control").write_text(enable)
+            if "cpu" in controllers:
+                try:  # optional, as in v1 (see _cpu_base): a program's tree is then one scheduling entity
+                    (group / "cgroup.subtree_control").write_text("+cpu")
+                except OSError:
+                    pass
         return group
     except OSError:
         return None
