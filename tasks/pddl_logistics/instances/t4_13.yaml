@@ -1,0 +1,34 @@
+task: pddl_logistics
+id: t4_13
+tier: 4
+seed: 403514
+reference: {answer: '(load-truck pkg3 truck1 c1-l3)
+
+    (drive-truck truck1 c1-l3 c1-l1 city1)
+
+    (load-truck pkg2 truck1 c1-l1)
+
+    (drive-truck truck1 c1-l1 c1-l2 city1)
+
+    (unload-truck pkg3 truck1 c1-l2)
+
+    (drive-truck truck1 c1-l2 c1-l3 city1)
+
+    (unload-truck pkg2 truck1 c1-l3)
+
+    (drive-truck truck2 c2-l3 c2-l2 city2)
+
+    (load-truck pkg1 truck2 c2-l2)
+
+    (drive-truck truck2 c2-l2 c2-l3 city2)
+
+    (unload-truck pkg1 truck2 c2-l3)', cost: 11.0, lower_bound: 11.0, bound_method: 'A* with LM-cut (admissible)
+    completed: the plan is optimal', proven: true, solver: fast-downward astar(lmcut()), seconds: 0.66}
+problem: "(define (problem logistics)\n  (:domain logistics)\n  (:objects\n    truck1 truck2 - truck\n\
+  \    plane1 - airplane\n    pkg1 pkg2 pkg3 - package\n    city1 city2 - city\n    c1-l1 c2-l1 - airport\n\
+  \    c1-l2 c1-l3 c2-l2 c2-l3 - location)\n  (:init\n    (in-city c1-l1 city1)\n    (in-city c1-l2 city1)\n\
+  \    (in-city c1-l3 city1)\n    (in-city c2-l1 city2)\n    (in-city c2-l2 city2)\n    (in-city c2-l3\
+  \ city2)\n    (at truck1 c1-l3)\n    (at truck2 c2-l3)\n    (at plane1 c1-l1)\n    (at pkg1 c2-l2)\n\
+  \    (at pkg2 c1-l1)\n    (at pkg3 c1-l3))\n  (:goal (and\n      (at pkg1 c2-l3)\n      (at pkg2 c1-l3)\n\
+  \      (at pkg3 c1-l2))))\n"
+objects: 14
