@@ -56,8 +56,9 @@ from csp.tasks.parsing import canonical_text, extract_answer, read_int
 Stacks = tuple[tuple[str, ...], ...]
 
 _MOVE = re.compile(
-    r"move\s+(?:block\s+)?(?P<block>[^\s,;]+)\s+from\s+(?:stack\s*)?(?P<src>[^\s,;]+)\s+"
-    # A `.` or `:` ends the destination only before a space or the line end: `2.5` is no stack 2.
+    r"\bmove\s+(?:block\s+)?(?P<block>[^\s,;]+)\s+from\s+(?:stack\s*)?(?P<src>[^\s,;]+)\s+"
+    # `move` is a word ("Remove I from 1 to 2" is no move); a `.` or `:` ends the destination
+    # only before a space or the line end (`2.5` is no stack 2).
     r"to\s+(?:stack\s*)?(?P<dst>[^\s,;]+?)(?=[\s,;]|[.:](?!\S)|$)",
     re.IGNORECASE,
 )

@@ -251,3 +251,9 @@ def test_boxlift_a_float_weight_is_read_only_when_it_is_exactly_an_integer(weigh
     instance = BoxLiftInstance(task="boxlift", id="x", tier=1, seed=0, boxes=[50, 30], lifters=[40, 20], step_budget=3)
     verdict = check("boxlift", instance, f"<<<Step 1: [({weight}, [0, 1])]\nStep 2: [(30, [0])]>>>")
     assert (verdict.valid, verdict.code) == (valid, "ok" if valid else "malformed"), verdict.message
+
+
+@pytest.mark.parametrize("line", ["Remove I from 1 to 2", "I'd remove I from 1 to 2"])
+def test_blocksworld_move_inside_another_word_is_no_move(line) -> None:
+    verdict = check("blocksworld", BW, f"<<<\n{line}\n>>>")
+    assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
