@@ -113,6 +113,24 @@ def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
     return f"<img class=\"plot\" alt=\"rendered plan\" src=\"{escape(out_png.name)}\">"
 
 
+def _fact_states(entry: Entry, answer: str | None) -> str:
+    """A PDDL family's plan as the true facts per step (csp.tasks.pddl.drawing); other tasks: none."""
+    from csp.tasks.base import get_task
+    from csp.tasks.store import find_instance
+
+    r = entry.record
+    try:
+        task = get_task(r.task)
+        if not hasattr(task, "states_of"):
+            return ""
+        from csp.tasks.pddl.drawing import facts_html
+
+        return facts_html(task, find_instance(r.task, r.instance_id, r.split), answer)  # type: ignore[arg-type]
+    except Exception as exc:  # a missing instance must not stop the report
+        log.warning("no fact list for %s/%s: %s", r.task, r.instance_id, exc)
+        return ""
+
+
 def instance_html(entry: Entry, transcript: dict[str, Any] | None, *, plan_img: str, index_href: str) -> str:
     r = entry.record
     oracle = " <span class=\"badge oracle\">oracle: reference solver, not an LLM</span>" if entry.is_oracle else ""
@@ -157,6 +175,8 @@ def write_instance_page(entry: Entry, out: Path, *, draw_plans: bool) -> Path:
     plan_img = ""
     if draw_plans and entry.record.task in MOTION_TASKS and transcript is not None:
         plan_img = render_plan(entry, transcript.get("answer"), target.with_suffix(".png"))
+    elif transcript is not None:
+        plan_img = _fact_states(entry, transcript.get("answer"))
     index_href = os.path.relpath(out / "report.html", target.parent)
     target.write_text(instance_html(entry, transcript, plan_img=plan_img, index_href=index_href))
     return rel

@@ -8,6 +8,7 @@ action costs) is refused with an UnsupportedPddl naming the requirement.
 from __future__ import annotations
 
 import functools
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +25,10 @@ _REQUIREMENT = {
     "FINAL_VALUE": ":numeric-fluents (metric)", "MAKESPAN": ":durative-actions (makespan metric)",
     "PLAN_LENGTH": "a plan-length metric", "TRAJECTORY_CONSTRAINTS": ":constraints",
     "STATE_INVARIANTS": ":constraints", "HIERARCHICAL": "hierarchical tasks (HDDL)",
+    "INCREASE_EFFECTS": ":numeric-fluents", "DECREASE_EFFECTS": ":numeric-fluents",
+    "SIMPLE_NUMERIC_PLANNING": ":numeric-fluents", "GENERAL_NUMERIC_PLANNING": ":numeric-fluents",
+    "TIMED_EFFECTS": ":timed-initial-literals", "TIMED_GOALS": ":timed-initial-literals",
+    "OVERSUBSCRIPTION": "soft goals (oversubscription)",
 }
 SUPPORTED = "STRIPS with :typing, :negative-preconditions and :equality"
 
@@ -56,26 +61,44 @@ def _fail(file: str, text: str, exc: Exception) -> PddlError:
     return PddlError(f"{file}: {at}{msg}")
 
 
+_LOCK = threading.Lock()
+
+
+@functools.lru_cache(maxsize=1)
+def _reader() -> Any:
+    # Building the grammar costs more than parsing a problem: one reader serves every parse.
+    from unified_planning.io import PDDLReader
+
+    return PDDLReader()
+
+
+def _parse(domain_text: str, problem_text: str | None) -> Any:
+    with _LOCK:  # the reader keeps state while it parses
+        return _reader().parse_problem_string(domain_text, problem_text)
+
+
+@functools.lru_cache(maxsize=16)
+def _domain_only(domain_text: str, domain_file: str) -> Any:
+    try:
+        domain = _parse(domain_text, None)
+    except Exception as exc:  # pyparsing and the reader's own errors: one line for the user
+        raise _fail(domain_file, domain_text, exc) from exc
+    _check_kind(domain, domain_file)
+    return domain
+
+
 @functools.lru_cache(maxsize=64)
 def up_problem(domain_text: str, problem_text: str | None, domain_file: str = "domain.pddl",
                problem_file: str = "problem.pddl") -> Any:
     """unified-planning's Problem for the texts; PddlError (one line) when they cannot be read."""
-    from unified_planning.io import PDDLReader
-
-    reader = PDDLReader()
-    try:
-        domain_only = reader.parse_problem_string(domain_text, None)
-    except Exception as exc:  # pyparsing and the reader's own errors: one line for the user
-        raise _fail(domain_file, domain_text, exc) from exc
-    _check_kind(domain_only, domain_file)
+    domain = _domain_only(domain_text, domain_file)
     if problem_text is None:
-        problem = domain_only
-    else:
-        try:
-            problem = reader.parse_problem_string(domain_text, problem_text)
-        except Exception as exc:
-            raise _fail(problem_file, problem_text, exc) from exc
-    _check_kind(problem, problem_file if problem_text is not None else domain_file)
+        return domain
+    try:
+        problem = _parse(domain_text, problem_text)
+    except Exception as exc:
+        raise _fail(problem_file, problem_text, exc) from exc
+    _check_kind(problem, problem_file)
     return problem
 
 
