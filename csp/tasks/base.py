@@ -302,6 +302,13 @@ def _discover() -> None:
 
 
 def task_names() -> list[str]:
+    """The built-in tasks (each a module of csp.tasks); `all_task_names` adds the spec-driven families."""
+    _discover()
+    return sorted(_REGISTRY)
+
+
+def all_task_names() -> list[str]:
+    """Every task `get_task` knows: the built-in ones and those of spec-driven families (e.g. PDDL)."""
     _discover()
     return sorted(set(_REGISTRY).union(*(names() for names, _make in _FAMILIES)))
 
@@ -327,5 +334,5 @@ def get_task(name: str) -> Task:
         task = _from_family(name)
         if task is not None:
             return task
-        raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(task_names())}")
+        raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(all_task_names())}")
     return _REGISTRY[name]()

@@ -24,7 +24,7 @@ from typing import Any
 from pydantic import BaseModel
 
 from csp.tasks import store
-from csp.tasks.base import Instance, Scoring, Task, UnknownTask, get_task, task_names
+from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, task_names
 from csp.tasks.store import SpecError
 
 EXIT_OK, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
@@ -188,7 +188,7 @@ def _plan_fields(instance: Instance) -> dict[str, Any]:
 @command("list", "tasks and their frozen instance counts per tier")
 def cmd_list(args: argparse.Namespace) -> int:
     rows = []
-    for name in task_names():
+    for name in all_task_names():
         try:
             tiers = _tier_counts(name)
         except SpecError as exc:
@@ -523,7 +523,7 @@ def cmd_import_pddl(args: argparse.Namespace) -> int:
     from csp.tasks.pddl.importer import import_pddl
     from csp.tasks.pddl.reader import PddlError
 
-    existing = get_task(args.name) if args.name in task_names() else None
+    existing = get_task(args.name) if args.name in all_task_names() else None
     if existing is not None and not hasattr(existing, "domain_text"):
         raise UsageError(f"{args.name!r} is a built-in task; choose another --name")
     if not Path(args.domain).is_file():

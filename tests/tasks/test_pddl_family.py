@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from csp.tasks.base import IllegalAction, ParseError, get_task, task_names
+from csp.tasks.base import IllegalAction, ParseError, all_task_names, get_task, task_names
 from csp.tasks.pddl.answer import parse_plan
 from csp.tasks.pddl.family import PddlInstance, PddlTask
 from csp.tasks.pddl.grounding import applicable, apply, bind, first_unmet
@@ -92,7 +92,8 @@ def test_malformed_problem_names_line_and_expectation():
 
 
 def test_shipped_families_are_registered_and_listed():
-    names = task_names()
+    names = all_task_names()
+    assert not any(n.startswith("pddl_") for n in task_names())  # built-ins stay the paper's
     for family in ("pddl_gripper", "pddl_ferry", "pddl_miconic", "pddl_hanoi", "pddl_logistics", "pddl_blocksworld"):
         assert family in names
         assert isinstance(get_task(family), PddlTask)
