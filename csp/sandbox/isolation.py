@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import atexit
 import functools
-import itertools
 import logging
 import os
 import pwd
 import resource
+import secrets
 import shutil
 import signal
 import subprocess
@@ -27,9 +27,14 @@ log = logging.getLogger("csp.sandbox")
 
 WORKDIR = "/tmp/work"  # the program's cwd and HOME inside bubblewrap
 # A fresh uid per run (as root): leftovers of a killed run still being torn down cannot eat the next
-# run's process limit. The base differs per host process so concurrent evaluations rarely collide.
-_UID_BASE = 1_000_000 + (os.getpid() % 4096) * 65536
-_uids = itertools.count()
+# run's process limit. Drawn at random from 2^30 uids: a base per host process (pid % 4096) gave two
+# evaluations whose pids differ by a multiple of 4096 the same uids at the same time, and a program of
+# one could then read the other's /proc (memory included) in the subprocess mode.
+_UID_FIRST, _UID_COUNT = 1_000_000, 1 << 30
+
+
+def _fresh_uid() -> int:
+    return _UID_FIRST + secrets.randbelow(_UID_COUNT)
 
 
 STATUS_FD = 3  # the supervisor's report (see _supervisor.py)
@@ -264,7 +269,7 @@ def _readonly_names(cfg: SandboxConfig) -> list[tuple[str, str]]:
 
 def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], status_w: int, cgroups: list[str]) -> Launch:
     """Command line, environment and inherited fds that run `main.py` from `files` under `mode`."""
-    uid = _UID_BASE + next(_uids) % 65536 if os.geteuid() == 0 else None
+    uid = _fresh_uid() if os.geteuid() == 0 else None
     bpf = seccomp.bpf_fd()
     fds = {STATUS_FD: status_w, **({SECCOMP_FD: bpf} if bpf is not None else {})}
     if mode == "bwrap":
