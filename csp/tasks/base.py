@@ -233,7 +233,7 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         return self.validate(instance, plan, Scoring.PAPER)
 
     def check(self, instance: InstanceT, text: str, scoring: Scoring = Scoring.STRICT) -> Verdict:
-        """Parse and validate answer text, adding the cost ratio to the stored reference."""
+        """Parse and validate answer text, adding the reference cost (and, under strict, the cost ratio)."""
         try:
             text = text if isinstance(text, str) else str(text)
             if Scoring(scoring) is Scoring.PAPER:

@@ -5,7 +5,8 @@ optional).
 
 Canonical reading (strict), before any rule: markdown emphasis and code marks (`*`, `_`, a
 backtick) are dropped and list markers (`-`, `1.`, `Step 1:`) ignored; keywords are read in any
-case; a block is read NFKC-normalised and upper-cased (`b`, `Ｂ` and `B` are block B); a stack
+case; a block is read NFKC-normalised and, if then ASCII, upper-cased (`b`, `Ｂ` and `B` are block B;
+the dotless `ı` is no `I`); a stack
 is read NFKC-normalised, with or without the prefix `stack` (any case, a space allowed) and with
 zero padding (`stack 01`, `Stack1`, `１` are stack 1); a trailing `.`, `,` or `;` ends a move.
 Lines that are not moves are prose and skipped, including a header that ends with `:` and names

@@ -28,7 +28,8 @@ string) are `malformed`.
 Canonical reading (strict), before any rule: the answer is the first list of objects in the
 answer span (JSON or a Python literal, repeated keys kept so that they can be refused); keys and
 actions are read NFKC-normalised and in any case (`agent[0.5,1.5]`, `Move(Box_Red, Target_Red)`);
-coordinates are numbers, so `0.50` is `0.5`; spaces are free. Every rule compares squares
+coordinates are decimal numbers read from their digits, so `0.50` is `0.5` but
+`0.50000000000000001` (which float rounds to 0.5) is no centre; spaces are free. Every rule compares squares
 (integer row, column) and colour names, so two spellings of one arm in a step are
 `duplicate_agent`.
 
