@@ -343,9 +343,13 @@ def _read_moves(body: str) -> BlocksworldPlan | ParseError:
     for raw in body.splitlines():
         line = _DECORATION.sub("", canonical_text(raw))
         found = list(_MOVE.finditer(line))
-        if line.rstrip().endswith(":") and not all(
-                _STACK_NUMBER.match(m["src"].strip()) and _STACK_NUMBER.match(m["dst"].strip()) for m in found):
-            continue  # a header introducing the moves, e.g. "Move sequence from start to goal:"
+        if line.rstrip().endswith(":") and found and all(
+                len(canonical_block(m["block"])) > 1 and not (_STACK_NUMBER.match(m["src"].strip())
+                                                              and _STACK_NUMBER.match(m["dst"].strip())) for m in found):
+            # A header introducing the moves, e.g. "Move sequence from start to goal:". A block is one
+            # letter, so "Move B from one to two:" is a broken move, not a header: a colon must not
+            # turn an unknown_stack into a skipped line.
+            continue
         if not found and not (_LINE_START.search(line) and _FROM.search(line)):
             continue  # prose such as "Move the blocks as follows:"
         if not found:

@@ -257,3 +257,11 @@ def test_boxlift_a_float_weight_is_read_only_when_it_is_exactly_an_integer(weigh
 def test_blocksworld_move_inside_another_word_is_no_move(line) -> None:
     verdict = check("blocksworld", BW, f"<<<\n{line}\n>>>")
     assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
+
+
+def test_blocksworld_a_trailing_colon_does_not_turn_a_broken_move_into_a_skipped_header() -> None:
+    # Without the colon the second line is unknown_stack; with it, it was skipped and the plan passed.
+    for tail in ("", ":"):
+        verdict = check("blocksworld", BW, f"<<<\nMove I from 1 to 2\nMove I from two to three{tail}\n>>>")
+        assert (verdict.valid, verdict.code) == (False, "unknown_stack"), verdict.message
+    assert check("blocksworld", BW, "<<<\nMove sequence from start to goal:\nMove I from 1 to 2\n>>>").valid
