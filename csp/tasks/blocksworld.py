@@ -65,6 +65,9 @@ _MOVE = re.compile(
 )
 _LINE_START = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\b", re.IGNORECASE)
 _FROM = re.compile(r"\bfrom\b", re.IGNORECASE)
+# `move` then a one-character token: a move with a block (blocks are letters), however broken.
+_MOVE_OF_BLOCK = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\s+(?:block\s+)?\S(?:\s|$)",
+                            re.IGNORECASE)
 _DECORATION = re.compile(r"[*_`]")
 _STACK_NUMBER = re.compile(r"^(?:stack\s*)?[0-9]+$", re.IGNORECASE)
 _DEFAULT_OFFLINE_S = 600.0
@@ -350,7 +353,7 @@ def _read_moves(body: str) -> BlocksworldPlan | ParseError:
             # letter, so "Move B from one to two:" is a broken move, not a header: a colon must not
             # turn an unknown_stack into a skipped line.
             continue
-        if not found and not (_LINE_START.search(line) and _FROM.search(line)):
+        if not found and not (_LINE_START.search(line) and _FROM.search(line)) and not _MOVE_OF_BLOCK.search(line):
             continue  # prose such as "Move the blocks as follows:"
         if not found:
             return ParseError(message=f"not a move of the form 'Move X from S to D': {raw.strip()[:80]!r}")

@@ -265,3 +265,11 @@ def test_blocksworld_a_trailing_colon_does_not_turn_a_broken_move_into_a_skipped
         verdict = check("blocksworld", BW, f"<<<\nMove I from 1 to 2\nMove I from two to three{tail}\n>>>")
         assert (verdict.valid, verdict.code) == (False, "unknown_stack"), verdict.message
     assert check("blocksworld", BW, "<<<\nMove sequence from start to goal:\nMove I from 1 to 2\n>>>").valid
+
+
+@pytest.mark.parametrize("broken", ["Move I to 3", "Move I frm 1 to 3", "2. Move I onto 3"])
+def test_blocksworld_a_broken_move_of_a_block_is_malformed_not_skipped_prose(broken) -> None:
+    # Skipped as prose, the plan without it reached the goal and passed.
+    verdict = check("blocksworld", BW, f"<<<\nMove I from 1 to 2\n{broken}\n>>>")
+    assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
+    assert check("blocksworld", BW, "<<<\nMove the blocks as follows:\nMove I from 1 to 2\n>>>").valid
