@@ -55,7 +55,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.parsing import canonical_text, extract_answer, first_json_value
+from csp.tasks.parsing import bracket_groups, canonical_text, extract_answer, first_json_value
 
 _STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
 _SOLVER = "boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per step count (1 worker)"
@@ -337,6 +337,10 @@ def _parse_step(raw: str) -> LiftStep:
     try:
         value = ast.literal_eval(body)
     except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        # Prose around the list is read past, but not a second list or a step label without its
+        # colon: reading only the first would drop lifts ("Step 3 [(30, [1])]" vanished into step 2).
+        if bracket_groups(body) > 1 or _UNMARKED_STEP.search(body):
+            return LiftStep(raw=raw, error="more than one list, or a step label without ':', in this step")
         try:
             value = first_json_value(body)
         except Exception:
@@ -362,6 +366,7 @@ def _parse_step(raw: str) -> LiftStep:
     return LiftStep(assignments=assignments, raw=raw)
 
 
+_UNMARKED_STEP = re.compile(r"\bstep\s*\d", re.IGNORECASE)
 _FLOAT = re.compile(r"(?<![\w.])(?:\d+\.\d*|\.\d+|\d+(?=[eE]))(?:[eE][+-]?\d+)?")
 
 

@@ -172,6 +172,21 @@ def first_value(body: str, read: Callable[[str], Any], accept: Callable[[Any], b
     raise ValueError("no JSON list or object found in the answer")
 
 
+def bracket_groups(body: str, opening: str = "[") -> int:
+    """How many top-level bracketed groups starting with one of `opening` the text holds (quotes
+    respected; groups inside a group are not counted; an unclosed group counts as one)."""
+    count, resume, budget = 0, 0, [_SCAN_BUDGET]
+    for start, char in enumerate(body):
+        if char not in opening or start < resume:
+            continue
+        count += 1
+        end = _matching_close(body, start, budget)
+        if end is None:
+            break
+        resume = end + 1
+    return count
+
+
 def _accepts(accept: Callable[[Any], bool], value: Any) -> bool:
     try:
         return bool(accept(value))

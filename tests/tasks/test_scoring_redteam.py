@@ -273,3 +273,24 @@ def test_blocksworld_a_broken_move_of_a_block_is_malformed_not_skipped_prose(bro
     verdict = check("blocksworld", BW, f"<<<\nMove I from 1 to 2\n{broken}\n>>>")
     assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
     assert check("blocksworld", BW, "<<<\nMove the blocks as follows:\nMove I from 1 to 2\n>>>").valid
+
+
+BL = BoxLiftInstance(task="boxlift", id="x", tier=1, seed=0, boxes=[50, 30], lifters=[40, 20], step_budget=3)
+
+
+@pytest.mark.parametrize("answer", [
+    "Step 1: [(50, [0, 1])]\nStep 2: [(30, [0])]\nStep 3 [(30, [1])]",  # label without its colon
+    "Step 1: [(50, [0, 1])] then [(30, [1])]\nStep 2: [(30, [0])]",  # a second list in a step
+])
+def test_boxlift_lifts_written_in_a_step_are_never_dropped(answer) -> None:
+    # Reading only the step's first list dropped the illegal second lift of the box of 30.
+    verdict = check("boxlift", BL, f"<<<{answer}>>>")
+    assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
+
+
+@pytest.mark.parametrize("answer", [
+    "Step 1: [(50, [0, 1])] (the heavy one, 60 >= 50)\nStep 2: [(30, [0])]",
+    "Step 1: **[(50, [0, 1])]**\nStep 2: [(30, [0])] done",
+])
+def test_boxlift_prose_around_a_steps_list_is_still_read(answer) -> None:
+    assert check("boxlift", BL, f"<<<{answer}>>>").valid
