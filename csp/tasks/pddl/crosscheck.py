@@ -1,5 +1,6 @@
-"""`python -m csp.tasks.pddl.crosscheck FAMILY...`: the own validator against unified-planning's on
-every stored reference and on mutated plans; prints agreement counts and exits 1 on any disagreement."""
+"""`python -m csp.tasks.pddl.crosscheck [--native-blocksworld] FAMILY...`: the own validator against
+unified-planning's on every stored reference and on mutated plans (with `--native-blocksworld` also
+against the native Blocksworld validator); prints agreement counts, exits 1 on any disagreement."""
 
 from __future__ import annotations
 
@@ -60,8 +61,50 @@ def crosscheck(task: PddlTask, mutations_per_kind: int = 1, seed: int = 0, limit
     return report
 
 
+def crosscheck_native_blocksworld(mutations: int = 12, limit: int | None = None) -> Agreement:
+    """Native Blocksworld's validator, the own PDDL validator and unified-planning's on each native
+    reference and its mutations (native moves translated step by step, `pddl_steps`)."""
+    from csp.tasks.pddl.generators.blocksworld import pddl_steps
+    from csp.tasks.pddl.mutations import mutate_native_moves
+    from csp.tasks.store import find_instance
+
+    native_task, task = get_task("blocksworld"), get_task("pddl_blocksworld")
+    assert isinstance(task, PddlTask)
+    report = Agreement(family="pddl_blocksworld vs native blocksworld")
+    for inst in load_instances(task.name)[:limit]:
+        native = find_instance("blocksworld", inst.id)
+        assert native.reference is not None
+        domain, problem = task.model(inst)
+        moves = [(m.block, int(m.source), int(m.dest)) for m in native_task.parse(native.reference.answer).moves]
+        rng = random.Random(inst.id)
+        goal = [list(s) for s in native.goal_stacks()]
+        plans = [moves] + [mutate_native_moves(moves, native.blocks(), goal, rng) for _ in range(mutations)]
+        for k, plan in enumerate(plans):
+            truth = native_task.check(native, "\n".join(f"Move {b} from {s} to {d}" for b, s, d in plan)).valid
+            steps = pddl_steps(native, plan)
+            mine, theirs = validate(domain, problem, steps).valid, up_valid(task.domain_text, inst.problem, steps)
+            agree = truth == mine == theirs
+            if k == 0:
+                report.references += 1
+                report.references_agree += agree and truth
+            else:
+                report.mutated += 1
+                report.mutated_agree += agree
+                report.mutated_invalid += not truth
+            if not agree:
+                report.disagreements.append(f"{inst.id} plan {k}: native={truth} own={mine} up={theirs}")
+    return report
+
+
 def main(argv: list[str]) -> int:
     ok = True
+    if "--native-blocksworld" in argv:
+        argv = [a for a in argv if a != "--native-blocksworld"]
+        report = crosscheck_native_blocksworld()
+        print(report.line(), flush=True)
+        for line in report.disagreements[:10]:
+            print(f"  {line}")
+        ok &= not report.disagreements
     for name in argv:
         task = get_task(name)
         if not isinstance(task, PddlTask):

@@ -36,3 +36,30 @@ def mutate(domain: Domain, problem: Problem, steps: list[GroundAction], kind: st
     elif kind == "wrong_arity":
         out[k] = GroundAction(name=out[k].name, args=out[k].args[:-1] if out[k].args else ("x",))
     return out
+
+
+NativeMove = tuple[str, int, int]
+
+
+def mutate_native_moves(moves: list[NativeMove], blocks: list[str], goal: list[list[str]],
+                        rng: random.Random) -> list[NativeMove]:
+    """One mutation of a native Blocksworld plan (`goal`: its final stacks): a move dropped, swapped with
+    the next, duplicated, replaced by a random move (stack numbers up to one past the last, so unknown
+    stacks occur), or a detour at the end (a top block moved away and back: still a plan)."""
+    out = list(moves)
+    n_stacks = len(goal)
+    k = rng.randrange(len(out))
+    kind = rng.choice(["dropped", "swapped", "duplicated", "random", "detour"])
+    if kind == "dropped":
+        del out[k]
+    elif kind == "swapped" and k + 1 < len(out):
+        out[k], out[k + 1] = out[k + 1], out[k]
+    elif kind == "duplicated":
+        out.insert(k, out[k])
+    elif kind == "detour":
+        src = rng.choice([i for i, s in enumerate(goal, 1) if s])
+        dst = rng.choice([j for j in range(1, n_stacks + 1) if j != src])
+        out += [(goal[src - 1][-1], src, dst), (goal[src - 1][-1], dst, src)]
+    else:
+        out[k] = (rng.choice(blocks), rng.randint(1, n_stacks), rng.randint(1, n_stacks + 1))
+    return out

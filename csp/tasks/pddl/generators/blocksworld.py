@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from csp.tasks.blocksworld import BlocksworldInstance
 from csp.tasks.pddl.generators.text import problem_text
+from csp.tasks.pddl.models import GroundAction
 
 
 def base(k: int) -> str:
@@ -33,10 +34,24 @@ def from_native(native: BlocksworldInstance) -> str:
     return problem_text("blocksworld", "blocksworld-stacks", {"block": blocks, "base": bases}, init, goal)
 
 
-def native_move(step_args: tuple[str, ...], state_stacks: list[list[str]]) -> tuple[str, int, int]:
-    """A PDDL `(move b from to)` as the native move (block, source stack, destination stack), 1-based."""
-    block, _from, to = step_args
-    src = next(k for k, s in enumerate(state_stacks, 1) if block.upper() in s)
-    dst = int(to[1:]) if to.startswith("s") and to[1:].isdigit() else next(
-        k for k, s in enumerate(state_stacks, 1) if to.upper() in s)
-    return block.upper(), src, dst
+def pddl_steps(native: BlocksworldInstance, moves: list[tuple[str, int, int]]) -> list[GroundAction]:
+    """Native moves `(block, source stack, destination stack)` as PDDL moves, read in the native state:
+    `(move x <object under x> <top of D, or sD>)` when x is the top of stack S, else `(move x <top of S>
+    ...)`, which no state allows, so a move is legal in PDDL exactly when it is legal natively. The
+    steps stop after the first illegal move (both validators stop there)."""
+    stacks = [[b.lower() for b in s] for s in native.initial]
+
+    def top(k: int) -> str:
+        return stacks[k - 1][-1] if 1 <= k <= len(stacks) and stacks[k - 1] else base(k)
+
+    out: list[GroundAction] = []
+    for block, src, dst in moves:
+        x = block.lower()
+        source = stacks[src - 1] if 1 <= src <= len(stacks) else []
+        on_top = bool(source) and source[-1] == x
+        below = (source[-2] if len(source) > 1 else base(src)) if on_top else top(src)
+        out.append(GroundAction(name="move", args=(x, below, top(dst))))
+        if not (on_top and 1 <= dst <= len(stacks) and dst != src):
+            break
+        stacks[dst - 1].append(source.pop())
+    return out
