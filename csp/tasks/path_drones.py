@@ -122,7 +122,13 @@ class PathDrones(MotionTask):
         margin = RADIUS + instance.clearance - GEOM_TOL
         spacing = gate_spacing(instance.separation - GEOM_TOL, width, half, margin) / speed
         value, order = turn_taking_bound(releases, tails, spacing)
-        return value, [problem.robots[i].name for i in order]
+        names = [r.name for r in problem.robots]
+        # More crossing orders for the reference to try after the release order: longest tail first,
+        # least slack (release minus tail) first, longest total first.
+        exact.memo["more_orders"] = [
+            [names[i] for i in sorted(range(len(names)), key=key)]
+            for key in (lambda i: -tails[i], lambda i: releases[i] - tails[i], lambda i: -(releases[i] + tails[i]))]
+        return value, [names[i] for i in order]
 
     def lower_bound(self, instance: MotionInstance) -> tuple[float, str]:
         """The larger of the slowest drone's exact path time and the hole's turn-taking bound."""
@@ -136,8 +142,10 @@ class PathDrones(MotionTask):
                        "one-gate schedule by dynamic programming over subsets")
 
     def order_hints(self, instance: MotionInstance, exact: ExactPlanner) -> list[list[str]]:
-        """Drones in the order the turn-taking relaxation lets them through the hole."""
-        return [self._turns(instance, exact)[1]]
+        """Drones in the order the turn-taking relaxation releases them through the hole first, then
+        the relaxation's other natural crossing orders."""
+        first = self._turns(instance, exact)[1]
+        return [first, *exact.memo["more_orders"]]
 
     def prompt(self, instance: MotionInstance) -> str:
         intro = (f"{len(instance.robots)} drone(s) must fly from the left of a room, through the single hole in the "
