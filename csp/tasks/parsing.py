@@ -157,7 +157,7 @@ def first_value(body: str, read: Callable[[str], Any], accept: Callable[[Any], b
                 break
             continue
         try:
-            value = read(body[start : end + 1])
+            value = _read_spaced(read, body[start : end + 1])
         except DuplicateKey:
             raise
         except (ValueError, RecursionError, MemoryError):
@@ -170,6 +170,24 @@ def first_value(body: str, read: Callable[[str], Any], accept: Callable[[Any], b
     if first:
         return first[0]
     raise ValueError("no JSON list or object found in the answer")
+
+
+# Unicode space separators (category Zs but the ASCII space): neither JSON nor Python reads them
+# between tokens; inside a string every task's reading maps them to a space anyway (NFKC).
+_SPACES = str.maketrans(dict.fromkeys([0xA0, 0x1680, *range(0x2000, 0x200B), 0x202F, 0x205F, 0x3000], " "))
+
+
+def _read_spaced(read: Callable[[str], Any], candidate: str) -> Any:
+    """`read(candidate)`; when that fails, once more with Unicode spaces written as ASCII spaces."""
+    try:
+        return read(candidate)
+    except DuplicateKey:
+        raise
+    except (ValueError, RecursionError, MemoryError):
+        spaced = candidate.translate(_SPACES)
+        if spaced == candidate:
+            raise
+        return read(spaced)
 
 
 def bracket_groups(body: str, opening: str = "[") -> int:

@@ -294,3 +294,13 @@ def test_boxlift_lifts_written_in_a_step_are_never_dropped(answer) -> None:
 ])
 def test_boxlift_prose_around_a_steps_list_is_still_read(answer) -> None:
     assert check("boxlift", BL, f"<<<{answer}>>>").valid
+
+
+@pytest.mark.parametrize("name", ["boxnet", "boxnet_v2", "gridworld"])
+@pytest.mark.parametrize("space", ["\u00a0", "\u202f", "\u3000"])
+def test_strict_reads_json_whose_separators_are_unicode_spaces(name, space) -> None:
+    # Pasted or typeset output puts no-break spaces between tokens; JSON and Python refuse them.
+    for instance in instances(name)[::70]:
+        text = json.dumps(json.loads(instance.reference.answer), indent=1).replace(" ", space)
+        verdict = check(name, instance, f"<<<{text}>>>")
+        assert verdict.valid and verdict.metrics["ratio"] == 1.0, (instance.id, verdict.message)
