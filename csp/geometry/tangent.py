@@ -251,8 +251,6 @@ class TangentGraph:
         for v in range(len(self.points)):
             if self.nodes[v][0] >= 0 and self._is_axis_extreme(v) or v in src_ids:
                 exits.append((v, _closest_in_rect(self.points[v], rect)))
-        if not src_ids:
-            pass
         for sid in src_ids:
             exits += [(sid, c) for c in corners]
         good = self.free_segments([(p, q) for _a, _b, p, q in extra_segs])
@@ -279,13 +277,11 @@ class TangentGraph:
                     self._add(edges, a, b, self.margin * (ob - oa))
                 elif ob - oa <= 0:
                     self._add(edges, a, b, 0.0)
-        # Drop query nodes so the static graph stays reusable.
+        # Later queries reuse the tangent points found here (they lie on the circles), never the sources.
         self._trim(n0)
         return edges, exit_len, src_ids
 
     def _trim(self, n0: int) -> None:
-        # Query-time nodes stay valid for later queries (they are tangent points on the circles) except
-        # the sources; keep them but mark the sources dead.
         for v in range(n0, len(self.points)):
             if self.nodes[v][0] < 0:
                 self.nodes[v] = (-2, 0.0)
@@ -366,12 +362,11 @@ def _closest_in_rect(p: Sequence[float], rect: Sequence[float]) -> Point:
     return (min(max(p[0], rect[0]), rect[2]), min(max(p[1], rect[1]), rect[3]))
 
 
-def polyline(path: TangentPath, margin: float, rel_tol: float = 2e-7, outward: float = 0.0) -> list[Point]:
+def polyline(path: TangentPath, margin: float, rel_tol: float = 2e-7) -> list[Point]:
     """The path as a polyline outside every arc (circumscribed pieces), at most `rel_tol` x length longer.
 
     An arc of angle a drawn with k tangent pieces is 2 m k tan(a / 2k) long, about m a^3 / (12 k^2)
-    more than the arc; k is chosen so that the arcs together stay within the tolerance. `outward`
-    pushes the drawn arcs that much further from their centres (room for rounding).
+    more than the arc; k is chosen so that the arcs together stay within the tolerance.
     """
     arcs = [p for p in path.pieces if p.circle >= 0]
     budget = rel_tol * max(path.length, 1e-9) / max(len(arcs), 1)
@@ -381,20 +376,15 @@ def polyline(path: TangentPath, margin: float, rel_tol: float = 2e-7, outward: f
             out.append(piece.b)
             continue
         a = abs(piece.sweep)
-        r = margin + outward
+        r = margin
         k = max(1, math.ceil(math.sqrt(r * a**3 / (12 * budget))))
         half = piece.sweep / (2 * k)
         reach = r / math.cos(half)
         cx = piece.a[0] - margin * math.cos(piece.a0)
         cy = piece.a[1] - margin * math.sin(piece.a0)
-        if outward > 0:
-            out.append((cx + r * math.cos(piece.a0), cy + r * math.sin(piece.a0)))
         for i in range(k):
             th = piece.a0 + (2 * i + 1) * half
             out.append((cx + reach * math.cos(th), cy + reach * math.sin(th)))
-        if outward > 0:
-            end = piece.a0 + piece.sweep
-            out.append((cx + r * math.cos(end), cy + r * math.sin(end)))
         out.append(piece.b)
     # Drop repeated points.
     clean: list[Point] = []
