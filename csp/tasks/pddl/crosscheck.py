@@ -13,6 +13,7 @@ from csp.tasks.base import get_task
 from csp.tasks.pddl.family import PddlTask
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.mutations import KINDS, mutate
+from csp.tasks.pddl.reader import read_up
 from csp.tasks.pddl.up_check import up_valid
 from csp.tasks.pddl.validator import validate
 from csp.tasks.store import load_instances
@@ -22,6 +23,8 @@ class Agreement(BaseModel):
     """Counts of one family's cross-check."""
 
     family: str
+    readings: int = 0
+    readings_agree: int = 0
     references: int = 0
     references_agree: int = 0
     mutated: int = 0
@@ -30,7 +33,8 @@ class Agreement(BaseModel):
     disagreements: list[str] = Field(default_factory=list)
 
     def line(self) -> str:
-        return (f"{self.family}: references {self.references_agree}/{self.references} valid in both; mutated plans "
+        return (f"{self.family}: problem readings {self.readings_agree}/{self.readings} equal; "
+                f"references {self.references_agree}/{self.references} valid in both; mutated plans "
                 f"{self.mutated_agree}/{self.mutated} agree ({self.mutated_invalid} invalid)")
 
 
@@ -40,6 +44,11 @@ def crosscheck(task: PddlTask, mutations_per_kind: int = 1, seed: int = 0, limit
     rng = random.Random(seed)
     for inst in load_instances(task.name)[:limit]:
         domain, problem = task.model(inst)
+        report.readings += 1
+        if read_up(task.domain_text, inst.problem)[1] == problem:
+            report.readings_agree += 1
+        else:
+            report.disagreements.append(f"{inst.id}: the fast problem reading differs from unified-planning's")
         assert inst.reference is not None
         plan = task.parse(inst.reference.answer)
         steps: list[GroundAction] = plan.steps  # type: ignore[union-attr]

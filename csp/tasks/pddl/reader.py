@@ -178,16 +178,31 @@ def problem_model(problem: Any) -> Problem:
     return Problem(name=(problem.name or "problem").lower(), objects=objects, init=frozenset(init), goal=goal)
 
 
-@functools.lru_cache(maxsize=256)
+@functools.lru_cache(maxsize=1024)
 def read(domain_text: str, problem_text: str) -> tuple[Domain, Problem]:
-    """The typed domain and problem of PDDL texts (cached: instances are read many times)."""
+    """The typed domain and problem of PDDL texts (cached: instances are read many times). The domain
+    is read by unified-planning; a flat problem by csp.tasks.pddl.problem_text (see there why)."""
+    from csp.tasks.pddl.problem_text import read_problem
+
+    domain = read_domain(domain_text)
+    problem = read_problem(domain, problem_text)
+    if problem is None:
+        problem = problem_model(up_problem(domain_text, problem_text))
+    return domain, problem
+
+
+def read_up(domain_text: str, problem_text: str) -> tuple[Domain, Problem]:
+    """Both read by unified-planning alone (the reading `read` is checked against)."""
     up = up_problem(domain_text, problem_text)
     return domain_model(up), problem_model(up)
 
 
+@functools.lru_cache(maxsize=16)
 def read_domain(domain_text: str, file: str = "domain.pddl") -> Domain:
-    """The typed domain of a domain text alone."""
-    return domain_model(up_problem(domain_text, None, domain_file=file))
+    """The typed domain of a domain text alone (its constants included)."""
+    up = up_problem(domain_text, None, domain_file=file)
+    return domain_model(up).model_copy(update={"constants": {o.name.lower(): _type_name(o.type)
+                                                              for o in up.all_objects}})
 
 
 def read_files(domain: Path, problem: Path) -> tuple[Domain, Problem]:
