@@ -65,8 +65,9 @@ _MOVE = re.compile(
 )
 _LINE_START = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\b", re.IGNORECASE)
 _FROM = re.compile(r"\bfrom\b", re.IGNORECASE)
-# `move` then a one-character token: a move with a block (blocks are letters), however broken.
-_MOVE_OF_BLOCK = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\s+(?:block\s+)?\S(?:\s|$)",
+# `move`, a one-character token and a number later: a move of a block (blocks are letters), however
+# broken ("Move C to 3"); "Move a few blocks around:" names no stack number and stays prose.
+_MOVE_OF_BLOCK = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\s+(?:block\s+)?\S\s.*\d",
                             re.IGNORECASE)
 _DECORATION = re.compile(r"[*_`]")
 _STACK_NUMBER = re.compile(r"^(?:stack\s*)?[0-9]+$", re.IGNORECASE)

@@ -272,7 +272,8 @@ def test_blocksworld_a_broken_move_of_a_block_is_malformed_not_skipped_prose(bro
     # Skipped as prose, the plan without it reached the goal and passed.
     verdict = check("blocksworld", BW, f"<<<\nMove I from 1 to 2\n{broken}\n>>>")
     assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
-    assert check("blocksworld", BW, "<<<\nMove the blocks as follows:\nMove I from 1 to 2\n>>>").valid
+    for prose in ("Move the blocks as follows:", "Move a few blocks around:", "Move a block at a time."):
+        assert check("blocksworld", BW, f"<<<\n{prose}\nMove I from 1 to 2\n>>>").valid
 
 
 BL = BoxLiftInstance(task="boxlift", id="x", tier=1, seed=0, boxes=[50, 30], lifters=[40, 20], step_budget=3)
