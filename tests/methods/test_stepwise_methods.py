@@ -281,7 +281,7 @@ def test_shape_formation_offers_more_than_the_references_places():
         for shape, points in zip(inst.shapes, slots, strict=True):
             if shape.type == "line":
                 continue  # the rule fixes a line's places: both ends and even gaps between
-            mine = [p for p in places if _near(p, points, 1e-6)]
+            mine = [p for p in places if _near(p, points, 1e-3)]  # 1 mm: above the 4-decimal rounding
             used += len(mine)
             offered += len(points)
         n_closed = [(s, pts) for s, pts in zip(inst.shapes, slots, strict=True) if s.type != "line"]
