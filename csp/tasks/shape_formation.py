@@ -151,6 +151,9 @@ class ShapeFormationInstance(Instance):
     t_max: float = Field(gt=0)
     phases: int = Field(gt=0, description="phases of each closed outline's grid of points")
     on_shape_tolerance: float = Field(ge=0, description="a place this close to a grid point is read as that point")
+    spacing_band: tuple[float, float] = Field(description="the band every gap along an outline, over the even gap, "
+                                              "lies in for any valid plan (implied by the grid points; stated so "
+                                              "outside checkers reading the task card's fields can use it)")
     _slots: list[list[XY]] | None = PrivateAttr(default=None)  # candidate slots, computed once
 
 
@@ -198,6 +201,23 @@ def outline_of(shape: CircleShape | PolygonShape | LineShape) -> Outline:
     if isinstance(shape, PolygonShape):
         return Outline.polygon(list(shape.vertices))
     return Outline.line(shape.start, shape.end)
+
+
+def implied_spacing_band(shapes: list[CircleShape | PolygonShape | LineShape], boxes: list[int],
+                         tolerance: float) -> tuple[float, float]:
+    """The task card's spacing band that the grid rule implies: places read as evenly spaced points may
+    each lie `tolerance` off them, so a gap along the outline can differ from the even gap by twice
+    that, times up to 2.5 where projecting onto a polygon near a corner (60 degrees or wider) moves the
+    arc position further than the place moved; the band allows it on the shortest even gap."""
+    gaps = []
+    for shape, n in zip(shapes, boxes, strict=True):
+        outline = outline_of(shape)
+        if n >= 2:
+            gaps.append(outline.even_gap(n) if outline.closed else outline.length / (n - 1))
+    if not gaps:
+        return (1.0, 1.0)
+    slack = 5 * tolerance / min(gaps)
+    return (math.floor((1 - slack) * 1000) / 1000, math.ceil((1 + slack) * 1000) / 1000)
 
 
 def scene_of(inst: ShapeFormationInstance) -> shape_plan.Scene:
@@ -483,7 +503,8 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
     inst = ShapeFormationInstance(
         task="shape_formation", id=instance_id, tier=tier, seed=seed, table=table, box_size=s, boxes=boxes,
         bowls=bowls, shapes=shapes, arm=ArmSpec(home=lim.home, v_max=lim.v_max, handle_time=lim.handle_time),
-        t_max=params.t_max or math.inf, phases=lim.phases, on_shape_tolerance=lim.on_shape_tolerance)
+        t_max=params.t_max or math.inf, phases=lim.phases, on_shape_tolerance=lim.on_shape_tolerance,
+        spacing_band=implied_spacing_band(shapes, params.boxes, lim.on_shape_tolerance))
     if _points_of_two_shapes_overlap(inst):
         raise RejectedInstance("grid points of two shapes overlap")
     found = solve_reference(inst)

@@ -14,7 +14,13 @@ import pytest
 
 from csp.solvers import shape_plan
 from csp.tasks.base import IllegalAction, Scoring, get_task
-from csp.tasks.shape_formation import ShapeFormationInstance, ShapeFormationPlan, grids_of, scene_of
+from csp.tasks.shape_formation import (
+    ShapeFormationInstance,
+    ShapeFormationPlan,
+    grids_of,
+    outline_of,
+    scene_of,
+)
 from csp.tasks.store import SpecError, load_instances, load_spec
 
 TASK = get_task("shape_formation")
@@ -31,7 +37,7 @@ SMALL = {
     "shapes": [{"type": "circle", "color": "red", "center": [0.3, 0.6], "radius": 0.12},
                {"type": "line", "color": "blue", "start": [0.6, 0.4], "end": [0.9, 0.4]}],
     "arm": {"home": [0.5, 0.0], "v_max": 1.0, "handle_time": 0.25},
-    "t_max": 25.0, "phases": 5, "on_shape_tolerance": 0.004,
+    "t_max": 25.0, "phases": 5, "on_shape_tolerance": 0.004, "spacing_band": [0.8, 1.2],
 }
 
 
@@ -191,6 +197,37 @@ def test_parser_tolerates_llm_formatting():
              "<<<" + body.replace('"', "'") + ">>>", "<<<" + json.dumps({"moves": GOOD}) + ">>>"]
     for text in texts:
         assert TASK.check(small(), text).valid, text
+
+
+def card_checks(inst: ShapeFormationInstance, moves: list[dict]) -> bool:
+    """The task card's layout checks as an outside checker reads them from the instance's fields: each
+    place within `on_shape_tolerance` of its shape's outline, each gap along it over the even gap
+    within `spacing_band`."""
+    for shape in inst.shapes:
+        outline = outline_of(shape)
+        places = [m["place"] for m in moves if inst.boxes[m["box"]].color == shape.color]
+        if any(outline.distance(tuple(p)) > inst.on_shape_tolerance + 1e-9 for p in places):
+            return False
+        even = outline.even_gap(len(places))
+        lo, hi = inst.spacing_band
+        if not all(lo <= g / even <= hi for g in outline.gaps([outline.project(tuple(p)) for p in places])):
+            return False
+    return True
+
+
+def test_every_plan_the_validator_accepts_passes_the_task_cards_checks(frozen):
+    # Outside checkers written from the task card read `spacing_band`; the grid rule must imply it,
+    # so no plan this validator accepts (references, and places moved within the tolerance) fails there.
+    rng = random.Random(5)
+    for inst in frozen:
+        moves = json.loads(inst.reference.answer)
+        assert card_checks(inst, moves), inst.id
+        jittered = []
+        for m in moves:
+            a, r = rng.uniform(0, 2 * math.pi), inst.on_shape_tolerance * 0.999
+            jittered.append({**m, "place": [m["place"][0] + r * math.cos(a), m["place"][1] + r * math.sin(a)]})
+        if TASK.check(inst, answer(jittered)).valid:
+            assert card_checks(inst, jittered), inst.id
 
 
 def test_prompt_example_parses_and_names_everything(frozen):

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.8780143634567292, 0.711590725
     "blue_2", "place": [1.0319073800366902, 0.34160441545911197]}, {"box": "red_1", "place": [0.977922985673747,
     0.7220915446329634]}]', cost: 6.710427, lower_bound: 6.710427, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 52 expansions) from the phase+hungarian+2opt plan, seconds: 0.1972}
+    (optimal after 52 expansions) from the phase+hungarian+2opt plan, seconds: 1.3099}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.809, 1.191]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.6108581672756276, 0.356398230
     "blue_2", "place": [0.15838603132062798, 0.23721022142882375]}, {"box": "blue_1", "place": [0.13785955543754505,
     0.14064074494778853]}]', cost: 8.845175, lower_bound: 8.845175, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 127 expansions) from the phase+hungarian+2opt plan, seconds: 0.1307}
+    (optimal after 127 expansions) from the phase+hungarian+2opt plan, seconds: 0.937}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.805, 1.195]

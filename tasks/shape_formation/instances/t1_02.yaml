@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.8218521636184685, 0.649411310
     0.404363448015713]}, {"box": "blue_2", "place": [0.051, 0.355]}]', cost: 8.69808, lower_bound: 8.69808,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 56 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.0692}
+    plan, seconds: 0.6585}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.832, 1.168]

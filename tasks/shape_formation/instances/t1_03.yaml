@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.7671499633431282, 0.701014447
     "blue_1", "place": [0.5938581672756276, 0.4773982307015375]}, {"box": "red_3", "place": [0.7451830330121096,
     0.597668165645879]}]', cost: 7.470256, lower_bound: 7.470256, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 451 expansions) from the phase+hungarian+2opt plan, seconds: 0.2614}
+    (optimal after 451 expansions) from the phase+hungarian+2opt plan, seconds: 1.9394}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.805, 1.195]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.9784999999999999, 0.151564755
     [1.0376685452872996, 0.5669637787260933]}, {"box": "blue_3", "place": [1.130686917696247, 0.5767404036237936]}]',
   cost: 9.587555, lower_bound: 9.587555, bound_method: 'A* over phase, assignment of boxes to grid points
     and move order, search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after
-    150 expansions) from the phase+hungarian+2opt plan, seconds: 0.2347}
+    150 expansions) from the phase+hungarian+2opt plan, seconds: 1.3051}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.805, 1.195]

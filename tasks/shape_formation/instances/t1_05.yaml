@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.264, 0.36715767664977295]}, 
     [0.264, 0.25284232335022705]}, {"box": "blue_1", "place": [0.165, 0.31]}]', cost: 7.799975, lower_bound: 7.799975,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 215 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.1895}
+    plan, seconds: 0.912}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.84, 1.16]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.4660040653093779, 0.354691891
     "blue_3", "place": [0.26052129422482734, 0.6491544552968337]}, {"box": "red_2", "place": [0.5367981180403593,
     0.41843514299497675]}]', cost: 6.313869, lower_bound: 6.313869, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 141 expansions) from the phase+hungarian+2opt plan, seconds: 0.1187}
+    (optimal after 141 expansions) from the phase+hungarian+2opt plan, seconds: 0.6689}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.826, 1.174]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.7718447717993918, 0.31618187
     "blue_1", "place": [0.7945319293543782, 0.42291656052659465]}, {"box": "blue_3", "place": [0.8756232988462297,
     0.3499015634784811]}]', cost: 7.548588, lower_bound: 7.548588, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 725 expansions) from the phase+hungarian+2opt plan, seconds: 0.5635}
+    (optimal after 725 expansions) from the phase+hungarian+2opt plan, seconds: 3.8755}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.843, 1.157]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.5200040653093779, 0.10369189
     "red_3", "place": [0.40454000855318567, 0.4507096604545185]}, {"box": "blue_3", "place": [0.5907981180403593,
     0.16743514299497675]}]', cost: 6.319125, lower_bound: 6.319125, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 33 expansions) from the phase+hungarian+2opt plan, seconds: 0.065}
+    (optimal after 33 expansions) from the phase+hungarian+2opt plan, seconds: 0.5238}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.819, 1.181]

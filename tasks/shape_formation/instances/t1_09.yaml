@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.34299999999999997, 0.522]}, 
     0.46657437415779596]}, {"box": "red_3", "place": [0.46566854528729956, 0.1220362212739068]}]', cost: 8.085695,
   lower_bound: 8.085695, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 109 expansions)
-    from the phase+hungarian+2opt plan, seconds: 0.246}
+    from the phase+hungarian+2opt plan, seconds: 1.7433}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.823, 1.177]

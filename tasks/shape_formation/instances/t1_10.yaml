@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.7255861046343717, 0.638206041
     "place": [0.6797943501123975, 0.5353560768010622]}, {"box": "blue_1", "place": [0.09484477179939194,
     0.6098181240050757]}]', cost: 7.49047, lower_bound: 7.49047, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 64 expansions) from the phase+hungarian+2opt plan, seconds: 0.1399}
+    (optimal after 64 expansions) from the phase+hungarian+2opt plan, seconds: 0.8027}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.848, 1.152]

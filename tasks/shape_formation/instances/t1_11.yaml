@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.2011499633431282, 0.38898555
     "red_1", "place": [0.970175641193033, 0.4764387311694468]}, {"box": "red_2", "place": [1.0756014464469634,
     0.5106936517876635]}]', cost: 8.227949, lower_bound: 8.227949, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 83 expansions) from the phase+hungarian+2opt plan, seconds: 0.1399}
+    (optimal after 83 expansions) from the phase+hungarian+2opt plan, seconds: 0.9524}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.843, 1.157]

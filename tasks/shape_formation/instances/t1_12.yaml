@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.9162229123600034, 0.092132382
     "blue_3", "place": [0.7196232988462298, 0.4450984365215188]}, {"box": "red_3", "place": [0.9986014464469636,
     0.16630634821233659]}]', cost: 8.320255, lower_bound: 8.320255, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 94 expansions) from the phase+hungarian+2opt plan, seconds: 0.0836}
+    (optimal after 94 expansions) from the phase+hungarian+2opt plan, seconds: 0.647}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.848, 1.152]

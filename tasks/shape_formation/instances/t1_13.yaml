@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.6364508497187473, 0.561610737
     "red_2", "place": [0.5503227271178699, 0.57066316784621]}, {"box": "red_3", "place": [0.6012264231633827,
     0.6407260947684137]}]', cost: 6.878363, lower_bound: 6.878363, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 274 expansions) from the phase+hungarian+2opt plan, seconds: 0.323}
+    (optimal after 274 expansions) from the phase+hungarian+2opt plan, seconds: 2.9012}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.801, 1.199]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.4071756411930331, 0.401438731
     0.43569365178766345]}, {"box": "blue_1", "place": [0.243, 0.664]}]', cost: 6.616579, lower_bound: 6.616579,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 104 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.2139}
+    plan, seconds: 1.402}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.84, 1.16]

@@ -7,7 +7,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.14, 0.5782346281956403]}, {"b
     [0.059000000000000004, 0.625]}, {"box": "blue_3", "place": [0.265, 0.48815767664977294]}, {"box":
     "red_2", "place": [0.14, 0.6717653718043597]}]', cost: 7.226373, lower_bound: 7.226373, bound_method: 'A*
     over phase, assignment of boxes to grid points and move order, search exhausted (admissible heuristic)',
-  proven: true, solver: A* (optimal after 161 expansions) from the phase+hungarian+2opt plan, seconds: 0.1074}
+  proven: true, solver: A* (optimal after 161 expansions) from the phase+hungarian+2opt plan, seconds: 0.7848}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -49,3 +49,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.823, 1.177]

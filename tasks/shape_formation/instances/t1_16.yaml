@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.4226898216491298, 0.60735059
     0.7086182561467184]}, {"box": "red_1", "place": [0.642, 0.46769357503463516]}]', cost: 8.130139, lower_bound: 8.130139,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 73 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.1396}
+    plan, seconds: 0.6586}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.845, 1.155]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.4025, 0.46110065359942476]},
     {"box": "red_2", "place": [0.7231756411930331, 0.5815612688305533]}]', cost: 6.165044, lower_bound: 6.165044,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 46 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.0555}
+    plan, seconds: 0.1893}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.819, 1.181]

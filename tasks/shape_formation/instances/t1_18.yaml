@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.3319073800366903, 0.21539558
     "blue_1", "place": [0.24954346968205707, 0.24215724127386973]}, {"box": "blue_2", "place": [0.26754915028125253,
     0.15744717418524232]}]', cost: 7.413439, lower_bound: 7.413439, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 578 expansions) from the phase+hungarian+2opt plan, seconds: 0.3041}
+    (optimal after 578 expansions) from the phase+hungarian+2opt plan, seconds: 1.4599}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.809, 1.191]

@@ -8,7 +8,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.7438535939429886, 0.064306773
     "blue_3", "place": [0.29400000000000004, 0.37556921938165305]}, {"box": "blue_2", "place": [0.22200000000000003,
     0.334]}]', cost: 7.622122, lower_bound: 7.622122, bound_method: 'A* over phase, assignment of boxes
     to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 302 expansions) from the phase+hungarian+2opt plan, seconds: 0.6707}
+    (optimal after 302 expansions) from the phase+hungarian+2opt plan, seconds: 2.3218}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -50,3 +50,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.801, 1.199]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_1", "place": [0.2155025253169417, 0.45750252
     "red_2", "place": [0.12492337445536468, 0.1252674151219827]}]', cost: 14.128623, lower_bound: 14.128623,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 902 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.6061}
+    plan, seconds: 11.5303}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.818, 1.182]

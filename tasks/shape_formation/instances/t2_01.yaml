@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.8206898628384834, 0.443310137
     "blue_4", "place": [1.1130273789070158, 0.6446416772618218]}]', cost: 10.814962, lower_bound: 10.814962,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 864 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.6229}
+    plan, seconds: 24.9541}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.838, 1.162]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.5777030704715803, 0.355046491
     "blue_2", "place": [0.17751889084230454, 0.6601751188198742]}]', cost: 11.062907, lower_bound: 11.062907,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 932 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.3939}
+    plan, seconds: 15.8328}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.809, 1.191]

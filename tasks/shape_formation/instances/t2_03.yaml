@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.22520458146424482, 0.1197954
     "blue_1", "place": [0.1247954185357551, 0.11979541853575515]}]', cost: 8.55713, lower_bound: 8.55713,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 1785 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.8411}
+    plan, seconds: 7.7446}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.82, 1.18]

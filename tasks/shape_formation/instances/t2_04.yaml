@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.15929692952841967, 0.1300464
     "red_2", "place": [0.8442805219350694, 0.5173192399791637]}]', cost: 10.090778, lower_bound: 10.090778,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 894 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.9456}
+    plan, seconds: 14.0212}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.84, 1.16]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.7217981117268619, 0.049960309
     "blue_1", "place": [0.27520602191222404, 0.5821504955010646]}]', cost: 10.476907, lower_bound: 10.476907,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 332 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.9997}
+    plan, seconds: 7.7447}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.815, 1.185]

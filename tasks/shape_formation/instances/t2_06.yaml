@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.8643734389198003, 0.16804318
     "blue_1", "place": [1.0176265610801996, 0.0899568170223989]}]', cost: 9.463467, lower_bound: 9.463467,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 6645 expansions) from the phase+hungarian+2opt
-    plan, seconds: 5.3842}
+    plan, seconds: 13.6824}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.834, 1.166]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_1", "place": [1.017772779021357, 0.3329374650
     "red_3", "place": [1.0922272209786428, 0.4790625349834462]}]', cost: 11.000831, lower_bound: 11.000831,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 266 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.3644}
+    plan, seconds: 0.2161}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.827, 1.173]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_4", "place": [0.9331385642862627, 0.47813856
     "blue_1", "place": [1.0448614357137371, 0.4781385642862627]}]', cost: 10.813159, lower_bound: 10.813159,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 3654 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.2134}
+    plan, seconds: 2.1479}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.823, 1.177]

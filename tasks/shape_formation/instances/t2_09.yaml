@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.2299669914110089, 0.45796699
     "red_3", "place": [0.9461413064809869, 0.33204347626575087]}]', cost: 11.263283, lower_bound: 11.263283,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 308 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.6381}
+    plan, seconds: 0.5079}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.825, 1.175]

@@ -9,7 +9,7 @@ reference: {answer: '[{"box": "blue_4", "place": [0.800168240227615, 0.161800257
     "red_3", "place": [0.580898751136555, 0.6884197159479369]}, {"box": "blue_2", "place": [0.7258002578613161,
     0.215831759772385]}]', cost: 9.244015, lower_bound: 9.244015, bound_method: 'A* over phase, assignment
     of boxes to grid points and move order, search exhausted (admissible heuristic)', proven: true, solver: A*
-    (optimal after 371 expansions) from the phase+hungarian+2opt plan, seconds: 1.0674}
+    (optimal after 371 expansions) from the phase+hungarian+2opt plan, seconds: 0.5903}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -60,3 +60,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.804, 1.196]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.9731554519681771, 0.603864798
     "red_4", "place": [1.122844548031823, 0.6801352019781219]}]', cost: 11.990271, lower_bound: 11.990271,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 982 expansions) from the phase+hungarian+2opt
-    plan, seconds: 2.7005}
+    plan, seconds: 1.6328}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.809, 1.191]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_1", "place": [0.8035028265226594, 0.56148243
     "blue_2", "place": [0.8824971734773406, 0.716517567604388]}]', cost: 9.590057, lower_bound: 9.590057,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 1771 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.4928}
+    plan, seconds: 2.0706}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.801, 1.199]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.5259374650165538, 0.50822722
     "red_2", "place": [0.22479541853575516, 0.7132045814642449]}]', cost: 11.408155, lower_bound: 11.408155,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 714 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.567}
+    plan, seconds: 1.1345}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.82, 1.18]

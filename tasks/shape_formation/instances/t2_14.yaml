@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.28605539198333096, 0.05397558
     "blue_3", "place": [0.24592337445536466, 0.6837325848780174]}]', cost: 9.938845, lower_bound: 9.938845,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 3932 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.9653}
+    plan, seconds: 7.4417}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.801, 1.199]

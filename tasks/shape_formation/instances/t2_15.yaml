@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.7402969295284196, 0.551046491
     "blue_2", "place": [1.0365032779802055, 0.44371649583831596]}]', cost: 9.962026, lower_bound: 9.962026,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 66 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.1343}
+    plan, seconds: 0.0911}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.832, 1.168]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.7332598846298224, 0.10925988
     "blue_4", "place": [0.8407401153701777, 0.10925988462982239]}]', cost: 9.922616, lower_bound: 9.922616,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 118 expansions) from the phase+hungarian+2opt
-    plan, seconds: 6.0472}
+    plan, seconds: 0.3845}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.832, 1.168]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.459956817022399, 0.550373438
     "red_2", "place": [0.8480773326114195, 0.6079042623129672]}]', cost: 10.979748, lower_bound: 10.979748,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 197 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.2625}
+    plan, seconds: 0.6449}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.851, 1.149]

@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_4", "place": [0.33141080752213853, 0.2462644
     "blue_3", "place": [0.44573555455601127, 0.2834108075221386]}]', cost: 8.514009, lower_bound: 8.514009,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 917 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.5915}
+    plan, seconds: 1.3325}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.812, 1.188]

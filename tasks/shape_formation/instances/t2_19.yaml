@@ -10,7 +10,7 @@ reference: {answer: '[{"box": "blue_4", "place": [0.33456854249492385, 0.1624314
     "blue_2", "place": [0.2214314575050762, 0.1624314575050762]}]', cost: 10.774928, lower_bound: 10.774928,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 313 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.4675}
+    plan, seconds: 4.9332}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -61,3 +61,4 @@ arm:
 t_max: 25.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.84, 1.16]

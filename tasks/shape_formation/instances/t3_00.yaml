@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_5", "place": [0.8062397616569111, 0.30816615
     0.48329378663951067]}, {"box": "red_5", "place": [0.1712560921160084, 0.37716041565674396]}]', cost: 10.648302,
   lower_bound: 10.648302, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 5421 expansions)
-    from the phase+hungarian+2opt plan, seconds: 14.5129}
+    from the phase+hungarian+2opt plan, seconds: 17.7411}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 12.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.825, 1.175]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.9416665329372473, 0.205656911
     "blue_3", "place": [0.08872995851513114, 0.5004746578252904]}]', cost: 11.431743, lower_bound: 11.431743,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 3791 expansions) from the phase+hungarian+2opt
-    plan, seconds: 22.1268}
+    plan, seconds: 57.7576}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 13.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.851, 1.149]

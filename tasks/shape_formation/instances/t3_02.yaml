@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.4399255127731581, 0.399788987
     0.4503428789157267]}, {"box": "blue_5", "place": [0.6856665329372473, 0.6763430880287156]}]', cost: 11.750787,
   lower_bound: 11.750787, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 1541 expansions)
-    from the phase+hungarian+2opt plan, seconds: 13.2854}
+    from the phase+hungarian+2opt plan, seconds: 13.6811}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 14.2
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.842, 1.158]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.9488065044950046, 0.47730702
     {"box": "blue_3", "place": [0.9488065044950046, 0.6446929734339736]}]', cost: 9.95773, lower_bound: 9.95773,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 1668 expansions) from the phase+hungarian+2opt
-    plan, seconds: 14.9446}
+    plan, seconds: 32.5947}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 12.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.819, 1.181]

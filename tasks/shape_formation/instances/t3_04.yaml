@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_4", "place": [0.28721147013144777, 0.39146667
     0.30577127492713113]}, {"box": "red_3", "place": [0.10036933199561365, 0.3558246325898285]}]', cost: 13.123999,
   lower_bound: 13.123999, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 646 expansions)
-    from the phase+hungarian+2opt plan, seconds: 4.476}
+    from the phase+hungarian+2opt plan, seconds: 18.4858}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 15.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.84, 1.16]

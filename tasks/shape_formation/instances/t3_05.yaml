@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_5", "place": [1.050788386879067, 0.3441637815
     0.49095259915039047]}, {"box": "red_1", "place": [1.133171448328725, 0.39644566212717164]}]', cost: 13.305351,
   lower_bound: 13.305351, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 12895 expansions)
-    from the phase+hungarian+2opt plan, seconds: 31.1789}
+    from the phase+hungarian+2opt plan, seconds: 121.4706}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 16.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.808, 1.192]

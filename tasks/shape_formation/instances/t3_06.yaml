@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_5", "place": [0.45186410527543824, 0.41289761
     0.3608421259242164]}, {"box": "blue_2", "place": [0.7289162313755946, 0.21949164808934513]}]', cost: 13.611052,
   lower_bound: 13.611052, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 2007 expansions)
-    from the phase+hungarian+2opt plan, seconds: 8.133}
+    from the phase+hungarian+2opt plan, seconds: 69.6799}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 16.4
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.845, 1.155]

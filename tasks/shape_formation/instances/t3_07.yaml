@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_2", "place": [0.5318275154984232, 0.29261791
     0.39945385701714103]}, {"box": "red_3", "place": [0.10800000000000001, 0.486]}]', cost: 11.441428,
   lower_bound: 11.441428, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 1940 expansions)
-    from the phase+hungarian+2opt plan, seconds: 5.8965}
+    from the phase+hungarian+2opt plan, seconds: 28.6142}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 13.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.823, 1.177]

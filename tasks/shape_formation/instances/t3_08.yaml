@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_5", "place": [0.549783738566598, 0.198195353
     0.1705012398967864]}, {"box": "red_5", "place": [0.9815669429133612, 0.17832559626576638]}]', cost: 12.205146,
   lower_bound: 12.205146, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 833 expansions)
-    from the phase+hungarian+2opt plan, seconds: 5.2063}
+    from the phase+hungarian+2opt plan, seconds: 21.361}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 14.7
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.839, 1.161]

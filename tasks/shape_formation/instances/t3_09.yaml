@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_1", "place": [0.5045372248009496, 0.09617167
     0.5434775029283127]}, {"box": "red_2", "place": [0.2719217660150373, 0.6451281595063315]}]', cost: 13.294799,
   lower_bound: 13.294799, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 5469 expansions)
-    from the phase+hungarian+2opt plan, seconds: 29.9499}
+    from the phase+hungarian+2opt plan, seconds: 71.1903}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 16.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.817, 1.183]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_5", "place": [0.4425974741155517, 0.557851084
     0.43128495347920653]}, {"box": "red_3", "place": [0.4204264622564724, 0.733352714317768]}]', cost: 11.663381,
   lower_bound: 11.663381, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 987 expansions)
-    from the phase+hungarian+2opt plan, seconds: 3.5352}
+    from the phase+hungarian+2opt plan, seconds: 4.531}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 14.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.828, 1.172]

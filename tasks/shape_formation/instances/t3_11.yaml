@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_5", "place": [0.9296138435710581, 0.391664998
     {"box": "red_2", "place": [0.9520232534071169, 0.5690537429318059]}]', cost: 12.95115, lower_bound: 12.95115,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 587 expansions) from the phase+hungarian+2opt
-    plan, seconds: 2.1716}
+    plan, seconds: 2.12}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 15.6
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.828, 1.172]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.28400000000000003, 0.658]}, {
     {"box": "red_2", "place": [0.3434245384837545, 0.7397908604013832]}]', cost: 12.132742, lower_bound: 12.132742,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 2046 expansions) from the phase+hungarian+2opt
-    plan, seconds: 7.2734}
+    plan, seconds: 7.4108}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 14.6
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.808, 1.192]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_1", "place": [0.8673633688294009, 0.47273584
     0.6360856163810115]}, {"box": "blue_5", "place": [0.8907263705733771, 0.6576730511416699]}]', cost: 10.176068,
   lower_bound: 10.176068, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 4241 expansions)
-    from the phase+hungarian+2opt plan, seconds: 16.5097}
+    from the phase+hungarian+2opt plan, seconds: 11.3059}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 12.3
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.827, 1.173]

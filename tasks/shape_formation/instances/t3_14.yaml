@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_1", "place": [0.28965815752753926, 0.0911993
     0.15481942017884745]}, {"box": "blue_5", "place": [0.3603798229646177, 0.2698218375203547]}]', cost: 10.937702,
   lower_bound: 10.937702, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 15040 expansions)
-    from the phase+hungarian+2opt plan, seconds: 24.6508}
+    from the phase+hungarian+2opt plan, seconds: 15.8953}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 13.2
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.842, 1.158]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "blue_4", "place": [0.5451166388723558, 0.50424354
     {"box": "red_2", "place": [0.6992441985962555, 0.12318800927271373]}]', cost: 10.476027, lower_bound: 10.476027,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 3374 expansions) from the phase+hungarian+2opt
-    plan, seconds: 10.8342}
+    plan, seconds: 7.6595}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 12.6
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.849, 1.151]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_3", "place": [0.2432814144103635, 0.153211140
     0.3503430880287156]}, {"box": "blue_4", "place": [0.9977501072440544, 0.24123691481106363]}]', cost: 13.007495,
   lower_bound: 13.007495, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 180 expansions)
-    from the phase+hungarian+2opt plan, seconds: 1.2808}
+    from the phase+hungarian+2opt plan, seconds: 0.8124}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 15.7
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.821, 1.179]

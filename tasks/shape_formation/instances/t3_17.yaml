@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.373455887108136, 0.2039653478
     0.29263602018334245]}, {"box": "red_5", "place": [0.2713830688368273, 0.19754347048132473]}]', cost: 11.029571,
   lower_bound: 11.029571, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 2473 expansions)
-    from the phase+hungarian+2opt plan, seconds: 9.3905}
+    from the phase+hungarian+2opt plan, seconds: 6.7855}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 13.3
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.817, 1.183]

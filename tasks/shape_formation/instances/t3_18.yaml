@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.9064889740920582, 0.380255863
     0.32767866198264217]}, {"box": "red_5", "place": [1.0501180956170486, 0.49907620616309845]}]', cost: 13.095052,
   lower_bound: 13.095052, bound_method: 'A* over phase, assignment of boxes to grid points and move order,
     search exhausted (admissible heuristic)', proven: true, solver: A* (optimal after 8994 expansions)
-    from the phase+hungarian+2opt plan, seconds: 25.4025}
+    from the phase+hungarian+2opt plan, seconds: 90.3553}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 15.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.827, 1.173]

@@ -11,7 +11,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.9021934955049953, 0.589274897
     "red_5", "place": [0.8038065044950046, 0.7246929734339735]}]', cost: 11.820737, lower_bound: 11.820737,
   bound_method: 'A* over phase, assignment of boxes to grid points and move order, search exhausted (admissible
     heuristic)', proven: true, solver: A* (optimal after 2214 expansions) from the phase+hungarian+2opt
-    plan, seconds: 3.1129}
+    plan, seconds: 4.565}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -71,3 +71,4 @@ arm:
 t_max: 14.2
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.819, 1.181]

@@ -13,7 +13,7 @@ reference: {answer: '[{"box": "blue_5", "place": [0.5337171019597741, 0.28846465
   bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
     moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
     distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.3324}
+    plan, seconds: 0.3148}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -78,3 +78,4 @@ arm:
 t_max: 14.1
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.846, 1.154]

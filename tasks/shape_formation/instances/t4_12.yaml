@@ -13,7 +13,7 @@ reference: {answer: '[{"box": "blue_6", "place": [0.9094148894323321, 0.08535478
   bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
     moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
     distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.2778}
+    plan, seconds: 0.2806}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -78,3 +78,4 @@ arm:
 t_max: 15.6
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.811, 1.189]

@@ -13,7 +13,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.8328115294937453, 0.486099327
     f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance to
     its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
     leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
-  seconds: 0.3068}
+  seconds: 0.6465}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -78,3 +78,4 @@ arm:
 t_max: 16.3
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.812, 1.188]

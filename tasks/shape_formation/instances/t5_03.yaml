@@ -15,7 +15,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.8547293254933305, 0.139438006
   lower_bound: 13.989192, bound_method: 'the larger of the least f-value left open by A* after 200000
     expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
     box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
-    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.472}
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.4897}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -97,3 +97,4 @@ arm:
 t_max: 18.2
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.837, 1.163]

@@ -15,7 +15,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.4021307061422684, 0.441812584
     least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
     to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
     leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
-  seconds: 0.3919}
+  seconds: 0.4584}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -97,3 +97,4 @@ arm:
 t_max: 21.7
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.805, 1.195]

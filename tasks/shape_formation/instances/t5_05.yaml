@@ -14,7 +14,7 @@ reference: {answer: '[{"box": "red_1", "place": [0.6274974875006297, 0.539355970
   bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
     moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
     distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.6138}
+    plan, seconds: 0.5248}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -96,3 +96,4 @@ arm:
 t_max: 21.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.821, 1.179]

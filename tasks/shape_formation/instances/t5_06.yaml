@@ -14,7 +14,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.47744903269868183, 0.39704143
   lower_bound: 13.747301, bound_method: 'the larger of the least f-value left open by A* after 200000
     expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
     box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
-    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.1211}
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.1207}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -96,3 +96,4 @@ arm:
 t_max: 17.7
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.832, 1.168]

@@ -14,7 +14,7 @@ reference: {answer: '[{"box": "blue_3", "place": [0.3863333333333332, 0.27733333
     larger of the least f-value left open by A* after 200000 expansions and: each box moved once (2 handling
     + distance to its outline / v_max), home to the nearest box, the least start-to-outline distance per
     later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
-    plan, seconds: 0.3913}
+    plan, seconds: 0.507}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -96,3 +96,4 @@ arm:
 t_max: 19.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.808, 1.192]

@@ -16,7 +16,7 @@ reference: {answer: '[{"box": "green_1", "place": [0.4416, 0.4908]}, {"box": "bl
   lower_bound: 17.903783, bound_method: 'the larger of the least f-value left open by A* after 200000
     expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
     box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
-    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.8732}
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 0.9361}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -109,3 +109,4 @@ arm:
 t_max: 23.5
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.832, 1.168]

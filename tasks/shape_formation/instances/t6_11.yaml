@@ -17,7 +17,7 @@ reference: {answer: '[{"box": "blue_5", "place": [0.136610434529704, 0.482835212
     least f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance
     to its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
     leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
-  seconds: 1.2041}
+  seconds: 2.2455}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -110,3 +110,4 @@ arm:
 t_max: 21.5
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.805, 1.195]

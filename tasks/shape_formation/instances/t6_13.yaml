@@ -17,7 +17,7 @@ reference: {answer: '[{"box": "green_2", "place": [0.5847333333333333, 0.4059333
     f-value left open by A* after 200000 expansions and: each box moved once (2 handling + distance to
     its outline / v_max), home to the nearest box, the least start-to-outline distance per later empty
     leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan,
-  seconds: 0.9634}
+  seconds: 2.6177}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -110,3 +110,4 @@ arm:
 t_max: 25.9
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.841, 1.159]

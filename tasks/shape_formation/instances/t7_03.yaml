@@ -19,7 +19,7 @@ reference: {answer: '[{"box": "green_5", "place": [0.5242666666666667, 0.1345333
   bound_method: 'the larger of the least f-value left open by A* after 200000 expansions and: each box
     moved once (2 handling + distance to its outline / v_max), home to the nearest box, the least start-to-outline
     distance per later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.4652}
+    plan, seconds: 6.4363}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -128,3 +128,4 @@ arm:
 t_max: 28.0
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.803, 1.197]

@@ -18,7 +18,7 @@ reference: {answer: '[{"box": "red_2", "place": [0.4759531472970794, 0.174411535
   cost: 20.585746, lower_bound: 18.979249, bound_method: 'the larger of the least f-value left open by
     A* after 200000 expansions and: each box moved once (2 handling + distance to its outline / v_max),
     home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
-  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 1.2679}
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 6.362}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -127,3 +127,4 @@ arm:
 t_max: 24.8
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.839, 1.161]

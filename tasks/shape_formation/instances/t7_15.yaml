@@ -19,7 +19,7 @@ reference: {answer: '[{"box": "red_4", "place": [0.7811428522364032, 0.349496198
   lower_bound: 19.110029, bound_method: 'the larger of the least f-value left open by A* after 200000
     expansions and: each box moved once (2 handling + distance to its outline / v_max), home to the nearest
     box, the least start-to-outline distance per later empty leg', proven: false, solver: A* (stopped
-    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 1.295}
+    after 30 expansions) from the phase+hungarian+2opt plan, seconds: 2.9525}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -128,3 +128,4 @@ arm:
 t_max: 25.3
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.804, 1.196]

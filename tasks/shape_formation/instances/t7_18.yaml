@@ -18,7 +18,7 @@ reference: {answer: '[{"box": "yellow_4", "place": [0.272, 0.4816666666666667]},
   cost: 28.249102, lower_bound: 25.052428, bound_method: 'the larger of the least f-value left open by
     A* after 200000 expansions and: each box moved once (2 handling + distance to its outline / v_max),
     home to the nearest box, the least start-to-outline distance per later empty leg', proven: false,
-  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 1.4224}
+  solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt plan, seconds: 2.7974}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -127,3 +127,4 @@ arm:
 t_max: 33.9
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.801, 1.199]

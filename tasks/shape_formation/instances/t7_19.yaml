@@ -19,7 +19,7 @@ reference: {answer: '[{"box": "yellow_4", "place": [0.73, 0.147]}, {"box": "blue
     larger of the least f-value left open by A* after 200000 expansions and: each box moved once (2 handling
     + distance to its outline / v_max), home to the nearest box, the least start-to-outline distance per
     later empty leg', proven: false, solver: A* (stopped after 30 expansions) from the phase+hungarian+2opt
-    plan, seconds: 1.3752}
+    plan, seconds: 2.1526}
 table: [0.0, 0.0, 1.2, 0.8]
 box_size: 0.04
 boxes:
@@ -128,3 +128,4 @@ arm:
 t_max: 27.6
 phases: 5
 on_shape_tolerance: 0.004
+spacing_band: [0.813, 1.187]
