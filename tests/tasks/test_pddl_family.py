@@ -154,3 +154,11 @@ def test_apply_deletes_before_adds():
     domain, prob = read(GRIPPER, PROBLEM)
     state = apply(domain, prob, frozenset(prob.init), GroundAction(name="pick", args=("b1", "r1", "left")))
     assert ("carry", "b1", "left") in state and ("free", "left") not in state and ("at", "b1", "r1") not in state
+
+
+def test_a_predicate_may_share_its_name_with_an_action():
+    # PDDL keeps them apart (PDDLGym's domains name predicates after their actions).
+    domain_text = GRIPPER.replace("(free ?g - gripper)", "(free ?g - gripper) (pick ?g - gripper)")
+    domain, prob = read(domain_text, PROBLEM)
+    assert {p.name for p in domain.predicates} >= {"pick"} and domain.schema("pick") is not None
+    assert validate(domain, prob, [GroundAction(name="pick", args=("b1", "r1", "left"))]).code == "goal_not_reached"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import threading
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -68,12 +69,16 @@ _LOCK = threading.Lock()
 def _reader() -> Any:
     # Building the grammar costs more than parsing a problem: one reader serves every parse.
     from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import get_environment
 
+    # PDDL keeps predicates and actions in separate namespaces (e.g. PDDLGym's `board` is both).
+    get_environment().error_used_name = False
     return PDDLReader()
 
 
 def _parse(domain_text: str, problem_text: str | None) -> Any:
-    with _LOCK:  # the reader keeps state while it parses
+    with _LOCK, warnings.catch_warnings():  # the reader keeps state while it parses
+        warnings.simplefilter("ignore")  # its notes (reused names, deprecations) are not the user's errors
         return _reader().parse_problem_string(domain_text, problem_text)
 
 
