@@ -13,7 +13,8 @@ Lines that are not moves are prose and skipped, including a header that ends wit
 no stack numbers ("Move sequence from start to goal:"). Every rule compares these canonical
 block letters and stack numbers. Verdict codes, checked in this order per move:
 
-- `malformed`: no move lines, or a line that starts with "move" but is not a move.
+- `malformed`: no move lines, a line that starts with "move" but is not a move, or a move naming a
+  second source or destination ("Move B from 3 to 1 to 2").
 - `unknown_block`: X is not a block of the instance.
 - `unknown_stack`: S or D is not a stack number of the instance (e.g. `table`).
 - `same_stack`: S equals D.
@@ -70,6 +71,8 @@ _FROM = re.compile(r"\bfrom\b", re.IGNORECASE)
 _MOVE_OF_BLOCK = re.compile(r"^\W*(?:step\s*\d+\s*[:.)-]?\s*|\d+\s*[:.)-]\s*)?move\s+(?:block\s+)?\S\s.*\d",
                             re.IGNORECASE)
 _DECORATION = re.compile(r"[*_`]")
+# After a move, another `to`/`from` with a stack number: the move's endpoints are ambiguous.
+_SECOND_ENDPOINT = re.compile(r"\b(?:to|from)\s+(?:stack\s*)?[^\s,;]*\d", re.IGNORECASE)
 _STACK_NUMBER = re.compile(r"^(?:stack\s*)?[0-9]+$", re.IGNORECASE)
 _DEFAULT_OFFLINE_S = 600.0
 
@@ -358,6 +361,11 @@ def _read_moves(body: str) -> BlocksworldPlan | ParseError:
             continue  # prose such as "Move the blocks as follows:"
         if not found:
             return ParseError(message=f"not a move of the form 'Move X from S to D': {raw.strip()[:80]!r}")
+        ends = [m.end() for m in found]
+        starts = [m.start() for m in found[1:]] + [len(line)]
+        if any(_SECOND_ENDPOINT.search(line[a:b]) for a, b in zip(ends, starts, strict=True)):
+            # "Move B from 3 to 1 to 2": readers differ on which stack is meant, so none is chosen.
+            return ParseError(message=f"a move names a second source or destination: {raw.strip()[:80]!r}")
         moves += [BlockMove(block=canonical_block(m["block"]), source=canonical_stack(m["src"]),
                             dest=canonical_stack(m["dst"])) for m in found]
     if not moves:

@@ -88,6 +88,15 @@ def test_blocksworld_punctuation_after_a_destination_still_ends_it(line) -> None
     assert check("blocksworld", BW, f"<<<\n{line}\n>>>").valid
 
 
+@pytest.mark.parametrize("line", ["Move I from 1 to 2 to 3", "Move I from 1 to 2 to stack 3",
+                                  "Move I from 1 to 2 (then from 3)"])
+def test_blocksworld_a_move_naming_a_second_endpoint_is_malformed(line) -> None:
+    # Readers differ on which stack "to 2 to 3" means; strict reads neither, in every position.
+    verdict = check("blocksworld", BW, f"<<<\n{line}\n>>>")
+    assert (verdict.valid, verdict.code) == (False, "malformed"), verdict.message
+    assert check("blocksworld", BW, "<<<\nMove I from 1 to 2 (I is now on its goal)\n>>>").valid
+
+
 @pytest.mark.parametrize(("where", "text", "code"), [
     ("agent", "Agent[0.50000000000000001, 0.5]", "agent_off_grid"),
     ("agent", "Agent[0.5, 0.4999999999999999999]", "agent_off_grid"),
