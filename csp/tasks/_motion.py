@@ -471,6 +471,14 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         self._planners: dict[str, VisibilityPlanner] = {}
         self._exact: dict[str, ExactPlanner] = {}
 
+    def symmetry_key(self, instance: MotionInstance) -> str:
+        """The workspace, each robot's start, goal and radius and each obstacle's vertices, all
+        without names: robots and obstacles are only names."""
+        robots = sorted(repr(r.model_dump(mode="json")) for r in instance.robots.values())
+        obstacles = sorted(repr(v) for v in instance.obstacles.values())
+        rest = instance.model_dump(mode="json", exclude={"id", "seed", "tier", "reference", "robots", "obstacles"})
+        return repr((robots, obstacles, sorted(rest.items())))
+
     def exact_planner(self, instance: MotionInstance) -> ExactPlanner:
         """The instance's exact planner, shared by its bound and its reference (a few kept)."""
         key = repr((instance.workspace, instance.robots, instance.obstacles, instance.clearance,

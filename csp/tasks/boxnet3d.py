@@ -363,6 +363,16 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
     closed_loop: ClassVar[bool] = True
 
     # -- generation ----------------------------------------------------------------------------
+
+    def symmetry_key(self, instance: Boxnet3dInstance) -> str:
+        """Each box's start with the bowls of its colour, without the colour and box names (arms and
+        zones keep theirs: they are places in the row, not interchangeable names)."""
+        pairs = sorted(repr((b.position, sorted((w.center, w.radius) for w in instance.bowls.values()
+                                                if w.color == b.color)))
+                       for b in instance.boxes.values())
+        rest = instance.model_dump(mode="json", exclude={"id", "seed", "tier", "reference", "boxes", "bowls"})
+        return repr((pairs, sorted(repr(x) for x in rest.items())))
+
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> Boxnet3dInstance:
         params = spec.tiers[tier - 1]
         n_arms, n_boxes = int(params["arms"]), int(params["boxes"])

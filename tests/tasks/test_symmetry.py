@@ -56,7 +56,28 @@ def rename_shape_formation(inst: Instance, rng: random.Random) -> Instance:
     return inst.model_copy(update={"boxes": boxes, "bowls": {f"b{k}": b for k, b in enumerate(bowls)}, "shapes": shapes})
 
 
-RENAMINGS = {"boxnet": rename_boxnet, "boxnet_v2": rename_boxnet_v2, "boxlift": rename_boxlift,
+def rename_motion(inst: Instance, rng: random.Random) -> Instance:
+    robots = list(inst.robots.values())  # type: ignore[attr-defined]  # Instance is the base model here
+    rng.shuffle(robots)
+    obstacles = list(inst.obstacles.values())  # type: ignore[attr-defined]
+    rng.shuffle(obstacles)
+    return inst.model_copy(update={"robots": {f"r{k}": r for k, r in enumerate(robots)},
+                                   "obstacles": {f"o{k}": o for k, o in enumerate(obstacles)}})
+
+
+def rename_boxnet3d(inst: Instance, rng: random.Random) -> Instance:
+    colours = sorted({b.color for b in inst.boxes.values()})  # type: ignore[attr-defined]
+    perm = dict(zip(colours, rng.sample(colours, len(colours)), strict=True))
+    items = list(inst.boxes.values())  # type: ignore[attr-defined]
+    rng.shuffle(items)
+    return inst.model_copy(update={
+        "boxes": {f"box{k}": b.model_copy(update={"color": perm[b.color]}) for k, b in enumerate(items)},
+        "bowls": {f"bowl{k}": w.model_copy(update={"color": perm[w.color]})
+                  for k, w in enumerate(inst.bowls.values())}})  # type: ignore[attr-defined]
+
+
+RENAMINGS = {"path_racecars": rename_motion, "path_drones": rename_motion, "boxnet3d": rename_boxnet3d,
+             "boxnet": rename_boxnet, "boxnet_v2": rename_boxnet_v2, "boxlift": rename_boxlift,
              "gridworld": rename_gridworld, "blocksworld": rename_blocksworld,
              "shape_formation": rename_shape_formation}
 
