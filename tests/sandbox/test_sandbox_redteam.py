@@ -42,7 +42,10 @@ def test_fallbacks_hide_the_benchmark_and_import_only_the_toolkit(fallback):
     # outputs/ and ../shared; and with the toolkit's read-only path the checkout itself was put on
     # PYTHONPATH, so `import csp` found the package.
     probes = [CHECKOUT / "tasks", CHECKOUT / "csp", CHECKOUT / ".git", CHECKOUT / "outputs", CHECKOUT / "README.md",
-              *(p for p in CHECKOUT.parent.iterdir() if p != CHECKOUT)]  # ../shared: the published data
+              # ../shared: the published data. The programs' own venv of allow-listed libraries is
+              # bound back on purpose; it is a sibling too when the checkout lives in /tmp.
+              *(p for p in CHECKOUT.parent.iterdir()
+                if p != CHECKOUT and not p.name.startswith("csp-sandbox-venv-"))]
     result = sb(f"""
         import glob, importlib.util, os
         import csp_toolkit
