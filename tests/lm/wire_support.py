@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
-
-from csp.__main__ import CONF_DIR, settings_from
-from csp.schema import register
 from csp.testing.fake_anthropic import FakeAnthropicServer
 from csp.testing.fake_openai import FakeMistralServer, FakeOpenAIServer
+from csp.testing.settings import settings_for
+
+__all__ = ["WIRES", "Wire", "settings_for", "wire_overrides"]
 
 
 @dataclass(frozen=True)
@@ -60,18 +57,6 @@ WIRES = {
                   served_model="Qwen2.5-7B-Instruct"),
     "mistral_large": Wire("mistral_large", FakeMistralServer, "MISTRAL_API_KEY", "authorization", 7e-7, 2.1e-6),
 }
-
-
-def settings_for(*overrides: str) -> Any:
-    """RunSettings for these command-line overrides, composed as `python -m csp` composes them."""
-    register()
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            cfg = compose(config_name="config", overrides=list(overrides))
-    finally:
-        GlobalHydra.instance().clear()
-    return settings_from(cfg)
 
 
 def wire_overrides(wire: Wire, base_url: str, *extra: str) -> list[str]:

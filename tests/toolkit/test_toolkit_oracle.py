@@ -1,23 +1,13 @@
 """The oracle serves both toolkit methods: its programs import csp_toolkit in the sandbox and the plan passes."""
 
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
 
-from csp.__main__ import CONF_DIR, settings_from
 from csp.runner import Evaluator
-from csp.schema import register
+from csp.testing.settings import settings_for
 
 
 def evaluator(*overrides):
-    register()
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            settings = settings_from(compose(config_name="config", overrides=list(overrides)))
-    finally:
-        GlobalHydra.instance().clear()
-    return Evaluator(settings)
+    return Evaluator(settings_for(*overrides))
 
 
 @pytest.mark.parametrize("method", ["csp_toolkit", "code_answer_toolkit"])
