@@ -16,8 +16,8 @@ from typing import Any, Literal
 import dspy
 from pydantic import BaseModel, ConfigDict, Field
 
-from csp.callinfo import CallSettings, Usage
-from csp.oracle import ORACLE_NAME, OracleEngine
+from csp.oracle.engine import ORACLE_NAME, OracleEngine
+from csp.run.callinfo import CallSettings, Usage
 from csp.tasks.base import Instance, Task
 
 # Price calls from the cost map shipped with LiteLLM; never fetch it from the network.

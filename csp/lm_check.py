@@ -150,6 +150,6 @@ def _priced(config: ModelConfig) -> bool:
 
 
 def check_run_models(settings: Any) -> list[str]:
-    """The preflight of a run's settings (csp.settings.RunSettings); returns the warnings to print."""
+    """The preflight of a run's settings (csp.run.settings.RunSettings); returns the warnings to print."""
     return check_models(settings.model, settings.roles, max_cost_usd=settings.runner.max_cost_usd,
                         method=settings.method.params())

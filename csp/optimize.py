@@ -17,7 +17,7 @@ from typing import Any
 import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 
-from csp.__main__ import UsageError, hydra_command
+from csp.cli.run import UsageError, hydra_command
 from csp.tasks.base import Instance, Scoring, Task
 
 OPTIMIZERS = ("bootstrap", "mipro", "gepa")
@@ -82,14 +82,14 @@ def run(cfg: Any) -> float:
     from hydra.core.hydra_config import HydraConfig
     from omegaconf import OmegaConf
 
-    from csp.__main__ import settings_from
+    from csp.cli.run import settings_from
     from csp.lm import MissingAPIKey, build_lm, check_credentials
     from csp.lm_check import check_run_models
     from csp.methods import build_method
     from csp.methods.base import method_label
     from csp.provenance import ProgramProvenance, check_program_roles, read_program, role_models
-    from csp.results import write_json_atomic
-    from csp.runner import role_of
+    from csp.run.evaluation import role_of
+    from csp.run.results import write_json_atomic
     from csp.tasks.base import get_task
     from csp.tasks.store import SpecError, load_instances
 
@@ -174,7 +174,7 @@ def _proposer_lm(task_is_oracle: bool, task_lm: dspy.LM) -> dspy.LM:
     the oracle, which cannot write prompts; it then gets a proposer with one fixed, neutral proposal."""
     if not task_is_oracle:
         return task_lm
-    from csp.oracle_proposer import FixedProposalEngine
+    from csp.oracle.proposer import FixedProposalEngine
 
     return dspy.LM("oracle/proposer", engine=FixedProposalEngine(), cache=False, num_retries=0)
 

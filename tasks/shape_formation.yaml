@@ -3,7 +3,7 @@ version: 2
 description: >-
   One arm moves colour boxes onto target outlines (circles, then triangles, squares and lines),
   spread evenly, clear of bowls and of each other, within the time limit; least total time.
-  Every number is fixed in tasks/shape_formation.md.
+  Every number is fixed in csp/tasks/shape_formation/README.md.
 per_tier: 20
 seed: 7000000
 tiers:

@@ -1,7 +1,7 @@
 """The run summary names the vocabulary variant and the benchmark version its numbers come from."""
 
-from csp.results import ResultRecord
-from csp.summary import summary_markdown
+from csp.run.results import ResultRecord
+from csp.run.summary import summary_markdown
 from csp.tasks.base import Verdict
 
 

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from csp import sandbox
-from csp.oracle import OracleEngine
+from csp.oracle.engine import OracleEngine
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, Responder
 
 PHASES = ("prompt_s", "lm_s", "sandbox_s", "validate_s", "write_s")
@@ -90,8 +90,8 @@ def settings(*overrides: str) -> Any:
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
-    from csp.__main__ import CONF_DIR, settings_from
-    from csp.schema import register
+    from csp.cli.run import CONF_DIR, settings_from
+    from csp.run.schema import register
 
     register()
     GlobalHydra.instance().clear()
@@ -128,7 +128,7 @@ def serve(task: str, latency_s: float, write_code: bool, conn: Any) -> None:
 def throughput(task: str, latency_s: float, concurrency: int, sandbox_slots: int | None, write_code: bool) -> None:
     import multiprocessing
 
-    from csp.runner import Evaluation
+    from csp.run.evaluation import Evaluation
 
     if sandbox_slots:
         sandbox.set_concurrency(sandbox_slots)
@@ -170,7 +170,7 @@ def throughput(task: str, latency_s: float, concurrency: int, sandbox_slots: int
 
 
 def overhead(task: str, concurrency: int) -> None:
-    from csp.runner import Evaluation
+    from csp.run.evaluation import Evaluation
 
     with tempfile.TemporaryDirectory() as out:
         run = Evaluation(settings(f"+task={task}", "model=oracle", "runner.progress=false",

@@ -9,9 +9,9 @@ from __future__ import annotations
 import argparse
 import time
 
+from csp.cli.tasks import print_verify, verify_task
 from csp.tasks import store
 from csp.tasks.base import Scoring, get_task, task_names
-from csp.tasks.cli import print_verify, verify_task
 
 DISCRETE = ["boxnet", "boxnet_v2", "blocksworld", "boxlift", "gridworld"]
 VERIFY_GOAL_S, VALIDATE_GOAL_S = 120.0, 2.0

@@ -6,8 +6,8 @@ No implementation for these tasks was published; the choices made here:
   legal action of the task's incremental interface, never a solver's: the simulator's legal
   actions on the discrete tasks; on the motion tasks each robot's geometry-only skill library
   (wait, moves to its goal region, to points offset from obstacle corners by radius + clearance,
-  to a fixed lattice; csp.tasks._motion_skills); on Shape Formation each box onto evenly spaced
-  points along its colour's outline at a fixed grid of phases (csp.tasks._shape_slots).
+  to a fixed lattice; csp.motion.skills); on Shape Formation each box onto evenly spaced
+  points along its colour's outline at a fixed grid of phases (csp.tasks.shape_formation.slots).
 * Syntactic check: every proposed action must be copied exactly from the legal actions and the
   step must pass `apply_step` (one action per robot, no conflicts); otherwise the planner is told
   what was wrong and asked again, at most `syntax_retries` more times. A step that never passes

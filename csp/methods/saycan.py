@@ -6,8 +6,8 @@ No implementation for these tasks was published; the choices made here:
   never a solver's: the legal actions of the task's simulator on the discrete tasks; on the motion
   tasks each robot's skill library computed from the instance geometry alone (wait, moves to its
   goal region, to points offset from obstacle corners by radius + clearance, to a fixed lattice;
-  csp.tasks._motion_skills); on Shape Formation each box onto evenly spaced points along its
-  colour's outline at a fixed grid of phases (csp.tasks._shape_slots). On multi-robot tasks a
+  csp.motion.skills); on Shape Formation each box onto evenly spaced points along its
+  colour's outline at a fixed grid of phases (csp.tasks.shape_formation.slots). On multi-robot tasks a
   joint step is built action by action: robots that already act in the step are left out, and
   once the step has an action the pseudo-action `end step` is offered too; single-robot tasks
   take one action per step.

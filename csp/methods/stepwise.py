@@ -2,7 +2,7 @@
 
 Candidates come only from the task: `legal_actions` in the current state (discrete tasks: the
 simulator's legal actions; motion tasks: the geometry-only skill library of
-csp.tasks._motion_skills; Shape Formation: the even placements of csp.tasks._shape_slots). No
+csp.motion.skills; Shape Formation: the even placements of csp.tasks.shape_formation.slots). No
 method here reads a stored reference, a solver or a bound.
 
 The history text has one line per executed joint step, `step k: action | action`, and a line

@@ -11,10 +11,14 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from csp.published import blocksworld, boxlift, boxnet, boxnet_v2, gridworld
 from csp.published.common import Found
 from csp.tasks import store
 from csp.tasks.base import Instance, Reference, Scoring, Task, get_task
+from csp.tasks.blocksworld import published as blocksworld
+from csp.tasks.boxlift import published as boxlift
+from csp.tasks.boxnet import published as boxnet
+from csp.tasks.boxnet_v2 import published as boxnet_v2
+from csp.tasks.gridworld import published as gridworld
 
 SPLIT = "published"
 DEFAULT_BUDGET_S = 0.2  # per instance; unproven references keep their lower bound

@@ -12,7 +12,7 @@ from csp.methods.base import method_label
 from csp.provenance import assignment
 from csp.report.load import Run
 from csp.report.published import METHODS, TASK_TITLES
-from csp.results import RESULTS_FILE, ResultRecord
+from csp.run.results import RESULTS_FILE, ResultRecord
 
 
 @dataclass(frozen=True)

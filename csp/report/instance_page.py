@@ -100,8 +100,8 @@ def _rounds(trace: list[dict[str, Any]]) -> str:
 
 def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
     """The drawn plan of a motion task as an <img> (relative), or a note saying why there is none."""
+    from csp.report.render import render
     from csp.tasks.store import find_instance
-    from csp.viz import render
 
     r = entry.record
     try:

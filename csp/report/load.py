@@ -8,7 +8,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict
 
-from csp.results import RESULTS_FILE, BenchmarkId, ResultRecord, ResultsFile
+from csp.run.results import RESULTS_FILE, BenchmarkId, ResultRecord, ResultsFile
 
 
 class ReportError(Exception):

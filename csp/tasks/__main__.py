@@ -1,6 +1,6 @@
-"""`python -m csp.tasks`: the task command line (see csp.tasks.cli)."""
+"""`python -m csp.tasks`: the task command line (see csp.cli.tasks)."""
 
-from csp.tasks.cli import main
+from csp.cli.tasks import main
 
 if __name__ == "__main__":
     raise SystemExit(main())

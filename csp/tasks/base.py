@@ -296,7 +296,7 @@ def _discover() -> None:
     import csp.tasks as package
 
     for info in pkgutil.iter_modules(package.__path__):
-        if info.name not in {"base", "store", "cli", "__main__"} and not info.name.startswith("_"):
+        if info.ispkg:  # a family is a package; the modules beside them (base, store, parsing) are shared
             importlib.import_module(f"csp.tasks.{info.name}")
     _DISCOVERED = True
 

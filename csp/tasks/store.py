@@ -12,7 +12,7 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
-from csp.results import BenchmarkId
+from csp.run.results import BenchmarkId
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
 
 log = logging.getLogger(__name__)

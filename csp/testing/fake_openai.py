@@ -146,7 +146,7 @@ def oracle_responder(task_name: str, instances: list[Any] | None = None, **reply
     """A responder that answers like the oracle, so a real HTTP run can be solved end to end."""
     from dspy.lm15 import Message, Request
 
-    from csp.oracle import OracleEngine
+    from csp.oracle.engine import OracleEngine
     from csp.tasks.base import get_task
     from csp.tasks.store import load_instances
 

@@ -7,8 +7,8 @@ from typing import Any
 from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 
-from csp.__main__ import CONF_DIR, settings_from
-from csp.schema import register
+from csp.cli.run import CONF_DIR, settings_from
+from csp.run.schema import register
 
 
 def settings_for(*overrides: str) -> Any:

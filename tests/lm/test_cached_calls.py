@@ -6,8 +6,8 @@ import pytest
 from wire_support import settings_for
 
 from csp.report.aggregate import Stats
-from csp.runner import Evaluation
-from csp.summary import summary_markdown
+from csp.run.evaluation import Evaluation
+from csp.run.summary import summary_markdown
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
 
 IDS = "ids=[t1_00]"

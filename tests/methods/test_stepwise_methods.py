@@ -12,7 +12,7 @@ from dspy.utils.dummies import DummyLM
 
 from csp.methods.hmas2 import HMAS2
 from csp.methods.saycan import END_STEP, SayCan, likelihood_from_logprobs, top_k
-from csp.tasks import _motion_skills
+from csp.motion import skills as _motion_skills
 from csp.tasks.base import IllegalAction, ParseError, get_task
 from csp.tasks.store import load_instances
 
@@ -210,14 +210,14 @@ def _blind(monkeypatch, task):
     for name in ("solve", "distance_to_goal", "plan_steps"):
         _forbid(monkeypatch, type(task), name)
     if task.name == "shape_formation":
-        from csp.solvers import shape_plan
+        from csp.tasks.shape_formation import plan as shape_plan
 
         for name in ("reference", "choose_slots"):
             if hasattr(shape_plan, name):
                 _forbid(monkeypatch, shape_plan, name)
     if task.name.startswith("path_"):
-        from csp.solvers.motion_visibility import VisibilityPlanner
-        from csp.tasks import _motion
+        from csp.motion import core as _motion
+        from csp.motion.roadmap import VisibilityPlanner
 
         _forbid(monkeypatch, VisibilityPlanner, "graph")
         _forbid(monkeypatch, _motion, "plan_visibility")
@@ -272,7 +272,7 @@ def test_path_skill_libraries_hold_none_of_the_references_waypoints(name):
 
 
 def test_shape_formation_offers_more_than_the_references_places():
-    from csp.tasks.shape_formation import candidate_slots
+    from csp.tasks.shape_formation.task import candidate_slots
 
     used = offered = richer = closed_instances = 0
     for inst in load_instances("shape_formation"):
@@ -314,7 +314,7 @@ def test_motion_corner_skills_keep_radius_plus_clearance_and_blocked_moves_are_n
 
 
 def test_shape_formation_keeps_one_phase_per_shape():
-    from csp.tasks.shape_formation import candidate_slots
+    from csp.tasks.shape_formation.task import candidate_slots
 
     task = get_task("shape_formation")
     for inst in load_instances("shape_formation"):

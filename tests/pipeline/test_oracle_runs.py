@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from csp.results import ResultRecord
+from csp.run.results import ResultRecord
 
 ROOT = Path(__file__).resolve().parents[2]
 DISCRETE = ["blocksworld", "boxlift", "boxnet", "boxnet_v2", "gridworld"]

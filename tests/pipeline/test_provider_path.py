@@ -114,8 +114,8 @@ def test_each_role_can_take_its_own_model(tmp_path):
     """`model.steer=NAME` gives SteerLLM another model config; its key is checked before any work."""
     from hydra import compose, initialize_config_dir
 
-    from csp.__main__ import CONF_DIR, settings_from
-    from csp.schema import register
+    from csp.cli.run import CONF_DIR, settings_from
+    from csp.run.schema import register
 
     register()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):

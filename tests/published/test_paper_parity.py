@@ -25,11 +25,11 @@ from typing import Any
 import pytest
 
 from csp.published.importer import FORMATS, distinct
-from csp.solvers import blocksworld_search
-from csp.solvers.boxlift_greedy import greedy_plan
 from csp.tasks import store
 from csp.tasks.base import Scoring, get_task
-from csp.tasks.gridworld import optimal_walk
+from csp.tasks.blocksworld import search as blocksworld_search
+from csp.tasks.boxlift.greedy import greedy_plan
+from csp.tasks.gridworld.task import optimal_walk
 
 FIXTURES = Path(__file__).parent / "fixtures" / "dataset_gather"
 SHARED = Path(os.environ.get("CSP_PUBLISHED_DIR")

@@ -7,8 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from csp.published import blocksworld, boxlift, boxnet, boxnet_v2, gridworld
 from csp.published.common import PublishedFormatError
+from csp.tasks.blocksworld import published as blocksworld
+from csp.tasks.boxlift import published as boxlift
+from csp.tasks.boxnet import published as boxnet
+from csp.tasks.boxnet_v2 import published as boxnet_v2
+from csp.tasks.gridworld import published as gridworld
 from csp.tasks.store import load_spec
 
 DATA = Path(__file__).parent / "fixtures" / "dataset_gather"

@@ -10,8 +10,9 @@ from pathlib import Path
 
 import pytest
 
+from csp.cli import tasks as cli
 from csp.published.importer import better, import_published
-from csp.tasks import cli, store
+from csp.tasks import store
 from csp.tasks.base import Reference
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from csp.results import ResultRecord, ResultsFile
+from csp.run.results import ResultRecord, ResultsFile
 from csp.tasks.base import Verdict
 
 

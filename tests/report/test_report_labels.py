@@ -9,7 +9,7 @@ from pathlib import Path
 from report_fixtures import Inst, markdown_table, write_run
 
 from csp.report.build import write_report
-from csp.results import ResultRecord
+from csp.run.results import ResultRecord
 
 TWO = [Inst("t1_00", 1, True, True, 1.0), Inst("t1_01", 1, True, True, 1.0)]
 ONE_OF_TWO = [Inst("t1_00", 1, True, True, 1.0), Inst("t1_01", 1, False, False)]

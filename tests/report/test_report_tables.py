@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from report_fixtures import BW_CSP, BW_ORACLE, GRID_CODE, GRID_CSP, Inst, make_runs, markdown_table, write_run
 
-from csp.report.__main__ import main
+from csp.cli.report import main
 from csp.report.build import write_report
 
 

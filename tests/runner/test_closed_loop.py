@@ -5,7 +5,7 @@ import json
 
 from runner_support import settings_for
 
-from csp.runner import Evaluation
+from csp.run.evaluation import Evaluation
 
 
 def test_boxnet3d_trial_replans_after_a_slip_and_succeeds(tmp_path):

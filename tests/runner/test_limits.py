@@ -9,7 +9,7 @@ import time
 import pytest
 from runner_support import local_model, settings_for
 
-from csp.runner import Evaluation
+from csp.run.evaluation import Evaluation
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, oracle_responder
 
 IDS = "ids=[t1_00,t1_01,t1_02,t1_03,t1_04,t1_05]"

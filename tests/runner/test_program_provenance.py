@@ -13,9 +13,9 @@ from runner_support import settings_for
 
 from csp.methods import build_method
 from csp.provenance import LoadedProgram, ProgramError, ProgramProvenance, RoleModel, check_program_roles
-from csp.results import ResultRecord
-from csp.runner import Evaluation, Evaluator
-from csp.summary import write_summary
+from csp.run.evaluation import Evaluation, Evaluator
+from csp.run.results import ResultRecord
+from csp.run.summary import write_summary
 from csp.tasks.base import get_task
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -6,8 +6,8 @@ import json
 import pytest
 from runner_support import settings_for
 
-from csp.distributed import SlotGate, evaluate_remote
-from csp.runner import Evaluation
+from csp.run.evaluation import Evaluation
+from csp.run.ray_backend import SlotGate, evaluate_remote
 
 COMPARED = ("instance_id", "tier", "success_strict", "success_paper", "ratio", "rounds", "stop_reason", "lm_calls",
             "strict", "paper", "error")

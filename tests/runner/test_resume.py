@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from csp.results import ResultRecord, ResultsFile
+from csp.run.results import ResultRecord, ResultsFile
 from csp.tasks.base import Verdict
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
 

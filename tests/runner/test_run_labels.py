@@ -3,7 +3,7 @@
 import pytest
 from runner_support import settings_for
 
-from csp.runner import Evaluation, Evaluator, run_identity
+from csp.run.evaluation import Evaluation, Evaluator, run_identity
 
 
 @pytest.mark.parametrize(("overrides", "oracle_roles"), [

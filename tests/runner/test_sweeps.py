@@ -11,12 +11,12 @@ import pytest
 import yaml
 from runner_support import settings_for
 
-from csp.__main__ import group_options
+from csp.cli.run import group_options
 from csp.methods import METHODS
 from csp.methods.base import method_label
 from csp.report.build import write_report
-from csp.results import ResultRecord
-from csp.runner import Evaluation
+from csp.run.evaluation import Evaluation
+from csp.run.results import ResultRecord
 
 ROOT = Path(__file__).resolve().parents[2]
 EXPERIMENTS = ROOT / "conf" / "experiment"

@@ -375,7 +375,7 @@ def test_deep_nesting_becomes_an_answer_verdict_not_a_fault(task_name):
 
 def test_a_method_fault_keeps_where_it_failed(monkeypatch):
     from csp.bench.runner import settings
-    from csp.runner import Evaluator
+    from csp.run.evaluation import Evaluator
 
     evaluator = Evaluator(settings("+task=gridworld", "model=oracle", "method=code_answer", "n=1",
                                    "runner.progress=false"))

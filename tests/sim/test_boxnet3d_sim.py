@@ -8,14 +8,14 @@ import random
 import pytest
 from PIL import Image
 
-from csp.sim.boxnet3d import layout
-from csp.sim.boxnet3d.executor import Executor
-from csp.sim.boxnet3d.frames import FRAME_SIZE
-from csp.sim.boxnet3d.loop import run_trial
-from csp.sim.boxnet3d.perception import observe_camera, observe_state
-from csp.sim.boxnet3d.scene import Scene
 from csp.tasks.base import get_task
-from csp.tasks.boxnet3d import DONE, PickPlace, box_zone, problem_of, reference_actions, solve_text
+from csp.tasks.boxnet3d.sim import layout
+from csp.tasks.boxnet3d.sim.executor import Executor
+from csp.tasks.boxnet3d.sim.frames import FRAME_SIZE
+from csp.tasks.boxnet3d.sim.loop import run_trial
+from csp.tasks.boxnet3d.sim.perception import observe_camera, observe_state
+from csp.tasks.boxnet3d.sim.scene import Scene
+from csp.tasks.boxnet3d.task import DONE, PickPlace, box_zone, problem_of, reference_actions, solve_text
 from csp.tasks.store import load_instances
 
 FROZEN = {i.id: i for i in load_instances("boxnet3d")}

@@ -10,9 +10,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from csp.solvers import blocksworld_search as search
 from csp.tasks.base import Action, IllegalAction, ParseError, Scoring, get_task
-from csp.tasks.blocksworld import BlocksworldInstance
+from csp.tasks.blocksworld import search
+from csp.tasks.blocksworld.task import BlocksworldInstance
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("blocksworld")
@@ -306,7 +306,7 @@ def test_apply_step_rejects_illegal_moves_with_the_rule():
 # -- the PDDL encoding used to compare with Fast Downward ------------------------------------
 @pytest.mark.skipif(importlib.util.find_spec("up_fast_downward") is None, reason="Fast Downward not installed")
 def test_fast_downward_agrees_on_an_easy_instance():
-    from csp.bench.blocksworld import run_fast_downward
+    from csp.tasks.blocksworld.bench import run_fast_downward
 
     inst = load_instances("blocksworld")[0]
     outcome = run_fast_downward(inst, 30)
@@ -315,8 +315,8 @@ def test_fast_downward_agrees_on_an_easy_instance():
 
 # -- drawing -------------------------------------------------------------------------------
 def test_drawing_replays_moves_and_writes_a_picture(tmp_path):
-    from csp.viz import render
-    from csp.viz.blocksworld import _played, duration
+    from csp.report.render import render
+    from csp.tasks.blocksworld.drawing import _played, duration
 
     plan = TASK.parse(SOLUTION)
     assert duration(SMALL, plan) == 4

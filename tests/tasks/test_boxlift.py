@@ -6,13 +6,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from csp.solvers.boxlift_bounds import aggregate, lower_bound
-from csp.solvers.boxlift_colgen import config_bound, dive
-from csp.solvers.boxlift_cpsat import feasible_in, solve_boxlift
-from csp.solvers.boxlift_greedy import first_fit_plan, greedy_estimate, greedy_plan
 from csp.tasks import store
 from csp.tasks.base import IllegalAction, ParseError, RejectedInstance, Scoring, get_task
-from csp.tasks.boxlift import BoxLiftInstance, TierParams
+from csp.tasks.boxlift.bounds import aggregate, lower_bound
+from csp.tasks.boxlift.colgen import config_bound, dive
+from csp.tasks.boxlift.cpsat import feasible_in, solve_boxlift
+from csp.tasks.boxlift.greedy import first_fit_plan, greedy_estimate, greedy_plan
+from csp.tasks.boxlift.task import BoxLiftInstance, TierParams
 
 TASK = get_task("boxlift")
 SPEC = store.load_spec("boxlift")

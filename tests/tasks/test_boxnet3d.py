@@ -8,9 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from csp.sim.boxnet3d import layout
 from csp.tasks.base import IllegalAction, ParseError, Scoring, get_task
-from csp.tasks.boxnet3d import (
+from csp.tasks.boxnet3d.sim import layout
+from csp.tasks.boxnet3d.task import (
     DONE,
     OFF,
     ArmSpec,
@@ -282,8 +282,8 @@ def test_train_split_differs_from_test():
 
 
 def test_drawing_follows_the_plan(tmp_path):
-    from csp.viz import render
-    from csp.viz.boxnet3d import positions_at
+    from csp.report.render import render
+    from csp.tasks.boxnet3d.drawing import positions_at
 
     plan = TASK.parse(SOLUTION)
     pos, stopped = positions_at(SMALL, plan, None)

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.tasks.base import IllegalAction, Scoring, get_task
-from csp.tasks.boxnet_v2 import BoxnetV2Instance
+from csp.tasks.boxnet_v2.task import BoxnetV2Instance
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("boxnet_v2")
@@ -254,7 +254,7 @@ def test_incremental_interface_round_trip(inst):
 
 
 def test_render_draws_instance_and_plan(tmp_path):
-    from csp.viz import render
+    from csp.report.render import render
 
     inst = load_instances("boxnet_v2")[-1]
     assert render("boxnet_v2", inst, inst.reference.answer, tmp_path / "a.png").stat().st_size > 0

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from csp.tasks import cli
+from csp.cli import tasks as cli
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -199,12 +199,12 @@ def test_render_png_and_gif(capsys, tasks_dir: Path, tmp_path: Path) -> None:
 
 
 def test_render_without_a_renderer_is_one_line(capsys, tasks_dir: Path, tmp_path: Path, monkeypatch) -> None:
-    import csp.viz
+    import csp.report.render
 
     def no_drawer(name: str):
         raise ValueError(f"task {name!r} has no renderer")
 
-    monkeypatch.setattr(csp.viz, "drawer", no_drawer)
+    monkeypatch.setattr(csp.report.render, "drawer", no_drawer)
     code, _, err = run(capsys, "render", "gridworld", "t1_00", "-o", str(tmp_path / "a.png"))
     assert code == 2 and one_line_error(err) and "no renderer" in err
     assert not (tmp_path / "a.png").exists()

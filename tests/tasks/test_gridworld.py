@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from csp.tasks import store
 from csp.tasks.base import Action, IllegalAction, ParseError, Scoring
-from csp.tasks.gridworld import Gridworld, GridworldInstance, GridworldTier, free_graph, parse_cell
+from csp.tasks.gridworld.task import Gridworld, GridworldInstance, GridworldTier, free_graph, parse_cell
 
 TASK = Gridworld()
 FROZEN_DIR = Path(__file__).resolve().parents[2] / "tasks" / "gridworld" / "instances"

@@ -10,9 +10,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.geometry import time_parameterise
-from csp.solvers.motion_bounds import gate_spacing, turn_taking_bound
-from csp.solvers.motion_exact import ExactPlanner
-from csp.tasks._motion import MotionInstance, MotionRobot, problem_of
+from csp.motion.bounds import gate_spacing, turn_taking_bound
+from csp.motion.core import MotionInstance, MotionRobot, problem_of
+from csp.motion.exact import ExactPlanner
 from csp.tasks.base import Scoring, get_task
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
@@ -133,8 +133,8 @@ def test_full_regeneration_matches_frozen_files():
 
 
 def test_visibility_paths_are_never_longer_than_ompl_paths():
-    from csp.solvers.motion_ompl import ompl_path
-    from csp.solvers.motion_visibility import VisibilityPlanner
+    from csp.motion.ompl_planner import ompl_path
+    from csp.motion.roadmap import VisibilityPlanner
 
     inst = load_instances("path_drones")[70]
     problem = problem_of(inst)

@@ -9,8 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.geometry import position_at, segment_polygon_distance
-from csp.solvers.motion_exact import ExactPlanner
-from csp.tasks._motion import MotionInstance, problem_of
+from csp.motion.core import MotionInstance, problem_of
+from csp.motion.exact import ExactPlanner
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
@@ -198,8 +198,8 @@ def test_full_regeneration_matches_frozen_files():
 
 
 def test_visibility_paths_are_never_longer_than_ompl_paths():
-    from csp.solvers.motion_ompl import ompl_path
-    from csp.solvers.motion_visibility import VisibilityPlanner
+    from csp.motion.ompl_planner import ompl_path
+    from csp.motion.roadmap import VisibilityPlanner
 
     for inst in load_instances("path_racecars")[30::50]:
         problem = problem_of(inst)

@@ -7,8 +7,8 @@ import pytest
 import yaml
 
 from csp.lm import ModelConfig
-from csp.runner import Evaluation
-from csp.settings import RunSettings
+from csp.run.evaluation import Evaluation
+from csp.run.settings import RunSettings
 
 CONF = Path(__file__).resolve().parents[2] / "conf"
 

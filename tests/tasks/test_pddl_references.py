@@ -7,7 +7,7 @@ import random
 
 import pytest
 
-from csp.tasks import cli
+from csp.cli import tasks as cli
 from csp.tasks.base import get_task
 from csp.tasks.pddl.crosscheck import crosscheck, crosscheck_native_blocksworld
 from csp.tasks.pddl.generators.blocksworld import from_native

@@ -16,11 +16,11 @@ from hypothesis import strategies as st
 from csp.published.paper import _SPAN, spans
 from csp.tasks import store
 from csp.tasks.base import Reference, Scoring, Verdict, get_task
-from csp.tasks.blocksworld import BlocksworldInstance
-from csp.tasks.boxlift import BoxLiftInstance
-from csp.tasks.boxnet import BoxnetInstance
-from csp.tasks.boxnet_v2 import BoxnetV2Instance
-from csp.tasks.gridworld import GridworldInstance
+from csp.tasks.blocksworld.task import BlocksworldInstance
+from csp.tasks.boxlift.task import BoxLiftInstance
+from csp.tasks.boxnet.task import BoxnetInstance
+from csp.tasks.boxnet_v2.task import BoxnetV2Instance
+from csp.tasks.gridworld.task import GridworldInstance
 
 TASKS = ("blocksworld", "boxlift", "boxnet", "boxnet_v2", "gridworld")
 STRICT, PAPER = Scoring.STRICT, Scoring.PAPER

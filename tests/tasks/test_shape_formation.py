@@ -12,9 +12,9 @@ import statistics
 
 import pytest
 
-from csp.solvers import shape_plan
 from csp.tasks.base import IllegalAction, Scoring, get_task
-from csp.tasks.shape_formation import (
+from csp.tasks.shape_formation import plan as shape_plan
+from csp.tasks.shape_formation.task import (
     ShapeFormationInstance,
     ShapeFormationPlan,
     grids_of,
@@ -380,8 +380,8 @@ def test_random_stepwise_plans_respect_the_bound(frozen):
 
 
 def test_drawer_renders_plans_and_violations(tmp_path, frozen):
-    from csp.viz import render
-    from csp.viz.shape_formation import _positions_at, duration
+    from csp.report.render import render
+    from csp.tasks.shape_formation.drawing import _positions_at, duration
 
     inst = frozen[-1]
     plan = TASK.parse(inst.reference.answer)

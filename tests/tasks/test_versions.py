@@ -11,8 +11,8 @@ import pytest
 
 from csp.bench.runner import settings
 from csp.report.load import ReportError, load_runs
-from csp.results import BenchmarkId, ResultRecord, ResultsFile
-from csp.runner import Evaluation, check_same_run
+from csp.run.evaluation import Evaluation, check_same_run
+from csp.run.results import BenchmarkId, ResultRecord, ResultsFile
 from csp.tasks.base import Verdict, task_names
 from csp.tasks.store import SpecError, benchmark_id, instances_hash, load_instances, load_spec, tasks_root
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from csp.runner import Evaluator
+from csp.run.evaluation import Evaluator
 from csp.testing.settings import settings_for
 
 

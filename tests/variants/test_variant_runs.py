@@ -6,10 +6,10 @@ import pytest
 from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 
-from csp.__main__ import CONF_DIR, settings_from
+from csp.cli.run import CONF_DIR, settings_from
 from csp.report.build import write_report
-from csp.runner import Evaluation
-from csp.schema import register
+from csp.run.evaluation import Evaluation
+from csp.run.schema import register
 
 
 def settings_for(*overrides):

@@ -108,7 +108,7 @@ reference: {answer: "{\n  \"drone_1\": [[1.03, 5.33, 0], [4.7992986, 3.6711786, 
     \ [2.249905, 3.7993612, 1.0369738], [2.2524341, 3.7991667, 1.038242], [2.2549611, 3.7989466, 1.0395103],\
     \ [2.2562234, 3.7988237, 1.0401445], [2.2572839, 3.7987204, 1.0406772], [2.2583434, 3.7986082, 1.0412099],\
     \ [9.04, 3.08, 4.4510217]]\n}", cost: 4.451021727836216, lower_bound: 4.34627032, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 0.4}

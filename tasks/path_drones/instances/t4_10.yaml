@@ -46,7 +46,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.86, 4.03, 0], [5.1928255, 3.097128, 1
     \ 3.4210559, 1.7881106], [4.8505994, 3.4066462, 1.8129305], [4.9, 3.4017807, 1.8377503], [6.5973547,\
     \ 3.2373547, 2.6904004], [8.65, 1.11, 4.1684896]],\n  \"drone_5\": [[1.2, 2.79, 0], [1.2, 2.79, 0.48],\
     \ [6.67, 3.31, 3.2273305]]\n}", cost: 4.168489648584578, lower_bound: 3.856223165, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 0.328}

@@ -74,7 +74,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.49, 3.69, 0], [5.1237301, 3.4388712, 
     \ [5.2255137, 3.406229, 2.6150966], [5.2280456, 3.4047192, 2.6165705], [5.2297945, 3.4036762, 2.6175887],\
     \ [5.2332579, 3.4015336, 2.619625], [5.236686, 3.3993349, 2.6216613], [5.2383818, 3.3982077, 2.6226794],\
     \ [8.29, 1.37, 4.4547547]]\n}", cost: 4.454754789241358, lower_bound: 4.157572999, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 0.516}

@@ -61,7 +61,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.71, 1.91, 0], [0.71, 1.91, 0.02], [5.
     \ 3.48, 0], [5.1969028, 2.3189441, 1.7618409], [7.3073547, 1.3573547, 2.9214379], [8.71, 1.3573547,\
     \ 3.6227606]],\n  \"drone_5\": [[0.75, 1.04, 0], [1.1226453, 0.6673547, 0.2635], [4.8030972, 2.3189441,\
     \ 2.2805197], [4.8505994, 2.3333538, 2.3053395], [8.23, 2.69, 4.0044235]]\n}", cost: 4.0044235, lower_bound: 3.914698853,
-  bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre
+  bound_method: 'turn-taking at the hole (csp.motion.bounds): first arrivals at the hole''s centre
     line are at least D / v_max apart, D from the separation, hole width and wall thickness; releases
     and tails are exact free distances to and from the hole; least makespan of that one-gate schedule
     by dynamic programming over subsets', proven: false, solver: exact, seconds: 0.494}

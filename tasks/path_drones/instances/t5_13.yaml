@@ -196,7 +196,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.5, 4.49, 0], [0.5, 4.49, 0.23], [5.17
     \ 2.9720058, 1.520183], [5.3214546, 2.9710095, 1.520746], [5.3219749, 2.9700108, 1.5213091], [5.3224907,\
     \ 2.9690097, 1.5218722], [5.323002, 2.9680063, 1.5224352], [5.3232554, 2.9675035, 1.5227168], [6.35,\
     \ 0.93, 2.6635087]]\n}", cost: 4.154182089842197, lower_bound: 3.988732658, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 0.504}

@@ -239,7 +239,7 @@ reference: {answer: "{\n  \"drone_1\": [[1.11, 2.85, 0], [1.11, 2.85, 0.35], [4.
     \ 1.4228685], [5.1, 3.44, 1.5228685], [5.1015562, 3.44, 1.5236466], [5.1046684, 3.4399613, 1.5252029],\
     \ [5.1062242, 3.4399225, 1.525981], [5.1067135, 3.4399103, 1.5262257], [5.1072028, 3.4398962, 1.5264704],\
     \ [8.92, 3.33, 3.4336608]]\n}", cost: 4.2916504, lower_bound: 3.882462232, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 0.653}

@@ -211,7 +211,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.75, 4.7, 0], [2.75, 4.7, 1.07], [4.74
     \ 3.1798893], [4.8608139, 2.9369146, 3.1814304], [4.8638608, 2.9373789, 3.1829714], [4.865387, 2.9375923,\
     \ 3.183742], [4.8681024, 2.9379719, 3.1851128], [4.8708254, 2.9382918, 3.1864837], [4.8717563, 2.9384012,\
     \ 3.1869524], [4.8726881, 2.9385036, 3.1874211], [7.07, 3.18, 4.2926926]]\n}", cost: 4.564426649892983,
-  lower_bound: 3.956816377, bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first
+  lower_bound: 3.956816377, bound_method: 'turn-taking at the hole (csp.motion.bounds): first
     arrivals at the hole''s centre line are at least D / v_max apart, D from the separation, hole width
     and wall thickness; releases and tails are exact free distances to and from the hole; least makespan
     of that one-gate schedule by dynamic programming over subsets', proven: false, solver: exact, seconds: 0.881}

@@ -78,7 +78,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.39, 1.91, 0], [2.39, 1.91, 0.27], [5.
     \ 2.0395182, 1.0369925], [4.8861776, 2.0396191, 1.0378518], [4.8870357, 2.0396636, 1.0382814], [4.8883372,\
     \ 2.0397312, 1.038933], [4.8909414, 2.0398392, 1.0402362], [4.892244, 2.0398797, 1.0408879], [4.8924116,\
     \ 2.0398849, 1.0409717], [4.8925792, 2.0398898, 1.0410555], [6.58, 2.09, 1.8851379]]\n}", cost: 4.662576434441674,
-  lower_bound: 3.931418251, bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first
+  lower_bound: 3.931418251, bound_method: 'turn-taking at the hole (csp.motion.bounds): first
     arrivals at the hole''s centre line are at least D / v_max apart, D from the separation, hole width
     and wall thickness; releases and tails are exact free distances to and from the hole; least makespan
     of that one-gate schedule by dynamic programming over subsets', proven: false, solver: exact, seconds: 3.861}

@@ -257,7 +257,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.89, 3.72, 0], [0.89, 3.72, 0.74], [4.
     \ [5.200766, 2.0587952, 2.0309805], [5.2026329, 2.0579639, 2.0320023], [5.204493, 2.0571173, 2.0330242],\
     \ [5.206346, 2.0562555, 2.034046], [5.208192, 2.0553786, 2.0350678], [5.2091114, 2.0549327, 2.0355787],\
     \ [7.59, 0.9, 3.3586906]]\n}", cost: 4.385815956554601, lower_bound: 4.011302389, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 2.002}

@@ -449,7 +449,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.73, 1.32, 0], [0.73, 1.32, 0.39], [5.
     \ [5.2929922, 1.6610821, 2.4103337], [5.2941728, 1.6625269, 2.4112666], [5.2947578, 1.6632537, 2.4117331],\
     \ [5.2953689, 1.664013, 2.4122205], [5.2965794, 1.6655413, 2.4131953], [5.2977779, 1.6670789, 2.41417],\
     \ [5.2983712, 1.6678524, 2.4146574], [7.67, 4.76, 4.3631184]]\n}", cost: 4.658266979579011, lower_bound: 4.428947062,
-  bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre
+  bound_method: 'turn-taking at the hole (csp.motion.bounds): first arrivals at the hole''s centre
     line are at least D / v_max apart, D from the separation, hole width and wall thickness; releases
     and tails are exact free distances to and from the hole; least makespan of that one-gate schedule
     by dynamic programming over subsets', proven: false, solver: exact, seconds: 0.712}

@@ -380,7 +380,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.63, 4.19, 0], [4.7220295, 2.0694252, 
     \ [5.1343161, 1.9973647, 1.9706487], [5.1361145, 1.9976206, 1.971557], [5.1370128, 1.9977551, 1.9720111],\
     \ [5.1385943, 1.9979918, 1.9728107], [5.1417509, 1.9985057, 1.9744098], [5.1433257, 1.9987829, 1.9752093],\
     \ [8.56, 2.6, 3.7097932]]\n}", cost: 5.095111799147982, lower_bound: 4.669307043, bound_method: 'turn-taking
-    at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre line are at least D
+    at the hole (csp.motion.bounds): first arrivals at the hole''s centre line are at least D
     / v_max apart, D from the separation, hole width and wall thickness; releases and tails are exact
     free distances to and from the hole; least makespan of that one-gate schedule by dynamic programming
     over subsets', proven: false, solver: exact, seconds: 5.864}

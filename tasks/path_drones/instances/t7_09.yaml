@@ -151,7 +151,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.84, 2.03, 0], [2.84, 2.03, 0.17], [4.
     \ [2.4673547, 2.4026453, 1.9634535], [4.9, 2.5832193, 3.1831225], [5.1, 2.5832193, 3.2831225], [5.1494006,\
     \ 2.5783538, 3.3079424], [5.1969028, 2.5639441, 3.3327622], [5.2406811, 2.5405442, 3.357582], [5.2790531,\
     \ 2.5090531, 3.3824019], [6.3373547, 1.4873547, 4.1179068], [7.62, 1.8, 4.7780064]]\n}", cost: 4.7780064521290875,
-  lower_bound: 4.247225581, bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first
+  lower_bound: 4.247225581, bound_method: 'turn-taking at the hole (csp.motion.bounds): first
     arrivals at the hole''s centre line are at least D / v_max apart, D from the separation, hole width
     and wall thickness; releases and tails are exact free distances to and from the hole; least makespan
     of that one-gate schedule by dynamic programming over subsets', proven: false, solver: exact, seconds: 5.192}

@@ -130,7 +130,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.67, 5.01, 0], [1.0426453, 4.6373547, 
     \ [4.8505994, 4.3533538, 1.6701733], [4.9, 4.3582193, 1.6949931], [5.1, 4.3582193, 1.7949931], [5.1494006,\
     \ 4.3533538, 1.819813], [5.1969028, 4.3389441, 1.8446328], [5.2406811, 4.3155442, 1.8694526], [5.2790531,\
     \ 4.2840531, 1.8942725], [6.5173547, 3.1473547, 2.7347298], [8.63, 1.56, 4.0559948]]\n}", cost: 4.99375985,
-  lower_bound: 4.389916691, bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first
+  lower_bound: 4.389916691, bound_method: 'turn-taking at the hole (csp.motion.bounds): first
     arrivals at the hole''s centre line are at least D / v_max apart, D from the separation, hole width
     and wall thickness; releases and tails are exact free distances to and from the hole; least makespan
     of that one-gate schedule by dynamic programming over subsets', proven: false, solver: exact, seconds: 4.635}

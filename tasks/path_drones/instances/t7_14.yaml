@@ -145,7 +145,7 @@ reference: {answer: "{\n  \"drone_1\": [[2.05, 5.56, 0], [1.6773547, 5.1873547, 
     \ [5.2134962, 2.937243, 2.0166196], [5.2147674, 2.9378999, 2.017335], [5.2162919, 2.9386877, 2.018193],\
     \ [5.219319, 2.9403049, 2.019909], [5.2223236, 2.9419636, 2.021625], [5.2253051, 2.9436633, 2.023341],\
     \ [5.2267841, 2.9445335, 2.024199], [8.72, 5, 4.0507416]]\n}", cost: 4.84312599472036, lower_bound: 4.221774158,
-  bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre
+  bound_method: 'turn-taking at the hole (csp.motion.bounds): first arrivals at the hole''s centre
     line are at least D / v_max apart, D from the separation, hole width and wall thickness; releases
     and tails are exact free distances to and from the hole; least makespan of that one-gate schedule
     by dynamic programming over subsets', proven: false, solver: exact, seconds: 2.063}

@@ -155,7 +155,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.66, 2.93, 0], [1.2873547, 3.5573547, 
     \ 2.0440578, 3.7906411], [7.5405094, 2.043243, 3.7915323], [7.5421005, 2.0424395, 3.7924235], [7.5436972,\
     \ 2.0416474, 3.7933147], [7.5452996, 2.0408667, 3.7942059], [7.5469074, 2.0400974, 3.7950972], [7.5477141,\
     \ 2.0397185, 3.7955428], [8.42, 1.63, 4.2774017]]\n}", cost: 4.953494986421994, lower_bound: 4.399591114,
-  bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre
+  bound_method: 'turn-taking at the hole (csp.motion.bounds): first arrivals at the hole''s centre
     line are at least D / v_max apart, D from the separation, hole width and wall thickness; releases
     and tails are exact free distances to and from the hole; least makespan of that one-gate schedule
     by dynamic programming over subsets', proven: false, solver: exact, seconds: 1.883}

@@ -340,7 +340,7 @@ reference: {answer: "{\n  \"drone_1\": [[0.75, 0.92, 0], [0.75, 0.92, 0.48], [2.
     \ [5.1563822, 2.9485591, 3.2112396], [5.1573809, 2.9483279, 3.2117522], [5.1593745, 2.9478492, 3.2127773],\
     \ [5.1613641, 2.9473541, 3.2138025], [5.1633496, 2.9468427, 3.2148276], [5.1653308, 2.946315, 3.2158527],\
     \ [5.1663192, 2.9460431, 3.2163653], [7.26, 2.37, 4.3021053]]\n}", cost: 4.302105344971328, lower_bound: 4.088375352,
-  bound_method: 'turn-taking at the hole (csp.solvers.motion_bounds): first arrivals at the hole''s centre
+  bound_method: 'turn-taking at the hole (csp.motion.bounds): first arrivals at the hole''s centre
     line are at least D / v_max apart, D from the separation, hole width and wall thickness; releases
     and tails are exact free distances to and from the hole; least makespan of that one-gate schedule
     by dynamic programming over subsets', proven: false, solver: exact, seconds: 0.85}

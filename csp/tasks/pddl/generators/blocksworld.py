@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from csp.tasks.blocksworld import BlocksworldInstance
+from csp.tasks.blocksworld.task import BlocksworldInstance
 from csp.tasks.pddl.generators.text import problem_text
 from csp.tasks.pddl.models import GroundAction
 

@@ -1,0 +1,200 @@
+"""`python -m csp +task=<task> model=<model> method=<method>`: compose the config, run, summarise.
+
+Overrides are checked before Hydra starts, so the mistakes users make (no task, an unknown task,
+model or method, a malformed override, a missing API key) end in one line and exit code 2.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from pathlib import Path
+from typing import Any
+
+CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
+GROUPS = ("task", "model", "method", "experiment", "optimizer")
+
+
+class UsageError(Exception):
+    """A mistake in the command line or config; reported in one line with exit code 2."""
+
+
+def group_options(group: str) -> list[str]:
+    return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+
+
+# Hydra's own flags that take the next word as their value (`--cfg hydra`, `-cn other`).
+_FLAGS_WITH_VALUE = {"--cfg", "-c", "--package", "-p", "--config-path", "-cp", "--config-name", "-cn",
+                     "--config-dir", "-cd", "--experimental-rerun"}
+
+
+def hydra_overrides(argv: list[str]) -> list[str]:
+    """The overrides in a Hydra command line, without its flags and their values."""
+    overrides: list[str] = []
+    skip = False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg.startswith("-"):
+            skip = arg in _FLAGS_WITH_VALUE
+        else:
+            overrides.append(arg)
+    return overrides
+
+
+def preflight(argv: list[str], config_name: str = "config") -> None:
+    """Reject malformed overrides and unknown config names before Hydra prints a traceback."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.errors import OverrideParseException
+
+    overrides = hydra_overrides(argv)
+    try:
+        parsed = OverridesParser.create().parse_overrides(overrides)
+    except OverrideParseException as exc:
+        raise UsageError(f"malformed override: {str(exc).splitlines()[0]}") from None
+    chosen: dict[str, list[str]] = {}
+    for override in parsed:
+        key = override.key_or_group
+        if key not in GROUPS:
+            continue
+        if override.is_sweep_override():
+            values = [str(v) for v in override.sweep_string_iterator()]
+        else:
+            values = [str(override.value())]
+        chosen[key] = values
+        options = group_options(key)
+        for value in values:
+            if value not in options:
+                raise UsageError(f"unknown {key} {value!r}; choose one of: {', '.join(options)}")
+    if "task" not in chosen and "experiment" not in chosen:
+        raise UsageError(f"no task chosen: add +task=NAME, one of: {', '.join(group_options('task'))}")
+    compose_check(parsed, config_name)
+
+
+def compose_check(parsed: list[Any], config_name: str = "config") -> None:
+    """Compose the config once (first value of each sweep) so bad keys fail here, in one line."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from csp.run.schema import register
+
+    register()
+    single = []
+    for override in parsed:
+        if override.key_or_group.startswith("hydra"):
+            continue
+        text = override.input_line
+        if override.is_sweep_override():
+            first = next(iter(override.sweep_string_iterator()))
+            text = f"{override.get_key_element()}={first}"
+        single.append(text)
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            compose(config_name=config_name, overrides=single)
+    except Exception as exc:  # Hydra's composition errors are several lines; keep the first
+        raise UsageError(f"bad override: {str(exc).splitlines()[0]}") from None
+    finally:
+        GlobalHydra.instance().clear()
+
+
+def load_model_config(model_id: str) -> dict[str, Any]:
+    import yaml
+
+    path = CONF_DIR / "model" / f"{model_id}.yaml"
+    if not path.exists():
+        raise UsageError(f"unknown model {model_id!r}; choose one of: {', '.join(group_options('model'))}")
+    data = yaml.safe_load(path.read_text())
+    data.pop("defaults", None)  # Hydra's schema reference, not a model field
+    return data
+
+
+def settings_from(cfg: Any) -> Any:
+    """Validate the composed Hydra config with pydantic (OmegaConf does not take pydantic models)."""
+    from omegaconf import OmegaConf
+    from pydantic import ValidationError
+
+    from csp.run.settings import RunSettings
+
+    data = OmegaConf.to_container(cfg, resolve=True)
+    assert isinstance(data, dict)
+    data.pop("hydra", None)
+    data.pop("experiment", None)
+    model = data.get("model") or {}
+    roles = {}
+    for role in ("task", "check", "steer"):
+        if model.get(role):
+            roles[role] = load_model_config(str(model[role]))
+    data["roles"] = roles
+    try:
+        return RunSettings.model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        raise UsageError(f"invalid config: {'.'.join(map(str, first['loc']))}: {first['msg']}") from None
+
+
+def run(cfg: Any) -> float:
+    """The Hydra job: evaluate, write the summary, print it; returns the strict success rate."""
+    from hydra.core.hydra_config import HydraConfig
+
+    from csp.lm import MissingAPIKey, describe
+    from csp.lm_check import check_run_models
+    from csp.methods import UnknownMethod
+    from csp.provenance import assignment
+    from csp.run.evaluation import Evaluation
+    from csp.run.summary import write_summary
+    from csp.tasks.base import UnknownTask
+    from csp.tasks.store import SpecError
+
+    try:
+        settings = settings_from(cfg)
+        for line in check_run_models(settings):  # before any instance: parameters, names, prices
+            print(line, file=sys.stderr)
+        out_dir = Path(HydraConfig.get().runtime.output_dir)
+        evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))
+    except (UsageError, MissingAPIKey, SpecError, UnknownTask, UnknownMethod, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
+    print(f"{settings.task.name}: {len(evaluation.instances)} instances, method {evaluation.method_label}, "
+          f"model {describe(settings.model)}, roles {assignment(evaluation.role_models)} -> {out_dir}",
+          file=sys.stderr)
+    records = evaluation.run()
+    title = f"{settings.task.name} · {evaluation.method_label} · {assignment(evaluation.role_models)} ({settings.split})"
+    text = write_summary(out_dir, records, title=title, oracle=evaluation.is_oracle, program=settings.method.program,
+                         method_label=evaluation.method_label, roles=evaluation.role_models,
+                         loaded=evaluation.loaded_program)
+    print(text)
+    return sum(r.success_strict for r in records) / max(len(records), 1)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if any(a in {"-h", "--help"} for a in argv):
+        print(__doc__.split("\n\n")[0])
+        print(f"tasks: {', '.join(group_options('task'))}\nmodels: {', '.join(group_options('model'))}\n"
+              f"methods: {', '.join(group_options('method'))}")
+        return 0
+    return hydra_command(run, "config", argv)
+
+
+def hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
+    """Check the command line, then run `job` as the Hydra app of `conf/<config_name>.yaml`."""
+    try:
+        preflight(argv, config_name=config_name)
+    except UsageError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    import hydra
+
+    from csp.run.schema import register
+
+    register()
+    logging.getLogger("LiteLLM").setLevel(logging.WARNING)
+    entry = hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(job)
+    sys.argv = [sys.argv[0], *argv]
+    entry()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

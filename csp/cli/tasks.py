@@ -1,0 +1,537 @@
+"""`python -m csp.tasks`: list, show, solve, validate, generate, verify and render task instances.
+
+Every command works for any registered task through the Task contract and the instance store.
+Commands live in `COMMANDS`; add one with the `@command(name, help, *arguments)` decorator.
+Errors a user can cause (unknown task, missing or unreadable file, malformed spec YAML) print one
+line on stderr and exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import statistics
+import sys
+import time
+from collections import Counter
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel
+
+from csp.tasks import store
+from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, task_names
+from csp.tasks.store import SpecError
+
+EXIT_OK, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+COST_TOLERANCE = 1e-6
+PROVEN_REL = 1e-6
+LIST_LIMIT = 30  # instance ids listed by `generate --check` before summarising the rest
+
+
+class UsageError(Exception):
+    """A bad command-line input; the message is one line for the user."""
+
+
+# -- the command table ------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Arg:
+    """One argparse argument: the flags and keyword options of `add_argument`."""
+
+    flags: tuple[str, ...]
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+def arg(*flags: str, **options: Any) -> Arg:
+    return Arg(flags, options)
+
+
+@dataclass(frozen=True)
+class Command:
+    """A sub-command: its name, help line, arguments and the function that runs it."""
+
+    name: str
+    help: str
+    arguments: tuple[Arg, ...]
+    run: Callable[[argparse.Namespace], int]
+
+
+COMMANDS: dict[str, Command] = {}
+
+
+def command(name: str, help: str, *arguments: Arg) -> Callable[[Callable[[argparse.Namespace], int]], Callable]:
+    """Decorator: register `fn(args) -> exit code` as the sub-command `name`."""
+
+    def wrap(fn: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
+        COMMANDS[name] = Command(name, help, tuple(arguments), fn)
+        return fn
+
+    return wrap
+
+
+TASK = arg("task", help="task name (see `list`)")
+INSTANCE = arg("instance", help="instance id (e.g. t1_00) or path to an instance YAML")
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with usage errors on one line, like every other error of this command."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(EXIT_BAD_INPUT, f"error: {message} (see `{self.prog} --help`)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="python -m csp.tasks", description=__doc__.splitlines()[0])
+    subs = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for cmd in COMMANDS.values():
+        sub = subs.add_parser(cmd.name, help=cmd.help, description=cmd.help)
+        for a in cmd.arguments:
+            sub.add_argument(*a.flags, **a.options)
+        sub.set_defaults(run=cmd.run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run one command; returns the exit code (0 ok, 1 check failed, 2 bad input, 3 internal error)."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse already printed its one-line usage error
+        return int(exc.code or 0)
+    try:
+        return args.run(args)
+    except (SpecError, UnknownTask, UsageError) as exc:
+        return _error(str(exc), EXIT_BAD_INPUT)
+    except KeyboardInterrupt:
+        return _error("interrupted", 130)
+    except ImportError as exc:  # a task module that does not import (tasks are discovered by importing all)
+        if os.environ.get("CSP_DEBUG"):
+            raise
+        return _error(f"a task module failed to import: {_first_line(exc)}", EXIT_INTERNAL)
+    except Exception as exc:
+        if os.environ.get("CSP_DEBUG"):
+            raise
+        return _error(f"internal error ({type(exc).__name__}): {_first_line(exc)}; set CSP_DEBUG=1 for the traceback",
+                      EXIT_INTERNAL)
+
+
+def _error(message: str, code: int) -> int:
+    print(f"error: {_first_line(message)}", file=sys.stderr)
+    return code
+
+
+def _first_line(value: object) -> str:
+    text = str(value).strip()
+    return text.splitlines()[0] if text else type(value).__name__
+
+
+# -- shared helpers ---------------------------------------------------------------------------
+def load(task_name: str, ref: str) -> tuple[Task, Instance]:
+    """The task and one of its instances (by id or YAML path), with one-line errors."""
+    task = get_task(task_name)
+    try:
+        return task, store.find_instance(task_name, ref)
+    except OSError as exc:  # a directory, a permission problem: still one line
+        raise UsageError(f"cannot read instance {ref}: {exc.strerror or exc}") from exc
+
+
+def read_text(path: str) -> str:
+    """A text file's content (`-` is stdin), with one-line errors."""
+    if path == "-":
+        return sys.stdin.read()
+    try:
+        return Path(path).read_text()
+    except FileNotFoundError as exc:
+        raise UsageError(f"answer file not found: {path}") from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UsageError(f"cannot read answer file {path}: {_first_line(exc)}") from exc
+
+
+def format_table(headers: list[str], rows: Iterable[list[Any]]) -> str:
+    """A plain aligned text table (plain text so it pipes and diffs well)."""
+    cells = [[str(h) for h in headers]] + [[_fmt(v) for v in row] for row in rows]
+    widths = [max(len(r[i]) for r in cells) for i in range(len(headers))]
+    lines = ["  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)).rstrip() for r in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.3f}"
+    return str(value)
+
+
+def progress(items: list, desc: str) -> Iterable:
+    """Iterate with a progress bar on stderr (only when stderr is a terminal)."""
+    from tqdm import tqdm
+
+    return tqdm(items, desc=desc, file=sys.stderr, leave=False, disable=None)
+
+
+def resolve_tasks(name: str) -> list[str]:
+    if name == "all":
+        return task_names()
+    get_task(name)  # raises UnknownTask with the list of known names
+    return [name]
+
+
+def _plan_fields(instance: Instance) -> dict[str, Any]:
+    return instance.model_dump(mode="json", exclude={"reference"})
+
+
+# -- list -------------------------------------------------------------------------------------
+@command("list", "tasks and their frozen instance counts per tier")
+def cmd_list(args: argparse.Namespace) -> int:
+    rows = []
+    for name in all_task_names():
+        try:
+            tiers = _tier_counts(name)
+        except SpecError as exc:
+            rows.append([name, 0, f"({_first_line(exc)})"])
+            continue
+        rows.append([name, sum(tiers.values()), " ".join(f"t{t}:{n}" for t, n in sorted(tiers.items()))])
+    print(format_table(["task", "instances", "per tier"], rows))
+    return EXIT_OK
+
+
+_ID = re.compile(r"^t(\d+)_\d+$")
+
+
+def _tier_counts(task_name: str) -> Counter[int]:
+    """Instances per tier, read from the file names the store writes (`t{tier}_{index}`) when they all
+    follow that pattern, so listing stays instant; otherwise from the files themselves."""
+    directory = store.instances_dir(task_name)
+    matches = [_ID.match(p.stem) for p in directory.glob("*.yaml")] if directory.is_dir() else []
+    if matches and all(matches):
+        return Counter(int(m.group(1)) for m in matches if m)
+    return Counter(inst.tier for inst in store.load_instances(task_name))
+
+
+# -- show -------------------------------------------------------------------------------------
+@command(
+    "show",
+    "print an instance (YAML, or JSON with --json), with --prompt also its prompt text",
+    TASK,
+    INSTANCE,
+    arg("--json", action="store_true", help="print JSON instead of YAML"),
+    arg("--prompt", action="store_true", help="also print the prompt text given to every method"),
+)
+def cmd_show(args: argparse.Namespace) -> int:
+    task, instance = load(args.task, args.instance)
+    if args.json:
+        data = instance.model_dump(mode="json")
+        if args.prompt:
+            data["prompt"] = task.prompt(instance)
+        print(json.dumps(data, indent=2))
+    else:
+        print(store.instance_to_yaml(instance), end="")
+        if args.prompt:
+            print("--- prompt ---")
+            print(task.prompt(instance))
+    return EXIT_OK
+
+
+# -- solve ------------------------------------------------------------------------------------
+@command(
+    "solve",
+    "print the stored reference answer (stdout, ready for `validate`) and its cost (stderr)",
+    TASK,
+    INSTANCE,
+    arg("--fresh", action="store_true", help="solve again instead of using the stored reference"),
+    arg("--budget", type=float, default=None, metavar="S", help="solver time budget in seconds (with --fresh)"),
+)
+def cmd_solve(args: argparse.Namespace) -> int:
+    task, instance = load(args.task, args.instance)
+    ref = instance.reference
+    origin = "stored"
+    if args.fresh or ref is None:
+        ref = task.solve(instance, budget_s=args.budget)
+        origin = "fresh" if args.fresh else "fresh (no stored reference)"
+    print(ref.answer)
+    status = "proven optimal" if ref.proven else f"lower bound {ref.lower_bound:g} ({ref.bound_method})"
+    print(f"cost {ref.cost:g}, {status}; {origin}, solver {ref.solver}, {ref.seconds:.3f} s", file=sys.stderr)
+    return EXIT_OK
+
+
+# -- validate ---------------------------------------------------------------------------------
+@command(
+    "validate",
+    "judge an answer file; prints one JSON verdict line; exit 0 valid, 1 invalid, 2 bad input",
+    TASK,
+    INSTANCE,
+    arg("answer_file", metavar="ANSWER_FILE", help="text file with the answer (`-` for stdin)"),
+    arg("--scoring", choices=[s.value for s in Scoring], default=Scoring.STRICT.value, help="default: strict"),
+)
+def cmd_validate(args: argparse.Namespace) -> int:
+    task, instance = load(args.task, args.instance)
+    text = read_text(args.answer_file)
+    verdict = task.check(instance, text, Scoring(args.scoring))
+    print(verdict.model_dump_json())
+    return EXIT_OK if verdict.valid else EXIT_FAIL
+
+
+# -- generate ---------------------------------------------------------------------------------
+@command(
+    "generate",
+    "rewrite the frozen instances from the spec (keeping references of unchanged instances); "
+    "--check only reports what would change",
+    TASK,
+    arg("--check", action="store_true", help="exit 1, listing the instances, if regenerating would change any"),
+    arg("--budget", type=float, default=None, metavar="S", help="solver budget per new instance (seconds)"),
+)
+def cmd_generate(args: argparse.Namespace) -> int:
+    task = get_task(args.task)
+    spec = store.load_spec(args.task)
+    if spec.task != args.task:
+        raise UsageError(f"spec {store.spec_path(args.task)} is for task {spec.task!r}, not {args.task!r}")
+    fresh = list(store.generate_instances(task, spec))
+    directory = store.instances_dir(args.task)
+    frozen = _read_frozen(task, directory)
+    changed = [i.id for i in fresh if i.id not in frozen or _plan_fields(frozen[i.id]) != _plan_fields(i)]
+    stale = sorted(set(frozen) - {i.id for i in fresh})
+    if args.check:
+        if not changed and not stale:
+            print(f"{args.task}: all {len(fresh)} frozen instances match the spec")
+            return EXIT_OK
+        print(f"{args.task}: regenerating would change {len(changed)} and remove {len(stale)} instance files")
+        listed = [f"{'changed' if i in frozen else 'new'}: {i}" for i in changed] + [f"stale: {i}" for i in stale]
+        for line in listed[:LIST_LIMIT]:
+            print(f"  {line}")
+        if len(listed) > LIST_LIMIT:
+            print(f"  ... and {len(listed) - LIST_LIMIT} more")
+        return EXIT_FAIL
+    # A reference belongs to the problem alone, so it is kept even if the instance moved to another id.
+    known = {i.content_key(): i.reference for i in frozen.values() if i.reference is not None}
+    solved = 0
+    for inst in progress(fresh, f"generate {args.task}"):
+        if inst.content_key() in known:
+            inst.reference = known[inst.content_key()]
+        else:
+            inst.reference = task.solve(inst, budget_s=args.budget)
+            solved += 1
+        store.write_instance(inst, directory)
+    for iid in stale:
+        (directory / f"{iid}.yaml").unlink()
+    proven = sum(1 for i in fresh if i.reference and i.reference.proven)
+    print(f"{args.task}: wrote {len(fresh)} instances to {directory} ({solved} solved now, "
+          f"{len(fresh) - solved} references kept, {len(stale)} stale files removed; {proven} proven optimal)")
+    return EXIT_OK
+
+
+def _read_frozen(task: Task, directory: Path) -> dict[str, Instance]:
+    """The frozen instances on disk by id; unreadable files count as changed (absent)."""
+    frozen: dict[str, Instance] = {}
+    for path in sorted(directory.glob("*.yaml")) if directory.is_dir() else []:
+        try:
+            frozen[path.stem] = store.read_instance(task, path)
+        except SpecError:
+            continue
+    return frozen
+
+
+# -- verify -----------------------------------------------------------------------------------
+class VerifyReport(BaseModel):
+    """What `verify` found for one task."""
+
+    task: str
+    instances: int = 0
+    plans_valid: int = 0
+    proven_stored: int = 0
+    reproved: int = 0
+    solve_seconds: list[float] = []
+    problems: list[str] = []
+    error: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None and not self.problems
+
+    def row(self) -> list[Any]:
+        times = self.solve_seconds
+        median = statistics.median(times) if times else float("nan")
+        return [self.task, self.instances, self.plans_valid, self.proven_stored, self.reproved,
+                median, max(times) if times else float("nan")]
+
+
+VERIFY_HEADERS = ["task", "instances", "stored plans valid", "proven (stored)", "re-proved now",
+                  "median solve s", "max solve s"]
+
+
+def check_reference(task: Task, instance: Instance) -> str | None:
+    """Why the stored reference of `instance` is wrong (None when its plan and cost check out)."""
+    ref = instance.reference
+    if ref is None:
+        return f"{instance.id}: no stored reference"
+    for scoring in Scoring:
+        verdict = task.check(instance, ref.answer, scoring)
+        if not verdict.valid:
+            return f"{instance.id}: stored plan invalid under {scoring.value} scoring: {verdict.code}: {verdict.message}"
+        cost = verdict.metrics.get("cost")
+        if cost is None or abs(cost - ref.cost) > COST_TOLERANCE:
+            return f"{instance.id}: stored cost {ref.cost:g} but the plan costs {cost} under {scoring.value} scoring"
+    if ref.lower_bound > ref.cost + COST_TOLERANCE:
+        return f"{instance.id}: stored lower bound {ref.lower_bound:g} exceeds the stored cost {ref.cost:g}"
+    # Continuous tasks prove to a relative 1e-6 (an exact arc is drawn as a polyline); discrete ones exactly.
+    if ref.proven and abs(ref.lower_bound - ref.cost) > max(COST_TOLERANCE, PROVEN_REL * abs(ref.cost)):
+        return f"{instance.id}: marked proven but lower bound {ref.lower_bound:g} != cost {ref.cost:g}"
+    return None
+
+
+def verify_task(task_name: str, budget_s: float | None = 2.0) -> VerifyReport:
+    """Check every stored reference of a task, then re-solve each instance within `budget_s`."""
+    report = VerifyReport(task=task_name)
+    try:
+        task = get_task(task_name)
+        instances = store.load_instances(task_name)
+    except (SpecError, UnknownTask) as exc:
+        report.error = _first_line(exc)
+        return report
+    report.instances = len(instances)
+    for inst in instances:
+        problem = check_reference(task, inst)
+        if problem:
+            report.problems.append(problem)
+        else:
+            report.plans_valid += 1
+            report.proven_stored += bool(inst.reference and inst.reference.proven)
+    for inst in progress(instances, f"verify {task_name}"):
+        began = time.perf_counter()
+        fresh = task.solve(inst, budget_s=budget_s)
+        report.solve_seconds.append(time.perf_counter() - began)
+        stored = inst.reference
+        if fresh.proven:
+            report.reproved += 1
+        if stored is None:
+            continue
+        # A fresh plan cheaper than a stored bound, or two proofs that disagree, mean a solver bug.
+        if fresh.cost < stored.lower_bound - COST_TOLERANCE:
+            report.problems.append(f"{inst.id}: re-solved cost {fresh.cost:g} is below the stored lower bound "
+                                   f"{stored.lower_bound:g}")
+        elif stored.proven and fresh.proven and abs(fresh.cost - stored.cost) > COST_TOLERANCE:
+            report.problems.append(f"{inst.id}: stored optimum {stored.cost:g} but re-proved {fresh.cost:g}")
+    return report
+
+
+def print_verify(reports: list[VerifyReport]) -> None:
+    print(format_table(VERIFY_HEADERS, [r.row() for r in reports]))
+    for r in reports:
+        if r.error:
+            print(f"{r.task}: {r.error}")
+        for problem in r.problems:
+            print(f"{r.task}: {problem}")
+
+
+@command(
+    "verify",
+    "check every stored reference plan and cost, re-solve each instance within the budget, print a table; "
+    "exit 1 on any invalid plan or cost mismatch",
+    arg("task", help="task name, or `all`"),
+    arg("--budget", type=float, default=2.0, metavar="SECONDS", help="re-solve budget per instance (default 2)"),
+    arg("--full", action="store_true", help="re-prove everything, however long it takes"),
+)
+def cmd_verify(args: argparse.Namespace) -> int:
+    names = resolve_tasks(args.task)
+    reports = [verify_task(name, None if args.full else args.budget) for name in names]
+    print_verify(reports)
+    return EXIT_OK if all(r.ok for r in reports) else EXIT_FAIL
+
+
+# -- render -----------------------------------------------------------------------------------
+@command(
+    "render",
+    "draw an instance, and a plan if given (first violation marked), to PNG or GIF",
+    TASK,
+    INSTANCE,
+    arg("answer_file", metavar="ANSWER_FILE", nargs="?", default=None, help="answer text file (optional)"),
+    arg("-o", "--out", required=True, metavar="OUT", help="output image path"),
+    arg("--gif", action="store_true", help="animate the plan over time"),
+    arg("--frames", type=int, default=60, metavar="N", help="frames of the animation (default 60)"),
+)
+def cmd_render(args: argparse.Namespace) -> int:
+    import csp.report.render
+
+    task, instance = load(args.task, args.instance)
+    try:
+        csp.report.render.drawer(task.name)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from exc
+    answer = read_text(args.answer_file) if args.answer_file else None
+    out = csp.report.render.render(task.name, instance, answer, Path(args.out), gif=args.gif, frames=max(args.frames, 1))
+    print(out)
+    return EXIT_OK
+
+
+# -- import-published -------------------------------------------------------------------------
+@command(
+    "import-published",
+    "read the paper's released data (its dataset_gather folder) into the `published` split of each task, "
+    "with references solved within the budget; prints the instances each task got",
+    arg("dir", metavar="DIR", help="the published dataset_gather folder"),
+    arg("--out-root", default=None, metavar="PATH", help="tasks folder to write <task>/published/ into "
+        "(default: the project's tasks/)"),
+    arg("--tasks", nargs="+", default=None, metavar="TASK", help="only these tasks (default: every one found)"),
+    arg("--budget", type=float, default=None, metavar="S", help="solver budget per new instance in seconds "
+        "(default 0.2; unproven references keep their lower bound)"),
+    arg("--refresh-unproven", action="store_true", help="re-solve stored references that are not proven "
+        "(e.g. with a larger --budget), keeping the better one"),
+    arg("--verbose", action="store_true", help="list every duplicate and quirk note"),
+)
+def cmd_import_published(args: argparse.Namespace) -> int:
+    from csp.published.importer import DEFAULT_BUDGET_S, import_published
+
+    budget = DEFAULT_BUDGET_S if args.budget is None else args.budget
+    if budget <= 0:
+        raise UsageError("--budget must be positive")
+    began = time.perf_counter()
+    try:
+        reports = import_published(Path(args.dir), Path(args.out_root) if args.out_root else None,
+                                   args.tasks, budget, progress, args.refresh_unproven)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from exc
+    for r in reports:
+        print(r.summary())
+        for line in r.notes if args.verbose else []:
+            print(f"  note: {line}")
+        for line in r.duplicates if args.verbose else r.duplicates[:3]:
+            print(f"  duplicate dropped: {line}")
+        if not args.verbose and len(r.duplicates) > 3:
+            print(f"  ... and {len(r.duplicates) - 3} more duplicates (--verbose lists them)")
+        for line in r.errors:
+            print(f"  unreadable: {line}")
+    total = sum(r.written for r in reports)
+    print(f"imported {total} instances into {len(reports)} tasks in {time.perf_counter() - began:.1f} s")
+    return EXIT_FAIL if any(r.errors for r in reports) else EXIT_OK
+
+
+# -- import-pddl ------------------------------------------------------------------------------
+@command(
+    "import-pddl",
+    "build a task family from a PDDL domain and problem files (or folders): references by Fast Downward, "
+    "tiers by object count; prints a one-line summary",
+    arg("domain", metavar="DOMAIN", help="the domain file"),
+    arg("problems", nargs="+", metavar="PROBLEM", help="problem files, or folders of *.pddl files"),
+    arg("--name", required=True, help="the task name to create (an identifier)"),
+    arg("--budget", type=float, default=2.0, metavar="S", help="A* with LM-cut budget per problem (default 2)"),
+    arg("--skip-bad", action="store_true", help="reject malformed or unsupported problems instead of stopping"),
+)
+def cmd_import_pddl(args: argparse.Namespace) -> int:
+    from csp.tasks.pddl.importer import import_pddl
+    from csp.tasks.pddl.reader import PddlError
+
+    existing = get_task(args.name) if args.name in all_task_names() else None
+    if existing is not None and not hasattr(existing, "domain_text"):
+        raise UsageError(f"{args.name!r} is a built-in task; choose another --name")
+    if not Path(args.domain).is_file():
+        raise UsageError(f"domain file not found: {args.domain}")
+    try:
+        report = import_pddl(Path(args.domain), args.problems, args.name, args.budget, skip_bad=args.skip_bad,
+                             progress=progress)
+    except PddlError as exc:
+        raise UsageError(str(exc)) from exc
+    print(report.summary())
+    return EXIT_OK if report.imported else EXIT_FAIL

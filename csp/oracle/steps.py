@@ -1,0 +1,262 @@
+"""The oracle's answers for the step-wise roles (SayCan's RankActions, HMAS-2's ProposeStep and ReviewStep).
+
+The oracle rebuilds the state by replaying the request's history through the task's incremental
+interface and ranks the candidates it is sent by its own rule; it never changes what the methods
+offer. The rule per task (lower key first; illegal candidates always last):
+
+* discrete tasks (`reference prefix`): while the executed steps are a prefix of the reference plan
+  (`task.plan_steps` of the stored reference) its next action, or `end step` once that step is
+  complete, comes first; the rest (and everything off the reference) by one-step lookahead: the
+  candidate reaching no state seen before with the lowest `distance_to_goal`.
+* Shape Formation (`reference order`): the library's places are not the reference's, so the
+  reference gives the order and the target: candidates for the box earliest in the reference
+  order that can be placed now come first, nearest the reference's place for that box first
+  (the spacing rule then keeps that box's phase for its shape). Without a reference: lookahead.
+* Path tasks (`cost to go`): the skill library does not hold the reference's waypoints, so the
+  oracle scores a move by the detour it costs, travel time + the shortest static path from its
+  target to the goal (the oracle's own visibility graph, obstacles inflated by radius +
+  clearance) - that path from the robot's position; moves that shorten the path come first (least
+  detour, then most progress), then `end step`, then waits, then moves that do not progress.
+
+Proposals (HMAS-2) are the reference's next step when it is all offered and legal, else a step
+built from the rule one robot at a time until `end step` ranks first. Reviews agree with every
+legal step and object to an illegal one.
+"""
+
+from __future__ import annotations
+
+import math
+import pickle
+from collections.abc import Callable
+from typing import Any
+
+from csp.geometry import VisibilityGraph
+from csp.geometry.visibility import rect_distance
+from csp.methods.saycan import END_STEP
+from csp.methods.stepwise import by_text, read_history, replay, try_step
+from csp.tasks.base import Action, Instance, Task
+from csp.tasks.parsing import first_json_value
+
+AGREE = "I Agree"
+MOTION_TASKS = {"path_racecars", "path_drones"}
+_OWN_RULE = MOTION_TASKS | {"shape_formation"}  # tasks whose library cannot hold the reference's actions
+_EPS = 1e-6
+
+
+class _Situation:
+    """Where a request stands: the state, the states passed, the executed and partial steps."""
+
+    def __init__(self, task: Task, instance: Instance, history: str):
+        done_texts, partial_texts = read_history(history)
+        replayed = replay(task, instance, done_texts)
+        if replayed is None:
+            raise ValueError("the history does not replay through the task's incremental interface")
+        self.state, self.done = replayed
+        self.seen = {_key(task.initial_state(instance))}
+        state = task.initial_state(instance)
+        for step in self.done:
+            state = task.apply_step(instance, state, step)
+            self.seen.add(_key(state))
+        legal = by_text(task.legal_actions(instance, self.state))
+        self.partial = [legal[t] for t in partial_texts if t in legal]
+
+
+def answer(task: Task, instance: Instance, fields: list[str], last: str) -> dict[str, Any]:
+    """Output field values for one step-wise request."""
+    from csp.oracle.engine import OracleError, _field_value
+
+    situation = _Situation(task, instance, _field_value(last, "history"))
+    if "ranking" in fields:
+        return {"ranking": rank(task, instance, situation, [str(c) for c in _list(_field_value(last, "candidates"))])}
+    if "step" in fields:
+        legal = [line for line in _field_value(last, "legal_actions").splitlines() if line.strip()]
+        return {"step": propose(task, instance, situation, legal)}
+    if "reply" in fields:
+        return {"reply": review(task, instance, situation, [str(t) for t in _list(_field_value(last, "proposed_step"))])}
+    raise OracleError(f"the oracle does not know the role with output fields {fields}")
+
+
+def reference_next(task: Task, instance: Instance, situation: _Situation) -> list[Action] | None:
+    """The reference plan's next step while the executed steps follow it, else None."""
+    if instance.reference is None:
+        return None
+    try:
+        steps = task.plan_steps(instance, task.parse(instance.reference.answer))
+    except (NotImplementedError, AttributeError, TypeError):
+        return None
+    k = len(situation.done)
+    if k >= len(steps):
+        return None
+    for executed, planned in zip(situation.done, steps[:k], strict=True):
+        if sorted(a.text for a in executed) != sorted(a.text for a in planned):
+            return None
+    return steps[k]
+
+
+# -- the rules ---------------------------------------------------------------------------------
+Key = tuple[float, ...]
+_ILLEGAL: Key = (9.0,)
+
+
+def _after(task: Task, instance: Instance, situation: _Situation, legal: dict[str, Action], text: str) -> Any | None:
+    """The state after the partial step plus candidate `text` (`end step`: the partial alone), None if illegal."""
+    if text == END_STEP:
+        actions = list(situation.partial)
+    elif text in legal:
+        actions = [*situation.partial, legal[text]]
+    else:
+        return None
+    after, error = try_step(task, instance, situation.state, actions)
+    return None if error is not None else after
+
+
+def _lookahead(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """Unseen states first, then lower `distance_to_goal`."""
+    def key(_text: str, after: Any) -> Key:
+        return (0.0, float(_key(after) in situation.seen), task.distance_to_goal(instance, after))
+    return key
+
+
+def _shape_order(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """Shape Formation: the reference's order of boxes, then nearness to the reference's place."""
+    fallback = _lookahead(task, instance, situation)
+    plan = task.parse(instance.reference.answer) if instance.reference is not None else None
+    moves = getattr(plan, "moves", None)
+    if not moves:
+        return fallback
+    order = {m.box: i for i, m in enumerate(moves)}
+    place = {m.box: m.place for m in moves}
+
+    def key(text: str, after: Any) -> Key:
+        if text == END_STEP:
+            return (1.0, 0.0, 0.0)
+        move = first_json_value(text)
+        box = move.get("box") if isinstance(move, dict) else None
+        if box not in order:
+            return (0.5, *fallback(text, after)[1:])
+        return (0.0, float(order[box]), math.dist(move["place"], place[box]))
+    return key
+
+
+def _cost_to_go(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """Path tasks: detour and progress against the oracle's own static shortest paths (see the module docstring)."""
+    here = task.apply_step(instance, situation.state, situation.partial) if situation.partial else situation.state
+
+    def key(text: str, after: Any) -> Key:
+        if text == END_STEP:
+            return (1.0, 0.0, 0.0)
+        moved = [r for r in after if len(after[r]) != len(here[r])]
+        if not moved:
+            return (3.0, 0.0, 0.0)
+        robot = moved[0]
+        x0, y0, t0 = here[robot][-1]
+        x1, y1, t1 = after[robot][-1]
+        if (x0, y0) == (x1, y1):
+            return (2.0, 0.0, 0.0)  # a wait
+        before, later = _path_length(instance, robot, (x0, y0)), _path_length(instance, robot, (x1, y1))
+        progress = before - later
+        if not math.isfinite(later) or progress <= _EPS:
+            return (3.0, -progress if math.isfinite(progress) else 0.0, 0.0)
+        detour = (t1 - t0) + (later - before) / instance.v_max
+        return (0.0, round(detour, 6), -progress)
+    return key
+
+
+_GRAPHS: dict[tuple[str, float], VisibilityGraph] = {}
+_LENGTHS: dict[tuple[str, float, str, tuple[float, float]], float] = {}
+
+
+def _path_length(instance: Instance, robot: str, p: tuple[float, float]) -> float:
+    """The shortest static path length from p into the robot's goal (inf when there is none)."""
+    spec = instance.robots[robot]
+    if rect_distance(p, spec.goal) <= _EPS:
+        return 0.0
+    margin = spec.radius + instance.clearance + 1e-3
+    scene = repr((instance.workspace, instance.obstacles))
+    cache = (scene, margin, repr(spec.goal), (round(p[0], 6), round(p[1], 6)))
+    if cache not in _LENGTHS:
+        graph_key = (scene, margin)
+        if graph_key not in _GRAPHS:
+            polys = [[(x, y) for x, y in poly] for poly in instance.obstacles.values()]
+            _GRAPHS[graph_key] = VisibilityGraph(polys, margin, instance.workspace, outer=True)
+        found = _GRAPHS[graph_key].shortest_path_to_rect(p, spec.goal)
+        _LENGTHS[cache] = found[0] if found is not None else math.inf
+    return _LENGTHS[cache]
+
+
+def _rule(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    if task.name in MOTION_TASKS:
+        return _cost_to_go(task, instance, situation)
+    if task.name == "shape_formation":
+        return _shape_order(task, instance, situation)
+    return _lookahead(task, instance, situation)
+
+
+# -- the roles ---------------------------------------------------------------------------------
+def rank(task: Task, instance: Instance, situation: _Situation, candidates: list[str]) -> list[int]:
+    """Candidate indices best first by the task's rule (the module docstring)."""
+    legal = by_text(task.legal_actions(instance, situation.state))
+    key = _rule(task, instance, situation)
+
+    def ordered(i: int) -> tuple[Key, int]:
+        after = _after(task, instance, situation, legal, candidates[i])
+        return (_ILLEGAL if after is None else key(candidates[i], after)), i
+
+    order = sorted(range(len(candidates)), key=ordered)
+    planned = reference_next(task, instance, situation) if task.name not in _OWN_RULE else None
+    if planned is not None:
+        wanted = [a.text for a in planned if a.text not in {p.text for p in situation.partial}]
+        if not wanted:
+            wanted = [END_STEP]
+        first = [i for i in order if candidates[i] == wanted[0]] or [i for i in order if candidates[i] in wanted]
+        if first:
+            order = first[:1] + [i for i in order if i != first[0]]
+    return order
+
+
+def propose(task: Task, instance: Instance, situation: _Situation, legal_texts: list[str]) -> list[str]:
+    """The reference's next step when it is all offered and legal, else a step built by `rank`."""
+    legal = by_text(task.legal_actions(instance, situation.state))
+    planned = reference_next(task, instance, situation) if task.name not in _OWN_RULE else None
+    if planned is not None and all(a.text in legal and a.text in legal_texts for a in planned):
+        if try_step(task, instance, situation.state, [legal[a.text] for a in planned])[1] is None:
+            return [a.text for a in planned]
+    offered = [t for t in legal_texts if t in legal]
+    situation.partial = []
+    while True:
+        busy = {a.robot for a in situation.partial}
+        options = [t for t in offered if legal[t].robot not in busy]
+        if situation.partial:
+            options.append(END_STEP)
+        if not options:
+            break
+        best = options[rank(task, instance, situation, options)[0]]
+        if best == END_STEP or _after(task, instance, situation, legal, best) is None:
+            break
+        situation.partial.append(legal[best])
+        if not task.multi_robot:
+            break
+    return [a.text for a in situation.partial] or offered[:1]
+
+
+def review(task: Task, instance: Instance, situation: _Situation, proposed: list[str]) -> str:
+    """`I Agree` for a legal step, else the rule it breaks."""
+    legal = by_text(task.legal_actions(instance, situation.state))
+    unknown = [t for t in proposed if t not in legal]
+    if unknown:
+        return f"I object: {unknown[0]!r} is not a legal action."
+    _, error = try_step(task, instance, situation.state, [legal[t] for t in proposed])
+    return AGREE if error is None else f"I object: {error.message}"
+
+
+def _list(text: str) -> list[Any]:
+    """The first JSON list in a field (the adapter's closing instructions may follow it)."""
+    try:
+        value = first_json_value(text)
+    except ValueError:
+        return []
+    return value if isinstance(value, list) else []
+
+
+def _key(state: Any) -> bytes:
+    return pickle.dumps(state)

@@ -1,0 +1,136 @@
+"""The results file of a run: one JSON line per finished instance, appended atomically."""
+
+from __future__ import annotations
+
+import fcntl
+import json
+import os
+import threading
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from csp.provenance import LoadedProgram, RoleModel
+from csp.run.callinfo import CallSettings
+from csp.tasks.base import Verdict
+
+RESULTS_FILE = "results.jsonl"
+
+
+class BenchmarkId(BaseModel):
+    """Which benchmark a result belongs to: the task, its spec's version and a hash of the instance set."""
+
+    model_config = ConfigDict(frozen=True)
+
+    task: str
+    version: int | None  # None: a result written before benchmarks were versioned
+    instances_hash: str | None
+
+    def describe(self) -> str:
+        if self.version is None:
+            return f"{self.task} benchmark of unknown version (written before versioning)"
+        return f"{self.task} benchmark version {self.version} (instances {self.instances_hash})"
+
+
+class ResultRecord(BaseModel):
+    """Everything one instance's evaluation produced, except the transcript (kept beside it)."""
+
+    instance_id: str
+    task: str
+    tier: int
+    split: str
+    variant: str = Field(default="plain", description="the prompt vocabulary: plain, or mystery (renamed words)")
+    method: str
+    model: str
+    is_oracle: bool = Field(description="true when any role's answers came from the oracle, not an LLM")
+    roles: dict[str, RoleModel] = Field(default_factory=dict, description="each role's model (task, check, "
+                                        "steer); empty in results written before roles were recorded")
+    method_label: str | None = Field(default=None, description="the method with every behaviour-changing "
+                                     "setting (csp[use_checker=false]); None in older results")
+    program: LoadedProgram | None = Field(default=None, description="the compiled program loaded, with provenance")
+    finished_at: datetime | None = Field(default=None, description="when the instance finished (UTC)")
+    strict: Verdict
+    paper: Verdict
+    success_strict: bool
+    success_paper: bool
+    ratio: float | None = Field(default=None, description="plan cost over the reference cost, when valid")
+    rounds: int = 0
+    stop_reason: str = ""
+    lm_calls: int = 0
+    tokens_in: int = 0
+    tokens_out: int = 0
+    cost_usd: float = Field(default=0.0, description="real spend: calls the provider served, not the cache")
+    cached_calls: int = Field(default=0, description="calls DSPy's cache answered (free, not in lm_calls)")
+    cached_tokens_in: int = 0
+    cached_tokens_out: int = 0
+    cached_cost_usd: float = Field(default=0.0, description="what the cache-answered calls cost when first made")
+    call_settings: dict[str, CallSettings] = Field(default_factory=dict, description="each role's effective "
+                                                   "call settings; empty in results written before they were")
+    seconds: float = 0.0
+    timing: dict[str, float] = Field(default_factory=dict)
+    error: str | None = Field(default=None, description="why the instance failed outside the plan (LM fault)")
+    benchmark_version: int | None = Field(default=None, description="the task spec's benchmark version")
+    instances_hash: str | None = Field(default=None, description="hash of the split's instance set")
+    isolation: str | None = Field(default=None, description="how its programs were isolated (csp.sandbox."
+                                  "isolation_label, e.g. bwrap+seccomp+cgroup-v1); None before it was recorded")
+    extra: dict[str, Any] = Field(default_factory=dict)
+
+    def benchmark(self) -> BenchmarkId:
+        """The benchmark this result belongs to."""
+        return BenchmarkId(task=self.task, version=self.benchmark_version, instances_hash=self.instances_hash)
+
+
+class ResultsFile:
+    """Append-only results with exactly-once semantics across crashes and restarts.
+
+    Each record is one `write` of a complete line under an exclusive lock, flushed and fsynced,
+    so a killed run leaves at most a partial last line; reading ignores such a line and the
+    next append starts on a fresh line.
+    """
+
+    def __init__(self, path: Path):
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._lock = threading.Lock()
+
+    def read(self) -> list[ResultRecord]:
+        if not self.path.exists():
+            return []
+        records: dict[str, ResultRecord] = {}
+        for line in self.path.read_text().splitlines():
+            try:
+                record = ResultRecord.model_validate_json(line)
+            except ValueError:
+                continue  # a partial line from a killed run
+            records.setdefault(record.instance_id, record)
+        return list(records.values())
+
+    def finished_ids(self) -> set[str]:
+        return {r.instance_id for r in self.read()}
+
+    def append(self, record: ResultRecord) -> None:
+        line = (record.model_dump_json() + "\n").encode()
+        with self._lock, open(self.path, "ab+") as handle:
+            fcntl.flock(handle, fcntl.LOCK_EX)
+            try:
+                handle.seek(0, os.SEEK_END)
+                if handle.tell() > 0:
+                    handle.seek(-1, os.SEEK_END)
+                    if handle.read(1) != b"\n":
+                        line = b"\n" + line  # close a partial line left by a crash
+                handle.write(line)
+                handle.flush()
+                os.fsync(handle.fileno())
+            finally:
+                fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def write_json_atomic(path: Path, data: Any) -> None:
+    """Write JSON through a temporary file and a rename, so readers never see half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(data, indent=1, default=str))
+    os.replace(tmp, path)

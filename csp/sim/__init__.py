@@ -1,1 +1,0 @@
-"""PyBullet simulations of the benchmark tasks (scenes, executors, perception, frames)."""

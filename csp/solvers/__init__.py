@@ -1,1 +1,0 @@
-"""Reference solvers shared across tasks: search, CP-SAT/LP models, motion planners."""

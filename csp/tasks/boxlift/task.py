@@ -1,0 +1,415 @@
+"""BoxLift: lift every box within a step budget, lifters combining on heavy boxes.
+
+Validator codes (the first violated rule is reported):
+- `malformed`: no `Step k:` line, or a step whose assignment list cannot be read;
+- `unknown_weight`: an assignment names a weight that is no box of the instance;
+- `box_not_remaining`: every box of that weight was already lifted;
+- `bad_lifter_index`: a lifter index out of range or negative;
+- `lifter_reused`: a lifter lifts twice in one step (also twice within one assignment);
+- `over_capacity`: the assigned lifters' capacities sum below the box weight;
+- `over_budget`: more steps than the step budget (strict only);
+- `boxes_left`: some box is never lifted.
+
+Canonical reading (strict), before any rule: steps are lines `Step k:` in any case, markdown
+marks around the label allowed (`**Step 1:**`, `- Step 1:`); a step's list is a Python or JSON
+literal, a trailing `,`, `;` or `.` after it ignored; a weight is an integer, an integral number
+written as a float (`72.0`) read as that integer when the numeral is exactly it (`72.00000000000000001`
+is not, though float rounds it to 72.0); lifter indices are integers. Rules compare
+these integers.
+
+`paper` is the released checker (csp.tasks.boxlift.paper), format included: steps split on
+the case-sensitive word `Step`, only the first `step_budget` steps read, illegal assignments
+skipped (the box stays, its lifters stay free), any unreadable step read fails the answer. Two
+of its quirks are not reproduced, since they reward illegal answers: a negative lifter index
+there wraps to a lifter from the end, and a lifter listed twice in one assignment counts twice;
+both are skipped as illegal here. Nor is its `eval` (literal syntax only).
+"""
+
+from __future__ import annotations
+
+import ast
+import itertools
+import random
+import re
+from collections import Counter
+from decimal import Decimal, InvalidOperation
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from csp.published.paper.reading import PaperReading
+from csp.tasks.base import (
+    Action,
+    IllegalAction,
+    Instance,
+    ParseError,
+    Plan,
+    Reference,
+    RejectedInstance,
+    Scoring,
+    Task,
+    TaskSpec,
+    Verdict,
+    register,
+)
+from csp.tasks.boxlift import paper
+from csp.tasks.boxlift.cpsat import solve_boxlift
+from csp.tasks.boxlift.greedy import greedy_estimate
+from csp.tasks.parsing import bracket_groups, canonical_text, extract_answer, first_json_value
+
+_STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
+_SOLVER = "boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per step count (1 worker)"
+
+
+class TierParams(BaseModel):
+    """One BoxLift tier: counts and the inclusive ranges weights and capacities are drawn from."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    boxes: int = Field(gt=0)
+    lifters: int = Field(gt=0)
+    weight: tuple[int, int]
+    capacity: tuple[int, int]
+
+
+class BoxLiftInstance(Instance):
+    """Box weights, lifter capacities and the published greedy step budget."""
+
+    boxes: list[int]
+    lifters: list[int]
+    step_budget: int
+
+
+class Assignment(BaseModel):
+    """One box lifted by a group of lifters."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    weight: int
+    lifters: list[int]
+
+
+class LiftStep(BaseModel):
+    """One step's assignments, or the raw text and reason when the step could not be read."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    assignments: list[Assignment] | None = None
+    raw: str = ""
+    error: str | None = None
+
+
+class BoxLiftPlan(Plan):
+    steps: list[LiftStep]
+
+
+@register
+class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
+    """Boxes of integer weight, lifters of integer capacity; fewest steps, within the greedy budget."""
+
+    name = "boxlift"
+    instance_model = BoxLiftInstance
+    plan_model = BoxLiftPlan
+    multi_robot = True
+    # The texts the released evaluation hands its checker (csp/tasks/boxlift/README.md, `paper`).
+    paper_reading = PaperReading(script="run_BoxLift_RoboSteer_test.py", judges_response=False, token_limit=2000, on_timeout="empty")
+
+    # -- generate ---------------------------------------------------------------------------
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxLiftInstance:
+        params = TierParams.model_validate(spec.tiers[tier - 1])
+        rng = random.Random(seed)
+        boxes = [rng.randint(*params.weight) for _ in range(params.boxes)]
+        lifters = [rng.randint(*params.capacity) for _ in range(params.lifters)]
+        if max(boxes) > sum(lifters):
+            raise RejectedInstance("a box is heavier than all lifters together")
+        return BoxLiftInstance(
+            task=self.name,
+            id=instance_id,
+            tier=tier,
+            seed=seed,
+            boxes=boxes,
+            lifters=lifters,
+            step_budget=greedy_estimate(boxes, lifters),
+        )
+
+    # -- prompt -----------------------------------------------------------------------------
+    def symmetry_key(self, instance: BoxLiftInstance) -> str:
+        """The multisets of weights and capacities: boxes and lifters are interchangeable but for them."""
+        return repr((sorted(instance.boxes), sorted(instance.lifters), instance.step_budget))
+
+    def mystery_vocabulary(self, instance: BoxLiftInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["BoxLift", "box", "lifter", "lift", "lifted", "weight", "capacity", "capacities", "carry"]
+
+    def prompt(self, instance: BoxLiftInstance) -> str:
+        return (
+            "Task: BoxLift\n\n"
+            f"Box weights: {instance.boxes}\n"
+            f"Lifter capacities: {instance.lifters} (lifter i is the i-th entry, counting from 0)\n\n"
+            "Lift every box in as few steps as you can, and in at most "
+            f"{instance.step_budget} steps. The rules:\n"
+            "1. In one step, any number of boxes may be lifted.\n"
+            "2. In one step, each lifter works on at most one box.\n"
+            "3. Several lifters may combine on one box; together their capacities must be at least "
+            "its weight.\n"
+            "4. Every box is lifted exactly once; name a box by its weight.\n\n"
+            "Answer with one line per step, steps numbered from 1, each a list of "
+            "(box weight, [lifter indices]) pairs:\n"
+            "Step 1: [(weight, [i, j]), (weight, [k]), ...]\n"
+            "Step 2: [...]\n\n"
+            "Example, for boxes [50, 40, 30, 20, 20] and lifters [30, 25, 20, 40]:\n"
+            "Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\n"
+            "Step 2: [(30, [0]), (20, [1])]\n"
+            "Here lifters 0 and 1 (30 + 25 = 55) carry the box of 50 together.\n\n"
+            "Wrap the final answer in <<< and >>>, for example:\n"
+            "<<<Step 1: [(50, [0, 1]), (40, [3]), (20, [2])]\nStep 2: [(30, [0]), (20, [1])]>>>\n"
+        )
+
+    # -- parse ------------------------------------------------------------------------------
+    def parse(self, text: str) -> BoxLiftPlan | ParseError:
+        try:
+            body = canonical_text(extract_answer(text))
+            marks = list(_STEP.finditer(body))
+            if not marks:
+                return ParseError(message="no 'Step k: [...]' line found in the answer")
+            steps = []
+            for mark, nxt in zip(marks, [*marks[1:], None], strict=True):
+                raw = body[mark.end() : nxt.start() if nxt else len(body)].strip()
+                steps.append(_parse_step(raw))
+            return BoxLiftPlan(steps=steps)
+        except Exception as exc:  # a parser turns any text into a verdict
+            return ParseError(message=f"unreadable answer: {type(exc).__name__}: {str(exc)[:80]}")
+
+    # -- validate ---------------------------------------------------------------------------
+    def validate(self, instance: BoxLiftInstance, plan: BoxLiftPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
+        if Scoring(scoring) is Scoring.PAPER:
+            return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
+        remaining = Counter(instance.boxes)
+        known = set(instance.boxes)
+        counted = 0
+
+        def stats() -> dict[str, float]:
+            left = sum(remaining.values())
+            return {
+                "steps": float(len(plan.steps)),
+                "budget": float(instance.step_budget),
+                "lifted_fraction": 1 - left / len(instance.boxes),
+                "lifted_weight_fraction": 1
+                - sum(w * n for w, n in remaining.items()) / sum(instance.boxes),
+            }
+
+        for s, step in enumerate(plan.steps):
+            if s >= instance.step_budget:
+                return Verdict.fail(
+                    "over_budget",
+                    f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
+                    step=s,
+                    **stats(),
+                )
+            counted = s + 1
+            if step.assignments is None:
+                return Verdict.fail("malformed", f"step {s + 1}: {step.error}", step=s, **stats())
+            used: set[int] = set()
+            for a in step.assignments:
+                problem = _assignment_problem(instance, a, remaining, known, used)
+                if problem is not None:
+                    return Verdict.fail(problem[0], f"step {s + 1}: {problem[1]}", step=s, **stats())
+                remaining[a.weight] -= 1
+                used.update(a.lifters)
+        left = sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True)
+        if left:
+            return Verdict.fail(
+                "boxes_left", f"{len(left)} boxes are never lifted: {left}", step=None, **stats()
+            )
+        return Verdict.ok(f"all boxes lifted in {counted} steps", cost=float(counted), **stats())
+
+    def check_paper(self, instance: BoxLiftInstance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.tasks.boxlift.paper)."""
+        return paper.check(instance, text)
+
+    # -- solve ------------------------------------------------------------------------------
+    def solve(self, instance: BoxLiftInstance, budget_s: float | None = None) -> Reference:
+        result = solve_boxlift(instance.boxes, instance.lifters, budget_s)
+        return Reference(
+            answer=_format_steps(result.plan),
+            cost=float(result.steps),
+            lower_bound=float(result.lower_bound),
+            bound_method=result.bound_method,
+            proven=result.proven,
+            solver=_SOLVER,
+            seconds=round(result.seconds, 3),
+        )
+
+    def format_answer(self, instance: BoxLiftInstance, plan: BoxLiftPlan) -> str:
+        lines = []
+        for k, step in enumerate(plan.steps, start=1):
+            if step.assignments is None:
+                lines.append(f"Step {k}: {step.raw}")
+            else:
+                lines.append(f"Step {k}: " + _format_assignments([(a.weight, a.lifters) for a in step.assignments]))
+        return "\n".join(lines)
+
+    # -- incremental interface --------------------------------------------------------------
+    def initial_state(self, instance: BoxLiftInstance) -> tuple[int, ...]:
+        """The state is the remaining box weights, heaviest first."""
+        return tuple(sorted(instance.boxes, reverse=True))
+
+    def legal_actions(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> list[Action]:
+        """Each remaining weight with each minimal lifter group that carries it (no lifter idle in it)."""
+        caps = instance.lifters
+        actions = []
+        for w in sorted(set(state), reverse=True):
+            for size in range(1, len(caps) + 1):
+                for group in itertools.combinations(range(len(caps)), size):
+                    total = sum(caps[j] for j in group)
+                    if total >= w and all(total - caps[j] < w for j in group):
+                        actions.append(_action(w, list(group)))
+        return actions
+
+    def apply_step(self, instance: BoxLiftInstance, state: tuple[int, ...], actions: list[Action]) -> tuple[int, ...]:
+        remaining = Counter(state)
+        used: set[int] = set()
+        for act in actions:
+            a = _assignment_of(act)
+            problem = _assignment_problem(instance, a, remaining, set(instance.boxes), used)
+            if problem is not None:
+                raise IllegalAction(*problem)
+            remaining[a.weight] -= 1
+            used.update(a.lifters)
+        return tuple(sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True))
+
+    def is_goal(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> bool:
+        return not state
+
+    def distance_to_goal(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> float:
+        """Remaining weight over total capacity: a fractional lower bound on the steps left."""
+        return sum(state) / sum(instance.lifters)
+
+    def assemble(self, instance: BoxLiftInstance, steps: list[list[Action]]) -> str:
+        return _format_steps([[(a.weight, a.lifters) for a in map(_assignment_of, step)] for step in steps])
+
+    def describe_state(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> str:
+        return f"Remaining boxes: {list(state)}; lifter capacities: {instance.lifters}"
+
+    def plan_steps(self, instance: BoxLiftInstance, plan: BoxLiftPlan) -> list[list[Action]]:
+        """Each step's assignments, every group cut to a minimal sub-group (the form `legal_actions` offers)."""
+        caps = instance.lifters
+        steps = []
+        for step in plan.steps:
+            actions = []
+            for a in step.assignments or []:
+                group = [j for j in a.lifters if 0 <= j < len(caps)]
+                for j in sorted(group, key=lambda j: caps[j]):  # drop the weakest spare lifters first
+                    if sum(caps[i] for i in group) - caps[j] >= a.weight:
+                        group.remove(j)
+                actions.append(_action(a.weight, sorted(group)))
+            steps.append(actions)
+        return steps
+
+
+# -- helpers ----------------------------------------------------------------------------------
+def _assignment_problem(
+    instance: BoxLiftInstance, a: Assignment, remaining: Counter[int], known: set[int], used: set[int]
+) -> tuple[str, str] | None:
+    """The rule an assignment breaks (code, sentence), checked in the published checker's order."""
+    if a.weight not in known:
+        return "unknown_weight", f"no box weighs {a.weight}"
+    if remaining[a.weight] <= 0:
+        return "box_not_remaining", f"no box of weight {a.weight} is left to lift"
+    bad = [j for j in a.lifters if not 0 <= j < len(instance.lifters)]
+    if bad:
+        return "bad_lifter_index", f"lifter index {bad[0]} is not in 0..{len(instance.lifters) - 1}"
+    seen: set[int] = set()
+    for j in a.lifters:
+        if j in used or j in seen:
+            return "lifter_reused", f"lifter {j} lifts more than one box (or is listed twice) in this step"
+        seen.add(j)
+    total = sum(instance.lifters[j] for j in a.lifters)
+    if total < a.weight:
+        return "over_capacity", f"lifters {a.lifters} carry {total}, less than the box weight {a.weight}"
+    return None
+
+
+def _parse_step(raw: str) -> LiftStep:
+    """A step's assignment list from its text; errors are kept on the step, never raised."""
+    value: Any = None
+    body = raw.rstrip().rstrip(",;.").rstrip()  # a separator after the step's list is not part of it
+    try:
+        value = ast.literal_eval(body)
+    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        # Prose around the list is read past, but not a second list or a step label without its
+        # colon: reading only the first would drop lifts ("Step 3 [(30, [1])]" vanished into step 2).
+        if bracket_groups(body) > 1 or _UNMARKED_STEP.search(body):
+            return LiftStep(raw=raw, error="more than one list, or a step label without ':', in this step")
+        try:
+            value = first_json_value(body)
+        except Exception:
+            return LiftStep(raw=raw, error="no readable list of (weight, [lifters]) pairs")
+    # A lone pair such as `(50, [0, 1])` is one assignment, not a list of two.
+    if isinstance(value, tuple) and len(value) == 2 and _is_int(value[0]):
+        value = [value]
+    if not isinstance(value, (list, tuple)):
+        return LiftStep(raw=raw, error="expected a list of (weight, [lifters]) pairs")
+    assignments = []
+    for item in value:
+        if not (isinstance(item, (list, tuple)) and len(item) == 2):
+            return LiftStep(raw=raw, error=f"{item!r} is not a (weight, [lifters]) pair")
+        weight, lifters = item
+        if isinstance(weight, float) and weight.is_integer() and not _rounded_float(body):
+            weight = int(weight)  # `72.0` is a spelling of the box of 72
+        if not _is_int(weight):
+            exact = " (as written it is not exactly one)" if isinstance(weight, float) and weight.is_integer() else ""
+            return LiftStep(raw=raw, error=f"box weight {weight!r} is not an integer{exact}")
+        if not isinstance(lifters, (list, tuple)) or not all(_is_int(j) for j in lifters):
+            return LiftStep(raw=raw, error=f"lifters {lifters!r} is not a list of integer indices")
+        assignments.append(Assignment(weight=weight, lifters=list(lifters)))
+    return LiftStep(assignments=assignments, raw=raw)
+
+
+_UNMARKED_STEP = re.compile(r"\bstep\s*\d", re.IGNORECASE)
+_FLOAT = re.compile(r"(?<![\w.])(?:\d+\.\d*|\.\d+|\d+(?=[eE]))(?:[eE][+-]?\d+)?")
+
+
+def _rounded_float(text: str) -> bool:
+    """Whether a float numeral of the text is not exactly its float value (`72.00000000000000001`
+    reads as 72.0, but it is no spelling of the box of 72)."""
+    for match in _FLOAT.finditer(text):
+        try:
+            if Decimal(match[0]) != Decimal(float(match[0])):
+                return True
+        except (InvalidOperation, OverflowError, ValueError):
+            return True
+    return False
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _format_assignments(pairs: list[tuple[int, list[int]]]) -> str:
+    return "[" + ", ".join(f"({w}, {list(ls)})" for w, ls in pairs) + "]"
+
+
+def _format_steps(steps: list[list[tuple[int, list[int]]]]) -> str:
+    return "\n".join(f"Step {k}: {_format_assignments(s)}" for k, s in enumerate(steps, start=1))
+
+
+def _action(weight: int, lifters: list[int]) -> Action:
+    return Action(
+        text=f"({weight}, {lifters})",
+        robot="lifters " + ",".join(map(str, lifters)),
+        data={"weight": weight, "lifters": lifters},
+    )
+
+
+def _assignment_of(action: Action) -> Assignment:
+    """An Action's assignment: from its data, else parsed from its text."""
+    if isinstance(action.data, dict):
+        try:
+            return Assignment.model_validate(action.data)
+        except ValidationError as exc:
+            raise IllegalAction("malformed", f"action {action.text!r} has unreadable data") from exc
+    step = _parse_step(action.text)
+    if not step.assignments or len(step.assignments) != 1:
+        raise IllegalAction("malformed", f"action {action.text!r} is not one (weight, [lifters]) pair")
+    return step.assignments[0]

@@ -1,0 +1,462 @@
+"""BoxNet: arms on a grid of unit squares push colour boxes to adjacent squares and into same-colour targets.
+
+Grid of rows x cols unit squares; square (r, c) (0-based row r, column c) has centre
+`[r + 0.5, c + 0.5]` and one arm `Agent[r + 0.5, c + 0.5]`. Each colour (blue, red, green) has
+one box and one target. An arm acts only on a box in its own square: `move(box_red, square[x, y])`
+pushes it to a 4-neighbour square, `move(box_red, target_red)` puts it into the same-colour target
+in its square, which removes box and target. Answer: a JSON list of steps, each an object
+`"Agent[x, y]" -> action`; an arm appears only when it acts. Cost: steps (makespan); `actions`
+is reported too.
+
+Validator codes (strict), checked per step and action in listed order (`step` is 0-based):
+- `bad_agent`: a key is not of the form `Agent[x, y]`.
+- `agent_off_grid`: a key names no square centre of the grid.
+- `duplicate_agent`: an arm appears twice in one step (duplicate JSON keys are detected).
+- `bad_action`: a value is not of the form `move(box_<colour>, destination)`.
+- `unknown_box`: the moved object is not a box of this instance (e.g. a target or `box_yellow`).
+- `box_moved_twice`: a box already moved by another arm in the same step.
+- `box_gone`: the box was put into its target in an earlier step.
+- `box_not_in_square`: the box is not in the arm's square at the start of the step.
+- `destination_off_grid`: a destination square lies outside the grid.
+- `not_adjacent`: a destination square is not a 4-neighbour of the arm's square.
+- `wrong_target`: the destination is a target of another colour (or no colour of this instance).
+- `target_not_here`: the same-colour target is not in the arm's square.
+- `boxes_left`: after the last step some box is not in its target.
+Parse failures (no JSON list, a step that is not an object, a key or action that is not a
+string) are `malformed`.
+
+Canonical reading (strict), before any rule: the answer is the first list of objects in the
+answer span (JSON or a Python literal, repeated keys kept so that they can be refused); keys and
+actions are read NFKC-normalised and in any case (`agent[0.5,1.5]`, `Move(Box_Red, Target_Red)`);
+coordinates are decimal numbers read from their digits, so `0.50` is `0.5` but
+`0.50000000000000001` (which float rounds to 0.5) is no centre; spaces are free. Every rule compares squares
+(integer row, column) and colour names, so two spellings of one arm in a step are
+`duplicate_agent`.
+
+Scorings: `strict` judges all actions of a step against the state at the start of the step.
+`paper` is the released checker (csp.tasks.boxnet.paper), format included: `json.loads` of
+the last `<<<...>>>` span (duplicate keys keep the last value), `move(<item>, <destination>)`
+with a space after the comma, actions applied one after another to the live state (a box pushed
+into a square may be pushed again by that square's arm in the same step), illegal actions
+skipped, any item pushable, targets included. Success: no item left. Answers on which the
+released code raises fail as `published_crash`.
+
+Reference solver: csp.tasks.boxnet.search (lexicographic A*: fewest steps, then fewest actions).
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import random
+import re
+import time
+from typing import Any
+
+from pydantic import Field, model_validator
+
+from csp.published.paper.reading import PaperReading
+from csp.tasks.base import (
+    Action,
+    IllegalAction,
+    Instance,
+    ParseError,
+    Plan,
+    Reference,
+    Scoring,
+    Task,
+    TaskSpec,
+    Verdict,
+    register,
+)
+from csp.tasks.boxnet import paper
+from csp.tasks.boxnet.search import GridProblem, solve_boxnet
+from csp.tasks.parsing import canonical_text, extract_answer, first_value, read_int
+
+COLOURS = ("blue", "red", "green")
+_NUM = r"(-?\d+(?:\.\d*)?|-?\.\d+)"
+_AGENT = re.compile(rf"^\s*Agent\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]\s*$", re.IGNORECASE | re.ASCII)
+_MOVE = re.compile(r"^\s*move\s*\(\s*([A-Za-z0-9_]+)\s*,\s*(.*?)\s*\)\s*$", re.IGNORECASE | re.ASCII)
+_SQUARE = re.compile(rf"^square\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]$", re.IGNORECASE | re.ASCII)
+_TARGET = re.compile(r"^target_([A-Za-z0-9_]+)$", re.IGNORECASE | re.ASCII)
+
+Square = tuple[int, int]
+
+
+# -- answer text with duplicate keys kept ---------------------------------------------------
+class Pairs(list):
+    """A JSON object read as its (key, value) pairs in order, duplicate keys kept."""
+
+
+def _from_ast(node: ast.AST) -> Any:
+    if isinstance(node, ast.Constant):
+        return node.value
+    if isinstance(node, ast.List | ast.Tuple):
+        return [_from_ast(n) for n in node.elts]
+    if isinstance(node, ast.Dict):
+        if any(k is None for k in node.keys):
+            raise ValueError("dict unpacking is not a literal")
+        return Pairs((_from_ast(k), _from_ast(v)) for k, v in zip(node.keys, node.values, strict=True))
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.UAdd):
+        value = _from_ast(node.operand)
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            return -value if isinstance(node.op, ast.USub) else value
+    raise ValueError("not a literal")
+
+
+_DECODER = json.JSONDecoder(object_pairs_hook=Pairs)
+
+
+def _read_pairs(candidate: str) -> Any:
+    """One JSON or Python-literal value, objects as `Pairs`; raises ValueError."""
+    try:
+        return _DECODER.decode(candidate)
+    except (ValueError, RecursionError, MemoryError):
+        pass
+    # Python literals (single quotes) are common in LLM answers.
+    try:
+        return _from_ast(ast.parse(candidate.lstrip(" \t"), mode="eval").body)
+    except (SyntaxError, ValueError, TypeError, MemoryError, RecursionError) as exc:
+        raise ValueError(f"not a literal: {type(exc).__name__}") from None
+
+
+def _is_steps(value: Any) -> bool:
+    return isinstance(value, list) and not isinstance(value, Pairs) and all(isinstance(v, Pairs) for v in value)
+
+
+def load_pairs(text: str) -> Any:
+    """The first JSON (or Python-literal) list of objects in the answer, objects as `Pairs`.
+
+    Falls back to the first list or object read; raises ValueError when none can be read.
+    """
+    return first_value(extract_answer(text), _read_pairs, _is_steps)
+
+
+def read_steps(text: str, what: str) -> list[list[tuple[str, str]]] | ParseError:
+    """The answer as a list of objects of string keys and values, pairs kept in order."""
+    try:
+        value = load_pairs(text)
+    except Exception as exc:  # a parser turns any text into a verdict
+        return ParseError(message=f"unreadable answer: {str(exc)[:120] or type(exc).__name__}")
+    if isinstance(value, Pairs) or not isinstance(value, list):
+        return ParseError(message=f"the answer must be a JSON list of {what}")
+    steps: list[list[tuple[str, str]]] = []
+    for i, step in enumerate(value):
+        if not isinstance(step, Pairs):
+            return ParseError(message=f"entry {i} of the list is not a JSON object")
+        for key, val in step:
+            if not isinstance(key, str) or not isinstance(val, str):
+                return ParseError(message=f"entry {i}: keys and values must be strings, got {key!r}: {val!r}")
+        steps.append([(k, v) for k, v in step])
+    return steps
+
+
+# -- models ---------------------------------------------------------------------------------
+class BoxnetInstance(Instance):
+    """A rows x cols grid and, per colour, the centre [x, y] of its box's and its target's square."""
+
+    rows: int = Field(gt=0)
+    cols: int = Field(gt=0)
+    boxes: dict[str, tuple[float, float]]
+    targets: dict[str, tuple[float, float]]
+
+    @model_validator(mode="after")
+    def _check(self) -> BoxnetInstance:
+        if set(self.boxes) != set(self.targets) or not set(self.boxes) <= set(COLOURS):
+            raise ValueError(f"boxes and targets need the same colours among {', '.join(COLOURS)}")
+        for centre in [*self.boxes.values(), *self.targets.values()]:
+            if square_of(self, centre) is None:
+                raise ValueError(f"{list(centre)} is not a square centre of the {self.rows}x{self.cols} grid")
+        return self
+
+
+class BoxnetPlan(Plan):
+    """The answer's steps, each the (agent key, action) pairs in written order, duplicates kept."""
+
+    steps: list[list[tuple[str, str]]]
+
+
+# -- grid helpers ---------------------------------------------------------------------------
+def square_of(instance: BoxnetInstance, centre: tuple[float, float]) -> Square | None:
+    """The (row, col) of the square centred at `centre`, or None if no square has that centre."""
+    rc = []
+    for value, size in zip(centre, (instance.rows, instance.cols), strict=True):
+        index = value - 0.5
+        if index != int(index) or not 0 <= index < size:
+            return None
+        rc.append(int(index))
+    return rc[0], rc[1]
+
+
+def written_square(instance: BoxnetInstance, x: str, y: str) -> Square | None:
+    """The (row, col) whose centre the decimal numbers x, y (as matched by `_NUM`) name exactly, or None.
+
+    Read from the digits, not through float: `0.50000000000000001` is no centre (float would round
+    it to 0.5) and a 400-digit number is off the grid (float would make it inf, int(inf) raises).
+    """
+    rc = []
+    for text, size in ((x, instance.rows), (y, instance.cols)):
+        whole, _, fraction = text.partition(".")
+        if whole.startswith("-") or fraction.rstrip("0") != "5":
+            return None  # no centre: negative, or not exactly k + 0.5
+        index = read_int(whole or "0")
+        if not 0 <= index < size:
+            return None
+        rc.append(index)
+    return rc[0], rc[1]
+
+
+def centre_text(square: Square) -> str:
+    return f"[{square[0] + 0.5}, {square[1] + 0.5}]"
+
+
+def agent_name(square: Square) -> str:
+    return f"Agent{centre_text(square)}"
+
+
+def problem_of(instance: BoxnetInstance) -> GridProblem:
+    """The solver's view: grid size and per colour the box and target squares."""
+    colours = [c for c in COLOURS if c in instance.boxes]
+    return GridProblem(
+        rows=instance.rows,
+        cols=instance.cols,
+        colours=tuple(colours),
+        boxes=tuple(square_of(instance, instance.boxes[c]) for c in colours),  # type: ignore[misc]
+        targets=tuple(square_of(instance, instance.targets[c]) for c in colours),  # type: ignore[misc]
+    )
+
+
+def action_text(colour: str, dest: Square | None) -> str:
+    """`move(box_red, square[x, y])`, or `move(box_red, target_red)` when dest is None."""
+    where = f"target_{colour}" if dest is None else f"square{centre_text(dest)}"
+    return f"move(box_{colour}, {where})"
+
+
+# -- state: per colour the box's square, or None once it is in its target ---------------------
+State = tuple[Square | None, ...]
+
+
+def _adjacent(a: Square, b: Square) -> bool:
+    return abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1
+
+
+def _strict_action(
+    instance: BoxnetInstance, colours: list[str], state: State, key: str, value: str,
+    seen: set[Square], moved: dict[str, Square], step: int,
+) -> tuple[str, Square | None] | Verdict:
+    """Check one action against the start-of-step state: (colour, destination) or a failed verdict."""
+    key, value = canonical_text(key), canonical_text(value)
+    match = _AGENT.match(key)
+    if not match:
+        return Verdict.fail("bad_agent", f"step {step}: {key!r} is not an agent name like 'Agent[0.5, 0.5]'", step)
+    arm = written_square(instance, match[1], match[2])
+    if arm is None:
+        return Verdict.fail("agent_off_grid", f"step {step}: {key} is not the arm of a square of the grid", step)
+    if arm in seen:
+        return Verdict.fail("duplicate_agent", f"step {step}: {agent_name(arm)} is given two actions", step)
+    seen.add(arm)
+    act = _MOVE.match(value)
+    if not act:
+        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: {value!r} is not 'move(box_colour, destination)'", step)
+    item, dest_text = act[1].lower(), act[2]
+    colour = item[4:] if item.startswith("box_") else ""
+    if colour not in colours:
+        return Verdict.fail("unknown_box", f"step {step}: {agent_name(arm)}: {item!r} is not a box of this instance", step)
+    if colour in moved:
+        return Verdict.fail("box_moved_twice", f"step {step}: {agent_name(arm)}: box_{colour} is already moved by {agent_name(moved[colour])} in this step", step)
+    where = state[colours.index(colour)]
+    if where is None:
+        return Verdict.fail("box_gone", f"step {step}: {agent_name(arm)}: box_{colour} is already in its target", step)
+    if where != arm:
+        return Verdict.fail("box_not_in_square", f"step {step}: {agent_name(arm)}: box_{colour} is in square{centre_text(where)}, not in the arm's square", step)
+    moved[colour] = arm
+    square_match = _SQUARE.match(dest_text)
+    if square_match:
+        dest = written_square(instance, square_match[1], square_match[2])
+        if dest is None:
+            return Verdict.fail("destination_off_grid", f"step {step}: {agent_name(arm)}: {dest_text} is not a square of the grid", step)
+        if not _adjacent(arm, dest):
+            return Verdict.fail("not_adjacent", f"step {step}: {agent_name(arm)}: {dest_text} is not a neighbour of square{centre_text(arm)}", step)
+        return colour, dest
+    target = _TARGET.match(dest_text)
+    if not target:
+        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: destination {dest_text!r} is neither 'square[x, y]' nor 'target_colour'", step)
+    if target[1].lower() != colour:
+        return Verdict.fail("wrong_target", f"step {step}: {agent_name(arm)}: box_{colour} cannot go into {dest_text}", step)
+    if square_of(instance, instance.targets[colour]) != arm:
+        return Verdict.fail("target_not_here", f"step {step}: {agent_name(arm)}: target_{colour} is not in square{centre_text(arm)}", step)
+    return colour, None
+
+
+def _validate_strict(instance: BoxnetInstance, plan: BoxnetPlan) -> Verdict:
+    colours = [c for c in COLOURS if c in instance.boxes]
+    state: State = tuple(square_of(instance, instance.boxes[c]) for c in colours)
+    actions = 0
+    for step, pairs in enumerate(plan.steps):
+        seen: set[Square] = set()
+        moved: dict[str, Square] = {}
+        result: list[tuple[str, Square | None]] = []
+        for key, value in pairs:
+            checked = _strict_action(instance, colours, state, key, value, seen, moved, step)
+            if isinstance(checked, Verdict):
+                return checked
+            result.append(checked)
+        new = list(state)
+        for colour, dest in result:
+            new[colours.index(colour)] = dest
+        state = tuple(new)
+        actions += len(result)
+    left = [f"box_{c}" for c, where in zip(colours, state, strict=True) if where is not None]
+    if left:
+        return Verdict.fail("boxes_left", f"after {len(plan.steps)} steps {', '.join(left)} not in their targets",
+                            None, boxes_left=len(left))
+    return Verdict.ok(f"all boxes in their targets in {len(plan.steps)} steps", cost=len(plan.steps), actions=actions)
+
+
+# -- the task --------------------------------------------------------------------------------
+@register
+class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
+    """BoxNet on a grid of unit squares, answers as JSON lists of per-step agent actions."""
+
+    name = "boxnet"
+    instance_model = BoxnetInstance
+    plan_model = BoxnetPlan
+    multi_robot = True
+    # The texts the released evaluation hands its checker (csp/tasks/boxnet/README.md, `paper`).
+    paper_reading = PaperReading(script="run_BoxNet1_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="response")
+
+    def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetInstance:
+        params = spec.tiers[tier - 1]
+        rows, cols = int(params["rows"]), int(params["cols"])
+        rng = random.Random(seed)
+
+        def draw() -> tuple[float, float]:
+            return rng.randrange(rows) + 0.5, rng.randrange(cols) + 0.5
+
+        boxes = {c: draw() for c in COLOURS}
+        targets = {c: draw() for c in COLOURS}
+        return BoxnetInstance(task=self.name, id=instance_id, tier=tier, seed=seed, rows=rows, cols=cols,
+                              boxes=boxes, targets=targets)
+
+    def symmetry_key(self, instance: BoxnetInstance) -> str:
+        """The grid and the (box, target) square pairs without their colours: colours are only names."""
+        pairs = sorted((tuple(instance.boxes[c]), tuple(instance.targets[c])) for c in instance.boxes)
+        return repr((instance.rows, instance.cols, pairs))
+
+    def mystery_vocabulary(self, instance: BoxnetInstance) -> list[str]:
+        """Words the mystery variant renames (kinds, names, actions and predicates of the prompt)."""
+        return ["robot", "arm", "box", "target", "square", "Agent", "move", "moved", "push", "put", "colour", *instance.boxes]
+
+    def prompt(self, instance: BoxnetInstance) -> str:
+        state = self.initial_state(instance)
+        example = self.legal_actions(instance, state)[0]
+        lines = [
+            f"You direct robot arms on a grid of {instance.rows} x {instance.cols} unit squares. A square is named by "
+            "its centre: square[x, y], where x = row + 0.5 and y = column + 0.5 (rows and columns counted from 0). "
+            "Every square holds one arm, named Agent[x, y] after its square.",
+            "Each colour has one box and one target. Goal: put every box into the target of its colour.",
+            "Rules:",
+            "1. An arm handles only boxes in its own square. It may push one box to a neighbouring square "
+            "(x or y differs by exactly 1), written move(box_<colour>, square[x, y]), or put it into the "
+            "same-colour target in its own square, written move(box_<colour>, target_<colour>); the box and "
+            "the target then disappear.",
+            "2. In one step every arm does at most one action, and each box is moved by at most one arm. "
+            "All actions of a step are judged against the positions at the start of that step.",
+            "3. A square may hold several boxes and targets. Use as few steps as possible.",
+            "",
+            "Current squares and what each arm can do:",
+        ]
+        for r in range(instance.rows):
+            for c in range(instance.cols):
+                items = [f"box_{k}" for k in COLOURS if k in instance.boxes and square_of(instance, instance.boxes[k]) == (r, c)]
+                items += [f"target_{k}" for k in COLOURS if k in instance.targets and square_of(instance, instance.targets[k]) == (r, c)]
+                can = [a.text for a in self.legal_actions(instance, state) if a.robot == agent_name((r, c))]
+                lines.append(f"- {agent_name((r, c))} in square{centre_text((r, c))}: sees {items or 'nothing'}; can do {can or 'nothing'}")
+        lines += [
+            "",
+            "Answer with a JSON list of steps. Each step is an object mapping an agent name to its action; "
+            "list an agent only in steps where it acts. For example, a first step in which only one arm acts is",
+            f"[{json.dumps({example.robot: example.text})}]",
+            "(your answer continues with further steps until every box is in its target).",
+            "Surround the final answer (the whole list) with <<< and >>>.",
+        ]
+        return "\n".join(lines)
+
+    def parse(self, text: str) -> BoxnetPlan | ParseError:
+        steps = read_steps(text, "steps (objects mapping 'Agent[x, y]' to an action)")
+        return steps if isinstance(steps, ParseError) else BoxnetPlan(steps=steps)
+
+    def validate(self, instance: BoxnetInstance, plan: BoxnetPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
+        if Scoring(scoring) is Scoring.PAPER:
+            return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
+        return _validate_strict(instance, plan)
+
+    def check_paper(self, instance: BoxnetInstance, text: str) -> Verdict:
+        """The released checker on the raw response (csp.tasks.boxnet.paper)."""
+        return paper.check(instance, text)
+
+    def solve(self, instance: BoxnetInstance, budget_s: float | None = None) -> Reference:
+        start = time.perf_counter()
+        result = solve_boxnet(problem_of(instance), budget_s)
+        colours = [c for c in COLOURS if c in instance.boxes]
+        plan = BoxnetPlan(steps=[
+            [(agent_name(arm), action_text(colours[k], dest)) for k, arm, dest in step] for step in result.steps
+        ])
+        return Reference(answer=self.format_answer(instance, plan), cost=len(result.steps), lower_bound=result.lower_bound,
+                         bound_method=result.bound_method, proven=result.proven, solver=result.solver,
+                         seconds=round(time.perf_counter() - start, 4))
+
+    def format_answer(self, instance: BoxnetInstance, plan: BoxnetPlan) -> str:
+        # Built by hand so duplicate keys (which a dict would merge) survive a round trip.
+        steps = ["{" + ", ".join(f"{json.dumps(k)}: {json.dumps(v)}" for k, v in step) + "}" for step in plan.steps]
+        return "[" + ", ".join(steps) + "]"
+
+    # -- incremental interface -----------------------------------------------------------
+    def initial_state(self, instance: BoxnetInstance) -> State:
+        return tuple(square_of(instance, instance.boxes[c]) for c in COLOURS if c in instance.boxes)
+
+    def legal_actions(self, instance: BoxnetInstance, state: State) -> list[Action]:
+        colours = [c for c in COLOURS if c in instance.boxes]
+        out: list[Action] = []
+        for colour, where in zip(colours, state, strict=True):
+            if where is None:
+                continue
+            r, c = where
+            for dest in ((r - 1, c), (r + 1, c), (r, c - 1), (r, c + 1)):
+                if 0 <= dest[0] < instance.rows and 0 <= dest[1] < instance.cols:
+                    out.append(Action(text=action_text(colour, dest), robot=agent_name(where), data=(colour, dest)))
+            if square_of(instance, instance.targets[colour]) == where:
+                out.append(Action(text=action_text(colour, None), robot=agent_name(where), data=(colour, None)))
+        return sorted(out, key=lambda a: (a.robot, a.text))
+
+    def apply_step(self, instance: BoxnetInstance, state: State, actions: list[Action]) -> State:
+        colours = [c for c in COLOURS if c in instance.boxes]
+        seen: set[Square] = set()
+        moved: dict[str, Square] = {}
+        new = list(state)
+        for action in actions:
+            checked = _strict_action(instance, colours, state, action.robot, action.text, seen, moved, 0)
+            if isinstance(checked, Verdict):
+                raise IllegalAction(checked.code, checked.message.removeprefix("step 0: "))
+            new[colours.index(checked[0])] = checked[1]
+        return tuple(new)
+
+    def is_goal(self, instance: BoxnetInstance, state: State) -> bool:
+        return all(where is None for where in state)
+
+    def distance_to_goal(self, instance: BoxnetInstance, state: State) -> float:
+        problem = problem_of(instance)
+        return float(sum(problem.distance(k, where) for k, where in enumerate(state)))
+
+    def assemble(self, instance: BoxnetInstance, steps: list[list[Action]]) -> str:
+        return self.format_answer(instance, BoxnetPlan(steps=[[(a.robot, a.text) for a in step] for step in steps]))
+
+    def describe_state(self, instance: BoxnetInstance, state: State) -> str:
+        colours = [c for c in COLOURS if c in instance.boxes]
+        parts = [f"box_{c} in square{centre_text(w)}" if w else f"box_{c} done" for c, w in zip(colours, state, strict=True)]
+        return "; ".join(parts)
+
+    def plan_steps(self, instance: BoxnetInstance, plan: BoxnetPlan) -> list[list[Action]]:
+        """Each answer step as its (agent, action) pairs."""
+        return [[Action(text=text, robot=agent) for agent, text in step] for step in plan.steps]
+

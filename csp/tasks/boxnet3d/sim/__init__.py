@@ -1,0 +1,1 @@
+"""BoxNet3D's PyBullet simulation: scenes, perception, execution and the closed loop."""

@@ -1,0 +1,136 @@
+"""The closed loop of one trial: perceive, prompt, plan, execute with slips, re-plan, until done."""
+
+from __future__ import annotations
+
+import random
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel
+
+from csp.tasks.base import ParseError, get_task
+from csp.tasks.boxnet3d.sim.executor import Executor
+from csp.tasks.boxnet3d.sim.frames import FrameRecorder
+from csp.tasks.boxnet3d.sim.perception import Perception, observe, perceived_instance
+from csp.tasks.boxnet3d.sim.scene import Scene
+from csp.tasks.boxnet3d.task import DONE, OFF, Boxnet3dInstance, problem_of
+
+
+class StepLog(BaseModel):
+    """One event of a trial: a planner call or an executed / refused / slipped action."""
+
+    kind: Literal["plan", "action"]
+    text: str
+    status: str
+    code: str = "ok"
+    reason: str = ""
+    sim_time: float
+
+
+class TrialResult(BaseModel):
+    """The record of one closed-loop trial."""
+
+    instance_id: str
+    arms: int
+    perception: str
+    success: bool
+    actions_used: int
+    replans: int
+    slips: int
+    refusals: int
+    reference_cost: float | None
+    reason: str
+    log: list[StepLog]
+    sim_seconds: float
+    wall_seconds: float
+    frames: list[str] = []
+    gif: str | None = None
+
+
+def all_in_bowls(instance: Boxnet3dInstance) -> bool:
+    return all(z == DONE for z in problem_of(instance).start.values())
+
+
+def run_trial(instance: Boxnet3dInstance, plan_fn: Callable[[str], str], *, perception: Perception = "state",
+              slip_prob: float = 0.1, max_steps: int = 60, max_plans: int | None = None, seed: int | None = None,
+              forced_slips: tuple[int, ...] = (), frames_dir: Path | str | None = None, frame_every: int = 24,
+              gui: bool = False) -> TrialResult:
+    """Run `plan_fn` (prompt text -> answer text) in closed loop on the PyBullet scene of `instance`.
+
+    Actions run in order; after a slip or a refused action the scene is perceived again and
+    `plan_fn` asked anew. Success is judged on the true simulator poses. `max_steps` bounds the
+    executed actions, `max_plans` the planner calls (default `max_steps`). Slips are drawn from
+    `random.Random(seed)` (default the instance seed); `forced_slips` lists action indices that
+    slip regardless.
+    """
+    if perception not in ("state", "camera"):
+        raise ValueError(f"unknown perception {perception!r}; use 'state' or 'camera'")
+    task = get_task("boxnet3d")
+    wall0 = time.perf_counter()
+    max_plans = max_steps if max_plans is None else max_plans
+    log: list[StepLog] = []
+    used = plans = slips = refusals = 0
+    reason = ""
+    scene = Scene(instance, gui=gui)
+    recorder = FrameRecorder(scene, Path(frames_dir), frame_every) if frames_dir is not None else None
+    executor = Executor(scene, random.Random(instance.seed if seed is None else seed), slip_prob,
+                        frozenset(forced_slips), on_step=recorder.on_step if recorder else None)
+    try:
+        if recorder:
+            recorder.capture()
+        while True:
+            if all_in_bowls(executor.true_instance()):
+                reason = "every box is in its bowl"
+                break
+            lost = sorted(b for b, z in problem_of(executor.true_instance()).start.items() if z == OFF)
+            if lost:
+                reason = f"{', '.join(lost)} lies outside every zone, out of every arm's reach (or was not seen)"
+                break
+            if used >= max_steps:
+                reason = f"step limit reached ({max_steps} actions)"
+                break
+            if plans >= max_plans:
+                reason = f"planning limit reached ({max_plans} planner calls)"
+                break
+            seen = perceived_instance(instance, observe(scene, perception))
+            plans += 1
+            try:
+                answer = plan_fn(task.prompt(seen))
+            except Exception as exc:  # a planner's failure is a failed planning round, not a crashed trial
+                log.append(StepLog(kind="plan", text="", status="error", code="planner_error",
+                                   reason=f"{type(exc).__name__}: {exc}", sim_time=scene.sim_seconds))
+                continue
+            plan = task.parse(answer if isinstance(answer, str) else str(answer))
+            if isinstance(plan, ParseError) or not plan.actions:
+                msg = plan.message if isinstance(plan, ParseError) else "the plan has no actions"
+                log.append(StepLog(kind="plan", text="", status="unusable", code="malformed", reason=msg,
+                                   sim_time=scene.sim_seconds))
+                continue
+            log.append(StepLog(kind="plan", text="\n".join(a.text() for a in plan.actions), status="planned",
+                               sim_time=scene.sim_seconds))
+            for act in plan.actions:
+                if used >= max_steps:
+                    break
+                out = executor.pick_place(act)
+                log.append(StepLog(kind="action", text=act.text(), status=out.status, code=out.code,
+                                   reason=out.reason, sim_time=scene.sim_seconds))
+                if out.status == "refused":
+                    refusals += 1
+                    break
+                used += 1
+                if out.status == "slipped":
+                    slips += 1
+                    break
+        success = all_in_bowls(executor.true_instance())
+        gif = recorder.finish() if recorder else None
+        return TrialResult(
+            instance_id=instance.id, arms=len(instance.arms), perception=perception, success=success,
+            actions_used=used, replans=max(plans - 1, 0), slips=slips, refusals=refusals,
+            reference_cost=instance.reference.cost if instance.reference else None, reason=reason, log=log,
+            sim_seconds=round(scene.sim_seconds, 4), wall_seconds=round(time.perf_counter() - wall0, 3),
+            frames=[str(p) for p in recorder.paths] if recorder else [], gif=str(gif) if gif else None,
+        )
+    finally:
+        scene.close()

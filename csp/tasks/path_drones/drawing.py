@@ -1,0 +1,5 @@
+"""Pictures of Path-drones instances and plans (see `csp.motion.drawing`)."""
+
+from csp.motion.drawing import draw, duration
+
+__all__ = ["draw", "duration"]

@@ -1,0 +1,44 @@
+"""Shape Formation figures: per tier, proofs, cost over bound, the time limit over the reference, and
+solve and validation times over the 140 frozen instances."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+from csp.tasks.base import Scoring, get_task
+from csp.tasks.shape_formation.task import ShapeFormationInstance, solve_reference
+from csp.tasks.store import load_instances
+
+
+def _solve_fresh(inst: ShapeFormationInstance) -> float:
+    """Wall seconds of one reference solve, not served from the generator's cache."""
+    from csp.tasks.shape_formation import task as shape_formation
+
+    shape_formation._SOLVED.clear()
+    began = time.perf_counter()
+    solve_reference(inst)
+    return time.perf_counter() - began
+
+
+def main(argv: list[str]) -> int:
+    task = get_task("shape_formation")
+    instances = load_instances("shape_formation")
+    plans = [task.parse(inst.reference.answer) for inst in instances]
+    began = time.perf_counter()
+    valid = sum(task.validate(inst, plan, Scoring.STRICT).valid for inst, plan in zip(instances, plans, strict=True))
+    check = time.perf_counter() - began
+    print("tier  n   proven  cost/bound median  max     T/reference min  max    solve s median  max")
+    total = 0.0
+    for tier in sorted({i.tier for i in instances}):
+        group = [i for i in instances if i.tier == tier]
+        gaps = [i.reference.cost / i.reference.lower_bound for i in group]
+        slack = [i.t_max / i.reference.cost for i in group]
+        times = [_solve_fresh(i) for i in group]
+        total += sum(times)
+        print(f"{tier:<5} {len(group):<3} {sum(i.reference.proven for i in group):<7} {statistics.median(gaps):<18.4f} "
+              f"{max(gaps):<7.4f} {min(slack):<16.3f} {max(slack):<6.3f} {statistics.median(times):<15.2f} "
+              f"{max(times):.2f}")
+    print(f"solve all {len(instances)}: {total:.1f} s; validate {len(plans)} reference plans: {check * 1000:.1f} ms "
+          f"({valid} valid)")
+    return 0

@@ -1,5 +1,0 @@
-"""Pictures of Path-drones instances and plans (see `csp.viz._motion`)."""
-
-from csp.viz._motion import draw, duration
-
-__all__ = ["draw", "duration"]
