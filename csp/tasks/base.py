@@ -33,15 +33,22 @@ class Verdict(BaseModel):
     code: str = Field(description="machine-readable rule name, 'ok' when valid")
     message: str = ""
     step: int | None = Field(default=None, description="0-based step of the violation, if any")
+    # Where the violation happened, as fields, so drawings and reports never read it back out of the message.
+    # Both default to None: verdicts recorded before they existed still load.
+    robot: str | None = Field(default=None, description="the robot (agent, arm) that breaks the rule, if one does")
+    time: float | None = Field(default=None, description="seconds into the plan of the violation (motion tasks)")
     metrics: dict[str, float] = Field(default_factory=dict)
 
     @classmethod
     def ok(cls, message: str = "valid plan", **metrics: float) -> Verdict:
+        """A valid verdict with its metrics (a valid plan carries metrics['cost'])."""
         return cls(valid=True, code="ok", message=message, metrics=metrics)
 
     @classmethod
-    def fail(cls, code: str, message: str, step: int | None = None, **metrics: float) -> Verdict:
-        return cls(valid=False, code=code, message=message, step=step, metrics=metrics)
+    def fail(cls, code: str, message: str, step: int | None = None, robot: str | None = None,
+             time: float | None = None, **metrics: float) -> Verdict:
+        """An invalid verdict: the rule broken, a message for people, and where it was broken."""
+        return cls(valid=False, code=code, message=message, step=step, robot=robot, time=time, metrics=metrics)
 
 
 class Reference(BaseModel):
