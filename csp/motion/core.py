@@ -199,10 +199,10 @@ def validate_motion(instance: MotionInstance, plan: MotionPlan, scoring: Scoring
             return Verdict.fail("unknown_robot", f"the answer names {name!r}, which is not a robot of this instance")
     for name in instance.robots:
         if name not in trajs:
-            return Verdict.fail("missing_robot", f"{name} has no trajectory in the answer")
+            return Verdict.fail("missing_robot", f"{name} has no trajectory in the answer", robot=name)
     for name in instance.robots:
         if not trajs[name]:
-            return Verdict.fail("empty_trajectory", f"{name} has an empty trajectory", step=0)
+            return Verdict.fail("empty_trajectory", f"{name} has an empty trajectory", step=0, robot=name)
     checks = (_check_late_start, _check_increasing, _check_start, _check_goal, _check_time_limit, _check_speed,
               _check_workspace)
     for check in checks:
@@ -235,7 +235,8 @@ def clamped_makespan(instance: MotionInstance, trajs) -> float:
 
 def _check_late_start(instance, name, robot, traj) -> Verdict | None:
     if abs(traj[0][2]) > TIME_TOL:
-        return Verdict.fail("late_start", f"{name}'s first waypoint is at t={traj[0][2]:g} s; it must be at t=0", step=0)
+        return Verdict.fail("late_start", f"{name}'s first waypoint is at t={traj[0][2]:g} s; it must be at t=0", step=0,
+                            robot=name, time=traj[0][2])
     return None
 
 
@@ -243,7 +244,7 @@ def _check_increasing(instance, name, robot, traj) -> Verdict | None:
     for k in range(1, len(traj)):
         if traj[k][2] <= traj[k - 1][2]:
             return Verdict.fail("time_not_increasing", f"{name}'s waypoint {k} has t={traj[k][2]:g} s, not after "
-                                f"waypoint {k - 1} at t={traj[k - 1][2]:g} s", step=k)
+                                f"waypoint {k - 1} at t={traj[k - 1][2]:g} s", step=k, robot=name, time=traj[k][2])
     return None
 
 
@@ -251,21 +252,21 @@ def _check_start(instance, name, robot, traj) -> Verdict | None:
     d = math.dist(traj[0][:2], robot.start)
     if d > START_TOL:
         return Verdict.fail("start_mismatch", f"{name} starts at ({traj[0][0]:g}, {traj[0][1]:g}), {d:.3f} m from "
-                            f"its start ({robot.start[0]:g}, {robot.start[1]:g})", step=0)
+                            f"its start ({robot.start[0]:g}, {robot.start[1]:g})", step=0, robot=name, time=traj[0][2])
     return None
 
 
 def _check_goal(instance, name, robot, traj) -> Verdict | None:
     if rect_distance(traj[-1][:2], robot.goal) > GEOM_TOL:
         return Verdict.fail("goal_missed", f"{name} ends at ({traj[-1][0]:g}, {traj[-1][1]:g}), outside its goal "
-                            f"rectangle {robot.goal}", step=len(traj) - 1)
+                            f"rectangle {robot.goal}", step=len(traj) - 1, robot=name, time=traj[-1][2])
     return None
 
 
 def _check_time_limit(instance, name, robot, traj) -> Verdict | None:
     if traj[-1][2] > instance.t_max + TIME_TOL:
         return Verdict.fail("time_limit", f"{name} arrives at t={traj[-1][2]:g} s, after the limit "
-                            f"T={instance.t_max:g} s", step=len(traj) - 1)
+                            f"T={instance.t_max:g} s", step=len(traj) - 1, robot=name, time=traj[-1][2])
     return None
 
 
@@ -275,7 +276,7 @@ def _check_speed(instance, name, robot, traj) -> Verdict | None:
         v = math.dist(a[:2], b[:2]) / (b[2] - a[2])
         if v > instance.v_max * (1 + SPEED_TOL):
             return Verdict.fail("speed_limit", f"{name}'s segment {k} (t={a[2]:g}..{b[2]:g} s) needs {v:.3f} m/s, over "
-                                f"v_max={instance.v_max:g} m/s", step=k)
+                                f"v_max={instance.v_max:g} m/s", step=k, robot=name, time=a[2])
     return None
 
 
@@ -287,7 +288,7 @@ def _check_workspace(instance, name, robot, traj) -> Verdict | None:
             # The shrunk workspace is convex, so a segment leaves it only if an endpoint does.
             seg = max(0, k - 1)
             return Verdict.fail("out_of_workspace", f"{name}'s disk leaves the workspace at waypoint {k} "
-                                f"(t={t:g} s, segment {seg})", step=seg)
+                                f"(t={t:g} s, segment {seg})", step=seg, robot=name, time=t)
     return None
 
 
@@ -326,7 +327,7 @@ def _check_obstacles(instance: MotionInstance, trajs) -> Verdict | None:
     need = instance.robots[rname].radius + instance.clearance
     what = f"within {need:g} m of" if instance.clearance > 0 else "into"
     return Verdict.fail("obstacle_collision", f"{rname} runs {what} obstacle {oname} on segment {k} at t={t:.3f} s",
-                        step=k)
+                        step=k, robot=rname, time=t)
 
 
 def _check_separation(instance: MotionInstance, trajs) -> Verdict | None:
@@ -345,7 +346,7 @@ def _check_separation(instance: MotionInstance, trajs) -> Verdict | None:
     t, a, b, d = worst
     k = segment_index_at(trajs[a], t)
     return Verdict.fail("robot_collision", f"{a} (segment {k}) and {b} come closer than {instance.separation:g} m at "
-                        f"t={t:.3f} s (least distance {d:.3f} m)", step=k)
+                        f"t={t:.3f} s (least distance {d:.3f} m)", step=k, robot=a, time=t)
 
 
 # -- reference solving -----------------------------------------------------------------------------
