@@ -3,25 +3,21 @@ trajectories and the first violation in red; positions at a time t for animation
 
 from __future__ import annotations
 
-import re
-
 import shapely
 from matplotlib.patches import Circle, Rectangle
 from matplotlib.patches import Polygon as PolygonPatch
 
 from csp.geometry import position_at
+from csp.tasks.base import Verdict
 
 COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
 
 
-def _violation(instance, verdict) -> tuple[str | None, int | None, float | None]:
-    """Robot, segment and time named by an invalid verdict (None where it names none)."""
+def _violation(verdict: Verdict | None) -> tuple[str | None, int | None, float | None]:
+    """Robot, segment and time of an invalid verdict's violation (None where it has none)."""
     if verdict is None or verdict.valid:
         return None, None, None
-    names = [n for n in instance.robots if re.search(rf"\b{re.escape(n)}\b", verdict.message)]
-    robot = min(names, key=verdict.message.index) if names else None
-    match = re.search(r"t=(-?[0-9.]+)", verdict.message)
-    return robot, verdict.step, float(match.group(1)) if match else None
+    return verdict.robot, verdict.step, verdict.time
 
 
 def draw(ax, instance, plan, verdict, t) -> None:
@@ -36,7 +32,7 @@ def draw(ax, instance, plan, verdict, t) -> None:
         cx = sum(v[0] for v in poly) / len(poly)
         cy = sum(v[1] for v in poly) / len(poly)
         ax.text(cx, cy, name.replace("obstacle_", "o"), ha="center", va="center", fontsize=6, color="white")
-    bad_robot, bad_step, bad_time = _violation(instance, verdict)
+    bad_robot, bad_step, bad_time = _violation(verdict)
     trajs = plan.trajectories if plan is not None else {}
     for k, (name, robot) in enumerate(instance.robots.items()):
         colour = COLOURS[k % len(COLOURS)]
