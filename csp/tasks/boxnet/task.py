@@ -253,38 +253,38 @@ def _strict_action(
     if arm is None:
         return Verdict.fail("agent_off_grid", f"step {step}: {key} is not the arm of a square of the grid", step)
     if arm in seen:
-        return Verdict.fail("duplicate_agent", f"step {step}: {agent_name(arm)} is given two actions", step)
+        return Verdict.fail("duplicate_agent", f"step {step}: {agent_name(arm)} is given two actions", step, robot=agent_name(arm))
     seen.add(arm)
     act = _MOVE.match(value)
     if not act:
-        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: {value!r} is not 'move(box_colour, destination)'", step)
+        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: {value!r} is not 'move(box_colour, destination)'", step, robot=agent_name(arm))
     item, dest_text = act[1].lower(), act[2]
     colour = item[4:] if item.startswith("box_") else ""
     if colour not in colours:
-        return Verdict.fail("unknown_box", f"step {step}: {agent_name(arm)}: {item!r} is not a box of this instance", step)
+        return Verdict.fail("unknown_box", f"step {step}: {agent_name(arm)}: {item!r} is not a box of this instance", step, robot=agent_name(arm))
     if colour in moved:
-        return Verdict.fail("box_moved_twice", f"step {step}: {agent_name(arm)}: box_{colour} is already moved by {agent_name(moved[colour])} in this step", step)
+        return Verdict.fail("box_moved_twice", f"step {step}: {agent_name(arm)}: box_{colour} is already moved by {agent_name(moved[colour])} in this step", step, robot=agent_name(arm))
     where = state[colours.index(colour)]
     if where is None:
-        return Verdict.fail("box_gone", f"step {step}: {agent_name(arm)}: box_{colour} is already in its target", step)
+        return Verdict.fail("box_gone", f"step {step}: {agent_name(arm)}: box_{colour} is already in its target", step, robot=agent_name(arm))
     if where != arm:
-        return Verdict.fail("box_not_in_square", f"step {step}: {agent_name(arm)}: box_{colour} is in square{centre_text(where)}, not in the arm's square", step)
+        return Verdict.fail("box_not_in_square", f"step {step}: {agent_name(arm)}: box_{colour} is in square{centre_text(where)}, not in the arm's square", step, robot=agent_name(arm))
     moved[colour] = arm
     square_match = _SQUARE.match(dest_text)
     if square_match:
         dest = written_square(instance, square_match[1], square_match[2])
         if dest is None:
-            return Verdict.fail("destination_off_grid", f"step {step}: {agent_name(arm)}: {dest_text} is not a square of the grid", step)
+            return Verdict.fail("destination_off_grid", f"step {step}: {agent_name(arm)}: {dest_text} is not a square of the grid", step, robot=agent_name(arm))
         if not _adjacent(arm, dest):
-            return Verdict.fail("not_adjacent", f"step {step}: {agent_name(arm)}: {dest_text} is not a neighbour of square{centre_text(arm)}", step)
+            return Verdict.fail("not_adjacent", f"step {step}: {agent_name(arm)}: {dest_text} is not a neighbour of square{centre_text(arm)}", step, robot=agent_name(arm))
         return colour, dest
     target = _TARGET.match(dest_text)
     if not target:
-        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: destination {dest_text!r} is neither 'square[x, y]' nor 'target_colour'", step)
+        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: destination {dest_text!r} is neither 'square[x, y]' nor 'target_colour'", step, robot=agent_name(arm))
     if target[1].lower() != colour:
-        return Verdict.fail("wrong_target", f"step {step}: {agent_name(arm)}: box_{colour} cannot go into {dest_text}", step)
+        return Verdict.fail("wrong_target", f"step {step}: {agent_name(arm)}: box_{colour} cannot go into {dest_text}", step, robot=agent_name(arm))
     if square_of(instance, instance.targets[colour]) != arm:
-        return Verdict.fail("target_not_here", f"step {step}: {agent_name(arm)}: target_{colour} is not in square{centre_text(arm)}", step)
+        return Verdict.fail("target_not_here", f"step {step}: {agent_name(arm)}: target_{colour} is not in square{centre_text(arm)}", step, robot=agent_name(arm))
     return colour, None
 
 

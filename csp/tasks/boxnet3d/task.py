@@ -242,7 +242,8 @@ def validate_problem(p: Problem, actions: list[PickPlace], scoring: Scoring = Sc
         err = check_action(p, state, act)
         if err is not None:
             if scoring == Scoring.STRICT:
-                return Verdict.fail(err[0], f"step {i}: {act.text()}: {err[1]}", step=i)
+                return Verdict.fail(err[0], f"step {i}: {act.text()}: {err[1]}", step=i,
+                                    robot=act.arm if act.arm in p.reach else None)
             continue
         state = apply_action(p, state, act)
         applied += 1
