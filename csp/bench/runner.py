@@ -28,6 +28,8 @@ from typing import Any
 
 from csp import sandbox
 from csp.oracle.engine import OracleEngine
+from csp.run.compose import compose_settings
+from csp.run.settings import RunSettings
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, Responder
 
 PHASES = ("prompt_s", "lm_s", "sandbox_s", "validate_s", "write_s")
@@ -86,20 +88,9 @@ def light_responder(task_name: str, latency_s: float, write_code: bool = True) -
     return respond, engine
 
 
-def settings(*overrides: str) -> Any:
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-
-    from csp.cli.run import CONF_DIR, settings_from
-    from csp.run.schema import register
-
-    register()
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            return settings_from(compose(config_name="config", overrides=list(overrides)))
-    finally:
-        GlobalHydra.instance().clear()
+def settings(*overrides: str) -> RunSettings:
+    """Run settings for the benchmark's overrides, composed as `python -m csp` composes them."""
+    return compose_settings(*overrides)
 
 
 def sandbox_rate(programs: int, workers: int) -> float:

@@ -2,71 +2,46 @@
 
 Workers rebuild the evaluator from the run settings (cached per worker process), so neither the
 oracle's custom engine nor a loaded program has to be pickled; only settings, an instance id and
-the finished record with its transcript cross the wire. Results are appended by the driver alone,
-so the results file keeps its exactly-once, resumable form. `runner.max_rpm` is enforced across
-the whole cluster by one small actor handing out request slots.
+the finished outcome cross the wire. Results are appended by the driver alone, so the results file
+keeps its exactly-once, resumable form. `runner.max_rpm` is enforced across the whole cluster by
+one SlotGate actor that every worker's rate limiter asks for its request slots.
 """
 
 from __future__ import annotations
 
 import threading
-import time
-from typing import TYPE_CHECKING, Any
+from functools import partial
+from typing import Any
 
-from dspy.utils.callback import BaseCallback
-
+from csp.run.evaluate import Evaluator, InstanceOutcome
+from csp.run.limits import Budget, RateLimiter, SlotGate
 from csp.run.settings import RunSettings
-
-if TYPE_CHECKING:
-    from csp.run.evaluation import Evaluation, Evaluator
-    from csp.tasks.base import Instance
+from csp.tasks.base import Instance
 
 _EVALUATORS: dict[str, Evaluator] = {}
 _BUILD_LOCK = threading.Lock()
 
 
-class SlotGate:
-    """Hands out LM request start times `interval` apart (run as one Ray actor per run)."""
+def _gate_wait(gate: Any) -> float:
+    """Seconds until the next request slot the run's SlotGate actor hands out."""
+    import ray
 
-    def __init__(self, max_rpm: float):
-        self.interval = 60.0 / max_rpm
-        self._next = time.monotonic()
-
-    def wait_s(self) -> float:
-        now = time.monotonic()
-        slot = max(now, self._next)
-        self._next = slot + self.interval
-        return slot - now
-
-
-class GateLimiter(BaseCallback):
-    """A rate limiter whose slots come from the shared SlotGate actor, so the limit is cluster-wide."""
-
-    def __init__(self, gate: Any):
-        self.gate = gate
-
-    def on_lm_start(self, call_id: str, instance: Any, inputs: dict[str, Any]) -> None:
-        import ray
-
-        delay = ray.get(self.gate.wait_s.remote())
-        if delay > 0:
-            time.sleep(delay)
+    delay: float = ray.get(gate.wait_s.remote())
+    return delay
 
 
 def worker_evaluator(settings_json: str, gate: Any = None) -> Evaluator:
     """This worker process's evaluator for a run, built once from the settings."""
-    from csp.run.evaluation import Evaluator
-
     with _BUILD_LOCK:
         if settings_json not in _EVALUATORS:
             settings = RunSettings.model_validate_json(settings_json)
-            limiter = GateLimiter(gate) if gate is not None else None
-            _EVALUATORS[settings_json] = Evaluator(settings, limiter=limiter)
+            callbacks = [RateLimiter(partial(_gate_wait, gate))] if gate is not None else []
+            _EVALUATORS[settings_json] = Evaluator(settings, callbacks=callbacks)
         return _EVALUATORS[settings_json]
 
 
-def evaluate_remote(settings_json: str, instance_id: str, gate: Any = None) -> tuple[Any, dict[str, Any]]:
-    """The body of one Ray task: evaluate one instance and hand back its record and transcript."""
+def evaluate_remote(settings_json: str, instance_id: str, gate: Any = None) -> InstanceOutcome:
+    """The body of one Ray task: evaluate one instance and hand back its outcome."""
     evaluator = worker_evaluator(settings_json, gate)
     return evaluator.evaluate(evaluator.instance(instance_id))
 
@@ -83,34 +58,31 @@ def connect(address: str | None) -> None:
         ray.init(include_dashboard=False, log_to_driver=False)
 
 
-def run_with_ray(evaluation: Evaluation, todo: list[Instance]) -> int:
-    """Evaluate `todo` as Ray tasks, at most `runner.concurrency` in flight; returns how many the
-    budget left unstarted."""
-    try:
-        import ray
-    except ImportError:
-        raise ValueError("runner.backend=ray needs Ray: pip install 'csp[ray]'") from None
-    from csp.run.progress import RunProgress
+class RayBackend:
+    """Instances as Ray tasks on the cluster at `runner.ray_address` (or a local instance)."""
 
-    settings = evaluation.settings
-    connect(settings.runner.ray_address)
-    settings_json = settings.model_dump_json()
-    gate = ray.remote(SlotGate).remote(settings.runner.max_rpm) if settings.runner.max_rpm else None
-    task = ray.remote(evaluate_remote)
-    limit = settings.runner.concurrency
-    budget = evaluation.budget
-    queue = list(todo)
-    pending: list[Any] = []
-    with RunProgress(total=len(todo), enabled=settings.runner.progress, label=evaluation.label()) as progress:
-        while queue or pending:
-            while queue and len(pending) < limit and not budget.exhausted:
-                pending.append(task.remote(settings_json, queue.pop(0).id, gate))
-            if not pending:
-                break
-            finished, pending = ray.wait(pending, num_returns=1)
-            for ref in finished:
-                record, transcript = ray.get(ref)
-                evaluation.finish(record, transcript)
-                budget.add(record.cost_usd)  # worker LMs are metered here, when their record arrives
-                progress.advance(record, budget.spent)
-    return len(queue)
+    def __init__(self, settings: RunSettings, budget: Budget):
+        try:
+            import ray
+        except ImportError:
+            raise ValueError("runner.backend=ray needs Ray: pip install 'csp[ray]'") from None
+        self.ray = ray
+        connect(settings.runner.ray_address)
+        self.settings_json = settings.model_dump_json()
+        self.gate = ray.remote(SlotGate).remote(settings.runner.max_rpm) if settings.runner.max_rpm else None
+        self.task = ray.remote(evaluate_remote)
+        self.budget = budget
+
+    def start(self, instance: Instance) -> Any:
+        return self.task.remote(self.settings_json, instance.id, self.gate)
+
+    def collect(self, pending: list[Any]) -> tuple[list[InstanceOutcome], list[Any]]:
+        finished, left = self.ray.wait(pending, num_returns=1)
+        outcomes: list[InstanceOutcome] = [self.ray.get(ref) for ref in finished]
+        for outcome in outcomes:
+            self.budget.add(outcome.record.cost_usd)  # worker LMs are metered here, when their record arrives
+        return outcomes, left
+
+    def close(self) -> None:
+        if self.gate is not None:
+            self.ray.kill(self.gate)

@@ -7,7 +7,7 @@ import pytest
 
 from csp.methods.base import StepRecord, prediction
 from csp.published.paper.reading import TOO_LONG, count_tokens, released_texts
-from csp.run.evaluation import paper_verdict
+from csp.run.reading import paper_verdict
 from csp.tasks import store
 from csp.tasks.base import get_task
 

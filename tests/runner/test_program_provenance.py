@@ -13,7 +13,8 @@ from runner_support import settings_for
 
 from csp.methods import build_method
 from csp.provenance import LoadedProgram, ProgramError, ProgramProvenance, RoleModel, check_program_roles
-from csp.run.evaluation import Evaluation, Evaluator
+from csp.run.evaluate import Evaluator
+from csp.run.evaluation import Evaluation
 from csp.run.results import ResultRecord
 from csp.run.summary import write_summary
 from csp.tasks.base import get_task

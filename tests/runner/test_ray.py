@@ -1,27 +1,29 @@
 """The Ray backend: workers rebuild the evaluator from settings, the driver writes the same results
 as the thread backend, and the cluster-wide rate gate hands out evenly spaced slots."""
 
-import json
-
 import pytest
 from runner_support import settings_for
 
+from csp.run.evaluate import InstanceOutcome
 from csp.run.evaluation import Evaluation
-from csp.run.ray_backend import SlotGate, evaluate_remote
+from csp.run.limits import SlotGate
+from csp.run.ray_backend import evaluate_remote
 
 COMPARED = ("instance_id", "tier", "success_strict", "success_paper", "ratio", "rounds", "stop_reason", "lm_calls",
             "strict", "paper", "error")
 
 
-def outcome(records) -> list[dict]:
+def compared(records) -> list[dict]:
     return sorted((r.model_dump(include=set(COMPARED)) for r in records), key=lambda r: r["instance_id"])
 
 
 def test_worker_path_needs_only_the_settings_as_json():
     settings = settings_for("+task=gridworld", "model=oracle", "ids=[t1_02]", "runner.progress=false")
-    record, transcript = evaluate_remote(settings.model_dump_json(), "t1_02")
+    outcome = evaluate_remote(settings.model_dump_json(), "t1_02")
+    record = outcome.record
     assert record.instance_id == "t1_02" and record.success_strict and record.is_oracle
-    json.dumps(transcript)  # what comes back from a worker is plain data
+    # What comes back from a worker survives the wire as data: it round-trips through JSON.
+    assert InstanceOutcome.model_validate_json(outcome.model_dump_json()).record == record
 
 
 def test_slot_gate_spaces_requests():
@@ -37,13 +39,15 @@ def test_local_ray_run_gives_the_thread_backends_results(tmp_path):
 
     common = ("+task=gridworld", "model=oracle", "n=4", "runner.progress=false")
     threads = Evaluation(settings_for(*common), tmp_path / "threads").run()
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    # A fresh instance of our own: never a cluster this machine ran before (its address file may linger).
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,
+             _temp_dir=str(tmp_path / "ray-session"))
     try:
         distributed = Evaluation(settings_for(*common, "runner.backend=ray"), tmp_path / "ray").run()
     finally:
         ray.shutdown()
     assert len(distributed) == 4 and all(r.success_strict for r in distributed)
-    assert outcome(distributed) == outcome(threads)
+    assert compared(distributed) == compared(threads)
     lines = (tmp_path / "ray" / "results.jsonl").read_text().splitlines()
     assert len(lines) == 4
     assert sorted(p.stem for p in (tmp_path / "ray" / "transcripts").glob("*.json")) == \

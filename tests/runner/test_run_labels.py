@@ -3,7 +3,9 @@
 import pytest
 from runner_support import settings_for
 
-from csp.run.evaluation import Evaluation, Evaluator, run_identity
+from csp.run.evaluate import Evaluator
+from csp.run.evaluation import Evaluation
+from csp.run.identity import run_identity
 
 
 @pytest.mark.parametrize(("overrides", "oracle_roles"), [

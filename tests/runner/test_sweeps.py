@@ -11,7 +11,7 @@ import pytest
 import yaml
 from runner_support import settings_for
 
-from csp.cli.run import group_options
+from csp.run.compose import group_options
 from csp.methods import METHODS
 from csp.methods.base import method_label
 from csp.report.build import write_report

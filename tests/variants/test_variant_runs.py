@@ -3,27 +3,14 @@
 import json
 
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
 
-from csp.cli.run import CONF_DIR, settings_from
 from csp.report.build import write_report
+from csp.run.compose import compose_settings
 from csp.run.evaluation import Evaluation
-from csp.run.schema import register
-
-
-def settings_for(*overrides):
-    register()
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            return settings_from(compose(config_name="config", overrides=list(overrides)))
-    finally:
-        GlobalHydra.instance().clear()
 
 
 def run(out, *overrides):
-    settings = settings_for("+task=blocksworld", "method=code_answer", "n=1", "runner.progress=false", *overrides)
+    settings = compose_settings("+task=blocksworld", "method=code_answer", "n=1", "runner.progress=false", *overrides)
     return Evaluation(settings, out, echo=lambda _: None).run()
 
 

@@ -10,7 +10,8 @@ from typing import Literal
 
 from pydantic import BaseModel
 
-from csp.tasks.base import ParseError, get_task
+from csp.context import evaluating
+from csp.tasks.base import ParseError, TrialRecord, get_task
 from csp.tasks.boxnet3d.sim.executor import Executor
 from csp.tasks.boxnet3d.sim.frames import FrameRecorder
 from csp.tasks.boxnet3d.sim.perception import Perception, observe, perceived_instance
@@ -29,19 +30,17 @@ class StepLog(BaseModel):
     sim_time: float
 
 
-class TrialResult(BaseModel):
+class TrialResult(TrialRecord):
     """The record of one closed-loop trial."""
 
     instance_id: str
     arms: int
     perception: str
-    success: bool
     actions_used: int
     replans: int
     slips: int
     refusals: int
     reference_cost: float | None
-    reason: str
     log: list[StepLog]
     sim_seconds: float
     wall_seconds: float
@@ -97,7 +96,10 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Callable[[str], str], *, perc
             seen = perceived_instance(instance, observe(scene, perception))
             plans += 1
             try:
-                answer = plan_fn(task.prompt(seen))
+                # The planner is asked about the scene as it is now: whoever looks up the instance under
+                # evaluation (the oracle) finds the moved scene, with no reference plan from the start.
+                with evaluating(seen.model_copy(update={"reference": None})):
+                    answer = plan_fn(task.prompt(seen))
             except Exception as exc:  # a planner's failure is a failed planning round, not a crashed trial
                 log.append(StepLog(kind="plan", text="", status="error", code="planner_error",
                                    reason=f"{type(exc).__name__}: {exc}", sim_time=scene.sim_seconds))

@@ -1,0 +1,57 @@
+"""A closed-loop trial of one instance: the task's simulator asks the method for a plan each time the
+scene changes; every planner call's prediction is kept for the transcript."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import dspy
+
+from csp.tasks.base import ClosedLoopTask, Instance, TrialRecord, Verdict
+from csp.variants.view import VariantTask
+
+
+class ClosedLoop:
+    """One trial: the method is the planner; the trial's record and verdict are the task's."""
+
+    def __init__(self, task: ClosedLoopTask[Any], instance: Instance, program: dspy.Module,
+                 task_config: dict[str, Any], view: Any = None):
+        self.task = task
+        self.view: VariantTask | None = view if isinstance(view, VariantTask) else None  # a variant's renaming
+        self.instance = instance
+        self.program = program
+        self.options = task.trial_options_model.model_validate(task_config.get("trial") or {})
+        self.plans: list[dspy.Prediction] = []
+        self.result: TrialRecord | None = None
+
+    def plan(self, prompt: str) -> str:
+        """The planner the simulator calls: the method's answer text for this prompt.
+
+        The simulator marks the scene as it is now (csp.context) around this call, so the oracle
+        plans from where the boxes are, not from where they started.
+        """
+        question = self.view.prompt(self.instance, prompt) if self.view else prompt
+        pred = self.program(question=question, problem=self.instance)
+        self.plans.append(pred)
+        return self.view.to_plain(pred.answer) if self.view else pred.answer
+
+    def run(self) -> dspy.Prediction:
+        """Run the trial; the prediction holds the last plan, every plan call's trace and the trial record."""
+        self.result = self.task.run_trial(self.instance, self.plan, self.options)
+        trial = self.result.model_dump(mode="json")
+        last = self.plans[-1] if self.plans else None
+        trace = [{**step, "data": {**step.get("data", {}), "plan_call": i}}
+                 for i, pred in enumerate(self.plans) for step in pred.trace]
+        pred = dspy.Prediction(
+            answer=last.answer if last else "", response_text=last.get("response_text", "") if last else "",
+            program_output=last.get("program_output") if last else None, trace=trace,
+            rounds=sum(int(p.get("rounds", 0)) for p in self.plans), stop_reason=trial.get("reason", ""),
+            extra={"trial": {k: v for k, v in trial.items() if k not in {"log", "frames"}},
+                   "trial_log": trial.get("log", []), "plan_calls": len(self.plans)})
+        return pred
+
+    def verdict(self) -> Verdict:
+        """The task's verdict of the finished trial."""
+        if self.result is None:
+            raise RuntimeError("the trial has not run")
+        return self.task.trial_verdict(self.instance, self.result)

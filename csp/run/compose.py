@@ -1,0 +1,68 @@
+"""Run settings from the `conf/` tree: Hydra composes the config, pydantic validates it into RunSettings."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from csp.cli.errors import UsageError
+from csp.run.settings import RunSettings
+
+CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
+
+
+def group_options(group: str) -> list[str]:
+    """The config names of one `conf/` group (task, model, method, ...)."""
+    return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+
+
+def load_model_config(model_id: str) -> dict[str, Any]:
+    """The fields of `conf/model/<model_id>.yaml`, without Hydra's defaults list."""
+    import yaml
+
+    path = CONF_DIR / "model" / f"{model_id}.yaml"
+    if not path.exists():
+        raise UsageError(f"unknown model {model_id!r}; choose one of: {', '.join(group_options('model'))}")
+    data = yaml.safe_load(path.read_text())
+    data.pop("defaults", None)  # Hydra's schema reference, not a model field
+    return data
+
+
+def settings_from(cfg: Any) -> RunSettings:
+    """Validate the composed Hydra config with pydantic (OmegaConf does not take pydantic models)."""
+    from omegaconf import OmegaConf
+    from pydantic import ValidationError
+
+    data = OmegaConf.to_container(cfg, resolve=True)
+    if not isinstance(data, dict):
+        raise UsageError("invalid config: the composed config is not a mapping")
+    data.pop("hydra", None)
+    data.pop("experiment", None)
+    model = data.get("model") or {}
+    roles = {}
+    for role in ("task", "check", "steer"):
+        if model.get(role):
+            roles[role] = load_model_config(str(model[role]))
+    data["roles"] = roles
+    try:
+        return RunSettings.model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        raise UsageError(f"invalid config: {'.'.join(map(str, first['loc']))}: {first['msg']}") from None
+
+
+def compose_settings(*overrides: str, config_name: str = "config") -> RunSettings:
+    """RunSettings for command-line overrides, composed as `python -m csp` composes them; Hydra is left cleared."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from csp.run.schema import register
+
+    register()
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            cfg = compose(config_name=config_name, overrides=list(overrides))
+    finally:
+        GlobalHydra.instance().clear()
+    return settings_from(cfg)

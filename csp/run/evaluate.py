@@ -1,0 +1,196 @@
+"""One instance's evaluation: the method on the question, its verdicts, its usage, its transcript.
+
+Each instance runs with its own copy of the program and of every role's LM, so histories, usage
+and transcripts never mix between instances evaluated side by side.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import traceback
+from datetime import UTC, datetime
+
+import dspy
+from dspy.adapters.chat_adapter import ChatAdapter
+from dspy.utils.callback import BaseCallback
+from pydantic import BaseModel
+
+from csp import sandbox
+from csp.context import evaluating
+from csp.lm import ROLES, ModelConfig, build_lm, call_settings, check_credentials, usage_of
+from csp.methods import build_method
+from csp.methods.base import method_label
+from csp.provenance import LoadedProgram, check_program_roles, read_program, role_models
+from csp.run.closed_loop import ClosedLoop
+from csp.run.limits import CallTimer
+from csp.run.reading import paper_verdict, sandbox_seconds
+from csp.run.results import ResultRecord
+from csp.run.selection import select
+from csp.run.settings import RunSettings
+from csp.run.transcript import InstanceTranscript, LMCall
+from csp.tasks.base import ClosedLoopTask, Instance, Scoring, Verdict, get_task
+from csp.tasks.store import benchmark_id, load_instances
+from csp.variants import view_of
+
+log = logging.getLogger(__name__)
+
+
+class InstanceOutcome(BaseModel):
+    """What one instance's evaluation hands to the run: its results line and its transcript."""
+
+    record: ResultRecord
+    transcript: InstanceTranscript
+
+
+def role_of(predictor_name: str, program: dspy.Module) -> str:
+    """The model role (task, check, steer) a predictor of `program` is served by."""
+    mapping: dict[str, str] = getattr(program, "ROLE_OF", {"check_llm": "check", "steer_llm": "steer"})
+    for prefix, role in mapping.items():
+        if predictor_name == prefix or predictor_name.startswith(prefix + "."):
+            return role
+    return "task"
+
+
+class Evaluator:
+    """The per-instance half of a run: the task, its instances, the program and each role's LM.
+
+    Built from the settings alone, so a Ray worker rebuilds it rather than receiving the oracle's
+    custom engine or a compiled program over the wire.
+    """
+
+    def __init__(self, settings: RunSettings, *, callbacks: list[BaseCallback] | None = None):
+        self.settings = settings
+        self.task = get_task(settings.task.name)
+        # Options of conf/task that change the question (e.g. pddl_in_prompt) are applied by tasks that
+        # take them, and recorded with every result of such a task.
+        self.task_options = dict(settings.task.model_extra or {}) if hasattr(self.task, "configure") else {}
+        if self.task_options:
+            self.task = self.task.configure(**self.task_options)
+        self.all_instances = load_instances(settings.task.name, settings.split)
+        self.benchmark = benchmark_id(settings.task.name, self.all_instances)
+        self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
+        self.roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
+        check_credentials(list(self.roles.values()))
+        self.role_models = role_models(self.roles)
+        self.loaded_program = self._read_program()
+        self.program = build_method(settings.method.params(), self.task)
+        self.method_label = method_label(settings.method.params(),
+                                         program_tag=self.loaded_program.tag if self.loaded_program else None)
+        self.timer = CallTimer()
+        self.callbacks: list[BaseCallback] = [self.timer, *(callbacks or [])]
+        self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances,
+                                         variant=settings.variant)
+                          for role, cfg in self.roles.items()}
+        if any(not cfg.is_oracle for cfg in self.roles.values()):
+            # LiteLLM loads lazily at the first call; loading it here spares every worker thread
+            # from queueing on that import (seconds on a busy machine) when the run starts.
+            import litellm  # noqa: F401
+
+    @property
+    def model_label(self) -> str:
+        return self.settings.model.id
+
+    @property
+    def is_oracle(self) -> bool:
+        """An oracle run: any role (task, check or steer) is answered by the reference solver."""
+        return any(cfg.is_oracle for cfg in self.roles.values())
+
+    def _read_program(self) -> LoadedProgram | None:
+        """The compiled program the config names; refused when made with the oracle for a run of real models."""
+        if not self.settings.method.program:
+            return None
+        loaded, _state = read_program(self.settings.method.program)
+        check_program_roles(loaded, self.role_models, allow=self.settings.method.allow_oracle_program)
+        return loaded
+
+    def instance(self, instance_id: str) -> Instance:
+        """A selected instance by id."""
+        return next(inst for inst in self.instances if inst.id == instance_id)
+
+    def _instance_lms(self) -> dict[str, dspy.LM]:
+        """A fresh copy of every role's LM, with the run's callbacks, for one instance."""
+        extra = {"rollout_id": self.settings.seed} if self.settings.seed else {}
+        lms = {}
+        for role, base in self._base_lms.items():
+            lm = base.copy(**extra)
+            lm.callbacks = list(self.callbacks)
+            lms[role] = lm
+        return lms
+
+    def evaluate(self, instance: Instance) -> InstanceOutcome:
+        """Run the method on one instance; LM faults become a failed record with their reason."""
+        started = time.perf_counter()
+        timing: dict[str, float] = {}
+        t0 = time.perf_counter()
+        # The variant's view renames the prompt and maps answers back before any rule runs.
+        view = view_of(self.task, instance, self.settings.variant)
+        question = view.prompt(instance)
+        timing["prompt_s"] = time.perf_counter() - t0
+        lms = self._instance_lms()
+        program = self.program.deepcopy()
+        if view is not self.task and hasattr(program, "task"):
+            program.task = view  # methods choose between program output and text by parsing with it
+        for name, predictor in program.named_predictors():
+            predictor.lm = lms[role_of(name, program)]
+        error = None
+        error_trace: str | None = None
+        pred: dspy.Prediction | None = None
+        trial: ClosedLoop | None = None
+        self.timer.take()
+        t0 = time.perf_counter()
+        try:
+            with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance):
+                if isinstance(self.task, ClosedLoopTask):
+                    trial = ClosedLoop(self.task, instance, program, self.settings.task.model_extra or {}, view=view)
+                    pred = trial.run()
+                else:
+                    pred = program(question=question, problem=instance)
+        except Exception as exc:  # recorded, never fatal: the run goes on with the next instance
+            error = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+            # The transcript keeps where it failed (the innermost frames: a RecursionError has a thousand).
+            error_trace = traceback.format_exc(limit=-20)[-20000:]
+            log.warning("instance %s failed: %s", instance.id, error)
+        timing["method_s"] = time.perf_counter() - t0
+        timing["lm_s"] = self.timer.take()
+        trace = pred.trace if pred is not None else []
+        timing["sandbox_s"] = sandbox_seconds(trace)
+        t0 = time.perf_counter()
+        if pred is not None and trial is not None:
+            strict = paper = trial.verdict()
+        elif pred is not None:
+            strict = view.check(instance, pred.answer, Scoring.STRICT)
+            paper = paper_verdict(view, instance, pred)
+        else:
+            strict = paper = Verdict.fail("lm_error", error or "the method failed")
+        timing["validate_s"] = time.perf_counter() - t0
+        calls = [LMCall.of(role, entry) for role, lm in lms.items() for entry in lm.history]
+        usage = usage_of([e for lm in lms.values() for e in lm.history])
+        record = ResultRecord(
+            instance_id=instance.id, task=self.task.name, tier=instance.tier, split=self.settings.split,
+            variant=self.settings.variant,
+            method=self.settings.method.name, model=self.model_label, is_oracle=self.is_oracle,
+            roles=self.role_models, method_label=self.method_label, program=self.loaded_program,
+            finished_at=datetime.now(UTC),
+            strict=strict, paper=paper, success_strict=strict.valid, success_paper=paper.valid,
+            ratio=strict.metrics.get("ratio"), rounds=int(pred.get("rounds", 0)) if pred else 0,
+            stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=usage.calls,
+            tokens_in=usage.tokens_in, tokens_out=usage.tokens_out, cost_usd=usage.cost_usd,
+            cached_calls=usage.cached_calls, cached_tokens_in=usage.cached_tokens_in,
+            cached_tokens_out=usage.cached_tokens_out, cached_cost_usd=usage.cached_cost_usd,
+            call_settings={role: call_settings(self.roles[role], lm) for role, lm in lms.items()},
+            seconds=0.0, timing=timing, error=error,
+            benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
+            isolation=sandbox.isolation_label(),
+            extra={**(dict(pred.get("extra") or {}) if pred is not None else {}),
+                   **({"task_options": self.task_options} if self.task_options else {})})
+        transcript = InstanceTranscript(
+            instance_id=instance.id, task=self.task.name, method=self.settings.method.name,
+            model=self.model_label, is_oracle=self.is_oracle, method_label=self.method_label,
+            roles=self.role_models, prompt=question, variant=self.settings.variant,
+            answer=pred.answer if pred else None,
+            program_output=pred.get("program_output") if pred else None,
+            response_text=pred.get("response_text") if pred else None,
+            trace=trace, calls=calls, strict=strict, paper=paper, error=error, error_trace=error_trace)
+        record.seconds = time.perf_counter() - started
+        return InstanceOutcome(record=record, transcript=transcript)

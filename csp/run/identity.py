@@ -1,0 +1,78 @@
+"""A run's identity: what must not change between a run and its resumption in the same folder."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from csp import sandbox
+from csp.provenance import ProgramError, read_program
+from csp.run.results import BenchmarkId, ResultsFile, write_json_atomic
+from csp.run.settings import RunSettings
+
+# Model settings that change how calls are made, not what a run measures: a resumed run may differ.
+_TRANSPORT = {"api_base", "api_key_env", "timeout_s", "num_retries", "cache"}
+
+
+def run_identity(settings: RunSettings) -> dict[str, Any]:
+    """What must not change between a run and its resumption: task, model, method, split and seed.
+
+    A dict because it is stored as `run.json` and compared key by key with the one stored before.
+    """
+    data = settings.model_dump(mode="json", include={"task", "model", "method", "split", "seed", "roles"})
+    if settings.variant != "plain":
+        data["variant"] = settings.variant  # plain runs keep the identity they had before variants existed
+    for model in [data["model"], *data["roles"].values()]:
+        for key in _TRANSPORT:
+            model.pop(key, None)
+    if settings.method.program:
+        # The same path may hold another program by now: the content is what the results depend on.
+        try:
+            data["program_sha256"] = read_program(settings.method.program)[0].sha256
+        except ProgramError:
+            pass  # reported when the program is loaded
+    return data
+
+
+def _first_difference(old: Any, new: Any, path: str = "") -> str:
+    """The first key (dotted) at which two stored identities differ, with both values."""
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key in sorted(set(old) | set(new)):
+            if old.get(key) != new.get(key):
+                return _first_difference(old.get(key), new.get(key), f"{path}.{key}" if path else key)
+    return f"{path or 'settings'}: {old!r} there, {new!r} now"
+
+
+def benchmark_mismatch(out_dir: Path, old: BenchmarkId, new: BenchmarkId) -> str:
+    """The one-line refusal to resume a folder holding results of another benchmark version."""
+    return (f"{out_dir} holds results of the {old.describe()}, this run is the {new.describe()}; "
+            "results of different benchmark versions are never mixed: choose another hydra.run.dir")
+
+
+def check_same_run(out_dir: Path, settings: RunSettings, benchmark: BenchmarkId | None = None) -> None:
+    """Refuse to resume a folder whose results came from other settings or another benchmark version
+    (they would be mixed up)."""
+    path = out_dir / "run.json"
+    identity = run_identity(settings)
+    # Every program of a folder ran under one isolation: a resumed run must get the same (labels are the truth).
+    identity["isolation"] = sandbox.isolation_label()
+    if benchmark is not None:
+        identity["benchmark"] = benchmark.model_dump(mode="json")
+        # The results lines are the truth: a folder without run.json may still hold older results.
+        for record in ResultsFile(out_dir / "results.jsonl").read():
+            if record.benchmark() != benchmark:
+                raise ValueError(benchmark_mismatch(out_dir, record.benchmark(), benchmark))
+    if path.exists():
+        old = json.loads(path.read_text())
+        if benchmark is not None and old.get("benchmark") != identity["benchmark"]:
+            before = BenchmarkId.model_validate(old["benchmark"]) if isinstance(old.get("benchmark"), dict) \
+                else BenchmarkId(task=benchmark.task, version=None, instances_hash=None)
+            raise ValueError(benchmark_mismatch(out_dir, before, benchmark))
+        if "isolation" not in old:
+            identity.pop("isolation")  # a folder written before the isolation was recorded
+        if old != identity:
+            raise ValueError(f"{out_dir} holds results of another run ({_first_difference(old, identity)}); "
+                             "choose another hydra.run.dir")
+    else:
+        write_json_atomic(path, identity)
