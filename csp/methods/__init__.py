@@ -1,41 +1,23 @@
-"""Methods: CSP and the baselines, each a dspy.Module built by name from its config."""
+"""Methods: CSP and the baselines, each a dspy.Module registered by kind and built from its config."""
 
 from __future__ import annotations
 
-import importlib
 import inspect
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import dspy
-
+from csp.methods.base import role_of
+from csp.methods.registry import UnknownMethod, method_class, method_names, register_method
+from csp.methods.result import MethodResult, Transcript
 from csp.tasks.base import Task
 
-# kind -> (module, class); a new method is one module, one conf/method YAML and its tests.
-METHODS: dict[str, tuple[str, str]] = {
-    "csp": ("csp.methods.csp", "CodeAsSymbolicPlanner"),
-    "only_question": ("csp.methods.only_question", "OnlyQuestion"),
-    "code_answer": ("csp.methods.code_answer", "CodeAnswer"),
-    "csp_toolkit": ("csp.methods.csp_toolkit", "CodeAsSymbolicPlannerWithToolkit"),
-    "code_answer_toolkit": ("csp.methods.code_answer_toolkit", "CodeAnswerWithToolkit"),
-    "code_interpreter": ("csp.methods.code_interpreter", "CodeInterpreter"),
-    "saycan": ("csp.methods.saycan", "SayCan"),
-    "hmas2": ("csp.methods.hmas2", "HMAS2"),
-}
+if TYPE_CHECKING:  # importing csp.methods (e.g. for MethodResult) does not load DSPy
+    import dspy
+
+__all__ = ["MethodResult", "Transcript", "UnknownMethod", "build_method", "method_class", "method_names",
+           "register_method", "role_of"]
 
 # Config keys that describe the run rather than the method's constructor.
 _NOT_PARAMS = {"name", "kind", "program", "allow_oracle_program"}
-
-
-class UnknownMethod(KeyError):
-    def __str__(self) -> str:
-        return str(self.args[0])
-
-
-def method_class(kind: str) -> type[dspy.Module]:
-    if kind not in METHODS:
-        raise UnknownMethod(f"unknown method kind {kind!r}; known: {', '.join(METHODS)}")
-    module, cls = METHODS[kind]
-    return getattr(importlib.import_module(module), cls)
 
 
 def build_method(config: dict[str, Any], task: Task) -> dspy.Module:

@@ -1,16 +1,17 @@
-"""What every method shares: the prediction shape, code extraction and the method registry."""
+"""What every method shares: code extraction, the answer's choice, the role binding and the method's label."""
 
 from __future__ import annotations
 
 import functools
 import re
-from collections.abc import Callable
-from typing import Any
-
-import dspy
-from pydantic import BaseModel, Field
+from typing import TYPE_CHECKING, Any
 
 from csp.tasks.base import ParseError, Task
+
+if TYPE_CHECKING:  # csp.methods stays light to import: task modules (and sandboxed programs) read its result types
+    import dspy
+
+    from csp.lm import Role
 
 _PY_FENCE = re.compile(r"```(?:python|py|Python)?[ \t]*\n(.*?)```", re.DOTALL)
 
@@ -32,51 +33,6 @@ def extract_code(text: str | None) -> str | None:
     return text if any(not isinstance(node, ast.Expr) for node in tree.body) else None
 
 
-class ExecutionRecord(BaseModel):
-    """The parts of a sandbox execution a trace keeps."""
-
-    stdout: str
-    stderr: str
-    exit_code: int | None
-    timed_out: bool
-    killed_reason: str | None = None
-    wall_s: float
-
-    @classmethod
-    def from_execution(cls, execution: Any) -> ExecutionRecord:
-        return cls(stdout=execution.stdout, stderr=execution.stderr, exit_code=execution.exit_code,
-                   timed_out=execution.timed_out, killed_reason=execution.killed_reason, wall_s=execution.wall_s)
-
-    def as_text(self, limit: int = 4000) -> str:
-        """Execution output as SteerLLM reads it (stdout, then stderr and how the run ended)."""
-        parts = [self.stdout[-limit:] if self.stdout else "(no output)"]
-        if self.stderr.strip():
-            parts.append("stderr:\n" + self.stderr[-limit:])
-        if self.timed_out:
-            parts.append("The program was stopped at the time limit.")
-        elif self.killed_reason:
-            parts.append(f"The program was killed: {self.killed_reason}.")
-        elif self.exit_code:
-            parts.append(f"Exit code {self.exit_code}.")
-        return "\n".join(parts)
-
-
-class StepRecord(BaseModel):
-    """One entry of a method's trace: which role did what, with what result."""
-
-    kind: str
-    round: int = 0
-    data: dict[str, Any] = Field(default_factory=dict)
-
-
-def prediction(answer: str, response_text: str, trace: list[StepRecord], *, program_output: str | None = None,
-               rounds: int = 1, stop_reason: str = "answered") -> dspy.Prediction:
-    """The prediction every method returns, so results, transcripts and reports need no special cases."""
-    return dspy.Prediction(answer=answer, response_text=response_text, program_output=program_output,
-                           trace=[step.model_dump(mode="json") for step in trace], rounds=rounds,
-                           stop_reason=stop_reason)
-
-
 def answer_from(task: Task, program_output: str | None, response_text: str) -> tuple[str, str]:
     """One final answer: the program's output if it parses as an answer, else the response text."""
     if program_output and not isinstance(parse_safely(task, program_output), ParseError):
@@ -94,15 +50,6 @@ def parse_safely(task: Task, text: str) -> Any:
         return ParseError(code="unparseable", message=f"the answer text broke the parser: {type(exc).__name__}")
 
 
-def candidate_answers(pred: dspy.Prediction) -> list[str]:
-    """Every answer text of a prediction (final answer, program output, response), for `paper` on tasks without a released evaluation."""
-    seen: list[str] = []
-    for text in (pred.answer, pred.get("program_output"), pred.get("response_text")):
-        if text and text not in seen:
-            seen.append(text)
-    return seen
-
-
 def short(text: str | None, limit: int = 1500) -> str:
     """A text clipped for prompts, marking what was cut."""
     if not text:
@@ -110,7 +57,16 @@ def short(text: str | None, limit: int = 1500) -> str:
     return text if len(text) <= limit else text[: limit // 2] + "\n...[clipped]...\n" + text[-limit // 2 :]
 
 
-MethodFactory = Callable[..., dspy.Module]
+# -- which model serves each predictor ---------------------------------------------------------------
+def role_of(program: dspy.Module, predictor_name: str) -> Role:
+    """The model role (task, check, steer) the method declares for one of its predictors (`ROLES` on its class).
+
+    A key names a predictor or a module holding predictors (`agent` covers `agent.react`)."""
+    roles: dict[str, Role] = getattr(type(program), "ROLES", {})
+    for prefix, role in roles.items():
+        if predictor_name == prefix or predictor_name.startswith(prefix + "."):
+            return role
+    raise ValueError(f"{type(program).__name__} declares no role for its predictor {predictor_name!r} (ROLES)")
 
 
 # -- the method's label ------------------------------------------------------------------------------
@@ -170,10 +126,10 @@ def method_defaults(kind: str) -> dict[str, Any]:
     (read once per process; callers must not change the dict)."""
     import inspect
 
-    from csp.methods import METHODS, method_class
+    from csp.methods.registry import method_class, method_names
 
     defaults: dict[str, Any] = {}
-    if kind in METHODS:
+    if kind in method_names():
         for name, param in inspect.signature(method_class(kind).__init__).parameters.items():
             if param.default is not inspect.Parameter.empty:
                 defaults[name] = param.default

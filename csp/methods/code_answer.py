@@ -7,16 +7,26 @@ is reported beside it by the runner.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, ClassVar
+
 import dspy
 
 from csp import sandbox
-from csp.methods.base import ExecutionRecord, StepRecord, answer_from, extract_code, prediction
+from csp.methods.base import answer_from, extract_code
+from csp.methods.registry import register_method
+from csp.methods.result import ExecutionRecord, MethodResult, ProgramWrite, Transcript
 from csp.signatures import WriteProgram
 from csp.tasks.base import Task
 
+if TYPE_CHECKING:
+    from csp.lm import Role
 
+
+@register_method("code_answer")
 class CodeAnswer(dspy.Module):
-    """One program, one run (role: `write`, the task model)."""
+    """One program, one run (its `write` predictor is served by the task model)."""
+
+    ROLES: ClassVar[dict[str, Role]] = {"write": "task"}
 
     def __init__(self, task: Task, *, timeout_s: float = 50.0, memory_mb: int = 4096):
         super().__init__()
@@ -29,7 +39,7 @@ class CodeAnswer(dspy.Module):
         """Extra sandbox settings for this method's programs (none: the sandbox's defaults)."""
         return None
 
-    def forward(self, question: str, **_: object) -> dspy.Prediction:
+    def forward(self, question: str, **_: object) -> MethodResult:
         generated = self.write(question=question)
         response_text = f"{generated.reasoning or ''}\n{generated.program or ''}".strip()
         code = extract_code(generated.program) or extract_code(generated.reasoning)
@@ -40,7 +50,7 @@ class CodeAnswer(dspy.Module):
                 sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb, config=self.sandbox_config()))
             program_output = execution.stdout
         answer, source = answer_from(self.task, program_output, response_text)
-        trace = [StepRecord(kind="write_program", data={
-            "reasoning": generated.reasoning, "program": code, "no_code": code is None,
-            "execution": execution.model_dump() if execution else None, "answer": answer, "answer_source": source})]
-        return prediction(answer, response_text, trace, program_output=program_output, stop_reason="answered")
+        step = ProgramWrite(reasoning=generated.reasoning, program=code, no_code=code is None, execution=execution,
+                            answer=answer, answer_source=source)
+        return MethodResult(answer=answer, response_text=response_text, trace=Transcript([step]),
+                            program_output=program_output, stop_reason="answered")

@@ -10,12 +10,14 @@ import dspy
 from csp import sandbox
 from csp.methods.code_answer import CodeAnswer
 from csp.methods.csp_toolkit import toolkit_sandbox
+from csp.methods.registry import register_method
 from csp.signatures import WriteProgram, with_toolkit
 from csp.tasks.base import Task
 
 
+@register_method("code_answer_toolkit")
 class CodeAnswerWithToolkit(CodeAnswer):
-    """One program that may import csp_toolkit, one run (role: `write`, the task model)."""
+    """One program that may import csp_toolkit, one run (its `write` predictor is served by the task model)."""
 
     @functools.wraps(CodeAnswer.__init__)  # build_method reads the accepted parameters from the wrapped signature
     def __init__(self, task: Task, **params: object):

@@ -17,21 +17,38 @@ where the runner passes `problem`).
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import TYPE_CHECKING, ClassVar, Literal
 
 import dspy
 
 from csp import sandbox
 from csp.complexity import ScorerName, score_program
-from csp.methods.base import ExecutionRecord, StepRecord, answer_from, extract_code, prediction, short
+from csp.methods.base import answer_from, extract_code, short
+from csp.methods.registry import register_method
+from csp.methods.result import (
+    CheckRun,
+    ComplexityCheck,
+    ExecutionRecord,
+    MethodResult,
+    ProgramRun,
+    SteerDecision,
+    Transcript,
+    ValidatorCheck,
+)
 from csp.signatures import Steer, WriteChecker, WritePlanner
 from csp.tasks.base import Instance, Task
+
+if TYPE_CHECKING:
+    from csp.lm import Role
 
 NO_CHECKER = "no checker"
 
 
+@register_method("csp")
 class CodeAsSymbolicPlanner(dspy.Module):
-    """The multi-round CSP loop as a DSPy module (roles: task_llm, check_llm, steer_llm)."""
+    """The multi-round CSP loop as a DSPy module: TaskLLM, CheckLLM and SteerLLM, each its own model role."""
+
+    ROLES: ClassVar[dict[str, Role]] = {"task_llm": "task", "check_llm": "check", "steer_llm": "steer"}
 
     def __init__(self, task: Task, *, max_rounds: int = 3, use_checker: bool = True, use_complexity: bool = True,
                  scorer: ScorerName = "ast", timeout_s: float = 50.0, checker_attempts: int = 3,
@@ -54,8 +71,8 @@ class CodeAsSymbolicPlanner(dspy.Module):
         self.check_llm = dspy.Predict(WriteChecker)
         self.steer_llm = dspy.Predict(Steer)
 
-    def forward(self, question: str, problem: Instance | None = None, **_: object) -> dspy.Prediction:
-        trace: list[StepRecord] = []
+    def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
+        trace = Transcript()
         guidance, prior = "", ""
         answer = response_text = ""
         program_output: str | None = None
@@ -75,10 +92,9 @@ class CodeAsSymbolicPlanner(dspy.Module):
             else:
                 program_output = None
             answer, answer_source = answer_from(self.task, program_output, response_text)
-            trace.append(StepRecord(kind="task_llm", round=rnd, data={
-                "guidance": guidance, "reasoning": generated.reasoning, "program": code,
-                "no_code": code is None, "execution": execution.model_dump() if execution else None,
-                "answer": answer, "answer_source": answer_source}))
+            trace.append(ProgramRun(round=rnd, guidance=guidance, reasoning=generated.reasoning, program=code,
+                                    no_code=code is None, execution=execution, answer=answer,
+                                    answer_source=answer_source))
             if rnd == self.max_rounds - 1:
                 break  # forced acceptance: the last round's answer stands
             execution_text = execution.as_text() if execution else "(TaskLLM wrote no code)"
@@ -92,12 +108,11 @@ class CodeAsSymbolicPlanner(dspy.Module):
             if self.use_complexity:
                 report = score_program(code or "", self.scorer) if code else None
                 complexity = report.summary if report else "TaskLLM wrote no code. The answer was not computed."
-                trace.append(StepRecord(kind="complexity", round=rnd, data=report.model_dump() if report else {}))
+                trace.append(ComplexityCheck(round=rnd, report=report))
             steer = self.steer_llm(question=question, answer=short(answer, 3000), execution_output=execution_text,
                                    checker_verdict=verdict, complexity_summary=complexity)
             decision = (steer.decision or "continue").strip().lower()
-            trace.append(StepRecord(kind="steer_llm", round=rnd, data={"decision": decision,
-                                                                       "guidance": steer.guidance}))
+            trace.append(SteerDecision(round=rnd, decision=decision, guidance=steer.guidance))
             if decision == "return":
                 stop_reason = "returned"
                 break
@@ -106,36 +121,33 @@ class CodeAsSymbolicPlanner(dspy.Module):
                 break
             guidance = steer.guidance or ""
             prior += f"Round {rnd + 1} program:\n{short(code, 1200) or '(no code)'}\nGuidance given: {short(guidance, 600)}\n"
-        return prediction(answer, response_text, trace, program_output=program_output, rounds=rounds,
-                          stop_reason=stop_reason)
+        return MethodResult(answer=answer, response_text=response_text, trace=trace, program_output=program_output,
+                            rounds=rounds, stop_reason=stop_reason)
 
     def sandbox_config(self) -> sandbox.SandboxConfig | None:
         """Extra sandbox settings for TaskLLM's programs (none: the sandbox's defaults; CheckLLM's never get any)."""
         return None
 
-    def _validator_verdict(self, problem: Instance | None, answer: str, trace: list[StepRecord], rnd: int) -> str:
+    def _validator_verdict(self, problem: Instance | None, answer: str, trace: Transcript, rnd: int) -> str:
         """The upper-bound checker: the task's own validator (not an LLM) judges the answer."""
         if problem is None:
             raise ValueError("checker='validator' needs the instance (call with problem=...)")
         verdict = self.task.check(problem, answer)
         text = "Correct" if verdict.valid else f"Incorrect: {verdict.code}: {verdict.message}"
-        trace.append(StepRecord(kind="validator_check", round=rnd, data=verdict.model_dump()))
+        trace.append(ValidatorCheck(round=rnd, verdict=verdict))
         return text
 
-    def _check(self, question: str, answer: str, execution_text: str, trace: list[StepRecord], rnd: int) -> str:
+    def _check(self, question: str, answer: str, execution_text: str, trace: Transcript, rnd: int) -> str:
         """CheckLLM's verdict: its program's output, asking again when it writes no code or crashes."""
         for attempt in range(self.checker_attempts):
             reply = self.check_llm(question=question, answer=short(answer, 3000), execution_output=execution_text)
             code = extract_code(reply.check_program)
-            record: dict[str, object] = {"attempt": attempt, "program": code}
             if code is None:
-                record["failure"] = "no code"
-                trace.append(StepRecord(kind="check_llm", round=rnd, data=record))
+                trace.append(CheckRun(round=rnd, attempt=attempt, program=code, failure="no code"))
                 continue
             run = ExecutionRecord.from_execution(
                 sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb, stdin=answer))
-            record["execution"] = run.model_dump()
-            trace.append(StepRecord(kind="check_llm", round=rnd, data=record))
+            trace.append(CheckRun(round=rnd, attempt=attempt, program=code, execution=run))
             if run.exit_code == 0 and not run.timed_out and run.stdout.strip():
                 return short(run.stdout.strip(), 2000)
         return f"CheckLLM failed to produce a working checking program in {self.checker_attempts} attempts."

@@ -11,6 +11,7 @@ import dspy
 
 from csp import sandbox
 from csp.methods.csp import CodeAsSymbolicPlanner
+from csp.methods.registry import register_method
 from csp.signatures import WritePlanner, with_toolkit
 from csp.tasks.base import Task
 
@@ -28,8 +29,9 @@ def toolkit_sandbox(base: sandbox.SandboxConfig | None = None) -> sandbox.Sandbo
     return config.model_copy(update={"readonly_paths": [*config.readonly_paths, Path(toolkit_dir())]})
 
 
+@register_method("csp_toolkit")
 class CodeAsSymbolicPlannerWithToolkit(CodeAsSymbolicPlanner):
-    """The CSP loop whose TaskLLM may call csp_toolkit (roles: task_llm, check_llm, steer_llm)."""
+    """The CSP loop whose TaskLLM may call csp_toolkit (the roles of CSP)."""
 
     @functools.wraps(CodeAsSymbolicPlanner.__init__)  # build_method reads the accepted parameters from the wrapped signature
     def __init__(self, task: Task, **params: object):

@@ -23,20 +23,28 @@ No implementation for these tasks was published; the choices made here:
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import dspy
 
-from csp.methods.base import StepRecord
-from csp.methods.stepwise import by_text, episode, history_text, step_limit, try_step
+from csp.episode import by_text, history_text, try_step
+from csp.methods.registry import register_method
+from csp.methods.result import MethodResult, StepProposal, StepReview, Transcript
+from csp.methods.stepwise import episode, step_limit
 from csp.signatures import ProposeStep, ReviewStep
 from csp.tasks.base import Action, Instance, Task
+
+if TYPE_CHECKING:
+    from csp.lm import Role
 
 AGREE = "i agree"
 
 
+@register_method("hmas2")
 class HMAS2(dspy.Module):
-    """Central planner plus per-robot reviewers (roles: `planner`, `reviewer`, both the task model)."""
+    """Central planner plus per-robot reviewers (`planner` and `reviewer` are both served by the task model)."""
+
+    ROLES: ClassVar[dict[str, Role]] = {"planner": "task", "reviewer": "task"}
 
     def __init__(self, task: Task, *, max_steps: dict[str, int] | int = 50, syntax_retries: int = 2):
         super().__init__()
@@ -46,11 +54,11 @@ class HMAS2(dspy.Module):
         self.planner = dspy.Predict(ProposeStep)
         self.reviewer = dspy.Predict(ReviewStep)
 
-    def forward(self, question: str, problem: Instance | None = None, **_: object) -> dspy.Prediction:
+    def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
         if problem is None:
             raise ValueError("hmas2 needs the instance (problem=...) to execute steps")
         task, instance = self.task, problem
-        trace: list[StepRecord] = []
+        trace = Transcript()
 
         def next_step(state: Any, steps: list[list[Action]], step_no: int) -> list[Action] | None:
             step = self._propose(question, instance, state, steps, "", trace, step_no)
@@ -64,7 +72,7 @@ class HMAS2(dspy.Module):
         return episode(task, instance, self.max_steps, next_step, trace, no_step="no_legal_step")
 
     def _propose(self, question: str, instance: Instance, state: Any, steps: list[list[Action]], feedback: str,
-                 trace: list[StepRecord], step_no: int) -> list[Action] | None:
+                 trace: Transcript, step_no: int) -> list[Action] | None:
         """A step that passes the syntactic check, asking again with the error as feedback; None if none does."""
         legal = by_text(self.task.legal_actions(instance, state))
         listing = "\n".join(legal) or "(no legal actions)"
@@ -75,8 +83,8 @@ class HMAS2(dspy.Module):
                                     feedback=feedback).step
             texts = [str(t).strip() for t in proposed] if isinstance(proposed, list) else []
             problem = self._syntax_problem(instance, state, legal, texts)
-            trace.append(StepRecord(kind="hmas2_propose", round=step_no, data={
-                "attempt": attempt, "feedback": feedback, "proposed": texts, "problem": problem}))
+            trace.append(StepProposal(round=step_no, attempt=attempt, feedback=feedback, proposed=texts,
+                                      problem=problem))
             if problem is None:
                 return [legal[t] for t in texts]
             feedback = f"Your last proposal {texts} was rejected: {problem}. Copy actions exactly from the legal actions."
@@ -92,7 +100,7 @@ class HMAS2(dspy.Module):
         return f"{error.code}: {error.message}" if error else None
 
     def _review(self, question: str, instance: Instance, state: Any, steps: list[list[Action]], step: list[Action],
-                trace: list[StepRecord], step_no: int) -> list[str]:
+                trace: Transcript, step_no: int) -> list[str]:
         """The objections of the robots acting in the step (empty when all agree)."""
         texts = [a.text for a in step]
         described = self.task.describe_state(instance, state)
@@ -101,8 +109,7 @@ class HMAS2(dspy.Module):
             reply = str(self.reviewer(question=question, robot=robot, history=history_text(steps), state=described,
                                       proposed_step=texts).reply or "")
             agrees = reply.strip().lower().startswith(AGREE)
-            trace.append(StepRecord(kind="hmas2_review", round=step_no, data={"robot": robot, "reply": reply,
-                                                                               "agrees": agrees}))
+            trace.append(StepReview(round=step_no, robot=robot, reply=reply, agrees=agrees))
             if not agrees:
                 objections.append(f"{robot}: {reply.strip()}")
         return objections

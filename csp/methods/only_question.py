@@ -2,22 +2,31 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, ClassVar
+
 import dspy
 
-from csp.methods.base import StepRecord, prediction
+from csp.methods.registry import register_method
+from csp.methods.result import DirectAnswer, MethodResult, Transcript
 from csp.signatures import AnswerDirectly
 from csp.tasks.base import Task
 
+if TYPE_CHECKING:
+    from csp.lm import Role
 
+
+@register_method("only_question")
 class OnlyQuestion(dspy.Module):
-    """One call, no code, no feedback (role: `answer`, the task model)."""
+    """One call, no code, no feedback (its `answer` predictor is served by the task model)."""
+
+    ROLES: ClassVar[dict[str, Role]] = {"answer": "task"}
 
     def __init__(self, task: Task):
         super().__init__()
         self.task = task
         self.answer = dspy.Predict(AnswerDirectly)
 
-    def forward(self, question: str, **_: object) -> dspy.Prediction:
+    def forward(self, question: str, **_: object) -> MethodResult:
         text = str(self.answer(question=question).answer or "")
-        trace = [StepRecord(kind="answer", data={"answer": text})]
-        return prediction(text, text, trace, stop_reason="answered")
+        return MethodResult(answer=text, response_text=text, trace=Transcript([DirectAnswer(answer=text)]),
+                            stop_reason="answered")

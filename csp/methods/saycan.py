@@ -30,23 +30,31 @@ from __future__ import annotations
 import math
 import pickle
 import re
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, ClassVar, Literal
 
 import dspy
 
-from csp.methods.base import StepRecord
-from csp.methods.stepwise import episode, history_text, step_limit, try_step
+from csp.episode import END_STEP, history_text, try_step
+from csp.methods.registry import register_method
+from csp.methods.result import MethodResult, StepChoice, Transcript
+from csp.methods.stepwise import episode, step_limit
 from csp.signatures import RankActions
 from csp.tasks.base import Action, Instance, Task
 
-END_STEP = "end step"
-Scoring = Literal["ranking", "logprobs"]
+if TYPE_CHECKING:
+    from csp.lm import Role
+
+# Where each candidate's likelihood comes from: the LLM's ranking, or its log-probabilities of each index.
+LikelihoodSource = Literal["ranking", "logprobs"]
 
 
+@register_method("saycan")
 class SayCan(dspy.Module):
-    """SayCan over the incremental interface (role: `rank`, answered by the task model)."""
+    """SayCan over the incremental interface (its `rank` predictor is served by the task model)."""
 
-    def __init__(self, task: Task, *, k: int = 5, scoring: Scoring = "ranking", max_steps: dict[str, int] | int = 50,
+    ROLES: ClassVar[dict[str, Role]] = {"rank": "task"}
+
+    def __init__(self, task: Task, *, k: int = 5, scoring: LikelihoodSource = "ranking", max_steps: dict[str, int] | int = 50,
                  rank_decay: float = 0.25, revisit_factor: float = 0.5):
         super().__init__()
         if k < 1:
@@ -59,11 +67,11 @@ class SayCan(dspy.Module):
         self.revisit_factor = revisit_factor
         self.rank = dspy.Predict(RankActions)
 
-    def forward(self, question: str, problem: Instance | None = None, **_: object) -> dspy.Prediction:
+    def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
         if problem is None:
             raise ValueError("saycan needs the instance (problem=...) to simulate actions")
         task, instance = self.task, problem
-        trace: list[StepRecord] = []
+        trace = Transcript()
         visited = {_key(task.initial_state(instance))}
 
         def next_step(state: Any, steps: list[list[Action]], step_no: int) -> list[Action]:
@@ -100,7 +108,7 @@ class SayCan(dspy.Module):
         return self.revisit_factor if _key(after) in visited else 1.0
 
     def _decide(self, question: str, instance: Instance, state: Any, steps: list[list[Action]],
-                partial: list[Action], visited: set[bytes], trace: list[StepRecord], step_no: int) -> Action | None:
+                partial: list[Action], visited: set[bytes], trace: Transcript, step_no: int) -> Action | None:
         candidates = self._candidates(instance, state, partial)
         if not candidates or (len(candidates) == 1 and candidates[0].text == END_STEP):
             return None
@@ -120,9 +128,8 @@ class SayCan(dspy.Module):
         scores = [p * f for p, f in zip(likelihood, feasibility, strict=True)]
         best = max(range(len(scores)), key=lambda i: (scores[i], -i))
         chosen = candidates[best] if scores[best] > 0 else None
-        trace.append(StepRecord(kind="saycan", round=step_no, data={
-            "candidates": texts, "likelihood": likelihood, "likelihood_source": source,
-            "feasibility": feasibility, "scores": scores, "chosen": chosen.text if chosen else None}))
+        trace.append(StepChoice(round=step_no, candidates=texts, likelihood=likelihood, likelihood_source=source,
+                                feasibility=feasibility, scores=scores, chosen=chosen.text if chosen else None))
         return None if chosen is None or chosen.text == END_STEP else chosen
 
     def _ranking_likelihood(self, ranking: Any, n: int) -> list[float]:

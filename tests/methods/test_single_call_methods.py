@@ -45,12 +45,12 @@ def test_code_answer_uses_the_program_output_and_falls_back_to_the_text(task, in
     good = instance.reference.answer
     pred, _ = run(CodeAnswer(task, timeout_s=20), task, instance, [{"reasoning": "search", "program": printing(good)}])
     assert pred.answer == pred.program_output and task.check(instance, pred.answer).valid
-    assert pred.trace[0]["data"]["answer_source"] == "program_output"
+    assert pred.trace[0].answer_source == "program_output"
     crash = "```python\nraise SystemExit('no plan')\n```"
     pred, _ = run(CodeAnswer(task, timeout_s=20), task, instance,
                   [{"reasoning": f"<<<{good}>>>", "program": crash}])
-    assert pred.trace[0]["data"]["answer_source"] == "response_text"
-    assert pred.trace[0]["data"]["execution"]["exit_code"] != 0
+    assert pred.trace[0].answer_source == "response_text"
+    assert pred.trace[0].execution.exit_code != 0
     assert task.check(instance, pred.answer).valid  # the text's answer stands
 
 
@@ -64,7 +64,7 @@ def test_code_interpreter_runs_the_tool_then_answers(task, instance):
     code = f"print('<<<' + {instance.reference.answer!r} + '>>>')"
     answers = react(code) + [{"reasoning": "from the output", "answer": f"<<<{instance.reference.answer}>>>"}]
     pred, _ = run(CodeInterpreter(task, timeout_s=20), task, instance, answers)
-    assert [s["kind"] for s in pred.trace] == ["tool_call", "tool_call", "final_answer"]
+    assert [s.kind for s in pred.trace] == ["tool_call", "tool_call", "final_answer"]
     assert task.check(instance, pred.answer).valid and task.check(instance, pred.program_output).valid
 
 
@@ -72,7 +72,7 @@ def test_code_interpreter_stops_at_max_iters():
     loop = {"next_thought": "again", "next_tool_name": "python", "next_tool_args": {"code": "print(1)"}}
     pred, lm = run(CodeInterpreter(GRID, max_iters=2, timeout_s=20), GRID, GRID_I,
                    [loop, loop, {"reasoning": "out of calls", "answer": "[]"}])
-    assert [s["kind"] for s in pred.trace] == ["tool_call", "tool_call", "final_answer"]
+    assert [s.kind for s in pred.trace] == ["tool_call", "tool_call", "final_answer"]
     assert len(lm.history) == 3 and not GRID.check(GRID_I, pred.answer).valid
 
 
@@ -109,7 +109,7 @@ def test_code_interpreter_tool_calls_have_no_network():
     finally:
         thread.join()
         server.close()
-    observation = pred.trace[0]["data"]["observation"]
+    observation = pred.trace[0].observation
     assert "BLOCKED" in observation and "CONNECTED" not in observation
     assert accepted == []
 

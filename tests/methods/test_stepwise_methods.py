@@ -61,7 +61,7 @@ def test_saycan_follows_the_ranking_to_the_goal_on_gridworld():
     pred, _ = run(SayCan(GRID), GRID, GRID_I, answers)
     assert pred.stop_reason == "goal"
     assert GRID.check(GRID_I, pred.answer).valid
-    assert [s["data"]["chosen"] for s in pred.trace] == [t for (t,) in steps]
+    assert [s.chosen for s in pred.trace] == [t for (t,) in steps]
 
 
 def test_saycan_offers_every_legal_action_and_prefilters_by_the_llms_own_top_k():
@@ -71,9 +71,9 @@ def test_saycan_offers_every_legal_action_and_prefilters_by_the_llms_own_top_k()
     assert [a.text for a in method._candidates(BLOCKS_I, state, [])] == legal and len(legal) > 2
     order = list(range(len(legal)))[::-1]  # the LLM likes the task's last action best
     pred, _ = run(method, BLOCKS, BLOCKS_I, [{"ranking": order}])
-    decision = pred.trace[0]["data"]
-    assert decision["candidates"] == legal and decision["chosen"] == legal[-1]
-    assert sum(p > 0 for p in decision["likelihood"]) == 2  # only the LLM's own two best keep a likelihood
+    decision = pred.trace[0]
+    assert decision.candidates == legal and decision.chosen == legal[-1]
+    assert sum(p > 0 for p in decision.likelihood) == 2  # only the LLM's own two best keep a likelihood
     assert top_k([0.5, 0.0, 0.9, 0.5], 2) == [0.5, 0.0, 0.9, 0.0]
 
 
@@ -92,8 +92,8 @@ def test_saycan_feasibility_overrides_an_illegal_first_choice_on_boxlift():
     order = [reuse, fits]
     pred, _ = run(method, LIFT, LIFT_I, [{"ranking": [take]}, {"ranking": order}, {"ranking": [len(texts) - 1]},
                                          {"ranking": [0]}])
-    decision = pred.trace[1]["data"]
-    assert decision["feasibility"][reuse] == 0.0 and decision["chosen"] == texts[fits]
+    decision = pred.trace[1]
+    assert decision.feasibility[reuse] == 0.0 and decision.chosen == texts[fits]
     assert pred.stop_reason == "step_limit" and pred.rounds == 1
 
 
@@ -105,7 +105,7 @@ def test_saycan_ends_the_step_when_the_llms_top_k_are_all_infeasible():
     texts = [a.text for a in method._candidates(LIFT_I, state, [chosen])]
     reuse = next(i for i, t in enumerate(texts) if "[0" in t and t != END_STEP)
     pred, _ = run(method, LIFT, LIFT_I, [{"ranking": [take]}, {"ranking": [reuse] + list(range(len(texts)))}])
-    assert pred.trace[1]["data"]["chosen"] is None  # a feasible candidate ranked second is not scored at k = 1
+    assert pred.trace[1].chosen is None  # a feasible candidate ranked second is not scored at k = 1
     assert pred.rounds == 1 and len(LIFT.parse(pred.answer).steps[0].assignments) == 1
 
 
@@ -117,8 +117,8 @@ def test_saycan_discounts_a_return_to_a_visited_state():
     back = [a.text for a in GRID.legal_actions(GRID_I, after)].index(state[0])
     pred, _ = run(SayCan(GRID, max_steps=2, revisit_factor=0.25), GRID, GRID_I,
                   [{"ranking": [first]}, {"ranking": [back]}])
-    second = pred.trace[1]["data"]
-    assert second["feasibility"][back] == 0.25 and second["chosen"] == state[0]
+    second = pred.trace[1]
+    assert second.feasibility[back] == 0.25 and second.chosen == state[0]
 
 
 def test_saycan_stops_at_the_step_limit_on_path_racecars():
@@ -148,7 +148,7 @@ def test_logprob_likelihood_reads_index_tokens_and_falls_back_without_them():
     assert likelihood_from_logprobs("1", 3) is None
     # The DummyLM returns no log-probabilities: scoring=logprobs falls back to the ranking.
     pred, _ = run(SayCan(GRID, scoring="logprobs", max_steps=1), GRID, GRID_I, [{"ranking": [0]}] * 2)
-    assert pred.trace[0]["data"]["likelihood_source"].startswith("ranking")
+    assert pred.trace[0].likelihood_source.startswith("ranking")
 
 
 # -- HMAS-2 ---------------------------------------------------------------------------------
@@ -156,7 +156,7 @@ def test_hmas2_executes_the_planners_steps_to_the_goal_on_gridworld_without_revi
     answers = [{"step": step} for step in reference_texts(GRID, GRID_I)]
     pred, lm = run(HMAS2(GRID), GRID, GRID_I, answers)
     assert pred.stop_reason == "goal" and GRID.check(GRID_I, pred.answer).valid
-    assert {s["kind"] for s in pred.trace} == {"hmas2_propose"}  # single robot: no local agents
+    assert {s.kind for s in pred.trace} == {"hmas2_propose"}  # single robot: no local agents
     assert len(lm.history) == len(answers)
 
 
@@ -164,9 +164,9 @@ def test_hmas2_catches_an_illegal_proposal_and_retries_with_feedback():
     steps = reference_texts(GRID, GRID_I)
     answers = [{"step": ["C9,9"]}, {"step": steps[0]}] + [{"step": s} for s in steps[1:]]
     pred, lm = run(HMAS2(GRID), GRID, GRID_I, answers)
-    first, second = pred.trace[0]["data"], pred.trace[1]["data"]
-    assert "not a legal action" in first["problem"] and second["problem"] is None
-    assert "rejected" in second["feedback"]
+    first, second = pred.trace[0], pred.trace[1]
+    assert "not a legal action" in first.problem and second.problem is None
+    assert "rejected" in second.feedback
     assert pred.stop_reason == "goal" and GRID.check(GRID_I, pred.answer).valid
 
 
@@ -180,9 +180,9 @@ def test_hmas2_replans_once_on_objection_and_reviews_each_robot_on_boxlift():
     answers = [{"step": steps[0]}, {"reply": "I Agree"}, {"reply": "I object: lift the 85 first"},
                {"step": steps[0]}]  # re-planned (same) step: executed without a second review
     pred, _ = run(HMAS2(LIFT, max_steps=1), LIFT, LIFT_I, answers)
-    kinds = [s["kind"] for s in pred.trace]
+    kinds = [s.kind for s in pred.trace]
     assert kinds == ["hmas2_propose", "hmas2_review", "hmas2_review", "hmas2_propose"]
-    assert "lift the 85 first" in pred.trace[3]["data"]["feedback"]
+    assert "lift the 85 first" in pred.trace[3].feedback
     assert pred.stop_reason == "step_limit" and pred.rounds == 1
 
 
@@ -241,7 +241,7 @@ def test_both_baselines_run_with_no_reference_solver_or_bound(name, monkeypatch)
     saycan = SayCan(task, max_steps=3)
     saycan.rank = lambda **kw: dspy.Prediction(ranking=list(range(len(kw["candidates"])))[::-1])
     pred = saycan(question=question, problem=instance)
-    assert pred.trace and all(d["data"]["candidates"] for d in pred.trace)
+    assert pred.trace and all(d.candidates for d in pred.trace)
     assert pred.rounds >= 1 and not isinstance(task.parse(pred.answer), ParseError)
 
     hmas2 = HMAS2(task, max_steps=3)

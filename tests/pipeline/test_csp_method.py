@@ -6,6 +6,7 @@ from dspy.adapters.chat_adapter import ChatAdapter
 from dspy.utils.dummies import DummyLM
 
 from csp.methods.csp import CodeAsSymbolicPlanner
+from csp.methods.result import ComplexityCheck
 from csp.tasks.base import get_task
 from csp.tasks.store import load_instances
 
@@ -40,7 +41,7 @@ def run(answers: list[dict], **kwargs):
 
 
 def kinds(pred) -> list[str]:
-    return [step["kind"] for step in pred.trace]
+    return [step.kind for step in pred.trace]
 
 
 def test_return_at_round_one_gives_the_program_output():
@@ -66,8 +67,8 @@ def test_guidance_reaches_the_next_round_and_leads_to_success():
     assert "Use BFS distances and a subset DP." in second_task_call
     # The execution output reaches TaskLLM only through the guidance, never directly.
     assert "Incorrect: the walk leaves the grid" not in second_task_call
-    task_steps = [s for s in pred.trace if s["kind"] == "task_llm"]
-    assert task_steps[1]["data"]["guidance"] == "Use BFS distances and a subset DP."
+    task_steps = [s for s in pred.trace if s.kind == "task_llm"]
+    assert task_steps[1].guidance == "Use BFS distances and a subset DP."
 
 
 def test_rounds_exhausted_forces_acceptance_without_checking_the_last_round():
@@ -80,7 +81,7 @@ def test_rounds_exhausted_forces_acceptance_without_checking_the_last_round():
 def test_no_code_falls_back_to_the_response_text():
     pred, _ = run([{"reasoning": "I will answer directly.", "program": f"The walk is <<<{GOOD}>>>"}, CORRECT,
                    steer("return")])
-    assert pred.trace[0]["data"]["no_code"] is True
+    assert pred.trace[0].no_code is True
     assert pred.program_output is None
     assert TASK.check(INSTANCE, pred.answer).valid
 
@@ -88,8 +89,8 @@ def test_no_code_falls_back_to_the_response_text():
 def test_program_that_times_out_is_reported_to_steer():
     pred, lm = run([{"reasoning": "", "program": "```python\nwhile True:\n    pass\n```"}, WRONG,
                     steer("terminate")], timeout_s=1)
-    execution = pred.trace[0]["data"]["execution"]
-    assert execution["timed_out"] is True
+    execution = pred.trace[0].execution
+    assert execution.timed_out is True
     steer_prompt = lm.history[2]["messages"][-1]["content"]
     assert "time limit" in steer_prompt
 
@@ -97,16 +98,16 @@ def test_program_that_times_out_is_reported_to_steer():
 def test_checker_without_code_is_asked_again_then_reported_as_failed():
     no_code = {"check_program": "It looks fine to me."}
     pred, lm = run([plan(GOOD), no_code, no_code, no_code, steer("return")], checker_attempts=3)
-    checks = [s for s in pred.trace if s["kind"] == "check_llm"]
-    assert len(checks) == 3 and all(c["data"]["failure"] == "no code" for c in checks)
+    checks = [s for s in pred.trace if s.kind == "check_llm"]
+    assert len(checks) == 3 and all(c.failure == "no code" for c in checks)
     assert "CheckLLM failed" in lm.history[-1]["messages"][-1]["content"]
 
 
 def test_crashing_checker_is_asked_again_and_its_later_verdict_used():
     crash = {"check_program": "```python\nraise SystemExit(3)\n```"}
     pred, lm = run([plan(GOOD), crash, CORRECT, steer("return")])
-    checks = [s for s in pred.trace if s["kind"] == "check_llm"]
-    assert [c["data"]["execution"]["exit_code"] for c in checks] == [3, 0]
+    checks = [s for s in pred.trace if s.kind == "check_llm"]
+    assert [c.execution.exit_code for c in checks] == [3, 0]
     assert "Correct" in lm.history[-1]["messages"][-1]["content"]
 
 
@@ -125,8 +126,8 @@ def test_without_complexity_checker_no_score_is_given():
 @pytest.mark.parametrize("scorer", ["ast", "paper"])
 def test_scorer_choice_reaches_the_trace(scorer):
     pred, _ = run([plan(GOOD), CORRECT, steer("return")], scorer=scorer)
-    report = next(s for s in pred.trace if s["kind"] == "complexity")["data"]
-    assert report["scorer"] == scorer
+    step = next(s for s in pred.trace if isinstance(s, ComplexityCheck))
+    assert step.report is not None and step.report.scorer == scorer
 
 
 def test_max_rounds_must_be_positive():
