@@ -67,23 +67,25 @@ def _tangent_at(v: Pt, other: Pt, obs: Polygon, i: int) -> bool:
 def visibility_graph(obstacles: Sequence[Polygon], points: Iterable[Pt] = (), *, tangent_only: bool = False,
                      bounds: tuple[float, float, float, float] | None = None) -> nx.Graph:
     """Graph on obstacle vertices and `points` joining mutually visible pairs, weighted by length; tangent_only keeps bitangents."""
-    nodes: list[tuple[Pt, int | None, int | None]] = [(pt, k, i) for pt, k, i in _vertices(obstacles)]
-    nodes += [((float(p[0]), float(p[1])), None, None) for p in points]
+    # Each node is a point and, for an obstacle's vertex, (obstacle index, vertex index).
+    nodes: list[tuple[Pt, tuple[int, int] | None]] = [(pt, (k, i)) for pt, k, i in _vertices(obstacles)]
+    nodes += [((float(p[0]), float(p[1])), None) for p in points]
     if bounds is not None:
         xmin, ymin, xmax, ymax = bounds
         nodes = [n for n in nodes if xmin - _EPS <= n[0][0] <= xmax + _EPS and ymin - _EPS <= n[0][1] <= ymax + _EPS]
     # A vertex inside another obstacle can never be on a free path.
     nodes = [n for n in nodes if not any(obs.contains(Point(n[0])) for obs in obstacles)]
     graph = nx.Graph()
-    for pt, _, _ in nodes:
+    for pt, _ in nodes:
         graph.add_node(pt)
     for a in range(len(nodes)):
         for b in range(a + 1, len(nodes)):
-            (pa, ka, ia), (pb, kb, ib) = nodes[a], nodes[b]
+            (pa, corner_a), (pb, corner_b) = nodes[a], nodes[b]
             if pa == pb:
                 continue
-            if tangent_only and ((ka is not None and not _tangent_at(pa, pb, obstacles[ka], ia))
-                                 or (kb is not None and not _tangent_at(pb, pa, obstacles[kb], ib))):
+            if tangent_only and (
+                    (corner_a is not None and not _tangent_at(pa, pb, obstacles[corner_a[0]], corner_a[1]))
+                    or (corner_b is not None and not _tangent_at(pb, pa, obstacles[corner_b[0]], corner_b[1]))):
                 continue
             if segment_clear(pa, pb, obstacles):
                 graph.add_edge(pa, pb, weight=math.dist(pa, pb))

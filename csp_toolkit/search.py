@@ -35,7 +35,7 @@ class SearchResult:
 def _path(parents: dict[State, State | None], goal: State) -> list[State]:
     path = [goal]
     while parents[path[-1]] is not None:
-        path.append(parents[path[-1]])  # type: ignore[arg-type]  # the loop guard excludes None
+        path.append(parents[path[-1]])
     return path[::-1]
 
 
@@ -126,11 +126,11 @@ def ida_star(start: State, successors: Callable[[State], Iterable[tuple[State, f
             path.append(nxt)
             on_path.add(nxt)
             outcome = dfs(g + step, bound)
-            if outcome in ("found", "limit"):
+            if isinstance(outcome, str):  # "found" or "limit": stop the whole search
                 return outcome
             path.pop()
             on_path.discard(nxt)
-            smallest = min(smallest, outcome)  # type: ignore[type-var]  # outcome is a float here
+            smallest = min(smallest, outcome)
         return smallest
 
     bound = h(start)
@@ -139,11 +139,11 @@ def ida_star(start: State, successors: Callable[[State], Iterable[tuple[State, f
         if outcome == "found":
             cost = _path_cost(path, successors)
             return SearchResult(list(path), cost, expanded)
-        if outcome == "limit":
+        if isinstance(outcome, str):  # "limit"
             return SearchResult(None, float("inf"), expanded, limit_hit=True)
         if outcome == float("inf"):
             return SearchResult(None, float("inf"), expanded)
-        bound = outcome  # type: ignore[assignment]  # the next f-bound to try
+        bound = outcome  # the next f-bound to try
 
 
 def _path_cost(path: list[State], successors: Callable[[State], Iterable[tuple[State, float]]]) -> float:

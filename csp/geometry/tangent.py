@@ -232,7 +232,7 @@ class TangentGraph:
         src_ids = []
         for p in sources:
             sid = len(self.points)
-            self.points.append(tuple(p))
+            self.points.append((p[0], p[1]))
             self.nodes.append((-1, 0.0))
             edges[sid] = []
             src_ids.append(sid)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 
@@ -169,7 +170,7 @@ class VisibilityGraph:
         cands: list[list[Point]] = []
         for p in points:
             cs = [closest_point_in_rect(p, rect)] + [closest_point_in_rect(p, e) for e in edges]
-            cands.append(sorted(cs, key=lambda c, p=p: math.dist(p, c)))
+            cands.append(sorted(cs, key=functools.partial(math.dist, p)))
         flat = [(tuple(p), c) for p, cs in zip(points, cands, strict=True) for c in cs]
         lines = shapely.linestrings([[a, b] if a != b else [a, (b[0] + 1e-12, b[1])] for a, b in flat])
         ok = shapely.covers(self.free, lines)
@@ -184,7 +185,7 @@ class VisibilityGraph:
         best: tuple[float, list[Point]] | None = None
         g = self.rect_exit(start, rect)
         if g is not None:
-            best = (math.dist(start, g), [tuple(start), g])
+            best = (math.dist(start, g), [(start[0], start[1]), g])
         dist, paths = self.distances_from(start)
         for v, d in sorted(dist.items(), key=lambda kv: kv[1] + rect_distance(self.points[kv[0]], rect)):
             pv = self.points[v]
@@ -195,7 +196,7 @@ class VisibilityGraph:
                 continue
             total = d + math.dist(pv, gv)
             if best is None or total < best[0] - 1e-12:
-                route = [tuple(start)] + [self.points[k] for k in paths[v]]
+                route = [(start[0], start[1])] + [self.points[k] for k in paths[v]]
                 if gv != pv:
                     route.append(gv)
                 best = (total, route)

@@ -139,16 +139,20 @@ def _child(path, argv, env, cwd, targets, limits, setup, moved):
         os._exit(127)
 
 
+_view_namespace = False  # whether this server has its own mount namespace for views yet
+
+
 def build_view(at, entries):
     """Assemble, once, the tree programs see under /opt and /etc: one bind for bubblewrap instead of dozens.
 
     Done in this server's own mount namespace (a slave of the host's: nothing propagates back), which
     every program's launcher inherits. `entries` are (kind, host, inner): bind, dir, symlink, file, hide."""
+    global _view_namespace
     try:
-        if not getattr(build_view, "unshared", False):
+        if not _view_namespace:
             _check(LIBC.unshare(CLONE_NEWNS), "unshare")
             _mount(None, "/", None, MS_REC | MS_SLAVE, None)
-            build_view.unshared = True
+            _view_namespace = True
         _mount("tmpfs", at, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=4m")
         for kind, host, inner in entries:
             target = at + inner
@@ -192,7 +196,8 @@ while True:
         break
     request = json.loads(data)
     if "spawn" in request:
-        reply = spawn(*request["spawn"], fds)
+        path, argv, env, cwd, targets, limits, setup = request["spawn"]
+        reply = spawn(path, argv, env, cwd, targets, limits, setup, fds)
     elif "view" in request:
         reply = build_view(*request["view"])
     else:

@@ -14,13 +14,15 @@ import sys
 
 
 def _libc():
+    import ctypes  # imported here: only the programs that need libc pay for loading ctypes
+
+    return ctypes.CDLL(None, use_errno=True)
+
+
+def _load_filter(fd: int) -> None:
     import ctypes
 
-    return ctypes, ctypes.CDLL(None, use_errno=True)
-
-
-def _load_filter(fd):
-    ctypes, libc = _libc()
+    libc = _libc()
     program = b""
     while chunk := os.read(fd, 65536):
         program += chunk
@@ -40,17 +42,17 @@ def _run_main():
     sys.path[0] = os.getcwd()
     module = type(sys)("__main__")
     module.__file__ = path
-    module.__builtins__ = __builtins__
+    module.__dict__["__builtins__"] = __builtins__
     sys.modules["__main__"] = module
     try:
         with open(path, "rb") as handle:
             exec(compile(handle.read(), path, "exec"), module.__dict__)
     except SystemExit:
         raise
-    except BaseException:
-        kind, value, trace = sys.exc_info()
-        # The program's frames only (the default hook prints value.__traceback__, so trim it there too).
-        sys.excepthook(kind, value.with_traceback(trace.tb_next), trace.tb_next)
+    except BaseException as error:
+        # The program's frames only (the default hook prints error.__traceback__, so trim it there too).
+        program_frames = error.__traceback__.tb_next if error.__traceback__ is not None else None
+        sys.excepthook(type(error), error.with_traceback(program_frames), program_frames)
         sys.exit(1)
 
 
@@ -58,7 +60,7 @@ def _kill_descendants():
     import signal
 
     while True:
-        children = set()
+        children: set[int] = set()
         for tid in os.listdir("/proc/self/task"):
             try:
                 with open(f"/proc/self/task/{tid}/children") as handle:
@@ -80,9 +82,9 @@ def _kill_descendants():
 def _supervise():
     status_fd, uid, bpf_fd, reaper = (int(a) for a in sys.argv[1:5])
     if reaper:
-        _libc()[1].prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: orphans (setsid daemons) come to us
+        _libc().prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: orphans (setsid daemons) come to us
     if uid < 0:
-        _libc()[1].prctl(4, 0, 0, 0, 0)  # PR_SET_DUMPABLE 0: same uid, so keep /proc/<us>/fd closed to it
+        _libc().prctl(4, 0, 0, 0, 0)  # PR_SET_DUMPABLE 0: same uid, so keep /proc/<us>/fd closed to it
     sys.stdout.flush()
     pid = os.fork()
     if pid == 0:

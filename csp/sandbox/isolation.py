@@ -416,7 +416,7 @@ def _prepared_view() -> str:
         if not _view_folder:
             folder = tempfile.mkdtemp(prefix="csp-sandbox-view-")
             atexit.register(shutil.rmtree, folder, True)  # empty on the host: the tree is in the spawner's namespace
-            SPAWNER.set_view(folder, [list(e) for e in _view()[0]])
+            SPAWNER.set_view(folder, list(_view()[0]))
             _view_folder.append(folder)
         return _view_folder[0]
 
@@ -479,7 +479,7 @@ def isolation_label() -> str:
     """The isolation programs get here, as results record it: backend, seccomp, cgroup (e.g. bwrap+seccomp+cgroup-v1)."""
     from csp.sandbox import cgroups
 
-    parts = [isolation_mode()]
+    parts: list[str] = [isolation_mode()]
     if seccomp.bpf() is not None:
         parts.append("seccomp")
     parts.append(f"cgroup-{cgroups.mode()[0]}")

@@ -68,7 +68,7 @@ def site_entries() -> tuple[tuple[str, str], ...]:
     """(host path, name inside site-packages) of every file or folder the allowed distributions own."""
     entries: dict[str, str] = {}
     for dist in distributions():
-        base = Path(dist.locate_file(""))
+        base = Path(str(dist.locate_file("")))  # a SimplePath, which Path does not take as such
         tops: set[str] = set()
         inits: set[str] = set()
         for file in dist.files or []:

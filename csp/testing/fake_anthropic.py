@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from csp.testing.fake_openai import FakeOpenAIServer, Reply
+from csp.testing.fake_openai import LOOPBACK, FakeOpenAIServer, Reply
 
 
 class FakeAnthropicServer(FakeOpenAIServer):
@@ -17,8 +17,7 @@ class FakeAnthropicServer(FakeOpenAIServer):
 
     @property
     def base_url(self) -> str:
-        host, port = self._server.server_address[:2]
-        return f"http://{host}:{port}"
+        return f"http://{LOOPBACK}:{self._server.server_port}"
 
     def ok_payload(self, body: dict[str, Any], reply: Reply) -> dict[str, Any]:
         """A Messages API reply; `input_tokens` excludes cached tokens, as Anthropic counts them."""
