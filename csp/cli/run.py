@@ -11,12 +11,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from csp.cli.errors import UsageError
+
 CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
 GROUPS = ("task", "model", "method", "experiment", "optimizer")
-
-
-class UsageError(Exception):
-    """A mistake in the command line or config; reported in one line with exit code 2."""
 
 
 def group_options(group: str) -> list[str]:

@@ -1,4 +1,4 @@
-"""`python -m csp.tasks`: list, show, solve, validate, generate, verify and render task instances.
+"""`python -m csp.tasks`: list, show, solve, validate, generate, verify and render task instances; create a family.
 
 Every command works for any registered task through the Task contract and the instance store.
 Commands live in `COMMANDS`; add one with the `@command(name, help, *arguments)` decorator.
@@ -23,6 +23,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from csp.cli.errors import UsageError
 from csp.tasks import store
 from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, task_names
 from csp.tasks.store import SpecError
@@ -31,10 +32,6 @@ EXIT_OK, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 COST_TOLERANCE = 1e-6
 PROVEN_REL = 1e-6
 LIST_LIMIT = 30  # instance ids listed by `generate --check` before summarising the rest
-
-
-class UsageError(Exception):
-    """A bad command-line input; the message is one line for the user."""
 
 
 # -- the command table ------------------------------------------------------------------------
@@ -535,3 +532,27 @@ def cmd_import_pddl(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from exc
     print(report.summary())
     return EXIT_OK if report.imported else EXIT_FAIL
+
+
+# -- new --------------------------------------------------------------------------------------
+@command(
+    "new",
+    "create a task family from the water-jug template that works at once: its package csp/tasks/NAME/, "
+    "spec tasks/NAME.yaml, conf conf/task/NAME.yaml and test tests/tasks/test_NAME.py",
+    arg("name", metavar="NAME", help="the new task's name, a lower-case Python identifier (e.g. water_jugs)"),
+    arg("--title", default=None, help="its display title (default: the name in title case)"),
+)
+def cmd_new(args: argparse.Namespace) -> int:
+    from csp.cli.scaffold import project_root, scaffold
+
+    created = scaffold(args.name, args.title)
+    root = project_root()
+    name = created.family.name
+    print(f"created task {name} (class {created.family.class_name}) from the water-jug template:")
+    for path in created.files:
+        print(f"  {path.relative_to(root) if path.is_relative_to(root) else path}")
+    print("next:")
+    print(f"  python -m csp.tasks generate {name}                 # freeze tasks/{name}/instances/ with references")
+    print(f"  python -m csp +task={name} model=oracle n=2")
+    print(f"  python -m pytest tests/tasks/test_{name}.py")
+    return EXIT_OK
