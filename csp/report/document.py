@@ -12,6 +12,7 @@ from csp.report.load import Run
 from csp.report.plots import Plot, plots_for
 from csp.report.published import SOURCE
 from csp.report.tables import Table, details_table, models_table, published_table, table_one, variants_table
+from csp.tasks.base import Scoring
 
 ORACLE_NOTE = ("In these runs at least one role (task, check or steer) was the oracle: its answers come from the "
                "task's reference solver, so they test the pipeline, not an LLM. They are never LLM results.")
@@ -53,10 +54,10 @@ def _model_sections(items: list[Entry], plot_dir: Path, *, oracle: bool, with_pu
         overlay = with_published and not oracle
         sections += [
             Section(f"Model {who}", 3, tables=[
-                table_one(mine, "strict", title=f"Table I, strict scoring: success % of {who}", with_published=overlay),
-                table_one(mine, "paper", title=f"Table I, paper scoring: success % of {who}", with_published=overlay),
+                table_one(mine, Scoring.STRICT, title=f"Table I, strict scoring: success % of {who}", with_published=overlay),
+                table_one(mine, Scoring.PAPER, title=f"Table I, paper scoring: success % of {who}", with_published=overlay),
                 details_table(mine, title=f"Optimality, tokens and cost: {who}"),
-                *([variants_table(mine, "strict", title=f"Plain and mystery prompts, strict scoring: {who}")]
+                *([variants_table(mine, Scoring.STRICT, title=f"Plain and mystery prompts, strict scoring: {who}")]
                   if any(e.record.variant != "plain" for e in mine) else [])]),
             Section(f"Figures: {who}", 4, plots=plots_for(mine, plot_dir, who, f"{model}_oracle" if oracle and model != "oracle" else model)),
         ]
@@ -103,9 +104,9 @@ def build_report(runs: list[Run], items: list[Entry], plot_dir: Path, *, with_pu
         sections.append(Section("LLM results", 2))
         sections += _model_sections(llm, plot_dir, oracle=False, with_published=with_published)
         sections.append(Section("Models compared", 3, tables=[
-            models_table(llm, "strict", title="Average success % per model, strict scoring",
+            models_table(llm, Scoring.STRICT, title="Average success % per model, strict scoring",
                          with_published=with_published),
-            models_table(llm, "paper", title="Average success % per model, paper scoring",
+            models_table(llm, Scoring.PAPER, title="Average success % per model, paper scoring",
                          with_published=with_published)]))
     else:
         sections.append(Section("LLM results", 2, text=["No LLM runs among the inputs."]))

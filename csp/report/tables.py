@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
 
 from csp.report import published as pub
 from csp.report.aggregate import Entry, Stats, group, method_order, stats, task_order, without_prompt_variant
-
-Scoring = Literal["strict", "paper"]
+from csp.tasks.base import Scoring
 
 
 @dataclass
@@ -28,8 +26,8 @@ class Table:
 
 
 def percent_cell(s: Stats, scoring: Scoring) -> str:
-    solved = s.solved_strict if scoring == "strict" else s.solved_paper
-    pct = s.pct_strict if scoring == "strict" else s.pct_paper
+    solved = s.solved_strict if scoring == Scoring.STRICT else s.solved_paper
+    pct = s.pct_strict if scoring == Scoring.STRICT else s.pct_paper
     return f"{pct:.1f} ({solved}/{s.n})"
 
 
@@ -38,7 +36,7 @@ def _fmt(value: float | None, digits: int) -> str:
 
 
 def _pct(s: Stats, scoring: Scoring) -> float:
-    return s.pct_strict if scoring == "strict" else s.pct_paper
+    return s.pct_strict if scoring == Scoring.STRICT else s.pct_paper
 
 
 def table_one(items: list[Entry], scoring: Scoring, *, title: str, with_published: bool) -> Table:
