@@ -12,12 +12,19 @@ import json
 from datetime import datetime
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import BaseModel, Field, ValidationError
 
+if TYPE_CHECKING:  # this module stays light: reports and the sandbox's callers read it without DSPy
+    import dspy
+
+    from csp.lm import ModelConfig
+
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
-ROLE_NAMES: tuple[str, ...] = ("task", "check", "steer")
+# The model roles a method's predictors are served by (each method declares which predictor plays which).
+Role = Literal["task", "check", "steer"]
+ROLE_NAMES: tuple[Role, ...] = ("task", "check", "steer")
 ALLOW_ORACLE_PROGRAM = "method.allow_oracle_program=true"
 
 
@@ -53,12 +60,13 @@ def _default_model_name(model_id: str) -> str | None:
     return str(data.get("name")) if isinstance(data, dict) and data.get("name") else None
 
 
-def role_models(roles: dict[str, Any]) -> dict[str, RoleModel]:
+def role_models(roles: dict[str, ModelConfig]) -> dict[str, RoleModel]:
     """Each role's model from the run's resolved model configs (csp.lm.ModelConfig)."""
     return {role: RoleModel(id=cfg.id, name=cfg.name, oracle=cfg.is_oracle) for role, cfg in roles.items()}
 
 
 def oracle_roles(roles: dict[str, RoleModel]) -> list[str]:
+    """The roles the reference solver answered, in role order."""
     return [role for role in ROLE_NAMES if role in roles and roles[role].oracle]
 
 
@@ -132,6 +140,7 @@ class ProgramProvenance(BaseModel):
         return start is not None and (start.provenance is None or start.provenance.unrecorded)
 
     def describe(self) -> str:
+        """One line: which optimiser compiled the program, on what, for which method and models, when."""
         when = self.created.strftime("%Y-%m-%d %H:%M UTC")
         start = f", starting from {self.started_from.path}" if self.started_from else ""
         return (f"compiled by {self.optimizer} on {self.task}/{self.split} for {self.method} with "
@@ -152,6 +161,7 @@ class LoadedProgram(BaseModel):
         return f"{how}@{self.sha256[:8]}"
 
     def describe(self) -> str:
+        """One line: the program's path, content hash and how it was made."""
         how = self.provenance.describe() if self.provenance else "provenance not recorded (compiled before it was)"
         return f"`{self.path}` (sha256 {self.sha256[:12]}): {how}"
 
@@ -207,7 +217,7 @@ def check_program_roles(loaded: LoadedProgram, roles: dict[str, RoleModel], *, a
                            f"{ALLOW_ORACLE_PROGRAM}")
 
 
-def load_program(program: Any, path: str | Path) -> LoadedProgram:
+def load_program(program: dspy.Module, path: str | Path) -> LoadedProgram:
     """Load a compiled program's state into `program` (a dspy.Module) after checking it fits the method."""
     loaded, state = read_program(path)
     expected = [name for name, _ in program.named_parameters()]

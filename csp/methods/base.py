@@ -6,12 +6,11 @@ import functools
 import re
 from typing import TYPE_CHECKING, Any
 
+from csp.provenance import CONF_DIR, Role
 from csp.tasks.base import ParseError, Task
 
 if TYPE_CHECKING:  # csp.methods stays light to import: task modules (and sandboxed programs) read its result types
     import dspy
-
-    from csp.lm import Role
 
 _PY_FENCE = re.compile(r"```(?:python|py|Python)?[ \t]*\n(.*?)```", re.DOTALL)
 
@@ -106,8 +105,6 @@ def _method_yaml(name: str) -> dict[str, Any]:
 def _method_yaml_cached(name: str) -> dict[str, Any]:
     import yaml
 
-    from csp.provenance import CONF_DIR
-
     path = CONF_DIR / "method" / f"{name}.yaml"
     if not path.is_file():
         return {}
@@ -148,8 +145,6 @@ def changed_settings(config: dict[str, Any], *, ignore: set[str] = frozenset()) 
 @functools.cache
 def _named_variants(kind: str) -> dict[str, dict[str, Any]]:
     """Each conf/method entry of this implementation by name, with the settings it changes."""
-    from csp.provenance import CONF_DIR
-
     variants = {}
     for path in sorted((CONF_DIR / "method").glob("*.yaml")):
         data = _method_yaml(path.stem)

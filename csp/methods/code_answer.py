@@ -7,7 +7,7 @@ is reported beside it by the runner.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import dspy
 
@@ -15,11 +15,10 @@ from csp import sandbox
 from csp.methods.base import answer_from, extract_code
 from csp.methods.registry import register_method
 from csp.methods.result import ExecutionRecord, MethodResult, ProgramWrite, Transcript
+from csp.provenance import Role
 from csp.signatures import WriteProgram
 from csp.tasks.base import Task
 
-if TYPE_CHECKING:
-    from csp.lm import Role
 
 
 @register_method("code_answer")

@@ -10,7 +10,7 @@ that final answer text; the last tool output is kept as `program_output` so the 
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import dspy
 
@@ -18,11 +18,10 @@ from csp.methods.registry import register_method
 from csp.methods.result import FinalAnswer, MethodResult, ToolCall, Transcript
 from csp.sandbox import python_tool
 from csp.sandbox.models import SandboxConfig
+from csp.provenance import Role
 from csp.signatures import InterpretWithPython
 from csp.tasks.base import Task
 
-if TYPE_CHECKING:
-    from csp.lm import Role
 
 
 @register_method("code_interpreter")

@@ -17,7 +17,7 @@ where the runner passes `problem`).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar, Literal
+from typing import ClassVar, Literal
 
 import dspy
 
@@ -35,11 +35,10 @@ from csp.methods.result import (
     Transcript,
     ValidatorCheck,
 )
+from csp.provenance import Role
 from csp.signatures import Steer, WriteChecker, WritePlanner
 from csp.tasks.base import Instance, Task
 
-if TYPE_CHECKING:
-    from csp.lm import Role
 
 NO_CHECKER = "no checker"
 

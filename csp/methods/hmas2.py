@@ -23,7 +23,7 @@ No implementation for these tasks was published; the choices made here:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 import dspy
 
@@ -31,11 +31,10 @@ from csp.episode import by_text, history_text, try_step
 from csp.methods.registry import register_method
 from csp.methods.result import MethodResult, StepProposal, StepReview, Transcript
 from csp.methods.stepwise import episode, step_limit
+from csp.provenance import Role
 from csp.signatures import ProposeStep, ReviewStep
 from csp.tasks.base import Action, Instance, Task
 
-if TYPE_CHECKING:
-    from csp.lm import Role
 
 AGREE = "i agree"
 

@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import dspy
 
 from csp.methods.registry import register_method
 from csp.methods.result import DirectAnswer, MethodResult, Transcript
+from csp.provenance import Role
 from csp.signatures import AnswerDirectly
 from csp.tasks.base import Task
 
-if TYPE_CHECKING:
-    from csp.lm import Role
 
 
 @register_method("only_question")

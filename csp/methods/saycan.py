@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 import pickle
 import re
-from typing import TYPE_CHECKING, Any, ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 import dspy
 
@@ -38,11 +38,10 @@ from csp.episode import END_STEP, history_text, try_step
 from csp.methods.registry import register_method
 from csp.methods.result import MethodResult, StepChoice, Transcript
 from csp.methods.stepwise import episode, step_limit
+from csp.provenance import Role
 from csp.signatures import RankActions
 from csp.tasks.base import Action, Instance, Task
 
-if TYPE_CHECKING:
-    from csp.lm import Role
 
 # Where each candidate's likelihood comes from: the LLM's ranking, or its log-probabilities of each index.
 LikelihoodSource = Literal["ranking", "logprobs"]
