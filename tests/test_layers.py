@@ -1,0 +1,125 @@
+"""The layering of csp's packages, read from the import statements of every module (no module is imported)."""
+
+from __future__ import annotations
+
+import ast
+import functools
+from pathlib import Path
+
+import networkx as nx
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SOURCES = ("csp", "csp_toolkit")
+# What the core (tasks and what they share) must never reach: the layers built on top of it.
+UPPER = ("csp.run", "csp.methods", "csp.oracle", "csp.cli", "csp.report")
+
+
+def _module_name(path: Path) -> str:
+    """The dotted name of a source file (a package's __init__ is the package)."""
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _named_imports(path: Path) -> set[str]:
+    """Every module an import statement of the file names, relative ones resolved; `from a import b` names a and a.b."""
+    module = _module_name(path)
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    names: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[: len(package.split(".")) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            names.add(target)
+            names.update(f"{target}.{alias.name}" for alias in node.names)  # b may be a submodule
+    return names
+
+
+@functools.cache
+def imports() -> dict[str, frozenset[str]]:
+    """Module -> the project's modules it imports, for every module but the thin `__main__` entry points."""
+    files = [p for top in SOURCES for p in (ROOT / top).rglob("*.py") if "templates" not in p.parts]
+    named = {_module_name(p): _named_imports(p) for p in files}
+    known = set(named)
+
+    def existing(name: str) -> str | None:
+        """The longest prefix of `name` that is one of the project's modules (a.b.Class -> a.b)."""
+        while name and name not in known:
+            name = name.rpartition(".")[0]
+        return name or None
+
+    return {module: frozenset(m for name in names if (m := existing(name)) is not None and m != module)
+            for module, names in named.items() if not module.endswith(".__main__")}
+
+
+def _within(module: str, package: str) -> bool:
+    return module == package or module.startswith(package + ".")
+
+
+def _offending(importer: str, forbidden: tuple[str, ...], *, exempt: str | None = None) -> list[str]:
+    """`a -> b` for every import from a module of `importer` (but not of `exempt`) into one of `forbidden`."""
+    return sorted(f"{module} -> {target}" for module, targets in imports().items()
+                  if _within(module, importer) and not (exempt and _within(module, exempt))
+                  for target in targets if any(_within(target, f) for f in forbidden))
+
+
+def _not_yet(owner: str, why: str) -> pytest.MarkDecorator:
+    return pytest.mark.xfail(strict=True, reason=f"not yet true (owner: {owner}): {why}")
+
+
+def test_the_scan_sees_the_tree():
+    """The scan finds the modules and their imports (a broken scan would make every rule pass)."""
+    graph = imports()
+    assert "csp.run.evaluation" in graph and "csp.tasks.base" in graph
+    assert "csp.tasks.base" in graph["csp.tasks.gridworld.task"]
+
+
+@pytest.mark.parametrize("leaf", ["csp.geometry", "csp.sandbox", "csp_toolkit"])
+def test_leaf_packages_import_nothing_of_the_project_but_themselves(leaf):
+    """Geometry and the sandbox serve every layer; csp_toolkit runs inside the sandbox, where csp is not."""
+    outside = [line for line in _offending(leaf, SOURCES) if not _within(line.split(" -> ")[1], leaf)]
+    assert outside == []
+
+
+@pytest.mark.parametrize(("importer", "forbidden"), [
+    pytest.param("csp.tasks", UPPER, marks=_not_yet("tasks", "csp.tasks.store imports csp.run.results")),
+    ("csp.motion", UPPER),
+    ("csp.published", UPPER),
+    ("csp.variants", UPPER),
+    ("csp.oracle", ("csp.methods", "csp.run", "csp.cli", "csp.report")),
+    ("csp.methods", ("csp.run", "csp.oracle", "csp.cli", "csp.report")),
+    pytest.param("csp.run", ("csp.cli", "csp.report"),
+                 marks=_not_yet("run", "csp.run.compose imports csp.cli.errors")),
+    ("csp.report", ("csp.cli",)),
+])
+def test_a_layer_never_imports_the_layers_above_it(importer, forbidden):
+    """Tasks know nothing of how they are run; the oracle and methods know nothing of each other or of the run."""
+    assert _offending(importer, forbidden) == []
+
+
+@_not_yet("run, housekeeping", "csp.bench.tasks, csp.optimize, csp.run.compose and csp.testing.settings import csp.cli")
+def test_only_entry_points_import_the_command_lines():
+    """Command-line code is the top: only `__main__` modules (left out of the scan) and csp.cli itself use it."""
+    assert _offending("csp", ("csp.cli",), exempt="csp.cli") == []
+
+
+def _unit(module: str) -> str:
+    """The package a module counts in for cycles: a task family (csp.tasks.<family>) or csp's top-level package or module."""
+    parts = module.split(".")
+    if parts[:2] == ["csp", "tasks"] and len(parts) >= 3 and (ROOT / "csp" / "tasks" / parts[2]).is_dir():
+        return ".".join(parts[:3])
+    return ".".join(parts[:2])
+
+
+@_not_yet("tasks, run", "csp.tasks.store imports csp.run.results; csp.lm imports csp.run.callinfo and csp.run csp.lm")
+def test_no_import_cycle_between_packages():
+    """Packages import one another in one direction only, so each can be read (and loaded) on its own."""
+    graph = nx.DiGraph((_unit(a), _unit(b)) for a, targets in imports().items() for b in targets
+                       if _unit(a) != _unit(b))
+    cycles = [sorted(component) for component in nx.strongly_connected_components(graph) if len(component) > 1]
+    assert cycles == []
