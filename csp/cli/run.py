@@ -12,13 +12,9 @@ from pathlib import Path
 from typing import Any
 
 from csp.cli.errors import UsageError
+from csp.run.compose import CONF_DIR, group_options, settings_from
 
-CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
 GROUPS = ("task", "model", "method", "experiment", "optimizer")
-
-
-def group_options(group: str) -> list[str]:
-    return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
 
 
 # Hydra's own flags that take the next word as their value (`--cfg hydra`, `-cn other`).
@@ -94,41 +90,6 @@ def compose_check(parsed: list[Any], config_name: str = "config") -> None:
         raise UsageError(f"bad override: {str(exc).splitlines()[0]}") from None
     finally:
         GlobalHydra.instance().clear()
-
-
-def load_model_config(model_id: str) -> dict[str, Any]:
-    import yaml
-
-    path = CONF_DIR / "model" / f"{model_id}.yaml"
-    if not path.exists():
-        raise UsageError(f"unknown model {model_id!r}; choose one of: {', '.join(group_options('model'))}")
-    data = yaml.safe_load(path.read_text())
-    data.pop("defaults", None)  # Hydra's schema reference, not a model field
-    return data
-
-
-def settings_from(cfg: Any) -> Any:
-    """Validate the composed Hydra config with pydantic (OmegaConf does not take pydantic models)."""
-    from omegaconf import OmegaConf
-    from pydantic import ValidationError
-
-    from csp.run.settings import RunSettings
-
-    data = OmegaConf.to_container(cfg, resolve=True)
-    assert isinstance(data, dict)
-    data.pop("hydra", None)
-    data.pop("experiment", None)
-    model = data.get("model") or {}
-    roles = {}
-    for role in ("task", "check", "steer"):
-        if model.get(role):
-            roles[role] = load_model_config(str(model[role]))
-    data["roles"] = roles
-    try:
-        return RunSettings.model_validate(data)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        raise UsageError(f"invalid config: {'.'.join(map(str, first['loc']))}: {first['msg']}") from None
 
 
 def run(cfg: Any) -> float:

@@ -98,5 +98,5 @@ def sort_imports(files: list[Path], root: Path) -> None:
     imports go among `csp.tasks.*` depends on its name. Without ruff (no dev extra) they stay as written."""
     if importlib.util.find_spec("ruff") is None:
         return
-    subprocess.run([sys.executable, "-m", "ruff", "check", "--select", "I", "--fix", "--quiet", *map(str, files)],
+    subprocess.run([sys.executable, "-m", "ruff", "check", "--select", "I", "--fix", "--quiet", "--no-cache", *map(str, files)],
                    cwd=root, check=False, capture_output=True)
