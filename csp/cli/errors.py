@@ -1,5 +1,5 @@
-"""The one error type of every command line: a user's mistake, reported in one line with exit code 2."""
+"""Where the command lines' UsageError was first defined; it lives in csp.errors (import it from there)."""
 
+from csp.errors import UsageError
 
-class UsageError(Exception):
-    """A mistake in the command line, a config or an input file; the message is one line for the user."""
+__all__ = ["UsageError"]

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from csp.cli.errors import UsageError
+from csp.errors import UsageError
 from csp.run.compose import CONF_DIR, group_options, settings_from
 
 GROUPS = ("task", "model", "method", "experiment", "optimizer")

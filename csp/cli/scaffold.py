@@ -17,7 +17,7 @@ from pathlib import Path
 from pydantic import BaseModel
 
 import csp
-from csp.cli.errors import UsageError
+from csp.errors import UsageError
 from csp.tasks import store
 from csp.tasks.base import all_task_names
 

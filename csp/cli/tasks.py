@@ -23,7 +23,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from csp.cli.errors import UsageError
+from csp.errors import UsageError
 from csp.tasks import store
 from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, task_names
 from csp.tasks.store import SpecError
