@@ -25,6 +25,9 @@ processes per process when there is no cgroup); a wall-clock timeout; stdout and
 without deadlock, each capped (head and tail kept, with an explicit truncation marker); stdin empty
 (EOF) unless given. `killed_reason` is read from the wait status and the cgroup's counters only.
 
+How many programs run at once is bounded by a `SlotPool`: the process's (`set_concurrency`, default
+the CPU count), or, inside `bounded_by(pool)`, a pool the caller owns (an evaluator's, per run).
+
 Force a backend with ``CSP_SANDBOX=bwrap|unshare|subprocess``.
 """
 
@@ -33,10 +36,11 @@ from typing import Any
 from csp.sandbox.isolation import isolation_label, isolation_mode
 from csp.sandbox.models import Execution, SandboxConfig
 from csp.sandbox.runner import concurrency, run, run_async, set_concurrency
+from csp.sandbox.slots import SlotPool, bounded_by, current_pool
 
-__all__ = ["Execution", "SandboxConfig", "SandboxInterpreter", "concurrency", "isolation_label", "isolation_mode",
-           "python_tool",
-           "run", "run_async", "set_concurrency"]
+__all__ = ["Execution", "SandboxConfig", "SandboxInterpreter", "SlotPool", "bounded_by", "concurrency",
+           "current_pool", "isolation_label", "isolation_mode", "python_tool", "run", "run_async",
+           "set_concurrency"]
 
 
 def __getattr__(name: str) -> Any:

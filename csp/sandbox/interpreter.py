@@ -104,7 +104,7 @@ class SandboxInterpreter:
         marker = f"\x00csp-submit-{secrets.token_hex(16)}\x00"
         program = _DRIVER.format(marker=marker, variables=variables_json, cells=json.dumps([*self._cells, code]))
         cfg = self.config
-        result = run(program, timeout_s=cfg.timeout_s, memory_mb=cfg.memory_mb, cpu_s=cfg.cpu_s, config=cfg)
+        result = run(program, config=cfg)
         if result.killed_reason == "start":
             raise CodeInterpreterError(result.stderr)
         if not result.ok:
@@ -135,7 +135,7 @@ def python_tool(config: SandboxConfig | None = None) -> dspy.Tool:
 
     def python(code: str) -> str:
         """Run a self-contained Python 3 program and return its stdout, stderr and exit status."""
-        result = run(code, timeout_s=cfg.timeout_s, memory_mb=cfg.memory_mb, cpu_s=cfg.cpu_s, config=cfg)
+        result = run(code, config=cfg)
         parts = [result.stdout]
         if result.stderr:
             parts.append(f"[stderr]\n{result.stderr}")

@@ -16,40 +16,45 @@ from csp.sandbox.capture import BoundedBuffer
 from csp.sandbox.cgroups import RunGroup, Usage
 from csp.sandbox.isolation import _memfd, build, isolation_mode, kill_uid
 from csp.sandbox.models import Execution, SandboxConfig
-from csp.sandbox.slots import POOL
+from csp.sandbox.slots import POOL, current_pool
 from csp.sandbox.spawner import SPAWNER
 
 _DRAIN_S = 0.5  # how long pipes may stay open after the program exits (fallbacks: orphans holding them)
 
 
 def set_concurrency(n: int) -> None:
-    """Bound the number of programs running at once across all threads (default: CPU count)."""
+    """Bound the number of programs running at once across the process's threads (default: CPU count).
+
+    Programs run inside `bounded_by(pool)` are bounded by that pool instead."""
     POOL.resize(n)
 
 
 def concurrency() -> int:
-    """Current bound on simultaneous programs."""
+    """The process's current bound on simultaneous programs (outside any `bounded_by`)."""
     return POOL.capacity
 
 
 def run(
     code: str,
     *,
-    timeout_s: float = 50,
-    memory_mb: int = 2048,
+    timeout_s: float | None = None,
+    memory_mb: int | None = None,
     cpu_s: float | None = None,
     stdin: str | None = None,
     files: dict[str, str] | None = None,
     config: SandboxConfig | None = None,
 ) -> Execution:
-    """Run Python `code` as `main.py` in a fresh sandbox; thread-safe, blocks for a free slot."""
-    cfg = (config or SandboxConfig()).model_copy(
-        update={"timeout_s": timeout_s, "memory_mb": memory_mb, "cpu_s": cpu_s}
-    )
+    """Run Python `code` as `main.py` in a fresh sandbox; thread-safe, blocks for a free slot.
+
+    The limits are `config`'s (SandboxConfig's defaults when there is none: 50 s, 2048 MB, CPU time
+    timeout_s + 1); `timeout_s`, `memory_mb` and `cpu_s`, when given, take precedence over `config`'s
+    fields of the same name. The slot comes from `current_pool()` (see `bounded_by`)."""
+    given = {"timeout_s": timeout_s, "memory_mb": memory_mb, "cpu_s": cpu_s}
+    cfg = (config or SandboxConfig()).model_copy(update={k: v for k, v in given.items() if v is not None})
     SandboxConfig.model_validate(cfg.model_dump())
     all_files = {**(files or {}), "main.py": code}
     mode = isolation_mode()
-    with POOL.slot():
+    with current_pool().slot():
         return _run(mode, cfg, all_files, stdin)
 
 
