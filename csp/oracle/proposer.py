@@ -9,7 +9,7 @@ from dspy.adapters.chat_adapter import ChatAdapter, FieldInfoWithName
 from dspy.lm15 import Message, Response, TextPart, Usage
 from dspy.signatures.field import OutputField
 
-from csp.oracle.engine import OracleEngine
+from csp.oracle.wire import output_fields
 
 PROPOSAL = "Solve the planning task exactly as the question states, and give the answer in its format."
 
@@ -19,13 +19,13 @@ class FixedProposalEngine:
 
     def complete(self, request: Any) -> Response:
         system = request.system if isinstance(request.system, str) else "".join(p.text for p in request.system or [])
-        fields = OracleEngine._output_fields(system)
+        fields = output_fields(system)
         text = ChatAdapter().format_field_with_value(
             {FieldInfoWithName(name=name, info=OutputField()): PROPOSAL for name in fields})
         return Response(id=None, model="oracle-proposer", message=Message.assistant([TextPart(text)]),
                         finish_reason="stop", usage=Usage(input_tokens=0, output_tokens=0, total_tokens=0))
 
-    def stream(self, request: Any):
+    def stream(self, request: Any) -> Any:
         raise NotImplementedError("the oracle proposer does not stream")
 
     def close(self) -> None:

@@ -30,10 +30,11 @@ import pickle
 from collections.abc import Callable
 from typing import Any
 
+from csp.episode import END_STEP, by_text, read_history, replay, try_step
 from csp.geometry import VisibilityGraph
 from csp.geometry.visibility import rect_distance
-from csp.methods.saycan import END_STEP
-from csp.methods.stepwise import by_text, read_history, replay, try_step
+from csp.oracle.registry import responds_to
+from csp.signatures import ProposeStep, RankActions, ReviewStep
 from csp.tasks.base import Action, Instance, Task
 from csp.tasks.parsing import first_json_value
 
@@ -61,19 +62,27 @@ class _Situation:
         self.partial = [legal[t] for t in partial_texts if t in legal]
 
 
-def answer(task: Task, instance: Instance, fields: list[str], last: str) -> dict[str, Any]:
-    """Output field values for one step-wise request."""
-    from csp.oracle.engine import OracleError, _field_value
+@responds_to(RankActions)
+def rank_actions(task: Task, instance: Instance, *, history: str, candidates: list[str], **_: Any) -> dict[str, Any]:
+    """SayCan's ranking of the candidates it offers."""
+    situation = _Situation(task, instance, history)
+    return {"ranking": rank(task, instance, situation, [str(c) for c in candidates])}
 
-    situation = _Situation(task, instance, _field_value(last, "history"))
-    if "ranking" in fields:
-        return {"ranking": rank(task, instance, situation, [str(c) for c in _list(_field_value(last, "candidates"))])}
-    if "step" in fields:
-        legal = [line for line in _field_value(last, "legal_actions").splitlines() if line.strip()]
-        return {"step": propose(task, instance, situation, legal)}
-    if "reply" in fields:
-        return {"reply": review(task, instance, situation, [str(t) for t in _list(_field_value(last, "proposed_step"))])}
-    raise OracleError(f"the oracle does not know the role with output fields {fields}")
+
+@responds_to(ProposeStep)
+def propose_step(task: Task, instance: Instance, *, history: str, legal_actions: str, **_: Any) -> dict[str, Any]:
+    """HMAS-2's central planner: the next joint step from the legal actions listed."""
+    situation = _Situation(task, instance, history)
+    # The listing as the chat adapter shows it, without the whitespace around a field.
+    legal = [line for line in legal_actions.strip().splitlines() if line.strip()]
+    return {"step": propose(task, instance, situation, legal)}
+
+
+@responds_to(ReviewStep)
+def review_step(task: Task, instance: Instance, *, history: str, proposed_step: list[str], **_: Any) -> dict[str, Any]:
+    """HMAS-2's robot: agree with a legal step, object to an illegal one."""
+    situation = _Situation(task, instance, history)
+    return {"reply": review(task, instance, situation, [str(t) for t in proposed_step])}
 
 
 def reference_next(task: Task, instance: Instance, situation: _Situation) -> list[Action] | None:
@@ -247,15 +256,6 @@ def review(task: Task, instance: Instance, situation: _Situation, proposed: list
         return f"I object: {unknown[0]!r} is not a legal action."
     _, error = try_step(task, instance, situation.state, [legal[t] for t in proposed])
     return AGREE if error is None else f"I object: {error.message}"
-
-
-def _list(text: str) -> list[Any]:
-    """The first JSON list in a field (the adapter's closing instructions may follow it)."""
-    try:
-        value = first_json_value(text)
-    except ValueError:
-        return []
-    return value if isinstance(value, list) else []
 
 
 def _key(state: Any) -> bytes:
