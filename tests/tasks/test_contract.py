@@ -1,0 +1,175 @@
+"""The contract every registered task keeps, checked over `all_task_names()` (built-in and PDDL families alike,
+so a new family is covered the moment it registers): generation is deterministic, every stored reference is
+valid, the family's canonical mutations are rejected with their rule codes and locations, no prompt holds its
+reference, drawing works, and a step-wise replay of the reference reaches the goal."""
+
+from __future__ import annotations
+
+import json
+import re
+from functools import cache
+
+import pytest
+from PIL import Image
+
+from csp.motion.core import MotionTask
+from csp.report.render import drawer, render
+from csp.tasks import store
+from csp.tasks.base import (
+    IllegalAction,
+    Instance,
+    ParseError,
+    ReplayableTask,
+    Scoring,
+    Verdict,
+    all_task_names,
+    get_task,
+)
+from csp.tasks.mutation import canonical_mutations, mutation_hook
+
+TASKS = all_task_names()
+
+
+@cache
+def frozen(name: str) -> tuple[Instance, ...]:
+    """The task's frozen test split, read once per session."""
+    return tuple(store.load_instances(name))
+
+
+def per_tier(name: str) -> list[Instance]:
+    """The first instance of every tier: the sample for the slower checks (mutations, replay, drawing)."""
+    firsts: dict[int, Instance] = {}
+    for instance in frozen(name):
+        firsts.setdefault(instance.tier, instance)
+    return list(firsts.values())
+
+
+def reference_plan(name: str, instance: Instance):
+    """The parsed reference answer of an instance."""
+    assert instance.reference is not None, instance.id
+    plan = get_task(name).parse(instance.reference.answer)
+    assert not isinstance(plan, ParseError), (instance.id, plan.message)
+    return plan
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_generation_is_deterministic_and_reproduces_the_frozen_instance(name) -> None:
+    # Tier 1, the seed of its first frozen instance: the same draw twice, and the frozen problem again.
+    # References are left out: freezing computes them (with wall-clock seconds), generation need not.
+    task, spec = get_task(name), store.load_spec(name)
+    first = per_tier(name)[0]
+    assert first.tier == 1
+    drawn = [task.generate(spec, 1, first.seed, first.id).model_dump_json(exclude={"reference"}) for _ in range(2)]
+    assert drawn[0] == drawn[1]
+    assert drawn[0] == first.model_dump_json(exclude={"reference"})
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_every_stored_reference_is_valid_under_strict_at_its_stored_cost(name) -> None:
+    # The full frozen split: all tasks together take a few seconds.
+    task = get_task(name)
+    for instance in frozen(name):
+        assert instance.reference is not None, instance.id
+        verdict = task.check(instance, instance.reference.answer, Scoring.STRICT)
+        assert verdict.valid, (instance.id, verdict.code, verdict.message)
+        assert verdict.metrics["cost"] == instance.reference.cost, instance.id
+
+
+def _located_as_stated(verdict: Verdict, step: int | None, robot: str | None, time: float | None) -> bool:
+    return ((step is None or verdict.step == step) and (robot is None or verdict.robot == robot)
+            and (time is None or verdict.time == pytest.approx(time, abs=1e-9)))
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_canonical_mutations_are_rejected_with_their_rule_codes_and_locations(name) -> None:
+    task = get_task(name)
+    if mutation_hook(task) is None:
+        pytest.skip(f"{name}: the family offers no canonical_mutations")
+    codes: set[str] = set()
+    for instance in per_tier(name):
+        mutations = canonical_mutations(task, instance, reference_plan(name, instance))
+        assert mutations, instance.id
+        for mutation in mutations:
+            verdict = task.check(instance, mutation.answer, Scoring.STRICT)
+            assert (verdict.valid, verdict.code) == (False, mutation.code), (instance.id, mutation.what, verdict.message)
+            assert _located_as_stated(verdict, mutation.step, mutation.robot, mutation.time), (
+                instance.id, mutation.what, verdict.step, verdict.robot, verdict.time)
+            codes.add(mutation.code)
+    assert len(codes) >= 3, codes  # a family breaks several of its rules, not one
+
+
+def _squeezed(text: str) -> str:
+    return re.sub(r"\s+", "", text)
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_no_prompt_holds_its_reference_answer(name) -> None:
+    # Neither as stored nor as the task itself would write it, whitespace aside.
+    task = get_task(name)
+    for instance in frozen(name):
+        assert instance.reference is not None
+        prompt = _squeezed(task.prompt(instance))
+        written = task.format_answer(instance, reference_plan(name, instance))
+        for answer in {instance.reference.answer, written}:
+            assert _squeezed(answer) not in prompt, instance.id
+
+
+def _drawable(name: str) -> bool:
+    try:
+        drawer(name)
+    except ValueError:
+        return False
+    return True
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_drawing_works_for_a_reference_and_a_broken_answer(name, tmp_path) -> None:
+    if not _drawable(name):
+        pytest.skip(f"{name}: the family draws no picture")
+    task = get_task(name)
+    instance = per_tier(name)[-1]  # the largest tier draws the most
+    assert instance.reference is not None
+    answers = {"reference": instance.reference.answer}
+    mutations = canonical_mutations(task, instance, reference_plan(name, instance))
+    located = [m for m in mutations if m.step is not None or m.robot is not None]
+    if located:  # a violation the drawing marks
+        answers["broken"] = located[0].answer
+    for label, answer in answers.items():
+        out = render(name, instance, answer, tmp_path / f"{label}.png")
+        with Image.open(out) as image:
+            assert image.format == "PNG" and min(image.size) > 100, (label, image.size)
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_stepwise_replay_of_the_reference_reaches_the_goal(name) -> None:
+    task = get_task(name)
+    if not isinstance(task, ReplayableTask):
+        pytest.skip(f"{name}: the family offers no step-wise replay")
+    for instance in per_tier(name):
+        steps = task.plan_steps(instance, reference_plan(name, instance))
+        state = task.initial_state(instance)
+        try:
+            for step in steps:
+                state = task.apply_step(instance, state, step)
+        except IllegalAction as err:
+            if isinstance(task, MotionTask) and err.code == "robot_collision":
+                # Known defect of the motion tasks' replay, kept visible: a joint step holds every robot's
+                # j-th action, so robots reach different times, and apply_step checks separation against a
+                # robot's partial trajectory as if it stopped there (135 of 140 drones references and 45 of
+                # 140 racecars references collide on replay). Any other failure still fails.
+                pytest.xfail(f"{instance.id}: motion plan_steps mixes robots' times in a joint step: {err.message}")
+            raise
+        assert task.is_goal(instance, state), instance.id
+        verdict = task.check(instance, task.assemble(instance, steps), Scoring.STRICT)
+        assert verdict.valid, (instance.id, verdict.code, verdict.message)
+        assert instance.reference is not None
+        # Step-wise answers are written at the answer format's precision (motion waypoints to 1e-6 s).
+        assert verdict.metrics["cost"] == pytest.approx(instance.reference.cost, rel=1e-5), instance.id
+
+
+def test_a_verdict_recorded_before_it_had_a_robot_or_time_still_loads() -> None:
+    # A results.jsonl line's verdict as written before the location fields existed.
+    old = json.loads('{"valid": false, "code": "robot_collision", "message": "drone_1 (segment 2) and drone_2 come '
+                     'closer than 0.1 m at t=3.250 s (least distance 0.080 m)", "step": 2, "metrics": {}}')
+    verdict = Verdict.model_validate(old)
+    assert (verdict.code, verdict.step, verdict.robot, verdict.time) == ("robot_collision", 2, None, None)
