@@ -40,6 +40,7 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Path:
         shutil.copy(spec, root / "tasks")
     (root / "tests" / "tasks").mkdir(parents=True)
     shutil.copy(REPO / "tests" / "conftest.py", root / "tests")
+    shutil.copy(REPO / "tests" / "tasks" / "test_contract.py", root / "tests" / "tasks")
     shutil.copy(REPO / "pyproject.toml", root)
     return root
 
@@ -58,7 +59,7 @@ def test_a_new_family_generates_runs_with_the_oracle_and_passes_its_tests(tree: 
     written = files(tree) - before
     assert files(tree) >= before  # nothing removed
     assert written == {f"csp/tasks/{NAME}/{f}" for f in ("__init__.py", "task.py", "rules.py", "solver.py",
-                                                          "README.md")} | set(PLACES[1:])
+                                                          "mutations.py", "README.md")} | set(PLACES[1:])
     assert all(path.startswith(PLACES) for path in written)
 
     generated = run(tree, "-m", "csp.tasks", "generate", NAME)
@@ -71,11 +72,14 @@ def test_a_new_family_generates_runs_with_the_oracle_and_passes_its_tests(tree: 
     evaluated = run(tree, "-m", "csp", f"+task={NAME}", "model=oracle", "n=2", f"hydra.run.dir={out}")
     assert evaluated.returncode == 0, evaluated.stderr[-2000:]
     records = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
-    assert [r["instance_id"] for r in records] == ["t1_00", "t1_01"]
+    assert sorted(r["instance_id"] for r in records) == ["t1_00", "t1_01"]
     assert all(r["success_strict"] for r in records)
 
     tested = run(tree, "-m", "pytest", "-q", "-p", "no:cacheprovider", f"tests/tasks/test_{NAME}.py")
     assert tested.returncode == 0, tested.stdout[-2000:]
+    # The contract test finds the family through the registry, with no list to extend.
+    contract = run(tree, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/tasks/test_contract.py", "-k", NAME)
+    assert contract.returncode == 0 and " passed" in contract.stdout, contract.stdout[-2000:]
     assert files(tree) - before - written - frozen == set()  # running and testing wrote nothing in the tree
 
 
