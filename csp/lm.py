@@ -11,6 +11,7 @@ Prices a model config sets are registered with LiteLLM, so its cost calculation 
 from __future__ import annotations
 
 import os
+from types import ModuleType
 from typing import Any, Literal
 
 import dspy
@@ -19,11 +20,6 @@ from pydantic import BaseModel, ConfigDict, Field
 from csp.oracle.engine import ORACLE_NAME, OracleEngine
 from csp.run.callinfo import CallSettings, Usage
 from csp.tasks.base import Instance, Task
-
-# Price calls from the cost map shipped with LiteLLM; never fetch it from the network.
-os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
-# Nor any other catalogue LiteLLM would fetch on its own (Anthropic's beta headers, tokenizers).
-os.environ.setdefault("LITELLM_OFFLINE_MODE", "true")
 
 # The per-token prices a model config may set, named as LiteLLM's model map names them.
 PRICE_FIELDS = ("input_cost_per_token", "output_cost_per_token", "cache_read_input_token_cost",
@@ -82,6 +78,27 @@ class ModelConfig(BaseModel):
         return value
 
 
+def keep_litellm_offline() -> None:
+    """Tell LiteLLM, before it is first imported, never to fetch a catalogue from the network.
+
+    LiteLLM reads these settings at import, so they are set where a run or an LM starts (the
+    evaluator, `build_lm`, `offline_litellm`), before anything loads it. A user's own setting wins.
+    """
+    # Price calls from the cost map shipped with LiteLLM; never fetch it from the network.
+    os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
+    # Nor any other catalogue LiteLLM would fetch on its own (Anthropic's beta headers, tokenizers).
+    os.environ.setdefault("LITELLM_OFFLINE_MODE", "true")
+
+
+def offline_litellm() -> ModuleType:
+    """LiteLLM, loaded offline (keep_litellm_offline) and quiet; every use of it in csp goes through here."""
+    keep_litellm_offline()
+    import litellm
+
+    litellm.suppress_debug_info = True  # its exceptions otherwise print help banners to stdout
+    return litellm
+
+
 def check_credentials(configs: list[ModelConfig]) -> None:
     """Fail before the first instance when any configured model lacks its key."""
     for config in configs:
@@ -91,9 +108,7 @@ def check_credentials(configs: list[ModelConfig]) -> None:
 
 def wire_name(name: str) -> tuple[str, str | None]:
     """The model name LiteLLM sends to the provider, and the provider (None when LiteLLM knows none)."""
-    import litellm
-
-    litellm.suppress_debug_info = True  # its exceptions otherwise print help banners to stdout
+    litellm = offline_litellm()
     try:
         model, provider, _, _ = litellm.get_llm_provider(name)
     except Exception:  # LiteLLM's BadRequestError for a name without a known provider
@@ -109,8 +124,7 @@ def register_prices(config: ModelConfig) -> None:
         facts["max_output_tokens"] = config.max_output_tokens
     if config.is_oracle or not facts:
         return
-    import litellm
-
+    litellm = offline_litellm()
     model, provider = wire_name(config.name)
     # Anthropic, OpenAI and Mistral entries are keyed by the bare model name with their provider.
     litellm.register_model({model: {**facts, "litellm_provider": provider, "mode": "chat"}})
@@ -145,6 +159,7 @@ def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[I
             raise ValueError("the oracle model needs the task it answers for")
         engine = OracleEngine(task, instances or [], variant=variant)
         return dspy.LM(f"{ORACLE_NAME}/{task.name}", engine=engine, cache=False, num_retries=0)
+    offline_litellm()  # before DSPy's client loads LiteLLM at the first call
     kwargs: dict[str, object] = {}
     key = config.api_key()
     if key is not None:

@@ -11,7 +11,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from csp.lm import ModelConfig, register_prices, wire_name
+from csp.lm import ModelConfig, offline_litellm, register_prices, wire_name
 
 # The log-probabilities SayCan's likelihood scoring asks for (csp/methods/saycan.py).
 SAYCAN_LOGPROBS = {"logprobs": True, "top_logprobs": 20}
@@ -39,9 +39,7 @@ def facts(name: str) -> ModelFacts:
     Known means listed in LiteLLM's model map; `litellm.get_model_info` also answers for unlisted
     names of a known family, with made-up limits and zero prices, which must not pass for facts.
     """
-    import litellm
-
-    litellm.suppress_debug_info = True  # its exceptions otherwise print help banners to stdout
+    litellm = offline_litellm()
     sent, provider = wire_name(name)
     if provider is None:
         return ModelFacts(sent_model=sent, provider=None, known=False)
@@ -102,6 +100,7 @@ def check_model(config: ModelConfig, *, key: str = "model.", extra_params: dict[
 
 def _dry_run(config: ModelConfig, f: ModelFacts, extra: dict[str, Any], key: str) -> None:
     """Map the call's parameters as LiteLLM will, so anything else it would refuse is refused now."""
+    offline_litellm()
     from litellm.utils import get_optional_params
 
     params: dict[str, Any] = {"temperature": config.temperature, "max_tokens": config.max_tokens, **extra}

@@ -17,7 +17,9 @@ from typing import Any
 import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 
-from csp.cli.run import UsageError, hydra_command
+from csp.cli.errors import UsageError
+from csp.cli.run import hydra_command
+from csp.context import evaluating
 from csp.tasks.base import Instance, Scoring, Task
 
 OPTIMIZERS = ("bootstrap", "mipro", "gepa")
@@ -27,6 +29,19 @@ def examples(task: Task, instances: list[Instance]) -> list[dspy.Example]:
     """DSPy examples whose inputs are the question and the instance the validator needs."""
     return [dspy.Example(question=task.prompt(inst), problem=inst, instance_id=inst.id).with_inputs("question", "problem")
             for inst in instances]
+
+
+class OnInstance(dspy.Module):
+    """A program called as a run calls it: with its instance marked as the one under evaluation (csp.context),
+    so whatever looks the instance up (the oracle) finds it while DSPy evaluates and compiles on other threads."""
+
+    def __init__(self, program: dspy.Module):
+        super().__init__()
+        self.program = program
+
+    def forward(self, question: str, problem: Instance) -> Any:
+        with evaluating(problem):
+            return self.program(question=question, problem=problem)
 
 
 def success_metric(task: Task):
@@ -82,13 +97,13 @@ def run(cfg: Any) -> float:
     from hydra.core.hydra_config import HydraConfig
     from omegaconf import OmegaConf
 
-    from csp.cli.run import settings_from
     from csp.lm import MissingAPIKey, build_lm, check_credentials
     from csp.lm_check import check_run_models
     from csp.methods import build_method
     from csp.methods.base import method_label
     from csp.provenance import ProgramProvenance, check_program_roles, read_program, role_models
-    from csp.run.evaluation import role_of
+    from csp.run.compose import settings_from
+    from csp.run.evaluate import role_of
     from csp.run.results import write_json_atomic
     from csp.tasks.base import get_task
     from csp.tasks.store import SpecError, load_instances
@@ -123,15 +138,16 @@ def run(cfg: Any) -> float:
           f"optimizer {optimizer_cfg['name']}, model {settings.model.id}", file=sys.stderr)
     with dspy.context(lm=lms["task"], adapter=ChatAdapter()):
         started = time.perf_counter()
-        before, before_rows = evaluate(program, examples(task, dev), task, threads)
+        before, before_rows = evaluate(OnInstance(program), examples(task, dev), task, threads)
         optimizer = build_optimizer(optimizer_cfg, task, proposer, threads)
-        compiled = optimizer.compile(program, trainset=examples(task, train), **_compile_kwargs(optimizer_cfg, task, dev))
+        compiled = optimizer.compile(OnInstance(program), trainset=examples(task, train),
+                                     **_compile_kwargs(optimizer_cfg, task, dev))
         after, after_rows = evaluate(compiled, examples(task, dev), task, threads)
         seconds = time.perf_counter() - started
     path = out_dir / "program.json"
     # Saved without LMs: the program is independent of the model, and no client settings (keys)
-    # can reach the file; a later run sets each role's LM again.
-    portable = compiled.deepcopy()
+    # can reach the file; a later run sets each role's LM again. Saved unwrapped: a run loads it into the method.
+    portable = compiled.program.deepcopy()
     for _name, predictor in portable.named_predictors():
         predictor.lm = None
     portable.save(str(path))

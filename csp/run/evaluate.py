@@ -18,8 +18,17 @@ from pydantic import BaseModel
 
 from csp import sandbox
 from csp.context import evaluating
-from csp.lm import ROLES, ModelConfig, build_lm, call_settings, check_credentials, usage_of
-from csp.methods import build_method
+from csp.lm import (
+    ROLES,
+    ModelConfig,
+    build_lm,
+    call_settings,
+    check_credentials,
+    keep_litellm_offline,
+    offline_litellm,
+    usage_of,
+)
+from csp.methods import MethodResult, Transcript, build_method, role_of
 from csp.methods.base import method_label
 from csp.provenance import LoadedProgram, check_program_roles, read_program, role_models
 from csp.run.closed_loop import ClosedLoop
@@ -43,15 +52,6 @@ class InstanceOutcome(BaseModel):
     transcript: InstanceTranscript
 
 
-def role_of(predictor_name: str, program: dspy.Module) -> str:
-    """The model role (task, check, steer) a predictor of `program` is served by."""
-    mapping: dict[str, str] = getattr(program, "ROLE_OF", {"check_llm": "check", "steer_llm": "steer"})
-    for prefix, role in mapping.items():
-        if predictor_name == prefix or predictor_name.startswith(prefix + "."):
-            return role
-    return "task"
-
-
 class Evaluator:
     """The per-instance half of a run: the task, its instances, the program and each role's LM.
 
@@ -60,6 +60,7 @@ class Evaluator:
     """
 
     def __init__(self, settings: RunSettings, *, callbacks: list[BaseCallback] | None = None):
+        keep_litellm_offline()  # whatever loads LiteLLM during the run (LMs, paper token counts) stays offline
         self.settings = settings
         self.task = get_task(settings.task.name)
         # Options of conf/task that change the question (e.g. pddl_in_prompt) are applied by tasks that
@@ -85,7 +86,7 @@ class Evaluator:
         if any(not cfg.is_oracle for cfg in self.roles.values()):
             # LiteLLM loads lazily at the first call; loading it here spares every worker thread
             # from queueing on that import (seconds on a busy machine) when the run starts.
-            import litellm  # noqa: F401
+            offline_litellm()
 
     @property
     def model_label(self) -> str:
@@ -132,10 +133,10 @@ class Evaluator:
         if view is not self.task and hasattr(program, "task"):
             program.task = view  # methods choose between program output and text by parsing with it
         for name, predictor in program.named_predictors():
-            predictor.lm = lms[role_of(name, program)]
+            predictor.lm = lms[role_of(program, name)]
         error = None
         error_trace: str | None = None
-        pred: dspy.Prediction | None = None
+        pred: MethodResult | None = None
         trial: ClosedLoop | None = None
         self.timer.take()
         t0 = time.perf_counter()
@@ -153,8 +154,7 @@ class Evaluator:
             log.warning("instance %s failed: %s", instance.id, error)
         timing["method_s"] = time.perf_counter() - t0
         timing["lm_s"] = self.timer.take()
-        trace = pred.trace if pred is not None else []
-        timing["sandbox_s"] = sandbox_seconds(trace)
+        timing["sandbox_s"] = sandbox_seconds(pred)
         t0 = time.perf_counter()
         if pred is not None and trial is not None:
             strict = paper = trial.verdict()
@@ -173,8 +173,8 @@ class Evaluator:
             roles=self.role_models, method_label=self.method_label, program=self.loaded_program,
             finished_at=datetime.now(UTC),
             strict=strict, paper=paper, success_strict=strict.valid, success_paper=paper.valid,
-            ratio=strict.metrics.get("ratio"), rounds=int(pred.get("rounds", 0)) if pred else 0,
-            stop_reason=str(pred.get("stop_reason", "")) if pred else "error", lm_calls=usage.calls,
+            ratio=strict.metrics.get("ratio"), rounds=pred.rounds if pred else 0,
+            stop_reason=pred.stop_reason if pred else "error", lm_calls=usage.calls,
             tokens_in=usage.tokens_in, tokens_out=usage.tokens_out, cost_usd=usage.cost_usd,
             cached_calls=usage.cached_calls, cached_tokens_in=usage.cached_tokens_in,
             cached_tokens_out=usage.cached_tokens_out, cached_cost_usd=usage.cached_cost_usd,
@@ -182,15 +182,15 @@ class Evaluator:
             seconds=0.0, timing=timing, error=error,
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             isolation=sandbox.isolation_label(),
-            extra={**(dict(pred.get("extra") or {}) if pred is not None else {}),
+            extra={**(pred.extra if pred is not None else {}),
                    **({"task_options": self.task_options} if self.task_options else {})})
         transcript = InstanceTranscript(
             instance_id=instance.id, task=self.task.name, method=self.settings.method.name,
             model=self.model_label, is_oracle=self.is_oracle, method_label=self.method_label,
             roles=self.role_models, prompt=question, variant=self.settings.variant,
             answer=pred.answer if pred else None,
-            program_output=pred.get("program_output") if pred else None,
-            response_text=pred.get("response_text") if pred else None,
-            trace=trace, calls=calls, strict=strict, paper=paper, error=error, error_trace=error_trace)
+            program_output=pred.program_output if pred else None,
+            response_text=pred.response_text if pred else None,
+            trace=pred.trace if pred else Transcript(), calls=calls, strict=strict, paper=paper, error=error, error_trace=error_trace)
         record.seconds = time.perf_counter() - started
         return InstanceOutcome(record=record, transcript=transcript)

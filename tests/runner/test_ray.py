@@ -1,6 +1,8 @@
 """The Ray backend: workers rebuild the evaluator from settings, the driver writes the same results
 as the thread backend, and the cluster-wide rate gate hands out evenly spaced slots."""
 
+import tempfile
+
 import pytest
 from runner_support import settings_for
 
@@ -40,12 +42,13 @@ def test_local_ray_run_gives_the_thread_backends_results(tmp_path):
     common = ("+task=gridworld", "model=oracle", "n=4", "runner.progress=false")
     threads = Evaluation(settings_for(*common), tmp_path / "threads").run()
     # A fresh instance of our own: never a cluster this machine ran before (its address file may linger).
-    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,
-             _temp_dir=str(tmp_path / "ray-session"))
-    try:
-        distributed = Evaluation(settings_for(*common, "runner.backend=ray"), tmp_path / "ray").run()
-    finally:
-        ray.shutdown()
+    # Its folder is short: Ray's socket paths inside it must stay under 108 bytes.
+    with tempfile.TemporaryDirectory(prefix="ray", dir="/tmp") as session:
+        ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False, _temp_dir=session)
+        try:
+            distributed = Evaluation(settings_for(*common, "runner.backend=ray"), tmp_path / "ray").run()
+        finally:
+            ray.shutdown()
     assert len(distributed) == 4 and all(r.success_strict for r in distributed)
     assert compared(distributed) == compared(threads)
     lines = (tmp_path / "ray" / "results.jsonl").read_text().splitlines()
