@@ -4,10 +4,12 @@ trajectories and the first violation in red; positions at a time t for animation
 from __future__ import annotations
 
 import shapely
+from matplotlib.axes import Axes
 from matplotlib.patches import Circle, Rectangle
 from matplotlib.patches import Polygon as PolygonPatch
 
 from csp.geometry import position_at
+from csp.motion.core import MotionInstance, MotionPlan
 from csp.tasks.base import Verdict
 
 COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
@@ -20,7 +22,8 @@ def _violation(verdict: Verdict | None) -> tuple[str | None, int | None, float |
     return verdict.robot, verdict.step, verdict.time
 
 
-def draw(ax, instance, plan, verdict, t) -> None:
+def draw(ax: Axes, instance: MotionInstance, plan: MotionPlan | None, verdict: Verdict | None,
+         t: float | None) -> None:
     """Draw an instance, and a plan if given, at time t (None: the whole plan)."""
     xmin, ymin, xmax, ymax = instance.workspace
     ax.add_patch(Rectangle((xmin, ymin), xmax - xmin, ymax - ymin, fill=False, lw=1.5, color="black"))
@@ -46,7 +49,7 @@ def draw(ax, instance, plan, verdict, t) -> None:
             if name == bad_robot and bad_step is not None and bad_step + 1 < len(traj):
                 a, b = traj[bad_step], traj[bad_step + 1]
                 ax.plot([a[0], b[0]], [a[1], b[1]], "-", color="red", lw=3)
-        pos = tuple(robot.start) if not traj else position_at(traj, t if t is not None else 0.0)
+        pos = (robot.start[0], robot.start[1]) if not traj else position_at(traj, t if t is not None else 0.0)
         ax.add_patch(Circle(pos, robot.radius, color=colour, alpha=0.9 if t is not None or not traj else 0.5))
         if traj and t is None:
             ax.add_patch(Circle(traj[-1][:2], robot.radius, fill=False, color=colour))
@@ -66,7 +69,7 @@ def draw(ax, instance, plan, verdict, t) -> None:
     ax.set_aspect("equal")
 
 
-def duration(instance, plan) -> float:
+def duration(instance: MotionInstance, plan: MotionPlan | None) -> float:
     """Time until the last robot stops."""
     if plan is None or not plan.trajectories:
         return 0.0

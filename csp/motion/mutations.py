@@ -21,10 +21,13 @@ def canonical_mutations(instance: MotionInstance, plan: MotionPlan) -> list[Muta
         return []
 
     def answer(changed: Trajectory | None, extra: dict[str, Trajectory] | None = None) -> str:
-        out = {n: [list(w) for w in (changed if n == name else t)] for n, t in trajs.items()
-               if n != name or changed is not None}
-        out.update({n: [list(w) for w in t] for n, t in (extra or {}).items()})
-        return json.dumps(out)
+        """The plan with the first robot's trajectory changed (None: left out) and `extra` ones added."""
+        out = {**trajs, **(extra or {})}
+        if changed is None:
+            del out[name]
+        else:
+            out[name] = changed
+        return json.dumps({n: [list(w) for w in t] for n, t in out.items()})
 
     x, y, t0 = traj[0]
     end = traj[-1]

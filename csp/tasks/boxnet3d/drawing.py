@@ -49,11 +49,13 @@ def draw(ax, instance: Boxnet3dInstance, plan: Boxnet3dPlan | None, verdict: Ver
         ax.add_patch(Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1], facecolor=face, edgecolor="white"))
         ax.text((r[0] + r[2]) / 2, r[3] + 0.015, name.replace("border_", "b").replace("region_", "r"),
                 ha="center", va="bottom", fontsize=7)
+    bad_arm = verdict.robot if verdict is not None and not verdict.valid else None  # the arm that broke a rule
     for name, arm in instance.arms.items():
-        ax.add_patch(Circle(arm.base, 0.05, color="#505055"))
-        ax.text(arm.base[0], arm.base[1] - 0.08, name, ha="center", va="top", fontsize=7)
+        colour = "red" if name == bad_arm else "#505055"
+        ax.add_patch(Circle((arm.base[0], arm.base[1]), 0.05, color=colour))
+        ax.text(arm.base[0], arm.base[1] - 0.08, name, ha="center", va="top", fontsize=7, color=colour)
     for bowl in instance.bowls.values():
-        ax.add_patch(Circle(bowl.center, bowl.radius, color=layout.COLORS[bowl.color], alpha=0.45))
+        ax.add_patch(Circle((bowl.center[0], bowl.center[1]), bowl.radius, color=layout.COLORS[bowl.color], alpha=0.45))
     pos, stopped = positions_at(instance, plan, t)
     h = instance.box_size / 2
     for name, box in instance.boxes.items():

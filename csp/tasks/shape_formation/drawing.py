@@ -37,6 +37,7 @@ def _positions_at(instance: ShapeFormationInstance, moves: list[Move], t: float 
     for k in range(0, len(legs), 4):
         empty, _pick, loaded, place = legs[k:k + 4]
         box = loaded.box
+        assert box is not None  # the loaded leg of a move always carries that move's box
         if t is None or t >= place.t0:
             where[box], gripper = place.p1, place.p1
             continue
