@@ -177,10 +177,6 @@ def resolve_tasks(name: str) -> list[str]:
     return [name]
 
 
-def _plan_fields(instance: Instance) -> dict[str, Any]:
-    return instance.model_dump(mode="json", exclude={"reference"})
-
-
 # -- list -------------------------------------------------------------------------------------
 @command("list", "tasks and their frozen instance counts per tier")
 def cmd_list(args: argparse.Namespace) -> int:
@@ -282,16 +278,18 @@ def cmd_validate(args: argparse.Namespace) -> int:
     arg("--budget", type=float, default=None, metavar="S", help="solver budget per new instance (seconds)"),
 )
 def cmd_generate(args: argparse.Namespace) -> int:
+    from csp.tasks.freeze import freeze, problem_fields, read_frozen
+
     task = get_task(args.task)
     spec = store.load_spec(args.task)
     if spec.task != args.task:
         raise UsageError(f"spec {store.spec_path(args.task)} is for task {spec.task!r}, not {args.task!r}")
     fresh = list(store.generate_instances(task, spec))
     directory = store.instances_dir(args.task)
-    frozen = _read_frozen(task, directory)
-    changed = [i.id for i in fresh if i.id not in frozen or _plan_fields(frozen[i.id]) != _plan_fields(i)]
-    stale = sorted(set(frozen) - {i.id for i in fresh})
     if args.check:
+        frozen = read_frozen(task, directory)
+        changed = [i.id for i in fresh if i.id not in frozen or problem_fields(frozen[i.id]) != problem_fields(i)]
+        stale = sorted(set(frozen) - {i.id for i in fresh})
         if not changed and not stale:
             print(f"{args.task}: all {len(fresh)} frozen instances match the spec")
             return EXIT_OK
@@ -302,33 +300,12 @@ def cmd_generate(args: argparse.Namespace) -> int:
         if len(listed) > LIST_LIMIT:
             print(f"  ... and {len(listed) - LIST_LIMIT} more")
         return EXIT_FAIL
-    # A reference belongs to the problem alone, so it is kept even if the instance moved to another id.
-    known = {i.content_key(): i.reference for i in frozen.values() if i.reference is not None}
-    solved = 0
-    for inst in progress(fresh, f"generate {args.task}"):
-        if inst.content_key() in known:
-            inst.reference = known[inst.content_key()]
-        else:
-            inst.reference = task.solve(inst, budget_s=args.budget)
-            solved += 1
-        store.write_instance(inst, directory)
-    for iid in stale:
-        (directory / f"{iid}.yaml").unlink()
-    proven = sum(1 for i in fresh if i.reference and i.reference.proven)
-    print(f"{args.task}: wrote {len(fresh)} instances to {directory} ({solved} solved now, "
-          f"{len(fresh) - solved} references kept, {len(stale)} stale files removed; {proven} proven optimal)")
-    return EXIT_OK
-
-
-def _read_frozen(task: Task, directory: Path) -> dict[str, Instance]:
-    """The frozen instances on disk by id; unreadable files count as changed (absent)."""
-    frozen: dict[str, Instance] = {}
-    for path in sorted(directory.glob("*.yaml")) if directory.is_dir() else []:
-        try:
-            frozen[path.stem] = store.read_instance(task, path)
-        except SpecError:
-            continue
-    return frozen
+    report = freeze(task, fresh, directory, budget_s=args.budget, progress=progress)
+    print(f"{args.task}: wrote {len(report.written)} instances to {directory} ({report.solved} solved now, "
+          f"{report.kept} references kept, {report.stale_removed} stale files removed; {report.proven} proven optimal)")
+    for line in report.errors:
+        print(f"  not written: {line}")
+    return EXIT_FAIL if report.errors else EXIT_OK
 
 
 # -- verify -----------------------------------------------------------------------------------
