@@ -102,7 +102,7 @@ def test_a_layer_never_imports_the_layers_above_it(importer, forbidden):
     assert _offending(importer, forbidden) == []
 
 
-@_not_yet("run, housekeeping", "csp.bench.tasks, csp.optimize, csp.run.compose and csp.testing.settings import csp.cli")
+@_not_yet("run", "csp.bench.tasks, csp.optimize and csp.run.compose import csp.cli")
 def test_only_entry_points_import_the_command_lines():
     """Command-line code is the top: only `__main__` modules (left out of the scan) and csp.cli itself use it."""
     assert _offending("csp", ("csp.cli",), exempt="csp.cli") == []
