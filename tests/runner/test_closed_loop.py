@@ -38,3 +38,25 @@ def test_a_trial_whose_planner_always_fails_is_a_failed_verdict(tmp_path):
     assert not record.success_strict and record.strict.code == "trial_failed"
     assert "planning limit reached (2 planner calls)" in record.strict.message
     assert [s["code"] for s in record.extra["trial_log"]] == ["planner_error", "planner_error"]
+
+
+def test_each_replan_is_asked_inside_the_scene_as_it_is_now():
+    from csp.context import current_instance
+    from csp.tasks.base import get_task
+    from csp.tasks.boxnet3d.sim.loop import run_trial
+    from csp.tasks.store import load_instances
+
+    task = get_task("boxnet3d")
+    start = next(i for i in load_instances("boxnet3d") if i.id == "t1_00")
+    scenes = []
+
+    def planner(_prompt: str) -> str:
+        scene = current_instance()  # what the oracle reads: the perceived scene, not the start
+        scenes.append(scene)
+        return task.solve(scene).answer
+
+    result = run_trial(start, planner, slip_prob=0.0, forced_slips=(0,))
+    assert result.success and len(scenes) == 2 and current_instance() is None
+    assert all(scene.reference is None and scene.id == start.id for scene in scenes)
+    assert scenes[0].boxes == start.boxes  # nothing moved before the first plan
+    assert scenes[1].boxes != scenes[0].boxes  # the slipped box lies elsewhere when the second plan is asked

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from csp.methods.base import StepRecord, prediction
+from csp.methods.result import ExecutionRecord, MethodResult, ProgramRun, Transcript
 from csp.published.paper.reading import TOO_LONG, count_tokens, released_texts
 from csp.run.reading import paper_verdict
 from csp.tasks import store
@@ -18,20 +18,20 @@ TOKEN_LIMIT = {"blocksworld": 2000, "boxlift": 2000, "boxnet": 2000, "boxnet_v2"
 WRONG = "<<<no plan here>>>"
 
 
-def execution(stdout: str, stderr: str = "", timed_out: bool = False) -> dict:
-    return {"stdout": stdout, "stderr": stderr, "exit_code": None if timed_out else 0, "timed_out": timed_out,
-            "killed_reason": None, "wall_s": 0.1}
+def execution(stdout: str, stderr: str = "", timed_out: bool = False) -> ExecutionRecord:
+    return ExecutionRecord(stdout=stdout, stderr=stderr, exit_code=None if timed_out else 0, timed_out=timed_out,
+                           killed_reason=None, wall_s=0.1)
 
 
-def csp_run(*rounds: tuple[str, dict | None]):
-    """A CSP prediction from (response text, execution or None) per round, as the method records it."""
-    trace = [StepRecord(kind="task_llm", round=k, data={
-        "program": "print(...)" if ex else None, "no_code": ex is None, "execution": ex,
-        "answer": ex["stdout"] if ex else text, "answer_source": "program_output" if ex else "response_text"})
-        for k, (text, ex) in enumerate(rounds)]
+def csp_run(*rounds: tuple[str, ExecutionRecord | None]) -> MethodResult:
+    """A CSP result from (response text, execution or None) per round, as the method records it."""
+    trace = Transcript([ProgramRun(round=k, program="print(...)" if ex else None, no_code=ex is None, execution=ex,
+                                   answer=ex.stdout if ex else text,
+                                   answer_source="program_output" if ex else "response_text")
+                        for k, (text, ex) in enumerate(rounds)])
     text, last = rounds[-1]
-    return prediction(last["stdout"] if last else text, text, trace,
-                      program_output=last["stdout"] if last else None, rounds=len(rounds))
+    return MethodResult(answer=last.stdout if last else text, response_text=text, trace=trace,
+                        program_output=last.stdout if last else None, rounds=len(rounds))
 
 
 @pytest.fixture(scope="module", params=DISCRETE)

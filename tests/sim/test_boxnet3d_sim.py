@@ -8,14 +8,14 @@ import random
 import pytest
 from PIL import Image
 
-from csp.tasks.base import get_task
+from csp.tasks.base import ClosedLoopTask, get_task
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.executor import Executor
 from csp.tasks.boxnet3d.sim.frames import FRAME_SIZE
 from csp.tasks.boxnet3d.sim.loop import run_trial
 from csp.tasks.boxnet3d.sim.perception import observe_camera, observe_state
 from csp.tasks.boxnet3d.sim.scene import Scene
-from csp.tasks.boxnet3d.task import DONE, PickPlace, box_zone, problem_of, reference_actions, solve_text
+from csp.tasks.boxnet3d.task import DONE, PickPlace, TrialOptions, box_zone, problem_of, reference_actions, solve_text
 from csp.tasks.store import load_instances
 
 FROZEN = {i.id: i for i in load_instances("boxnet3d")}
@@ -123,8 +123,8 @@ def test_bad_arguments_are_one_line_errors():
 
 def test_task_delegates_the_closed_loop():
     task = get_task("boxnet3d")
-    assert task.closed_loop
-    result = task.run_trial(FROZEN["t1_06"], solve_text, slip_prob=0.0)
+    assert isinstance(task, ClosedLoopTask)
+    result = task.run_trial(FROZEN["t1_06"], solve_text, TrialOptions(slip_prob=0.0))
     assert result.success and result.actions_used == FROZEN["t1_06"].reference.cost and result.replans == 0
 
 
