@@ -6,7 +6,7 @@ from matplotlib.axes import Axes
 from matplotlib.patches import Circle, Rectangle
 
 from csp.tasks.base import Action, IllegalAction, Verdict
-from csp.tasks.boxnet.task import COLOURS, Boxnet, BoxnetInstance, BoxnetPlan, square_of
+from csp.tasks.boxnet.task import COLOURS, Boxnet, BoxnetInstance, BoxnetPlan, agent_name, square_of
 
 SECONDS_PER_STEP = 1.0
 _OFFSET = {"blue": -0.25, "red": 0.0, "green": 0.25}
@@ -49,13 +49,23 @@ def draw(ax: Axes, instance: BoxnetInstance, plan: BoxnetPlan | None, verdict: V
     for colour, where in zip(colours, state, strict=True):
         if where is None:
             continue
-        tx, ty = _xy(square_of(instance, instance.targets[colour]))  # type: ignore[arg-type]
+        target = square_of(instance, instance.targets[colour])
+        assert target is not None  # the instance validates that every target is a square's centre
+        tx, ty = _xy(target)
         ax.add_patch(Circle((tx + _OFFSET[colour], ty - 0.15), 0.11, fill=False, edgecolor=colour, linewidth=2))
         bx, by = _xy(where)
         ax.add_patch(Rectangle((bx + _OFFSET[colour] - 0.08, by + 0.02), 0.16, 0.16, color=colour))
+    if verdict is not None and not verdict.valid and verdict.robot is not None:
+        # The arm that broke the rule, found by its name among the grid's arms.
+        arm = next(((r, c) for r in range(instance.rows) for c in range(instance.cols)
+                    if agent_name((r, c)) == verdict.robot), None)
+        if arm is not None:
+            arm_x, arm_y = _xy(arm)
+            ax.add_patch(Rectangle((arm_x - 0.5, arm_y - 0.5), 1, 1, fill=False, edgecolor="red", linewidth=2.5))
     title = f"{instance.task} {instance.id}"
     if verdict is not None:
         title += f" - {verdict.code}" + (f" at step {verdict.step}" if verdict.step is not None else "")
+        title += f" by {verdict.robot}" if not verdict.valid and verdict.robot is not None else ""
     ax.set_title(title)
     ax.set_xlim(0, instance.cols)
     ax.set_ylim(-instance.rows, 0)
