@@ -358,7 +358,7 @@ def examine(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> Finding:
         t += (math.dist(pos, start) + math.dist(start, place)) / v + 2 * h
         if t > inst.t_max + 1e-9:
             return Finding(Verdict.fail("over_time", f"move {k} ({name}) ends at {t:.2f} s, after the time limit "
-                                        f"{inst.t_max:g} s", step=k), [name])
+                                        f"{inst.t_max:g} s", step=k, time=t), [name])
         where[name] = place
         placed_at[name] = k
         phase_of.setdefault(i, (at[0], name))
