@@ -367,18 +367,18 @@ def test_deep_nesting_becomes_an_answer_verdict_not_a_fault(task_name):
     method = CodeAnswer(task)
     with dspy.context(lm=lm):
         pred = method(question=task.prompt(instance), problem=instance)
-    step = pred.trace[0]["data"]
-    assert step["execution"]["stdout"].startswith("<<<[[[") and step["answer_source"] == "response_text"
-    verdict = task.check(instance, step["execution"]["stdout"])
+    step = pred.trace[0]
+    assert step.execution.stdout.startswith("<<<[[[") and step.answer_source == "response_text"
+    verdict = task.check(instance, step.execution.stdout)
     assert not verdict.valid
 
 
 def test_a_method_fault_keeps_where_it_failed(monkeypatch):
-    from csp.bench.runner import settings
-    from csp.run.evaluation import Evaluator
+    from csp.run.compose import compose_settings
+    from csp.run.evaluate import Evaluator
 
-    evaluator = Evaluator(settings("+task=gridworld", "model=oracle", "method=code_answer", "n=1",
-                                   "runner.progress=false"))
+    evaluator = Evaluator(compose_settings("+task=gridworld", "model=oracle", "method=code_answer", "n=1",
+                                           "runner.progress=false"))
 
     def endless(self, question, **_):
         def deeper(n):
@@ -387,6 +387,8 @@ def test_a_method_fault_keeps_where_it_failed(monkeypatch):
         return deeper(0)
 
     monkeypatch.setattr(type(evaluator.program), "forward", endless)
-    record, transcript = evaluator.evaluate(evaluator.instances[0])
-    assert record.error.startswith("RecursionError") and record.strict.code == "lm_error"
-    assert "in deeper" in transcript["error_trace"] and len(transcript["error_trace"]) <= 20000
+    outcome = evaluator.evaluate(evaluator.instances[0])
+    assert outcome.record.error is not None and outcome.record.error.startswith("RecursionError")
+    assert outcome.record.strict.code == "lm_error"
+    where = outcome.transcript.error_trace
+    assert where is not None and "in deeper" in where and len(where) <= 20000

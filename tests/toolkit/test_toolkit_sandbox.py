@@ -53,7 +53,7 @@ def test_only_the_toolkit_method_runs_its_program_with_the_toolkit():
     assert run_method(CodeAnswerWithToolkit).program_output.strip() == "<<<Step 1: [(10, [0]), (20, [1]), (30, [2])]>>>"
     plain = run_method(CodeAnswer)
     assert not (plain.program_output or "").strip()
-    assert "ModuleNotFoundError" in plain.trace[0]["data"]["execution"]["stderr"]
+    assert "ModuleNotFoundError" in plain.trace[0].execution.stderr
 
 
 def test_toolkit_instructions_list_the_api():
