@@ -173,3 +173,28 @@ def test_a_verdict_recorded_before_it_had_a_robot_or_time_still_loads() -> None:
                      'closer than 0.1 m at t=3.250 s (least distance 0.080 m)", "step": 2, "metrics": {}}')
     verdict = Verdict.model_validate(old)
     assert (verdict.code, verdict.step, verdict.robot, verdict.time) == ("robot_collision", 2, None, None)
+
+
+def test_motion_drawings_mark_a_violation_where_the_verdict_fields_put_it_not_its_message() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_rgba
+    from matplotlib.patches import Circle
+
+    from csp.geometry import position_at
+    from csp.motion.drawing import draw
+
+    instance = per_tier("path_drones")[-1]
+    plan = reference_plan("path_drones", instance)
+    robot = list(instance.robots)[-1]
+    trajectory = plan.trajectories[robot]
+    when = trajectory[-1][2] / 2
+    # The message names another robot and another time: only the fields may place the mark.
+    decoy = f"{next(iter(instance.robots))} at t=0.000 s"
+    fig, ax = plt.subplots()
+    draw(ax, instance, plan, Verdict.fail("robot_collision", decoy, step=0, robot=robot, time=when), None)
+    marks = [p.center for p in ax.patches if isinstance(p, Circle) and p.get_edgecolor() == to_rgba("red")]
+    plt.close(fig)
+    assert marks == [pytest.approx(position_at(trajectory, when))]
