@@ -111,7 +111,7 @@ class _Features(ast.NodeVisitor):
         if module in {"heapq", "queue"}:
             self.counts["queue_or_heap"] += 1
 
-    def visit_For(self, node: ast.For) -> None:
+    def visit_For(self, node: ast.For | ast.AsyncFor) -> None:
         self.counts["loops"] += 1
         self.generic_visit(node)
 

@@ -84,7 +84,7 @@ def roles_from_config(model: dict[str, Any], *, main_is_oracle: bool | None = No
     oracle = model.get("provider") == "oracle" or main_id == "oracle"
     main = RoleModel(id=main_id, name=str(model.get("name") or _default_model_name(main_id) or main_id),
                      oracle=bool(main_is_oracle) if main_is_oracle is not None else oracle)
-    roles = {}
+    roles: dict[str, RoleModel] = {}
     for role in ROLE_NAMES:
         other = model.get(role)
         if not other:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import re
+from collections.abc import Set as AbstractSet
 from typing import TYPE_CHECKING, Any
 
 from csp.provenance import CONF_DIR, Role
@@ -134,7 +135,7 @@ def method_defaults(kind: str) -> dict[str, Any]:
     return _flat({k: v for k, v in defaults.items() if k not in _NOT_SETTINGS})
 
 
-def changed_settings(config: dict[str, Any], *, ignore: set[str] = frozenset()) -> dict[str, Any]:
+def changed_settings(config: dict[str, Any], *, ignore: AbstractSet[str] = frozenset()) -> dict[str, Any]:
     """The settings of a method config that differ from its implementation's defaults, flattened."""
     kind = str(config.get("kind") or config.get("name"))
     base = method_defaults(kind)
@@ -153,7 +154,7 @@ def _named_variants(kind: str) -> dict[str, dict[str, Any]]:
     return variants
 
 
-def method_label(config: dict[str, Any], *, program_tag: str | None = None, ignore: set[str] = frozenset()) -> str:
+def method_label(config: dict[str, Any], *, program_tag: str | None = None, ignore: AbstractSet[str] = frozenset()) -> str:
     """The method as results and reports name it: every setting that changes its behaviour is in it.
 
     A config whose changed settings are exactly those of a named conf/method entry takes that name

@@ -20,7 +20,6 @@ from csp.signatures import WriteProgram
 from csp.tasks.base import Task
 
 
-
 @register_method("code_answer")
 class CodeAnswer(dspy.Module):
     """One program, one run (its `write` predictor is served by the task model)."""
@@ -32,7 +31,11 @@ class CodeAnswer(dspy.Module):
         self.task = task
         self.timeout_s = timeout_s
         self.memory_mb = memory_mb
-        self.write = dspy.Predict(WriteProgram)
+        self.write = dspy.Predict(self.program_signature())
+
+    def program_signature(self) -> type[dspy.Signature]:
+        """The signature of the one program's call."""
+        return WriteProgram
 
     def sandbox_config(self) -> sandbox.SandboxConfig | None:
         """Extra sandbox settings for this method's programs (none: the sandbox's defaults)."""

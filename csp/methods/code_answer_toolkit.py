@@ -3,8 +3,6 @@ mounted; measures the toolkit's effect without CSP's loop."""
 
 from __future__ import annotations
 
-import functools
-
 import dspy
 
 from csp import sandbox
@@ -12,17 +10,14 @@ from csp.methods.code_answer import CodeAnswer
 from csp.methods.csp_toolkit import toolkit_sandbox
 from csp.methods.registry import register_method
 from csp.signatures import WriteProgram, with_toolkit
-from csp.tasks.base import Task
 
 
 @register_method("code_answer_toolkit")
 class CodeAnswerWithToolkit(CodeAnswer):
     """One program that may import csp_toolkit, one run (its `write` predictor is served by the task model)."""
 
-    @functools.wraps(CodeAnswer.__init__)  # build_method reads the accepted parameters from the wrapped signature
-    def __init__(self, task: Task, **params: object):
-        super().__init__(task, **params)
-        self.write = dspy.Predict(with_toolkit(WriteProgram))
+    def program_signature(self) -> type[dspy.Signature]:
+        return with_toolkit(WriteProgram)
 
     def sandbox_config(self) -> sandbox.SandboxConfig:
         return toolkit_sandbox()

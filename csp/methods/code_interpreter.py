@@ -16,12 +16,11 @@ import dspy
 
 from csp.methods.registry import register_method
 from csp.methods.result import FinalAnswer, MethodResult, ToolCall, Transcript
+from csp.provenance import Role
 from csp.sandbox import python_tool
 from csp.sandbox.models import SandboxConfig
-from csp.provenance import Role
 from csp.signatures import InterpretWithPython
 from csp.tasks.base import Task
-
 
 
 @register_method("code_interpreter")

@@ -39,7 +39,6 @@ from csp.provenance import Role
 from csp.signatures import Steer, WriteChecker, WritePlanner
 from csp.tasks.base import Instance, Task
 
-
 NO_CHECKER = "no checker"
 
 
@@ -66,7 +65,7 @@ class CodeAsSymbolicPlanner(dspy.Module):
         if checker not in ("llm", "validator"):
             raise ValueError(f"checker must be 'llm' or 'validator', not {checker!r}")
         self.checker = checker
-        self.task_llm = dspy.Predict(WritePlanner)
+        self.task_llm = dspy.Predict(self.planner_signature())
         self.check_llm = dspy.Predict(WriteChecker)
         self.steer_llm = dspy.Predict(Steer)
 
@@ -122,6 +121,10 @@ class CodeAsSymbolicPlanner(dspy.Module):
             prior += f"Round {rnd + 1} program:\n{short(code, 1200) or '(no code)'}\nGuidance given: {short(guidance, 600)}\n"
         return MethodResult(answer=answer, response_text=response_text, trace=trace, program_output=program_output,
                             rounds=rounds, stop_reason=stop_reason)
+
+    def planner_signature(self) -> type[dspy.Signature]:
+        """TaskLLM's signature."""
+        return WritePlanner
 
     def sandbox_config(self) -> sandbox.SandboxConfig | None:
         """Extra sandbox settings for TaskLLM's programs (none: the sandbox's defaults; CheckLLM's never get any)."""

@@ -4,7 +4,6 @@ extra path). CheckLLM's programs run exactly as in `csp`, without it."""
 
 from __future__ import annotations
 
-import functools
 from pathlib import Path
 
 import dspy
@@ -13,7 +12,6 @@ from csp import sandbox
 from csp.methods.csp import CodeAsSymbolicPlanner
 from csp.methods.registry import register_method
 from csp.signatures import WritePlanner, with_toolkit
-from csp.tasks.base import Task
 
 
 def toolkit_dir() -> str:
@@ -33,10 +31,8 @@ def toolkit_sandbox(base: sandbox.SandboxConfig | None = None) -> sandbox.Sandbo
 class CodeAsSymbolicPlannerWithToolkit(CodeAsSymbolicPlanner):
     """The CSP loop whose TaskLLM may call csp_toolkit (the roles of CSP)."""
 
-    @functools.wraps(CodeAsSymbolicPlanner.__init__)  # build_method reads the accepted parameters from the wrapped signature
-    def __init__(self, task: Task, **params: object):
-        super().__init__(task, **params)
-        self.task_llm = dspy.Predict(with_toolkit(WritePlanner))
+    def planner_signature(self) -> type[dspy.Signature]:
+        return with_toolkit(WritePlanner)
 
     def sandbox_config(self) -> sandbox.SandboxConfig:
         return toolkit_sandbox()

@@ -30,11 +30,10 @@ import dspy
 from csp.episode import by_text, history_text, try_step
 from csp.methods.registry import register_method
 from csp.methods.result import MethodResult, StepProposal, StepReview, Transcript
-from csp.methods.stepwise import episode, step_limit
+from csp.methods.stepwise import episode, incremental, step_limit
 from csp.provenance import Role
 from csp.signatures import ProposeStep, ReviewStep
 from csp.tasks.base import Action, Instance, Task
-
 
 AGREE = "i agree"
 
@@ -73,9 +72,9 @@ class HMAS2(dspy.Module):
     def _propose(self, question: str, instance: Instance, state: Any, steps: list[list[Action]], feedback: str,
                  trace: Transcript, step_no: int) -> list[Action] | None:
         """A step that passes the syntactic check, asking again with the error as feedback; None if none does."""
-        legal = by_text(self.task.legal_actions(instance, state))
+        legal = by_text(incremental(self.task).legal_actions(instance, state))
         listing = "\n".join(legal) or "(no legal actions)"
-        described = self.task.describe_state(instance, state)
+        described = incremental(self.task).describe_state(instance, state)
         history = history_text(steps)
         for attempt in range(1 + self.syntax_retries):
             proposed = self.planner(question=question, history=history, state=described, legal_actions=listing,
@@ -102,7 +101,7 @@ class HMAS2(dspy.Module):
                 trace: Transcript, step_no: int) -> list[str]:
         """The objections of the robots acting in the step (empty when all agree)."""
         texts = [a.text for a in step]
-        described = self.task.describe_state(instance, state)
+        described = incremental(self.task).describe_state(instance, state)
         objections = []
         for robot in dict.fromkeys(a.robot for a in step):
             reply = str(self.reviewer(question=question, robot=robot, history=history_text(steps), state=described,

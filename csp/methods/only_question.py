@@ -13,7 +13,6 @@ from csp.signatures import AnswerDirectly
 from csp.tasks.base import Task
 
 
-
 @register_method("only_question")
 class OnlyQuestion(dspy.Module):
     """One call, no code, no feedback (its `answer` predictor is served by the task model)."""

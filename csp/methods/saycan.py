@@ -37,11 +37,10 @@ import dspy
 from csp.episode import END_STEP, history_text, try_step
 from csp.methods.registry import register_method
 from csp.methods.result import MethodResult, StepChoice, Transcript
-from csp.methods.stepwise import episode, step_limit
+from csp.methods.stepwise import episode, incremental, step_limit
 from csp.provenance import Role
 from csp.signatures import RankActions
 from csp.tasks.base import Action, Instance, Task
-
 
 # Where each candidate's likelihood comes from: the LLM's ranking, or its log-probabilities of each index.
 LikelihoodSource = Literal["ranking", "logprobs"]
@@ -71,7 +70,7 @@ class SayCan(dspy.Module):
             raise ValueError("saycan needs the instance (problem=...) to simulate actions")
         task, instance = self.task, problem
         trace = Transcript()
-        visited = {_key(task.initial_state(instance))}
+        visited = {_key(incremental(task).initial_state(instance))}
 
         def next_step(state: Any, steps: list[list[Action]], step_no: int) -> list[Action]:
             partial: list[Action] = []
@@ -92,7 +91,7 @@ class SayCan(dspy.Module):
     def _candidates(self, instance: Instance, state: Any, partial: list[Action]) -> list[Action]:
         """Every legal action of a robot not yet acting in the step, plus `end step` once a step has an action."""
         busy = {a.robot for a in partial}
-        pool = [a for a in self.task.legal_actions(instance, state) if a.robot not in busy]
+        pool = [a for a in incremental(self.task).legal_actions(instance, state) if a.robot not in busy]
         if partial and self.task.multi_robot:
             pool.append(Action(text=END_STEP, robot="", data=None))
         return pool
@@ -113,7 +112,7 @@ class SayCan(dspy.Module):
             return None
         texts = [a.text for a in candidates]
         history = history_text(steps, partial)
-        described = self.task.describe_state(instance, state)
+        described = incremental(self.task).describe_state(instance, state)
         likelihood, source = None, "ranking"
         if self.scoring == "logprobs":
             likelihood = self._logprob_likelihood(question, history, described, texts)

@@ -15,7 +15,14 @@ from typing import Any
 
 from csp.episode import history_text, try_step
 from csp.methods.result import MethodResult, Transcript
-from csp.tasks.base import Action, Instance, Task
+from csp.tasks.base import Action, Instance, StepwiseTask, Task
+
+
+def incremental(task: Task) -> StepwiseTask[Any]:
+    """The task's incremental interface, which the step-wise methods plan through."""
+    if not isinstance(task, StepwiseTask):
+        raise TypeError(f"{task.name} has no incremental interface to plan through one step at a time")
+    return task
 
 
 def step_limit(task: Task, max_steps: int | dict[str, int]) -> int:
@@ -29,7 +36,7 @@ def step_limit(task: Task, max_steps: int | dict[str, int]) -> int:
 def finish(task: Task, instance: Instance, steps: list[list[Action]], trace: Transcript, *,
            stop_reason: str) -> MethodResult:
     """The result of a step-wise method: the plan assembled from the executed steps."""
-    answer = task.assemble(instance, steps)
+    answer = incremental(task).assemble(instance, steps)
     text = f"{history_text(steps)}\n<<<{answer}>>>"
     return MethodResult(answer=answer, response_text=text, trace=trace, program_output=None, rounds=len(steps),
                         stop_reason=stop_reason)
@@ -42,11 +49,12 @@ def episode(task: Task, instance: Instance, max_steps: int, next_step: NextStep,
             no_step: str) -> MethodResult:
     """Execute `next_step(state, steps, step_no)` until the goal, an empty step (stop reason `no_step`)
     or `max_steps` steps; the result of `finish`."""
-    state = task.initial_state(instance)
+    stepper = incremental(task)
+    state = stepper.initial_state(instance)
     steps: list[list[Action]] = []
     stop = "step_limit"
     for step_no in range(max_steps):
-        if task.is_goal(instance, state):
+        if stepper.is_goal(instance, state):
             stop = "goal"
             break
         step = next_step(state, steps, step_no)
@@ -58,6 +66,6 @@ def episode(task: Task, instance: Instance, max_steps: int, next_step: NextStep,
             raise RuntimeError(f"a step-wise method built an illegal step: {error.message}")
         steps.append(step)
     else:
-        if task.is_goal(instance, state):
+        if stepper.is_goal(instance, state):
             stop = "goal"
     return finish(task, instance, steps, trace, stop_reason=stop)

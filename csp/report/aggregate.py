@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
+from typing import TypeVar
 
 from pydantic import BaseModel
 
@@ -147,9 +148,12 @@ def count_once(items: list[Entry]) -> tuple[list[Entry], list[Entry]]:
     return [e for e in items if id(e) in kept], [e for e in items if id(e) not in kept]
 
 
-def group(items: Iterable[Entry], key: Callable[[Entry], object]) -> dict[object, list[Entry]]:
+K = TypeVar("K", bound=Hashable)
+
+
+def group(items: Iterable[Entry], key: Callable[[Entry], K]) -> dict[K, list[Entry]]:
     """Entries by key, keys in first-seen order."""
-    groups: dict[object, list[Entry]] = defaultdict(list)
+    groups: dict[K, list[Entry]] = defaultdict(list)
     for item in items:
         groups[key(item)].append(item)
     return dict(groups)

@@ -23,7 +23,7 @@ def _instances_section(items: list[Entry], superseded: list[Entry]) -> str:
     for (run_name, task, method, model, oracle), members in group(
             [*items, *superseded], lambda e: (e.run.name, e.record.task, e.method, e.model, e.is_oracle)).items():
         badge = " <span class=\"badge oracle\">oracle: not an LLM</span>" if oracle else ""
-        parts.append(f"<h3>{escape(f'{task} · {method} · {model_label(model, oracle)}')}{badge} "  # type: ignore[arg-type]
+        parts.append(f"<h3>{escape(f'{task} · {method} · {model_label(model, oracle)}')}{badge} "
                      f"<span class=\"note\">run {escape(str(run_name))}</span></h3>")
         parts.append("<table><thead><tr><th>instance</th><th>tier</th><th>strict</th><th>paper</th><th>ratio</th>"
                      "<th>rounds</th></tr></thead><tbody>")

@@ -73,7 +73,7 @@ def read_config(folder: Path) -> dict[str, Any]:
             data = OmegaConf.to_container(cfg, resolve=False)
     except Exception as exc:
         raise ReportError(f"unreadable config {path}: {str(exc).splitlines()[0]}") from None
-    return data if isinstance(data, dict) else {}
+    return {str(key): value for key, value in data.items()} if isinstance(data, dict) else {}
 
 
 def load_runs(paths: list[Path]) -> list[Run]:
@@ -109,8 +109,8 @@ def complete_labels(records: list[ResultRecord], config: dict[str, Any]) -> list
     from csp.methods.base import method_label
     from csp.provenance import ProgramError, read_program, roles_from_config
 
-    method = config.get("method") if isinstance(config.get("method"), dict) else None
-    model = config.get("model") if isinstance(config.get("model"), dict) else {}
+    method: dict[str, Any] | None = config["method"] if isinstance(config.get("method"), dict) else None
+    model: dict[str, Any] = config["model"] if isinstance(config.get("model"), dict) else {}
     tag = None
     if method and method.get("program"):
         try:

@@ -63,7 +63,7 @@ def success_by_tier(items: list[Entry], out: Path, who: str, stem: str) -> Plot:
         mine = [e for e in items if e.record.task == task]
         for method in method_order(e.method for e in mine):
             by_tier = group((e for e in mine if e.method == method), lambda e: e.record.tier)
-            tiers = sorted(by_tier)  # type: ignore[type-var]
+            tiers = sorted(by_tier)
             ax.plot(tiers, [stats(by_tier[t]).pct_strict for t in tiers], marker="o", label=method)
         ax.set(title=task, xlabel="tier (complexity)", ylabel="success % (strict)", ylim=(-5, 105))
         _integer_ticks(ax, {e.record.tier for e in mine})
@@ -79,7 +79,7 @@ def rounds_sweeps(items: list[Entry]) -> dict[tuple[str, str], dict[int, list[En
     for key, members in group(items, lambda e: (e.record.task, e.variant or e.method)).items():
         by_rounds = group((e for e in members if e.run.max_rounds is not None), lambda e: e.run.max_rounds)
         if len(by_rounds) >= 2:
-            sweeps[key] = by_rounds  # type: ignore[index,assignment]
+            sweeps[key] = by_rounds  # type: ignore[assignment]  # keys are ints: entries without max_rounds are filtered out
     return sweeps
 
 
@@ -111,7 +111,7 @@ def ratio_distributions(items: list[Entry], out: Path, who: str, stem: str) -> P
     for ax, task in zip(axes, tasks, strict=True):
         mine = [e for e in with_ratio if e.record.task == task]
         methods = method_order(e.method for e in mine)
-        data = [[e.record.ratio for e in mine if e.method == m] for m in methods]
+        data = [[e.record.ratio for e in mine if e.method == m and e.record.ratio is not None] for m in methods]
         ax.boxplot(data, showmeans=True)
         for i, values in enumerate(data, start=1):
             ax.scatter([i] * len(values), values, s=8, alpha=0.5, color="black", zorder=3)
