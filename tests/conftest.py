@@ -1,12 +1,11 @@
-"""Test-wide settings: keep DSPy's cache and Hydra's outputs out of HOME and the checkout."""
+"""Test-wide settings: DSPy's disk cache in a fresh temporary folder, and reproducible property tests."""
 
 import os
 import tempfile
 
 # Set before dspy is imported anywhere: its disk cache must never land in HOME during tests.
-_CACHE = tempfile.mkdtemp(prefix="csp-dspy-cache-")
-os.environ.setdefault("DSPY_CACHEDIR", _CACHE)
-os.environ.setdefault("CSP_TEST", "1")
+if "DSPY_CACHEDIR" not in os.environ:
+    os.environ["DSPY_CACHEDIR"] = tempfile.mkdtemp(prefix="csp-dspy-cache-")
 
 # Property tests draw the same examples on every run, so a CI result can be reproduced exactly;
 # HYPOTHESIS_PROFILE=explore draws fresh ones to hunt for new counterexamples.
