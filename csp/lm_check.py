@@ -91,14 +91,14 @@ def check_model(config: ModelConfig, *, key: str = "model.", extra_params: dict[
     if extra_params and "logprobs" in extra_params and "logprobs" not in f.params:
         raise ModelRejected(f"{asked_by} needs log-probabilities, which {config.name} does not return (LiteLLM "
                             "lists no logprobs parameter for it); use another scoring or another model")
-    _dry_run(config, f, {**(extra_params or {})}, key)
+    _dry_run(config, f.sent_model, f.provider, {**(extra_params or {})}, key)
     if f.known and f.priced:
         return []
     return [f"warning: model {config.id} ({config.name}) has no price in LiteLLM's model map: its calls count "
             f"as $0 in results and budgets; set {_prices_hint(key, config)}"]
 
 
-def _dry_run(config: ModelConfig, f: ModelFacts, extra: dict[str, Any], key: str) -> None:
+def _dry_run(config: ModelConfig, sent_model: str, provider: str, extra: dict[str, Any], key: str) -> None:
     """Map the call's parameters as LiteLLM will, so anything else it would refuse is refused now."""
     offline_litellm()
     from litellm.utils import get_optional_params
@@ -107,7 +107,7 @@ def _dry_run(config: ModelConfig, f: ModelFacts, extra: dict[str, Any], key: str
     if config.logprobs:
         params["logprobs"] = True
     try:
-        get_optional_params(model=f.sent_model, custom_llm_provider=f.provider, drop_params=False, **params)
+        get_optional_params(model=sent_model, custom_llm_provider=provider, drop_params=False, **params)
     except Exception as exc:
         text = str(getattr(exc, "message", None) or exc).replace("litellm.UnsupportedParamsError: ", "")
         first = text.split(". ")[0].splitlines()[0]

@@ -16,6 +16,7 @@ from typing import Any
 
 import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
+from pydantic import BaseModel, ConfigDict, Field
 
 from csp.cli.errors import UsageError
 from csp.cli.run import hydra_command
@@ -23,6 +24,19 @@ from csp.context import evaluating
 from csp.tasks.base import Instance, Scoring, Task
 
 OPTIMIZERS = ("bootstrap", "mipro", "gepa")
+
+
+class OptimizerConfig(BaseModel):
+    """A `conf/optimizer` entry: the DSPy optimiser, its constructor parameters and extra `compile` arguments."""
+
+    model_config = ConfigDict(extra="allow")  # the optimiser's own constructor parameters
+
+    name: str
+    compile: dict[str, Any] = Field(default_factory=dict, description="extra arguments of the optimiser's compile")
+
+    def params(self) -> dict[str, Any]:
+        """The optimiser's constructor parameters."""
+        return dict(self.model_extra or {})
 
 
 def examples(task: Task, instances: list[Instance]) -> list[dspy.Example]:
@@ -65,10 +79,10 @@ def feedback_metric(task: Task):
     return metric
 
 
-def build_optimizer(config: dict[str, Any], task: Task, proposer: dspy.LM, threads: int) -> Any:
+def build_optimizer(config: OptimizerConfig, task: Task, proposer: dspy.LM, threads: int) -> Any:
     """The DSPy optimiser the `optimizer/` config names, with the validator as its metric."""
-    name = config["name"]
-    params = {k: v for k, v in config.items() if k not in {"name", "compile"}}
+    name = config.name
+    params = config.params()
     if name == "bootstrap":
         return dspy.BootstrapFewShot(metric=success_metric(task), **params)
     if name == "mipro":
@@ -97,19 +111,18 @@ def run(cfg: Any) -> float:
     from hydra.core.hydra_config import HydraConfig
     from omegaconf import OmegaConf
 
-    from csp.lm import MissingAPIKey, build_lm, check_credentials
+    from csp.lm import ROLES, MissingAPIKey, ModelConfig, build_lm, check_credentials
     from csp.lm_check import check_run_models
-    from csp.methods import build_method
+    from csp.methods import build_method, role_of
     from csp.methods.base import method_label
     from csp.provenance import ProgramProvenance, check_program_roles, read_program, role_models
     from csp.run.compose import settings_from
-    from csp.run.evaluate import role_of
     from csp.run.results import write_json_atomic
     from csp.tasks.base import get_task
     from csp.tasks.store import SpecError, load_instances
 
     out_dir = Path(HydraConfig.get().runtime.output_dir)
-    optimizer_cfg = OmegaConf.to_container(cfg.optimizer, resolve=True)
+    optimizer_cfg = OptimizerConfig.model_validate(OmegaConf.to_container(cfg.optimizer, resolve=True))
     train_n, dev_n = int(cfg.train_per_tier), int(cfg.dev_per_tier)
     tiers = list(cfg.tiers) if cfg.tiers else None
     threads = int(cfg.runner.concurrency)
@@ -119,7 +132,7 @@ def run(cfg: Any) -> float:
         task = get_task(settings.task.name)
         train = [i for i in load_instances(task.name, "train", per_tier=train_n) if not tiers or i.tier in tiers]
         dev = [i for i in load_instances(task.name, "dev", per_tier=dev_n) if not tiers or i.tier in tiers]
-        roles = {role: settings.roles.get(role, settings.model) for role in ("task", "check", "steer")}
+        roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
         check_credentials(list(roles.values()))
         for line in check_run_models(settings):  # the run's preflight: parameters, names, prices
             print(line, file=sys.stderr)
@@ -133,9 +146,9 @@ def run(cfg: Any) -> float:
     lms = {role: build_lm(c, task=task, instances=train + dev) for role, c in roles.items()}
     proposer = _proposer_lm(roles["task"].is_oracle, lms["task"])
     for name, predictor in program.named_predictors():
-        predictor.lm = lms[role_of(name, program)]
+        predictor.lm = lms[role_of(program, name)]
     print(f"optimising {settings.method.name} on {task.name}: {len(train)} train, {len(dev)} dev instances, "
-          f"optimizer {optimizer_cfg['name']}, model {settings.model.id}", file=sys.stderr)
+          f"optimizer {optimizer_cfg.name}, model {settings.model.id}", file=sys.stderr)
     with dspy.context(lm=lms["task"], adapter=ChatAdapter()):
         started = time.perf_counter()
         before, before_rows = evaluate(OnInstance(program), examples(task, dev), task, threads)
@@ -155,31 +168,31 @@ def run(cfg: Any) -> float:
         task=task.name, method=method_label(settings.method.params(), program_tag=start.tag if start else None),
         split="train", dev_split="dev",
         train_ids=[i.id for i in train], dev_ids=[i.id for i in dev], roles=role_models(roles),
-        proposer=("none" if optimizer_cfg["name"] == "bootstrap" else
+        proposer=("none" if optimizer_cfg.name == "bootstrap" else
                   "oracle/proposer (fixed proposal)" if proposer is not lms["task"] else roles["task"].id),
-        optimizer=optimizer_cfg["name"], optimizer_config=optimizer_cfg, created=datetime.now(UTC),
+        optimizer=optimizer_cfg.name, optimizer_config=optimizer_cfg.model_dump(), created=datetime.now(UTC),
         dev_before=before, dev_after=after, started_from=start)
     state = json.loads(path.read_text())
     state["provenance"] = provenance.model_dump(mode="json")
     write_json_atomic(path, state)
-    table = _table(provenance, optimizer_cfg["name"], len(train), len(dev), before, after, seconds, path)
+    table = _table(provenance, optimizer_cfg.name, len(train), len(dev), before, after, seconds, path)
     (out_dir / "optimize.md").write_text(table)
     (out_dir / "optimize.json").write_text(json.dumps({
         "task": task.name, "method": settings.method.name, "model": settings.model.id,
         "is_oracle": bool(provenance.oracle_roles), "roles": provenance.model_dump(mode="json")["roles"],
-        "optimizer": optimizer_cfg, "train": [i.id for i in train],
+        "optimizer": optimizer_cfg.model_dump(), "train": [i.id for i in train],
         "dev": [i.id for i in dev], "dev_before": before, "dev_after": after, "before": before_rows,
         "after": after_rows, "program": str(path), "seconds": seconds}, indent=1))
     print(table)
     return after
 
 
-def _compile_kwargs(optimizer_cfg: dict[str, Any], task: Task, dev: list[Instance]) -> dict[str, Any]:
+def _compile_kwargs(optimizer_cfg: OptimizerConfig, task: Task, dev: list[Instance]) -> dict[str, Any]:
     """Arguments of `compile`: the config's `compile:` section, and the dev set as validation set."""
-    kwargs = dict(optimizer_cfg.get("compile") or {})
-    if optimizer_cfg["name"] == "gepa":
+    kwargs = dict(optimizer_cfg.compile)
+    if optimizer_cfg.name == "gepa":
         kwargs["valset"] = examples(task, dev)
-    if optimizer_cfg["name"] == "mipro":
+    if optimizer_cfg.name == "mipro":
         kwargs.update(valset=examples(task, dev), requires_permission_to_run=False)
         kwargs.setdefault("minibatch_size", min(35, len(dev)))  # MIPRO refuses batches above the dev size
     return kwargs

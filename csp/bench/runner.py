@@ -27,16 +27,13 @@ from pathlib import Path
 from typing import Any
 
 from csp import sandbox
-from csp.oracle.engine import OracleEngine
+from csp.oracle.engine import Asked, OracleEngine
+from csp.oracle.roles import fence, reference_answer
 from csp.run.compose import compose_settings
 from csp.run.settings import RunSettings
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, Responder
 
 PHASES = ("prompt_s", "lm_s", "sandbox_s", "validate_s", "write_s")
-
-
-def fence(code: str) -> str:
-    return f"```python\n{code}```"
 
 
 class LightOracle(OracleEngine):
@@ -45,20 +42,22 @@ class LightOracle(OracleEngine):
     programs = 0
     write_code = True  # False: answers in prose and no programs, to time the LM path alone
 
-    def _answer(self, fields: list[str], instance: Any, last: str) -> dict[str, Any]:
+    def respond(self, asked: Asked) -> dict[str, Any]:
+        fields = asked.call.signature.output_fields
         if not self.write_code and "program" in fields:
-            return {"reasoning": "The stored plan.", "program": f"The plan is {self._reference_answer(instance)}"}
+            return {"reasoning": "The stored plan.",
+                    "program": f"The plan is {reference_answer(self.task, asked.instance)}"}
         if not self.write_code and "check_program" in fields:
             return {"check_program": "No checking program this time."}
         if "program" in fields or "check_program" in fields:
             with self._lock:
                 self.programs += 1
         if "program" in fields:
-            answer = self._reference_answer(instance)
+            answer = reference_answer(self.task, asked.instance)
             return {"reasoning": "The stored plan.", "program": fence(f"print({answer!r})\n")}
         if "check_program" in fields:
             return {"check_program": fence("import sys\nsys.stdin.read()\nprint('Correct')\n")}
-        return super()._answer(fields, instance, last)
+        return super().respond(asked)
 
 
 def light_responder(task_name: str, latency_s: float, write_code: bool = True) -> tuple[Responder, LightOracle]:

@@ -65,9 +65,10 @@ class Evaluator:
         self.task = get_task(settings.task.name)
         # Options of conf/task that change the question (e.g. pddl_in_prompt) are applied by tasks that
         # take them, and recorded with every result of such a task.
-        self.task_options = dict(settings.task.model_extra or {}) if hasattr(self.task, "configure") else {}
-        if self.task_options:
-            self.task = self.task.configure(**self.task_options)
+        configure = getattr(self.task, "configure", None)
+        self.task_options = dict(settings.task.model_extra or {}) if configure is not None else {}
+        if configure is not None and self.task_options:
+            self.task = configure(**self.task_options)
         self.all_instances = load_instances(settings.task.name, settings.split)
         self.benchmark = benchmark_id(settings.task.name, self.all_instances)
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)

@@ -69,7 +69,7 @@ class RayBackend:
         self.ray = ray
         connect(settings.runner.ray_address)
         self.settings_json = settings.model_dump_json()
-        self.gate = ray.remote(SlotGate).remote(settings.runner.max_rpm) if settings.runner.max_rpm else None
+        self.gate: Any = ray.remote(SlotGate).remote(settings.runner.max_rpm) if settings.runner.max_rpm else None
         self.task = ray.remote(evaluate_remote)
         self.budget = budget
 
