@@ -1,1 +1,1 @@
-"""Command-line entry points: run, tasks, bench and report."""
+"""Command lines: run, tasks (with `new`, the task scaffold), bench and report."""
