@@ -65,14 +65,18 @@ def test_generation_is_deterministic_and_reproduces_the_frozen_instance(name) ->
 
 
 @pytest.mark.parametrize("name", TASKS)
-def test_every_stored_reference_is_valid_under_strict_at_its_stored_cost(name) -> None:
-    # The full frozen split: all tasks together take a few seconds.
+def test_every_stored_reference_is_valid_in_both_scorings_at_its_stored_cost(name) -> None:
+    # The full frozen split: all tasks together take a few seconds. A plan strict accepts is one the
+    # released checkers' leniencies accept too, so `paper` must take every reference at the same cost.
     task = get_task(name)
     for instance in frozen(name):
-        assert instance.reference is not None, instance.id
-        verdict = task.check(instance, instance.reference.answer, Scoring.STRICT)
-        assert verdict.valid, (instance.id, verdict.code, verdict.message)
-        assert verdict.metrics["cost"] == instance.reference.cost, instance.id
+        reference = instance.reference
+        assert reference is not None, instance.id
+        assert reference.lower_bound <= reference.cost, instance.id
+        for scoring in Scoring:
+            verdict = task.check(instance, reference.answer, scoring)
+            assert verdict.valid, (instance.id, scoring, verdict.code, verdict.message)
+            assert verdict.metrics["cost"] == reference.cost, (instance.id, scoring)
 
 
 def _located_as_stated(verdict: Verdict, step: int | None, robot: str | None, time: float | None) -> bool:
