@@ -7,6 +7,7 @@ from typing import Any
 
 import dspy
 
+from csp.methods.result import MethodResult
 from csp.tasks.base import ClosedLoopTask, Instance, TrialRecord, Verdict
 from csp.variants.view import VariantTask
 
@@ -21,7 +22,7 @@ class ClosedLoop:
         self.instance = instance
         self.program = program
         self.options = task.trial_options_model.model_validate(task_config.get("trial") or {})
-        self.plans: list[dspy.Prediction] = []
+        self.plans: list[MethodResult] = []
         self.result: TrialRecord | None = None
 
     def plan(self, prompt: str) -> str:
@@ -35,20 +36,14 @@ class ClosedLoop:
         self.plans.append(pred)
         return self.view.to_plain(pred.answer) if self.view else pred.answer
 
-    def run(self) -> dspy.Prediction:
-        """Run the trial; the prediction holds the last plan, every plan call's trace and the trial record."""
+    def run(self) -> MethodResult:
+        """Run the trial; the result holds the last plan, every plan call's trace and the trial record."""
         self.result = self.task.run_trial(self.instance, self.plan, self.options)
         trial = self.result.model_dump(mode="json")
-        last = self.plans[-1] if self.plans else None
-        trace = [{**step, "data": {**step.get("data", {}), "plan_call": i}}
-                 for i, pred in enumerate(self.plans) for step in pred.trace]
-        pred = dspy.Prediction(
-            answer=last.answer if last else "", response_text=last.get("response_text", "") if last else "",
-            program_output=last.get("program_output") if last else None, trace=trace,
-            rounds=sum(int(p.get("rounds", 0)) for p in self.plans), stop_reason=trial.get("reason", ""),
+        return MethodResult.from_plan_calls(
+            self.plans, stop_reason=trial.get("reason", ""),
             extra={"trial": {k: v for k, v in trial.items() if k not in {"log", "frames"}},
                    "trial_log": trial.get("log", []), "plan_calls": len(self.plans)})
-        return pred
 
     def verdict(self) -> Verdict:
         """The task's verdict of the finished trial."""

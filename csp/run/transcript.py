@@ -8,6 +8,7 @@ from typing import Any
 from pydantic import BaseModel, Field, SerializerFunctionWrapHandler, model_serializer
 
 from csp.lm import entry_tokens, is_cached, real_cost
+from csp.methods.result import Transcript
 from csp.provenance import RoleModel
 from csp.tasks.base import Verdict
 
@@ -73,7 +74,7 @@ class InstanceTranscript(BaseModel):
     answer: str | None = None
     program_output: str | None = None
     response_text: str | None = None
-    trace: list[dict[str, Any]] = Field(default_factory=list, description="the method's steps, in order")
+    trace: Transcript = Field(default_factory=Transcript, description="the method's steps, in order")
     calls: list[LMCall] = Field(default_factory=list)
     strict: Verdict
     paper: Verdict
