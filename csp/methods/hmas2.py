@@ -17,7 +17,8 @@ No implementation for these tasks was published; the choices made here:
   objections the planner re-plans once with them as feedback (again under the syntactic check)
   and that step is executed without a second review (if no re-planned step passes the syntactic
   check, the reviewed step is executed). Single-robot tasks skip the review.
-* Stop at the goal or after `max_steps[task]` executed steps (`max_steps.default` otherwise).
+* Stop at the goal or after `max_steps[task]` executed steps (`max_steps.default` otherwise, else the
+  task's own `step_limit`).
   The answer is `task.assemble` of the executed steps.
 """
 
@@ -44,7 +45,7 @@ class HMAS2(dspy.Module):
 
     ROLES: ClassVar[dict[str, Role]] = {"planner": "task", "reviewer": "task"}
 
-    def __init__(self, task: Task, *, max_steps: dict[str, int] | int = 50, syntax_retries: int = 2):
+    def __init__(self, task: Task, *, max_steps: dict[str, int] | int | None = None, syntax_retries: int = 2):
         super().__init__()
         self.task = task
         self.max_steps = step_limit(task, max_steps)

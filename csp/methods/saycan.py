@@ -22,7 +22,7 @@ No implementation for these tasks was published; the choices made here:
   this episode has already been in (no progress), else 1; `end step` is 1.
 * The best score is taken; a best score of 0 ends the step (or the episode, if the step is empty).
 * Stop at the goal, when nothing feasible is left, or after `max_steps[task]` joint steps
-  (`max_steps.default` for tasks not named). The answer is `task.assemble` of the executed steps.
+  (`max_steps.default` for tasks not named, else the task's own `step_limit`). The answer is `task.assemble` of the executed steps.
 """
 
 from __future__ import annotations
@@ -52,8 +52,8 @@ class SayCan(dspy.Module):
 
     ROLES: ClassVar[dict[str, Role]] = {"rank": "task"}
 
-    def __init__(self, task: Task, *, k: int = 5, scoring: LikelihoodSource = "ranking", max_steps: dict[str, int] | int = 50,
-                 rank_decay: float = 0.25, revisit_factor: float = 0.5):
+    def __init__(self, task: Task, *, k: int = 5, scoring: LikelihoodSource = "ranking",
+                 max_steps: dict[str, int] | int | None = None, rank_decay: float = 0.25, revisit_factor: float = 0.5):
         super().__init__()
         if k < 1:
             raise ValueError("k must be at least 1")

@@ -25,12 +25,13 @@ def incremental(task: Task) -> StepwiseTask[Any]:
     return task
 
 
-def step_limit(task: Task, max_steps: int | dict[str, int]) -> int:
-    """The step limit for this task: one number, or a per-task table with a `default`."""
+def step_limit(task: Task, max_steps: int | dict[str, int] | None) -> int:
+    """The step limit for this task: the config's one number, or its table's entry for the task (else the
+    table's `default`), else the task's own `step_limit`."""
     if isinstance(max_steps, int):
         return max_steps
-    limits = dict(max_steps)
-    return int(limits.get(task.name, limits.get("default", 50)))
+    limits = dict(max_steps or {})
+    return int(limits.get(task.name, limits.get("default", incremental(task).step_limit)))
 
 
 def finish(task: Task, instance: Instance, steps: list[list[Action]], trace: Transcript, *,

@@ -12,7 +12,7 @@ from pydantic import BaseModel
 from csp.methods.base import method_label
 from csp.provenance import assignment
 from csp.report.load import Run
-from csp.report.published import METHODS, TASK_TITLES
+from csp.report.published import METHODS, PAPER_TASKS
 from csp.run.results import RESULTS_FILE, ResultRecord
 
 
@@ -165,7 +165,7 @@ def stats(items: Iterable[Entry]) -> Stats:
 
 def task_order(tasks: Iterable[str]) -> list[str]:
     """Tasks in the paper's row order, others after them alphabetically."""
-    paper = list(TASK_TITLES)
+    paper = list(PAPER_TASKS)
     return sorted(set(tasks), key=lambda t: (paper.index(t) if t in paper else len(paper), t))
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from csp.methods.result import MethodResult
-from csp.published.paper.reading import PaperReading, released_verdict
+from csp.published.paper.reading import released_verdict
 from csp.tasks.base import Instance, Scoring, Task, Verdict
 
 
@@ -15,7 +15,7 @@ def paper_verdict(task: Task, instance: Instance, result: MethodResult) -> Verdi
     too (csp.published.paper.reading). A task without one is solved when any of the final answer,
     the program output or the response text passes.
     """
-    reading: PaperReading | None = getattr(task, "paper_reading", None)
+    reading = task.paper_reading
     if reading is not None:
         return released_verdict(reading, result, lambda text: task.check(instance, text, Scoring.PAPER))
     first: Verdict | None = None

@@ -55,6 +55,16 @@ def test_step_limits_are_read_per_task():
     assert build_method({**params, "max_steps": {"default": 7}}, get_task("boxnet")).max_steps == 7
 
 
+@pytest.mark.parametrize("kind", ["saycan", "hmas2"])
+def test_without_a_configured_limit_a_step_wise_method_takes_the_tasks_own(kind):
+    # The shipped per-task tables are the tasks' own limits, so a table naming no task changes nothing.
+    table = settings_from(composed(f"method={kind}")).method.params()["max_steps"]
+    for name in ("boxlift", "gridworld", "path_drones", "pddl_gripper"):
+        task = get_task(name)
+        assert build_method({"name": kind, "kind": kind}, task).max_steps == task.step_limit
+        assert table.get(name, table["default"]) == task.step_limit
+
+
 def label(*overrides: str) -> str:
     return method_label(settings_from(composed(*overrides)).method.params())
 
