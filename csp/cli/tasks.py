@@ -1,4 +1,4 @@
-"""`python -m csp.tasks`: list, show, solve, validate, generate, verify and render task instances; create a family.
+"""`python -m csp.tasks`: list, show, solve, validate, generate, verify and render instances; import families; create one.
 
 Every command works for any registered task through the Task contract and the instance store.
 Commands live in `COMMANDS`; add one with the `@command(name, help, *arguments)` decorator.
