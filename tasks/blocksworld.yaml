@@ -23,8 +23,6 @@ tiers:
   - {blocks: 11, stacks: 4}
 limits:
   goal_stacks: 3
-  offline_seconds: 600
-  verify_budget_s: 2
 splits:
   train: {seed: 7000000, per_tier: 10}
   dev: {seed: 8000000, per_tier: 10}

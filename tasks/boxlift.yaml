@@ -21,8 +21,6 @@ tiers:
   - {boxes: 28, lifters: 7, weight: [40, 400], capacity: [50, 200]}
   - {boxes: 32, lifters: 6, weight: [60, 600], capacity: [70, 250]}
   - {boxes: 32, lifters: 7, weight: [60, 600], capacity: [70, 250]}
-limits:
-  reference_seconds: 600
 splits:
   train: {seed: 70000000, per_tier: 10}
   dev: {seed: 90000000, per_tier: 10}

@@ -14,7 +14,6 @@ limits:
   border_capacity: 4
   slip_prob: 0.1
   max_steps: 60
-  perception: state
 splits:
   train: {seed: 918300, per_tier: 10}
   dev: {seed: 958300, per_tier: 10}

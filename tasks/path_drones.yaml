@@ -15,11 +15,6 @@ tiers:
   - {drones: 6, obstacles: 2, hole: [0.6, 0.8]}
   - {drones: 7, obstacles: 3, hole: [0.6, 0.75]}
   - {drones: 8, obstacles: 4, hole: [0.55, 0.7]}
-limits:
-  v_max: 2.0
-  radius: 0.15
-  d_wall: 0.1
-  d_safe: 0.5
 splits:
   train: {seed: 5910000, per_tier: 20}
   dev: {seed: 5810000, per_tier: 10}

@@ -14,9 +14,6 @@ tiers:
   - {cars: 3, obstacles: 6, size: [1.4, 2.6], gap: 1.1}
   - {cars: 3, obstacles: 7, size: [1.4, 2.6], gap: 1.0}
   - {cars: 4, obstacles: 8, size: [1.4, 2.5], gap: 0.9}
-limits:
-  v_max: 2.0
-  radius: 0.3
 splits:
   train: {seed: 5900000, per_tier: 20}
   dev: {seed: 5800000, per_tier: 10}

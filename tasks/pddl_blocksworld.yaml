@@ -26,4 +26,3 @@ limits:
   reference_budget_s: 2
   # LM-cut alone does not prove the larger instances in time; iPDB's A* does (every instance proven).
   proof_fallback: {search: astar(ipdb()), budget_s: 45}
-  verify_budget_s: 2

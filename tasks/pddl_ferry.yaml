@@ -15,7 +15,6 @@ tiers:
 limits:
   generator: ferry
   reference_budget_s: 2
-  verify_budget_s: 2
 splits:
   train: {seed: 7003200, per_tier: 20}
   dev: {seed: 8003200, per_tier: 20}

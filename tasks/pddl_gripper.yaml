@@ -15,7 +15,6 @@ tiers:
 limits:
   generator: gripper
   reference_budget_s: 2
-  verify_budget_s: 2
 splits:
   train: {seed: 7003100, per_tier: 20}
   dev: {seed: 8003100, per_tier: 20}

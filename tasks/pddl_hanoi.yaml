@@ -15,7 +15,6 @@ tiers:
 limits:
   generator: hanoi
   reference_budget_s: 2
-  verify_budget_s: 2
 splits:
   train: {seed: 7003400, per_tier: 20}
   dev: {seed: 8003400, per_tier: 20}

@@ -15,7 +15,6 @@ tiers:
 limits:
   generator: logistics
   reference_budget_s: 2
-  verify_budget_s: 2
 splits:
   train: {seed: 7003500, per_tier: 20}
   dev: {seed: 8003500, per_tier: 20}

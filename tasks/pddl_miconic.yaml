@@ -15,7 +15,6 @@ tiers:
 limits:
   generator: miconic
   reference_budget_s: 2
-  verify_budget_s: 2
 splits:
   train: {seed: 7003300, per_tier: 20}
   dev: {seed: 8003300, per_tier: 20}

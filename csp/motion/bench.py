@@ -14,13 +14,17 @@ import time
 from csp.tasks.base import get_task, task_names
 from csp.tasks.store import SpecError, load_instances
 
-MOTION_TASKS = ("path_racecars", "path_drones", "shape_formation")
-PATH_TASKS = ("path_racecars", "path_drones")
+
+def motion_tasks() -> list[str]:
+    """The tasks whose plans are timed motions (their class says so)."""
+    return [name for name in task_names() if get_task(name).motion]
 
 
-def _registered(names) -> list[str]:
-    known = set(task_names())
-    return [n for n in names if n in known]
+def path_tasks() -> list[str]:
+    """The motion tasks of robots moving among obstacles (the shared MotionTask), which OMPL can plan too."""
+    from csp.motion.core import MotionTask
+
+    return [name for name in motion_tasks() if isinstance(get_task(name), MotionTask)]
 
 
 def verify(names: list[str]) -> None:
@@ -51,7 +55,7 @@ def compare(names: list[str], sample: int | None, planner: str, budget: float) -
     """Exact tangent-graph paths and the full reference schedule against OMPL paths to the same goal
     points: time per instance and path length per robot."""
     from csp.geometry import path_length
-    from csp.motion.core import GEOM_TOL, problem_of
+    from csp.motion.core import GEOM_TOL, motion_problem
     from csp.motion.exact import ExactPlanner
     from csp.motion.ompl_planner import ompl_path
 
@@ -66,7 +70,7 @@ def compare(names: list[str], sample: int | None, planner: str, budget: float) -
         instances = [i for i in load_instances(name) if sample is None or int(i.id.split("_")[1]) < sample]
         exact_times, ref_times, ompl_times, ratios, longer, failures = [], [], [], [], 0, 0
         for inst in instances:
-            problem = problem_of(inst)
+            problem = motion_problem(inst)
             started = time.perf_counter()
             exact = ExactPlanner(problem, GEOM_TOL)
             paths = {r.name: exact.path(r) for r in problem.robots}
@@ -106,6 +110,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-verify", action="store_true")
     args = parser.parse_args(argv)
     if not args.skip_verify:
-        verify(_registered(MOTION_TASKS))
-    compare(_registered(PATH_TASKS), args.sample, args.ompl, args.budget)
+        verify(motion_tasks())
+    compare(path_tasks(), args.sample, args.ompl, args.budget)
     return 0

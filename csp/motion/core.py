@@ -65,6 +65,7 @@ from csp.tasks.base import (
     Plan,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     Verdict,
@@ -109,7 +110,7 @@ class MotionPlan(Plan):
     trajectories: dict[str, list[tuple[float, float, float]]]
 
 
-def problem_of(instance: MotionInstance) -> MotionProblem:
+def motion_problem(instance: MotionInstance) -> MotionProblem:
     """The planner-side view of an instance."""
     robots = [RobotSpec(n, (r.start[0], r.start[1]), tuple(r.goal), r.radius) for n, r in instance.robots.items()]
     obstacles = {n: [(v[0], v[1]) for v in poly] for n, poly in instance.obstacles.items()}
@@ -368,7 +369,7 @@ def round_trajectory(traj: Trajectory, v_max: float, start: Sequence[float], dig
 
 def plan_visibility(instance: MotionInstance, max_expansions: int = 6000) -> dict[str, Trajectory] | None:
     """Prioritised space-time plans on visibility-graph roadmaps: the first priority order that works."""
-    problem = problem_of(instance)
+    problem = motion_problem(instance)
     planner = VisibilityPlanner(problem)
     roadmaps = {r.name: visibility_roadmap(planner.graph(r), r) for r in problem.robots}
     for order in candidate_orders(problem, roadmaps):
@@ -420,11 +421,12 @@ def finish_reference(task: Task, instance: MotionInstance, plan: dict[str, Traje
 
 
 def bind_time_limit(task: MotionTask, instance: MotionInstance) -> MotionInstance:
-    """The instance with T set by the generation rules, its reference attached; RejectedInstance when a
-    rule fails. Rules: the straight lines to the goal centres at v_max, all robots at once, are
-    invalid; T = 1.25 x the lower bound rounded down to 0.01 s (so T <= 1.25 x the reference);
-    with several robots, the fully sequential schedule (one robot moving at a time, each on its
-    exact shortest path) misses T; the reference fits T with 5 % to spare."""
+    """The instance with T set by the generation rules, without a reference (freezing solves it once);
+    RejectedInstance when a rule fails. Rules: the straight lines to the goal centres at v_max, all
+    robots at once, are invalid; T = 1.25 x the lower bound rounded down to 0.01 s (so T <= 1.25 x
+    the reference); with several robots, the fully sequential schedule (one robot moving at a time,
+    each on its exact shortest path) misses T; the exact planner's schedule for its first robot order
+    fits T with 5 % to spare (a check of the draw: its plan is not kept)."""
     loose = instance.model_copy(update={"t_max": 1e6, "reference": None})
     straight = {}
     for name, r in instance.robots.items():
@@ -437,35 +439,29 @@ def bind_time_limit(task: MotionTask, instance: MotionInstance) -> MotionInstanc
     t_max = math.floor((T_FACTOR * bound - 1e-9) * 100) / 100
     bound_inst = instance.model_copy(update={"t_max": t_max, "reference": None})
     if len(instance.robots) > 1:
-        problem = problem_of(bound_inst)
+        problem = motion_problem(bound_inst)
         exact = task.exact_planner(bound_inst)
         sequential = sum(exact.path(r).length for r in problem.robots) / instance.v_max
         if sequential <= t_max:
             raise RejectedInstance(f"one robot at a time fits T ({sequential:.2f} s <= {t_max:g} s)")
     try:
-        reference = task.solve(bound_inst, planner="exact:first")
+        first = task.solve(bound_inst, planner="exact:first")
     except RuntimeError as exc:
         raise RejectedInstance(str(exc)) from exc
-    if reference.cost * FIT_MARGIN > t_max:
-        raise RejectedInstance(f"the reference ({reference.cost:.2f} s) does not fit T = {t_max:g} s with margin")
-    return bound_inst.model_copy(update={"reference": reference})
-
-
-def with_reference(task: Task, instance: MotionInstance) -> MotionInstance:
-    """The instance with its reference plan attached, or RejectedInstance when the planner fails."""
-    try:
-        reference = task.solve(instance)
-    except RuntimeError as exc:
-        raise RejectedInstance(str(exc)) from exc
-    return instance.model_copy(update={"reference": reference})
+    if first.cost * FIT_MARGIN > t_max:
+        raise RejectedInstance(f"the reference ({first.cost:.2f} s) does not fit T = {t_max:g} s with margin")
+    return bound_inst
 
 
 # -- the shared Task -------------------------------------------------------------------------------
-class MotionTask(Task[MotionInstance, MotionPlan]):
+class MotionTask(Task[MotionInstance, MotionPlan], ReplayableTask[MotionInstance, MotionPlan]):
     """Everything the two motion tasks share; subclasses add the generator and the prompt wording."""
 
+    instance_model = MotionInstance
     plan_model = MotionPlan
     multi_robot = True
+    motion = True
+    step_limit = 30
     robot_word = "robot"
 
     def __init__(self) -> None:
@@ -487,7 +483,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         if key not in self._exact:
             if len(self._exact) >= 4:
                 self._exact.pop(next(iter(self._exact)))
-            self._exact[key] = ExactPlanner(problem_of(instance), GEOM_TOL)
+            self._exact[key] = ExactPlanner(motion_problem(instance), GEOM_TOL)
         return self._exact[key]
 
     def parse(self, text: str) -> MotionPlan | ParseError:
@@ -506,7 +502,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         started = time.perf_counter()
         if planner in ("exact", "exact:first"):
             exact = self.exact_planner(instance)
-            plan = plan_exact(problem_of(instance), exact, self.order_hints(instance, exact),
+            plan = plan_exact(motion_problem(instance), exact, self.order_hints(instance, exact),
                               max_orders=1 if planner == "exact:first" else None)
             if plan is None:
                 plan, planner = plan_visibility(instance), "exact+visibility"
@@ -515,7 +511,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
         elif planner.startswith("ompl:"):
             from csp.motion.ompl_planner import plan_ompl
 
-            plan = plan_ompl(problem_of(instance), planner.split(":", 1)[1], budget_s or 1.0)
+            plan = plan_ompl(motion_problem(instance), planner.split(":", 1)[1], budget_s or 1.0)
         else:
             raise ValueError(f"unknown planner {planner!r}; use 'exact', 'visibility' or 'ompl:BITstar' / ...")
         return finish_reference(self, instance, plan, planner, started)
@@ -523,7 +519,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
     def lower_bound(self, instance: MotionInstance) -> tuple[float, str]:
         """A sound makespan bound and how it was obtained: each robot's exact shortest path (tangent
         graph with arcs, validator slack applied) over v_max, the slowest robot's."""
-        problem = problem_of(instance)
+        problem = motion_problem(instance)
         exact = self.exact_planner(instance)
         value = max(exact.length_bound(r) for r in problem.robots) / instance.v_max
         return value, ("max over robots of the exact shortest path of the disk among the obstacles (tangent graph "
@@ -575,7 +571,7 @@ class MotionTask(Task[MotionInstance, MotionPlan]):
     def planner(self, instance: MotionInstance) -> VisibilityPlanner:
         key = f"{instance.id}:{instance.seed}"
         if key not in self._planners:
-            self._planners[key] = VisibilityPlanner(problem_of(instance))
+            self._planners[key] = VisibilityPlanner(motion_problem(instance))
         return self._planners[key]
 
     def initial_state(self, instance: MotionInstance) -> dict[str, tuple[tuple[float, float, float], ...]]:

@@ -71,7 +71,7 @@ def relative(path: Path, root: Path) -> str:
 
 def match_tiers(spec: TaskSpec, **params: Any) -> list[int]:
     """1-based tiers of `spec` whose parameters include every given key with the given value."""
-    return [k + 1 for k, tier in enumerate(spec.tiers) if all(tier.get(key) == value for key, value in params.items())]
+    return [k + 1 for k, tier in enumerate(spec.tiers) if all(getattr(tier, key, None) == value for key, value in params.items())]
 
 
 def one_tier(spec: TaskSpec, **params: Any) -> int:

@@ -15,8 +15,6 @@ from csp.report.plots import slug
 
 log = logging.getLogger(__name__)
 
-MOTION_TASKS = ("path_racecars", "path_drones", "shape_formation")
-
 
 def page_path(entry: Entry) -> Path:
     """The page's path relative to the report folder."""
@@ -166,6 +164,16 @@ def instance_html(entry: Entry, transcript: dict[str, Any] | None, *, plan_img: 
     return page(title, "\n".join(body))
 
 
+def _is_motion(task_name: str) -> bool:
+    """Whether the task's plans are motions to draw (a task no longer registered has none)."""
+    from csp.tasks.base import UnknownTask, get_task
+
+    try:
+        return get_task(task_name).motion
+    except UnknownTask:
+        return False
+
+
 def write_instance_page(entry: Entry, out: Path, *, draw_plans: bool) -> Path:
     """Write the page (and its drawing, for motion tasks) under `out`; returns its relative path."""
     rel = page_path(entry)
@@ -173,7 +181,7 @@ def write_instance_page(entry: Entry, out: Path, *, draw_plans: bool) -> Path:
     target.parent.mkdir(parents=True, exist_ok=True)
     transcript = entry.run.transcript(entry.record.instance_id)
     plan_img = ""
-    if draw_plans and entry.record.task in MOTION_TASKS and transcript is not None:
+    if draw_plans and _is_motion(entry.record.task) and transcript is not None:
         plan_img = render_plan(entry, transcript.get("answer"), target.with_suffix(".png"))
     elif transcript is not None:
         plan_img = _fact_states(entry, transcript.get("answer"))

@@ -40,6 +40,8 @@ _TABLE_I: dict[str, tuple[float, ...]] = {
     "shape_formation": (41.4, 8.6, 11.4, 37.1, 7.9, 12.9, 7.1, 10.0),
     "path_drones": (62.1, 15.7, 39.3, 45.7, 17.1, 20.7, 47.9, 54.3),
 }
+# The tasks the paper reports, in its row order (a task's title is its class's `title`).
+PAPER_TASKS: tuple[str, ...] = tuple(_TABLE_I)
 _GPT4O_AVERAGE: tuple[float, ...] = (52.3, 13.9, 30.5, 34.3, 15.8, 20.0, 41.3, 42.7)
 
 # Averages over the seven tasks for the other models (only these methods were reported).

@@ -1,4 +1,4 @@
-"""The Task contract every benchmark family implements, its data models and the task registry."""
+"""The Task contract (core, step-wise and closed-loop interfaces), its data models and the task registry."""
 
 from __future__ import annotations
 
@@ -7,9 +7,12 @@ import pkgutil
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from enum import StrEnum
-from typing import Any, ClassVar, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, ClassVar, Generic, Protocol, TypeVar, cast, runtime_checkable
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, model_validator
+
+if TYPE_CHECKING:  # the reading imports Verdict from here, so only the type checker imports it back
+    from csp.published.paper.reading import PaperReading
 
 
 class Scoring(StrEnum):
@@ -95,12 +98,6 @@ class ParseError(BaseModel):
     message: str
 
 
-class TierParams(BaseModel):
-    """One tier of a task spec: free-form parameters the task module validates itself."""
-
-    model_config = ConfigDict(extra="allow")
-
-
 class SplitSpec(BaseModel):
     """A split of the instance set (test is frozen on disk; train/dev come from their own seeds)."""
 
@@ -110,8 +107,21 @@ class SplitSpec(BaseModel):
     per_tier: int
 
 
+class NoLimits(BaseModel):
+    """The limits of a family whose spec sets none."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+ParamsT = TypeVar("ParamsT", bound=BaseModel)
+
+
 class TaskSpec(BaseModel):
-    """The task spec YAML `tasks/<task>.yaml`: tiers, counts, seeds and limits."""
+    """The task spec YAML `tasks/<task>.yaml`: tiers, counts, seeds and limits.
+
+    Tiers and limits are validated into the task's own `tier_model` and `limits_model` as the spec
+    loads, so a misspelt or missing parameter stops at load with the task, tier and field named.
+    """
 
     model_config = ConfigDict(extra="forbid")
 
@@ -121,10 +131,32 @@ class TaskSpec(BaseModel):
     description: str = ""
     per_tier: int = Field(gt=0)
     seed: int
-    tiers: list[dict[str, Any]] = Field(min_length=1)
-    limits: dict[str, Any] = Field(default_factory=dict)
+    # SerializeAsAny: dumped as the family's models, not as the empty BaseModel the field names.
+    tiers: list[SerializeAsAny[BaseModel]] = Field(min_length=1)
+    limits: SerializeAsAny[BaseModel] = Field(default_factory=NoLimits)
     splits: dict[str, SplitSpec] = Field(default_factory=dict)
     max_attempts_per_instance: int = 1000
+
+    @model_validator(mode="before")
+    @classmethod
+    def _typed_parameters(cls, data: Any) -> Any:
+        """Validate the raw tiers and limits into the models the task declares."""
+        if not isinstance(data, dict) or not isinstance(data.get("task"), str):
+            return data  # the field validation reports the missing or malformed task name
+        task = get_task(data["task"])
+        typed = dict(data)
+        typed["tiers"] = [_params(task.tier_model, raw, f"task {task.name} tier {number}")
+                          for number, raw in enumerate(data.get("tiers") or [], start=1)]
+        typed["limits"] = _params(task.limits_model, data.get("limits") or {}, f"task {task.name} limits")
+        return typed
+
+    def tier_params(self, tier: int, model: type[ParamsT]) -> ParamsT:
+        """The parameters of `tier` (1-based) as the task's tier model."""
+        return _narrow(self.tiers[tier - 1], model)
+
+    def limits_as(self, model: type[ParamsT]) -> ParamsT:
+        """The spec's limits as the task's limits model."""
+        return _narrow(self.limits, model)
 
     def split(self, name: str) -> SplitSpec:
         """Seed and count of a split; `test` is the frozen default split."""
@@ -135,12 +167,31 @@ class TaskSpec(BaseModel):
         return self.splits[name]
 
 
+def _params(model: type[BaseModel], raw: Any, where: str) -> BaseModel:
+    """`raw` validated into `model`; a failure names where it is and the first field at fault."""
+    if isinstance(raw, model):
+        return raw
+    try:
+        return model.model_validate(raw)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        field = ".".join(map(str, first["loc"]))
+        message = str(first["ctx"]["error"]) if "error" in first.get("ctx", {}) else first["msg"]
+        raise ValueError(f"{where}: {f'{field}: ' if field else ''}{message}") from None
+
+
+def _narrow(params: BaseModel, model: type[ParamsT]) -> ParamsT:
+    if not isinstance(params, model):
+        raise TypeError(f"spec parameters are {type(params).__name__}, not {model.__name__}")
+    return params
+
+
 class RejectedInstance(Exception):
     """Raised by a generator for a draw that must not become an instance (unsolvable, degenerate)."""
 
 
 class IllegalAction(Exception):
-    """Raised by `Task.apply_step` when a step is illegal in the given state."""
+    """Raised by `StepwiseTask.apply_step` when a step is illegal in the given state."""
 
     def __init__(self, code: str, message: str):
         super().__init__(message)
@@ -160,20 +211,35 @@ class Action(BaseModel):
 
 InstanceT = TypeVar("InstanceT", bound=Instance)
 PlanT = TypeVar("PlanT", bound=Plan)
+# The protocols only take instances and plans in, so their type variables are contravariant.
+InstanceIn = TypeVar("InstanceIn", bound=Instance, contravariant=True)
+PlanIn = TypeVar("PlanIn", bound=Plan, contravariant=True)
 
 
 class Task(ABC, Generic[InstanceT, PlanT]):
-    """A benchmark family: six questions (models, generate, prompt, parse, validate, solve)."""
+    """A benchmark family's core: generate, prompt, parse, validate, solve and format answers.
+
+    What a family offers beyond the core it declares by also subclassing `StepwiseTask`,
+    `ReplayableTask` or `ClosedLoopTask`; everything else about the family that other layers need
+    (its report title, whether plans are motions) is a class attribute read through the registry.
+    """
 
     name: ClassVar[str]
+    title: ClassVar[str]  # the family's name in reports and tables
     instance_model: ClassVar[type[Instance]]
     plan_model: ClassVar[type[Plan]]
+    tier_model: ClassVar[type[BaseModel]]
+    limits_model: ClassVar[type[BaseModel]] = NoLimits
     multi_robot: ClassVar[bool] = False
+    motion: ClassVar[bool] = False  # plans are timed trajectories, drawn as paths in the instance pages
+    # Which texts the paper's released evaluation hands its checker; None for a task it never published.
+    paper_reading: ClassVar[PaperReading | None] = None
 
-    # -- the six questions -------------------------------------------------------------
+    # -- the core -----------------------------------------------------------------------
     @abstractmethod
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> InstanceT:
-        """Draw one instance of `tier` (1-based) from `seed`; raise RejectedInstance to skip it."""
+        """Draw one instance of `tier` (1-based) from `seed`; raise RejectedInstance to skip it.
+        Generators never solve: references are added when the instances are frozen."""
 
     def symmetry_key(self, instance: InstanceT) -> str:
         """The problem up to renaming of its colours, agents or blocks: the generator rejects an
@@ -199,37 +265,6 @@ class Task(ABC, Generic[InstanceT, PlanT]):
     @abstractmethod
     def format_answer(self, instance: InstanceT, plan: PlanT) -> str:
         """Render a plan in the task's answer format (text `parse` reads back)."""
-
-    # -- incremental interface for step-wise methods (SayCan, HMAS-2) ------------------------
-    def initial_state(self, instance: InstanceT) -> Any:
-        raise NotImplementedError(f"{self.name} has no incremental interface")
-
-    def legal_actions(self, instance: InstanceT, state: Any) -> list[Action]:
-        """Every single-robot action legal in `state`."""
-        raise NotImplementedError(f"{self.name} has no incremental interface")
-
-    def apply_step(self, instance: InstanceT, state: Any, actions: list[Action]) -> Any:
-        """The state after one joint step; raises IllegalAction if the step is illegal."""
-        raise NotImplementedError(f"{self.name} has no incremental interface")
-
-    def is_goal(self, instance: InstanceT, state: Any) -> bool:
-        raise NotImplementedError(f"{self.name} has no incremental interface")
-
-    def distance_to_goal(self, instance: InstanceT, state: Any) -> float:
-        """A cheap estimate of remaining cost (lower is closer), used to judge progress."""
-        raise NotImplementedError(f"{self.name} has no incremental interface")
-
-    def assemble(self, instance: InstanceT, steps: list[list[Action]]) -> str:
-        """Answer text for a plan built step by step from chosen actions."""
-        raise NotImplementedError(f"{self.name} has no incremental interface")
-
-    def describe_state(self, instance: InstanceT, state: Any) -> str:
-        """A short text of the current state for step-wise prompts."""
-        return repr(state)
-
-    def plan_steps(self, instance: InstanceT, plan: PlanT) -> list[list[Action]]:
-        """A parsed plan as the joint steps of the incremental interface (to replay a reference)."""
-        raise NotImplementedError(f"{self.name} cannot replay a plan step by step")
 
     # -- shared behaviour ------------------------------------------------------------------
     def check_paper(self, instance: InstanceT, text: str) -> Verdict:
@@ -263,15 +298,94 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         return verdict
 
     def load_instance(self, data: dict[str, Any]) -> InstanceT:
-        return self.instance_model.model_validate(data)  # type: ignore[return-value]
+        """An instance of this task from its stored (YAML) fields."""
+        return cast(InstanceT, self.instance_model.model_validate(data))
+
+
+# The optional interfaces are runtime-checkable Protocols that families also subclass explicitly: the
+# subclassing makes a family say what it offers (and a missing method fails at instantiation, since
+# the methods are abstract), while the structural isinstance check also answers for wrappers that
+# forward attributes to their task (the variants' view), which an ABC registration could not.
+
+
+@runtime_checkable
+class StepwiseTask(Protocol[InstanceIn]):
+    """The incremental interface step-wise methods (SayCan, HMAS-2) plan through, one joint step at a time."""
+
+    step_limit: ClassVar[int]  # joint steps per episode unless the method's config overrides it
+
+    @abstractmethod
+    def initial_state(self, instance: InstanceIn) -> Any:
+        """The state before any step."""
+
+    @abstractmethod
+    def legal_actions(self, instance: InstanceIn, state: Any) -> list[Action]:
+        """Every single-robot action legal in `state`."""
+
+    @abstractmethod
+    def apply_step(self, instance: InstanceIn, state: Any, actions: list[Action]) -> Any:
+        """The state after one joint step; raises IllegalAction if the step is illegal."""
+
+    @abstractmethod
+    def is_goal(self, instance: InstanceIn, state: Any) -> bool:
+        """Whether `state` meets the instance's goal."""
+
+    @abstractmethod
+    def distance_to_goal(self, instance: InstanceIn, state: Any) -> float:
+        """A cheap estimate of remaining cost (lower is closer), used to judge progress."""
+
+    @abstractmethod
+    def assemble(self, instance: InstanceIn, steps: list[list[Action]]) -> str:
+        """Answer text for a plan built step by step from chosen actions."""
+
+    def describe_state(self, instance: InstanceIn, state: Any) -> str:
+        """A short text of the current state for step-wise prompts."""
+        return repr(state)
+
+
+@runtime_checkable
+class ReplayableTask(StepwiseTask[InstanceIn], Protocol[InstanceIn, PlanIn]):
+    """A step-wise task that can also cut a parsed plan into its joint steps (to replay a reference)."""
+
+    @abstractmethod
+    def plan_steps(self, instance: InstanceIn, plan: PlanIn) -> list[list[Action]]:
+        """A parsed plan as the joint steps of the incremental interface."""
+
+
+Planner = Callable[[str], str]  # a closed-loop planner: the scene's prompt text in, answer text out
+
+
+class TrialRecord(BaseModel):
+    """What every closed-loop trial reports; a family's trial record subclasses it with its own fields."""
+
+    success: bool = Field(description="whether the trial reached the goal in the simulator")
+    reason: str = Field(description="why the trial ended, for people")
+
+
+@runtime_checkable
+class ClosedLoopTask(Protocol[InstanceIn]):
+    """A task judged by trials: its simulator runs the plan, perceives the scene and asks the planner
+    again after every surprise, so the verdict is the trial's, not a check of one answer text."""
+
+    trial_options_model: ClassVar[type[BaseModel]]  # the run config's `task.trial` options, typed
+
+    @abstractmethod
+    def run_trial(self, instance: InstanceIn, planner: Planner, options: BaseModel) -> TrialRecord:
+        """Run one trial of `instance`, asking `planner` for a plan each time the scene changes."""
+
+    @abstractmethod
+    def trial_verdict(self, instance: InstanceIn, trial: TrialRecord) -> Verdict:
+        """The verdict of a finished trial (valid verdicts carry metrics['cost'])."""
 
 
 # -- registry ------------------------------------------------------------------------------
-_REGISTRY: dict[str, type[Task]] = {}
+TaskClassT = TypeVar("TaskClassT", bound=type[Task[Any, Any]])
+_REGISTRY: dict[str, type[Task[Any, Any]]] = {}
+_INSTANCES: dict[str, Task[Any, Any]] = {}  # one task object per name, so caches kept on a task live on
 _DISCOVERED = False
 
 
-def register(cls: type[Task]) -> type[Task]:
+def register(cls: TaskClassT) -> TaskClassT:
     """Class decorator: make a task available by its `name`."""
     _REGISTRY[cls.name] = cls
     return cls
@@ -279,15 +393,15 @@ def register(cls: type[Task]) -> type[Task]:
 
 # Spec-driven families (e.g. csp.tasks.pddl): one class serves many tasks found in `tasks/`, so a
 # family registers how to list its task names and how to build a task by name (None if not its own).
-_FAMILIES: list[tuple[Callable[[], list[str]], Callable[[str], Task | None]]] = []
+_FAMILIES: list[tuple[Callable[[], list[str]], Callable[[str], Task[Any, Any] | None]]] = []
 
 
-def register_family(names: Callable[[], list[str]], make: Callable[[str], Task | None]) -> None:
+def register_family(names: Callable[[], list[str]], make: Callable[[str], Task[Any, Any] | None]) -> None:
     """Make every task of a spec-driven family available: `names()` lists them, `make(name)` builds one."""
     _FAMILIES.append((names, make))
 
 
-def _from_family(name: str) -> Task | None:
+def _from_family(name: str) -> Task[Any, Any] | None:
     for _names, make in _FAMILIES:
         task = make(name)
         if task is not None:
@@ -309,7 +423,7 @@ def _discover() -> None:
 
 
 def task_names() -> list[str]:
-    """The built-in tasks (each a module of csp.tasks); `all_task_names` adds the spec-driven families."""
+    """The built-in tasks (each a package of csp.tasks); `all_task_names` adds the spec-driven families."""
     _discover()
     return sorted(_REGISTRY)
 
@@ -321,15 +435,24 @@ def all_task_names() -> list[str]:
 
 
 class UnknownTask(KeyError):
+    """`get_task` was asked for a name no family registers; the message lists the known ones."""
+
     def __str__(self) -> str:
         return str(self.args[0])
 
 
-def get_task(name: str) -> Task:
-    """The task instance registered under `name`."""
+def get_task(name: str) -> Task[Any, Any]:
+    """The task registered under `name`: one object per name per process."""
+    task = _INSTANCES.get(name)
+    if task is None:
+        task = _INSTANCES[name] = _build(name)
+    return task
+
+
+def _build(name: str) -> Task[Any, Any]:
     if name not in _REGISTRY and name.isidentifier():
-        # Most tasks live in a module of their own name: importing just it keeps start-up cheap
-        # (sandboxed oracle programs call this), falling back to importing every task module.
+        # Most tasks live in a package of their own name: importing just it keeps start-up cheap
+        # (sandboxed oracle programs call this), falling back to importing every task package.
         try:
             importlib.import_module(f"csp.tasks.{name}")
         except ModuleNotFoundError as exc:

@@ -55,7 +55,11 @@ def load_spec(task: str, path: Path | None = None) -> TaskSpec:
         return TaskSpec.model_validate(data)
     except ValidationError as exc:
         first = exc.errors()[0]
-        raise SpecError(f"malformed task spec {path}: {'.'.join(map(str, first['loc']))}: {first['msg']}") from exc
+        # A tier or limit the task's own models reject arrives as a ValueError that already names
+        # the task, tier and field; a field of the spec itself is named by its location.
+        where = ".".join(map(str, first["loc"]))
+        message = str(first["ctx"]["error"]) if not where and "error" in first.get("ctx", {}) else first["msg"]
+        raise SpecError(f"malformed task spec {path}: {f'{where}: ' if where else ''}{message}") from exc
 
 
 def dump_yaml(data: dict[str, Any]) -> str:

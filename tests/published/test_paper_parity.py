@@ -24,7 +24,7 @@ from typing import Any
 
 import pytest
 
-from csp.published.importer import FORMATS, distinct
+from csp.published.importer import distinct, formats
 from csp.tasks import store
 from csp.tasks.base import Scoring, get_task
 from csp.tasks.blocksworld import search as blocksworld_search
@@ -393,7 +393,7 @@ CASES: dict[str, tuple[Callable, Callable]] = {
 
 
 def published_instances(task: str) -> list:
-    found, _dropped = distinct(FORMATS[task].read(ROOT, store.load_spec(task)).found)
+    found, _dropped = distinct(formats()[task].read(ROOT, store.load_spec(task)).found)
     instances = [f.instance for f in found]
     limit = SAMPLE.get(task)
     if limit and len(instances) > limit:

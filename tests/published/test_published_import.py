@@ -11,9 +11,10 @@ from pathlib import Path
 import pytest
 
 from csp.cli import tasks as cli
-from csp.published.importer import better, import_published
+from csp.published.importer import import_published
 from csp.tasks import store
 from csp.tasks.base import Reference
+from csp.tasks.freeze import better
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).parent / "fixtures" / "dataset_gather"

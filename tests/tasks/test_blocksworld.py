@@ -194,12 +194,12 @@ def test_generator_is_deterministic_and_respects_tiers():
         params = SPEC.tiers[tier - 1]
         a = TASK.generate(SPEC, tier, 1234 + tier, "t")
         assert a == TASK.generate(SPEC, tier, 1234 + tier, "t")
-        assert len(a.initial) == params["stacks"] and len(a.goal) == 3
-        letters = [chr(65 + i) for i in range(params["blocks"])]
+        assert len(a.initial) == params.stacks and len(a.goal) == 3
+        letters = [chr(65 + i) for i in range(params.blocks)]
         assert sorted(b for s in a.initial for b in s) == letters
         assert sorted(b for s in a.goal for b in s) == letters
         assert all(list(s) == sorted(s) for s in a.goal)
-    assert {(t["blocks"], t["stacks"]) for t in SPEC.tiers} == {(b, s) for b in range(5, 12) for s in (3, 4)}
+    assert {(t.blocks, t.stacks) for t in SPEC.tiers} == {(b, s) for b in range(5, 12) for s in (3, 4)}
 
 
 def test_frozen_set_is_what_the_generator_makes():

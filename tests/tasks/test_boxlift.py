@@ -12,7 +12,7 @@ from csp.tasks.boxlift.bounds import aggregate, lower_bound
 from csp.tasks.boxlift.colgen import config_bound, dive
 from csp.tasks.boxlift.cpsat import feasible_in, solve_boxlift
 from csp.tasks.boxlift.greedy import first_fit_plan, greedy_estimate, greedy_plan
-from csp.tasks.boxlift.task import BoxLiftInstance, TierParams
+from csp.tasks.boxlift.task import BoxLiftInstance, BoxLiftTier
 
 TASK = get_task("boxlift")
 SPEC = store.load_spec("boxlift")
@@ -228,8 +228,8 @@ def test_format_answer_round_trips() -> None:
 
 # -- generator ---------------------------------------------------------------------------------
 def test_generator_is_deterministic_and_respects_tiers() -> None:
-    for tier, raw in enumerate(SPEC.tiers, start=1):
-        params = TierParams.model_validate(raw)
+    for tier in range(1, len(SPEC.tiers) + 1):
+        params = SPEC.tier_params(tier, BoxLiftTier)
         for seed in (11, 12):
             try:
                 a = TASK.generate(SPEC, tier, seed, "a")
@@ -250,13 +250,14 @@ def test_spec_matches_published_tiers() -> None:
         (20, 7, 40, 400, 50, 200), (24, 7, 40, 400, 50, 200), (28, 6, 40, 400, 50, 200), (28, 7, 40, 400, 50, 200),
         (32, 6, 60, 600, 70, 250), (32, 7, 60, 600, 70, 250),
     ]
-    got = [(t["boxes"], t["lifters"], *t["weight"], *t["capacity"]) for t in SPEC.tiers]
+    tiers = [SPEC.tier_params(k, BoxLiftTier) for k in range(1, len(SPEC.tiers) + 1)]
+    got = [(t.boxes, t.lifters, *t.weight, *t.capacity) for t in tiers]
     assert got == published
     assert SPEC.per_tier * len(SPEC.tiers) == 140
 
 
 def test_generator_rejects_unliftable_draws() -> None:
-    spec = SPEC.model_copy(update={"tiers": [{"boxes": 5, "lifters": 1, "weight": [90, 100], "capacity": [10, 20]}]})
+    spec = SPEC.model_copy(update={"tiers": [BoxLiftTier(boxes=5, lifters=1, weight=(90, 100), capacity=(10, 20))]})
     with pytest.raises(RejectedInstance):
         TASK.generate(spec, 1, 3, "a")
 

@@ -222,7 +222,7 @@ def test_generator_is_deterministic_and_respects_tiers():
     for tier, params in enumerate(spec.tiers, start=1):
         a = TASK.generate(spec, tier, 123 + tier, "t")
         assert a == TASK.generate(spec, tier, 123 + tier, "t")
-        assert (a.rows, a.cols) == (params["rows"], params["cols"])
+        assert (a.rows, a.cols) == (params.rows, params.cols)
         assert list(a.boxes) == list(a.targets) == ["blue", "red", "green"]
 
 

@@ -13,10 +13,10 @@ from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.task import (
     DONE,
     OFF,
-    ArmSpec,
-    BowlSpec,
     Boxnet3dInstance,
-    BoxSpec,
+    TableArm,
+    TableBowl,
+    TableBox,
     ZoneSpec,
     problem_from_text,
     problem_of,
@@ -31,13 +31,13 @@ BOTH = (Scoring.STRICT, Scoring.PAPER)
 def make(boxes: dict[str, tuple[str, list[float]]], bowls: dict[str, list[float]], n_arms: int = 3,
          capacity: int = 4) -> Boxnet3dInstance:
     zones = layout.zones(n_arms)
-    arms = {a: ArmSpec(base=b, reach=[z for z, s in zones.items() if a in s["arms"]])
+    arms = {a: TableArm(base=b, reach=[z for z, s in zones.items() if a in s["arms"]])
             for a, b in layout.arm_bases(n_arms).items()}
     return Boxnet3dInstance(
         id="x", tier=1, seed=0, arms=arms,
         zones={z: ZoneSpec(kind=s["kind"], rect=s["rect"]) for z, s in zones.items()},
-        boxes={n: BoxSpec(color=c, position=xy) for n, (c, xy) in boxes.items()},
-        bowls={f"bowl_{c}": BowlSpec(color=c, center=xy, radius=layout.BOWL_RADIUS) for c, xy in bowls.items()},
+        boxes={n: TableBox(color=c, position=xy) for n, (c, xy) in boxes.items()},
+        bowls={f"bowl_{c}": TableBowl(color=c, center=xy, radius=layout.BOWL_RADIUS) for c, xy in bowls.items()},
         box_size=layout.BOX_SIZE, border_capacity=capacity,
     )
 
@@ -59,7 +59,7 @@ def verdict(answer: str, scoring: Scoring = Scoring.STRICT, inst: Boxnet3dInstan
 def test_zones_from_positions():
     assert problem_of(SMALL).start == {"box_red": "region_1", "box_blue": "border_1_2", "box_green": "region_3"}
     assert problem_of(SMALL).bowl_zone == {"bowl_red": "region_3", "bowl_blue": "region_2", "bowl_green": "region_3"}
-    inside = SMALL.model_copy(update={"boxes": {**SMALL.boxes, "box_red": BoxSpec(color="red", position=[1.16, 0.14])}})
+    inside = SMALL.model_copy(update={"boxes": {**SMALL.boxes, "box_red": TableBox(color="red", position=[1.16, 0.14])}})
     assert problem_of(inside).start["box_red"] == DONE
 
 
@@ -91,7 +91,7 @@ def test_reference_is_optimal_on_the_small_scene():
         ("pick_place(arm_1, box_red, border_1_2)", "border_full", 0, SMALL.model_copy(update={"border_capacity": 1})),
         ("pick_place(arm_2, box_blue, bowl_blue)", "goal_not_reached", None, SMALL),
         ("pick_place(arm_1, box_red, border_1_2)", "box_unreachable", 0,
-         SMALL.model_copy(update={"boxes": {**SMALL.boxes, "box_red": BoxSpec(color="red", position=[-3.0, 0.0])}})),
+         SMALL.model_copy(update={"boxes": {**SMALL.boxes, "box_red": TableBox(color="red", position=[-3.0, 0.0])}})),
     ],
 )
 def test_each_rule_has_its_code(answer, code, step, inst):
@@ -192,8 +192,8 @@ def test_prompt_example_parses_and_prompt_round_trips():
 
 
 def test_prompt_states_done_and_lost_boxes():
-    boxes = {**SMALL.boxes, "box_red": BoxSpec(color="red", position=[1.15, 0.15]),
-             "box_green": BoxSpec(color="green", position=[-3.0, 0.0])}
+    boxes = {**SMALL.boxes, "box_red": TableBox(color="red", position=[1.15, 0.15]),
+             "box_green": TableBox(color="green", position=[-3.0, 0.0])}
     text = TASK.prompt(SMALL.model_copy(update={"boxes": boxes}))
     assert "box_red (red) in bowl_red (done)" in text and "box_green (green) outside every zone" in text
     assert problem_from_text(text).start == {"box_red": DONE, "box_blue": "border_1_2", "box_green": OFF}
@@ -245,7 +245,7 @@ def test_frozen_set_size_and_tiers():
     assert len(FROZEN) == 60
     for inst in FROZEN:
         tier = SPEC.tiers[inst.tier - 1]
-        assert len(inst.arms) == tier["arms"] and len(inst.boxes) == tier["boxes"] == len(inst.bowls)
+        assert len(inst.arms) == tier.arms and len(inst.boxes) == tier.boxes == len(inst.bowls)
         p = problem_of(inst)
         assert all(z not in (DONE, OFF) for z in p.start.values())
         for border in (z for z, k in p.zone_kind.items() if k == "border"):
@@ -290,7 +290,7 @@ def test_drawing_follows_the_plan(tmp_path):
     assert stopped is None and pos["box_red"] == SMALL.bowls["bowl_red"].center
     pos, _ = positions_at(SMALL, plan, 2.0)  # after two actions box_red waits on border_1_2
     assert problem_of(SMALL.model_copy(update={"boxes": {
-        n: BoxSpec(color=b.color, position=pos[n]) for n, b in SMALL.boxes.items()}})).start["box_red"] == "border_1_2"
+        n: TableBox(color=b.color, position=pos[n]) for n, b in SMALL.boxes.items()}})).start["box_red"] == "border_1_2"
     _, stopped = positions_at(SMALL, TASK.parse("pick_place(arm_2, box_blue, bowl_blue)\n"
                                                 "pick_place(arm_2, box_red, border_1_2)"), None)
     assert stopped == 1

@@ -155,8 +155,8 @@ def test_generator_is_deterministic_and_respects_tiers():
         for seed in range(5):
             a = TASK.generate(spec, tier, 1000 * tier + seed, "t")
             assert a == TASK.generate(spec, tier, 1000 * tier + seed, "t")
-            assert (a.rows, a.cols) == (params["rows"], params["cols"])
-            assert params["min_boxes"] <= len(a.initial) <= params["max_boxes"]
+            assert (a.rows, a.cols) == (params.rows, params.cols)
+            assert params.min_boxes <= len(a.initial) <= params.max_boxes
             assert list(a.initial) == [f"box{k + 1}" for k in range(len(a.initial))]
             assert len(set(a.initial.values())) == len(set(a.goal.values())) == len(a.initial)
             assert a.initial != a.goal

@@ -184,8 +184,8 @@ def test_prompt_states_the_instance_and_its_example_parses_and_is_legal() -> Non
 
 
 def test_generator_is_deterministic_and_respects_the_tier() -> None:
-    for tier, raw in enumerate(SPEC.tiers, start=1):
-        params = GridworldTier.model_validate(raw)
+    for tier in range(1, len(SPEC.tiers) + 1):
+        params = SPEC.tier_params(tier, GridworldTier)
         a = TASK.generate(SPEC, tier, 12345, "t_x")
         assert a == TASK.generate(SPEC, tier, 12345, "t_x")
         assert (a.rows, a.cols, len(a.goals), len(a.obstacles)) == (params.rows, params.cols, params.goals,
@@ -195,7 +195,7 @@ def test_generator_is_deterministic_and_respects_the_tier() -> None:
 
 
 def test_published_tiers_are_in_the_spec() -> None:
-    tiers = [tuple(GridworldTier.model_validate(t).model_dump().values()) for t in SPEC.tiers]
+    tiers = [tuple(t.model_dump().values()) for t in SPEC.tiers]
     assert tiers == [(4, 4, 4, 5), (4, 5, 4, 5), (5, 5, 4, 5), (5, 5, 6, 8), (5, 6, 7, 10), (6, 6, 7, 10),
                      (6, 7, 7, 10)]
     assert SPEC.per_tier == 20

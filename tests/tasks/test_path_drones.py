@@ -11,9 +11,10 @@ from hypothesis import strategies as st
 
 from csp.geometry import time_parameterise
 from csp.motion.bounds import gate_spacing, turn_taking_bound
-from csp.motion.core import MotionInstance, MotionRobot, problem_of
+from csp.motion.core import MotionInstance, MotionRobot, motion_problem
 from csp.motion.exact import ExactPlanner
 from csp.tasks.base import Scoring, get_task
+from csp.tasks.path_drones.task import DroneTier
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("path_drones")
@@ -109,11 +110,11 @@ def test_every_frozen_reference_is_valid_under_both_scorings():
 def test_tier_parameters_are_respected():
     spec = load_spec("path_drones")
     for inst in load_instances("path_drones"):
-        params = spec.tiers[inst.tier - 1]
-        assert len(inst.robots) == params["drones"]
-        assert len(inst.obstacles) == params["obstacles"] + 2
+        params = spec.tier_params(inst.tier, DroneTier)
+        assert len(inst.robots) == params.drones
+        assert len(inst.obstacles) == params.obstacles + 2
         lo, hi = inst.obstacles["wall_lower"][2][1], inst.obstacles["wall_upper"][0][1]
-        assert params["hole"][0] - 1e-9 <= hi - lo <= params["hole"][1] + 1e-9
+        assert params.hole[0] - 1e-9 <= hi - lo <= params.hole[1] + 1e-9
         # Too narrow for two drones abreast with their margins.
         assert hi - lo < 2 * (inst.clearance + 0.15) + inst.separation
 
@@ -137,7 +138,7 @@ def test_visibility_paths_are_never_longer_than_ompl_paths():
     from csp.motion.roadmap import VisibilityPlanner
 
     inst = load_instances("path_drones")[70]
-    problem = problem_of(inst)
+    problem = motion_problem(inst)
     vis = VisibilityPlanner(problem)
     for robot in problem.robots[:3]:
         length, path = vis.shortest_path(robot)
@@ -153,7 +154,7 @@ def test_generation_rules_hold_on_every_frozen_instance():
         assert not TASK.check(inst.model_copy(update={"t_max": 1e6}), straight_answer(inst)).valid, inst.id
         assert ref.cost * 1.05 <= inst.t_max < 1.25 * ref.cost, inst.id
     for inst in load_instances("path_drones")[::13]:
-        problem = problem_of(inst)
+        problem = motion_problem(inst)
         exact = ExactPlanner(problem)
         assert sum(exact.path(r).length for r in problem.robots) / inst.v_max > inst.t_max, inst.id
 
@@ -163,7 +164,7 @@ def test_the_bound_sees_the_queue_at_the_hole():
     robots = {"drone_1": {"start": [3.0, 2.5], "goal": [6.7, 2.2, 7.3, 2.8], "radius": 0.15},
               "drone_2": {"start": [3.0, 3.5], "goal": [6.7, 3.2, 7.3, 3.8], "radius": 0.15}}
     inst = room().model_copy(update={"robots": {n: MotionRobot(**r) for n, r in robots.items()}})
-    problem = problem_of(inst)
+    problem = motion_problem(inst)
     exact = ExactPlanner(problem)
     single = max(exact.length_bound(r) for r in problem.robots) / inst.v_max
     bound, method = TASK.lower_bound(inst)

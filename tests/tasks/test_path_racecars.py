@@ -9,9 +9,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.geometry import position_at, segment_polygon_distance
-from csp.motion.core import MotionInstance, problem_of
+from csp.motion.core import MotionInstance, motion_problem
 from csp.motion.exact import ExactPlanner
 from csp.tasks.base import IllegalAction, Scoring, get_task
+from csp.tasks.path_racecars.task import RacecarTier
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("path_racecars")
@@ -177,8 +178,8 @@ def test_every_frozen_reference_is_valid_under_both_scorings():
 def test_tier_parameters_are_respected():
     spec = load_spec("path_racecars")
     for inst in load_instances("path_racecars"):
-        params = spec.tiers[inst.tier - 1]
-        assert len(inst.robots) == params["cars"] and len(inst.obstacles) == params["obstacles"]
+        params = spec.tier_params(inst.tier, RacecarTier)
+        assert len(inst.robots) == params.cars and len(inst.obstacles) == params.obstacles
 
 
 def test_generator_is_deterministic_and_matches_frozen_files():
@@ -202,7 +203,7 @@ def test_visibility_paths_are_never_longer_than_ompl_paths():
     from csp.motion.roadmap import VisibilityPlanner
 
     for inst in load_instances("path_racecars")[30::50]:
-        problem = problem_of(inst)
+        problem = motion_problem(inst)
         vis = VisibilityPlanner(problem)
         for robot in problem.robots:
             length, path = vis.shortest_path(robot)
@@ -221,7 +222,7 @@ def test_generation_rules_hold_on_every_frozen_instance():
             abs(inst.t_max - 1.25 * ref.lower_bound) <= 0.0100001, inst.id
         assert ref.cost * 1.05 <= inst.t_max < 1.25 * ref.cost, inst.id
     for inst in load_instances("path_racecars")[40::9]:
-        problem = problem_of(inst)
+        problem = motion_problem(inst)
         exact = ExactPlanner(problem)
         assert sum(exact.path(r).length for r in problem.robots) / inst.v_max > inst.t_max, inst.id
 

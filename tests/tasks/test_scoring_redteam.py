@@ -15,14 +15,15 @@ from hypothesis import strategies as st
 
 from csp.published.paper import _SPAN, spans
 from csp.tasks import store
-from csp.tasks.base import Reference, Scoring, Verdict, get_task
+from csp.tasks.base import Reference, Scoring, Verdict, get_task, task_names
 from csp.tasks.blocksworld.task import BlocksworldInstance
 from csp.tasks.boxlift.task import BoxLiftInstance
 from csp.tasks.boxnet.task import BoxnetInstance
 from csp.tasks.boxnet_v2.task import BoxnetV2Instance
 from csp.tasks.gridworld.task import GridworldInstance
 
-TASKS = ("blocksworld", "boxlift", "boxnet", "boxnet_v2", "gridworld")
+# Every task with a released checker (its class says how the paper's evaluation read answers).
+TASKS = tuple(name for name in task_names() if get_task(name).paper_reading is not None)
 STRICT, PAPER = Scoring.STRICT, Scoring.PAPER
 HUGE = "9" * 5000  # more digits than int() converts (4300) and than a float holds (it becomes inf)
 

@@ -11,17 +11,19 @@ import random
 import statistics
 
 import pytest
+import yaml
 
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.shape_formation import plan as shape_plan
 from csp.tasks.shape_formation.task import (
     ShapeFormationInstance,
     ShapeFormationPlan,
+    ShapeFormationTier,
     grids_of,
     outline_of,
     scene_of,
 )
-from csp.tasks.store import SpecError, load_instances, load_spec
+from csp.tasks.store import SpecError, load_instances, load_spec, spec_path
 
 TASK = get_task("shape_formation")
 
@@ -315,12 +317,14 @@ def test_generator_deterministic_distinct_and_follows_tiers(frozen):
     assert len({i.content_key() for i in frozen}) == len(frozen)
     kinds = {"circle": ("circle", 0), "triangle": ("polygon", 3), "square": ("polygon", 4), "line": ("line", 0)}
     for inst in frozen:
-        tier = spec.tiers[inst.tier - 1]
-        assert [(s.type, len(getattr(s, "vertices", []))) for s in inst.shapes] == [kinds[k] for k in tier["shapes"]]
+        tier = spec.tier_params(inst.tier, ShapeFormationTier)
+        assert [(s.type, len(getattr(s, "vertices", []))) for s in inst.shapes] == [kinds[k] for k in tier.shapes]
         counts = [sum(b.color == s.color for b in inst.boxes.values()) for s in inst.shapes]
-        assert counts == tier["boxes"] and len(inst.bowls) == tier["bowls"]
-        assert inst.t_max == tier["t_max"] if "t_max" in tier else math.ceil(inst.reference.cost * tier["t_factor"]
-                                                                             * 10 - 1e-9) / 10 == inst.t_max
+        assert counts == tier.boxes and len(inst.bowls) == tier.bowls
+        if tier.t_factor is None:
+            assert inst.t_max == tier.t_max
+        else:
+            assert math.ceil(inst.reference.cost * tier.t_factor * 10 - 1e-9) / 10 == inst.t_max
         assert len({s.color for s in inst.shapes}) == len(inst.shapes)
     assert sum(len(i.boxes) for i in frozen if i.tier == 7) > sum(len(i.boxes) for i in frozen if i.tier == 1)
 
@@ -395,10 +399,11 @@ def test_drawer_renders_plans_and_violations(tmp_path, frozen):
         assert out.stat().st_size > 1000
 
 
-def test_a_tier_with_both_or_neither_time_limit_rule_is_refused():
-    spec = load_spec("shape_formation")
-    for change in ({"t_max": 25}, {"t_factor": None}):
-        tiers = [{**spec.tiers[2], **change}] if "t_max" in change else [{k: v for k, v in spec.tiers[2].items()
-                                                                          if k != "t_factor"}]
-        with pytest.raises(SpecError, match="exactly one of t_max and t_factor"):
-            TASK.generate(spec.model_copy(update={"tiers": tiers}), 1, 1, "x")
+def test_a_tier_with_both_or_neither_time_limit_rule_is_refused_when_the_spec_loads(tmp_path):
+    data = yaml.safe_load(spec_path("shape_formation").read_text())
+    third = {k: v for k, v in data["tiers"][2].items() if k not in ("t_max", "t_factor")}
+    for tier in ({**third, "t_max": 25, "t_factor": 1.5}, third):
+        path = tmp_path / "shape_formation.yaml"
+        path.write_text(yaml.safe_dump({**data, "tiers": [tier]}))
+        with pytest.raises(SpecError, match="task shape_formation tier 1: needs exactly one of t_max and t_factor"):
+            load_spec("shape_formation", path)

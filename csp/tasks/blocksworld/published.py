@@ -19,7 +19,7 @@ from csp.published.common import (
     one_tier,
 )
 from csp.tasks.base import TaskSpec
-from csp.tasks.blocksworld.task import BlocksworldInstance
+from csp.tasks.blocksworld.task import BlocksworldInstance, BlocksworldLimits
 
 TASK = "blocksworld"
 FOLDER = "Blocksworld_dataset"
@@ -60,7 +60,7 @@ def parse_text(text: str, instance_id: str, tier: int) -> BlocksworldInstance:
 def read(root: Path, spec: TaskSpec) -> Reading:
     """Every published Blocksworld instance under `root`, in file-name order."""
     reading = Reading()
-    goal_stacks = int(spec.limits.get("goal_stacks", 3))
+    goal_stacks = spec.limits_as(BlocksworldLimits).goal_stacks
     for directory in entries(root / FOLDER):
         match = _DIR.match(directory.name)
         path = directory / FILE

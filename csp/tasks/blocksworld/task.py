@@ -45,6 +45,7 @@ from csp.tasks.base import (
     Plan,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -74,6 +75,23 @@ _DECORATION = re.compile(r"[*_`]")
 _SECOND_ENDPOINT = re.compile(r"\b(?:to|from)\s+(?:stack\s*)?[^\s,;]*\d", re.IGNORECASE)
 _STACK_NUMBER = re.compile(r"^(?:stack\s*)?[0-9]+$", re.IGNORECASE)
 _DEFAULT_OFFLINE_S = 600.0
+
+
+class BlocksworldTier(BaseModel):
+    """One tier of the spec: how many blocks on how many stacks."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    blocks: int
+    stacks: int
+
+
+class BlocksworldLimits(BaseModel):
+    """The spec's limits: how many goal towers every instance has."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    goal_stacks: int = 3
 
 
 class BlocksworldInstance(Instance):
@@ -175,20 +193,24 @@ def _move_text(block: str, src: int | str, dst: int | str) -> str:
 
 
 @register
-class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan]):
+class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[BlocksworldInstance, BlocksworldPlan]):
     """The Blocksworld family: generator, prompt, parser, validator and optimal reference solver."""
 
     name = "blocksworld"
+    title = "Blocksworld"
     instance_model = BlocksworldInstance
     plan_model = BlocksworldPlan
+    tier_model = BlocksworldTier
+    limits_model = BlocksworldLimits
+    step_limit = 40
     # The texts the released evaluation hands its checker (csp/tasks/blocksworld/README.md, `paper`).
     paper_reading = PaperReading(script="run_Blocksworld_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="empty")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BlocksworldInstance:
         """Blocks in random order on uniform initial stacks; alphabetical towers on uniform goal stacks."""
-        params = spec.tiers[tier - 1]
-        n_blocks, n_stacks = int(params["blocks"]), int(params["stacks"])
-        n_goal = int(spec.limits.get("goal_stacks", 3))
+        params = spec.tier_params(tier, BlocksworldTier)
+        n_blocks, n_stacks = params.blocks, params.stacks
+        n_goal = spec.limits_as(BlocksworldLimits).goal_stacks
         if not (1 <= n_blocks <= 26 and n_goal >= 1 and n_stacks >= max(n_goal, 3)):
             raise ValueError(f"blocksworld tier {tier}: need 1..26 blocks and at least max(3, goal stacks) stacks")
         rng = random.Random(seed)

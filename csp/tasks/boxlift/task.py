@@ -46,6 +46,7 @@ from csp.tasks.base import (
     Plan,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -61,7 +62,7 @@ _STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
 _SOLVER = "boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per step count (1 worker)"
 
 
-class TierParams(BaseModel):
+class BoxLiftTier(BaseModel):
     """One BoxLift tier: counts and the inclusive ranges weights and capacities are drawn from."""
 
     model_config = ConfigDict(extra="forbid")
@@ -104,19 +105,22 @@ class BoxLiftPlan(Plan):
 
 
 @register
-class BoxLift(Task[BoxLiftInstance, BoxLiftPlan]):
+class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance, BoxLiftPlan]):
     """Boxes of integer weight, lifters of integer capacity; fewest steps, within the greedy budget."""
 
     name = "boxlift"
+    title = "BoxLift"
     instance_model = BoxLiftInstance
     plan_model = BoxLiftPlan
+    tier_model = BoxLiftTier
     multi_robot = True
+    step_limit = 20
     # The texts the released evaluation hands its checker (csp/tasks/boxlift/README.md, `paper`).
     paper_reading = PaperReading(script="run_BoxLift_RoboSteer_test.py", judges_response=False, token_limit=2000, on_timeout="empty")
 
     # -- generate ---------------------------------------------------------------------------
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxLiftInstance:
-        params = TierParams.model_validate(spec.tiers[tier - 1])
+        params = spec.tier_params(tier, BoxLiftTier)
         rng = random.Random(seed)
         boxes = [rng.randint(*params.weight) for _ in range(params.boxes)]
         lifters = [rng.randint(*params.capacity) for _ in range(params.lifters)]

@@ -53,7 +53,7 @@ import re
 import time
 from typing import Any
 
-from pydantic import Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
@@ -63,6 +63,7 @@ from csp.tasks.base import (
     ParseError,
     Plan,
     Reference,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -214,7 +215,7 @@ def agent_name(square: Square) -> str:
     return f"Agent{centre_text(square)}"
 
 
-def problem_of(instance: BoxnetInstance) -> GridProblem:
+def grid_problem(instance: BoxnetInstance) -> GridProblem:
     """The solver's view: grid size and per colour the box and target squares."""
     colours = [c for c in COLOURS if c in instance.boxes]
     return GridProblem(
@@ -314,20 +315,32 @@ def _validate_strict(instance: BoxnetInstance, plan: BoxnetPlan) -> Verdict:
 
 
 # -- the task --------------------------------------------------------------------------------
+class BoxnetTier(BaseModel):
+    """One tier of the spec: the grid's size."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    rows: int = Field(gt=0)
+    cols: int = Field(gt=0)
+
+
 @register
-class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
+class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, BoxnetPlan]):
     """BoxNet on a grid of unit squares, answers as JSON lists of per-step agent actions."""
 
     name = "boxnet"
+    title = "BoxNet"
     instance_model = BoxnetInstance
     plan_model = BoxnetPlan
+    tier_model = BoxnetTier
     multi_robot = True
+    step_limit = 40
     # The texts the released evaluation hands its checker (csp/tasks/boxnet/README.md, `paper`).
     paper_reading = PaperReading(script="run_BoxNet1_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetInstance:
-        params = spec.tiers[tier - 1]
-        rows, cols = int(params["rows"]), int(params["cols"])
+        params = spec.tier_params(tier, BoxnetTier)
+        rows, cols = params.rows, params.cols
         rng = random.Random(seed)
 
         def draw() -> tuple[float, float]:
@@ -397,7 +410,7 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
 
     def solve(self, instance: BoxnetInstance, budget_s: float | None = None) -> Reference:
         start = time.perf_counter()
-        result = solve_boxnet(problem_of(instance), budget_s)
+        result = solve_boxnet(grid_problem(instance), budget_s)
         colours = [c for c in COLOURS if c in instance.boxes]
         plan = BoxnetPlan(steps=[
             [(agent_name(arm), action_text(colours[k], dest)) for k, arm, dest in step] for step in result.steps
@@ -445,7 +458,7 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan]):
         return all(where is None for where in state)
 
     def distance_to_goal(self, instance: BoxnetInstance, state: State) -> float:
-        problem = problem_of(instance)
+        problem = grid_problem(instance)
         return float(sum(problem.distance(k, where) for k, where in enumerate(state)))
 
     def assemble(self, instance: BoxnetInstance, steps: list[list[Action]]) -> str:

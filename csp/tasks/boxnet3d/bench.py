@@ -13,7 +13,7 @@ import argparse
 import time
 
 from csp.tasks.boxnet3d.sim.loop import run_trial
-from csp.tasks.boxnet3d.task import solve_text
+from csp.tasks.boxnet3d.task import Boxnet3dLimits, Boxnet3dTier, solve_text
 from csp.tasks.store import load_instances, load_spec
 
 
@@ -24,7 +24,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--slip-prob", type=float, default=None, help="default: the task spec's limit")
     args = ap.parse_args(argv)
     spec = load_spec("boxnet3d")
-    slip = spec.limits.get("slip_prob", 0.1) if args.slip_prob is None else args.slip_prob
+    limits = spec.limits_as(Boxnet3dLimits)
+    slip = limits.slip_prob if args.slip_prob is None else args.slip_prob
     instances = load_instances("boxnet3d")
     print(f"boxnet3d closed loop, reference planner, perception={args.perception}, slip_prob={slip}, "
           f"{args.trials} trial(s) per arm count")
@@ -37,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
         for inst in chosen:
             c0 = time.process_time()
             r = run_trial(inst, solve_text, perception=args.perception, slip_prob=slip,
-                          max_steps=int(spec.limits.get("max_steps", 60)))
+                          max_steps=limits.max_steps)
             cpu += time.process_time() - c0
             wall += r.wall_seconds
             sim += r.sim_seconds
@@ -47,7 +48,8 @@ def main(argv: list[str] | None = None) -> int:
             replans += r.replans
             slips += r.slips
         n = max(len(chosen), 1)
-        print(f"{spec.tiers[tier - 1]['arms']:>4} {spec.tiers[tier - 1]['boxes']:>5} {ok:>2}/{len(chosen):<2} "
+        params = spec.tier_params(tier, Boxnet3dTier)
+        print(f"{params.arms:>4} {params.boxes:>5} {ok:>2}/{len(chosen):<2} "
               f"{actions / n:>8.1f} {ref / n:>5.1f} {replans / n:>7.1f} {slips / n:>5.1f} {wall / n:>12.2f} "
               f"{cpu / n:>11.2f} {sim / n:>11.2f} {sim / max(wall, 1e-9):>8.2f} {sim / max(cpu, 1e-9):>7.2f}")
     return 0

@@ -47,15 +47,19 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from csp.tasks.base import (
     Action,
+    ClosedLoopTask,
     IllegalAction,
     Instance,
     ParseError,
     Plan,
+    Planner,
     Reference,
     RejectedInstance,
     Scoring,
+    StepwiseTask,
     Task,
     TaskSpec,
+    TrialRecord,
     Verdict,
     register,
 )
@@ -66,7 +70,26 @@ DONE = "done"  # zone marker of a box inside its own bowl
 OFF = "outside"  # zone marker of a box that lies in no zone (off the band, or unseen)
 
 
-class ArmSpec(BaseModel):
+class Boxnet3dTier(BaseModel):
+    """One tier of the spec: how many arms and boxes."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    arms: int = Field(ge=2)
+    boxes: int = Field(ge=1)
+
+
+class Boxnet3dLimits(BaseModel):
+    """The spec's limits: border capacity for the generator, slip chance and action limit for the bench."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    border_capacity: int = 4
+    slip_prob: float = 0.1
+    max_steps: int = 60
+
+
+class TableArm(BaseModel):
     """One arm: base position on the table and the zones it can reach."""
 
     model_config = ConfigDict(extra="forbid")
@@ -82,13 +105,17 @@ class ZoneSpec(BaseModel):
     rect: list[float]
 
 
-class BoxSpec(BaseModel):
+class TableBox(BaseModel):
+    """A coloured box lying on the table."""
+
     model_config = ConfigDict(extra="forbid")
     color: str
     position: list[float] = Field(description="[x, y] of the box centre on the table")
 
 
-class BowlSpec(BaseModel):
+class TableBowl(BaseModel):
+    """A bowl on the table that takes the boxes of its colour."""
+
     model_config = ConfigDict(extra="forbid")
     color: str
     center: list[float]
@@ -99,10 +126,10 @@ class Boxnet3dInstance(Instance):
     """A seeded scene: arms in a row, their zones, colour boxes and same-colour bowls."""
 
     task: str = "boxnet3d"
-    arms: dict[str, ArmSpec]
+    arms: dict[str, TableArm]
     zones: dict[str, ZoneSpec]
-    boxes: dict[str, BoxSpec]
-    bowls: dict[str, BowlSpec]
+    boxes: dict[str, TableBox]
+    bowls: dict[str, TableBowl]
     box_size: float
     border_capacity: int
 
@@ -123,7 +150,7 @@ class Boxnet3dPlan(Plan):
 
 # -- the symbolic problem ----------------------------------------------------------------------
 @dataclass
-class Problem:
+class RegionProblem:
     """The region graph and a box placement; built from an instance or from prompt text."""
 
     reach: dict[str, list[str]]  # arm -> zones
@@ -180,9 +207,9 @@ def box_zone(instance: Boxnet3dInstance, name: str) -> str:
     return layout.zone_at(rects, box.position) or OFF
 
 
-def problem_of(instance: Boxnet3dInstance) -> Problem:
+def problem_of(instance: Boxnet3dInstance) -> RegionProblem:
     rects = {z: spec.rect for z, spec in instance.zones.items()}
-    return Problem(
+    return RegionProblem(
         reach={a: list(s.reach) for a, s in instance.arms.items()},
         zone_kind={z: s.kind for z, s in instance.zones.items()},
         bowl_zone={b: layout.zone_at(rects, s.center) or OFF for b, s in instance.bowls.items()},
@@ -193,7 +220,7 @@ def problem_of(instance: Boxnet3dInstance) -> Problem:
     )
 
 
-def check_action(p: Problem, state: dict[str, str], act: PickPlace) -> tuple[str, str] | None:
+def check_action(p: RegionProblem, state: dict[str, str], act: PickPlace) -> tuple[str, str] | None:
     """The (code, reason) that makes `act` illegal in `state`, or None when it is legal."""
     if act.arm not in p.reach:
         return "unknown_arm", f"there is no arm {act.arm!r}"
@@ -227,14 +254,14 @@ def check_action(p: Problem, state: dict[str, str], act: PickPlace) -> tuple[str
     return None
 
 
-def apply_action(p: Problem, state: dict[str, str], act: PickPlace) -> dict[str, str]:
+def apply_action(p: RegionProblem, state: dict[str, str], act: PickPlace) -> dict[str, str]:
     """The placement after a legal action."""
     new = dict(state)
     new[act.box] = DONE if act.destination in p.bowl_zone else act.destination
     return new
 
 
-def validate_problem(p: Problem, actions: list[PickPlace], scoring: Scoring = Scoring.STRICT) -> Verdict:
+def validate_problem(p: RegionProblem, actions: list[PickPlace], scoring: Scoring = Scoring.STRICT) -> Verdict:
     """Judge a sequence of actions from the problem's start placement."""
     state = dict(p.start)
     applied = 0
@@ -254,7 +281,7 @@ def validate_problem(p: Problem, actions: list[PickPlace], scoring: Scoring = Sc
     return Verdict.ok(cost=float(len(actions) if scoring == Scoring.STRICT else applied))
 
 
-def reference_actions(p: Problem) -> tuple[list[PickPlace], int]:
+def reference_actions(p: RegionProblem) -> tuple[list[PickPlace], int]:
     """Per-box shortest paths, boxes on borders first (frees slots); returns actions and lower bound."""
     paths: dict[str, list[tuple[str, str]]] = {}
     for box in sorted(p.start):
@@ -296,7 +323,7 @@ _BOWL_LINE = re.compile(r"^- (bowl_\S+) \((\w+)\) in (\S+) at", re.M)
 _BOX_LINE = re.compile(r"^- (box_\S+) \((\w+)\) (in (\S+)( \(done\))?|outside every zone) at", re.M)
 
 
-def problem_from_text(text: str) -> Problem:
+def problem_from_text(text: str) -> RegionProblem:
     """Read the region graph and box placement back from a prompt (raises ValueError if absent)."""
     reach = {m[1]: [z.strip() for z in m[2].split(",")] for m in _ARM_LINE.finditer(text)}
     cap = _CAP_LINE.search(text)
@@ -309,7 +336,7 @@ def problem_from_text(text: str) -> Problem:
     for m in _BOX_LINE.finditer(text):
         color[m[1]] = m[2]
         start[m[1]] = OFF if m[3] == "outside every zone" else (DONE if m[5] else m[4])
-    return Problem(reach=reach, zone_kind=zone_kind, bowl_zone={b: v[1] for b, v in bowls.items()},
+    return RegionProblem(reach=reach, zone_kind=zone_kind, bowl_zone={b: v[1] for b, v in bowls.items()},
                    bowl_color={b: v[0] for b, v in bowls.items()}, box_color=color, start=start,
                    capacity=int(cap[1]))
 
@@ -354,14 +381,35 @@ def _name(value: Any) -> str:
     return canonical_text(value).strip().strip("'\"").strip().lower()
 
 
+class TrialOptions(BaseModel):
+    """A closed-loop trial's settings (the run config's `task.trial`): perception, slips and limits."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    perception: Literal["state", "camera"] = Field(default="state", description="how the scene is observed")
+    slip_prob: float = Field(default=0.1, ge=0, le=1, description="chance that an executed action slips")
+    max_steps: int = Field(default=60, ge=1, description="executed actions before the trial stops")
+    max_plans: int | None = Field(default=None, ge=1, description="planner calls; default max_steps")
+    seed: int | None = Field(default=None, description="the slips' random seed; default the instance's")
+    forced_slips: tuple[int, ...] = Field(default=(), description="indices of actions that always slip")
+    frames_dir: str | None = Field(default=None, description="where to write rendered frames, if anywhere")
+    frame_every: int = Field(default=24, ge=1, description="simulation steps between frames")
+    gui: bool = False
+
+
 @register
-class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
+class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan], StepwiseTask[Boxnet3dInstance],
+                   ClosedLoopTask[Boxnet3dInstance]):
     """BoxNet on a PyBullet table: generator, prompt, parser, region-graph validator, reference planner."""
 
     name: ClassVar[str] = "boxnet3d"
+    title: ClassVar[str] = "BoxNet3D"
     instance_model: ClassVar[type[Instance]] = Boxnet3dInstance
     plan_model: ClassVar[type[Plan]] = Boxnet3dPlan
-    closed_loop: ClassVar[bool] = True
+    tier_model: ClassVar[type[BaseModel]] = Boxnet3dTier
+    limits_model: ClassVar[type[BaseModel]] = Boxnet3dLimits
+    step_limit: ClassVar[int] = 50
+    trial_options_model: ClassVar[type[BaseModel]] = TrialOptions
 
     # -- generation ----------------------------------------------------------------------------
 
@@ -375,8 +423,8 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
         return repr((pairs, sorted(repr(x) for x in rest.items())))
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> Boxnet3dInstance:
-        params = spec.tiers[tier - 1]
-        n_arms, n_boxes = int(params["arms"]), int(params["boxes"])
+        params, limits = spec.tier_params(tier, Boxnet3dTier), spec.limits_as(Boxnet3dLimits)
+        n_arms, n_boxes = params.arms, params.boxes
         if not 2 <= n_arms or not 1 <= n_boxes <= len(layout.COLORS):
             raise ValueError(f"boxnet3d tier {tier}: need arms >= 2 and 1..{len(layout.COLORS)} boxes")
         rng = random.Random(seed)
@@ -384,7 +432,7 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
         regions = [z for z, s in all_zones.items() if s["kind"] == "region"]
         drawn = set(rng.sample(list(layout.COLORS), n_boxes))
         colors = [c for c in layout.COLORS if c in drawn]
-        bowls: dict[str, BowlSpec] = {}
+        bowls: dict[str, TableBowl] = {}
         margin = layout.BOWL_RADIUS + 0.01
         for c in colors:
             for _ in range(200):
@@ -392,11 +440,11 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
                 xy = [round(rng.uniform(r[0] + margin, r[2] - margin), 3),
                       round(rng.uniform(layout.PLACE_Y[0] + margin, layout.PLACE_Y[1] - margin), 3)]
                 if all(_dist(xy, b.center) >= 2 * layout.BOWL_RADIUS + 0.03 for b in bowls.values()):
-                    bowls[f"bowl_{c}"] = BowlSpec(color=c, center=xy, radius=layout.BOWL_RADIUS)
+                    bowls[f"bowl_{c}"] = TableBowl(color=c, center=xy, radius=layout.BOWL_RADIUS)
                     break
             else:
                 raise RejectedInstance("no room for the bowls")
-        boxes: dict[str, BoxSpec] = {}
+        boxes: dict[str, TableBox] = {}
         used_slots: set[tuple[float, float]] = set()
         half = layout.BOX_SIZE / 2 + 0.01
         for c in colors:
@@ -405,7 +453,7 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
                 r = all_zones[zname]["rect"]
                 if all_zones[zname]["kind"] == "border":
                     free = [s for s in layout.border_slots(r) if s not in used_slots]
-                    if len(layout.border_slots(r)) - len(free) >= spec.limits.get("border_capacity", 4) - 2:
+                    if len(layout.border_slots(r)) - len(free) >= limits.border_capacity - 2:
                         continue
                     slot = rng.choice(free)
                     xy = [round(slot[0] + rng.uniform(-0.01, 0.01), 3), round(slot[1], 3)]
@@ -419,17 +467,17 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
                     continue
                 if slot is not None:
                     used_slots.add(slot)
-                boxes[f"box_{c}"] = BoxSpec(color=c, position=xy)
+                boxes[f"box_{c}"] = TableBox(color=c, position=xy)
                 break
             else:
                 raise RejectedInstance("no room for the boxes")
-        arms = {a: ArmSpec(base=base, reach=[z for z, s in all_zones.items() if a in s["arms"]])
+        arms = {a: TableArm(base=base, reach=[z for z, s in all_zones.items() if a in s["arms"]])
                 for a, base in layout.arm_bases(n_arms).items()}
         return Boxnet3dInstance(
             id=instance_id, tier=tier, seed=seed, arms=arms,
             zones={z: ZoneSpec(kind=s["kind"], rect=s["rect"]) for z, s in all_zones.items()},
             boxes=boxes, bowls=bowls, box_size=layout.BOX_SIZE,
-            border_capacity=int(spec.limits.get("border_capacity", 4)),
+            border_capacity=limits.border_capacity,
         )
 
     # -- question and answer ---------------------------------------------------------------------
@@ -488,11 +536,29 @@ class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan]):
         return format_actions(plan.actions)
 
     # -- closed loop -------------------------------------------------------------------------
-    def run_trial(self, instance: Boxnet3dInstance, plan_fn, **kwargs):
+    def run_trial(self, instance: Boxnet3dInstance, planner: Planner, options: BaseModel) -> TrialRecord:
         """Plan, execute in PyBullet, perceive and re-plan until done; see `csp.tasks.boxnet3d.sim.loop`."""
-        from csp.tasks.boxnet3d.sim.loop import run_trial
+        from csp.tasks.boxnet3d.sim.loop import run_trial  # PyBullet loads only when a trial runs
 
-        return run_trial(instance, plan_fn, **kwargs)
+        chosen = options if isinstance(options, TrialOptions) else TrialOptions.model_validate(options.model_dump())
+        return run_trial(instance, planner, **chosen.model_dump())
+
+    def trial_verdict(self, instance: Boxnet3dInstance, trial: TrialRecord) -> Verdict:
+        """Success is the simulator's: every box truly in its bowl; cost is the actions executed."""
+        from csp.tasks.boxnet3d.sim.loop import TrialResult
+
+        if not isinstance(trial, TrialResult):
+            raise TypeError(f"a boxnet3d trial has a TrialResult, not a {type(trial).__name__}")
+        result = trial
+        if not result.success:
+            return Verdict.fail("trial_failed", result.reason, actions=float(result.actions_used),
+                                replans=float(result.replans))
+        metrics = {"cost": float(result.actions_used), "replans": float(result.replans),
+                   "slips": float(result.slips)}
+        if result.reference_cost:
+            metrics["reference_cost"] = float(result.reference_cost)
+            metrics["ratio"] = result.actions_used / result.reference_cost
+        return Verdict.ok(result.reason or "closed-loop trial succeeded", **metrics)
 
     # -- incremental interface ---------------------------------------------------------------------
     def initial_state(self, instance: Boxnet3dInstance) -> tuple[tuple[str, str], ...]:

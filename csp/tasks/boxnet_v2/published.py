@@ -18,7 +18,7 @@ from typing import Any
 
 from csp.published.common import PREFIX, SEED, Found, PublishedFormatError, Reading, natural_key, relative
 from csp.tasks.base import TaskSpec
-from csp.tasks.boxnet_v2.task import BoxnetV2Instance
+from csp.tasks.boxnet_v2.task import BoxnetV2Instance, BoxnetV2Tier
 
 TASK = "boxnet_v2"
 FOLDER = "BoxNet1_v2_dataset"
@@ -60,9 +60,9 @@ def _files(root: Path) -> dict[tuple[int, int], list[tuple[int, Path]]]:
 
 def group_tier(spec: TaskSpec, rows: int, cols: int, box_counts: list[int]) -> int:
     """The last tier of this grid size whose box-count range covers all samples (0 if none)."""
-    fitting = [k + 1 for k, t in enumerate(spec.tiers)
-               if (t.get("rows"), t.get("cols")) == (rows, cols)
-               and all(t.get("min_boxes", 0) <= n <= t.get("max_boxes", n) for n in box_counts)]
+    tiers = [spec.tier_params(k, BoxnetV2Tier) for k in range(1, len(spec.tiers) + 1)]
+    fitting = [k + 1 for k, t in enumerate(tiers)
+               if (t.rows, t.cols) == (rows, cols) and all(t.min_boxes <= n <= t.max_boxes for n in box_counts)]
     return fitting[-1] if fitting else 0
 
 

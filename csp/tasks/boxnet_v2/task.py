@@ -44,7 +44,7 @@ import random
 import re
 import time
 
-from pydantic import Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
@@ -55,6 +55,7 @@ from csp.tasks.base import (
     Plan,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -120,7 +121,7 @@ class BoxnetV2Plan(Plan):
     states: list[list[tuple[str, str]]]
 
 
-def problem_of(instance: BoxnetV2Instance) -> SlideProblem:
+def slide_problem(instance: BoxnetV2Instance) -> SlideProblem:
     return SlideProblem(instance.rows, instance.cols, instance.cells(instance.initial), instance.cells(instance.goal))
 
 
@@ -165,22 +166,36 @@ def _transition(instance: BoxnetV2Instance, before: tuple[Cell, ...], after: tup
     return None
 
 
+class BoxnetV2Tier(BaseModel):
+    """One tier of the spec: the grid's size and the range the box count is drawn from."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    rows: int = Field(gt=0)
+    cols: int = Field(gt=0)
+    min_boxes: int = Field(gt=0)
+    max_boxes: int = Field(gt=0)
+
+
 @register
-class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
+class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan], ReplayableTask[BoxnetV2Instance, BoxnetV2Plan]):
     """BoxNet with answers as sequences of box-to-cell states."""
 
     name = "boxnet_v2"
+    title = "BoxNet-v2"
     instance_model = BoxnetV2Instance
     plan_model = BoxnetV2Plan
+    tier_model = BoxnetV2Tier
     multi_robot = True
+    step_limit = 40
     # The texts the released evaluation hands its checker (csp/tasks/boxnet_v2/README.md, `paper`).
     paper_reading = PaperReading(script="run_Boxnet_v2_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetV2Instance:
-        params = spec.tiers[tier - 1]
-        rows, cols = int(params["rows"]), int(params["cols"])
+        params = spec.tier_params(tier, BoxnetV2Tier)
+        rows, cols = params.rows, params.cols
         rng = random.Random(seed)
-        n = rng.randint(int(params["min_boxes"]), int(params["max_boxes"]))
+        n = rng.randint(params.min_boxes, params.max_boxes)
         cells = [cell_name((r, c)) for r in range(rows) for c in range(cols)]
         boxes = [f"box{k + 1}" for k in range(n)]
         initial = dict(zip(boxes, rng.sample(cells, n), strict=True))
@@ -204,7 +219,7 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
         start = instance.cells(instance.initial)
         k = list(instance.initial).index(first)
         goal_cell = instance.cells(instance.goal)[k]
-        step = min(problem_of(instance).neighbours(start[k]), key=lambda c: manhattan(c, goal_cell))
+        step = min(slide_problem(instance).neighbours(start[k]), key=lambda c: manhattan(c, goal_cell))
         second = dict(instance.initial)
         second[first] = cell_name(step)
         return "\n".join([
@@ -265,7 +280,7 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
 
     def solve(self, instance: BoxnetV2Instance, budget_s: float | None = None) -> Reference:
         start = time.perf_counter()
-        result = solve_slide(problem_of(instance), budget_s)
+        result = solve_slide(slide_problem(instance), budget_s)
         boxes = list(instance.initial)
         plan = BoxnetV2Plan(states=[[(b, cell_name(c)) for b, c in zip(boxes, s, strict=True)] for s in result.positions])
         return Reference(answer=self.format_answer(instance, plan), cost=len(result.positions),
@@ -281,7 +296,7 @@ class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan]):
         return instance.cells(instance.initial)
 
     def legal_actions(self, instance: BoxnetV2Instance, state: tuple[Cell, ...]) -> list[Action]:
-        problem = problem_of(instance)
+        problem = slide_problem(instance)
         out = []
         for box, cell in zip(instance.initial, state, strict=True):
             for nb in problem.neighbours(cell):

@@ -45,7 +45,7 @@ import time
 from itertools import combinations
 
 import networkx as nx
-from pydantic import BaseModel, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
@@ -56,6 +56,7 @@ from csp.tasks.base import (
     Plan,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -85,7 +86,9 @@ class GridworldPlan(Plan):
 
 
 class GridworldTier(BaseModel):
-    """Parameters of one tier of the spec."""
+    """One tier of the spec: the grid's size and how many goals and obstacles are drawn."""
+
+    model_config = ConfigDict(extra="forbid")
 
     rows: int = Field(gt=0)
     cols: int = Field(gt=0)
@@ -149,17 +152,20 @@ def optimal_walk(instance: GridworldInstance) -> list[str]:
 
 
 @register
-class Gridworld(Task[GridworldInstance, GridworldPlan]):
+class Gridworld(Task[GridworldInstance, GridworldPlan], ReplayableTask[GridworldInstance, GridworldPlan]):
     """Visit every goal cell of a grid with obstacles, in the fewest moves."""
 
     name = "gridworld"
+    title = "Gridworld"
     instance_model = GridworldInstance
     plan_model = GridworldPlan
+    tier_model = GridworldTier
+    step_limit = 60
     # The texts the released evaluation hands its checker (csp/tasks/gridworld/README.md, `paper`).
     paper_reading = PaperReading(script="run_Gridworld_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> GridworldInstance:
-        params = GridworldTier.model_validate(spec.tiers[tier - 1])
+        params = spec.tier_params(tier, GridworldTier)
         rng = random.Random(seed)
         cells = [(r, c) for r in range(1, params.rows + 1) for c in range(1, params.cols + 1)]
         drawn = rng.sample(cells, params.obstacles + params.goals + 1)

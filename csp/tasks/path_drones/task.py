@@ -25,7 +25,7 @@ from csp.motion.core import (
     MotionRobot,
     MotionTask,
     bind_time_limit,
-    problem_of,
+    motion_problem,
 )
 from csp.motion.exact import ExactPlanner
 from csp.motion.scene import place_obstacles, spaced_points
@@ -54,12 +54,16 @@ class DroneTier(BaseModel):
 
 @register
 class PathDrones(MotionTask):
+    """Drones passing one by one through the hole of a wall, keeping their margins."""
+
     name = "path_drones"
+    title = "Path-Drones"
+    tier_model = DroneTier
     instance_model = MotionInstance
     robot_word = "drone"
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> MotionInstance:
-        params = DroneTier.model_validate(spec.tiers[tier - 1])
+        params = spec.tier_params(tier, DroneTier)
         rng = random.Random(seed)
         width = round(rng.uniform(*params.hole), 2)
         centre = round(rng.uniform(1.5, 4.5), 2)
@@ -114,7 +118,7 @@ class PathDrones(MotionTask):
         return exact.memo["turns"]
 
     def _turn_taking(self, instance: MotionInstance, exact: ExactPlanner) -> tuple[float, list[str]]:
-        problem = problem_of(instance)
+        problem = motion_problem(instance)
         gate, width, half = self.gate(instance)
         speed = instance.v_max * (1 + SPEED_TOL)
         releases = [exact.point_bound(r, gate) / speed - TIME_TOL for r in problem.robots]

@@ -42,12 +42,16 @@ class RacecarTier(BaseModel):
 
 @register
 class PathRacecars(MotionTask):
+    """Racecars crossing a track of convex obstacles from the left edge to their goals on the right."""
+
     name = "path_racecars"
+    title = "Path-Racecars"
+    tier_model = RacecarTier
     instance_model = MotionInstance
     robot_word = "car"
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> MotionInstance:
-        params = RacecarTier.model_validate(spec.tiers[tier - 1])
+        params = spec.tier_params(tier, RacecarTier)
         rng = random.Random(seed)
         starts = spaced_values(rng, params.cars, 1.0, 9.0, 1.5)
         goals = spaced_values(rng, params.cars, 1.0, 9.0, 2.0)

@@ -8,6 +8,8 @@ import re
 from pathlib import Path
 from typing import Any
 
+from pydantic import BaseModel, ConfigDict, RootModel
+
 from csp.tasks.base import (
     Action,
     IllegalAction,
@@ -15,6 +17,7 @@ from csp.tasks.base import (
     ParseError,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -37,6 +40,29 @@ class UnknownGenerator(SpecError):
     """A family whose spec names no generator (an imported family): it cannot be regenerated."""
 
 
+class PddlTier(RootModel[dict[str, int]]):
+    """One tier of the spec: the generator's object counts by parameter name (an imported family's object range)."""
+
+
+class ProofFallback(BaseModel):
+    """A second, slower search that proves optimality where the first search does not."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    search: str
+    budget_s: float
+
+
+class PddlLimits(BaseModel):
+    """The spec's limits: the generator (none for an imported family) and the reference search budgets."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    generator: str | None = None
+    reference_budget_s: float = references.DEFAULT_BUDGET_S
+    proof_fallback: ProofFallback | None = None
+
+
 class PddlInstance(Instance):
     """One problem of a PDDL family: its problem text and how many objects it has (the tier measure)."""
 
@@ -56,14 +82,18 @@ def _domain_text(path: str, mtime: float) -> str:
     return Path(path).read_text()
 
 
-class PddlTask(Task[PddlInstance, PddlPlan]):
+class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPlan]):
     """Any STRIPS domain with typing, negative preconditions and equality, as a task family."""
 
     instance_model = PddlInstance
     plan_model = PddlPlan
+    tier_model = PddlTier
+    limits_model = PddlLimits
+    step_limit = 50
 
     def __init__(self, name: str, *, pddl_in_prompt: bool = False):
         self.name = name  # type: ignore[misc]  # one class serves every PDDL family
+        self.title = f"PDDL {name.removeprefix('pddl_').replace('_', ' ').title()}"  # type: ignore[misc]  # as name
         self.pddl_in_prompt = pddl_in_prompt
 
     def configure(self, **options: Any) -> PddlTask:
@@ -88,7 +118,7 @@ class PddlTask(Task[PddlInstance, PddlPlan]):
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> PddlInstance:
         from csp.tasks.pddl.generators import GENERATORS
 
-        name = spec.limits.get("generator")
+        name = spec.limits_as(PddlLimits).generator
         if name == "native_blocksworld":
             # The native instance of the same id, in PDDL: same problem, so the same optimal cost.
             from csp.tasks.pddl.generators.blocksworld import from_native
@@ -97,7 +127,7 @@ class PddlTask(Task[PddlInstance, PddlPlan]):
             native = find_instance("blocksworld", instance_id)
             seed, text = native.seed, from_native(native)  # type: ignore[arg-type]
         elif name in GENERATORS:
-            text = GENERATORS[name](dict(spec.tiers[tier - 1]), random.Random(seed))
+            text = GENERATORS[name](dict(spec.tier_params(tier, PddlTier).root), random.Random(seed))
         else:
             raise UnknownGenerator(f"{self.name} has no generator (limits.generator); its instances are "
                                    f"imported problem files")
@@ -130,11 +160,11 @@ class PddlTask(Task[PddlInstance, PddlPlan]):
     def solve(self, instance: PddlInstance, budget_s: float | None = None) -> Reference:
         from csp.tasks.store import load_spec
 
-        limits = load_spec(self.name).limits
+        limits = load_spec(self.name).limits_as(PddlLimits)
         if budget_s is None:
-            budget_s = float(limits.get("reference_budget_s", references.DEFAULT_BUDGET_S))
-        proof = limits.get("proof_fallback")
-        fallback = (str(proof["search"]), float(proof["budget_s"])) if isinstance(proof, dict) else None
+            budget_s = limits.reference_budget_s
+        proof = limits.proof_fallback
+        fallback = (proof.search, proof.budget_s) if proof is not None else None
         reference, _steps = references.solve(self.domain_text, instance.problem, budget_s, fallback)
         return reference
 

@@ -124,7 +124,7 @@ def _write(name: str, domain_text: str, instances: list[PddlInstance], budget_s:
             "description": "A PDDL family imported with `python -m csp.tasks import-pddl`; tiers by object count.",
             "per_tier": max([len(v) for v in by_tier.values()] or [1]), "seed": 0,
             "tiers": [{"objects_min": min(v), "objects_max": max(v)} for v in by_tier.values()] or [{}],
-            "limits": {"reference_budget_s": budget_s, "verify_budget_s": budget_s}}
+            "limits": {"reference_budget_s": budget_s}}
     tasks_root().mkdir(parents=True, exist_ok=True)
     spec_path(name).write_text(dump_yaml(spec))
     conf = conf_root() / "task"

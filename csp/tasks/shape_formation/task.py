@@ -67,7 +67,7 @@ import time
 from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
 from csp.tasks.base import (
     Action,
@@ -77,6 +77,7 @@ from csp.tasks.base import (
     Plan,
     Reference,
     RejectedInstance,
+    ReplayableTask,
     Scoring,
     Task,
     TaskSpec,
@@ -88,20 +89,19 @@ from csp.tasks.shape_formation import exact as shape_exact
 from csp.tasks.shape_formation import plan as shape_plan
 from csp.tasks.shape_formation import slots as _shape_slots
 from csp.tasks.shape_formation.outline import Outline
-from csp.tasks.store import SpecError
 
 XY = tuple[float, float]
 COLOURS = ["red", "blue", "green", "yellow"]
 _TRIES = 200  # placement draws per item before a whole draw is rejected
 
 
-class BoxSpec(BaseModel):
+class ShapeBox(BaseModel):
     model_config = ConfigDict(extra="forbid")
     color: str
     position: XY
 
 
-class BowlSpec(BaseModel):
+class ShapeBowl(BaseModel):
     model_config = ConfigDict(extra="forbid")
     center: XY
     radius: float = Field(gt=0)
@@ -133,7 +133,7 @@ class LineShape(BaseModel):
 Shape = Annotated[CircleShape | PolygonShape | LineShape, Field(discriminator="type")]
 
 
-class ArmSpec(BaseModel):
+class ShapeArm(BaseModel):
     model_config = ConfigDict(extra="forbid")
     home: XY
     v_max: float = Field(gt=0)
@@ -145,10 +145,10 @@ class ShapeFormationInstance(Instance):
 
     table: tuple[float, float, float, float]
     box_size: float = Field(gt=0)
-    boxes: dict[str, BoxSpec]
-    bowls: dict[str, BowlSpec]
+    boxes: dict[str, ShapeBox]
+    bowls: dict[str, ShapeBowl]
     shapes: list[Shape]
-    arm: ArmSpec
+    arm: ShapeArm
     t_max: float = Field(gt=0)
     phases: int = Field(gt=0, description="phases of each closed outline's grid of points")
     on_shape_tolerance: float = Field(ge=0, description="a place this close to a grid point is read as that point")
@@ -170,7 +170,7 @@ class ShapeFormationPlan(Plan):
     moves: list[Move]
 
 
-class _Limits(BaseModel):
+class ShapeFormationLimits(BaseModel):
     """The numbers shared by every tier (the spec's `limits`)."""
 
     model_config = ConfigDict(extra="forbid")
@@ -186,13 +186,21 @@ class _Limits(BaseModel):
     shape_clearance: float  # least distance between two filled shapes
 
 
-class _Tier(BaseModel):
+class ShapeFormationTier(BaseModel):
+    """One tier of the spec: the shapes, boxes per shape, bowls and the time limit (fixed or a factor)."""
+
     model_config = ConfigDict(extra="forbid")
     shapes: list[Literal["circle", "triangle", "square", "line"]]
     boxes: list[int]
     bowls: int
     t_max: float | None = None  # a fixed time limit, or
     t_factor: float | None = None  # the limit as this factor of the reference's time (rounded up to 0.1 s)
+
+    @model_validator(mode="after")
+    def _one_time_limit(self) -> ShapeFormationTier:
+        if (self.t_max is None) == (self.t_factor is None):
+            raise ValueError("needs exactly one of t_max and t_factor")
+        return self
 
 
 # -- geometry of an instance -------------------------------------------------------------------
@@ -407,7 +415,7 @@ def _r(x: float) -> float:
     return round(x, 3)
 
 
-def _draw_shape(rng: random.Random, kind: str, color: str, n: int, lim: _Limits) -> CircleShape | PolygonShape | LineShape:
+def _draw_shape(rng: random.Random, kind: str, color: str, n: int, lim: ShapeFormationLimits) -> CircleShape | PolygonShape | LineShape:
     """A shape sized so that n evenly spread boxes sit one drawn gap apart, centred at the origin."""
     gap = rng.uniform(*lim.gap)
     turn = rng.uniform(0, 2 * math.pi)
@@ -440,13 +448,8 @@ def _uniform_point(rng: random.Random, table: tuple[float, float, float, float],
 
 def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) -> ShapeFormationInstance:
     """Draw shapes (kept apart), bowls and box starts; reject draws the reference cannot solve in time."""
-    try:
-        lim = _Limits.model_validate(spec.limits)
-        params = _Tier.model_validate(spec.tiers[tier - 1])
-    except ValidationError as exc:
-        raise SpecError(f"shape_formation spec: {exc.errors()[0]['msg']}") from exc
-    if (params.t_max is None) == (params.t_factor is None):
-        raise SpecError(f"shape_formation spec: tier {tier} needs exactly one of t_max and t_factor")
+    lim = spec.limits_as(ShapeFormationLimits)
+    params = spec.tier_params(tier, ShapeFormationTier)
     rng = random.Random(seed)
     table, s = lim.table, lim.box_size
     shapes: list[CircleShape | PolygonShape | LineShape] = []
@@ -469,7 +472,7 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
             raise RejectedInstance("no room for a shape")
         shapes.append(shape)
         regions.append(region)
-    bowls: dict[str, BowlSpec] = {}
+    bowls: dict[str, ShapeBowl] = {}
     for k in range(params.bowls):
         radius = _r(rng.uniform(*lim.bowl_radius))
         for _try in range(_TRIES):
@@ -485,8 +488,8 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
                 break
         else:
             raise RejectedInstance("no room for a bowl")
-        bowls[f"bowl_{k + 1}"] = BowlSpec(center=center, radius=radius)
-    boxes: dict[str, BoxSpec] = {}
+        bowls[f"bowl_{k + 1}"] = ShapeBowl(center=center, radius=radius)
+    boxes: dict[str, ShapeBox] = {}
     for shape, n in zip(shapes, params.boxes, strict=True):
         # A start is never read as a point of its own shape, so every box has to be moved.
         own = shape_plan.grid_points(outline_of(shape), n, lim.phases).reshape(-1, 2)
@@ -500,10 +503,10 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
                     break
             else:
                 raise RejectedInstance("no room for a box")
-            boxes[f"{shape.color}_{j + 1}"] = BoxSpec(color=shape.color, position=p)
+            boxes[f"{shape.color}_{j + 1}"] = ShapeBox(color=shape.color, position=p)
     inst = ShapeFormationInstance(
         task="shape_formation", id=instance_id, tier=tier, seed=seed, table=table, box_size=s, boxes=boxes,
-        bowls=bowls, shapes=shapes, arm=ArmSpec(home=lim.home, v_max=lim.v_max, handle_time=lim.handle_time),
+        bowls=bowls, shapes=shapes, arm=ShapeArm(home=lim.home, v_max=lim.v_max, handle_time=lim.handle_time),
         t_max=params.t_max or math.inf, phases=lim.phases, on_shape_tolerance=lim.on_shape_tolerance,
         spacing_band=implied_spacing_band(shapes, params.boxes, lim.on_shape_tolerance))
     if _points_of_two_shapes_overlap(inst):
@@ -538,7 +541,7 @@ class Solved:
     seconds: float
 
 
-_SOLVED: dict[str, Solved] = {}  # the generator's solve, reused when the CLI stores the reference
+_SOLVED: dict[str, Solved] = {}  # the generator's solve, reused when freezing stores the reference
 
 
 def _problem_key(inst: ShapeFormationInstance) -> str:
@@ -612,12 +615,18 @@ def _action(name: str, shape_index: int, slot: int, place: XY) -> Action:
 
 # -- the task ----------------------------------------------------------------------------------
 @register
-class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan]):
+class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan],
+                     ReplayableTask[ShapeFormationInstance, ShapeFormationPlan]):
     """Shape Formation (defined by this project; nothing was published)."""
 
     name = "shape_formation"
+    title = "Shape Formation"
     instance_model = ShapeFormationInstance
     plan_model = ShapeFormationPlan
+    tier_model = ShapeFormationTier
+    limits_model = ShapeFormationLimits
+    motion = True
+    step_limit = 30
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> ShapeFormationInstance:
         return generate_instance(spec, tier, seed, instance_id)

@@ -18,7 +18,7 @@ from pydantic import BaseModel
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.quiet import pybullet as p
 from csp.tasks.boxnet3d.sim.scene import EE_LINK, HOME, READY, Scene
-from csp.tasks.boxnet3d.task import DONE, OFF, BoxSpec, PickPlace, box_zone, check_action, problem_of
+from csp.tasks.boxnet3d.task import DONE, OFF, PickPlace, TableBox, box_zone, check_action, problem_of
 
 LIFT_Z = 0.22  # carrying height of the end effector
 EE_ABOVE_TOP = 0.05  # end-effector frame sits this far above the top face it holds
@@ -54,7 +54,7 @@ class Executor:
     def true_instance(self):
         """The instance with every box at its simulated position."""
         inst = self.scene.instance
-        boxes = {n: BoxSpec(color=b.color, position=[round(v, 4) for v in self.scene.box_pose(n)[0][:2]])
+        boxes = {n: TableBox(color=b.color, position=[round(v, 4) for v in self.scene.box_pose(n)[0][:2]])
                  for n, b in inst.boxes.items()}
         return inst.model_copy(update={"boxes": boxes})
 

@@ -16,7 +16,7 @@ from pydantic import BaseModel
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.quiet import pybullet as p
 from csp.tasks.boxnet3d.sim.scene import Scene
-from csp.tasks.boxnet3d.task import BowlSpec, Boxnet3dInstance, BoxSpec
+from csp.tasks.boxnet3d.task import Boxnet3dInstance, TableBowl, TableBox
 
 Perception = Literal["state", "camera"]
 CAMERA_FOV = 40.0  # vertical field of view in degrees
@@ -132,7 +132,7 @@ def observe(scene: Scene, mode: Perception = "state") -> Observation:
 def perceived_instance(instance: Boxnet3dInstance, obs: Observation) -> Boxnet3dInstance:
     """The instance with boxes and bowls where perception put them; an unseen box lies nowhere (outside every zone); an unseen bowl keeps its configured centre, since bowls are fixed."""
     far = [-10.0, -10.0]
-    boxes = {n: BoxSpec(color=b.color, position=obs.boxes.get(n, far)) for n, b in instance.boxes.items()}
-    bowls = {n: BowlSpec(color=b.color, center=obs.bowls.get(n, b.center), radius=b.radius)
+    boxes = {n: TableBox(color=b.color, position=obs.boxes.get(n, far)) for n, b in instance.boxes.items()}
+    bowls = {n: TableBowl(color=b.color, center=obs.bowls.get(n, b.center), radius=b.radius)
              for n, b in instance.bowls.items()}
     return instance.model_copy(update={"boxes": boxes, "bowls": bowls})
