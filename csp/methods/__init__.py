@@ -5,7 +5,7 @@ from __future__ import annotations
 import inspect
 from typing import TYPE_CHECKING, Any
 
-from csp.methods.base import role_of
+from csp.methods.base import RUN_KEYS, role_of
 from csp.methods.registry import UnknownMethod, method_class, method_names, register_method
 from csp.methods.result import MethodResult, Transcript
 from csp.tasks.base import Task
@@ -16,15 +16,11 @@ if TYPE_CHECKING:  # importing csp.methods (e.g. for MethodResult) does not load
 __all__ = ["MethodResult", "Transcript", "UnknownMethod", "build_method", "method_class", "method_names",
            "register_method", "role_of"]
 
-# Config keys that describe the run rather than the method's constructor.
-_NOT_PARAMS = {"name", "kind", "program", "allow_oracle_program"}
-
-
 def build_method(config: dict[str, Any], task: Task) -> dspy.Module:
     """Instantiate the method a `conf/method` config names, rejecting parameters it does not take."""
     kind = config.get("kind") or config["name"]
     cls = method_class(kind)
-    params = {k: v for k, v in config.items() if k not in _NOT_PARAMS}
+    params = {k: v for k, v in config.items() if k not in RUN_KEYS}
     accepted = inspect.signature(cls.__init__).parameters
     unknown = sorted(set(params) - set(accepted))
     if unknown:

@@ -7,6 +7,7 @@ import re
 from collections.abc import Set as AbstractSet
 from typing import TYPE_CHECKING, Any
 
+from csp.methods.result import AnswerSource
 from csp.provenance import CONF_DIR, Role
 from csp.tasks.base import ParseError, Task
 
@@ -33,7 +34,7 @@ def extract_code(text: str | None) -> str | None:
     return text if any(not isinstance(node, ast.Expr) for node in tree.body) else None
 
 
-def answer_from(task: Task, program_output: str | None, response_text: str) -> tuple[str, str]:
+def answer_from(task: Task, program_output: str | None, response_text: str) -> tuple[str, AnswerSource]:
     """One final answer: the program's output if it parses as an answer, else the response text."""
     if program_output and not isinstance(parse_safely(task, program_output), ParseError):
         return program_output, "program_output"
@@ -70,9 +71,10 @@ def role_of(program: dspy.Module, predictor_name: str) -> Role:
 
 
 # -- the method's label ------------------------------------------------------------------------------
-# Config keys that are not behaviour: the config's name, the implementation it selects, the loaded
-# program (labelled by its own tag) and the permission to load an oracle-compiled program.
-_NOT_SETTINGS = {"name", "kind", "program", "allow_oracle_program"}
+# Config keys that describe the run, not the method's behaviour nor its constructor: the config's name,
+# the implementation it selects, the loaded program (labelled by its own tag) and the permission to load
+# an oracle-compiled program.
+RUN_KEYS = frozenset({"name", "kind", "program", "allow_oracle_program"})
 # Settings that feed the task's ground truth to the method: the result is an upper bound, not a method.
 UPPER_BOUND_SETTINGS: dict[str, Any] = {"checker": "validator"}
 UPPER_BOUND = "upper bound: validator feedback"
@@ -132,14 +134,14 @@ def method_defaults(kind: str) -> dict[str, Any]:
             if param.default is not inspect.Parameter.empty:
                 defaults[name] = param.default
     defaults.update(_method_yaml(kind))
-    return _flat({k: v for k, v in defaults.items() if k not in _NOT_SETTINGS})
+    return _flat({k: v for k, v in defaults.items() if k not in RUN_KEYS})
 
 
 def changed_settings(config: dict[str, Any], *, ignore: AbstractSet[str] = frozenset()) -> dict[str, Any]:
     """The settings of a method config that differ from its implementation's defaults, flattened."""
     kind = str(config.get("kind") or config.get("name"))
     base = method_defaults(kind)
-    mine = _flat({k: v for k, v in config.items() if k not in _NOT_SETTINGS})
+    mine = _flat({k: v for k, v in config.items() if k not in RUN_KEYS})
     return {k: v for k, v in sorted(mine.items()) if k not in ignore and (k not in base or base[k] != v)}
 
 

@@ -83,6 +83,10 @@ class Step(BaseModel):
         return {"kind": kind, "round": rnd, "data": fields}
 
 
+# Where a method's answer was taken from: its program's output when that parses as an answer, else its text.
+AnswerSource = Literal["program_output", "response_text"]
+
+
 class ProgramStep(Step):
     """A program the task model wrote, its run in the sandbox and the answer taken from it."""
 
@@ -91,7 +95,7 @@ class ProgramStep(Step):
     no_code: bool = False
     execution: ExecutionRecord | None = None
     answer: str | None = None
-    answer_source: Literal["program_output", "response_text"] | None = None
+    answer_source: AnswerSource | None = None
 
 
 class ProgramRun(ProgramStep):
