@@ -1,7 +1,8 @@
 """`python -m csp.bench tasks`: time `verify` over the discrete tasks and the validation of every stored plan.
 
-Goals on a 2-core machine: verify of the five discrete tasks at the default budget under 120 s in
-total; validating all stored reference plans (700 for five tasks) under 2 s.
+The discrete tasks are the paper's tasks with a released checker (their `paper_reading`): blocksworld,
+boxlift, boxnet, boxnet_v2 and gridworld. Goals on a 2-core machine: verify of these five at the
+default budget under 120 s in total; validating all stored reference plans (700 for five tasks) under 2 s.
 """
 
 from __future__ import annotations
@@ -13,8 +14,12 @@ from csp.cli.tasks import print_verify, verify_task
 from csp.tasks import store
 from csp.tasks.base import Scoring, get_task, task_names
 
-DISCRETE = ["boxnet", "boxnet_v2", "blocksworld", "boxlift", "gridworld"]
 VERIFY_GOAL_S, VALIDATE_GOAL_S = 120.0, 2.0
+
+
+def discrete_tasks() -> list[str]:
+    """The registered tasks the paper evaluates with a released checker (the goals are set for them)."""
+    return [name for name in task_names() if get_task(name).paper_reading is not None]
 
 
 def time_validation(names: list[str]) -> tuple[int, float, float]:
@@ -40,8 +45,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--budget", type=float, default=2.0, help="re-solve budget per instance, seconds (default 2)")
     args = parser.parse_args(argv)
     registered = task_names()
-    names = args.tasks or [n for n in DISCRETE if n in registered]
-    missing = [n for n in (args.tasks or DISCRETE) if n not in registered]
+    names = args.tasks or discrete_tasks()
+    missing = [n for n in names if n not in registered]
     if missing:
         print(f"not registered, skipped: {', '.join(missing)}")
         names = [n for n in names if n in registered]

@@ -9,9 +9,9 @@ from csp.methods.result import ExecutionRecord, MethodResult, ProgramRun, Transc
 from csp.published.paper.reading import TOO_LONG, count_tokens, released_texts
 from csp.run.reading import paper_verdict
 from csp.tasks import store
-from csp.tasks.base import get_task
+from csp.tasks.base import get_task, task_names
 
-DISCRETE = ["blocksworld", "boxlift", "boxnet", "boxnet_v2", "gridworld"]
+RELEASED = [name for name in task_names() if get_task(name).paper_reading is not None]
 # What the released scripts do, written out here rather than read from the declarations under test.
 JUDGES_RESPONSE = {"blocksworld": True, "boxlift": False, "boxnet": True, "boxnet_v2": True, "gridworld": True}
 TOKEN_LIMIT = {"blocksworld": 2000, "boxlift": 2000, "boxnet": 2000, "boxnet_v2": 8000, "gridworld": 8000}
@@ -34,7 +34,11 @@ def csp_run(*rounds: tuple[str, ExecutionRecord | None]) -> MethodResult:
                         program_output=last.stdout if last else None, rounds=len(rounds))
 
 
-@pytest.fixture(scope="module", params=DISCRETE)
+def test_the_tasks_with_a_released_checker_are_the_papers_five():
+    assert sorted(RELEASED) == sorted(JUDGES_RESPONSE)
+
+
+@pytest.fixture(scope="module", params=RELEASED)
 def case(request):
     task = get_task(request.param)
     instance = store.load_instances(request.param)[0]

@@ -12,7 +12,7 @@ import yaml
 from runner_support import settings_for
 
 from csp.run.compose import group_options
-from csp.methods import METHODS
+from csp.methods import method_names
 from csp.methods.base import method_label
 from csp.report.build import write_report
 from csp.run.evaluation import Evaluation
@@ -69,7 +69,7 @@ def sweep_params(name: str) -> dict[str, list[str]]:
 def test_experiment_grids_name_real_tasks_methods_and_models(name):
     params = sweep_params(name)
     assert set(params["+task"]) <= set(group_options("task"))
-    assert set(params["method"]) <= set(METHODS)
+    assert set(params["method"]) <= set(method_names())
     assert set(params["model"]) <= set(group_options("model"))
 
 

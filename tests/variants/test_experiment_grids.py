@@ -4,7 +4,7 @@ from pathlib import Path
 
 import yaml
 
-from csp.methods import METHODS
+from csp.methods import method_names
 from csp.tasks.base import task_names
 
 EXPERIMENTS = Path(__file__).resolve().parents[2] / "conf" / "experiment"
@@ -19,7 +19,7 @@ def test_toolkit_grid_is_both_methods_with_and_without_the_toolkit_on_every_task
     grid = params("toolkit")
     assert sorted(grid["+task"]) == task_names()
     assert sorted(grid["method"]) == ["code_answer", "code_answer_toolkit", "csp", "csp_toolkit"]
-    assert set(grid["method"]) <= set(METHODS)
+    assert set(grid["method"]) <= set(method_names())
 
 
 def test_mystery_grid_is_csp_and_code_answer_plain_and_mystery_on_every_task():
