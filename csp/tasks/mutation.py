@@ -45,7 +45,7 @@ def mutation_hook(task: Task[Any, Any]) -> MutationHook | None:
     return hook
 
 
-def canonical_mutations(task: Task[Any, Any], instance: Instance, plan: Plan) -> list[Mutation]:
+def mutations_of(task: Task[Any, Any], instance: Instance, plan: Plan) -> list[Mutation]:
     """The family's mutations of a valid plan of `instance` (empty when the family offers none)."""
     hook = mutation_hook(task)
     return [] if hook is None else hook(instance, plan)

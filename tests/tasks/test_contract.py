@@ -25,7 +25,7 @@ from csp.tasks.base import (
     all_task_names,
     get_task,
 )
-from csp.tasks.mutation import canonical_mutations, mutation_hook
+from csp.tasks.mutation import mutation_hook, mutations_of
 
 TASKS = all_task_names()
 
@@ -91,7 +91,7 @@ def test_canonical_mutations_are_rejected_with_their_rule_codes_and_locations(na
         pytest.skip(f"{name}: the family offers no canonical_mutations")
     codes: set[str] = set()
     for instance in per_tier(name):
-        mutations = canonical_mutations(task, instance, reference_plan(name, instance))
+        mutations = mutations_of(task, instance, reference_plan(name, instance))
         assert mutations, instance.id
         for mutation in mutations:
             verdict = task.check(instance, mutation.answer, Scoring.STRICT)
@@ -134,7 +134,7 @@ def test_drawing_works_for_a_reference_and_a_broken_answer(name, tmp_path) -> No
     instance = per_tier(name)[-1]  # the largest tier draws the most
     assert instance.reference is not None
     answers = {"reference": instance.reference.answer}
-    mutations = canonical_mutations(task, instance, reference_plan(name, instance))
+    mutations = mutations_of(task, instance, reference_plan(name, instance))
     located = [m for m in mutations if m.step is not None or m.robot is not None]
     if located:  # a violation the drawing marks
         answers["broken"] = located[0].answer
