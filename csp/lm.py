@@ -17,8 +17,8 @@ from typing import Any, Literal
 import dspy
 from pydantic import BaseModel, ConfigDict, Field
 
+from csp.lm_usage import CallSettings, Usage
 from csp.oracle.engine import ORACLE_NAME, OracleEngine
-from csp.run.callinfo import CallSettings, Usage
 from csp.tasks.base import Instance, Task
 
 # The per-token prices a model config may set, named as LiteLLM's model map names them.

@@ -18,9 +18,9 @@ import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 from pydantic import BaseModel, ConfigDict, Field
 
-from csp.cli.errors import UsageError
 from csp.cli.run import hydra_command
 from csp.context import evaluating
+from csp.errors import UsageError
 from csp.tasks.base import Instance, Scoring, Task
 
 OPTIMIZERS = ("bootstrap", "mipro", "gepa")

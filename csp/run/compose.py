@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from csp.cli.errors import UsageError
-from csp.run.settings import RunSettings
+from csp.errors import UsageError
+
+if TYPE_CHECKING:  # the settings model loads DSPy; command lines import this module before they need it
+    from csp.run.settings import RunSettings
 
 CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
 
@@ -32,6 +34,8 @@ def settings_from(cfg: Any) -> RunSettings:
     """Validate the composed Hydra config with pydantic (OmegaConf does not take pydantic models)."""
     from omegaconf import OmegaConf
     from pydantic import ValidationError
+
+    from csp.run.settings import RunSettings
 
     data = OmegaConf.to_container(cfg, resolve=True)
     if not isinstance(data, dict):

@@ -12,8 +12,8 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from csp.lm_usage import CallSettings
 from csp.provenance import LoadedProgram, RoleModel
-from csp.run.callinfo import CallSettings
 from csp.tasks.base import Verdict
 
 RESULTS_FILE = "results.jsonl"

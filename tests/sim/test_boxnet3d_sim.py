@@ -15,7 +15,15 @@ from csp.tasks.boxnet3d.sim.frames import FRAME_SIZE
 from csp.tasks.boxnet3d.sim.loop import run_trial
 from csp.tasks.boxnet3d.sim.perception import observe_camera, observe_state
 from csp.tasks.boxnet3d.sim.scene import Scene
-from csp.tasks.boxnet3d.task import DONE, PickPlace, TrialOptions, box_zone, problem_of, reference_actions, solve_text
+from csp.tasks.boxnet3d.task import (
+    DONE,
+    PickPlace,
+    TrialOptions,
+    box_zone,
+    problem_of,
+    reference_actions,
+    solve_text,
+)
 from csp.tasks.store import load_instances
 
 FROZEN = {i.id: i for i in load_instances("boxnet3d")}
