@@ -91,4 +91,4 @@ def test_arithmetic_alone_is_numerical_but_not_enough():
 
 def test_unknown_scorer_is_rejected():
     with pytest.raises(ValueError, match="unknown complexity scorer"):
-        score_program("print(1)", "regex")  # type: ignore[arg-type]
+        score_program("print(1)", "regex")  # type: ignore[arg-type]  # a name outside ScorerName, on purpose

@@ -30,8 +30,9 @@ class Dom(HTMLParser):
         a = dict(attrs)
         self.tags.append(tag)
         self.urls += [v for k, v in attrs if k in {"src", "href"} and v]
-        if tag == "a" and a.get("href"):
-            self.links[a.get("data-instance") or f"text:{a['href']}"] = a["href"]  # type: ignore[assignment]
+        href = a.get("href")
+        if tag == "a" and href:
+            self.links[a.get("data-instance") or f"text:{href}"] = href
         if tag not in {"br", "img", "meta", "link", "input"}:
             self._open.append((tag, a.get("class")))
 
