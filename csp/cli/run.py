@@ -145,8 +145,10 @@ def hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
         return 2
     import hydra
 
+    from csp.lm import keep_litellm_offline
     from csp.run.schema import register
 
+    keep_litellm_offline()  # before anything of the job can import LiteLLM
     register()
     logging.getLogger("LiteLLM").setLevel(logging.WARNING)
     entry = hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(job)
