@@ -18,7 +18,6 @@ import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 from pydantic import BaseModel, ConfigDict, Field
 
-from csp.cli.run import hydra_command
 from csp.context import evaluating
 from csp.errors import UsageError
 from csp.tasks.base import Instance, Scoring, Task
@@ -224,10 +223,3 @@ def _table(provenance: Any, optimizer: str, n_train: int, n_dev: int, before: fl
             f"| {optimizer} | {n_train} | {n_dev} | {100 * before:.1f}% | {100 * after:.1f}% | {seconds:.1f} |\n\n"
             f"Compiled program: `{path}` (load it with `method.program={path}`)\n")
 
-
-def main(argv: list[str] | None = None) -> int:
-    return hydra_command(run, "optimize", list(sys.argv[1:] if argv is None else argv))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
