@@ -8,33 +8,17 @@ restarted run skips what is already there.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from pathlib import Path
 
-from csp import sandbox
 from csp.provenance import assignment
 from csp.run.evaluate import Evaluator, InstanceOutcome
 from csp.run.identity import check_same_run
-from csp.run.limits import Budget, CostMeter, RateLimiter, SlotGate
+from csp.run.limits import Budget, CostMeter, RateLimiter, SlotGate, sandbox_slots
 from csp.run.progress import RunProgress
 from csp.run.results import ResultRecord, ResultsFile, write_json_atomic
 from csp.run.scheduler import Backend, Scheduler, ThreadBackend
 from csp.run.settings import RunSettings
-
-
-@contextmanager
-def sandbox_slots(programs: int | None) -> Iterator[None]:
-    """Let at most `programs` sandboxed programs run at once while the block runs (None: leave the bound)."""
-    if programs is None:
-        yield
-        return
-    before = sandbox.concurrency()
-    sandbox.set_concurrency(programs)
-    try:
-        yield
-    finally:
-        sandbox.set_concurrency(before)  # the bound is the run's, not the process's
 
 
 class Evaluation(Evaluator):

@@ -1,14 +1,17 @@
-"""What every worker of a run shares: one LM rate limiter, the money budget and its meter, the LM-time clock."""
+"""What every worker of a run shares: one LM rate limiter, the money budget and its meter, the LM-time clock,
+and the bound on sandboxed programs running at once."""
 
 from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from dspy.utils.callback import BaseCallback
 
+from csp import sandbox
 from csp.lm import real_cost
 
 
@@ -109,3 +112,17 @@ class CostMeter(BaseCallback):
                     self._counted.add(key)
                     cost += real_cost(entry)  # a call DSPy's cache answered spent nothing
         self.budget.add(cost)
+
+
+@contextmanager
+def sandbox_slots(programs: int | None) -> Iterator[None]:
+    """Let at most `programs` sandboxed programs run at once while the block runs (None: leave the bound)."""
+    if programs is None:
+        yield
+        return
+    before = sandbox.concurrency()
+    sandbox.set_concurrency(programs)
+    try:
+        yield
+    finally:
+        sandbox.set_concurrency(before)  # the bound is the run's, not the process's

@@ -9,7 +9,9 @@ import time
 import pytest
 from runner_support import local_model, settings_for
 
+from csp import sandbox
 from csp.run.evaluation import Evaluation
+from csp.run.limits import sandbox_slots
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, oracle_responder
 
 IDS = "ids=[t1_00,t1_01,t1_02,t1_03,t1_04,t1_05]"
@@ -76,3 +78,23 @@ def test_budget_stops_new_instances_once_spent(tmp_path, concurrency):
     with TimedServer(oracle_responder("gridworld", prompt_tokens=100_000, completion_tokens=0)) as server:
         again = evaluation(server, tmp_path, IDS, "runner.max_cost_usd=0.5").run()
     assert len(again) == len(records) and not server.requests
+
+
+def test_the_sandbox_bound_is_the_runs_while_it_runs_and_lifted_after(tmp_path):
+    before = sandbox.concurrency()
+    bound = before + 3
+    run = Evaluation(settings_for("+task=gridworld", "model=oracle", "ids=[t1_00,t1_01]", "runner.progress=false",
+                                  f"runner.sandbox_concurrency={bound}"), tmp_path, echo=lambda _: None)
+    seen: list[int] = []
+    evaluate = run.evaluate
+
+    def noting_the_bound(instance):
+        seen.append(sandbox.concurrency())
+        return evaluate(instance)
+
+    run.evaluate = noting_the_bound
+    records = run.run()
+    assert len(records) == 2 and seen == [bound, bound]
+    assert sandbox.concurrency() == before  # the next run in this process starts from the machine's bound
+    with sandbox_slots(None):
+        assert sandbox.concurrency() == before
