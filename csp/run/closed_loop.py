@@ -6,22 +6,23 @@ from __future__ import annotations
 from typing import Any
 
 import dspy
+from pydantic import BaseModel
 
 from csp.methods.result import MethodResult
-from csp.tasks.base import ClosedLoopTask, Instance, TrialRecord, Verdict
+from csp.tasks.base import ClosedLoopTask, Instance, Task, TrialRecord, Verdict
 from csp.variants.view import VariantTask
 
 
 class ClosedLoop:
     """One trial: the method is the planner; the trial's record and verdict are the task's."""
 
-    def __init__(self, task: ClosedLoopTask[Any], instance: Instance, program: dspy.Module,
-                 task_config: dict[str, Any], view: Any = None):
+    def __init__(self, task: ClosedLoopTask[Any], instance: Instance, program: dspy.Module, options: BaseModel,
+                 view: Task | VariantTask | None = None):
         self.task = task
-        self.view: VariantTask | None = view if isinstance(view, VariantTask) else None  # a variant's renaming
+        self.view = view if isinstance(view, VariantTask) else None  # a variant's renaming, if any
         self.instance = instance
         self.program = program
-        self.options = task.trial_options_model.model_validate(task_config.get("trial") or {})
+        self.options = options  # the task's trial options (its trial_options_model)
         self.plans: list[MethodResult] = []
         self.result: TrialRecord | None = None
 

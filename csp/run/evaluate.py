@@ -72,6 +72,11 @@ class Evaluator:
         self.all_instances = load_instances(settings.task.name, settings.split)
         self.benchmark = benchmark_id(settings.task.name, self.all_instances)
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
+        # A closed-loop task's `task.trial` options, checked before the first trial rather than failing each one.
+        self.trial_options: BaseModel | None = None
+        if isinstance(self.task, ClosedLoopTask):
+            trial = (settings.task.model_extra or {}).get("trial") or {}
+            self.trial_options = self.task.trial_options_model.model_validate(trial)
         self.roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
         check_credentials(list(self.roles.values()))
         self.role_models = role_models(self.roles)
@@ -143,8 +148,8 @@ class Evaluator:
         t0 = time.perf_counter()
         try:
             with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance):
-                if isinstance(self.task, ClosedLoopTask):
-                    trial = ClosedLoop(self.task, instance, program, self.settings.task.model_extra or {}, view=view)
+                if isinstance(self.task, ClosedLoopTask) and self.trial_options is not None:
+                    trial = ClosedLoop(self.task, instance, program, self.trial_options, view=view)
                     pred = trial.run()
                 else:
                     pred = program(question=question, problem=instance)

@@ -3,6 +3,7 @@ scene changes, and the oracle answers re-planning prompts for the scene as it no
 
 import json
 
+import pytest
 from runner_support import settings_for
 
 from csp.run.evaluation import Evaluation
@@ -60,3 +61,11 @@ def test_each_replan_is_asked_inside_the_scene_as_it_is_now():
     assert all(scene.reference is None and scene.id == start.id for scene in scenes)
     assert scenes[0].boxes == start.boxes  # nothing moved before the first plan
     assert scenes[1].boxes != scenes[0].boxes  # the slipped box lies elsewhere when the second plan is asked
+
+
+def test_an_unknown_trial_option_is_refused_before_any_trial(tmp_path):
+    settings = settings_for("+task=boxnet3d", "model=oracle", "ids=[t1_00]", "runner.progress=false",
+                            "+task.trial.slip=0.5")  # the option is slip_prob
+    with pytest.raises(ValueError, match="slip"):
+        Evaluation(settings, tmp_path)
+    assert not (tmp_path / "results.jsonl").exists()
