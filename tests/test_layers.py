@@ -93,8 +93,7 @@ def test_leaf_packages_import_nothing_of_the_project_but_themselves(leaf):
     ("csp.variants", UPPER),
     ("csp.oracle", ("csp.methods", "csp.run", "csp.cli", "csp.report")),
     ("csp.methods", ("csp.run", "csp.oracle", "csp.cli", "csp.report")),
-    pytest.param("csp.run", ("csp.cli", "csp.report"),
-                 marks=_not_yet("run", "csp.run.compose imports csp.cli.errors")),
+    ("csp.run", ("csp.cli", "csp.report")),
     ("csp.report", ("csp.cli",)),
 ])
 def test_a_layer_never_imports_the_layers_above_it(importer, forbidden):
@@ -102,7 +101,7 @@ def test_a_layer_never_imports_the_layers_above_it(importer, forbidden):
     assert _offending(importer, forbidden) == []
 
 
-@_not_yet("run", "csp.bench.tasks, csp.optimize and csp.run.compose import csp.cli")
+@_not_yet("run", "csp.bench.tasks imports csp.cli.tasks")
 def test_only_entry_points_import_the_command_lines():
     """Command-line code is the top: only `__main__` modules (left out of the scan) and csp.cli itself use it."""
     assert _offending("csp", ("csp.cli",), exempt="csp.cli") == []
@@ -116,7 +115,8 @@ def _unit(module: str) -> str:
     return ".".join(parts[:2])
 
 
-@_not_yet("tasks, run", "csp.tasks.store imports csp.run.results; csp.lm imports csp.run.callinfo and csp.run csp.lm")
+@_not_yet("tasks, run", "csp.tasks.store imports csp.run.results, csp.tasks.base csp.published.paper.reading; "
+          "csp.bench.tasks imports csp.cli.tasks while csp.cli.bench imports csp.bench")
 def test_no_import_cycle_between_packages():
     """Packages import one another in one direction only, so each can be read (and loaded) on its own."""
     graph = nx.DiGraph((_unit(a), _unit(b)) for a, targets in imports().items() for b in targets
