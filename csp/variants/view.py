@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import inspect
 from typing import Any
 
-from csp.tasks.base import Instance, ParseError, Plan, Scoring, Task, Verdict
+from csp.tasks.base import Instance, ParseError, Plan, ReplayableTask, Scoring, StepwiseTask, Task, Verdict
 from csp.tasks.parsing import extract_answer
 from csp.variants.base import Variant
 
-STEPWISE = {"initial_state", "legal_actions", "apply_step", "is_goal", "distance_to_goal", "assemble",
-            "describe_state", "plan_steps"}
+# The methods of the step-wise interfaces (read from their protocols, so a new one is covered at once).
+STEPWISE = frozenset(name for protocol in (StepwiseTask, ReplayableTask) for name, member in vars(protocol).items()
+                     if not name.startswith("_") and inspect.isfunction(member))
 
 
 class VariantUnsupported(ValueError):
