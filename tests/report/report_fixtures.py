@@ -82,7 +82,10 @@ BW_CSP = [Inst("t1_00", 1, True, True, 1.0), Inst("t1_01", 1, True, True, 2.0)]
 BW_ORACLE = [Inst("t1_00", 1, True, True, 1.0), Inst("t1_01", 1, False, False)]
 
 TRANSCRIPT = {
-    "instance_id": "t1_01", "prompt": "Move the robot <script>alert(1)</script> to the goal & stop.",
+    "instance_id": "t1_01", "task": "gridworld", "method": "csp", "model": "gpt4o", "is_oracle": False,
+    "strict": {"valid": False, "code": "goal_not_reached", "message": "goal C1,4 not visited"},
+    "paper": {"valid": True, "code": "ok"},
+    "prompt": "Move the robot <script>alert(1)</script> to the goal & stop.",
     "answer": "[[0, 0], [1, 0]]", "program_output": "[[0, 0], [1, 0]]", "response_text": "text",
     "trace": [
         {"kind": "task_llm", "round": 0, "data": {"guidance": "", "reasoning": "search it", "program": "print(1 < 2)",
@@ -92,7 +95,7 @@ TRANSCRIPT = {
         {"kind": "check_llm", "round": 0, "data": {"attempt": 0, "program": "print('Correct')",
                                                     "execution": {"stdout": "CHECKER-SAYS-WRONG", "stderr": "",
                                                                   "exit_code": 0, "timed_out": False, "wall_s": 0.1}}},
-        {"kind": "complexity", "round": 0, "data": {"score": 3.5, "threshold": 2, "scorer": "ast",
+        {"kind": "complexity", "round": 0, "data": {"score": 3.5, "threshold": 2, "scorer": "ast", "complex_enough": True,
                                                      "summary": "searches with a queue"}},
         {"kind": "steer_llm", "round": 0, "data": {"decision": "continue", "guidance": "STEER-GUIDANCE-1"}},
         {"kind": "task_llm", "round": 1, "data": {"guidance": "STEER-GUIDANCE-1", "program": "print(2)",
