@@ -64,6 +64,7 @@ def destinations(name: str, root: Path, conf_dir: Path) -> dict[str, Path]:
         "rules.py.tmpl": package / "rules.py",
         "solver.py.tmpl": package / "solver.py",
         "mutations.py.tmpl": package / "mutations.py",
+        "drawing.py.tmpl": package / "drawing.py",
         "README.md.tmpl": package / "README.md",
         "spec.yaml.tmpl": store.spec_path(name),
         "conf.yaml.tmpl": conf_dir / "task" / f"{name}.yaml",

@@ -59,7 +59,7 @@ def test_a_new_family_generates_runs_with_the_oracle_and_passes_its_tests(tree: 
     written = files(tree) - before
     assert files(tree) >= before  # nothing removed
     assert written == {f"csp/tasks/{NAME}/{f}" for f in ("__init__.py", "task.py", "rules.py", "solver.py",
-                                                          "mutations.py", "README.md")} | set(PLACES[1:])
+                                                          "mutations.py", "drawing.py", "README.md")} | set(PLACES[1:])
     assert all(path.startswith(PLACES) for path in written)
 
     generated = run(tree, "-m", "csp.tasks", "generate", NAME)
