@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from csp.cli import tasks as cli
+from csp.tasks.base import get_task
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -137,6 +138,21 @@ def test_generate_check_detects_changes_and_generate_restores(capsys, tasks_dir:
         else:
             assert now[name] == text, name
     assert run(capsys, "generate", "gridworld", "--check")[0] == 0
+
+
+def test_generate_reports_an_instance_it_cannot_give_a_reference(capsys, tasks_dir: Path,
+                                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    inst_dir = tasks_dir / "gridworld" / "instances"
+    (inst_dir / "t2_05.yaml").unlink()  # the one instance generate must solve again
+
+    def broken(instance, budget_s=None):
+        raise RuntimeError("solver out of order")
+
+    monkeypatch.setattr(get_task("gridworld"), "solve", broken)
+    code, out, _ = run(capsys, "generate", "gridworld")
+    assert code == 1 and "wrote 139 instances" in out and "0 solved now" in out
+    assert "not written: t2_05: no reference (RuntimeError: solver out of order)" in out
+    assert not (inst_dir / "t2_05.yaml").exists()
 
 
 def test_verify_prints_the_table_and_passes(capsys, tasks_dir: Path) -> None:
