@@ -12,15 +12,17 @@ import yaml
 from csp.lm import ModelConfig
 from csp.run.evaluation import Evaluation
 from csp.run.settings import RunSettings
-from csp.tasks.base import get_task, task_names
+from csp.tasks.base import ClosedLoopTask, ReplayableTask, get_task, task_names
 
 CONF = Path(__file__).resolve().parents[2] / "conf"
 TASKS = task_names()
 SINGLE_CALL = ["csp", "only_question", "code_answer", "code_interpreter"]
 STEPWISE = ["saycan", "hmas2"]
 ABLATIONS = ["csp_no_checker", "csp_no_complexity", "csp_paper_scorer", "csp_validator_feedback"]
-# Where the oracle's reference replays action by action through the incremental interface.
-REPLAYED = {"gridworld", "blocksworld"}
+# Where the oracle's reference replays action by action through the incremental interface: its plans split
+# into steps, one action a step (no joint steps to build), a library holding its actions (no motion skills).
+REPLAYED = {t for t in TASKS if isinstance(get_task(t), ReplayableTask) and not get_task(t).multi_robot
+            and not get_task(t).motion}
 
 
 def method_config(name: str) -> dict:
@@ -42,7 +44,7 @@ def evaluate(task: str, method: str, out: Path):
 @pytest.mark.slow
 @pytest.mark.parametrize("task", TASKS)
 def test_every_method_runs_end_to_end_with_the_oracle(task, tmp_path):
-    closed_loop = getattr(get_task(task), "closed_loop", False)
+    closed_loop = isinstance(get_task(task), ClosedLoopTask)
     for method in SINGLE_CALL + STEPWISE:
         if closed_loop and method in STEPWISE:
             continue  # a closed-loop trial re-plans whole plans; step-wise methods plan inside it the same way

@@ -10,9 +10,11 @@ import pytest
 import yaml
 
 from csp.run.results import ResultRecord
+from csp.tasks.base import ClosedLoopTask, get_task, task_names
 
 ROOT = Path(__file__).resolve().parents[2]
-DISCRETE = ["blocksworld", "boxlift", "boxnet", "boxnet_v2", "gridworld"]
+# The built-in discrete tasks: plans are action lists judged as written (no timed motion, no closed loop).
+DISCRETE = [t for t in task_names() if not get_task(t).motion and not isinstance(get_task(t), ClosedLoopTask)]
 
 
 @pytest.mark.parametrize("task", DISCRETE)
