@@ -12,7 +12,7 @@ import statistics
 import time
 
 from csp.tasks.base import get_task, task_names
-from csp.tasks.store import SpecError, load_instances
+from csp.tasks.store import SpecError, instances_of, load_instances
 
 
 def motion_tasks() -> list[str]:
@@ -41,7 +41,7 @@ def verify(names: list[str]) -> None:
         bad = [i.id for i in instances if not task.check(i, task.solve(i).answer).valid]
         solve_s = time.perf_counter() - started
         started = time.perf_counter()
-        stored_bad = [i.id for i in instances if not task.check(i, i.reference.answer).valid]
+        stored_bad = [i.id for i in instances if i.reference is None or not task.check(i, i.reference.answer).valid]
         check_s = time.perf_counter() - started
         total_solve, total_check, total = total_solve + solve_s, total_check + check_s, total + len(instances)
         print(f"{name}: solved+validated {len(instances) - len(bad)}/{len(instances)} in {solve_s:.1f} s; "
@@ -55,7 +55,7 @@ def compare(names: list[str], sample: int | None, planner: str, budget: float) -
     """Exact tangent-graph paths and the full reference schedule against OMPL paths to the same goal
     points: time per instance and path length per robot."""
     from csp.geometry import path_length
-    from csp.motion.core import GEOM_TOL, motion_problem
+    from csp.motion.core import GEOM_TOL, MotionInstance, motion_problem
     from csp.motion.exact import ExactPlanner
     from csp.motion.ompl_planner import ompl_path
 
@@ -67,13 +67,13 @@ def compare(names: list[str], sample: int | None, planner: str, budget: float) -
     print("|---|---|---|---|---|---|---|---|")
     for name in names:
         task = get_task(name)
-        instances = [i for i in load_instances(name) if sample is None or int(i.id.split("_")[1]) < sample]
+        instances = [i for i in instances_of(MotionInstance, name) if sample is None or int(i.id.split("_")[1]) < sample]
         exact_times, ref_times, ompl_times, ratios, longer, failures = [], [], [], [], 0, 0
         for inst in instances:
             problem = motion_problem(inst)
             started = time.perf_counter()
             exact = ExactPlanner(problem, GEOM_TOL)
-            paths = {r.name: exact.path(r) for r in problem.robots}
+            paths = {r.name: exact.reachable_path(r) for r in problem.robots}
             exact_times.append(time.perf_counter() - started)
             started = time.perf_counter()
             task.solve(inst)

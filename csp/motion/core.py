@@ -38,7 +38,7 @@ import math
 import re
 import time
 import unicodedata
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -112,9 +112,9 @@ class MotionPlan(Plan):
 
 def motion_problem(instance: MotionInstance) -> MotionProblem:
     """The planner-side view of an instance."""
-    robots = [RobotSpec(n, (r.start[0], r.start[1]), tuple(r.goal), r.radius) for n, r in instance.robots.items()]
+    robots = [RobotSpec(n, (r.start[0], r.start[1]), _rect(r.goal), r.radius) for n, r in instance.robots.items()]
     obstacles = {n: [(v[0], v[1]) for v in poly] for n, poly in instance.obstacles.items()}
-    return MotionProblem(tuple(instance.workspace), obstacles, robots, instance.v_max, instance.t_max,
+    return MotionProblem(_rect(instance.workspace), obstacles, robots, instance.v_max, instance.t_max,
                          instance.clearance, instance.separation)
 
 
@@ -173,7 +173,7 @@ def parse_motion(text: str) -> MotionPlan | ParseError:
     return MotionPlan(trajectories=trajectories)
 
 
-def format_trajectories(trajectories: dict[str, Sequence[Sequence[float]]], digits: int = 4) -> str:
+def format_trajectories(trajectories: Mapping[str, Sequence[Sequence[float]]], digits: int = 4) -> str:
     """Answer text: one robot per line, numbers rounded to `digits` decimals."""
     lines = []
     for name, traj in trajectories.items():
@@ -299,6 +299,12 @@ def _segments(traj):
     return list(zip(traj, traj[1:], strict=False))
 
 
+def _rect(values: Sequence[float]) -> tuple[float, float, float, float]:
+    """An [xmin, ymin, xmax, ymax] list as the planner's rectangle."""
+    x0, y0, x1, y1 = values
+    return (x0, y0, x1, y1)
+
+
 def _check_obstacles(instance: MotionInstance, trajs) -> Verdict | None:
     polys = {n: shapely.Polygon(p) for n, p in instance.obstacles.items()}
     if not polys:
@@ -311,8 +317,8 @@ def _check_obstacles(instance: MotionInstance, trajs) -> Verdict | None:
         lines = [shapely.LineString([a[:2], b[:2]]) if a[:2] != b[:2] else shapely.Point(a[:2]) for a, b in segs]
         # One vectorised distance matrix (segments x obstacles); only offending segments are walked.
         near = shapely.distance(np.asarray(lines, dtype=object)[:, None], np.asarray(shapes, dtype=object)[None, :])
-        for k in np.flatnonzero((near < limit).any(axis=1)):
-            k = int(k)
+        for hit in np.flatnonzero((near < limit).any(axis=1)):
+            k = int(hit)
             d = near[k]
             for j in [j for j in range(len(shapes)) if d[j] < limit]:
                 a, b = segs[k]
@@ -395,7 +401,7 @@ def round_close(traj: Trajectory, v_max: float, start: Sequence[float], digits: 
     return out
 
 
-def finish_reference(task: Task, instance: MotionInstance, plan: dict[str, Trajectory] | None, solver: str,
+def finish_reference(task: MotionTask, instance: MotionInstance, plan: dict[str, Trajectory] | None, solver: str,
                      started: float) -> Reference:
     """Round a planned schedule into answer text, check it exactly and wrap it as a Reference with
     the task's lower bound; proven when the cost is within a relative PROVEN_REL of the bound."""
@@ -441,7 +447,7 @@ def bind_time_limit(task: MotionTask, instance: MotionInstance) -> MotionInstanc
     if len(instance.robots) > 1:
         problem = motion_problem(bound_inst)
         exact = task.exact_planner(bound_inst)
-        sequential = sum(exact.path(r).length for r in problem.robots) / instance.v_max
+        sequential = sum(exact.reachable_path(r).length for r in problem.robots) / instance.v_max
         if sequential <= t_max:
             raise RejectedInstance(f"one robot at a time fits T ({sequential:.2f} s <= {t_max:g} s)")
     try:
@@ -594,6 +600,7 @@ class MotionTask(Task[MotionInstance, MotionPlan], ReplayableTask[MotionInstance
                 actions.append(Action(text=f"{robot} wait {_motion_skills.WAIT_STEP:g} s", robot=robot,
                                       data={"kind": "wait", "duration": _motion_skills.WAIT_STEP}))
             else:
+                assert skill.to is not None  # a move skill always names its point
                 x, y = skill.to
                 actions.append(Action(text=f"{robot} -> [{x:.4f}, {y:.4f}]", robot=robot,
                                       data={"kind": "move", "to": [x, y]}))

@@ -60,6 +60,13 @@ class ExactPlanner:
             self._paths[robot.name] = self.graph(robot).shortest_path(robot.start, robot.goal)
         return self._paths[robot.name]
 
+    def reachable_path(self, robot: RobotSpec) -> TangentPath:
+        """`path` for a robot that must reach its goal (checked instances); raises ValueError when it cannot."""
+        path = self.path(robot)
+        if path is None:
+            raise ValueError(f"{robot.name} has no path into its goal")
+        return path
+
     def drawn(self, robot: RobotSpec) -> list[tuple[float, float]] | None:
         """The exact path drawn as a polyline outside its arcs."""
         path = self.path(robot)
@@ -182,7 +189,7 @@ def plan_exact(problem: MotionProblem, planner: ExactPlanner | None = None, hint
             pts = [pts[0], pts[0]]
         roadmaps[robot.name] = chain_roadmap(pts)
         timed[robot.name] = time_parameterise(pts, problem.v_max)
-        lengths[robot.name] = planner.path(robot).length
+        lengths[robot.name] = planner.reachable_path(robot).length
     cache: dict[str, Roadmap] = {}
 
     def fallback() -> dict[str, Roadmap]:

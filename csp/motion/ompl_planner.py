@@ -98,6 +98,6 @@ def plan_ompl(problem: MotionProblem, planner: str, budget_s: float = 1.0) -> di
         if pts is None or not all(graph.visible(a, b) for a, b in zip(pts, pts[1:], strict=False)):
             return None
         roadmaps[robot.name] = chain_roadmap(pts)
-    plans = [plan_prioritised(problem, roadmaps, order) for order in candidate_orders(problem, roadmaps)]
-    plans = [p for p in plans if p is not None]
+    tried = [plan_prioritised(problem, roadmaps, order) for order in candidate_orders(problem, roadmaps)]
+    plans = [p for p in tried if p is not None]
     return min(plans, key=makespan) if plans else None

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Sequence
 
 import shapely
 from shapely.geometry.polygon import orient
@@ -28,7 +29,7 @@ def convex_obstacle(rng: random.Random, kind: str, cx: float, cy: float, size: f
 
 
 def place_obstacles(rng: random.Random, count: int, band: tuple[float, float, float, float],
-                    size: tuple[float, float], gap: float, keep_clear: list[shapely.Geometry] = (),
+                    size: tuple[float, float], gap: float, keep_clear: Sequence[shapely.Geometry] = (),
                     tries: int = 400) -> list[list[list[float]]]:
     """`count` obstacles inside `band`, pairwise at least `gap` apart and off the `keep_clear` areas."""
     placed: list[shapely.Polygon] = []

@@ -125,6 +125,7 @@ def allowed(instance, state: dict, robot: str, skill: Skill) -> tuple[float, flo
     if skill.kind == "wait":
         wp = (last[0], last[1], last[2] + WAIT_STEP)
     else:
+        assert skill.to is not None  # a move skill always names its point
         x, y = skill.to
         wp = (x, y, last[2] + max(math.dist((x, y), last[:2]) / instance.v_max, 1e-6))
         if not disk_in_workspace(last[:2], wp[:2], spec.radius, instance.workspace, tol=-TOL):

@@ -6,9 +6,11 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from csp.tasks.base import Instance, TaskSpec
+
+InstanceT = TypeVar("InstanceT", bound=Instance)
 
 PREFIX = "pub"
 SEED = 0  # published instances were not drawn from our generators; the seed field carries no meaning
@@ -34,8 +36,8 @@ class Reading:
     errors: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
-    def add(self, path: Path, root: Path, parse: Callable[[str], Instance],
-            mismatch: Callable[[Instance], str | None] = lambda _inst: None) -> None:
+    def add(self, path: Path, root: Path, parse: Callable[[str], InstanceT],
+            mismatch: Callable[[InstanceT], str | None] = lambda _inst: None) -> None:
         """Parse one published file; an unreadable file, or one whose contents contradict its
         name (`mismatch` says how), becomes an error line instead of an instance."""
         where = relative(path, root)

@@ -33,6 +33,7 @@ def render(task_name: str, instance: Instance, answer: str | None, out: Path, gi
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     task = get_task(task_name)
     module = drawer(task_name)
@@ -58,8 +59,10 @@ def render(task_name: str, instance: Instance, answer: str | None, out: Path, gi
         t = end * k / max(frames - 1, 1)
         fig, ax = plt.subplots(figsize=(7.5, 5), dpi=80)
         module.draw(ax, instance, plan, verdict, t)
-        fig.canvas.draw()
-        images.append(Image.frombuffer("RGBA", fig.canvas.get_width_height(), fig.canvas.buffer_rgba()).convert("RGB"))
+        canvas = fig.canvas
+        assert isinstance(canvas, FigureCanvasAgg)  # the Agg backend chosen above
+        canvas.draw()
+        images.append(Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba()).convert("RGB"))
         plt.close(fig)
     images[0].save(out, save_all=True, append_images=images[1:], duration=100, loop=0)
     return out

@@ -7,7 +7,7 @@ import logging
 import os
 from collections.abc import Iterable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 from pydantic import ValidationError
@@ -16,6 +16,8 @@ from csp.run.results import BenchmarkId
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
 
 log = logging.getLogger(__name__)
+
+InstanceT = TypeVar("InstanceT", bound=Instance)
 
 # libyaml's loader reads the frozen instances several times faster than the pure-Python one.
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -105,6 +107,22 @@ def load_instances(task_name: str, split: str = "test", per_tier: int | None = N
         raise SpecError(f"no instances for task {task_name!r} in {directory}; run `python -m csp.tasks generate {task_name}`")
     instances = [read_instance(task, p) for p in sorted(directory.glob("*.yaml"))]
     return sorted(instances, key=lambda inst: (inst.tier, inst.id))
+
+
+def instances_of(model: type[InstanceT], task_name: str, split: str = "test") -> list[InstanceT]:
+    """`load_instances` as the task's own instance model (for code that reads the family's fields)."""
+    return [_as(model, inst) for inst in load_instances(task_name, split)]
+
+
+def find_instance_of(model: type[InstanceT], task_name: str, ref: str, split: str = "test") -> InstanceT:
+    """`find_instance` as the task's own instance model."""
+    return _as(model, find_instance(task_name, ref, split))
+
+
+def _as(model: type[InstanceT], instance: Instance) -> InstanceT:
+    if not isinstance(instance, model):
+        raise TypeError(f"instance {instance.id} of {instance.task} is a {type(instance).__name__}, not {model.__name__}")
+    return instance
 
 
 def find_instance(task_name: str, ref: str, split: str = "test") -> Instance:

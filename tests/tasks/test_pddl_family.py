@@ -160,5 +160,5 @@ def test_a_predicate_may_share_its_name_with_an_action():
     # PDDL keeps them apart (PDDLGym's domains name predicates after their actions).
     domain_text = GRIPPER.replace("(free ?g - gripper)", "(free ?g - gripper) (pick ?g - gripper)")
     domain, prob = read(domain_text, PROBLEM)
-    assert {p.name for p in domain.predicates} >= {"pick"} and domain.schema("pick") is not None
+    assert {p.name for p in domain.predicates} >= {"pick"} and domain.schema_named("pick") is not None
     assert validate(domain, prob, [GroundAction(name="pick", args=("b1", "r1", "left"))]).code == "goal_not_reached"

@@ -23,7 +23,7 @@ from pydantic import BaseModel
 
 from csp.tasks.blocksworld import search
 from csp.tasks.blocksworld.task import BlocksworldInstance
-from csp.tasks.store import load_instances
+from csp.tasks.store import instances_of
 
 DOMAIN = """(define (domain fixed-stacks)
   (:requirements :strips :typing :equality)
@@ -132,7 +132,7 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--no-fd", action="store_true", help="run only our solver")
     parser.add_argument("--quiet", action="store_true", help="no per-instance lines")
     args = parser.parse_args(argv)
-    instances = [i for i in load_instances("blocksworld") if not args.ids or i.id in set(args.ids)]
+    instances = [i for i in instances_of(BlocksworldInstance, "blocksworld") if not args.ids or i.id in set(args.ids)]
     if not instances:
         print("no instances match --ids", file=sys.stderr)
         return 2

@@ -273,7 +273,7 @@ def solve(initial: State, goal: State, time_limit: float = 60.0) -> SearchResult
     exact = astar(initial, goal, time_limit=remaining, upper_bound=best_cost)
     expanded = quick.expanded + exact.expanded
     seconds = time.perf_counter() - start
-    if exact.moves is not None:
+    if exact.moves is not None and exact.cost is not None:
         return SearchResult(exact.moves, exact.cost, exact.cost, True, expanded, seconds)
     if exact.proven and best_cost is not None:
         return SearchResult(best_moves, best_cost, best_cost, True, expanded, seconds)
@@ -281,5 +281,6 @@ def solve(initial: State, goal: State, time_limit: float = 60.0) -> SearchResult
         # No plan yet (tiny budget): a strongly weighted search always ends with some plan, quickly.
         fallback = astar(initial, goal, time_limit=float("inf"), weight=5.0)
         best_moves, best_cost = fallback.moves, fallback.cost
+    assert best_cost is not None  # the quick search or the unlimited weighted one always ends with a plan
     bound = max(lb, exact.lower_bound)
     return SearchResult(best_moves, best_cost, bound, bound >= best_cost, expanded, seconds)

@@ -10,7 +10,8 @@ from collections import Counter
 from pathlib import Path
 
 from csp.tasks.boxlift.cpsat import solve_boxlift
-from csp.tasks.store import SpecError, load_instances
+from csp.tasks.boxlift.task import BoxLiftInstance
+from csp.tasks.store import SpecError, instances_of
 
 
 def _published(root: Path) -> list[tuple[str, list[int], list[int]]]:
@@ -34,13 +35,13 @@ def main(argv: list[str] | None = None) -> int:
             if not items:
                 raise SpecError(f"no BoxLift_*/BoxLift*/BoxLift.json files under {args.published}")
         else:
-            items = [(i.id, i.boxes, i.lifters) for i in load_instances("boxlift")]  # type: ignore[attr-defined]
+            items = [(i.id, i.boxes, i.lifters) for i in instances_of(BoxLiftInstance, "boxlift")]
     except SpecError as exc:
         print(f"error: {exc}")
         return 2
     items = items[: args.limit] if args.limit else items
 
-    proven, seconds, gaps, open_ids = 0, [], Counter(), []
+    proven, seconds, gaps, open_ids = 0, [], Counter[int](), []
     for name, boxes, lifters in items:
         r = solve_boxlift(boxes, lifters, args.budget, workers=1)
         seconds.append(r.seconds)

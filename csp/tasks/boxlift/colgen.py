@@ -39,7 +39,7 @@ def minimal_masks(weight: int, lifters: Sequence[int]) -> list[int]:
     ]
 
 
-def price(duals: Sequence[float], masks: Sequence[Sequence[int]], n_lifters: int) -> tuple[float, tuple]:
+def price(duals: Sequence[float] | np.ndarray, masks: Sequence[Sequence[int]], n_lifters: int) -> tuple[float, tuple]:
     """The step of highest total dual value: a 0/1 knapsack over boxes with lifter sets as capacity."""
     full = (1 << n_lifters) - 1
     states = np.arange(full + 1)
@@ -119,7 +119,7 @@ def _solve_master(cols: list[tuple], n_boxes: int) -> tuple[float, np.ndarray, l
 
 def _column_of(step: Sequence[tuple[int, Sequence[int]]], boxes: Sequence[int], lifters: Sequence[int]) -> tuple:
     """A plan step (weights with lifter indices) as a column over box indices."""
-    free = {}
+    free: dict[int, list[int]] = {}
     for b, w in enumerate(boxes):
         free.setdefault(w, []).append(b)
     col = []

@@ -71,7 +71,7 @@ def _toward(problem: GridProblem, k: int, where: Square) -> Square | None:
 
 def greedy(problem: GridProblem) -> list[Step]:
     """Each step, every arm advances the box in its square that has the most actions left."""
-    state = list(problem.boxes)
+    state: list[Square | None] = list(problem.boxes)
     steps: list[Step] = []
     while any(w is not None for w in state):
         by_square: dict[Square, int] = {}

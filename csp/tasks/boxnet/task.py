@@ -95,9 +95,10 @@ def _from_ast(node: ast.AST) -> Any:
     if isinstance(node, ast.List | ast.Tuple):
         return [_from_ast(n) for n in node.elts]
     if isinstance(node, ast.Dict):
-        if any(k is None for k in node.keys):
+        keys = [k for k in node.keys if k is not None]  # a None key is a `**` unpacking
+        if len(keys) != len(node.keys):
             raise ValueError("dict unpacking is not a literal")
-        return Pairs((_from_ast(k), _from_ast(v)) for k, v in zip(node.keys, node.values, strict=True))
+        return Pairs((_from_ast(k), _from_ast(v)) for k, v in zip(keys, node.values, strict=True))
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.UAdd):
         value = _from_ast(node.operand)
         if isinstance(value, int | float) and not isinstance(value, bool):

@@ -13,8 +13,8 @@ import argparse
 import time
 
 from csp.tasks.boxnet3d.sim.loop import run_trial
-from csp.tasks.boxnet3d.task import Boxnet3dLimits, Boxnet3dTier, solve_text
-from csp.tasks.store import load_instances, load_spec
+from csp.tasks.boxnet3d.task import Boxnet3dInstance, Boxnet3dLimits, Boxnet3dTier, solve_text
+from csp.tasks.store import instances_of, load_spec
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -26,7 +26,7 @@ def main(argv: list[str] | None = None) -> int:
     spec = load_spec("boxnet3d")
     limits = spec.limits_as(Boxnet3dLimits)
     slip = limits.slip_prob if args.slip_prob is None else args.slip_prob
-    instances = load_instances("boxnet3d")
+    instances = instances_of(Boxnet3dInstance, "boxnet3d")
     print(f"boxnet3d closed loop, reference planner, perception={args.perception}, slip_prob={slip}, "
           f"{args.trials} trial(s) per arm count")
     print(f"{'arms':>4} {'boxes':>5} {'ok':>5} {'actions':>8} {'ref':>5} {'replans':>7} {'slips':>5} "

@@ -307,13 +307,13 @@ def describe_scene(instance: Boxnet3dInstance) -> str:
     lines += [f"- {a} reaches: {', '.join(s.reach)}" for a, s in instance.arms.items()]
     lines.append(f"Each border zone holds at most {instance.border_capacity} boxes at a time.")
     lines.append("Bowls:")
-    for b, s in instance.bowls.items():
-        lines.append(f"- {b} ({s.color}) in {p.bowl_zone[b]} at ({s.center[0]:.3f}, {s.center[1]:.3f})")
+    for b, bowl in instance.bowls.items():
+        lines.append(f"- {b} ({bowl.color}) in {p.bowl_zone[b]} at ({bowl.center[0]:.3f}, {bowl.center[1]:.3f})")
     lines.append("Boxes:")
-    for b, s in instance.boxes.items():
+    for b, box in instance.boxes.items():
         zone = p.start[b]
         where = f"in {p.bowl_of(b)} (done)" if zone == DONE else ("outside every zone" if zone == OFF else f"in {zone}")
-        lines.append(f"- {b} ({s.color}) {where} at ({s.position[0]:.3f}, {s.position[1]:.3f})")
+        lines.append(f"- {b} ({box.color}) {where} at ({box.position[0]:.3f}, {box.position[1]:.3f})")
     return "\n".join(lines)
 
 

@@ -143,10 +143,10 @@ def _read_state(instance: BoxnetV2Instance, pairs: list[tuple[str, str]], i: int
         return Verdict.fail("wrong_boxes", f"state {i} does not list exactly the boxes: {what}", i)
     cells = []
     for box in instance.initial:
-        cell = parse_cell(state[box], instance.rows, instance.cols)
-        if cell is None:
+        parsed = parse_cell(state[box], instance.rows, instance.cols)
+        if parsed is None:
             return Verdict.fail("unknown_cell", f"state {i}: {box} is at {state[box]!r}, not a cell of the grid", i)
-        cells.append(cell)
+        cells.append(parsed)
     return tuple(cells)
 
 

@@ -10,13 +10,14 @@ import sys
 from pydantic import BaseModel, Field
 
 from csp.tasks.base import get_task
-from csp.tasks.pddl.family import PddlTask
+from csp.tasks.pddl.answer import PddlPlan
+from csp.tasks.pddl.family import PddlInstance, PddlTask
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.mutations import KINDS, mutate
 from csp.tasks.pddl.reader import read_up
 from csp.tasks.pddl.up_check import up_valid
 from csp.tasks.pddl.validator import validate
-from csp.tasks.store import load_instances
+from csp.tasks.store import find_instance_of, instances_of
 
 
 class Agreement(BaseModel):
@@ -42,7 +43,7 @@ def crosscheck(task: PddlTask, mutations_per_kind: int = 1, seed: int = 0, limit
     """Both validators on each instance's reference and its mutations."""
     report = Agreement(family=task.name)
     rng = random.Random(seed)
-    for inst in load_instances(task.name)[:limit]:
+    for inst in instances_of(PddlInstance, task.name)[:limit]:
         domain, problem = task.model(inst)
         report.readings += 1
         if read_up(task.domain_text, inst.problem)[1] == problem:
@@ -51,7 +52,8 @@ def crosscheck(task: PddlTask, mutations_per_kind: int = 1, seed: int = 0, limit
             report.disagreements.append(f"{inst.id}: the fast problem reading differs from unified-planning's")
         assert inst.reference is not None
         plan = task.parse(inst.reference.answer)
-        steps: list[GroundAction] = plan.steps  # type: ignore[union-attr]
+        assert isinstance(plan, PddlPlan), plan  # a stored reference always parses
+        steps: list[GroundAction] = plan.steps
         mine, theirs = validate(domain, problem, steps).valid, up_valid(task.domain_text, inst.problem, steps)
         report.references += 1
         report.references_agree += mine and theirs
@@ -73,18 +75,20 @@ def crosscheck(task: PddlTask, mutations_per_kind: int = 1, seed: int = 0, limit
 def crosscheck_native_blocksworld(mutations: int = 12, limit: int | None = None) -> Agreement:
     """Native Blocksworld's validator, the own PDDL validator and unified-planning's on each native
     reference and its mutations (native moves translated step by step, `pddl_steps`)."""
+    from csp.tasks.blocksworld.task import BlocksworldInstance, BlocksworldPlan
     from csp.tasks.pddl.generators.blocksworld import pddl_steps
     from csp.tasks.pddl.mutations import mutate_native_moves
-    from csp.tasks.store import find_instance
 
     native_task, task = get_task("blocksworld"), get_task("pddl_blocksworld")
     assert isinstance(task, PddlTask)
     report = Agreement(family="pddl_blocksworld vs native blocksworld")
-    for inst in load_instances(task.name)[:limit]:
-        native = find_instance("blocksworld", inst.id)
+    for inst in instances_of(PddlInstance, task.name)[:limit]:
+        native = find_instance_of(BlocksworldInstance, "blocksworld", inst.id)
         assert native.reference is not None
         domain, problem = task.model(inst)
-        moves = [(m.block, int(m.source), int(m.dest)) for m in native_task.parse(native.reference.answer).moves]
+        native_plan = native_task.parse(native.reference.answer)
+        assert isinstance(native_plan, BlocksworldPlan), native_plan  # a stored reference always parses
+        moves = [(m.block, int(m.source), int(m.dest)) for m in native_plan.moves]
         rng = random.Random(inst.id)
         goal = [list(s) for s in native.goal_stacks()]
         plans = [moves] + [mutate_native_moves(moves, native.blocks(), goal, rng) for _ in range(mutations)]

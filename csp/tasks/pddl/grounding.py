@@ -33,7 +33,7 @@ def holds(lit: Literal, binding: dict[str, str], state: State) -> bool:
 
 def bind(domain: Domain, problem: Problem, action: GroundAction) -> tuple[Schema, dict[str, str]]:
     """The schema and parameter binding of a ground action; Illegal if it names no legal grounding."""
-    schema = domain.schema(action.name)
+    schema = domain.schema_named(action.name)
     if schema is None:
         raise Illegal("unknown_action", f"no action {action.name!r}; actions are {', '.join(s.name for s in domain.schemas)}")
     if len(action.args) != len(schema.parameters):

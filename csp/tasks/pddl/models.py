@@ -59,7 +59,8 @@ class Domain(BaseModel):
     predicates: tuple[Predicate, ...]
     schemas: tuple[Schema, ...]
 
-    def schema(self, name: str) -> Schema | None:
+    def schema_named(self, name: str) -> Schema | None:
+        """The action schema called `name`, if the domain has one."""
         return next((s for s in self.schemas if s.name == name), None)
 
     def is_a(self, type_: str, ancestor: str) -> bool:

@@ -28,9 +28,9 @@ def mutate(domain: Domain, problem: Problem, steps: list[GroundAction], kind: st
         out[k] = GroundAction(name=schema.name, args=args)
     elif kind == "wrong_object" and out[k].args:
         i = rng.randrange(len(out[k].args))
-        args = list(out[k].args)
-        args[i] = rng.choice(sorted(problem.objects))
-        out[k] = GroundAction(name=out[k].name, args=tuple(args))
+        changed = list(out[k].args)
+        changed[i] = rng.choice(sorted(problem.objects))
+        out[k] = GroundAction(name=out[k].name, args=tuple(changed))
     elif kind == "unknown_action":
         out[k] = GroundAction(name=out[k].name + "-x", args=out[k].args)
     elif kind == "wrong_arity":

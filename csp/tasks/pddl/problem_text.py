@@ -43,9 +43,10 @@ def _typed(items: list[Sexp]) -> dict[str, str] | None:
         if not isinstance(item, str):
             return None
         if item == "-":
-            if k + 1 >= len(items) or not isinstance(items[k + 1], str):
+            kind = items[k + 1] if k + 1 < len(items) else None
+            if not isinstance(kind, str):
                 return None
-            out.update(dict.fromkeys(pending, items[k + 1]))
+            out.update(dict.fromkeys(pending, kind))
             pending, k = [], k + 2
             continue
         pending.append(item)
@@ -56,7 +57,7 @@ def _typed(items: list[Sexp]) -> dict[str, str] | None:
 
 def _atom(item: Sexp) -> tuple[str, ...] | None:
     if isinstance(item, list) and item and all(isinstance(x, str) for x in item) and item[0] not in {"and", "not"}:
-        return tuple(item)  # type: ignore[arg-type]
+        return tuple(item)
     return None
 
 
@@ -104,4 +105,4 @@ def read_problem(domain: Domain, text: str) -> Problem | None:
     if goal is None:
         return None
     facts: frozenset[Fact] = frozenset(init)
-    return Problem(name=name, objects=objects, init=facts, goal=tuple(goal))  # type: ignore[arg-type]
+    return Problem(name=name, objects=objects, init=facts, goal=tuple(goal))

@@ -161,7 +161,8 @@ def domain_model(problem: Any) -> Domain:
         params = tuple(Parameter(name="?" + p.name.lower(), type=_type_name(p.type)) for p in a.parameters)
         names = {p.name for p in params}
         pre = [lit for c in a.preconditions for lit in _literals(c, names, f"action {a.name}")]
-        add, delete = [], []
+        add: list[Literal] = []
+        delete: list[Literal] = []
         for e in a.effects:
             if e.is_conditional() or e.is_forall() or not e.value.is_bool_constant():
                 raise UnsupportedPddl(f"action {a.name}: needs :conditional-effects; supported is {SUPPORTED}")

@@ -6,9 +6,9 @@ from __future__ import annotations
 import statistics
 import time
 
-from csp.tasks.base import Scoring, get_task
+from csp.tasks.base import Reference, Scoring, get_task
 from csp.tasks.shape_formation.task import ShapeFormationInstance, solve_reference
-from csp.tasks.store import load_instances
+from csp.tasks.store import instances_of
 
 
 def _solve_fresh(inst: ShapeFormationInstance) -> float:
@@ -21,10 +21,17 @@ def _solve_fresh(inst: ShapeFormationInstance) -> float:
     return time.perf_counter() - began
 
 
+def _reference(inst: ShapeFormationInstance) -> Reference:
+    if inst.reference is None:
+        raise ValueError(f"{inst.id} has no stored reference; freeze the instances first")
+    return inst.reference
+
+
 def main(argv: list[str]) -> int:
     task = get_task("shape_formation")
-    instances = load_instances("shape_formation")
-    plans = [task.parse(inst.reference.answer) for inst in instances]
+    instances = instances_of(ShapeFormationInstance, "shape_formation")
+    references = [_reference(inst) for inst in instances]
+    plans = [task.parse(ref.answer) for ref in references]
     began = time.perf_counter()
     valid = sum(task.validate(inst, plan, Scoring.STRICT).valid for inst, plan in zip(instances, plans, strict=True))
     check = time.perf_counter() - began
@@ -32,11 +39,11 @@ def main(argv: list[str]) -> int:
     total = 0.0
     for tier in sorted({i.tier for i in instances}):
         group = [i for i in instances if i.tier == tier]
-        gaps = [i.reference.cost / i.reference.lower_bound for i in group]
-        slack = [i.t_max / i.reference.cost for i in group]
+        gaps = [_reference(i).cost / _reference(i).lower_bound for i in group]
+        slack = [i.t_max / _reference(i).cost for i in group]
         times = [_solve_fresh(i) for i in group]
         total += sum(times)
-        print(f"{tier:<5} {len(group):<3} {sum(i.reference.proven for i in group):<7} {statistics.median(gaps):<18.4f} "
+        print(f"{tier:<5} {len(group):<3} {sum(_reference(i).proven for i in group):<7} {statistics.median(gaps):<18.4f} "
               f"{max(gaps):<7.4f} {min(slack):<16.3f} {max(slack):<6.3f} {statistics.median(times):<15.2f} "
               f"{max(times):.2f}")
     print(f"solve all {len(instances)}: {total:.1f} s; validate {len(plans)} reference plans: {check * 1000:.1f} ms "

@@ -61,9 +61,9 @@ def solve_exact(scene: Scene, phases: int, incumbent: tuple[list[str], dict[str,
     point_shape: list[int] = []
     point_phase: list[int] = []
     by_phase: dict[tuple[int, int], list[int]] = {}
-    for i, g in enumerate(grids):
-        for j, pts in g.items():
-            for p in pts:
+    for i, grid in enumerate(grids):
+        for j, phase_points in grid.items():
+            for p in phase_points:
                 by_phase.setdefault((i, j), []).append(len(points))
                 points.append(p)
                 point_shape.append(i)

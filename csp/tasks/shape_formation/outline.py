@@ -23,7 +23,14 @@ class Outline:
     length: float
     center: tuple[float, float] = (0.0, 0.0)
     radius: float = 0.0
-    curve: BaseGeometry | None = None
+    curve: LinearRing | LineString | None = None
+
+    @property
+    def polyline(self) -> LinearRing | LineString:
+        """The polygon's ring or the line's segment (a circle has none: it is computed exactly)."""
+        if self.curve is None:
+            raise ValueError("a circle outline has no polyline")
+        return self.curve
 
     @classmethod
     def circle(cls, center: tuple[float, float], radius: float) -> Outline:
@@ -43,14 +50,14 @@ class Outline:
         """Euclidean distance from `p` to the outline (not to the filled shape)."""
         if self.kind == "circle":
             return abs(math.hypot(p[0] - self.center[0], p[1] - self.center[1]) - self.radius)
-        return self.curve.distance(Point(p))
+        return self.polyline.distance(Point(p))
 
     def project(self, p: tuple[float, float]) -> float:
         """Arc-length parameter of the outline point nearest to `p`."""
         if self.kind == "circle":
             angle = math.atan2(p[1] - self.center[1], p[0] - self.center[0]) % (2 * math.pi)
             return angle * self.radius
-        return self.curve.project(Point(p))
+        return self.polyline.project(Point(p))
 
     def point_at(self, s: float) -> tuple[float, float]:
         """The outline point at arc-length parameter `s` (wrapped on closed outlines)."""
@@ -59,18 +66,18 @@ class Outline:
         if self.kind == "circle":
             a = s / self.radius
             return (self.center[0] + self.radius * math.cos(a), self.center[1] + self.radius * math.sin(a))
-        q = self.curve.interpolate(s)
+        q = self.polyline.interpolate(s)
         return (q.x, q.y)
 
     def points_at(self, s: np.ndarray) -> np.ndarray:
         """Vectorised `point_at`: an array of arc parameters to an array of points (shape + (2,))."""
-        s = np.asarray(s, dtype=float)
+        s = np.asarray(s, dtype=np.float64)
         if self.closed:
             s = np.mod(s, self.length)
         if self.kind == "circle":
             a = s / self.radius
             return np.stack([self.center[0] + self.radius * np.cos(a), self.center[1] + self.radius * np.sin(a)], -1)
-        pts = np.asarray(self.curve.coords, dtype=float)
+        pts = np.asarray(self.polyline.coords, dtype=np.float64)
         seg = np.hypot(*(pts[1:] - pts[:-1]).T)
         cum = np.concatenate([[0.0], np.cumsum(seg)])
         k = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1)
@@ -82,8 +89,8 @@ class Outline:
         if self.kind == "circle":
             return Point(self.center).buffer(self.radius, quad_segs=32)
         if self.kind == "polygon":
-            return Polygon(self.curve.coords)
-        return self.curve
+            return Polygon(self.polyline.coords)
+        return self.polyline
 
     def gaps(self, params: list[float]) -> list[float]:
         """Gaps between neighbours along the outline for boxes at arc parameters `params`

@@ -206,7 +206,7 @@ def order_moves(scene: Scene, placement: dict[str, Point2]) -> list[str] | None:
         ready = [k for k in sorted(left) if before[k] <= set(order)]
         if not ready:
             return None
-        last = min(ready, key=lambda k, last=last: (m[last][k], k))
+        last = min((m[last][k], k) for k in ready)[1]
         order.append(last)
         left.remove(last)
     seq = _improve([n, *order, n + 1], m, respects)

@@ -68,6 +68,7 @@ from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
+from shapely.geometry.base import BaseGeometry
 
 from csp.tasks.base import (
     Action,
@@ -453,7 +454,7 @@ def generate_instance(spec: TaskSpec, tier: int, seed: int, instance_id: str) ->
     rng = random.Random(seed)
     table, s = lim.table, lim.box_size
     shapes: list[CircleShape | PolygonShape | LineShape] = []
-    regions = []
+    regions: list[BaseGeometry] = []
     for k, (kind, n) in enumerate(zip(params.shapes, params.boxes, strict=True)):
         base = _draw_shape(rng, kind, COLOURS[k], n, lim)
         region0 = outline_of(base).region()

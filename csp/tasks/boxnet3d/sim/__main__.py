@@ -9,7 +9,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from csp.tasks.store import SpecError, find_instance
+from csp.tasks.boxnet3d.task import Boxnet3dInstance
+from csp.tasks.store import SpecError, find_instance_of
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -25,7 +26,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gui", action="store_true", help="open the PyBullet GUI when a display exists")
     args = ap.parse_args(argv)
     try:
-        inst = find_instance("boxnet3d", args.instance)
+        inst = find_instance_of(Boxnet3dInstance, "boxnet3d", args.instance)
     except SpecError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

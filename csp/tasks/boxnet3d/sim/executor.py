@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import random
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Literal
 
 import numpy as np
@@ -98,17 +98,20 @@ class Executor:
         slip_at = self.rng.uniform(0.25, 0.75)  # drawn always, so slips do not shift later draws
         sc, arm = self.scene, self.scene.arms[act.arm]
         inst = sc.instance
+        target: Sequence[float]
         if act.destination in inst.bowls:
             target = inst.bowls[act.destination].center
             surface = layout.BOWL_HEIGHT
         else:
-            target = self.free_slot(act.destination, act.box)
+            slot = self.free_slot(act.destination, act.box)
+            assert slot is not None  # check_action refuses a full border before anything moves
+            target = slot
             surface = 0.0
         (bx, by, bz), _ = sc.box_pose(act.box)
         top = bz + layout.BOX_SIZE / 2
         self._joint_move(arm, self._ik(arm, (bx, by, LIFT_Z), READY), 20)
         self._line(arm, (bx, by, top + EE_ABOVE_TOP), 0.02, 1)
-        cid = self._grasp(arm, act.box)
+        cid: int | None = self._grasp(arm, act.box)
         self._line(arm, (bx, by, LIFT_Z), CARRY_STEP, STEPS_PER_WAYPOINT)
         slipped = False
         if slip:

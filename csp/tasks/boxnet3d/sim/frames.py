@@ -58,7 +58,7 @@ class FrameRecorder:
     def finish(self, frame_ms: int = 100) -> Path | None:
         if not self.paths:
             return None
-        images = [Image.open(p_).convert("P", palette=Image.ADAPTIVE) for p_ in self.paths]
+        images = [Image.open(p_).convert("P", palette=Image.Palette.ADAPTIVE) for p_ in self.paths]
         gif = self.out_dir / "run.gif"
         images[0].save(gif, save_all=True, append_images=images[1:], duration=frame_ms, loop=0)
         return gif

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 ARM_SPACING = 0.45  # metres between neighbouring arm bases along x
 BORDER_WIDTH = 0.10  # width of the strip two neighbours share
@@ -63,7 +63,7 @@ def zones(n_arms: int) -> dict[str, dict]:
     return out
 
 
-def zone_at(zone_rects: dict[str, Sequence[float]], xy: Sequence[float]) -> str | None:
+def zone_at(zone_rects: Mapping[str, Sequence[float]], xy: Sequence[float]) -> str | None:
     """The zone whose rectangle holds point xy (borders win on shared edges), else None."""
     x, y = float(xy[0]), float(xy[1])
     hits = [name for name, r in zone_rects.items() if r[0] <= x <= r[2] and r[1] <= y <= r[3]]

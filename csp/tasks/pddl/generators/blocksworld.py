@@ -23,12 +23,12 @@ def from_native(native: BlocksworldInstance) -> str:
             below = b.lower()
         init.append(("clear", below))
     goal: list[tuple[str, ...]] = []
-    for k, stack in enumerate(native.goal_stacks(), 1):
+    for k, tower in enumerate(native.goal_stacks(), 1):
         below = base(k)
-        for b in stack:
+        for b in tower:
             goal.append(("on", b.lower(), below))
             below = b.lower()
-        if not stack:
+        if not tower:
             goal.append(("clear", below))
     bases = [base(k) for k in range(1, native.n_stacks + 1)]
     return problem_text("blocksworld", "blocksworld-stacks", {"block": blocks, "base": bases}, init, goal)
