@@ -16,7 +16,7 @@ from csp.run.evaluate import Evaluator, InstanceOutcome
 from csp.run.identity import check_same_run
 from csp.run.limits import Budget, CostMeter, RateLimiter, SlotGate, sandbox_slots
 from csp.run.progress import RunProgress
-from csp.run.results import ResultRecord, ResultsFile, write_json_atomic
+from csp.run.results import RESULTS_FILE, ResultRecord, ResultsFile, write_json_atomic
 from csp.run.scheduler import Backend, Scheduler, ThreadBackend
 from csp.run.settings import RunSettings
 
@@ -30,7 +30,7 @@ class Evaluation(Evaluator):
         super().__init__(settings, callbacks=[CostMeter(self.budget), *limiter])
         self.out_dir = Path(out_dir)
         self.echo = echo
-        self.results = ResultsFile(self.out_dir / "results.jsonl")
+        self.results = ResultsFile(self.out_dir / RESULTS_FILE)
         check_same_run(self.out_dir, settings, self.benchmark)
 
     def finish(self, outcome: InstanceOutcome) -> None:

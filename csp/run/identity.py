@@ -8,7 +8,7 @@ from typing import Any
 
 from csp import sandbox
 from csp.provenance import ProgramError, read_program
-from csp.run.results import BenchmarkId, ResultsFile, write_json_atomic
+from csp.run.results import RESULTS_FILE, BenchmarkId, ResultsFile, write_json_atomic
 from csp.run.settings import RunSettings
 
 # Model settings that change how calls are made, not what a run measures: a resumed run may differ.
@@ -60,7 +60,7 @@ def check_same_run(out_dir: Path, settings: RunSettings, benchmark: BenchmarkId 
     if benchmark is not None:
         identity["benchmark"] = benchmark.model_dump(mode="json")
         # The results lines are the truth: a folder without run.json may still hold older results.
-        for record in ResultsFile(out_dir / "results.jsonl").read():
+        for record in ResultsFile(out_dir / RESULTS_FILE).read():
             if record.benchmark() != benchmark:
                 raise ValueError(benchmark_mismatch(out_dir, record.benchmark(), benchmark))
     if path.exists():
