@@ -21,12 +21,6 @@ METHOD_TITLES: dict[str, str] = {
     "saycan": "SayCan", "hmas2": "HMAS-2", "csp_no_complexity": "-SCC", "csp_no_checker": "-Check",
 }
 
-# Our task names in the paper's row order, with the paper's titles.
-TASK_TITLES: dict[str, str] = {
-    "boxnet": "BoxNet", "blocksworld": "Blocksworld", "boxlift": "BoxLift", "gridworld": "Gridworld",
-    "path_racecars": "Path-Racecars", "shape_formation": "Shape Formation", "path_drones": "Path-Drones",
-}
-
 # Our model config ids for the models the paper evaluated.
 MODEL_TITLES: dict[str, str] = {"gpt4o": "GPT-4o", "claude35": "Claude-3.5-Sonnet", "mistral_large": "Mistral-Large"}
 
