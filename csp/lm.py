@@ -81,8 +81,9 @@ class ModelConfig(BaseModel):
 def keep_litellm_offline() -> None:
     """Tell LiteLLM, before it is first imported, never to fetch a catalogue from the network.
 
-    LiteLLM reads these settings at import, so they are set where a run or an LM starts (the
-    evaluator, `build_lm`, `offline_litellm`), before anything loads it. A user's own setting wins.
+    LiteLLM reads these settings at import, so they are set where a command line, a run or an LM
+    starts (csp.cli, the evaluator, `build_lm`, `offline_litellm`), before anything loads it. A user's
+    own setting wins.
     """
     # Price calls from the cost map shipped with LiteLLM; never fetch it from the network.
     os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
