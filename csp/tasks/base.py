@@ -7,12 +7,9 @@ import pkgutil
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from enum import StrEnum
-from typing import TYPE_CHECKING, Any, ClassVar, Generic, Protocol, TypeVar, cast, runtime_checkable
+from typing import Any, ClassVar, Generic, Literal, Protocol, TypeVar, cast, runtime_checkable
 
 from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, model_validator
-
-if TYPE_CHECKING:  # the reading imports Verdict from here, so only the type checker imports it back
-    from csp.published.paper.reading import PaperReading
 
 
 class Scoring(StrEnum):
@@ -96,6 +93,19 @@ class ParseError(BaseModel):
 
     code: str = "malformed"
     message: str
+
+
+class PaperReading(BaseModel):
+    """A task's released evaluation, as far as it chooses the texts its checker reads
+    (csp.published.paper.reading applies it)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    script: str = Field(description="the released evaluation script these facts come from")
+    judges_response: bool = Field(description="the raw last response is judged too; either passing solves it")
+    token_limit: int = Field(gt=0, description="program stdout + stderr over this many tokens becomes TOO_LONG")
+    on_timeout: Literal["empty", "response"] = Field(
+        description="the program text when the program was stopped at the time limit")
 
 
 class SplitSpec(BaseModel):

@@ -9,12 +9,13 @@ from pathlib import Path
 
 import pytest
 
-from csp.bench.runner import settings
 from csp.report.load import ReportError, load_runs
-from csp.run.evaluation import Evaluation, check_same_run
+from csp.run.evaluation import Evaluation
+from csp.run.identity import check_same_run
 from csp.run.results import BenchmarkId, ResultRecord, ResultsFile
 from csp.tasks.base import Verdict, task_names
 from csp.tasks.store import SpecError, benchmark_id, instances_hash, load_instances, load_spec, tasks_root
+from csp.testing.settings import settings_for
 
 
 def record(iid: str, version: int | None, digest: str | None, task: str = "gridworld") -> ResultRecord:
@@ -67,7 +68,7 @@ def test_instances_hash_follows_the_set_not_its_order():
 
 def test_result_lines_record_version_and_hash_and_resuming_another_version_is_refused(gridworld_tasks):
     out = gridworld_tasks.parent / "run"
-    run = Evaluation(settings("+task=gridworld", "model=oracle", "method.max_rounds=1", "ids=[t1_00]",
+    run = Evaluation(settings_for("+task=gridworld", "model=oracle", "method.max_rounds=1", "ids=[t1_00]",
                               "runner.progress=false"), out, echo=lambda _m: None)
     [rec] = run.run()
     expected = benchmark_id("gridworld", load_instances("gridworld"))
@@ -75,7 +76,7 @@ def test_result_lines_record_version_and_hash_and_resuming_another_version_is_re
     assert json.loads((out / "run.json").read_text())["benchmark"]["version"] == expected.version
     bump(gridworld_tasks, expected.version + 1)
     with pytest.raises(ValueError) as info:
-        Evaluation(settings("+task=gridworld", "model=oracle", "method.max_rounds=1", "ids=[t1_00]",
+        Evaluation(settings_for("+task=gridworld", "model=oracle", "method.max_rounds=1", "ids=[t1_00]",
                             "runner.progress=false"), out)
     message = str(info.value)
     assert "\n" not in message
@@ -87,11 +88,11 @@ def test_results_lines_of_another_version_are_refused_even_without_run_json(tmp_
     ResultsFile(tmp_path / "results.jsonl").append(record("t1_00", 1, "a" * 16))
     with pytest.raises(ValueError, match=r"version 1 \(instances a+\), this run is the gridworld benchmark "
                                          r"version 2 \(instances b+\)"):
-        check_same_run(tmp_path, settings("+task=gridworld", "model=oracle"), new)
+        check_same_run(tmp_path, settings_for("+task=gridworld", "model=oracle"), new)
     other = tmp_path / "legacy"
     ResultsFile(other / "results.jsonl").append(record("t1_00", None, None))
     with pytest.raises(ValueError, match=r"unknown version .* this run is the gridworld benchmark version 2"):
-        check_same_run(other, settings("+task=gridworld", "model=oracle"), new)
+        check_same_run(other, settings_for("+task=gridworld", "model=oracle"), new)
 
 
 def test_a_report_refuses_to_mix_versions_naming_both(tmp_path):

@@ -27,30 +27,19 @@ raise and the evaluation stop; the instance fails here as `published_crash`.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from functools import cache
-from typing import Any, Literal
+from typing import Any, Literal, Protocol
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, Field
 
 from csp.published.paper import crash
-from csp.tasks.base import Verdict
+from csp.tasks.base import PaperReading, Verdict
 
 TOO_LONG = "The execution result from the generated code is too long to be displayed."
 TOKEN_MODEL = "gpt-3.5-turbo"  # count_total_tokens' default model (its encoding is cl100k_base)
 
 Source = Literal["program_output", "response_text", "too_long", "timeout"]
-
-
-class PaperReading(BaseModel):
-    """A task's released evaluation, as far as it chooses the texts its checker reads."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-    script: str = Field(description="the released evaluation script these facts come from")
-    judges_response: bool = Field(description="the raw last response is judged too; either passing solves it")
-    token_limit: int = Field(gt=0, description="program stdout + stderr over this many tokens becomes TOO_LONG")
-    on_timeout: Literal["empty", "response"] = Field(
-        description="the program text when the program was stopped at the time limit")
 
 
 class PaperText(BaseModel):
@@ -67,7 +56,11 @@ class TokenCrash(ValueError):
 
 @cache
 def _encoding() -> Any:
-    # litellm points tiktoken at the encodings it bundles, so counting never downloads anything.
+    # litellm points tiktoken at the encodings it bundles, so counting never downloads anything; it
+    # must not fetch its model catalogue either when it loads here, outside a run.
+    from csp.lm import keep_litellm_offline
+
+    keep_litellm_offline()
     import tiktoken
     from litellm.litellm_core_utils import default_encoding  # noqa: F401  (sets TIKTOKEN_CACHE_DIR)
 
@@ -82,43 +75,81 @@ def count_tokens(text: str) -> int:
         raise TokenCrash(str(exc).splitlines()[0]) from None
 
 
-def _answer_rounds(trace: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """The trace entries of TaskLLM responses that gave the method its answer, in round order."""
-    return [step.get("data", {}) for step in trace if "answer_source" in step.get("data", {})]
+class ProgramRunText(Protocol):
+    """What the released evaluation reads of one program run."""
+
+    @property
+    def stdout(self) -> str: ...
+    @property
+    def stderr(self) -> str: ...
+    @property
+    def timed_out(self) -> bool: ...
 
 
-def program_text(reading: PaperReading, pred: Any) -> PaperText:
+class AnswerRound(Protocol):
+    """A round whose response gave the method its answer, and the run of its program (None: none ran)."""
+
+    @property
+    def execution(self) -> ProgramRunText | None: ...
+
+
+class AnswerRounds(Protocol):
+    """A method's trace, as far as the released evaluation reads it."""
+
+    def answer_rounds(self) -> Sequence[AnswerRound]: ...
+
+
+class MethodOutput(Protocol):
+    """What a method left for the released evaluation to read (csp.methods' MethodResult is one)."""
+
+    @property
+    def response_text(self) -> str: ...
+    @property
+    def program_output(self) -> str | None: ...
+    @property
+    def trace(self) -> AnswerRounds: ...
+
+
+class _OutputOnly(BaseModel):
+    """A program's output where the method kept no run of it."""
+
+    stdout: str
+    stderr: str = ""
+    timed_out: bool = False
+
+
+def program_text(reading: PaperReading, pred: MethodOutput) -> PaperText:
     """The released evaluation's first text: the program's output (or its stand-in), after the too-long rule."""
-    response = pred.get("response_text") or ""
-    rounds = _answer_rounds(pred.get("trace") or [])
-    execution: dict[str, Any] | None = None
+    response = pred.response_text or ""
+    rounds = pred.trace.answer_rounds()
+    execution: ProgramRunText | None = None
     if rounds:
-        execution = rounds[-1].get("execution") or (rounds[0].get("execution") if len(rounds) > 1 else None)
-    elif pred.get("program_output") is not None:  # a method without rounds: its program's output stands
-        execution = {"stdout": pred.get("program_output"), "stderr": "", "timed_out": False}
+        execution = rounds[-1].execution or (rounds[0].execution if len(rounds) > 1 else None)
+    elif pred.program_output is not None:  # a method without rounds: its program's output stands
+        execution = _OutputOnly(stdout=pred.program_output)
     if execution is None:
         text, counted, source = response, response, "response_text"
-    elif execution.get("timed_out"):
+    elif execution.timed_out:
         text = "" if reading.on_timeout == "empty" else response
         counted, source = text, "timeout"
     else:
-        text = execution.get("stdout") or ""
-        counted, source = text + (execution.get("stderr") or ""), "program_output"
+        text = execution.stdout
+        counted, source = text + execution.stderr, "program_output"
     tokens = count_tokens(counted)
     if tokens > reading.token_limit:
         return PaperText(source="too_long", text=TOO_LONG, tokens=tokens)
     return PaperText(source=source, text=text, tokens=tokens)
 
 
-def released_texts(reading: PaperReading, pred: Any) -> list[PaperText]:
+def released_texts(reading: PaperReading, pred: MethodOutput) -> list[PaperText]:
     """Every text the released evaluation judges for this prediction, in its order."""
     texts = [program_text(reading, pred)]
     if reading.judges_response:
-        texts.append(PaperText(source="response_text", text=pred.get("response_text") or ""))
+        texts.append(PaperText(source="response_text", text=pred.response_text or ""))
     return texts
 
 
-def released_verdict(reading: PaperReading, pred: Any, judge: Any) -> Verdict:
+def released_verdict(reading: PaperReading, pred: MethodOutput, judge: Callable[[str], Verdict]) -> Verdict:
     """Solved when any released text passes `judge(text)`; else the first text's failure, saying which text it was."""
     try:
         texts = released_texts(reading, pred)

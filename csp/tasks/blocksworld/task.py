@@ -36,11 +36,11 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict
 
-from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
     Action,
     IllegalAction,
     Instance,
+    PaperReading,
     ParseError,
     Plan,
     Reference,

@@ -46,11 +46,11 @@ import time
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
     Action,
     IllegalAction,
     Instance,
+    PaperReading,
     ParseError,
     Plan,
     Reference,

@@ -47,11 +47,11 @@ from itertools import combinations
 import networkx as nx
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from csp.published.paper.reading import PaperReading
 from csp.tasks.base import (
     Action,
     IllegalAction,
     Instance,
+    PaperReading,
     ParseError,
     Plan,
     Reference,
