@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from csp.tasks.base import Action, IllegalAction, Instance, Task
+from csp.tasks.base import Action, IllegalAction, Instance, StepwiseTask
 
 END_STEP = "end step"
 STEP_SEP = " | "
@@ -47,7 +47,7 @@ def by_text(actions: list[Action]) -> dict[str, Action]:
     return out
 
 
-def try_step(task: Task, instance: Instance, state: Any, actions: list[Action]) -> tuple[Any, IllegalAction | None]:
+def try_step(task: StepwiseTask[Any], instance: Instance, state: Any, actions: list[Action]) -> tuple[Any, IllegalAction | None]:
     """The state after `actions`, or the unchanged state and why the step is illegal."""
     try:
         return task.apply_step(instance, state, actions), None
@@ -55,7 +55,7 @@ def try_step(task: Task, instance: Instance, state: Any, actions: list[Action]) 
         return state, exc
 
 
-def replay(task: Task, instance: Instance, steps: list[list[str]]) -> tuple[Any, list[list[Action]]] | None:
+def replay(task: StepwiseTask[Any], instance: Instance, steps: list[list[str]]) -> tuple[Any, list[list[Action]]] | None:
     """The state after executing steps given as action texts, or None if a text is not legal there."""
     state = task.initial_state(instance)
     done: list[list[Action]] = []

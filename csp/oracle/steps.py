@@ -28,26 +28,40 @@ from __future__ import annotations
 import math
 import pickle
 from collections.abc import Callable
-from typing import Any
+from typing import Any, Protocol
 
 from csp.episode import END_STEP, by_text, read_history, replay, try_step
 from csp.geometry import VisibilityGraph
 from csp.geometry.visibility import rect_distance
+from csp.motion.core import MotionInstance
 from csp.oracle.registry import responds_to
 from csp.signatures import ProposeStep, RankActions, ReviewStep
-from csp.tasks.base import Action, Instance, Task
+from csp.tasks.base import Action, Instance, ReplayableTask, StepwiseTask
 from csp.tasks.parsing import first_json_value
+from csp.tasks.shape_formation.task import ShapeFormationInstance
 
 AGREE = "I Agree"
-MOTION_TASKS = {"path_racecars", "path_drones"}
-_OWN_RULE = MOTION_TASKS | {"shape_formation"}  # tasks whose library cannot hold the reference's actions
+# Instances of tasks whose library cannot hold the reference's actions: the oracle ranks by its own rule.
+_OWN_RULE = (MotionInstance, ShapeFormationInstance)
 _EPS = 1e-6
+
+
+class SteppedTask(StepwiseTask[Any], Protocol):
+    """A task the step-wise roles ask about: its incremental interface and the core parts the rules read."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def multi_robot(self) -> bool: ...
+
+    def parse(self, text: str) -> Any: ...
 
 
 class _Situation:
     """Where a request stands: the state, the states passed, the executed and partial steps."""
 
-    def __init__(self, task: Task, instance: Instance, history: str):
+    def __init__(self, task: SteppedTask, instance: Instance, history: str):
         done_texts, partial_texts = read_history(history)
         replayed = replay(task, instance, done_texts)
         if replayed is None:
@@ -63,14 +77,14 @@ class _Situation:
 
 
 @responds_to(RankActions)
-def rank_actions(task: Task, instance: Instance, *, history: str, candidates: list[str], **_: Any) -> dict[str, Any]:
+def rank_actions(task: SteppedTask, instance: Instance, *, history: str, candidates: list[str], **_: Any) -> dict[str, Any]:
     """SayCan's ranking of the candidates it offers."""
     situation = _Situation(task, instance, history)
     return {"ranking": rank(task, instance, situation, [str(c) for c in candidates])}
 
 
 @responds_to(ProposeStep)
-def propose_step(task: Task, instance: Instance, *, history: str, legal_actions: str, **_: Any) -> dict[str, Any]:
+def propose_step(task: SteppedTask, instance: Instance, *, history: str, legal_actions: str, **_: Any) -> dict[str, Any]:
     """HMAS-2's central planner: the next joint step from the legal actions listed."""
     situation = _Situation(task, instance, history)
     # The listing as the chat adapter shows it, without the whitespace around a field.
@@ -79,15 +93,17 @@ def propose_step(task: Task, instance: Instance, *, history: str, legal_actions:
 
 
 @responds_to(ReviewStep)
-def review_step(task: Task, instance: Instance, *, history: str, proposed_step: list[str], **_: Any) -> dict[str, Any]:
+def review_step(task: SteppedTask, instance: Instance, *, history: str, proposed_step: list[str], **_: Any) -> dict[str, Any]:
     """HMAS-2's robot: agree with a legal step, object to an illegal one."""
     situation = _Situation(task, instance, history)
     return {"reply": review(task, instance, situation, [str(t) for t in proposed_step])}
 
 
-def reference_next(task: Task, instance: Instance, situation: _Situation) -> list[Action] | None:
+def reference_next(task: SteppedTask, instance: Instance, situation: _Situation) -> list[Action] | None:
     """The reference plan's next step while the executed steps follow it, else None."""
     if instance.reference is None:
+        return None
+    if not isinstance(task, ReplayableTask):
         return None
     try:
         steps = task.plan_steps(instance, task.parse(instance.reference.answer))
@@ -107,7 +123,7 @@ Key = tuple[float, ...]
 _ILLEGAL: Key = (9.0,)
 
 
-def _after(task: Task, instance: Instance, situation: _Situation, legal: dict[str, Action], text: str) -> Any | None:
+def _after(task: SteppedTask, instance: Instance, situation: _Situation, legal: dict[str, Action], text: str) -> Any | None:
     """The state after the partial step plus candidate `text` (`end step`: the partial alone), None if illegal."""
     if text == END_STEP:
         actions = list(situation.partial)
@@ -119,14 +135,14 @@ def _after(task: Task, instance: Instance, situation: _Situation, legal: dict[st
     return None if error is not None else after
 
 
-def _lookahead(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+def _lookahead(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
     """Unseen states first, then lower `distance_to_goal`."""
     def key(_text: str, after: Any) -> Key:
         return (0.0, float(_key(after) in situation.seen), task.distance_to_goal(instance, after))
     return key
 
 
-def _shape_order(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+def _shape_order(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
     """Shape Formation: the reference's order of boxes, then nearness to the reference's place."""
     fallback = _lookahead(task, instance, situation)
     plan = task.parse(instance.reference.answer) if instance.reference is not None else None
@@ -147,7 +163,7 @@ def _shape_order(task: Task, instance: Instance, situation: _Situation) -> Calla
     return key
 
 
-def _cost_to_go(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+def _cost_to_go(task: SteppedTask, instance: MotionInstance, situation: _Situation) -> Callable[[str, Any], Key]:
     """Path tasks: detour and progress against the oracle's own static shortest paths (see the module docstring)."""
     here = task.apply_step(instance, situation.state, situation.partial) if situation.partial else situation.state
 
@@ -175,7 +191,7 @@ _GRAPHS: dict[tuple[str, float], VisibilityGraph] = {}
 _LENGTHS: dict[tuple[str, float, str, tuple[float, float]], float] = {}
 
 
-def _path_length(instance: Instance, robot: str, p: tuple[float, float]) -> float:
+def _path_length(instance: MotionInstance, robot: str, p: tuple[float, float]) -> float:
     """The shortest static path length from p into the robot's goal (inf when there is none)."""
     spec = instance.robots[robot]
     if rect_distance(p, spec.goal) <= _EPS:
@@ -193,16 +209,17 @@ def _path_length(instance: Instance, robot: str, p: tuple[float, float]) -> floa
     return _LENGTHS[cache]
 
 
-def _rule(task: Task, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
-    if task.name in MOTION_TASKS:
+def _rule(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
+    """The ranking key of the instance's task (the module docstring)."""
+    if isinstance(instance, MotionInstance):
         return _cost_to_go(task, instance, situation)
-    if task.name == "shape_formation":
+    if isinstance(instance, ShapeFormationInstance):
         return _shape_order(task, instance, situation)
     return _lookahead(task, instance, situation)
 
 
 # -- the roles ---------------------------------------------------------------------------------
-def rank(task: Task, instance: Instance, situation: _Situation, candidates: list[str]) -> list[int]:
+def rank(task: SteppedTask, instance: Instance, situation: _Situation, candidates: list[str]) -> list[int]:
     """Candidate indices best first by the task's rule (the module docstring)."""
     legal = by_text(task.legal_actions(instance, situation.state))
     key = _rule(task, instance, situation)
@@ -212,7 +229,7 @@ def rank(task: Task, instance: Instance, situation: _Situation, candidates: list
         return (_ILLEGAL if after is None else key(candidates[i], after)), i
 
     order = sorted(range(len(candidates)), key=ordered)
-    planned = reference_next(task, instance, situation) if task.name not in _OWN_RULE else None
+    planned = reference_next(task, instance, situation) if not isinstance(instance, _OWN_RULE) else None
     if planned is not None:
         wanted = [a.text for a in planned if a.text not in {p.text for p in situation.partial}]
         if not wanted:
@@ -223,10 +240,10 @@ def rank(task: Task, instance: Instance, situation: _Situation, candidates: list
     return order
 
 
-def propose(task: Task, instance: Instance, situation: _Situation, legal_texts: list[str]) -> list[str]:
+def propose(task: SteppedTask, instance: Instance, situation: _Situation, legal_texts: list[str]) -> list[str]:
     """The reference's next step when it is all offered and legal, else a step built by `rank`."""
     legal = by_text(task.legal_actions(instance, situation.state))
-    planned = reference_next(task, instance, situation) if task.name not in _OWN_RULE else None
+    planned = reference_next(task, instance, situation) if not isinstance(instance, _OWN_RULE) else None
     if planned is not None and all(a.text in legal and a.text in legal_texts for a in planned):
         if try_step(task, instance, situation.state, [legal[a.text] for a in planned])[1] is None:
             return [a.text for a in planned]
@@ -248,7 +265,7 @@ def propose(task: Task, instance: Instance, situation: _Situation, legal_texts: 
     return [a.text for a in situation.partial] or offered[:1]
 
 
-def review(task: Task, instance: Instance, situation: _Situation, proposed: list[str]) -> str:
+def review(task: SteppedTask, instance: Instance, situation: _Situation, proposed: list[str]) -> str:
     """`I Agree` for a legal step, else the rule it breaks."""
     legal = by_text(task.legal_actions(instance, situation.state))
     unknown = [t for t in proposed if t not in legal]
