@@ -1,9 +1,13 @@
-"""Mutated plans for cross-checking validators: dropped, swapped, duplicated, illegal and wrong-object steps."""
+"""Mutated plans: for cross-checking validators (dropped, swapped, duplicated, illegal and wrong-object steps)
+and the contract test's canonical mutations, one broken rule each."""
 
 from __future__ import annotations
 
 import random
 
+from csp.tasks.mutation import Mutation
+from csp.tasks.pddl.answer import PddlPlan
+from csp.tasks.pddl.family import PddlInstance
 from csp.tasks.pddl.models import Domain, GroundAction, Problem
 
 KINDS = ("dropped", "swapped", "duplicated", "illegal_action", "wrong_object", "unknown_action", "wrong_arity")
@@ -62,4 +66,34 @@ def mutate_native_moves(moves: list[NativeMove], blocks: list[str], goal: list[l
         out += [(goal[src - 1][-1], src, dst), (goal[src - 1][-1], dst, src)]
     else:
         out[k] = (rng.choice(blocks), rng.randint(1, n_stacks), rng.randint(1, n_stacks + 1))
+    return out
+
+
+def canonical_mutations(instance: PddlInstance, plan: PddlPlan) -> list[Mutation]:
+    """The first step broken in each way the rules name, and the last step dropped (a plan with no
+    step to spare, such as a reference, then misses the goal): the contract test's mutations."""
+    from csp.tasks.base import get_task  # the registry imports this family, so it is reached late
+
+    task = get_task(instance.task)
+
+    def answer(steps: list[GroundAction]) -> str:
+        return task.format_answer(instance, PddlPlan(steps=steps))
+
+    if not plan.steps:
+        return []
+    first, rest = plan.steps[0], plan.steps[1:]
+    out = [
+        Mutation(what="the first step names an action the domain lacks", code="unknown_action", step=0,
+                 answer=answer([GroundAction(name=first.name + "-x", args=first.args), *rest])),
+        Mutation(what="the first step gets one object too many", code="wrong_arity", step=0,
+                 answer=answer([GroundAction(name=first.name, args=(*first.args, first.args[0] if first.args else "x")),
+                                *rest])),
+    ]
+    if len(plan.steps) > 1:  # an empty answer is malformed, not a plan
+        out.append(Mutation(what="the last step is dropped", code="goal_not_reached", step=len(plan.steps) - 2,
+                            answer=answer(plan.steps[:-1])))
+    if first.args:
+        out.append(Mutation(what="the first step names an object the problem lacks", code="unknown_object", step=0,
+                            answer=answer([GroundAction(name=first.name, args=("no-such-object", *first.args[1:])),
+                                           *rest])))
     return out
