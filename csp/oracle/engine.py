@@ -30,7 +30,7 @@ from csp.context import PredictorCall, current_call, current_instance, evaluated
 from csp.oracle import roles, steps  # noqa: F401  (registers the responders)
 from csp.oracle.registry import OracleError, responder_for
 from csp.oracle.roles import fence
-from csp.oracle.wire import instance_in, moved_scene, read_call
+from csp.oracle.wire import instance_in, read_call
 from csp.tasks.base import Instance, Task
 from csp.variants import get_variant
 
@@ -126,12 +126,6 @@ class OracleEngine:
         if owner is None or instance is None:
             raise OracleError("no instance of the oracle's task matches this request")
         inputs = {name: self._plain(owner, value) for name, value in call.inputs.items()}
-        question = str(inputs.get("question", ""))
-        if instance is owner and self.task.prompt(owner) not in question:
-            # A closed loop re-describes the scene with objects moved; read their places from the text.
-            moved = moved_scene(owner, question)
-            if moved is not None and self.task.prompt(moved) in question:
-                instance = moved
         return Asked(call=call.model_copy(update={"inputs": inputs}), instance=instance, owner=owner, toolkit=toolkit)
 
     @functools.cached_property

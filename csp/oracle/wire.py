@@ -68,19 +68,3 @@ def instance_in(text: str, prompts: list[tuple[str, Instance]]) -> Instance | No
     """The instance whose prompt `text` holds, or None."""
     return next((instance for prompt, instance in prompts if prompt in text), None)
 
-
-_POSITIONED = re.compile(r"^- ((?:box|bowl)_\S+) \((\w+)\) .*? at \((-?\d+(?:\.\d+)?), (-?\d+(?:\.\d+)?)\)$",
-                         re.MULTILINE)
-
-
-def moved_scene(instance: Any, text: str) -> Instance | None:
-    """A BoxNet-3D `instance` with boxes and bowls where a re-planning prompt says they now are (None if unsaid).
-
-    Only for closed loops that re-plan without marking the moved scene as the instance evaluated."""
-    places = {m[1]: [float(m[3]), float(m[4])] for m in _POSITIONED.finditer(text)}
-    if not hasattr(instance, "boxes") or not set(instance.boxes) <= set(places):
-        return None
-    boxes = {n: b.model_copy(update={"position": places[n]}) for n, b in instance.boxes.items()}
-    bowls = {n: b.model_copy(update={"center": places.get(n, b.center)}) for n, b in instance.bowls.items()}
-    # The stored reference solves the original scene, not this one: the solver must plan afresh.
-    return instance.model_copy(update={"boxes": boxes, "bowls": bowls, "reference": None})
