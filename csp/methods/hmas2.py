@@ -95,7 +95,7 @@ class HMAS2(dspy.Module):
         unknown = [t for t in texts if t not in legal]
         if unknown:
             return f"{unknown[0]!r} is not a legal action"
-        _, error = try_step(self.task, instance, state, [legal[t] for t in texts])
+        _, error = try_step(incremental(self.task), instance, state, [legal[t] for t in texts])
         return f"{error.code}: {error.message}" if error else None
 
     def _review(self, question: str, instance: Instance, state: Any, steps: list[list[Action]], step: list[Action],

@@ -82,7 +82,7 @@ class SayCan(dspy.Module):
                 if not task.multi_robot:
                     break
             if partial:
-                visited.add(_key(try_step(task, instance, state, partial)[0]))
+                visited.add(_key(try_step(incremental(task), instance, state, partial)[0]))
             return partial
 
         return episode(task, instance, self.max_steps, next_step, trace, no_step="no_feasible_action")
@@ -100,7 +100,7 @@ class SayCan(dspy.Module):
                      visited: set[bytes]) -> float:
         if action.text == END_STEP:
             return 1.0
-        after, error = try_step(self.task, instance, state, [*partial, action])
+        after, error = try_step(incremental(self.task), instance, state, [*partial, action])
         if error is not None:
             return 0.0
         return self.revisit_factor if _key(after) in visited else 1.0

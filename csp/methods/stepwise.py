@@ -62,7 +62,7 @@ def episode(task: Task, instance: Instance, max_steps: int, next_step: NextStep,
         if not step:
             stop = no_step
             break
-        state, error = try_step(task, instance, state, step)
+        state, error = try_step(stepper, instance, state, step)
         if error is not None:  # cannot happen: both methods check their steps with apply_step first
             raise RuntimeError(f"a step-wise method built an illegal step: {error.message}")
         steps.append(step)

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
-import json
+import logging
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, ValidationError
 
 from csp.run.results import RESULTS_FILE, BenchmarkId, ResultRecord, ResultsFile
+from csp.run.transcript import InstanceTranscript
+
+log = logging.getLogger(__name__)
 
 
 class ReportError(Exception):
@@ -30,14 +33,16 @@ class Run(BaseModel):
         value = (self.config.get("method") or {}).get("max_rounds")
         return int(value) if isinstance(value, int | float) else None
 
-    def transcript(self, instance_id: str) -> dict[str, Any] | None:
-        """The instance's transcript, or None when it is missing or unreadable."""
+    def transcript(self, instance_id: str) -> InstanceTranscript | None:
+        """The instance's transcript, or None when it is missing or unreadable (a page says there is none)."""
         path = self.path / "transcripts" / f"{instance_id}.json"
         try:
-            data = json.loads(path.read_text())
-        except (OSError, ValueError):
+            return InstanceTranscript.model_validate_json(path.read_bytes())
+        except FileNotFoundError:
             return None
-        return data if isinstance(data, dict) else None
+        except (OSError, ValidationError) as exc:
+            log.warning("unreadable transcript %s: %s", path, str(exc).splitlines()[0])
+            return None
 
 
 def find_run_folders(paths: list[Path]) -> list[Path]:

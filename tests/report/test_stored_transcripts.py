@@ -8,8 +8,11 @@ import json
 from pathlib import Path
 
 import pytest
+from report_fixtures import Inst, write_run
 
 from csp.methods.result import ProgramStep, Step
+from csp.report.load import load_runs
+from csp.report.steps import rounds_html
 from csp.run.transcript import InstanceTranscript
 
 STORED = [json.loads(line) for line in (Path(__file__).parent / "data" / "old_transcripts.jsonl").read_text().splitlines()]
@@ -40,3 +43,15 @@ def test_sandbox_time_and_answer_rounds_read_from_a_stored_csp_trace():
     walls = [s["data"]["execution"]["wall_s"] for s in stored["trace"] if (s["data"].get("execution") or {})]
     assert trace.sandbox_seconds() == pytest.approx(sum(walls)) and walls
     assert all(isinstance(step, ProgramStep) for step in trace.answer_rounds()) and trace.answer_rounds()
+
+
+def test_the_report_reads_a_stored_transcript_from_its_run_folder(tmp_path):
+    stored = next(d for d in STORED if d["method"] == "csp" and d["task"] == "gridworld")
+    write_run(tmp_path / "runs" / "A", task="gridworld", method="csp", model="oracle", is_oracle=True,
+              insts=[Inst(stored["instance_id"], 1, True, True, 1.0)], transcripts={stored["instance_id"]: stored})
+    (run,) = load_runs([tmp_path / "runs"])
+    transcript = run.transcript(stored["instance_id"])
+    assert transcript is not None and transcript.prompt == stored["prompt"]
+    html = rounds_html(transcript.trace)
+    assert "<h4>TaskLLM: program</h4>" in html and "<h4>SteerLLM: decision" in html
+    assert run.transcript("t9_99") is None  # no transcript: the page says so
