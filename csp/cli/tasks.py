@@ -12,7 +12,6 @@ import argparse
 import json
 import os
 import re
-import statistics
 import sys
 import time
 from collections import Counter
@@ -21,16 +20,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NoReturn
 
-from pydantic import BaseModel
-
 from csp.errors import UsageError
 from csp.tasks import store
 from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, task_names
 from csp.tasks.store import SpecError
+from csp.tasks.verify import VERIFY_HEADERS, VerifyReport, verify_task
 
 EXIT_OK, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
-COST_TOLERANCE = 1e-6
-PROVEN_REL = 1e-6
 LIST_LIMIT = 30  # instance ids listed by `generate --check` before summarising the rest
 
 
@@ -309,89 +305,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 # -- verify -----------------------------------------------------------------------------------
-class VerifyReport(BaseModel):
-    """What `verify` found for one task."""
-
-    task: str
-    instances: int = 0
-    plans_valid: int = 0
-    proven_stored: int = 0
-    reproved: int = 0
-    solve_seconds: list[float] = []
-    problems: list[str] = []
-    error: str | None = None
-
-    @property
-    def ok(self) -> bool:
-        return self.error is None and not self.problems
-
-    def row(self) -> list[Any]:
-        times = self.solve_seconds
-        median = statistics.median(times) if times else float("nan")
-        return [self.task, self.instances, self.plans_valid, self.proven_stored, self.reproved,
-                median, max(times) if times else float("nan")]
-
-
-VERIFY_HEADERS = ["task", "instances", "stored plans valid", "proven (stored)", "re-proved now",
-                  "median solve s", "max solve s"]
-
-
-def check_reference(task: Task, instance: Instance) -> str | None:
-    """Why the stored reference of `instance` is wrong (None when its plan and cost check out)."""
-    ref = instance.reference
-    if ref is None:
-        return f"{instance.id}: no stored reference"
-    for scoring in Scoring:
-        verdict = task.check(instance, ref.answer, scoring)
-        if not verdict.valid:
-            return f"{instance.id}: stored plan invalid under {scoring.value} scoring: {verdict.code}: {verdict.message}"
-        cost = verdict.metrics.get("cost")
-        if cost is None or abs(cost - ref.cost) > COST_TOLERANCE:
-            return f"{instance.id}: stored cost {ref.cost:g} but the plan costs {cost} under {scoring.value} scoring"
-    if ref.lower_bound > ref.cost + COST_TOLERANCE:
-        return f"{instance.id}: stored lower bound {ref.lower_bound:g} exceeds the stored cost {ref.cost:g}"
-    # Continuous tasks prove to a relative 1e-6 (an exact arc is drawn as a polyline); discrete ones exactly.
-    if ref.proven and abs(ref.lower_bound - ref.cost) > max(COST_TOLERANCE, PROVEN_REL * abs(ref.cost)):
-        return f"{instance.id}: marked proven but lower bound {ref.lower_bound:g} != cost {ref.cost:g}"
-    return None
-
-
-def verify_task(task_name: str, budget_s: float | None = 2.0) -> VerifyReport:
-    """Check every stored reference of a task, then re-solve each instance within `budget_s`."""
-    report = VerifyReport(task=task_name)
-    try:
-        task = get_task(task_name)
-        instances = store.load_instances(task_name)
-    except (SpecError, UnknownTask) as exc:
-        report.error = _first_line(exc)
-        return report
-    report.instances = len(instances)
-    for inst in instances:
-        problem = check_reference(task, inst)
-        if problem:
-            report.problems.append(problem)
-        else:
-            report.plans_valid += 1
-            report.proven_stored += bool(inst.reference and inst.reference.proven)
-    for inst in progress(instances, f"verify {task_name}"):
-        began = time.perf_counter()
-        fresh = task.solve(inst, budget_s=budget_s)
-        report.solve_seconds.append(time.perf_counter() - began)
-        stored = inst.reference
-        if fresh.proven:
-            report.reproved += 1
-        if stored is None:
-            continue
-        # A fresh plan cheaper than a stored bound, or two proofs that disagree, mean a solver bug.
-        if fresh.cost < stored.lower_bound - COST_TOLERANCE:
-            report.problems.append(f"{inst.id}: re-solved cost {fresh.cost:g} is below the stored lower bound "
-                                   f"{stored.lower_bound:g}")
-        elif stored.proven and fresh.proven and abs(fresh.cost - stored.cost) > COST_TOLERANCE:
-            report.problems.append(f"{inst.id}: stored optimum {stored.cost:g} but re-proved {fresh.cost:g}")
-    return report
-
-
 def print_verify(reports: list[VerifyReport]) -> None:
+    """The verify table, then one line per problem found."""
     print(format_table(VERIFY_HEADERS, [r.row() for r in reports]))
     for r in reports:
         if r.error:
@@ -410,7 +325,7 @@ def print_verify(reports: list[VerifyReport]) -> None:
 )
 def cmd_verify(args: argparse.Namespace) -> int:
     names = resolve_tasks(args.task)
-    reports = [verify_task(name, None if args.full else args.budget) for name in names]
+    reports = [verify_task(name, None if args.full else args.budget, progress) for name in names]
     print_verify(reports)
     return EXIT_OK if all(r.ok for r in reports) else EXIT_FAIL
 
