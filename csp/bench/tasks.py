@@ -10,9 +10,9 @@ from __future__ import annotations
 import argparse
 import time
 
-from csp.cli.tasks import print_verify, verify_task
 from csp.tasks import store
 from csp.tasks.base import Scoring, get_task, task_names
+from csp.tasks.verify import VERIFY_HEADERS, VerifyReport, verify_task
 
 VERIFY_GOAL_S, VALIDATE_GOAL_S = 120.0, 2.0
 
@@ -20,6 +20,16 @@ VERIFY_GOAL_S, VALIDATE_GOAL_S = 120.0, 2.0
 def discrete_tasks() -> list[str]:
     """The registered tasks the paper evaluates with a released checker (the goals are set for them)."""
     return [name for name in task_names() if get_task(name).paper_reading is not None]
+
+
+def print_reports(reports: list[VerifyReport]) -> None:
+    """One line per task in the verify table's columns, then each problem found."""
+    print(" | ".join(VERIFY_HEADERS))
+    for report in reports:
+        print(" | ".join(f"{value:.2f}" if isinstance(value, float) else str(value) for value in report.row()))
+    for report in reports:
+        for problem in ([report.error] if report.error else []) + report.problems:
+            print(f"{report.task}: {problem}")
 
 
 def time_validation(names: list[str]) -> tuple[int, float, float]:
@@ -58,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
         reports.append(verify_task(name, args.budget))
         print(f"verify {name}: {time.perf_counter() - t0:.1f} s", flush=True)
     verify_s = time.perf_counter() - began
-    print_verify(reports)
+    print_reports(reports)
     print(f"verify total: {verify_s:.1f} s for {sum(r.instances for r in reports)} instances "
           f"(goal < {VERIFY_GOAL_S:.0f} s) - {'met' if verify_s < VERIFY_GOAL_S else 'MISSED'}")
 
