@@ -101,7 +101,6 @@ def test_a_layer_never_imports_the_layers_above_it(importer, forbidden):
     assert _offending(importer, forbidden) == []
 
 
-@_not_yet("run", "csp.bench.tasks imports csp.cli.tasks")
 def test_only_entry_points_import_the_command_lines():
     """Command-line code is the top: only `__main__` modules (left out of the scan) and csp.cli itself use it."""
     assert _offending("csp", ("csp.cli",), exempt="csp.cli") == []
@@ -115,8 +114,7 @@ def _unit(module: str) -> str:
     return ".".join(parts[:2])
 
 
-@_not_yet("tasks, run", "csp.tasks.store imports csp.run.results, csp.tasks.base csp.published.paper.reading; "
-          "csp.bench.tasks imports csp.cli.tasks while csp.cli.bench imports csp.bench")
+@_not_yet("tasks", "csp.tasks.store imports csp.run.results (tasks -> run -> tasks)")
 def test_no_import_cycle_between_packages():
     """Packages import one another in one direction only, so each can be read (and loaded) on its own."""
     graph = nx.DiGraph((_unit(a), _unit(b)) for a, targets in imports().items() for b in targets
