@@ -30,7 +30,6 @@ from csp import sandbox
 from csp.oracle.engine import Asked, OracleEngine
 from csp.oracle.roles import fence, reference_answer
 from csp.run.compose import compose_settings
-from csp.run.settings import RunSettings
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, Responder
 
 PHASES = ("prompt_s", "lm_s", "sandbox_s", "validate_s", "write_s")
@@ -87,11 +86,6 @@ def light_responder(task_name: str, latency_s: float, write_code: bool = True) -
     return respond, engine
 
 
-def settings(*overrides: str) -> RunSettings:
-    """Run settings for the benchmark's overrides, composed as `python -m csp` composes them."""
-    return compose_settings(*overrides)
-
-
 def sandbox_rate(programs: int, workers: int) -> float:
     """Trivial sandboxed programs per second with `workers` at once."""
     start = time.perf_counter()
@@ -130,11 +124,11 @@ def throughput(task: str, latency_s: float, concurrency: int, sandbox_slots: int
     try:
         base_url = ours.recv()
         with tempfile.TemporaryDirectory() as out:
-            run = Evaluation(settings(f"+task={task}", "model=local", f"model.api_base={base_url}",
-                                      "model.name=openai/test-model", "model.cache=false", "runner.progress=false",
-                                      f"runner.concurrency={concurrency}",
-                                      *([f"runner.sandbox_concurrency={sandbox_slots}"] if sandbox_slots else [])),
-                             Path(out), echo=lambda _: None)
+            settings = compose_settings(
+                f"+task={task}", "model=local", f"model.api_base={base_url}", "model.name=openai/test-model",
+                "model.cache=false", "runner.progress=false", f"runner.concurrency={concurrency}",
+                *([f"runner.sandbox_concurrency={sandbox_slots}"] if sandbox_slots else []))
+            run = Evaluation(settings, Path(out), echo=lambda _: None)
             cpu0, start = time.process_time(), time.perf_counter()
             records = run.run()
             measured, cpu = time.perf_counter() - start, time.process_time() - cpu0
@@ -163,8 +157,9 @@ def overhead(task: str, concurrency: int) -> None:
     from csp.run.evaluation import Evaluation
 
     with tempfile.TemporaryDirectory() as out:
-        run = Evaluation(settings(f"+task={task}", "model=oracle", "runner.progress=false",
-                                  f"runner.concurrency={concurrency}"), Path(out), echo=lambda _: None)
+        settings = compose_settings(f"+task={task}", "model=oracle", "runner.progress=false",
+                                    f"runner.concurrency={concurrency}")
+        run = Evaluation(settings, Path(out), echo=lambda _: None)
         start = time.perf_counter()
         records = run.run()
         wall = time.perf_counter() - start
