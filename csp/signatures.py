@@ -1,4 +1,7 @@
-"""Typed DSPy signatures of every LLM role: TaskLLM, CheckLLM, SteerLLM and the baselines' roles."""
+"""Typed DSPy signatures of every LLM role: TaskLLM, CheckLLM, SteerLLM and the baselines' roles.
+
+Each signature a method's predictor asks with needs an oracle responder (`@responds_to` in csp.oracle),
+so offline runs answer it; tests/oracle/test_coverage.py fails naming any signature without one."""
 
 from __future__ import annotations
 

@@ -8,8 +8,8 @@ reported as LLM results: every output names it `oracle`.
 Each request is answered from the call context (csp.context): the instance under evaluation and the
 calling predictor's signature and input values pick the responder registered for that signature
 (csp.oracle.registry; the responders are csp.oracle.roles and csp.oracle.steps). Where no call context
-reaches the engine (a loopback HTTP server answering in its own thread), the request's text is read
-back instead (csp.oracle.wire). Under a variant the request speaks its vocabulary: inputs are read back
+reaches the engine (a call made outside `csp.context.evaluating`, or a loopback HTTP server answering
+in its own thread), the request's text is read back instead (csp.oracle.wire). Under a variant the request speaks its vocabulary: inputs are read back
 to plain words with the evaluated instance's renaming, and answers are given in the variant's words.
 """
 

@@ -1,6 +1,7 @@
 """A request's text read back into the predictor call and the instance it is about, for where no call
-context reaches the oracle: a loopback HTTP server (csp.testing.fake_openai, the runner benchmark)
-answers in its own thread, with only the chat-adapter messages it was sent.
+context reaches the oracle: a call made outside `csp.context.evaluating`, or a loopback HTTP server
+(csp.testing.fake_openai, the runner benchmark) answering in its own thread with only the chat-adapter
+messages it was sent.
 
 The call is the registered signature whose input and output fields the system prompt lists, with
 input values read from the last user message (earlier turns may be few-shot demos of other

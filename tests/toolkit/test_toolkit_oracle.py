@@ -2,7 +2,8 @@
 
 import pytest
 
-from csp.run.evaluation import Evaluator
+from csp.methods.result import ProgramStep
+from csp.run.evaluate import Evaluator
 from csp.testing.settings import settings_for
 
 
@@ -13,8 +14,10 @@ def evaluator(*overrides):
 @pytest.mark.parametrize("method", ["csp_toolkit", "code_answer_toolkit"])
 def test_oracle_runs_the_toolkit_methods(method):
     ev = evaluator("+task=gridworld", f"method={method}", "n=1")
-    record, transcript = ev.evaluate(ev.instances[0])
+    outcome = ev.evaluate(ev.instances[0])
+    record, transcript = outcome.record, outcome.transcript
     assert record.success_strict and record.ratio == 1.0, record.strict
-    first = transcript["trace"][0]["data"]
-    assert first["program"].startswith("import csp_toolkit") and first["execution"]["exit_code"] == 0
-    assert "csp_toolkit" in transcript["calls"][0]["messages"][0]["content"]  # the API reached TaskLLM's prompt
+    first = transcript.trace[0]
+    assert isinstance(first, ProgramStep) and first.program is not None and first.execution is not None
+    assert first.program.startswith("import csp_toolkit") and first.execution.exit_code == 0
+    assert "csp_toolkit" in transcript.calls[0].messages[0]["content"]  # the API reached TaskLLM's prompt
