@@ -9,8 +9,9 @@ Each request is answered from the call context (csp.context): the instance under
 calling predictor's signature and input values pick the responder registered for that signature
 (csp.oracle.registry; the responders are csp.oracle.roles and csp.oracle.steps). Where no call context
 reaches the engine (a call made outside `csp.context.evaluating`, or a loopback HTTP server answering
-in its own thread), the request's text is read back instead (csp.oracle.wire). Under a variant the request speaks its vocabulary: inputs are read back
-to plain words with the evaluated instance's renaming, and answers are given in the variant's words.
+in its own thread), the request's text is read back instead (csp.oracle.wire). Under a variant the
+request speaks its vocabulary: inputs are read back to plain words with the evaluated instance's
+renaming, and answers are given in the variant's words.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from typing import Any
 from dspy.adapters.chat_adapter import ChatAdapter, FieldInfoWithName
 from dspy.lm15 import Message, Response, TextPart, Usage
 from dspy.signatures.field import OutputField
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 
 from csp.context import PredictorCall, current_call, current_instance, evaluated_instance
 from csp.oracle import roles, steps  # noqa: F401  (registers the responders)
@@ -47,10 +48,10 @@ class Asked(BaseModel):
 
     model_config = ConfigDict(arbitrary_types_allowed=True, frozen=True)
 
-    call: PredictorCall
-    instance: Instance
-    owner: Instance
-    toolkit: bool
+    call: PredictorCall = Field(description="the predictor's signature and its input values, in plain words")
+    instance: Instance = Field(description="the instance asked about (a closed loop's scene as it is now)")
+    owner: Instance = Field(description="the instance evaluated, whose renaming a variant's words follow")
+    toolkit: bool = Field(description="whether the method's programs may import csp_toolkit")
 
 
 def _rename_literals(code: str, words: Callable[[str], str]) -> str:

@@ -1,8 +1,9 @@
 """The oracle's answers for the step-wise roles (SayCan's RankActions, HMAS-2's ProposeStep and ReviewStep).
 
-The oracle rebuilds the state by replaying the request's history through the task's incremental
-interface and ranks the candidates it is sent by its own rule; it never changes what the methods
-offer. The rule per task (lower key first; illegal candidates always last):
+Each responder gets the predictor's inputs. The oracle rebuilds the state by replaying the `history`
+input (csp.episode's text) through the task's incremental interface and ranks the candidates it is
+sent by its own rule; it never changes what the methods offer. The rule, by the instance's kind
+(lower key first; illegal candidates always last):
 
 * discrete tasks (`reference prefix`): while the executed steps are a prefix of the reference plan
   (`task.plan_steps` of the stored reference) its next action, or `end step` once that step is
@@ -12,7 +13,7 @@ offer. The rule per task (lower key first; illegal candidates always last):
   reference gives the order and the target: candidates for the box earliest in the reference
   order that can be placed now come first, nearest the reference's place for that box first
   (the spacing rule then keeps that box's phase for its shape). Without a reference: lookahead.
-* Path tasks (`cost to go`): the skill library does not hold the reference's waypoints, so the
+* Path tasks, motion instances (`cost to go`): the skill library does not hold the reference's waypoints, so the
   oracle scores a move by the detour it costs, travel time + the shortest static path from its
   target to the goal (the oracle's own visibility graph, obstacles inflated by radius +
   clearance) - that path from the robot's position; moves that shorten the path come first (least
