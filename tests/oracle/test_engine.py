@@ -82,3 +82,13 @@ def test_a_predictor_call_is_recorded_while_it_runs_and_instances_nest():
     assert call.signature.output_fields.keys() == Steer.output_fields.keys() and call.inputs == inputs
     assert (current.id, evaluated.id, decision) == ("moved", outer.id, "continue")
     assert current_instance() is None and evaluated_instance() is None
+
+
+def test_a_compiled_predictor_is_answered_as_its_signature_whatever_its_instructions_and_demos():
+    instance, other = INSTANCES[0], INSTANCES[2]
+    lm = dspy.LM("oracle/gridworld", engine=OracleEngine(TASK), cache=False, num_retries=0)
+    compiled = dspy.Predict(RankActions.with_instructions("Rank the moves."))
+    compiled.demos = [dspy.Example(**inputs_for(RankActions, other), ranking=[1, 0])]  # another instance's demo
+    with dspy.context(lm=lm, adapter=ChatAdapter()), evaluating(instance):
+        plain = dspy.Predict(RankActions)(**inputs_for(RankActions, instance)).ranking
+        assert plain and compiled(**inputs_for(RankActions, instance)).ranking == plain
