@@ -7,6 +7,7 @@ files load unchanged; in memory its fields are attributes.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, Field, RootModel, model_serializer, model_validator
@@ -209,13 +210,17 @@ class Transcript(RootModel[list[AnyStep]]):
 
     root: list[AnyStep] = Field(default_factory=list)
 
-    def __iter__(self) -> Any:  # the steps, so a transcript reads as the list it is
+    # Iterating a transcript gives its steps, where BaseModel's iteration gives (field, value) pairs.
+    def __iter__(self) -> Iterator[AnyStep]:  # type: ignore[override]  # steps, not BaseModel's pairs
+        """The steps, in order."""
         return iter(self.root)
 
     def __len__(self) -> int:
+        """How many steps."""
         return len(self.root)
 
     def __getitem__(self, index: int) -> AnyStep:
+        """The step at `index`."""
         return self.root[index]
 
     def append(self, step: AnyStep) -> None:
