@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import importlib
 import inspect
+from collections.abc import Callable
+from typing import Any
 
 MODULES = ("search", "cpsat", "assignment", "geometry", "sampling")
 
 
-def _signature(fn) -> str:
+def _signature(fn: Callable[..., Any]) -> str:
     params = []
     for p in inspect.signature(fn).parameters.values():
         if p.kind is p.KEYWORD_ONLY and "*" not in params:

@@ -6,6 +6,7 @@ import contextlib
 import os
 import sys
 from collections.abc import Iterator, Sequence
+from typing import Any
 
 PLANNERS = ("RRTConnect", "RRTstar", "InformedRRTstar", "BITstar", "PRM", "PRMstar")
 
@@ -54,7 +55,7 @@ def plan(start: Sequence[float], goal: Sequence[float], obstacles: Sequence, bou
     space.setBounds(box)
     si = ob.SpaceInformation(space)
 
-    def valid(state) -> bool:
+    def valid(state: Any) -> bool:  # an OMPL state: indexable by coordinate
         return blocked is None or not shapely.intersects_xy(blocked, state[0], state[1])
 
     si.setStateValidityChecker(valid)

@@ -27,18 +27,18 @@ SOCK = socket.socket(fileno=int(sys.argv[1]))
 SOCK.set_inheritable(False)
 
 
-def _check(result, what):
+def _check(result: int, what: str) -> None:
     if result != 0:
         error = ctypes.get_errno()
         raise OSError(error, f"{what}: {os.strerror(error)}")
 
 
-def _mount(source, target, fstype, flags, data):
+def _mount(source: str | None, target: str, fstype: str | None, flags: int, data: str | None) -> None:
     _check(LIBC.mount(source and source.encode(), target.encode(), fstype and fstype.encode(), flags,
                       data and data.encode()), f"mount {target}")
 
 
-def _prepare(setup):
+def _prepare(setup: dict) -> None:
     for procs in setup.get("cgroups", []):
         with open(procs, "w") as handle:
             handle.write(str(os.getpid()))
@@ -87,7 +87,7 @@ def _prepare(setup):
                 _mount(f"/proc/self/fd/{work_fd}", work["path"], None, MS_BIND | MS_REC, None)
 
 
-def _copy_tree(src, dst, uid):
+def _copy_tree(src: str, dst: str, uid: int) -> None:
     """The run's input files (and the links of its read-only paths) at `dst`, owned by the program's uid."""
     os.makedirs(dst, mode=0o700, exist_ok=True)
     os.chown(dst, uid, uid)
@@ -103,7 +103,8 @@ def _copy_tree(src, dst, uid):
             os.chown(target, uid, uid)
 
 
-def spawn(path, argv, env, cwd, targets, limits, setup, fds):
+def spawn(path: str, argv: list[str], env: dict[str, str], cwd: str | None, targets: list[int], limits: list,
+          setup: dict, fds: list[int]) -> dict:
     # Move the received fds above every target (close-on-exec), so the dup2 calls cannot clobber them.
     floor = max([1000, *targets]) + 1
     moved = [fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, floor) for fd in fds]
@@ -122,7 +123,8 @@ def spawn(path, argv, env, cwd, targets, limits, setup, fds):
             os.close(fd)
 
 
-def _child(path, argv, env, cwd, targets, limits, setup, moved):
+def _child(path: str, argv: list[str], env: dict[str, str], cwd: str | None, targets: list[int], limits: list,
+           setup: dict, moved: list[int]) -> None:
     try:
         os.setsid()
         _prepare(setup)
@@ -142,7 +144,7 @@ def _child(path, argv, env, cwd, targets, limits, setup, moved):
 _view_namespace = False  # whether this server has its own mount namespace for views yet
 
 
-def build_view(at, entries):
+def build_view(at: str, entries: list) -> dict:
     """Assemble, once, the tree programs see under /opt and /etc: one bind for bubblewrap instead of dozens.
 
     Done in this server's own mount namespace (a slave of the host's: nothing propagates back), which
@@ -179,7 +181,7 @@ def build_view(at, entries):
         return {"error": str(error)}
 
 
-def reap(pid):
+def reap(pid: int) -> dict:
     try:
         _, status, usage = os.wait4(pid, 0)
     except ChildProcessError as error:

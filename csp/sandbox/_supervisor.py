@@ -36,7 +36,7 @@ def _load_filter(fd: int) -> None:
         raise OSError(ctypes.get_errno(), "could not load the seccomp filter")
 
 
-def _run_main():
+def _run_main() -> None:
     path = os.path.join(os.getcwd(), "main.py")
     sys.argv = [path]
     sys.path[0] = os.getcwd()
@@ -56,7 +56,7 @@ def _run_main():
         sys.exit(1)
 
 
-def _kill_descendants():
+def _kill_descendants() -> None:
     import signal
 
     while True:
@@ -79,7 +79,7 @@ def _kill_descendants():
                 return
 
 
-def _supervise():
+def _supervise() -> None:
     status_fd, uid, bpf_fd, reaper = (int(a) for a in sys.argv[1:5])
     if reaper:
         _libc().prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: orphans (setsid daemons) come to us

@@ -10,12 +10,13 @@ import selectors
 import shutil
 import signal
 import time
+from typing import Any
 
 from csp.sandbox import cgroups, seccomp
 from csp.sandbox.capture import BoundedBuffer
 from csp.sandbox.cgroups import RunGroup, Usage
-from csp.sandbox.isolation import _memfd, build, isolation_mode, kill_uid
-from csp.sandbox.models import Execution, SandboxConfig
+from csp.sandbox.isolation import Launch, _memfd, build, isolation_mode, kill_uid
+from csp.sandbox.models import Execution, Isolation, SandboxConfig
 from csp.sandbox.slots import POOL, current_pool
 from csp.sandbox.spawner import SPAWNER
 
@@ -58,7 +59,7 @@ def run(
         return _run(mode, cfg, all_files, stdin)
 
 
-async def run_async(code: str, **kwargs) -> Execution:
+async def run_async(code: str, **kwargs: Any) -> Execution:
     """`run` for asyncio callers: the blocking work happens on a worker thread."""
     return await asyncio.to_thread(run, code, **kwargs)
 
@@ -70,7 +71,7 @@ def _kill(pid: int) -> None:
         pass
 
 
-def _run(mode, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> Execution:
+def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> Execution:
     group = _group(cfg)
     status_r, status_w = os.pipe()
     try:
@@ -169,7 +170,8 @@ def _await_exit(pid: int, limit_s: float) -> None:
         os.close(fd)
 
 
-def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig, start: float):
+def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig,
+               start: float) -> tuple[BoundedBuffer, BoundedBuffer, str | None]:
     """Read both pipes and watch the process until it exits or a limit trips; returns captures and kill reason."""
     out, err = BoundedBuffer(cfg.output_cap_bytes), BoundedBuffer(cfg.output_cap_bytes)
     buffers = {out_r: out, err_r: err}
@@ -227,7 +229,7 @@ def _reason(code: int | None, cpu: float, cfg: SandboxConfig, usage: Usage | Non
     return f"signal:{signum}" if signum else None
 
 
-def _cleanup(launch, group: RunGroup | None) -> None:
+def _cleanup(launch: Launch, group: RunGroup | None) -> None:
     if group:
         group.remove()
     if launch.host_dir:
