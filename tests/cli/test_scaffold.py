@@ -75,11 +75,13 @@ def test_a_new_family_generates_runs_with_the_oracle_and_passes_its_tests(tree: 
     assert sorted(r["instance_id"] for r in records) == ["t1_00", "t1_01"]
     assert all(r["success_strict"] for r in records)
 
-    tested = run(tree, "-m", "pytest", "-q", "-p", "no:cacheprovider", f"tests/tasks/test_{NAME}.py")
+    # The family's own tests, and the contract test, which finds the family through the registry (no list to extend).
+    tested = run(tree, "-m", "pytest", "-v", "-p", "no:cacheprovider", f"tests/tasks/test_{NAME}.py",
+                 "tests/tasks/test_contract.py", "-k", NAME)
     assert tested.returncode == 0, tested.stdout[-2000:]
-    # The contract test finds the family through the registry, with no list to extend.
-    contract = run(tree, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/tasks/test_contract.py", "-k", NAME)
-    assert contract.returncode == 0 and " passed" in contract.stdout, contract.stdout[-2000:]
+    passed = [line for line in tested.stdout.splitlines() if " PASSED" in line]
+    assert any(line.startswith(f"tests/tasks/test_{NAME}.py::") for line in passed), tested.stdout[-2000:]
+    assert any(line.startswith("tests/tasks/test_contract.py::") and f"[{NAME}]" in line for line in passed)
     assert files(tree) - before - written - frozen == set()  # running and testing wrote nothing in the tree
 
 
