@@ -1,7 +1,9 @@
 """Exactly-once results: a run killed with SIGKILL and restarted in the same folder has every
-instance once, and a partial line left by a crash is never read nor glued to the next record."""
+instance once, a partial line left by a crash is never read nor glued to the next record, and a
+folder written before resumes."""
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -9,7 +11,9 @@ import time
 from pathlib import Path
 
 import pytest
+from runner_support import settings_for
 
+from csp.run.evaluation import Evaluation
 from csp.run.results import ResultRecord, ResultsFile
 from csp.tasks.base import Verdict
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
@@ -84,3 +88,16 @@ def test_a_duplicated_line_counts_once(tmp_path):
     results.append(record("t1_00"))
     results.append(record("t1_00"))
     assert [r.instance_id for r in results.read()] == ["t1_00"]
+
+
+def test_a_folder_written_before_loads_and_resumes(tmp_path):
+    # data/run_before: results.jsonl and run.json as the runner wrote them before its modules were split
+    # (run.json without its isolation label, as folders from before labels were recorded, so any machine resumes it).
+    shutil.copytree(Path(__file__).parent / "data" / "run_before", tmp_path, dirs_exist_ok=True)
+    before = (tmp_path / "results.jsonl").read_text()
+    messages: list[str] = []
+    records = Evaluation(settings_for("+task=gridworld", "model=oracle", "n=3", "runner.progress=false"), tmp_path,
+                         echo=messages.append).run()
+    assert messages == ["resuming: 2 instances already finished, 1 to go"]
+    assert [r.instance_id for r in records] == ["t1_00", "t1_01", "t1_02"] and all(r.success_strict for r in records)
+    assert (tmp_path / "results.jsonl").read_text().startswith(before)  # the old lines stay as they were
