@@ -90,10 +90,10 @@ def _agent_signatures(signature: type[dspy.Signature]) -> tuple[type[dspy.Signat
     return agent.react.signature, agent.extract.predict.signature
 
 
-_AGENT_STEP, _AGENT_EXTRACT = _agent_signatures(InterpretWithPython)
+AGENT_STEP, AGENT_ANSWER = _agent_signatures(InterpretWithPython)
 
 
-@responds_to(_AGENT_STEP)
+@responds_to(AGENT_STEP)
 def agent_step(task: Task, instance: Instance, *, trajectory: str, **_: Any) -> dict[str, Any]:
     """The code interpreter's agent: run the reference solver's program once, then finish."""
     if "observation_0" in trajectory:
@@ -102,7 +102,7 @@ def agent_step(task: Task, instance: Instance, *, trajectory: str, **_: Any) -> 
             "next_tool_args": {"code": solver_program(task, instance)}}
 
 
-@responds_to(_AGENT_EXTRACT)
+@responds_to(AGENT_ANSWER)
 def agent_answer(task: Task, instance: Instance, **_: Any) -> dict[str, Any]:
     """The code interpreter's final answer: the reference plan (the one its program printed)."""
     return {"reasoning": "Oracle: the reference plan.", "answer": reference_answer(task, instance)}

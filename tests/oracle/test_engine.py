@@ -10,6 +10,7 @@ from csp.context import current_call, current_instance, evaluated_instance, eval
 from csp.episode import history_text
 from csp.oracle.engine import OracleEngine
 from csp.oracle.registry import OracleError
+from csp.oracle.roles import AGENT_ANSWER, AGENT_STEP
 from csp.signatures import ProposeStep, RankActions, Steer, WriteChecker
 from csp.tasks.base import get_task
 from csp.tasks.store import load_instances
@@ -24,7 +25,9 @@ def inputs_for(signature, instance):
     legal = [a.text for a in TASK.legal_actions(instance, state)]
     values = {"question": TASK.prompt(instance), "history": history_text([]), "state": TASK.describe_state(instance, state),
               "candidates": legal, "legal_actions": "\n".join(legal), "feedback": "", "answer": "<<<[]>>>",
-              "execution_output": "", "checker_verdict": "Incorrect: empty: no cells", "complexity_summary": ""}
+              "execution_output": "", "checker_verdict": "Incorrect: empty: no cells", "complexity_summary": "",
+              # A ReAct trajectory after one tool call: its own field markers sit inside the field's text.
+              "trajectory": "[[ ## thought_0 ## ]]\nRun it.\n\n[[ ## observation_0 ## ]]\n<<<[]>>>"}
     return {name: values[name] for name in signature.input_fields}
 
 
@@ -49,12 +52,14 @@ def ask(engine, signature, instance, *, in_context: bool):
     return replies[0]
 
 
-@pytest.mark.parametrize("signature", [Steer, WriteChecker, RankActions, ProposeStep])
+@pytest.mark.parametrize("signature", [Steer, WriteChecker, RankActions, ProposeStep, AGENT_STEP, AGENT_ANSWER])
 def test_the_text_of_a_request_gets_the_answer_the_call_context_gets(signature):
     instance = INSTANCES[1]
     in_context = ask(OracleEngine(TASK, []), signature, instance, in_context=True)
     as_text = ask(OracleEngine(TASK, INSTANCES), signature, instance, in_context=False)
     assert in_context == as_text and "[[ ## " in in_context
+    if signature is AGENT_STEP:  # the trajectory read from text keeps its observation: the agent finishes
+        assert "[[ ## next_tool_name ## ]]\nfinish" in as_text
 
 
 def test_outside_any_context_an_unknown_request_is_an_oracle_error():
