@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 import time
 import traceback
+from contextlib import nullcontext
 from datetime import UTC, datetime
 
 import dspy
@@ -84,6 +85,9 @@ class Evaluator:
         self.program = build_method(settings.method.params(), self.task)
         self.method_label = method_label(settings.method.params(),
                                          program_tag=self.loaded_program.tag if self.loaded_program else None)
+        # The run's own bound on programs running at once (runner.sandbox_concurrency); None: the process's.
+        slots = settings.runner.sandbox_concurrency
+        self.sandbox_pool = sandbox.SlotPool(slots) if slots else None
         self.timer = CallTimer()
         self.callbacks: list[BaseCallback] = [self.timer, *(callbacks or [])]
         self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances,
@@ -147,7 +151,8 @@ class Evaluator:
         self.timer.take()
         t0 = time.perf_counter()
         try:
-            with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance):
+            with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance), \
+                    sandbox.bounded_by(self.sandbox_pool) if self.sandbox_pool else nullcontext():
                 if isinstance(self.task, ClosedLoopTask) and self.trial_options is not None:
                     trial = ClosedLoop(self.task, instance, program, self.trial_options, view=view)
                     pred = trial.run()

@@ -14,7 +14,7 @@ from pathlib import Path
 from csp.provenance import assignment
 from csp.run.evaluate import Evaluator, InstanceOutcome
 from csp.run.identity import check_same_run
-from csp.run.limits import Budget, CostMeter, RateLimiter, SlotGate, sandbox_slots
+from csp.run.limits import Budget, CostMeter, RateLimiter, SlotGate
 from csp.run.progress import RunProgress
 from csp.run.results import RESULTS_FILE, ResultRecord, ResultsFile, write_json_atomic
 from csp.run.scheduler import Backend, Scheduler, ThreadBackend
@@ -59,8 +59,7 @@ class Evaluation(Evaluator):
         if done:
             self.echo(f"resuming: {len(done)} instances already finished, {len(todo)} to go")
         scheduler = Scheduler(self.backend(), concurrency=self.settings.runner.concurrency, budget=self.budget)
-        with RunProgress(total=len(todo), enabled=self.settings.runner.progress, label=self.label()) as progress, \
-                sandbox_slots(self.settings.runner.sandbox_concurrency):
+        with RunProgress(total=len(todo), enabled=self.settings.runner.progress, label=self.label()) as progress:
 
             def finished(outcome: InstanceOutcome) -> None:
                 self.finish(outcome)

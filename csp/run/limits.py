@@ -1,17 +1,14 @@
-"""What every worker of a run shares: one LM rate limiter, the money budget and its meter, the LM-time clock,
-and the bound on sandboxed programs running at once."""
+"""What every worker of a run shares: one LM rate limiter, the money budget and its meter, the LM-time clock."""
 
 from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from typing import Any
 
 from dspy.utils.callback import BaseCallback
 
-from csp import sandbox
 from csp.lm import real_cost
 
 
@@ -113,16 +110,3 @@ class CostMeter(BaseCallback):
                     cost += real_cost(entry)  # a call DSPy's cache answered spent nothing
         self.budget.add(cost)
 
-
-@contextmanager
-def sandbox_slots(programs: int | None) -> Iterator[None]:
-    """Let at most `programs` sandboxed programs run at once while the block runs (None: leave the bound)."""
-    if programs is None:
-        yield
-        return
-    before = sandbox.concurrency()
-    sandbox.set_concurrency(programs)
-    try:
-        yield
-    finally:
-        sandbox.set_concurrency(before)  # the bound is the run's, not the process's

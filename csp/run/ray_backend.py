@@ -14,7 +14,7 @@ from functools import partial
 from typing import Any
 
 from csp.run.evaluate import Evaluator, InstanceOutcome
-from csp.run.limits import Budget, RateLimiter, SlotGate, sandbox_slots
+from csp.run.limits import Budget, RateLimiter, SlotGate
 from csp.run.settings import RunSettings
 from csp.tasks.base import Instance
 
@@ -43,9 +43,7 @@ def worker_evaluator(settings_json: str, gate: Any = None) -> Evaluator:
 def evaluate_remote(settings_json: str, instance_id: str, gate: Any = None) -> InstanceOutcome:
     """The body of one Ray task: evaluate one instance and hand back its outcome."""
     evaluator = worker_evaluator(settings_json, gate)
-    # A worker process runs one task at a time, so the run's bound holds for the task and is lifted after it.
-    with sandbox_slots(evaluator.settings.runner.sandbox_concurrency):
-        return evaluator.evaluate(evaluator.instance(instance_id))
+    return evaluator.evaluate(evaluator.instance(instance_id))
 
 
 def connect(address: str | None) -> None:

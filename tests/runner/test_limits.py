@@ -11,7 +11,6 @@ from runner_support import local_model, settings_for
 
 from csp import sandbox
 from csp.run.evaluation import Evaluation
-from csp.run.limits import sandbox_slots
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, oracle_responder
 
 IDS = "ids=[t1_00,t1_01,t1_02,t1_03,t1_04,t1_05]"
@@ -80,21 +79,20 @@ def test_budget_stops_new_instances_once_spent(tmp_path, concurrency):
     assert len(again) == len(records) and not server.requests
 
 
-def test_the_sandbox_bound_is_the_runs_while_it_runs_and_lifted_after(tmp_path):
-    before = sandbox.concurrency()
-    bound = before + 3
+def test_a_runs_sandbox_bound_is_its_own_and_leaves_the_process_bound_alone(tmp_path, monkeypatch):
+    process_bound = sandbox.concurrency()
+    bound = process_bound + 3
     run = Evaluation(settings_for("+task=gridworld", "model=oracle", "ids=[t1_00,t1_01]", "runner.progress=false",
                                   f"runner.sandbox_concurrency={bound}"), tmp_path, echo=lambda _: None)
     seen: list[int] = []
-    evaluate = run.evaluate
+    run_program = sandbox.run
 
-    def noting_the_bound(instance):
-        seen.append(sandbox.concurrency())
-        return evaluate(instance)
+    def noting_the_bound(*args, **kwargs):
+        seen.append(sandbox.current_pool().capacity)  # the pool this program takes its slot from
+        return run_program(*args, **kwargs)
 
-    run.evaluate = noting_the_bound
+    monkeypatch.setattr(sandbox, "run", noting_the_bound)
     records = run.run()
-    assert len(records) == 2 and seen == [bound, bound]
-    assert sandbox.concurrency() == before  # the next run in this process starts from the machine's bound
-    with sandbox_slots(None):
-        assert sandbox.concurrency() == before
+    assert len(records) == 2 and all(r.success_strict for r in records)
+    assert seen and set(seen) == {bound}
+    assert sandbox.concurrency() == process_bound and sandbox.current_pool().capacity == process_bound
