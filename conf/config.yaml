@@ -14,11 +14,11 @@ variant: plain       # plain | mystery (entities, actions and predicates renamed
 
 runner:
   concurrency: 8     # instances evaluated at once
-  sandbox_concurrency: null   # programs run at once (default: number of cores)
+  sandbox_concurrency: null   # this run's programs at once (default: the process's bound, the number of cores)
   max_rpm: null      # LM requests per minute across all instances
   max_cost_usd: null # stop starting instances once this much is spent
   backend: thread    # thread | ray
-  ray_address: null  # ray.init(address=...) for an existing cluster
+  ray_address: null  # ray.init(address=...) for an existing cluster; null: a fresh local instance
   progress: true
 
 hydra:

@@ -10,6 +10,8 @@ from csp.lm import ModelConfig
 
 
 class TaskConfig(BaseModel):
+    """A `conf/task` entry: the task's name and the options it takes (e.g. `trial` for a closed-loop task)."""
+
     model_config = ConfigDict(extra="allow")
 
     name: str
@@ -31,14 +33,17 @@ class MethodConfig(BaseModel):
 
 
 class RunnerConfig(BaseModel):
+    """How a run is carried out: how much at once, how fast, how expensive, and where."""
+
     model_config = ConfigDict(extra="forbid")
 
-    concurrency: int = Field(default=8, ge=1)
-    sandbox_concurrency: int | None = Field(default=None, ge=1)
-    max_rpm: float | None = Field(default=None, gt=0)
-    max_cost_usd: float | None = Field(default=None, ge=0)
+    concurrency: int = Field(default=8, ge=1, description="instances evaluated at once")
+    sandbox_concurrency: int | None = Field(default=None, ge=1, description="this run's sandboxed programs at once; "
+                                            "None: the process's bound (the number of cores)")
+    max_rpm: float | None = Field(default=None, gt=0, description="LM requests per minute across all workers")
+    max_cost_usd: float | None = Field(default=None, ge=0, description="no instance starts once this is spent")
     backend: Literal["thread", "ray"] = "thread"
-    ray_address: str | None = None
+    ray_address: str | None = Field(default=None, description="a Ray cluster to join; None: a fresh local instance")
     progress: bool = True
 
 
