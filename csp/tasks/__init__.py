@@ -1,1 +1,1 @@
-"""Benchmark task families: one module per family, registered by name (see base.py)."""
+"""Benchmark task families: one package per family, registered by name; the contract, registry, spec store and freezing are the modules beside them (see base.py)."""
