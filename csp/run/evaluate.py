@@ -9,7 +9,7 @@ from __future__ import annotations
 import logging
 import time
 import traceback
-from contextlib import nullcontext
+from contextlib import AbstractContextManager, nullcontext
 from datetime import UTC, datetime
 
 import dspy
@@ -39,9 +39,9 @@ from csp.run.results import ResultRecord
 from csp.run.selection import select
 from csp.run.settings import RunSettings
 from csp.run.transcript import InstanceTranscript, LMCall
-from csp.tasks.base import ClosedLoopTask, Instance, Scoring, Verdict, get_task
+from csp.tasks.base import ClosedLoopTask, Instance, Scoring, Task, Verdict, get_task
 from csp.tasks.store import benchmark_id, load_instances
-from csp.variants import view_of
+from csp.variants import VariantTask, view_of
 
 log = logging.getLogger(__name__)
 
@@ -129,6 +129,19 @@ class Evaluator:
             lms[role] = lm
         return lms
 
+    def _program_for(self, view: Task | VariantTask, lms: dict[str, dspy.LM]) -> dspy.Module:
+        """A copy of the program for one instance, each predictor served by its role's LM."""
+        program = self.program.deepcopy()
+        if view is not self.task and hasattr(program, "task"):
+            program.task = view  # methods choose between program output and text by parsing with it
+        for name, predictor in program.named_predictors():
+            predictor.lm = lms[role_of(program, name)]
+        return program
+
+    def _sandbox_bound(self) -> AbstractContextManager[object]:
+        """The run's own bound on programs at once, for one instance's evaluation (unset: the process's)."""
+        return sandbox.bounded_by(self.sandbox_pool) if self.sandbox_pool else nullcontext()
+
     def evaluate(self, instance: Instance) -> InstanceOutcome:
         """Run the method on one instance; LM faults become a failed record with their reason."""
         started = time.perf_counter()
@@ -139,11 +152,7 @@ class Evaluator:
         question = view.prompt(instance)
         timing["prompt_s"] = time.perf_counter() - t0
         lms = self._instance_lms()
-        program = self.program.deepcopy()
-        if view is not self.task and hasattr(program, "task"):
-            program.task = view  # methods choose between program output and text by parsing with it
-        for name, predictor in program.named_predictors():
-            predictor.lm = lms[role_of(program, name)]
+        program = self._program_for(view, lms)
         error = None
         error_trace: str | None = None
         pred: MethodResult | None = None
@@ -151,8 +160,7 @@ class Evaluator:
         self.timer.take()
         t0 = time.perf_counter()
         try:
-            with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance), \
-                    sandbox.bounded_by(self.sandbox_pool) if self.sandbox_pool else nullcontext():
+            with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance), self._sandbox_bound():
                 if isinstance(self.task, ClosedLoopTask) and self.trial_options is not None:
                     trial = ClosedLoop(self.task, instance, program, self.trial_options, view=view)
                     pred = trial.run()
