@@ -92,6 +92,8 @@ def check(instance: BoxLiftInstance, text: str) -> Verdict:
     stats = {"steps": float(len(steps)), "budget": float(instance.step_budget), "skipped": float(skipped),
              "lifted_fraction": 1 - len(remaining) / len(instance.boxes)}
     if remaining:
-        return Verdict.fail("boxes_left", f"{len(remaining)} boxes are never lifted: {sorted(remaining, reverse=True)}",
-                            None, **stats)
+        # The constructor, not Verdict.fail: computed metrics come as a mapping, not as named floats.
+        return Verdict(valid=False, code="boxes_left",
+                       message=f"{len(remaining)} boxes are never lifted: {sorted(remaining, reverse=True)}",
+                       metrics=stats)
     return Verdict.ok(f"all boxes lifted in {last_lift} steps", cost=float(last_lift), **stats)

@@ -204,27 +204,26 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
 
         for s, step in enumerate(plan.steps):
             if s >= instance.step_budget:
-                return Verdict.fail(
-                    "over_budget",
-                    f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
-                    step=s,
-                    **stats(),
-                )
+                # The constructor, not Verdict.fail: computed metrics come as a mapping, not as named floats.
+                return Verdict(valid=False, code="over_budget",
+                               message=f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
+                               step=s, metrics=stats())
             counted = s + 1
             if step.assignments is None:
-                return Verdict.fail("malformed", f"step {s + 1}: {step.error}", step=s, **stats())
+                return Verdict(valid=False, code="malformed", message=f"step {s + 1}: {step.error}", step=s,
+                               metrics=stats())
             used: set[int] = set()
             for a in step.assignments:
                 problem = _assignment_problem(instance, a, remaining, known, used)
                 if problem is not None:
-                    return Verdict.fail(problem[0], f"step {s + 1}: {problem[1]}", step=s, **stats())
+                    return Verdict(valid=False, code=problem[0], message=f"step {s + 1}: {problem[1]}", step=s,
+                                   metrics=stats())
                 remaining[a.weight] -= 1
                 used.update(a.lifters)
         left = sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True)
         if left:
-            return Verdict.fail(
-                "boxes_left", f"{len(left)} boxes are never lifted: {left}", step=None, **stats()
-            )
+            return Verdict(valid=False, code="boxes_left", message=f"{len(left)} boxes are never lifted: {left}",
+                           metrics=stats())
         return Verdict.ok(f"all boxes lifted in {counted} steps", cost=float(counted), **stats())
 
     def check_paper(self, instance: BoxLiftInstance, text: str) -> Verdict:
