@@ -12,11 +12,9 @@ from functools import cache
 import pytest
 from PIL import Image
 
-from csp.motion.core import MotionTask
 from csp.report.render import drawer, render
 from csp.tasks import store
 from csp.tasks.base import (
-    IllegalAction,
     Instance,
     ParseError,
     ReplayableTask,
@@ -149,26 +147,20 @@ def test_stepwise_replay_of_the_reference_reaches_the_goal(name) -> None:
     task = get_task(name)
     if not isinstance(task, ReplayableTask):
         pytest.skip(f"{name}: the family offers no step-wise replay")
-    for instance in per_tier(name):
+    # The two smallest tiers: a motion step re-checks every pair of robots over the plan so far, so a replay
+    # grows fast with the tier (path_drones t5: 640 joint steps, ~40 s); the families' own tests go further.
+    for instance in per_tier(name)[:2]:
         steps = task.plan_steps(instance, reference_plan(name, instance))
         state = task.initial_state(instance)
-        try:
-            for step in steps:
-                state = task.apply_step(instance, state, step)
-        except IllegalAction as err:
-            if isinstance(task, MotionTask) and err.code == "robot_collision":
-                # Known defect of the motion tasks' replay, kept visible: a joint step holds every robot's
-                # j-th action, so robots reach different times, and apply_step checks separation against a
-                # robot's partial trajectory as if it stopped there (135 of 140 drones references and 45 of
-                # 140 racecars references collide on replay). Any other failure still fails.
-                pytest.xfail(f"{instance.id}: motion plan_steps mixes robots' times in a joint step: {err.message}")
-            raise
+        for step in steps:
+            state = task.apply_step(instance, state, step)
         assert task.is_goal(instance, state), instance.id
         verdict = task.check(instance, task.assemble(instance, steps), Scoring.STRICT)
         assert verdict.valid, (instance.id, verdict.code, verdict.message)
         assert instance.reference is not None
-        # Step-wise answers are written at the answer format's precision (motion waypoints to 1e-6 s).
-        assert verdict.metrics["cost"] == pytest.approx(instance.reference.cost, rel=1e-5), instance.id
+        # Step-wise answers are written at the answer format's precision: a motion waypoint's time to 1e-6 s,
+        # so the cost may drift by that much per joint step (discrete costs are exact).
+        assert verdict.metrics["cost"] == pytest.approx(instance.reference.cost, abs=1e-6 * len(steps)), instance.id
 
 
 def test_a_verdict_recorded_before_it_had_a_robot_or_time_still_loads() -> None:
