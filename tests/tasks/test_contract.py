@@ -180,10 +180,12 @@ def test_motion_drawings_mark_a_violation_where_the_verdict_fields_put_it_not_it
     from matplotlib.patches import Circle
 
     from csp.geometry import position_at
+    from csp.motion.core import MotionInstance, MotionPlan
     from csp.motion.drawing import draw
 
     instance = per_tier("path_drones")[-1]
     plan = reference_plan("path_drones", instance)
+    assert isinstance(instance, MotionInstance) and isinstance(plan, MotionPlan)
     robot = list(instance.robots)[-1]
     trajectory = plan.trajectories[robot]
     when = trajectory[-1][2] / 2
