@@ -39,7 +39,7 @@ import re
 import time
 import unicodedata
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import shapely
@@ -660,20 +660,62 @@ class MotionTask(Task[MotionInstance, MotionPlan], ReplayableTask[MotionInstance
         return "\n".join(lines)
 
     def plan_steps(self, instance: MotionInstance, plan: MotionPlan) -> list[list[Action]]:
-        """Each robot's segments as full-speed moves and waits (a slow segment is a wait, then a move);
-        step j holds every robot's j-th action."""
-        per_robot: dict[str, list[Action]] = {}
-        for name, traj in plan.trajectories.items():
-            acts: list[Action] = []
-            for (x0, y0, t0), (x1, y1, t1) in zip(traj, traj[1:], strict=False):
-                travel = math.dist((x0, y0), (x1, y1)) / instance.v_max
-                if t1 - t0 - travel > TIME_TOL:
-                    pause = round(t1 - t0 - travel, 6) if travel > 0 else round(t1 - t0, 6)
-                    acts.append(Action(text=f"{name} wait {pause:g} s", robot=name,
+        """Each robot's segments as full-speed moves and waits (a slow segment is a wait, then a move),
+        cut at every time any robot's move or wait ends, so each joint step takes every robot still
+        under way to the same time (a step never judges one robot's future against another's past)."""
+        pieces = {name: _pieces(instance, traj) for name, traj in plan.trajectories.items()}
+        cuts = sorted({piece.end for robot in pieces.values() for piece in robot})
+        steps: list[list[Action]] = []
+        start = 0.0
+        for end in cuts:
+            step = []
+            for name, robot in pieces.items():
+                piece = next((p for p in robot if p.start <= start + TIME_TOL and p.end >= end - TIME_TOL), None)
+                if piece is None or end - start <= TIME_TOL:
+                    continue
+                if piece.kind == "wait":
+                    pause = end - start  # unrounded: rounding every cut would add up over a long plan
+                    step.append(Action(text=f"{name} wait {pause:g} s", robot=name,
                                        data={"kind": "wait", "duration": pause}))
-                if travel > 0:
-                    acts.append(Action(text=f"{name} -> [{x1:.4f}, {y1:.4f}]", robot=name,
-                                       data={"kind": "move", "to": [x1, y1]}))
-            per_robot[name] = acts
-        depth = max((len(a) for a in per_robot.values()), default=0)
-        return [[acts[j] for acts in per_robot.values() if j < len(acts)] for j in range(depth)]
+                else:
+                    x, y = piece.at(end)
+                    step.append(Action(text=f"{name} -> [{x:.4f}, {y:.4f}]", robot=name,
+                                       data={"kind": "move", "to": [x, y]}))
+            if step:
+                steps.append(step)
+            start = end
+        return steps
+
+
+class _Piece(BaseModel):
+    """One full-speed move or one wait of a robot's plan, over [start, end] seconds."""
+
+    kind: Literal["move", "wait"]
+    start: float
+    end: float
+    origin: tuple[float, float]
+    to: tuple[float, float]
+
+    def at(self, t: float) -> tuple[float, float]:
+        """Where the robot is at time `t` within the piece (the end point at its end)."""
+        if t >= self.end:
+            return self.to
+        share = (t - self.start) / (self.end - self.start)
+        return (self.origin[0] + share * (self.to[0] - self.origin[0]), self.origin[1] + share * (self.to[1] - self.origin[1]))
+
+
+def _pieces(instance: MotionInstance, traj: list[tuple[float, float, float]]) -> list[_Piece]:
+    """A trajectory as the moves and waits the step-wise interface offers: each segment slower than
+    v_max is a wait, then a move at v_max (the times are the ones replaying those actions gives)."""
+    pieces: list[_Piece] = []
+    t = traj[0][2] if traj else 0.0
+    for (x0, y0, t0), (x1, y1, t1) in zip(traj, traj[1:], strict=False):
+        travel = math.dist((x0, y0), (x1, y1)) / instance.v_max
+        if t1 - t0 - travel > TIME_TOL:
+            pause = round(t1 - t0 - travel, 6) if travel > 0 else round(t1 - t0, 6)
+            pieces.append(_Piece(kind="wait", start=t, end=t + pause, origin=(x0, y0), to=(x0, y0)))
+            t += pause
+        if travel > 0:
+            pieces.append(_Piece(kind="move", start=t, end=t + max(travel, 1e-6), origin=(x0, y0), to=(x1, y1)))
+            t += max(travel, 1e-6)
+    return pieces
