@@ -215,6 +215,3 @@ class VisibilityGraph:
         if g is not None:
             terms.append(math.dist(start, g))
         return min(terms) if terms else math.inf
-
-    def as_array(self) -> np.ndarray:
-        return np.asarray(self.points, dtype=float)

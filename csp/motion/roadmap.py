@@ -50,7 +50,3 @@ class VisibilityPlanner:
     def lower_bound(self, robot: RobotSpec) -> float:
         """A lower bound on the robot's path length (inscribed inflation, walls ignored)."""
         return self.graph(robot, outer=False).lower_bound_to_rect(robot.start, robot.goal)
-
-    def makespan_lower_bound(self) -> float:
-        """No schedule ends before its slowest robot could arrive alone at full speed."""
-        return max(self.lower_bound(r) for r in self.problem.robots) / self.problem.v_max

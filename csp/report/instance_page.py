@@ -41,16 +41,18 @@ def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
 def _fact_states(entry: Entry, answer: str | None) -> str:
     """A PDDL family's plan as the true facts per step (csp.tasks.pddl.drawing); other tasks: none."""
     from csp.tasks.base import get_task
-    from csp.tasks.store import find_instance
+    from csp.tasks.store import find_instance_of
 
     r = entry.record
     try:
+        from csp.tasks.pddl.family import PddlInstance, PddlTask
+
         task = get_task(r.task)
-        if not hasattr(task, "states_of"):
+        if not isinstance(task, PddlTask):
             return ""
         from csp.tasks.pddl.drawing import facts_html
 
-        return facts_html(task, find_instance(r.task, r.instance_id, r.split), answer)  # type: ignore[arg-type]
+        return facts_html(task, find_instance_of(PddlInstance, r.task, r.instance_id, r.split), answer)
     except Exception as exc:  # a missing instance must not stop the report
         log.warning("no fact list for %s/%s: %s", r.task, r.instance_id, exc)
         return ""

@@ -228,7 +228,7 @@ def legal_boxnet(inst) -> list[dict[str, str]]:
     for colour, (bx, by) in inst.boxes.items():
         here = (int(bx - 0.5), int(by - 0.5))
         target = tuple(int(v - 0.5) for v in inst.targets[colour])
-        for nxt in _path(here, target):  # type: ignore[arg-type]
+        for nxt in _path(here, target):
             steps.append({f"Agent[{here[0] + 0.5}, {here[1] + 0.5}]":
                           f"move(box_{colour}, square[{nxt[0] + 0.5}, {nxt[1] + 0.5}])"})
             here = nxt

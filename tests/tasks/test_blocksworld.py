@@ -130,7 +130,7 @@ def test_malformed_answers_are_verdicts(answer):
 
 def test_parse_never_raises_on_odd_input():
     assert isinstance(TASK.parse(""), ParseError)
-    assert isinstance(TASK.parse(12345), ParseError)  # type: ignore[arg-type]
+    assert isinstance(TASK.parse(12345), ParseError)
     assert isinstance(TASK.parse("x" * 2_000_000), ParseError)
 
 

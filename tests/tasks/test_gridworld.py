@@ -30,7 +30,7 @@ GOOD = ["C1,1", "C1,2", "C1,3", "C1,2", "C1,1", "C2,1", "C3,1"]
 
 
 def frozen() -> list[GridworldInstance]:
-    return [store.read_instance(TASK, p) for p in sorted(FROZEN_DIR.glob("*.yaml"))]  # type: ignore[misc]
+    return [store.read_instance(TASK, p) for p in sorted(FROZEN_DIR.glob("*.yaml"))]
 
 
 def verdict(cells: object, scoring: Scoring = Scoring.STRICT, instance: GridworldInstance = SMALL):
@@ -256,9 +256,9 @@ def test_solver_is_optimal_against_state_space_bfs() -> None:
 
 def test_incremental_interface_replays_the_reference() -> None:
     inst = frozen()[-1]
-    cells = json.loads(inst.reference.answer)  # type: ignore[union-attr]
+    cells = json.loads(inst.reference.answer)
     state = TASK.initial_state(inst)
-    assert TASK.distance_to_goal(inst, state) <= inst.reference.cost  # type: ignore[union-attr]
+    assert TASK.distance_to_goal(inst, state) <= inst.reference.cost
     steps = []
     for cell in cells[1:]:
         assert cell in {a.text for a in TASK.legal_actions(inst, state)}

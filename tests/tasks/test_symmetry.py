@@ -12,68 +12,68 @@ from csp.tasks.store import SpecError, generate_instances, instances_dir, load_i
 
 
 def rename_boxnet(inst: Instance, rng: random.Random) -> Instance:
-    colours = list(inst.boxes)  # type: ignore[attr-defined]
+    colours = list(inst.boxes)
     perm = dict(zip(colours, rng.sample(colours, len(colours)), strict=True))
-    return inst.model_copy(update={"boxes": {perm[c]: p for c, p in inst.boxes.items()},  # type: ignore[attr-defined]
-                                   "targets": {perm[c]: p for c, p in inst.targets.items()}})  # type: ignore[attr-defined]
+    return inst.model_copy(update={"boxes": {perm[c]: p for c, p in inst.boxes.items()},
+                                   "targets": {perm[c]: p for c, p in inst.targets.items()}})
 
 
 def rename_boxnet_v2(inst: Instance, rng: random.Random) -> Instance:
-    names = list(inst.initial)  # type: ignore[attr-defined]
+    names = list(inst.initial)
     perm = dict(zip(names, rng.sample(names, len(names)), strict=True))
     order = sorted(names, key=lambda b: perm[b])
-    return inst.model_copy(update={"initial": {perm[b]: inst.initial[b] for b in order},  # type: ignore[attr-defined]
-                                   "goal": {perm[b]: inst.goal[b] for b in order}})  # type: ignore[attr-defined]
+    return inst.model_copy(update={"initial": {perm[b]: inst.initial[b] for b in order},
+                                   "goal": {perm[b]: inst.goal[b] for b in order}})
 
 
 def rename_boxlift(inst: Instance, rng: random.Random) -> Instance:
-    return inst.model_copy(update={"boxes": rng.sample(inst.boxes, len(inst.boxes)),  # type: ignore[attr-defined]
-                                   "lifters": rng.sample(inst.lifters, len(inst.lifters))})  # type: ignore[attr-defined]
+    return inst.model_copy(update={"boxes": rng.sample(inst.boxes, len(inst.boxes)),
+                                   "lifters": rng.sample(inst.lifters, len(inst.lifters))})
 
 
 def rename_gridworld(inst: Instance, rng: random.Random) -> Instance:
-    return inst.model_copy(update={"goals": rng.sample(inst.goals, len(inst.goals)),  # type: ignore[attr-defined]
-                                   "obstacles": rng.sample(inst.obstacles, len(inst.obstacles))})  # type: ignore[attr-defined]
+    return inst.model_copy(update={"goals": rng.sample(inst.goals, len(inst.goals)),
+                                   "obstacles": rng.sample(inst.obstacles, len(inst.obstacles))})
 
 
 def rename_blocksworld(inst: Instance, rng: random.Random) -> Instance:
-    blocks = [b for s in inst.initial for b in s]  # type: ignore[attr-defined]
+    blocks = [b for s in inst.initial for b in s]
     perm = dict(zip(blocks, rng.sample(blocks, len(blocks)), strict=True))
-    return inst.model_copy(update={"initial": [[perm[b] for b in s] for s in inst.initial],  # type: ignore[attr-defined]
-                                   "goal": [[perm[b] for b in s] for s in inst.goal]})  # type: ignore[attr-defined]
+    return inst.model_copy(update={"initial": [[perm[b] for b in s] for s in inst.initial],
+                                   "goal": [[perm[b] for b in s] for s in inst.goal]})
 
 
 def rename_shape_formation(inst: Instance, rng: random.Random) -> Instance:
-    colours = [s.color for s in inst.shapes]  # type: ignore[attr-defined]
+    colours = [s.color for s in inst.shapes]
     perm = dict(zip(colours, rng.sample(colours, len(colours)), strict=True))
-    items = list(inst.boxes.items())  # type: ignore[attr-defined]
+    items = list(inst.boxes.items())
     rng.shuffle(items)
     boxes = {f"box_{k}": b.model_copy(update={"color": perm[b.color]}) for k, (_n, b) in enumerate(items)}
-    bowls = list(inst.bowls.values())  # type: ignore[attr-defined]
+    bowls = list(inst.bowls.values())
     rng.shuffle(bowls)
-    shapes = [s.model_copy(update={"color": perm[s.color]}) for s in inst.shapes]  # type: ignore[attr-defined]
+    shapes = [s.model_copy(update={"color": perm[s.color]}) for s in inst.shapes]
     rng.shuffle(shapes)
     return inst.model_copy(update={"boxes": boxes, "bowls": {f"b{k}": b for k, b in enumerate(bowls)}, "shapes": shapes})
 
 
 def rename_motion(inst: Instance, rng: random.Random) -> Instance:
-    robots = list(inst.robots.values())  # type: ignore[attr-defined]  # Instance is the base model here
+    robots = list(inst.robots.values())
     rng.shuffle(robots)
-    obstacles = list(inst.obstacles.values())  # type: ignore[attr-defined]
+    obstacles = list(inst.obstacles.values())
     rng.shuffle(obstacles)
     return inst.model_copy(update={"robots": {f"r{k}": r for k, r in enumerate(robots)},
                                    "obstacles": {f"o{k}": o for k, o in enumerate(obstacles)}})
 
 
 def rename_boxnet3d(inst: Instance, rng: random.Random) -> Instance:
-    colours = sorted({b.color for b in inst.boxes.values()})  # type: ignore[attr-defined]
+    colours = sorted({b.color for b in inst.boxes.values()})
     perm = dict(zip(colours, rng.sample(colours, len(colours)), strict=True))
-    items = list(inst.boxes.values())  # type: ignore[attr-defined]
+    items = list(inst.boxes.values())
     rng.shuffle(items)
     return inst.model_copy(update={
         "boxes": {f"box{k}": b.model_copy(update={"color": perm[b.color]}) for k, b in enumerate(items)},
         "bowls": {f"bowl{k}": w.model_copy(update={"color": perm[w.color]})
-                  for k, w in enumerate(inst.bowls.values())}})  # type: ignore[attr-defined]
+                  for k, w in enumerate(inst.bowls.values())}})
 
 
 RENAMINGS = {"path_racecars": rename_motion, "path_drones": rename_motion, "boxnet3d": rename_boxnet3d,

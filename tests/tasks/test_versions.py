@@ -61,7 +61,7 @@ def test_instances_hash_follows_the_set_not_its_order():
     instances = load_instances("gridworld")[:5]
     digest = instances_hash(instances)
     assert digest == instances_hash(list(reversed(instances)))
-    changed = [instances[0].model_copy(update={"start": instances[1].start}), *instances[1:]]  # type: ignore[attr-defined]
+    changed = [instances[0].model_copy(update={"start": instances[1].start}), *instances[1:]]
     assert instances_hash(changed) != digest
     assert instances_hash(instances[:4]) != digest
 

@@ -231,9 +231,10 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
     def symmetry_key(self, instance: BlocksworldInstance) -> str:
         """Stacks with each block named by its place in the goal (stack, height): letters are only names,
         so two instances that differ by a renaming of blocks have the same key."""
-        where = {b: (i, h) for i, stack in enumerate(instance.goal) for h, b in enumerate(stack)}
+        where: dict[str, tuple[int | str, int]] = {
+            b: (i, h) for i, stack in enumerate(instance.goal) for h, b in enumerate(stack)}
         rest = [b for stack in instance.initial for b in stack if b not in where]
-        where |= {b: ("free", k) for k, b in enumerate(rest)}  # type: ignore[misc]
+        where |= {b: ("free", k) for k, b in enumerate(rest)}
         return repr(([len(s) for s in instance.goal], [[where[b] for b in s] for s in instance.initial]))
 
     def mystery_vocabulary(self, instance: BlocksworldInstance) -> list[str]:

@@ -223,9 +223,17 @@ def grid_problem(instance: BoxnetInstance) -> GridProblem:
         rows=instance.rows,
         cols=instance.cols,
         colours=tuple(colours),
-        boxes=tuple(square_of(instance, instance.boxes[c]) for c in colours),  # type: ignore[misc]
-        targets=tuple(square_of(instance, instance.targets[c]) for c in colours),  # type: ignore[misc]
+        boxes=tuple(_square(instance, instance.boxes[c]) for c in colours),
+        targets=tuple(_square(instance, instance.targets[c]) for c in colours),
     )
+
+
+def _square(instance: BoxnetInstance, centre: tuple[float, float]) -> Square:
+    """`square_of` for a centre the instance's validation already placed on the grid."""
+    square = square_of(instance, centre)
+    if square is None:
+        raise ValueError(f"{list(centre)} is not a square centre of the {instance.rows}x{instance.cols} grid")
+    return square
 
 
 def action_text(colour: str, dest: Square | None) -> str:

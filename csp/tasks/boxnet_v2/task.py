@@ -112,7 +112,12 @@ class BoxnetV2Instance(Instance):
         return self
 
     def cells(self, where: dict[str, str]) -> tuple[Cell, ...]:
-        return tuple(parse_cell(where[b], self.rows, self.cols) for b in self.initial)  # type: ignore[misc]
+        """The cells of `where` (the initial or goal placement, which validation put on the grid) in box order."""
+        found = [parse_cell(where[b], self.rows, self.cols) for b in self.initial]
+        cells = tuple(c for c in found if c is not None)
+        if len(cells) != len(found):
+            raise ValueError(f"a cell is not on the {self.rows}x{self.cols} grid")
+        return cells
 
 
 class BoxnetV2Plan(Plan):

@@ -4,12 +4,13 @@ against the native Blocksworld validator); prints agreement counts, exits 1 on a
 
 from __future__ import annotations
 
+import argparse
 import random
 import sys
 
 from pydantic import BaseModel, Field
 
-from csp.tasks.base import get_task
+from csp.tasks.base import UnknownTask, get_task
 from csp.tasks.pddl.answer import PddlPlan
 from csp.tasks.pddl.family import PddlInstance, PddlTask
 from csp.tasks.pddl.models import GroundAction
@@ -110,16 +111,25 @@ def crosscheck_native_blocksworld(mutations: int = 12, limit: int | None = None)
 
 
 def main(argv: list[str]) -> int:
+    """Cross-check the named PDDL families (and, with --native-blocksworld, native Blocksworld); exit 1 on any disagreement."""
+    parser = argparse.ArgumentParser(prog="python -m csp.tasks.pddl.crosscheck", description="The own PDDL validator against unified-planning's on every stored reference and on mutated plans.")
+    parser.add_argument("families", nargs="*", help="PDDL families to cross-check (e.g. pddl_gripper)")
+    parser.add_argument("--native-blocksworld", action="store_true",
+                        help="also compare native Blocksworld's validator with both PDDL validators")
+    args = parser.parse_args(argv)
     ok = True
-    if "--native-blocksworld" in argv:
-        argv = [a for a in argv if a != "--native-blocksworld"]
+    if args.native_blocksworld:
         report = crosscheck_native_blocksworld()
         print(report.line(), flush=True)
         for line in report.disagreements[:10]:
             print(f"  {line}")
         ok &= not report.disagreements
-    for name in argv:
-        task = get_task(name)
+    for name in args.families:
+        try:
+            task = get_task(name)
+        except UnknownTask as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
         if not isinstance(task, PddlTask):
             print(f"error: {name} is not a PDDL family", file=sys.stderr)
             return 2

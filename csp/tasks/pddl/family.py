@@ -79,6 +79,7 @@ def domain_file(task_name: str) -> Path:
 
 @functools.lru_cache(maxsize=32)
 def _domain_text(path: str, mtime: float) -> str:
+    """The domain file's text; `mtime` is unused here but part of the cache key, so an edited file is read again."""
     return Path(path).read_text()
 
 
@@ -121,11 +122,12 @@ class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPl
         name = spec.limits_as(PddlLimits).generator
         if name == "native_blocksworld":
             # The native instance of the same id, in PDDL: same problem, so the same optimal cost.
+            from csp.tasks.blocksworld.task import BlocksworldInstance
             from csp.tasks.pddl.generators.blocksworld import from_native
-            from csp.tasks.store import find_instance
+            from csp.tasks.store import find_instance_of
 
-            native = find_instance("blocksworld", instance_id)
-            seed, text = native.seed, from_native(native)  # type: ignore[arg-type]
+            native = find_instance_of(BlocksworldInstance, "blocksworld", instance_id)
+            seed, text = native.seed, from_native(native)
         elif name in GENERATORS:
             text = GENERATORS[name](dict(spec.tier_params(tier, PddlTier).root), random.Random(seed))
         else:

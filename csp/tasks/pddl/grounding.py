@@ -17,6 +17,7 @@ class Illegal(Exception):
         super().__init__(message)
         self.code = code
         self.message = message
+        self.step: int | None = None  # the plan step it broke, once the simulation knows it
 
 
 def substitute(lit: Literal, binding: dict[str, str]) -> tuple[str, ...]:

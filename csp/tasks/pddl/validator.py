@@ -20,7 +20,7 @@ def simulate(domain: Domain, problem: Problem, steps: list[GroundAction]) -> lis
         try:
             states.append(apply(domain, problem, states[-1], action))
         except Illegal as err:
-            err.step = k  # type: ignore[attr-defined]
+            err.step = k
             raise
     return states
 
@@ -30,7 +30,8 @@ def validate(domain: Domain, problem: Problem, steps: list[GroundAction]) -> Ver
     try:
         states = simulate(domain, problem, steps)
     except Illegal as err:
-        step = err.step  # type: ignore[attr-defined]
+        step = err.step
+        assert step is not None  # simulate names the step of every Illegal it raises
         return Verdict.fail(err.code, f"step {step + 1} {steps[step].text()}: {err.message}", step=step)
     unmet = goal_unmet(problem, states[-1])
     if unmet is not None:

@@ -128,15 +128,6 @@ def precedence(scene: Scene, placement: dict[str, Point2]) -> dict[str, set[str]
             for a, slot in placement.items()}
 
 
-def _empty_travel(scene: Scene, order: list[str], placement: dict[str, Point2]) -> float:
-    pos, total = scene.home, 0.0
-    for name in order:
-        start = scene.boxes[name][1]
-        total += math.dist(pos, start)
-        pos = placement[name]
-    return total
-
-
 def _improve(seq: list[int], m: list[list[float]], ok) -> list[int]:
     """Local search on a path seq (fixed first and last nodes) over cost matrix m: first-improving
     2-opt reversals and single-node relocations, with O(1) deltas; `ok` vets a candidate."""
@@ -211,12 +202,6 @@ def order_moves(scene: Scene, placement: dict[str, Point2]) -> list[str] | None:
         left.remove(last)
     seq = _improve([n, *order, n + 1], m, respects)
     return [names[k] for k in seq[1:-1]]
-
-
-def plan_time(scene: Scene, order: list[str], placement: dict[str, Point2]) -> float:
-    """Total time of moving the boxes in `order` to their places: travel at v_max plus handling."""
-    loaded = sum(math.dist(scene.boxes[n][1], placement[n]) for n in order)
-    return (_empty_travel(scene, order, placement) + loaded) / scene.v_max + 2 * scene.handle * len(order)
 
 
 def reference(scene: Scene, phases: int) -> tuple[list[str], dict[str, Point2]] | None:

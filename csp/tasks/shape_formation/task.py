@@ -303,22 +303,6 @@ def read_place(inst: ShapeFormationInstance, grid: list[list[XY]], p: XY) -> tup
     return best[1], best[2]
 
 
-def canonical_moves(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> list[Move]:
-    """The plan with every place read as its grid point (places not read stay as written)."""
-    grids = grids_of(inst)
-    shape_of = {s.color: i for i, s in enumerate(inst.shapes)}
-    moves = []
-    for m in plan.moves:
-        box = inst.boxes.get(m.box)
-        if box is None:
-            moves.append(m)
-            continue
-        i = shape_of[box.color]
-        at = read_place(inst, grids[i], m.place)
-        moves.append(m if at is None else Move(box=m.box, place=grids[i][at[0]][at[1]]))
-    return moves
-
-
 def examine(inst: ShapeFormationInstance, plan: ShapeFormationPlan) -> Finding:
     """Read every place as its grid point, then apply every rule in the documented order; the first
     violation wins."""
