@@ -41,6 +41,18 @@ def instances(name: str) -> list:
     return store.load_instances(name)
 
 
+def _answers_in_json(name: str) -> bool:
+    try:
+        json.loads(instances(name)[0].reference.answer)
+    except ValueError:
+        return False
+    return True
+
+
+# The tasks whose answers are JSON (their stored references are), for the JSON-reading cases.
+JSON_TASKS = tuple(name for name in TASKS if _answers_in_json(name))
+
+
 def check(name: str, instance, text: str, scoring: Scoring = STRICT) -> Verdict:
     return get_task(name).check(instance, text, scoring)
 
@@ -203,7 +215,7 @@ def test_strict_reads_ordinary_formatting_around_every_tiers_reference(name, for
         assert verdict.valid and verdict.metrics["ratio"] == 1.0, (instance.id, verdict.message)
 
 
-@pytest.mark.parametrize("name", ["boxnet", "boxnet_v2", "gridworld"])
+@pytest.mark.parametrize("name", JSON_TASKS)
 def test_strict_reads_json_with_trailing_commas_and_python_literals(name) -> None:
     for instance in instances(name)[::35]:
         value = json.loads(instance.reference.answer)
@@ -307,7 +319,7 @@ def test_boxlift_prose_around_a_steps_list_is_still_read(answer) -> None:
     assert check("boxlift", BL, f"<<<{answer}>>>").valid
 
 
-@pytest.mark.parametrize("name", ["boxnet", "boxnet_v2", "gridworld"])
+@pytest.mark.parametrize("name", JSON_TASKS)
 @pytest.mark.parametrize("space", ["\u00a0", "\u202f", "\u3000"])
 def test_strict_reads_json_whose_separators_are_unicode_spaces(name, space) -> None:
     # Pasted or typeset output puts no-break spaces between tokens; JSON and Python refuse them.
