@@ -10,9 +10,8 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 import yaml
-from pydantic import ValidationError
+from pydantic import BaseModel, ConfigDict, ValidationError
 
-from csp.run.results import BenchmarkId
 from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
 
 log = logging.getLogger(__name__)
@@ -144,6 +143,22 @@ def instances_hash(instances: Iterable[Instance]) -> str:
         digest.update(inst.model_dump_json().encode())
         digest.update(b"\n")
     return digest.hexdigest()[:16]
+
+
+class BenchmarkId(BaseModel):
+    """Which benchmark a result belongs to: the task, its spec's version and a hash of the instance set."""
+
+    model_config = ConfigDict(frozen=True)
+
+    task: str
+    version: int | None  # None: a result written before benchmarks were versioned
+    instances_hash: str | None
+
+    def describe(self) -> str:
+        """The benchmark in words, for messages about mixed or mismatched results."""
+        if self.version is None:
+            return f"{self.task} benchmark of unknown version (written before versioning)"
+        return f"{self.task} benchmark version {self.version} (instances {self.instances_hash})"
 
 
 def benchmark_id(task_name: str, instances: Iterable[Instance]) -> BenchmarkId:
