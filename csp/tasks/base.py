@@ -191,6 +191,7 @@ def _params(model: type[BaseModel], raw: Any, where: str) -> BaseModel:
 
 
 def _narrow(params: BaseModel, model: type[ParamsT]) -> ParamsT:
+    """`params` as `model`, which the spec validated it into (TypeError if asked for another model)."""
     if not isinstance(params, model):
         raise TypeError(f"spec parameters are {type(params).__name__}, not {model.__name__}")
     return params
@@ -412,6 +413,7 @@ def register_family(names: Callable[[], list[str]], make: Callable[[str], Task[A
 
 
 def _from_family(name: str) -> Task[Any, Any] | None:
+    """The task a spec-driven family builds for `name`, if one does."""
     for _names, make in _FAMILIES:
         task = make(name)
         if task is not None:
@@ -460,6 +462,7 @@ def get_task(name: str) -> Task[Any, Any]:
 
 
 def _build(name: str) -> Task[Any, Any]:
+    """A new task object for `name`: its own package's class, else any registered family's."""
     if name not in _REGISTRY and name.isidentifier():
         # Most tasks live in a package of their own name: importing just it keeps start-up cheap
         # (sandboxed oracle programs call this), falling back to importing every task package.

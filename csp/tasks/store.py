@@ -119,6 +119,7 @@ def find_instance_of(model: type[InstanceT], task_name: str, ref: str, split: st
 
 
 def _as(model: type[InstanceT], instance: Instance) -> InstanceT:
+    """`instance` as `model` (TypeError when it was stored as another task's model)."""
     if not isinstance(instance, model):
         raise TypeError(f"instance {instance.id} of {instance.task} is a {type(instance).__name__}, not {model.__name__}")
     return instance
