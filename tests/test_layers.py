@@ -68,10 +68,6 @@ def _offending(importer: str, forbidden: tuple[str, ...], *, exempt: str | None 
                   for target in targets if any(_within(target, f) for f in forbidden))
 
 
-def _not_yet(owner: str, why: str) -> pytest.MarkDecorator:
-    return pytest.mark.xfail(strict=True, reason=f"not yet true (owner: {owner}): {why}")
-
-
 def test_the_scan_sees_the_tree():
     """The scan finds the modules and their imports (a broken scan would make every rule pass)."""
     graph = imports()
@@ -87,7 +83,7 @@ def test_leaf_packages_import_nothing_of_the_project_but_themselves(leaf):
 
 
 @pytest.mark.parametrize(("importer", "forbidden"), [
-    pytest.param("csp.tasks", UPPER, marks=_not_yet("tasks", "csp.tasks.store imports csp.run.results")),
+    ("csp.tasks", UPPER),
     ("csp.motion", UPPER),
     ("csp.published", UPPER),
     ("csp.variants", UPPER),
@@ -114,7 +110,6 @@ def _unit(module: str) -> str:
     return ".".join(parts[:2])
 
 
-@_not_yet("tasks", "csp.tasks.store imports csp.run.results (tasks -> run -> tasks)")
 def test_no_import_cycle_between_packages():
     """Packages import one another in one direction only, so each can be read (and loaded) on its own."""
     graph = nx.DiGraph((_unit(a), _unit(b)) for a, targets in imports().items() for b in targets
