@@ -8,8 +8,9 @@ from typing import Any
 
 from csp import sandbox
 from csp.provenance import ProgramError, read_program
-from csp.run.results import RESULTS_FILE, BenchmarkId, ResultsFile, write_json_atomic
+from csp.run.results import RESULTS_FILE, ResultsFile, write_json_atomic
 from csp.run.settings import RunSettings
+from csp.tasks.store import BenchmarkId
 
 # Model settings that change how calls are made, not what a run measures: a resumed run may differ.
 _TRANSPORT = {"api_base", "api_key_env", "timeout_s", "num_retries", "cache"}

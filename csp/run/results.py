@@ -10,28 +10,14 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, Field
 
 from csp.lm_usage import CallSettings
 from csp.provenance import LoadedProgram, RoleModel
 from csp.tasks.base import Verdict
+from csp.tasks.store import BenchmarkId
 
 RESULTS_FILE = "results.jsonl"
-
-
-class BenchmarkId(BaseModel):
-    """Which benchmark a result belongs to: the task, its spec's version and a hash of the instance set."""
-
-    model_config = ConfigDict(frozen=True)
-
-    task: str
-    version: int | None  # None: a result written before benchmarks were versioned
-    instances_hash: str | None
-
-    def describe(self) -> str:
-        if self.version is None:
-            return f"{self.task} benchmark of unknown version (written before versioning)"
-        return f"{self.task} benchmark version {self.version} (instances {self.instances_hash})"
 
 
 class ResultRecord(BaseModel):
