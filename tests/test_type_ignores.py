@@ -38,6 +38,6 @@ def test_the_rule_tells_explained_from_bare():
     assert bare("  # no code")
 
 
-@pytest.mark.xfail(strict=True, reason="not yet true (owners: tasks, methods, run, cli): see the list in the failure")
+@pytest.mark.xfail(strict=True, reason="not yet true (owner: run): csp/bench/tasks.py")
 def test_every_type_ignore_gives_its_code_and_reason():
     assert unexplained() == []
