@@ -42,10 +42,11 @@ def time_validation(names: list[str]) -> tuple[int, float, float]:
         except store.SpecError:
             continue  # reported by verify already
     load_s = time.perf_counter() - began
-    plans = [(task, inst) for task, instances in loaded for inst in instances if inst.reference is not None]
+    plans = [(task, inst, inst.reference.answer) for task, instances in loaded for inst in instances
+             if inst.reference is not None]
     began = time.perf_counter()
-    for task, inst in plans:
-        task.check(inst, inst.reference.answer, Scoring.STRICT)  # type: ignore[union-attr]
+    for task, inst, answer in plans:
+        task.check(inst, answer, Scoring.STRICT)
     return len(plans), load_s, time.perf_counter() - began
 
 
