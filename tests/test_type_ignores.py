@@ -5,8 +5,6 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-import pytest
-
 ROOT = Path(__file__).resolve().parents[1]
 IGNORE = re.compile(r"#\s*type:\s*ignore\b(?P<rest>.*)$")
 EXPLAINED = re.compile(r"^\[[a-z0-9-]+(,\s*[a-z0-9-]+)*\]\s+#\s*\S")
@@ -38,6 +36,5 @@ def test_the_rule_tells_explained_from_bare():
     assert bare("  # no code")
 
 
-@pytest.mark.xfail(strict=True, reason="not yet true (owner: run): csp/bench/tasks.py")
 def test_every_type_ignore_gives_its_code_and_reason():
     assert unexplained() == []
