@@ -114,7 +114,9 @@ def _choose() -> Isolation:
     return "subprocess"
 
 
-isolation_mode.cache_clear = _choose.cache_clear  # type: ignore[attr-defined]  # re-choose (tests)
+def choose_again() -> None:
+    """Forget the chosen mechanism, so the next run probes again (after CSP_SANDBOX changes, as tests do)."""
+    _choose.cache_clear()
 
 
 def _namespace_flags() -> list[str]:

@@ -18,12 +18,12 @@ from csp.sandbox import isolation, run
 @pytest.fixture(params=["unshare", "subprocess"])
 def forced(request, monkeypatch, caplog):
     monkeypatch.setenv("CSP_SANDBOX", request.param)
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
     with caplog.at_level(logging.WARNING, logger="csp.sandbox"):
         mode = isolation.isolation_mode()
     yield mode, caplog.text
     monkeypatch.delenv("CSP_SANDBOX")
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
 
 
 @pytest.fixture
@@ -68,7 +68,7 @@ def test_fallback_kills_the_whole_group_at_timeout(forced, shared_dir):
 
 def test_unshare_has_no_network(monkeypatch):
     monkeypatch.setenv("CSP_SANDBOX", "unshare")
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
     server = socket.create_server(("127.0.0.1", 0))  # listening: a connection would succeed with network
     port = server.getsockname()[1]
     try:
@@ -77,7 +77,7 @@ def test_unshare_has_no_network(monkeypatch):
                      "    print('connected')\nexcept OSError as e:\n    print(type(e).__name__)", timeout_s=5)
     finally:
         server.close()
-        isolation.isolation_mode.cache_clear()
+        isolation.choose_again()
     assert mode == "unshare", "unshare (util-linux) must work here: the fallback under test is unavailable"
     assert result.ok and result.stdout.strip() in {"OSError", "ConnectionRefusedError"}
 

@@ -27,12 +27,12 @@ def sb(code: str, **kwargs):
 @pytest.fixture(params=["unshare", "subprocess"])
 def fallback(request, monkeypatch, caplog):
     monkeypatch.setenv("CSP_SANDBOX", request.param)
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
     with caplog.at_level(logging.WARNING, logger="csp.sandbox"):
         assert isolation.isolation_mode() == request.param, f"the {request.param} backend must work here"
     yield request.param
     monkeypatch.delenv("CSP_SANDBOX")
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
 
 
 # --- the fallbacks showed the benchmark: stored references, sources, runs, published data -----------
@@ -99,7 +99,7 @@ def test_the_subprocess_mode_reaches_no_host_service(monkeypatch):
     # Before: a program in the subprocess mode could connect to anything listening on the host,
     # the machine's own control services on 0.0.0.0 included.
     monkeypatch.setenv("CSP_SANDBOX", "subprocess")
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
     server = socket.create_server(("127.0.0.1", 0))
     try:
         result = sb(f"""
@@ -112,7 +112,7 @@ def test_the_subprocess_mode_reaches_no_host_service(monkeypatch):
         """)
     finally:
         server.close()
-        isolation.isolation_mode.cache_clear()
+        isolation.choose_again()
     assert result.isolation == "subprocess" and result.ok, result.stderr
     assert result.stdout.strip() != "connected" if ROOT else True
 
@@ -229,11 +229,11 @@ def test_fallbacks_bound_the_working_folder_in_bytes_and_inodes(fallback):
 @pytest.mark.parametrize("mode", ["bwrap", "unshare", "subprocess"])
 def test_killing_itself_is_reported_as_the_signal_not_a_limit(mode, monkeypatch):
     monkeypatch.setenv("CSP_SANDBOX", mode)
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
     try:
         result = sb("import os, signal; print('MemoryError', flush=True); os.kill(os.getpid(), signal.SIGKILL)")
     finally:
-        isolation.isolation_mode.cache_clear()
+        isolation.choose_again()
     assert result.isolation == mode and (result.exit_code, result.killed_reason) == (-9, "signal:9"), result
 
 

@@ -39,13 +39,13 @@ def shared_dir():
 @pytest.fixture(params=["bwrap", "unshare", "subprocess"])
 def every_mode(request, monkeypatch, caplog):
     monkeypatch.setenv("CSP_SANDBOX", request.param)
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
     with caplog.at_level(logging.WARNING, logger="csp.sandbox"):
         mode = isolation.isolation_mode()
     assert mode == request.param, f"the {request.param} backend must work on this machine"
     yield mode
     monkeypatch.delenv("CSP_SANDBOX")
-    isolation.isolation_mode.cache_clear()
+    isolation.choose_again()
 
 
 def test_this_host_gives_the_strong_sandbox():
