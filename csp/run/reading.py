@@ -5,9 +5,10 @@ from __future__ import annotations
 from csp.methods.result import MethodResult
 from csp.published.paper.reading import released_verdict
 from csp.tasks.base import Instance, Scoring, Task, Verdict
+from csp.variants.view import VariantTask
 
 
-def paper_verdict(task: Task, instance: Instance, result: MethodResult) -> Verdict:
+def paper_verdict(task: Task | VariantTask, instance: Instance, result: MethodResult) -> Verdict:
     """The published evaluation of a method's result under `paper` scoring.
 
     A task with a released checker declares (`paper_reading`) which texts its released evaluation
