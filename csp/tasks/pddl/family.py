@@ -210,19 +210,6 @@ class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPl
     def plan_steps(self, instance: PddlInstance, plan: PddlPlan) -> list[list[Action]]:
         return [[Action(text=a.text(), data=(a.name, *a.args))] for a in plan.steps]
 
-    def states_of(self, instance: PddlInstance, plan: PddlPlan) -> list[list[str]]:
-        """The facts true before the plan and after each legal step (for drawing a plan)."""
-        domain, problem = self.model(instance)
-        state = frozenset(problem.init)
-        out = [[prompt.fact(a) for a in sorted(state)]]
-        for action in plan.steps:
-            try:
-                state = grounding.apply(domain, problem, state, action)
-            except Illegal:
-                break
-            out.append([prompt.fact(a) for a in sorted(state)])
-        return out
-
 
 def _ground(action: Action) -> GroundAction | None:
     data = action.data
