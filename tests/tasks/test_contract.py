@@ -85,8 +85,7 @@ def _located_as_stated(verdict: Verdict, step: int | None, robot: str | None, ti
 @pytest.mark.parametrize("name", TASKS)
 def test_canonical_mutations_are_rejected_with_their_rule_codes_and_locations(name) -> None:
     task = get_task(name)
-    if mutation_hook(task) is None:
-        pytest.skip(f"{name}: the family offers no canonical_mutations")
+    assert mutation_hook(task) is not None, f"{name}: the family offers no canonical_mutations"
     codes: set[str] = set()
     for instance in per_tier(name):
         mutations = mutations_of(task, instance, reference_plan(name, instance))
@@ -124,10 +123,20 @@ def _drawable(name: str) -> bool:
     return True
 
 
-@pytest.mark.parametrize("name", TASKS)
+DRAWABLE = [name for name in TASKS if _drawable(name)]
+REPLAYABLE = [name for name in TASKS if isinstance(get_task(name), ReplayableTask)]
+
+
+@pytest.mark.parametrize("name", sorted(set(TASKS) - set(DRAWABLE)))
+def test_a_family_without_a_drawing_is_refused_in_one_line(name, tmp_path) -> None:
+    instance = per_tier(name)[0]
+    with pytest.raises(ValueError, match=rf"^task {name!r} has no renderer$"):
+        render(name, instance, None, tmp_path / "none.png")
+    assert not (tmp_path / "none.png").exists()
+
+
+@pytest.mark.parametrize("name", DRAWABLE)
 def test_drawing_works_for_a_reference_and_a_broken_answer(name, tmp_path) -> None:
-    if not _drawable(name):
-        pytest.skip(f"{name}: the family draws no picture")
     task = get_task(name)
     instance = per_tier(name)[-1]  # the largest tier draws the most
     assert instance.reference is not None
@@ -142,11 +151,10 @@ def test_drawing_works_for_a_reference_and_a_broken_answer(name, tmp_path) -> No
             assert image.format == "PNG" and min(image.size) > 100, (label, image.size)
 
 
-@pytest.mark.parametrize("name", TASKS)
+@pytest.mark.parametrize("name", REPLAYABLE)
 def test_stepwise_replay_of_the_reference_reaches_the_goal(name) -> None:
     task = get_task(name)
-    if not isinstance(task, ReplayableTask):
-        pytest.skip(f"{name}: the family offers no step-wise replay")
+    assert isinstance(task, ReplayableTask)
     # The two smallest tiers: a motion step re-checks every pair of robots over the plan so far, so a replay
     # grows fast with the tier (path_drones t5: 640 joint steps, ~40 s); the families' own tests go further.
     for instance in per_tier(name)[:2]:
