@@ -17,6 +17,7 @@ from typing import Any, Literal
 import dspy
 from pydantic import BaseModel, ConfigDict, Field
 
+from csp.faults import CallOrigin, TruncatedReply, attach_origin
 from csp.lm_usage import CallSettings, Usage
 from csp.oracle.engine import ORACLE_NAME, OracleEngine
 from csp.tasks.base import Instance, Task
@@ -56,6 +57,9 @@ class ModelConfig(BaseModel):
     cache_creation_input_token_cost: float | None = Field(default=None, ge=0, description="prompt-cache writes")
     max_output_tokens: int | None = Field(default=None, ge=1, description="the model's output-token maximum, "
                                           "for a model LiteLLM's map does not list")
+    # A reply cut at max_tokens: `record` fails the instance as `truncated` (the run measures the model at
+    # the configured limit); `retry` asks once more with the limit doubled, up to the model's maximum.
+    on_truncation: Literal["record", "retry"] = "record"
     # Per-role overrides: the id of another model config (resolved before building).
     task: str | None = None
     check: str | None = None
@@ -135,21 +139,80 @@ def register_prices(config: ModelConfig) -> None:
 USAGE_KEY = "csp_usage"
 
 
+def finish_reason(entry: dict[str, Any]) -> str | None:
+    """Why the provider stopped writing one reply (stop, length, tool_calls, content_filter), from its history entry."""
+    response = entry.get("response")
+    choices = response.get("choices") if isinstance(response, dict) else getattr(response, "choices", None)
+    if not choices:
+        return None
+    first = choices[0]
+    reason = first.get("finish_reason") if isinstance(first, dict) else getattr(first, "finish_reason", None)
+    return str(reason) if reason else None
+
+
+def model_max_output_tokens(config: ModelConfig) -> int | None:
+    """The model's output-token maximum: the config's own, else LiteLLM's model map (None when unknown)."""
+    if config.max_output_tokens is not None:
+        return config.max_output_tokens
+    litellm = offline_litellm()
+    try:
+        info = litellm.get_model_info(config.name)
+    except Exception:  # LiteLLM raises for a model its map does not list
+        return None
+    value = info.get("max_output_tokens") or info.get("max_tokens")
+    return int(value) if value else None
+
+
 class AccountedLM(dspy.LM):
-    """dspy.LM that keeps each reply's token counts where DSPy's cache keeps them.
+    """dspy.LM that keeps each reply's token counts where DSPy's cache keeps them, records why each reply
+    stopped, acts on truncated replies, and marks its failures with the role and address they came from.
 
     DSPy clears `usage` on a reply it serves from its cache; the counts stashed in the reply's
     LiteLLM hidden params survive, so cache-served calls can be counted apart, tokens included.
     """
 
+    def __init__(self, model: str, *, config: ModelConfig | None = None, **kwargs: Any):
+        super().__init__(model, **kwargs)
+        # DSPy's load_state rebuilds an LM from its model string alone; such a copy records and never retries.
+        self.config = config or ModelConfig(id=model, name=model)
+        self.role: str | None = None  # set on each instance's copy by the evaluator
+
     def _check_truncation(self, results: Any) -> None:
         # Called once per reply that came from the provider, before DSPy stores it in its cache.
-        super()._check_truncation(results)
+        # DSPy's own check only logs a warning tied to no instance; truncation is acted on in __call__.
         usage = getattr(results, "usage", None)
         hidden = getattr(results, "_hidden_params", None)
         if usage and isinstance(hidden, dict):
             hidden[USAGE_KEY] = {"prompt_tokens": int(getattr(usage, "prompt_tokens", 0) or 0),
                                  "completion_tokens": int(getattr(usage, "completion_tokens", 0) or 0)}
+
+    def update_history(self, entry: dict[str, Any]) -> None:
+        entry["finish_reason"] = finish_reason(entry)
+        super().update_history(entry)
+
+    def __call__(self, prompt: Any = None, *, messages: Any = None, **kwargs: Any) -> Any:
+        try:
+            before = len(self.history)
+            outputs = super().__call__(prompt, messages=messages, **kwargs)
+            if not self._truncated(before):
+                return outputs
+            limit = int(kwargs.get("max_tokens") or self.kwargs.get("max_tokens") or 0) or None
+            ceiling = model_max_output_tokens(self.config)
+            if self.config.on_truncation == "retry" and limit and (ceiling is None or limit < ceiling):
+                doubled = min(2 * limit, ceiling) if ceiling else 2 * limit
+                before = len(self.history)
+                outputs = super().__call__(prompt, messages=messages, **{**kwargs, "max_tokens": doubled})
+                if not self._truncated(before):
+                    return outputs
+                raise TruncatedReply(doubled, retried=True)
+            raise TruncatedReply(limit)
+        except Exception as exc:
+            attach_origin(exc, CallOrigin.of(self.config, self.role))
+            raise
+
+    def _truncated(self, since: int) -> bool:
+        """Whether a reply recorded since history entry `since` was cut at the output limit."""
+        return any(entry.get("finish_reason") == "length" for entry in self.history[since:])
 
 
 def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[Instance] | None = None,
@@ -173,7 +236,7 @@ def build_lm(config: ModelConfig, *, task: Task | None = None, instances: list[I
     if config.logprobs:
         kwargs["logprobs"] = True
     register_prices(config)
-    return AccountedLM(config.name, engine="litellm", temperature=config.temperature, max_tokens=config.max_tokens,
+    return AccountedLM(config.name, config=config, engine="litellm", temperature=config.temperature, max_tokens=config.max_tokens,
                    num_retries=config.num_retries, cache=config.cache, timeout=config.timeout_s, **kwargs)
 
 
@@ -198,7 +261,7 @@ def call_settings(config: ModelConfig, lm: dspy.LM | None = None) -> CallSetting
     return CallSettings(model=config.name, sent_model=sent, provider=provider, served_models=served,
                         temperature=kwargs.get("temperature", config.temperature),
                         max_tokens=kwargs.get("max_tokens", config.max_tokens),
-                        logprobs=bool(kwargs.get("logprobs", config.logprobs)))
+                        logprobs=bool(kwargs.get("logprobs", config.logprobs)), on_truncation=config.on_truncation)
 
 
 def is_cached(entry: dict[str, Any]) -> bool:

@@ -16,6 +16,8 @@ class CallSettings(BaseModel):
     temperature: float | None = None
     max_tokens: int | None = Field(default=None, description="the output-token limit sent with each call")
     logprobs: bool = False
+    on_truncation: str | None = Field(default=None, description="record | retry: what a reply cut at max_tokens "
+                                      "led to (None for the oracle and in results written before it was recorded)")
 
 
 class Usage(BaseModel):

@@ -8,12 +8,15 @@ files load unchanged; in memory its fields are attributes.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, Field, RootModel, model_serializer, model_validator
 from pydantic_core.core_schema import SerializerFunctionWrapHandler
 
 from csp.complexity import ComplexityReport
+from csp.faults import Fault
 from csp.tasks.base import Verdict
 
 
@@ -201,14 +204,43 @@ class StepReview(Step):
     agrees: bool = False
 
 
+class FaultStep(Step):
+    """The fault that ended the method: the last step of a transcript whose method did not finish."""
+
+    kind: Literal["fault"] = "fault"
+    fault: Fault | None = None
+    _DATA_FIELD: ClassVar[str | None] = "fault"
+
+
 AnyStep = Annotated[ProgramRun | ProgramWrite | CheckRun | ValidatorCheck | ComplexityCheck | SteerDecision | ToolCall
-                    | FinalAnswer | DirectAnswer | StepChoice | StepProposal | StepReview, Field(discriminator="kind")]
+                    | FinalAnswer | DirectAnswer | StepChoice | StepProposal | StepReview | FaultStep,
+                    Field(discriminator="kind")]
+
+# The transcripts a method call has opened so far, while an evaluation records them (see `recording`).
+_OPEN_TRANSCRIPTS: ContextVar[list[Transcript] | None] = ContextVar("open_transcripts", default=None)
+
+
+@contextmanager
+def recording() -> Iterator[list[Transcript]]:
+    """Collect every transcript a method opens inside the block, so a fault raised deep in its loop
+    cannot take the steps already done with it (the list holds them in the order they were opened)."""
+    opened: list[Transcript] = []
+    token = _OPEN_TRANSCRIPTS.set(opened)
+    try:
+        yield opened
+    finally:
+        _OPEN_TRANSCRIPTS.reset(token)
 
 
 class Transcript(RootModel[list[AnyStep]]):
     """Every step of one method call (or of every plan call of a closed-loop trial), in order."""
 
     root: list[AnyStep] = Field(default_factory=list)
+
+    def model_post_init(self, context: Any, /) -> None:
+        opened = _OPEN_TRANSCRIPTS.get()
+        if opened is not None:
+            opened.append(self)
 
     # Iterating a transcript gives its steps, where BaseModel's iteration gives (field, value) pairs.
     def __iter__(self) -> Iterator[AnyStep]:  # type: ignore[override]  # steps, not BaseModel's pairs
@@ -259,6 +291,28 @@ class MethodResult(BaseModel):
             if text and text not in seen:
                 seen.append(text)
         return seen
+
+    @classmethod
+    def partial(cls, opened: list[Transcript], fault: Fault) -> MethodResult:
+        """What a method had done when `fault` stopped it: every step recorded so far, then the fault.
+
+        `opened` are the transcripts the method call opened (csp.methods.result.recording); a closed-loop
+        trial opens one per plan call. The answer is the last one taken from a program, if any."""
+        steps: list[AnyStep] = []
+        seen: set[int] = set()
+        for transcript in opened:
+            for step in transcript:
+                if id(step) not in seen:  # a combined transcript repeats the steps of those it was built from
+                    seen.add(id(step))
+                    steps.append(step)
+        trace = Transcript(steps)
+        answered = trace.answer_rounds()
+        last = answered[-1] if answered else None
+        rounds = len({(s.plan_call, s.round) for s in steps if isinstance(s, ProgramStep)})
+        trace.append(FaultStep(round=last.round if last else 0, fault=fault))
+        return cls(answer=last.answer or "" if last else "", response_text=(last.reasoning or "") if last else "",
+                   program_output=last.execution.stdout if last and last.execution else None, trace=trace,
+                   rounds=rounds, stop_reason=f"fault:{fault.reason}")
 
     @classmethod
     def from_plan_calls(cls, plans: list[MethodResult], *, stop_reason: str, extra: dict[str, Any]) -> MethodResult:

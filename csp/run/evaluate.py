@@ -10,6 +10,7 @@ import logging
 import time
 import traceback
 from contextlib import AbstractContextManager, nullcontext
+from dataclasses import dataclass
 from datetime import UTC, datetime
 
 import dspy
@@ -19,6 +20,7 @@ from pydantic import BaseModel
 
 from csp import sandbox
 from csp.context import evaluating
+from csp.faults import Fault, classify
 from csp.lm import (
     ROLES,
     ModelConfig,
@@ -29,8 +31,9 @@ from csp.lm import (
     offline_litellm,
     usage_of,
 )
-from csp.methods import MethodResult, Transcript, build_method, role_of
+from csp.methods import MethodResult, build_method, role_of
 from csp.methods.base import method_label
+from csp.methods.result import recording
 from csp.provenance import LoadedProgram, check_program_roles, read_program, role_models
 from csp.run.closed_loop import ClosedLoop
 from csp.run.limits import CallTimer
@@ -51,6 +54,16 @@ class InstanceOutcome(BaseModel):
 
     record: ResultRecord
     transcript: InstanceTranscript
+
+
+@dataclass
+class MethodRun:
+    """What the method left on one instance: its result (partial after a fault), the fault, the closed-loop trial."""
+
+    result: MethodResult
+    fault: Fault | None = None
+    error_trace: str | None = None
+    trial: ClosedLoop | None = None
 
 
 class Evaluator:
@@ -126,6 +139,7 @@ class Evaluator:
         for role, base in self._base_lms.items():
             lm = base.copy(**extra)
             lm.callbacks = list(self.callbacks)
+            lm.role = role  # named in the faults its calls raise
             lms[role] = lm
         return lms
 
@@ -142,6 +156,25 @@ class Evaluator:
         """The run's own bound on programs at once, for one instance's evaluation (unset: the process's)."""
         return sandbox.bounded_by(self.sandbox_pool) if self.sandbox_pool else nullcontext()
 
+    def _run_method(self, instance: Instance, view: Task | VariantTask, question: str, program: dspy.Module,
+                    lms: dict[str, dspy.LM]) -> MethodRun:
+        """The method on one instance; a fault ends it with every step done so far kept."""
+        trial: ClosedLoop | None = None
+        with recording() as opened:
+            try:
+                with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance), self._sandbox_bound():
+                    if isinstance(self.task, ClosedLoopTask) and self.trial_options is not None:
+                        trial = ClosedLoop(self.task, instance, program, self.trial_options, view=view)
+                        return MethodRun(result=trial.run(), trial=trial)
+                    return MethodRun(result=program(question=question, problem=instance))
+            except Exception as exc:  # recorded, never fatal: the run goes on with the next instance
+                fault = classify(exc)
+                log.info("instance %s: %s fault (%s): %s", instance.id, fault.kind, fault.reason, fault.message)
+                # The transcript keeps where it failed (the innermost frames: a RecursionError has a thousand),
+                # and every step done before the fault, with the fault as the last one.
+                return MethodRun(result=MethodResult.partial(opened, fault), fault=fault,
+                                 error_trace=traceback.format_exc(limit=-20)[-20000:])
+
     def evaluate(self, instance: Instance) -> InstanceOutcome:
         """Run the method on one instance; LM faults become a failed record with their reason."""
         started = time.perf_counter()
@@ -153,35 +186,23 @@ class Evaluator:
         timing["prompt_s"] = time.perf_counter() - t0
         lms = self._instance_lms()
         program = self._program_for(view, lms)
-        error = None
-        error_trace: str | None = None
-        pred: MethodResult | None = None
-        trial: ClosedLoop | None = None
         self.timer.take()
         t0 = time.perf_counter()
-        try:
-            with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance), self._sandbox_bound():
-                if isinstance(self.task, ClosedLoopTask) and self.trial_options is not None:
-                    trial = ClosedLoop(self.task, instance, program, self.trial_options, view=view)
-                    pred = trial.run()
-                else:
-                    pred = program(question=question, problem=instance)
-        except Exception as exc:  # recorded, never fatal: the run goes on with the next instance
-            error = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
-            # The transcript keeps where it failed (the innermost frames: a RecursionError has a thousand).
-            error_trace = traceback.format_exc(limit=-20)[-20000:]
-            log.warning("instance %s failed: %s", instance.id, error)
+        run = self._run_method(instance, view, question, program, lms)
+        pred, fault, trial = run.result, run.fault, run.trial
         timing["method_s"] = time.perf_counter() - t0
         timing["lm_s"] = self.timer.take()
         timing["sandbox_s"] = sandbox_seconds(pred)
         t0 = time.perf_counter()
-        if pred is not None and trial is not None:
+        if fault is not None:
+            # A fault is never a verdict of the plan: the instance fails by its reason, and an infrastructure
+            # fault is not counted as evaluated at all (csp.run.results).
+            strict = paper = Verdict.fail(fault.reason, fault.message)
+        elif trial is not None:
             strict = paper = trial.verdict()
-        elif pred is not None:
+        else:
             strict = view.check(instance, pred.answer, Scoring.STRICT)
             paper = paper_verdict(view, instance, pred)
-        else:
-            strict = paper = Verdict.fail("lm_error", error or "the method failed")
         timing["validate_s"] = time.perf_counter() - t0
         calls = [LMCall.of(role, entry) for role, lm in lms.items() for entry in lm.history]
         usage = usage_of([e for lm in lms.values() for e in lm.history])
@@ -192,24 +213,22 @@ class Evaluator:
             roles=self.role_models, method_label=self.method_label, program=self.loaded_program,
             finished_at=datetime.now(UTC),
             strict=strict, paper=paper, success_strict=strict.valid, success_paper=paper.valid,
-            ratio=strict.metrics.get("ratio"), rounds=pred.rounds if pred else 0,
-            stop_reason=pred.stop_reason if pred else "error", lm_calls=usage.calls,
+            ratio=strict.metrics.get("ratio"), rounds=pred.rounds, stop_reason=pred.stop_reason, lm_calls=usage.calls,
             tokens_in=usage.tokens_in, tokens_out=usage.tokens_out, cost_usd=usage.cost_usd,
             cached_calls=usage.cached_calls, cached_tokens_in=usage.cached_tokens_in,
             cached_tokens_out=usage.cached_tokens_out, cached_cost_usd=usage.cached_cost_usd,
             call_settings={role: call_settings(self.roles[role], lm) for role, lm in lms.items()},
-            seconds=0.0, timing=timing, error=error,
+            seconds=0.0, timing=timing, error=fault.message if fault else None, fault=fault,
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             isolation=sandbox.isolation_label(),
-            extra={**(pred.extra if pred is not None else {}),
+            extra={**pred.extra,
                    **({"task_options": self.task_options} if self.task_options else {})})
         transcript = InstanceTranscript(
             instance_id=instance.id, task=self.task.name, method=self.settings.method.name,
             model=self.model_label, is_oracle=self.is_oracle, method_label=self.method_label,
             roles=self.role_models, prompt=question, variant=self.settings.variant,
-            answer=pred.answer if pred else None,
-            program_output=pred.program_output if pred else None,
-            response_text=pred.response_text if pred else None,
-            trace=pred.trace if pred else Transcript(), calls=calls, strict=strict, paper=paper, error=error, error_trace=error_trace)
+            answer=pred.answer or None, program_output=pred.program_output, response_text=pred.response_text or None,
+            trace=pred.trace, calls=calls, strict=strict, paper=paper, error=fault.message if fault else None,
+            fault=fault, error_trace=run.error_trace)
         record.seconds = time.perf_counter() - started
         return InstanceOutcome(record=record, transcript=transcript)

@@ -12,6 +12,7 @@ from typing import Any
 
 from pydantic import BaseModel, Field
 
+from csp.faults import Fault
 from csp.lm_usage import CallSettings
 from csp.provenance import LoadedProgram, RoleModel
 from csp.tasks.base import Verdict
@@ -56,12 +57,19 @@ class ResultRecord(BaseModel):
                                                    "call settings; empty in results written before they were")
     seconds: float = 0.0
     timing: dict[str, float] = Field(default_factory=dict)
-    error: str | None = Field(default=None, description="why the instance failed outside the plan (LM fault)")
+    error: str | None = Field(default=None, description="why the instance failed outside the plan: the fault's message")
+    fault: Fault | None = Field(default=None, description="the fault that ended it: a model fault (evaluated, "
+                                "failed) or an infrastructure fault (not evaluated; a resumed run tries it again)")
     benchmark_version: int | None = Field(default=None, description="the task spec's benchmark version")
     instances_hash: str | None = Field(default=None, description="hash of the split's instance set")
     isolation: str | None = Field(default=None, description="how its programs were isolated (csp.sandbox."
                                   "isolation_label, e.g. bwrap+seccomp+cgroup-v1); None before it was recorded")
     extra: dict[str, Any] = Field(default_factory=dict)
+
+    @property
+    def evaluated(self) -> bool:
+        """Whether this is a result: anything but an infrastructure fault (which says nothing of the model)."""
+        return self.fault is None or not self.fault.is_infrastructure
 
     def benchmark(self) -> BenchmarkId:
         """The benchmark this result belongs to."""
@@ -81,20 +89,38 @@ class ResultsFile:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._lock = threading.Lock()
 
-    def read(self) -> list[ResultRecord]:
+    def lines(self) -> list[ResultRecord]:
+        """Every complete line, in order: an instance appears once per attempt that ended."""
         if not self.path.exists():
             return []
-        records: dict[str, ResultRecord] = {}
+        records: list[ResultRecord] = []
+        seen: set[str] = set()
         for line in self.path.read_text().splitlines():
+            if line in seen:
+                continue  # the same line twice is one attempt
+            seen.add(line)
             try:
-                record = ResultRecord.model_validate_json(line)
+                records.append(ResultRecord.model_validate_json(line))
             except ValueError:
                 continue  # a partial line from a killed run
-            records.setdefault(record.instance_id, record)
+        return records
+
+    def read(self) -> list[ResultRecord]:
+        """One record per instance: its first evaluated result, else (only infrastructure faults) its latest fault."""
+        records: dict[str, ResultRecord] = {}
+        for record in self.lines():
+            held = records.get(record.instance_id)
+            if held is None or not held.evaluated:
+                records[record.instance_id] = record
         return list(records.values())
 
     def finished_ids(self) -> set[str]:
-        return {r.instance_id for r in self.read()}
+        """The instances with a result; those that only met infrastructure faults are still to do."""
+        return {r.instance_id for r in self.read() if r.evaluated}
+
+    def spent_usd(self, ids: set[str] | None = None) -> float:
+        """What every attempt recorded here spent, faulted attempts included (they were paid for)."""
+        return sum(r.cost_usd for r in self.lines() if ids is None or r.instance_id in ids)
 
     def append(self, record: ResultRecord) -> None:
         line = (record.model_dump_json() + "\n").encode()

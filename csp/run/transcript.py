@@ -7,7 +7,8 @@ from typing import Any
 
 from pydantic import BaseModel, Field, SerializerFunctionWrapHandler, model_serializer
 
-from csp.lm import entry_tokens, is_cached, real_cost
+from csp.faults import Fault
+from csp.lm import entry_tokens, finish_reason, is_cached, real_cost
 from csp.methods.result import Transcript
 from csp.provenance import RoleModel
 from csp.tasks.base import Verdict
@@ -34,6 +35,9 @@ class LMCall(BaseModel):
     usage: Any = None
     cost: float = Field(description="real spend: 0 for a call DSPy's cache answered")
     cached: bool = False
+    finish_reason: str | None = Field(default=None, description="why the reply stopped: stop, length (cut at "
+                                      "max_tokens), tool_calls, content_filter; None where the provider gave none")
+    max_tokens: int | None = Field(default=None, description="the output limit sent, when the call set its own")
     timestamp: str | None = None
     cached_usage: CachedUsage | None = Field(default=None, description="a cached call's original usage")
     cached_cost: float | None = Field(default=None, description="a cached call's original price")
@@ -51,7 +55,9 @@ class LMCall(BaseModel):
         """One DSPy history entry as a transcript call."""
         call = cls(role=role, model=entry.get("model"), response_model=entry.get("response_model"),
                    messages=entry.get("messages"), outputs=entry.get("outputs"), usage=entry.get("usage"),
-                   cost=real_cost(entry), cached=is_cached(entry), timestamp=entry.get("timestamp"))
+                   cost=real_cost(entry), cached=is_cached(entry), timestamp=entry.get("timestamp"),
+                   finish_reason=entry.get("finish_reason") or finish_reason(entry),
+                   max_tokens=(entry.get("kwargs") or {}).get("max_tokens"))
         if call.cached:
             tokens_in, tokens_out = entry_tokens(entry)
             call.cached_usage = CachedUsage(prompt_tokens=tokens_in, completion_tokens=tokens_out)
@@ -79,4 +85,5 @@ class InstanceTranscript(BaseModel):
     strict: Verdict
     paper: Verdict
     error: str | None = None
+    fault: Fault | None = Field(default=None, description="the fault that ended the method, if one did")
     error_trace: str | None = Field(default=None, description="where the method failed (innermost frames)")

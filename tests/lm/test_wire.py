@@ -87,7 +87,9 @@ def test_invalid_request_is_recorded_with_its_message_and_not_retried(tmp_path, 
     with wire.server(responder(wire), queue=[bad]) as server:
         _, record = solve(wire, server, tmp_path)
     assert len(server.requests) == 1  # a request the provider rejects is not sent again
-    assert not record.success_strict and record.strict.code == "lm_error"
-    assert message in record.error and "BadRequest" in record.error
+    # A rejected request says nothing of the model: an infrastructure fault, not a result.
+    assert not record.success_strict and record.strict.code == "invalid_request" and not record.evaluated
+    assert record.fault.kind == "infrastructure" and record.fault.role == "task"
+    assert message in record.error and wire.server(responder(wire)).base_url.split(":")[0] in record.error
     transcript = json.loads((tmp_path / "transcripts" / "t1_00.json").read_text())
     assert message in transcript["error"]

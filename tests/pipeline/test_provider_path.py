@@ -57,11 +57,13 @@ def test_persistent_faults_and_stalls_become_a_recorded_failure(tmp_path):
     with FakeOpenAIServer(queue=stall) as server:
         proc = run_csp(local(server, tmp_path, "model.timeout_s=1", "model.num_retries=1", "ids=[t1_00,t1_01]",
                              "runner.concurrency=1"))
-        assert proc.returncode == 0, proc.stderr
         records = read_results(tmp_path)
     assert len(records) == 2  # the run went on after the first failure
-    assert all(not r["success_strict"] and r["error"] and r["strict"]["code"] == "lm_error" for r in records)
-    assert any("Timeout" in r["error"] or "timed out" in r["error"].lower() for r in records)
+    # A stalled provider is an infrastructure fault: recorded, not a result, and the run says so and fails.
+    assert all(not r["success_strict"] and r["fault"]["kind"] == "infrastructure" for r in records)
+    assert all(r["strict"]["code"] == "timeout" and "no reply from" in r["error"] for r in records)
+    assert proc.returncode == 3, proc.stderr
+    assert "not evaluated" in proc.stderr.strip().splitlines()[-1] and "Traceback" not in proc.stderr
 
 
 def test_no_secret_is_written_anywhere(tmp_path):

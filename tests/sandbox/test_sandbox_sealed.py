@@ -388,7 +388,7 @@ def test_a_method_fault_keeps_where_it_failed(monkeypatch):
 
     monkeypatch.setattr(type(evaluator.program), "forward", endless)
     outcome = evaluator.evaluate(evaluator.instances[0])
-    assert outcome.record.error is not None and outcome.record.error.startswith("RecursionError")
-    assert outcome.record.strict.code == "lm_error"
+    assert outcome.record.error is not None and "RecursionError" in outcome.record.error
+    assert outcome.record.strict.code == "harness_error" and not outcome.record.evaluated
     where = outcome.transcript.error_trace
     assert where is not None and "in deeper" in where and len(where) <= 20000
