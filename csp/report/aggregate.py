@@ -7,7 +7,7 @@ from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from typing import TypeVar
 
-from pydantic import BaseModel
+from pydantic import BaseModel, Field
 
 from csp.methods.base import method_label
 from csp.provenance import assignment
@@ -48,10 +48,39 @@ class Entry:
         return when, str(self.run.path)
 
 
-class Stats(BaseModel):
-    """Aggregates over a set of results; success per solved counts use strict scoring."""
+UNCLASSIFIED = "unclassified"  # an older result's error, written before faults had a class
 
-    n: int
+
+def reason_counts(reasons: Iterable[str]) -> dict[str, int]:
+    """How often each reason occurs, most frequent first (ties by name)."""
+    counts: dict[str, int] = defaultdict(int)
+    for reason in reasons:
+        counts[reason] += 1
+    return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+def format_reasons(counts: dict[str, int]) -> str:
+    """`timeout 3, server_error 1` ('' for none)."""
+    return ", ".join(f"{reason} {count}" for reason, count in counts.items())
+
+
+def model_fault_reason(record: ResultRecord) -> str | None:
+    """The reason of an evaluated record's model fault; an older result's error counts as `unclassified`."""
+    if record.fault is not None:
+        return record.fault.reason if not record.fault.is_infrastructure else None
+    return UNCLASSIFIED if record.error else None
+
+
+class Stats(BaseModel):
+    """Aggregates over a set of results; success per solved counts use strict scoring.
+
+    An infrastructure fault is not a result: such records are counted in `not_evaluated` (by reason) and in
+    nothing else of the success statistics; `n` and every percentage are over the evaluated records. A model
+    fault is a result, a failed one, counted in `model_faults` by reason (`truncated` apart as well).
+    Spend (tokens, cost, calls) is over every record, evaluated or not: those calls were made.
+    """
+
+    n: int  # evaluated results: the denominator of every percentage
     solved_strict: int
     solved_paper: int
     pct_strict: float
@@ -64,29 +93,46 @@ class Stats(BaseModel):
     cost_usd: float
     tokens_per_solved: float | None
     cost_per_solved: float | None
-    lm_errors: int
+    model_faults: int = 0  # evaluated records failed by the model's own reply (older results: any error)
+    model_fault_reasons: dict[str, int] = Field(default_factory=dict)
+    truncated: int = 0  # model faults whose reply was cut at the output limit
+    not_evaluated: int = 0  # records ended by an infrastructure fault: not results
+    not_evaluated_reasons: dict[str, int] = Field(default_factory=dict)
     cached_calls: int = 0  # answered by DSPy's cache: free, not in lm_calls or cost_usd
     cached_cost_usd: float = 0.0  # what those calls cost when first made
 
     @classmethod
     def of(cls, records: Iterable[ResultRecord]) -> Stats:
-        records = list(records)
+        every = list(records)
+        records = [r for r in every if r.evaluated]
+        skipped = [r for r in every if not r.evaluated]
         n = len(records)
         strict = sum(r.success_strict for r in records)
         paper = sum(r.success_paper for r in records)
         ratios = [r.ratio for r in records if r.success_strict and r.ratio is not None]
-        tokens = sum(r.tokens_in + r.tokens_out for r in records)
-        cost = sum(r.cost_usd for r in records)
+        tokens = sum(r.tokens_in + r.tokens_out for r in every)
+        cost = sum(r.cost_usd for r in every)
+        faults = reason_counts(reason for r in records if (reason := model_fault_reason(r)) is not None)
         return cls(n=n, solved_strict=strict, solved_paper=paper, pct_strict=100 * strict / n if n else 0.0,
                    pct_paper=100 * paper / n if n else 0.0,
                    mean_ratio=sum(ratios) / len(ratios) if ratios else None, ratio_n=len(ratios),
-                   lm_calls=sum(r.lm_calls for r in records), tokens_in=sum(r.tokens_in for r in records),
-                   tokens_out=sum(r.tokens_out for r in records), cost_usd=cost,
-                   cached_calls=sum(r.cached_calls for r in records),
-                   cached_cost_usd=sum(r.cached_cost_usd for r in records),
+                   lm_calls=sum(r.lm_calls for r in every), tokens_in=sum(r.tokens_in for r in every),
+                   tokens_out=sum(r.tokens_out for r in every), cost_usd=cost,
+                   cached_calls=sum(r.cached_calls for r in every),
+                   cached_cost_usd=sum(r.cached_cost_usd for r in every),
                    tokens_per_solved=tokens / strict if strict else None,
                    cost_per_solved=cost / strict if strict else None,
-                   lm_errors=sum(1 for r in records if r.error))
+                   model_faults=sum(faults.values()), model_fault_reasons=faults, truncated=faults.get("truncated", 0),
+                   not_evaluated=len(skipped),
+                   not_evaluated_reasons=reason_counts(r.fault.reason if r.fault else "?" for r in skipped))
+
+    def faults_cell(self) -> str:
+        """The model faults, by reason: `3 (truncated 2, unparseable 1)`, or `0`."""
+        return f"{self.model_faults} ({format_reasons(self.model_fault_reasons)})" if self.model_faults else "0"
+
+    def not_evaluated_cell(self) -> str:
+        """The infrastructure faults, by reason: `4 (timeout 3, server_error 1)`, or `0`."""
+        return f"{self.not_evaluated} ({format_reasons(self.not_evaluated_reasons)})" if self.not_evaluated else "0"
 
 
 def _mtime(run: Run) -> float:
@@ -134,15 +180,21 @@ def entries(runs: list[Run]) -> list[Entry]:
 
 COUNT_ONCE_RULE = ("Each instance counts once per task, split, method label and role assignment: when several runs "
                    "evaluated it, the result finished last is counted (its finish time; for results written before "
-                   "finish times were recorded, the modification time of its run's results file).")
+                   "finish times were recorded, the modification time of its run's results file). An evaluated "
+                   "result always wins over an infrastructure fault, which is not a result.")
 
 
 def count_once(items: list[Entry]) -> tuple[list[Entry], list[Entry]]:
-    """The entries counted (one per instance of each cell, the latest finished) and those it supersedes."""
+    """The entries counted (one per instance of each cell: the latest finished among its evaluated results,
+    else its latest infrastructure fault) and those it supersedes."""
     latest: dict[tuple[str, str, str, str, str], Entry] = {}
+
+    def rank(e: Entry) -> tuple[bool, tuple[float, str]]:
+        return e.record.evaluated, e.finished
+
     for e in items:
         key = (e.record.task, e.record.split, e.method, e.model, e.record.instance_id)
-        if key not in latest or e.finished > latest[key].finished:
+        if key not in latest or rank(e) > rank(latest[key]):
             latest[key] = e
     kept = {id(e) for e in latest.values()}
     return [e for e in items if id(e) in kept], [e for e in items if id(e) not in kept]

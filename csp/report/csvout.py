@@ -8,13 +8,13 @@ from typing import Any
 
 from csp.provenance import oracle_roles
 from csp.report import published as pub
-from csp.report.aggregate import Entry, group, stats
+from csp.report.aggregate import UNCLASSIFIED, Entry, format_reasons, group, stats
 
 RUN_KEYS = ["run", "path", "task", "method", "method_name", "model", "roles", "oracle_roles", "is_oracle", "split",
             "max_rounds", "program"]
 INSTANCE_KEYS = [*RUN_KEYS, "instance_id", "tier", "counted", "success_strict", "success_paper", "strict_code",
                  "paper_code", "ratio", "rounds", "stop_reason", "lm_calls", "tokens_in", "tokens_out", "cost_usd",
-                 "cached_calls", "cached_cost_usd", "seconds", "error"]
+                 "cached_calls", "cached_cost_usd", "seconds", "evaluated", "fault_kind", "fault_reason", "error"]
 
 
 def _run_fields(e: Entry) -> dict[str, Any]:
@@ -30,11 +30,21 @@ def _run_fields(e: Entry) -> dict[str, Any]:
 def run_rows(items: list[Entry]) -> list[dict[str, Any]]:
     """Per run (and task, method, model inside it): the run's identity and its Stats."""
     groups = group(items, lambda e: (e.run.name, e.record.task, e.method, e.model, e.is_oracle, e.record.split))
-    return [{**_run_fields(members[0]), **stats(members).model_dump()} for members in groups.values()]
+    return [{**_run_fields(members[0]), **_stats_fields(members)} for members in groups.values()]
+
+
+def _stats_fields(members: list[Entry]) -> dict[str, Any]:
+    """A group's Stats as CSV fields; the counts by reason as `timeout 3; server_error 1`."""
+    fields = stats(members).model_dump()
+    for key, value in fields.items():
+        if isinstance(value, dict):
+            fields[key] = format_reasons(value).replace(", ", "; ")
+    return fields
 
 
 def instance_rows(items: list[Entry], superseded: list[Entry] | None = None) -> list[dict[str, Any]]:
-    """One row per result; `counted` is false for a result a later run of the same cell replaced."""
+    """One row per result; `counted` is false for a result a later run of the same cell replaced, `evaluated`
+    false for an infrastructure fault (not a result: in no success rate)."""
     dropped = {id(e) for e in superseded or []}
     rows = []
     for e in items:
@@ -45,8 +55,18 @@ def instance_rows(items: list[Entry], superseded: list[Entry] | None = None) -> 
                      "stop_reason": r.stop_reason, "lm_calls": r.lm_calls, "tokens_in": r.tokens_in,
                      "tokens_out": r.tokens_out, "cost_usd": r.cost_usd, "cached_calls": r.cached_calls,
                      "cached_cost_usd": r.cached_cost_usd, "seconds": round(r.seconds, 3),
-                     "error": r.error or ""})
+                     "evaluated": r.evaluated, **_fault_fields(e), "error": r.error or ""})
     return sorted(rows, key=lambda row: (row["task"], row["method"], row["model"], row["run"], row["instance_id"]))
+
+
+def _fault_fields(e: Entry) -> dict[str, str]:
+    """The fault's class and reason; an older result's error had no class: no kind, reason `unclassified`."""
+    r = e.record
+    if r.fault is not None:
+        return {"fault_kind": r.fault.kind, "fault_reason": r.fault.reason}
+    if r.error:
+        return {"fault_kind": "", "fault_reason": UNCLASSIFIED}
+    return {"fault_kind": "", "fault_reason": ""}
 
 
 def write_csv(path: Path, rows: list[dict[str, Any]], columns: list[str] | None = None) -> Path:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from csp.methods.base import UPPER_BOUND
 from csp.provenance import assignment, oracle_roles
-from csp.report.aggregate import COUNT_ONCE_RULE, Entry, model_label
+from csp.report.aggregate import COUNT_ONCE_RULE, Entry, format_reasons, model_label, reason_counts
 from csp.report.load import Run
 from csp.report.plots import Plot, plots_for
 from csp.report.published import SOURCE
@@ -72,6 +72,23 @@ def _repeat_note(superseded: list[Entry]) -> list[str]:
             "task, method label and role assignment; they are not counted."]
 
 
+def _fault_note(items: list[Entry]) -> list[str]:
+    """How many counted instances were not evaluated (infrastructure faults), how many the model's reply failed."""
+    skipped = [e.record for e in items if not e.record.evaluated]
+    faulted = [e.record for e in items if e.record.evaluated and e.record.fault is not None]
+    lines = []
+    if skipped:
+        reasons = format_reasons(reason_counts(r.fault.reason if r.fault else "?" for r in skipped))
+        lines.append(f"Not evaluated: {len(skipped)} ({reasons}). An infrastructure fault is not a result: these "
+                     "instances are left out of every success rate and its instance count; resuming the run tries "
+                     "them again.")
+    if faulted:
+        reasons = format_reasons(reason_counts(r.fault.reason for r in faulted if r.fault))
+        lines.append(f"Model faults: {len(faulted)} ({reasons}). The model's own reply ended these instances; "
+                     "they are evaluated and failed.")
+    return lines
+
+
 def _run_line(run: Run) -> str:
     """A run as the Runs section lists it: folder, results, method labels, role assignments, program."""
     labels = sorted({r.method_label or r.method for r in run.records})
@@ -80,8 +97,9 @@ def _run_line(run: Run) -> str:
     configured = (run.config.get("method") or {}).get("program") if isinstance(run.config.get("method"), dict) else None
     if not programs and configured:
         programs = {f"`{configured}` (provenance not recorded in these results)"}
-    parts = [f"{len(run.records)} results", "method " + ", ".join(f"`{label}`" for label in labels),
-             "roles " + ", ".join(roles)]
+    skipped = sum(not r.evaluated for r in run.records)
+    parts = [f"{len(run.records)} results" + (f" ({skipped} not evaluated)" if skipped else ""),
+             "method " + ", ".join(f"`{label}`" for label in labels), "roles " + ", ".join(roles)]
     if run.max_rounds is not None:
         parts.append(f"max_rounds={run.max_rounds}")
     parts += [f"program {p}" for p in sorted(programs)]
@@ -94,11 +112,12 @@ def build_report(runs: list[Run], items: list[Entry], plot_dir: Path, *, with_pu
     superseded = superseded or []
     llm = [e for e in items if not e.is_oracle]
     oracle = [e for e in items if e.is_oracle]
-    n_instances = len(items)
+    n_instances = sum(e.record.evaluated for e in items)
     upper = [UPPER_BOUND_NOTE] if any(UPPER_BOUND in e.method for e in items) else []
     sections = [Section("About", 2, text=[
         f"{len(runs)} run folders, {n_instances} instance results counted "
-        f"({len(llm)} from LLMs, {len(oracle)} from runs with an oracle role).", SCORING_NOTE, LABEL_NOTE, *upper,
+        f"({sum(e.record.evaluated for e in llm)} from LLMs, {sum(e.record.evaluated for e in oracle)} from runs "
+        "with an oracle role).", *_fault_note(items), SCORING_NOTE, LABEL_NOTE, *upper,
         *_repeat_note(superseded)])]
     if llm:
         sections.append(Section("LLM results", 2))

@@ -6,7 +6,7 @@ import base64
 from html import escape
 from pathlib import Path
 
-from csp.report.aggregate import Entry, group, model_label
+from csp.report.aggregate import UNCLASSIFIED, Entry, group, model_label
 from csp.report.document import Report
 from csp.report.htmlbase import page, table_html, verdict_badge
 from csp.report.instance_page import page_path, write_instance_page
@@ -15,6 +15,14 @@ from csp.report.instance_page import page_path, write_instance_page
 def _img(path: Path, title: str) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     return f"<figure><img class=\"plot\" alt=\"{escape(title)}\" src=\"data:image/png;base64,{data}\"></figure>"
+
+
+def _fault_cell(e: Entry) -> str:
+    """`model: truncated`, `not evaluated: timeout`, `unclassified` (an older result's error), or ''."""
+    r = e.record
+    if r.fault is not None:
+        return f"model: {r.fault.reason}" if r.evaluated else f"not evaluated: {r.fault.reason}"
+    return UNCLASSIFIED if r.error else ""
 
 
 def _instances_section(items: list[Entry], superseded: list[Entry]) -> str:
@@ -26,16 +34,17 @@ def _instances_section(items: list[Entry], superseded: list[Entry]) -> str:
         parts.append(f"<h3>{escape(f'{task} · {method} · {model_label(model, oracle)}')}{badge} "
                      f"<span class=\"note\">run {escape(str(run_name))}</span></h3>")
         parts.append("<table><thead><tr><th>instance</th><th>tier</th><th>strict</th><th>paper</th><th>ratio</th>"
-                     "<th>rounds</th></tr></thead><tbody>")
+                     "<th>rounds</th><th>fault</th></tr></thead><tbody>")
         for e in sorted(members, key=lambda e: e.record.instance_id):
             r = e.record
             href = page_path(e).as_posix()
             ratio = f"{r.ratio:.3f}" if r.ratio is not None else "-"
-            parts.append(f"<tr><td><a class=\"instance\" data-instance=\"{escape(f'{e.run.name}/{r.instance_id}')}\" "
+            css = "" if r.evaluated else " class=\"not-evaluated\""
+            parts.append(f"<tr{css}><td><a class=\"instance\" data-instance=\"{escape(f'{e.run.name}/{r.instance_id}')}\" "
                          f"href=\"{escape(href)}\">{escape(r.instance_id)}</a>"
                          f"{' (not counted: a later run covers it)' if id(e) in dropped else ''}</td><td>{r.tier}</td>"
                          f"<td>{verdict_badge(r.strict)}</td><td>{verdict_badge(r.paper)}</td><td>{ratio}</td>"
-                         f"<td>{r.rounds}</td></tr>")
+                         f"<td>{r.rounds}</td><td class=\"fault\">{escape(_fault_cell(e))}</td></tr>")
         parts.append("</tbody></table>")
     return "\n".join(parts)
 

@@ -21,6 +21,8 @@ tr.published td{font-style:italic;background:#f4f0ff;color:#444}
 pre{background:#f6f6f6;padding:.5rem;overflow:auto;max-height:30rem;white-space:pre-wrap}
 .note{color:#555;font-size:.85rem}
 img.plot{max-width:100%;border:1px solid #ddd;margin:.5rem 0}
+tr.truncated td,tr.not-evaluated td{background:#fff4e0}
+table.fault td{text-align:left}
 section.round{border-left:3px solid #ccd;padding-left:1rem;margin:1rem 0}
 """
 

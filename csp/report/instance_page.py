@@ -10,8 +10,8 @@ from pathlib import Path
 from csp.report.aggregate import Entry
 from csp.report.htmlbase import page, pre, verdict_badge
 from csp.report.plots import slug
-from csp.report.steps import rounds_html
-from csp.run.transcript import InstanceTranscript
+from csp.report.steps import fault_html, fault_title, rounds_html
+from csp.run.transcript import InstanceTranscript, LMCall
 
 log = logging.getLogger(__name__)
 
@@ -79,9 +79,14 @@ def instance_html(entry: Entry, transcript: InstanceTranscript | None, *, plan_i
             "<tr><td>roles</td><td>" + escape("; ".join(f"{role}: {m.tag} ({m.name})" for role, m in r.roles.items()))
             + "</td></tr>",
             *([f"<tr><td>program</td><td>{escape(r.program.describe())}</td></tr>"] if r.program else [])]
-    if r.error:
-        body.append(f"<tr><td>LM fault</td><td>{escape(r.error)}</td></tr>")
+    if r.fault is not None:
+        body.append(f"<tr><td>fault</td><td class=\"fault-class\">{escape(fault_title(r.fault))}</td></tr>")
+    elif r.error:  # an older result: its error was recorded without a class
+        body.append(f"<tr><td>error (unclassified)</td><td>{escape(r.error)}</td></tr>")
     body.append("</table></section>")
+    fault = r.fault or (transcript.fault if transcript is not None else None)
+    if fault is not None:
+        body += ["<section id=\"fault\"><h2>Fault</h2>", fault_html(fault), "</section>"]
     if transcript is None:
         body.append("<p>No transcript was found for this instance.</p>")
     else:
@@ -89,8 +94,42 @@ def instance_html(entry: Entry, transcript: InstanceTranscript | None, *, plan_i
                  pre(transcript.answer or "(none)", "answer")]
         if plan_img:
             body += ["<h2>Rendered plan</h2>", plan_img]
-        body += ["<h2>Rounds</h2>", rounds_html(transcript.trace)]
+        body += ["<h2>Rounds</h2>", rounds_html(transcript.trace), "<h2>LM calls</h2>", calls_html(transcript.calls)]
     return page(title, "\n".join(body))
+
+
+FINISH_NOTES = {"length": "length (cut at the output limit)", "content_filter": "content_filter (refused)"}
+
+
+def _usage(call: LMCall) -> tuple[int, int]:
+    """Prompt and completion tokens of a call (a cached call: those of the original reply)."""
+    if call.cached and call.cached_usage is not None:
+        return call.cached_usage.prompt_tokens, call.cached_usage.completion_tokens
+    usage = call.usage if isinstance(call.usage, dict) else {}
+    try:
+        return int(usage.get("prompt_tokens") or 0), int(usage.get("completion_tokens") or 0)
+    except (TypeError, ValueError):
+        return 0, 0
+
+
+def calls_html(calls: list[LMCall]) -> str:
+    """Every LM call of the instance: its role, model, why its reply stopped, output limit, tokens and cost."""
+    if not calls:
+        return "<p>No LM calls were recorded.</p>"
+    rows = []
+    for i, call in enumerate(calls, start=1):
+        tokens_in, tokens_out = _usage(call)
+        finish = FINISH_NOTES.get(call.finish_reason or "", call.finish_reason or "-")
+        css = " class=\"truncated\"" if call.finish_reason == "length" else ""
+        rows.append(f"<tr{css}><td>{i}</td><td>{escape(call.role)}</td>"
+                    f"<td>{escape(call.response_model or call.model or '-')}</td>"
+                    f"<td class=\"finish-reason\">{escape(finish)}</td>"
+                    f"<td>{call.max_tokens if call.max_tokens is not None else '-'}</td>"
+                    f"<td>{tokens_in}/{tokens_out}</td><td>${call.cost:.4f}</td>"
+                    f"<td>{'yes' if call.cached else 'no'}</td></tr>")
+    return ("<table class=\"calls\"><thead><tr><th>call</th><th>role</th><th>model</th><th>finish reason</th>"
+            "<th>max tokens</th><th>tokens in/out</th><th>cost</th><th>cached</th></tr></thead><tbody>"
+            + "".join(rows) + "</tbody></table>")
 
 
 def _is_motion(task_name: str) -> bool:

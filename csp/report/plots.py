@@ -123,8 +123,12 @@ def ratio_distributions(items: list[Entry], out: Path, who: str, stem: str) -> P
 
 
 def plots_for(items: list[Entry], out: Path, who: str, stem: str) -> list[Plot]:
-    """Every figure for one model's results (`who` titles them, `stem` names their files)."""
+    """Every figure for one model's results (`who` titles them, `stem` names their files); instances an
+    infrastructure fault ended are not results and are in no figure."""
     stem = slug(stem)
+    items = [e for e in items if e.record.evaluated]
+    if not items:
+        return []
     made = [success_by_tier(items, out, who, stem), success_by_rounds(items, out, who, stem),
             ratio_distributions(items, out, who, stem)]
     return [p for p in made if p is not None]

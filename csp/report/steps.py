@@ -6,16 +6,43 @@ import json
 from html import escape
 from typing import Any
 
+from csp.faults import Fault
 from csp.methods.result import (
     AnyStep,
     CheckRun,
     ComplexityCheck,
     ExecutionRecord,
+    FaultStep,
     ProgramRun,
     SteerDecision,
     Transcript,
 )
 from csp.report.htmlbase import pre
+
+FAULT_KINDS = {"model": "model fault (the instance is evaluated and failed)",
+               "infrastructure": "infrastructure fault (not evaluated: not a result; a resumed run tries it again)"}
+
+
+def fault_title(fault: Fault) -> str:
+    """`model fault: truncated` or `infrastructure fault: timeout`."""
+    return f"{fault.kind} fault: {fault.reason}"
+
+
+def fault_rows(fault: Fault) -> list[tuple[str, str]]:
+    """The fault as (label, value) pairs: kind, reason, message, and the role, model, address and status it names."""
+    rows = [("kind", FAULT_KINDS.get(fault.kind, fault.kind)), ("reason", fault.reason), ("message", fault.message)]
+    rows += [(label, str(value)) for label, value in (("role", fault.role), ("model", fault.model),
+                                                      ("address", fault.api_base), ("HTTP status", fault.status))
+             if value is not None]
+    return rows
+
+
+def fault_html(fault: Fault) -> str:
+    """The fault as a small table, its underlying errors (when recorded) below it."""
+    rows = "".join(f"<tr><td>{escape(label)}</td><td class=\"fault-{escape(label.replace(' ', '-'))}\">"
+                   f"{escape(value)}</td></tr>" for label, value in fault_rows(fault))
+    detail = f"<h5>underlying errors</h5>{pre(fault.detail, 'fault-detail')}" if fault.detail else ""
+    return f"<table class=\"fault\">{rows}</table>{detail}"
 
 
 def execution_html(execution: ExecutionRecord | None) -> str:
@@ -56,6 +83,10 @@ def step_html(step: AnyStep) -> str:
             return (f"<h4>Symbolic complexity checker</h4><p>score {escape(str(score))} "
                     f"(threshold {escape(str(threshold))}; scorer {escape(str(scorer))})"
                     f"</p>{pre(report.summary if report else '(no summary)')}")
+        case FaultStep():
+            if step.fault is None:
+                return "<h4>Fault</h4><p>The method was ended by a fault (not recorded).</p>"
+            return f"<h4>Fault ({escape(step.fault.kind)}): {escape(step.fault.reason)}</h4>{fault_html(step.fault)}"
         case SteerDecision():
             return (f"<h4>SteerLLM: decision <span class=\"decision\">{escape(step.decision)}</span></h4>"
                     + (pre(step.guidance) if step.guidance else ""))

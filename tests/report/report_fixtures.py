@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from csp.faults import Fault
 from csp.run.results import ResultRecord, ResultsFile
 from csp.tasks.base import Verdict
 
@@ -26,6 +27,7 @@ class Inst:
     tokens_out: int = 0
     cost: float = 0.0
     error: str | None = None
+    fault: Fault | None = None  # ends the instance as the runner does: both verdicts fail by the fault's reason
 
 
 def verdict(ok: bool, ratio: float | None) -> Verdict:
@@ -44,12 +46,16 @@ def write_run(folder: Path, *, task: str, method: str, model: str, insts: list[I
     """
     results = ResultsFile(folder / "results.jsonl")
     for inst in insts:
+        strict, paper = verdict(inst.strict, inst.ratio), verdict(inst.paper, inst.ratio)
+        if inst.fault is not None:
+            strict = paper = Verdict.fail(inst.fault.reason, inst.fault.message)
         results.append(ResultRecord(**{
             "instance_id": inst.id, "task": task, "tier": inst.tier, "split": "test", "method": method, "model": model,
-            "is_oracle": is_oracle, "strict": verdict(inst.strict, inst.ratio), "paper": verdict(inst.paper, inst.ratio),
+            "is_oracle": is_oracle, "strict": strict, "paper": paper,
             "success_strict": inst.strict, "success_paper": inst.paper, "ratio": inst.ratio if inst.strict else None,
             "rounds": 1, "stop_reason": "returned", "lm_calls": 3, "tokens_in": inst.tokens_in,
-            "tokens_out": inst.tokens_out, "cost_usd": inst.cost, "error": inst.error, **(record or {})}))
+            "tokens_out": inst.tokens_out, "cost_usd": inst.cost,
+            "error": inst.fault.message if inst.fault else inst.error, "fault": inst.fault, **(record or {})}))
     (folder / ".hydra").mkdir(parents=True, exist_ok=True)
     config = {"task": {"name": task},
               "model": {"id": model, "provider": "oracle" if is_oracle else "litellm", **(model_cfg or {})},

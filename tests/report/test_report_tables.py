@@ -55,7 +55,9 @@ def test_details_ratio_tokens_cost_per_solved(report_text: str) -> None:
     assert grid["mean ratio (n)"] == f"{sum(i.ratio for i in solved) / len(solved):.3f} ({len(solved)})" == "1.250 (2)"
     assert grid["tokens / solved"] == f"{tokens / len(solved):.0f}" == "405"
     assert grid["cost / solved ($)"] == f"{cost / len(solved):.4f}" == "0.0350"
-    assert grid["LM faults"] == "1"
+    # t2_01's error was written before faults had a class: a failed, evaluated instance, as it always counted.
+    assert (grid["evaluated"], grid["faults"], grid["truncated"], grid["not evaluated"]) == \
+        ("4", "1 (unclassified 1)", "0", "0")
     assert rows[("blocksworld", "csp")]["mean ratio (n)"] == "1.500 (2)"
     assert rows[("gridworld", "code_answer")]["tokens / solved"] == "100"
 

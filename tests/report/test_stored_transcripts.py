@@ -24,7 +24,9 @@ def test_a_stored_transcript_loads_typed_and_keeps_every_value(stored):
     assert len(transcript.trace) == len(stored["trace"]) > 0
     assert all(isinstance(step, Step) and type(step) is not Step for step in transcript.trace)
     dumped = transcript.model_dump(mode="json")
-    assert set(dumped) == set(stored)
+    # Fields added since (the fault that ended the method) come back unset, every stored one as it was.
+    assert set(dumped) - set(stored) == {"fault"} and dumped["fault"] is None
+    assert set(stored) <= set(dumped)
     for old, new in zip(stored["trace"], dumped["trace"], strict=True):
         assert (new["kind"], new["round"]) == (old["kind"], old.get("round", 0))
         assert {k: new["data"][k] for k in old["data"]} == old["data"]
