@@ -171,7 +171,7 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
     who = f"model config {origin.model_id!r}" if origin else "the model"
     key = f"${origin.key_env}" if origin and origin.key_env else "the key (model.api_key_env)"
     retries = origin.num_retries if origin else 0
-    after = f" after {retries} retries" if retries else ""
+    after = f" after {retries} {'retry' if retries == 1 else 'retries'}" if retries else ""
 
     def fault(kind: FaultKind, reason: str, message: str) -> Fault:
         return Fault(kind=kind, reason=reason, message=message, role=origin.role if origin else None,
@@ -233,3 +233,8 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
         return fault("infrastructure", "invalid_request", f"{where} rejected the request of {who} (400): "
                      f"{_first_line(exc)}")
     return fault("infrastructure", "harness_error", f"the evaluation failed outside the model's reply: {_first_line(exc)}")
+
+
+def describe_counts(counts: dict[str, int]) -> str:
+    """`timeout 2, server_error 1`: fault reasons by count, most frequent first."""
+    return ", ".join(f"{reason} {n}" for reason, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))

@@ -150,16 +150,23 @@ def finish_reason(entry: dict[str, Any]) -> str | None:
     return str(reason) if reason else None
 
 
+def model_facts(config: ModelConfig) -> dict[str, Any]:
+    """The model's entry in LiteLLM's model map (with the prices and limits the config registered); {} when unlisted.
+
+    Read from the map itself: `litellm.get_model_info` also answers for unlisted names of a known family,
+    with made-up limits and zero prices."""
+    litellm = offline_litellm()
+    sent, _provider = wire_name(config.name)
+    entry = litellm.model_cost.get(config.name) or litellm.model_cost.get(sent)
+    return dict(entry) if isinstance(entry, dict) else {}
+
+
 def model_max_output_tokens(config: ModelConfig) -> int | None:
     """The model's output-token maximum: the config's own, else LiteLLM's model map (None when unknown)."""
     if config.max_output_tokens is not None:
         return config.max_output_tokens
-    litellm = offline_litellm()
-    try:
-        info = litellm.get_model_info(config.name)
-    except Exception:  # LiteLLM raises for a model its map does not list
-        return None
-    value = info.get("max_output_tokens") or info.get("max_tokens")
+    facts = model_facts(config)
+    value = facts.get("max_output_tokens") or facts.get("max_tokens")
     return int(value) if value else None
 
 

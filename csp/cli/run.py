@@ -2,6 +2,11 @@
 
 Overrides are checked before Hydra starts, so the mistakes users make (no task, an unknown task,
 model or method, a malformed override, a missing API key) end in one line and exit code 2.
+
+Exit codes: 0 every selected instance has a result (or the budget cap stopped the run as asked);
+2 a usage error, or a fatal fault (a rejected key, an exhausted quota, an unknown model) halted the
+run; 3 some instances met infrastructure faults and have no result: the last line gives the
+command that resumes the run (in a multirun sweep, the highest code of its jobs).
 """
 
 from __future__ import annotations
@@ -15,6 +20,11 @@ from csp.errors import UsageError
 from csp.run.compose import CONF_DIR, group_options, settings_from
 
 GROUPS = ("task", "model", "method", "experiment", "optimizer")
+EXIT_USAGE = 2          # a usage error, or a fatal fault halted the run
+EXIT_NOT_EVALUATED = 3  # infrastructure faults left instances without a result; resume to try them again
+
+# The exit code of each Hydra job of this process (a sweep runs several), read by `hydra_command`.
+_job_exit_codes: list[int] = []
 
 
 # Hydra's own flags that take the next word as their value (`--cfg hydra`, `-cn other`).
@@ -96,6 +106,7 @@ def run(cfg: Any) -> float:
     """The Hydra job: evaluate, write the summary, print it; returns the strict success rate."""
     from hydra.core.hydra_config import HydraConfig
 
+    from csp.faults import describe_counts
     from csp.lm import MissingAPIKey, describe
     from csp.lm_check import check_run_models
     from csp.methods import UnknownMethod
@@ -118,12 +129,34 @@ def run(cfg: Any) -> float:
           f"model {describe(settings.model)}, roles {assignment(evaluation.role_models)} -> {out_dir}",
           file=sys.stderr)
     records = evaluation.run()
+    end = evaluation.end
     title = f"{settings.task.name} · {evaluation.method_label} · {assignment(evaluation.role_models)} ({settings.split})"
     text = write_summary(out_dir, records, title=title, oracle=evaluation.is_oracle, program=settings.method.program,
                          method_label=evaluation.method_label, roles=evaluation.role_models,
-                         loaded=evaluation.loaded_program)
+                         loaded=evaluation.loaded_program, end=end)
+    resume = resume_command(out_dir)
+    if end.halted_by is not None:  # one line, and nothing recorded is lost: the same command resumes
+        print(f"error: run halted: {end.halted_by.message}; {len(records)} instances recorded in {out_dir}, "
+              f"resume with: {resume}", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE)
     print(text)
-    return sum(r.success_strict for r in records) / max(len(records), 1)
+    if end.not_evaluated:
+        print(f"{sum(end.not_evaluated.values())} instances not evaluated "
+              f"({describe_counts(end.not_evaluated)}): resume with: {resume}",
+              file=sys.stderr)
+        _job_exit_codes.append(EXIT_NOT_EVALUATED)
+    evaluated = [r for r in records if r.evaluated]
+    return sum(r.success_strict for r in evaluated) / max(len(evaluated), 1)
+
+
+def resume_command(out_dir: Path) -> str:
+    """The command that continues this job in its own folder."""
+    import shlex
+
+    from hydra.core.hydra_config import HydraConfig
+
+    overrides = [o for o in HydraConfig.get().overrides.task if not o.startswith("hydra.run.dir=")]
+    return shlex.join(["python", "-m", "csp", *overrides, f"hydra.run.dir={out_dir}"])
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -153,8 +186,9 @@ def hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
     logging.getLogger("LiteLLM").setLevel(logging.WARNING)
     entry = hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(job)
     sys.argv = [sys.argv[0], *argv]
+    _job_exit_codes.clear()
     entry()
-    return 0
+    return max(_job_exit_codes, default=0)
 
 
 if __name__ == "__main__":

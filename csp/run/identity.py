@@ -27,6 +27,8 @@ def run_identity(settings: RunSettings) -> dict[str, Any]:
     for model in [data["model"], *data["roles"].values()]:
         for key in _TRANSPORT:
             model.pop(key, None)
+        if model.get("on_truncation") == "record":
+            model.pop("on_truncation")  # the default: folders written before the setting existed resume
     if settings.method.program:
         # The same path may hold another program by now: the content is what the results depend on.
         try:

@@ -68,16 +68,54 @@ class CallTimer(BaseCallback):
 
 
 class Budget:
-    """Money spent so far; no new instance starts once the cap is reached."""
+    """Money spent so far, and which instances may still start under the cap.
 
-    def __init__(self, cap_usd: float | None, spent: float = 0.0):
+    Spending is metered per call as it ends (CostMeter), so it includes the instances in flight. An
+    instance starts only while what is spent, plus an estimate for each instance in flight and for the
+    new one, stays within the cap (with none in flight, one starts while anything is left): the cap is
+    passed by at most what the instances already in flight spend beyond their estimates. The estimate
+    is the mean cost of the instances finished so far, or, before the first finishes, one from the
+    prompt's size and the output limit (csp.run.estimate).
+    """
+
+    def __init__(self, cap_usd: float | None, spent: float = 0.0, *, first_estimate_usd: float = 0.0):
         self.cap = cap_usd
         self.spent = spent
+        self.first_estimate = first_estimate_usd
+        self.in_flight = 0
+        self.started = 0
+        self._finished_costs: list[float] = []
         self._lock = threading.Lock()
 
     def add(self, usd: float) -> None:
         with self._lock:
             self.spent += usd
+
+    def estimate(self) -> float:
+        """What one more instance is expected to cost."""
+        costs = self._finished_costs
+        return sum(costs) / len(costs) if costs else self.first_estimate
+
+    def admits(self) -> bool:
+        """Whether one more instance may start now."""
+        if self.cap is None:
+            return True
+        with self._lock:
+            if self.spent >= self.cap:
+                return False
+            return self.in_flight == 0 or self.spent + (self.in_flight + 1) * self.estimate() <= self.cap
+
+    def start(self) -> None:
+        """An instance started."""
+        with self._lock:
+            self.in_flight += 1
+            self.started += 1
+
+    def finish(self, cost_usd: float) -> None:
+        """An instance ended, having cost `cost_usd`."""
+        with self._lock:
+            self.in_flight = max(self.in_flight - 1, 0)
+            self._finished_costs.append(cost_usd)
 
     @property
     def exhausted(self) -> bool:

@@ -1,5 +1,6 @@
 """The one scheduling loop of a run: at most `concurrency` instances in flight, none started once the
-budget is spent, each finished one handed back as it arrives; threads or Ray do the work."""
+budget (with a reserve for those in flight) is spent or the run is halted, each finished one handed
+back as it arrives; threads or Ray do the work."""
 
 from __future__ import annotations
 
@@ -46,24 +47,28 @@ class ThreadBackend:
 class Scheduler:
     """Feeds a backend the instances to evaluate, within the concurrency limit and the budget."""
 
-    def __init__(self, backend: Backend, *, concurrency: int, budget: Budget):
+    def __init__(self, backend: Backend, *, concurrency: int, budget: Budget,
+                 halted: Callable[[], bool] = lambda: False):
         self.backend = backend
         self.concurrency = concurrency
         self.budget = budget
+        self.halted = halted  # a fault every further call would meet too (a rejected key): start nothing more
 
     def run(self, todo: list[Instance], on_finished: Callable[[InstanceOutcome], None]) -> int:
         """Evaluate `todo`, calling `on_finished` for each outcome in the order they finish; returns how
-        many instances the budget left unstarted."""
+        many instances the budget or a halt left unstarted."""
         queue = list(todo)
         pending: list[Any] = []
         try:
             while queue or pending:
-                while queue and len(pending) < self.concurrency and not self.budget.exhausted:
+                while queue and len(pending) < self.concurrency and not self.halted() and self.budget.admits():
                     pending.append(self.backend.start(queue.pop(0)))
+                    self.budget.start()
                 if not pending:
                     break
                 finished, pending = self.backend.collect(pending)
                 for outcome in finished:
+                    self.budget.finish(outcome.record.cost_usd)
                     on_finished(outcome)
         finally:
             self.backend.close()

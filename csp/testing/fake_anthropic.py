@@ -11,6 +11,9 @@ from typing import Any
 
 from csp.testing.fake_openai import LOOPBACK, FakeOpenAIServer, Reply
 
+# OpenAI's finish reasons as Anthropic's stop reasons.
+STOP_REASONS = {"stop": "end_turn", "length": "max_tokens"}
+
 
 class FakeAnthropicServer(FakeOpenAIServer):
     """The loopback server with Anthropic's reply and error shapes."""
@@ -23,7 +26,7 @@ class FakeAnthropicServer(FakeOpenAIServer):
         """A Messages API reply; `input_tokens` excludes cached tokens, as Anthropic counts them."""
         return {"id": f"msg_{len(self.requests):04d}", "type": "message", "role": "assistant",
                 "model": self.served_model or body.get("model", "fake"),
-                "content": [{"type": "text", "text": reply.content}], "stop_reason": "end_turn",
+                "content": [{"type": "text", "text": reply.content}], "stop_reason": STOP_REASONS.get(reply.finish_reason, reply.finish_reason),
                 "stop_sequence": None,
                 "usage": {"input_tokens": reply.prompt_tokens, "output_tokens": reply.completion_tokens,
                           "cache_creation_input_tokens": reply.cache_write_tokens,

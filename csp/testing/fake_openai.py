@@ -31,6 +31,8 @@ class Reply:
     cache_read_tokens: int = 0
     cache_write_tokens: int = 0
     error_type: str = "server_error"
+    # Why the model stopped: stop, or length for a reply cut at max_tokens (Anthropic: end_turn / max_tokens).
+    finish_reason: str = "stop"
 
 
 Responder = Callable[[dict[str, Any]], Reply]
@@ -40,7 +42,7 @@ class FakeOpenAIServer:
     """Serves scripted replies: a fixed queue first, then a responder function for the rest."""
 
     def __init__(self, responder: Responder | None = None, queue: list[Reply] | None = None, *,
-                 served_model: str | None = None):
+                 served_model: str | None = None, port: int = 0):
         self.responder = responder
         self.served_model = served_model  # the model version the server reports; else the one asked for
         self.queue = list(queue or [])
@@ -49,8 +51,10 @@ class FakeOpenAIServer:
         self.paths: list[str] = []
         self.in_flight = 0
         self.max_in_flight = 0
+        self.down = False
         self._lock = threading.Lock()
-        self._server = ThreadingHTTPServer((LOOPBACK, 0), self._handler())
+        # A fixed port lets a test bring a server back where a stopped one was (an outage, then recovery).
+        self._server = ThreadingHTTPServer((LOOPBACK, port), self._handler())
         self._server.daemon_threads = True
         self._thread = threading.Thread(target=self._server.serve_forever, daemon=True)
 
@@ -58,11 +62,20 @@ class FakeOpenAIServer:
     def base_url(self) -> str:
         return f"http://{LOOPBACK}:{self._server.server_port}/v1"
 
+    @property
+    def port(self) -> int:
+        return int(self._server.server_port)
+
     def __enter__(self) -> FakeOpenAIServer:
         self._thread.start()
         return self
 
     def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    def stop(self) -> None:
+        """Go down: refuse new connections and drop kept-alive ones without a reply (an outage)."""
+        self.down = True
         self._server.shutdown()
         self._server.server_close()
 
@@ -83,7 +96,7 @@ class FakeOpenAIServer:
             usage["prompt_tokens_details"] = {"cached_tokens": reply.cache_read_tokens}
         return {"id": f"chatcmpl-{len(self.requests)}", "object": "chat.completion", "created": int(time.time()),
                 "model": self.served_model or body.get("model", "fake"),
-                "choices": [{"index": 0, "finish_reason": "stop",
+                "choices": [{"index": 0, "finish_reason": reply.finish_reason,
                              "message": {"role": "assistant", "content": reply.content}}],
                 "usage": usage}
 
@@ -105,6 +118,9 @@ class FakeOpenAIServer:
                 pass
 
             def do_POST(self) -> None:  # noqa: N802 (the http.server API)
+                if server.down:  # a kept-alive connection to a stopped server: dropped, no reply
+                    self.close_connection = True
+                    return
                 length = int(self.headers.get("Content-Length") or 0)
                 body = json.loads(self.rfile.read(length) or b"{}")
                 with server._lock:

@@ -61,7 +61,10 @@ def test_persistent_faults_and_stalls_become_a_recorded_failure(tmp_path):
     assert len(records) == 2  # the run went on after the first failure
     # A stalled provider is an infrastructure fault: recorded, not a result, and the run says so and fails.
     assert all(not r["success_strict"] and r["fault"]["kind"] == "infrastructure" for r in records)
-    assert all(r["strict"]["code"] == "timeout" and "no reply from" in r["error"] for r in records)
+    # The first stalls past its timeout; the second meets the server's 500 once its script has run out.
+    [first, second] = sorted(records, key=lambda r: r["instance_id"])
+    assert first["strict"]["code"] == "timeout" and "no reply from http://127.0.0.1" in first["error"]
+    assert second["strict"]["code"] == "server_error" and "answered 500 after 1 retry" in second["error"]
     assert proc.returncode == 3, proc.stderr
     assert "not evaluated" in proc.stderr.strip().splitlines()[-1] and "Traceback" not in proc.stderr
 
