@@ -1,4 +1,4 @@
-"""A live progress bar for runs: solved and failed counts and money spent, on stderr."""
+"""A live progress bar for runs: solved, failed and not-evaluated counts and money spent, on stderr."""
 
 from __future__ import annotations
 
@@ -42,12 +42,12 @@ class RunProgress:
         self._progress.stop()
 
     def advance(self, record: ResultRecord, spent_usd: float) -> None:
-        if record.success_strict:
+        if not record.evaluated:  # an infrastructure fault: neither solved nor failed
+            self.errors += 1
+        elif record.success_strict:
             self.solved += 1
         else:
             self.failed += 1
-        if record.error:
-            self.errors += 1
-        errors = f"[yellow]errors {self.errors}[/]" if self.errors else ""
+        errors = f"[yellow]not evaluated {self.errors}[/]" if self.errors else ""
         self._progress.update(self._task, advance=1, solved=self.solved, failed=self.failed, errors=errors,
                               cost=spent_usd)

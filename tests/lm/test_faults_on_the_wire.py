@@ -278,3 +278,17 @@ def test_network_faults_read_as_one_line_naming_the_address(config):
         timeout = fault_of(config, slow.base_url, timeout_s=0.3)
     assert timeout.reason == "timeout" and "within 0.3 s after 1 retry" in timeout.message
     assert all(not f.fatal and "\n" not in f.message for f in (refused, dns, tls, timeout))
+
+
+@pytest.mark.parametrize("config, reply", [
+    ("gpt4o", Reply(status=429, error_type="insufficient_quota", headers={"retry-after": "0"},
+                    content="You exceeded your current quota, please check your plan and billing details.")),
+    ("claude", Reply(status=400, error_type="invalid_request_error",
+                     content="Your credit balance is too low to access the Anthropic API.")),
+])
+def test_an_exhausted_quota_is_fatal_and_names_the_key(config, reply):
+    wire = WIRES[config]
+    with wire.server(queue=[reply, reply]) as server:
+        fault = fault_of(config, server.base_url)
+    assert fault.reason == "quota" and fault.fatal and fault.kind == "infrastructure"
+    assert server.base_url in fault.message and f"${wire.key_env}" in fault.message
