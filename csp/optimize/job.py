@@ -1,0 +1,291 @@
+"""One optimisation into its folder: measure dev, compile on train, measure dev again, keep the program.
+
+Every call goes through the ledger (priced per role and phase) and the gate (no call starts once the
+money cap is reached or a provider fault ended a call after its retries). A stop keeps what was done:
+the demos bootstrapped so far, or the best program on dev the scoreboard saw, and GEPA's own
+checkpoints; re-running with the same folder resumes (GEPA from its checkpoint; bootstrap and MIPRO
+from the start, the calls made before answered by DSPy's cache when `model.cache` is on).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Literal
+
+import dspy
+from dspy.adapters.chat_adapter import ChatAdapter
+from pydantic import BaseModel
+
+from csp.faults import classify
+from csp.lm import ModelConfig, build_lm, check_credentials
+from csp.lm_check import check_model, check_run_models
+from csp.methods import build_method, role_of
+from csp.methods.base import method_label
+from csp.optimize.accounting import Ledger
+from csp.optimize.budget import CostCap, check_priced
+from csp.optimize.checkpoint import Checkpoint, DevResult, Identity
+from csp.optimize.estimate import Estimate, estimate
+from csp.optimize.halt import CallGate, Halt, Halted, Stop
+from csp.optimize.optimizers import Built, build_optimizer, compile_kwargs, oracle_proposer
+from csp.optimize.program import OnInstance, Session, evaluate, examples
+from csp.optimize.report import Ending, markdown, report_json, write
+from csp.optimize.scoreboard import Scoreboard
+from csp.optimize.settings import OptimizeSettings
+from csp.provenance import LoadedProgram, ProgramProvenance, check_program_roles, read_program, role_models
+from csp.run.results import write_json_atomic
+from csp.tasks.base import Instance, Task, get_task
+from csp.tasks.store import load_instances
+
+Echo = Callable[[str], None]
+ORACLE_PROPOSER = "oracle/proposer (fixed proposal; not an LLM)"
+ORACLE = ModelConfig(id="oracle", provider="oracle", name="oracle")
+
+
+def _stderr(line: str) -> None:
+    print(line, file=sys.stderr)
+
+
+class Outcome(BaseModel):
+    """How the command ended: its status, exit code, the one line a stop prints, and what it kept."""
+
+    status: Literal["finished", "stopped", "estimate"]
+    exit_code: int = 0
+    line: str = ""
+    stop: Stop | None = None
+    dev_before: float | None = None
+    dev_after: float | None = None
+    program: str | None = None
+    text: str = ""
+    estimate: Estimate | None = None
+
+
+@dataclass
+class Prepared:
+    """Everything checked before the first call."""
+
+    settings: OptimizeSettings
+    out_dir: Path
+    task: Task
+    train: list[Instance]
+    dev: list[Instance]
+    roles: dict[str, ModelConfig]
+    proposer: ModelConfig
+    start: LoadedProgram | None
+    program: dspy.Module
+    checkpoint: Checkpoint
+
+
+def prepare(settings: OptimizeSettings, out_dir: Path, *, echo: Echo = _stderr) -> Prepared:
+    """Check the settings, models, prices and folder; UsageError, MissingAPIKey, ValueError... in one line."""
+    run = settings.run
+    task = get_task(run.task.name)
+    tiers = run.tiers
+    train = [i for i in load_instances(task.name, "train", per_tier=settings.train_per_tier) if not tiers or i.tier in tiers]
+    dev = [i for i in load_instances(task.name, "dev", per_tier=settings.dev_per_tier) if not tiers or i.tier in tiers]
+    if not train or not dev:
+        raise ValueError(f"no train or dev instances of {task.name} in tiers {tiers}")
+    roles = settings.model_roles()
+    proposer = settings.proposer or roles["task"]
+    check_credentials([*roles.values(), proposer])
+    for line in check_run_models(run):  # the run's preflight: parameters, names, prices
+        echo(line)
+    if settings.proposer is not None:
+        for line in check_model(settings.proposer, key=f"optimize.proposer={settings.proposer.id}: "):
+            echo(line)
+    proposing = settings.optimizer.name != "bootstrap"
+    check_priced(settings.options.max_cost_usd, {**roles, **({"proposer": proposer} if proposing else {})})
+    start = read_program(run.method.program)[0] if run.method.program else None
+    if start:  # a starting program obeys the rule a run's program does
+        check_program_roles(start, role_models(roles), allow=run.method.allow_oracle_program)
+    program = build_method(run.method.params(), task)
+    models = {role: f"{c.id}={c.name}" for role, c in roles.items()}
+    if proposing:
+        models["proposer"] = f"{proposer.id}={proposer.name}"
+    identity = Identity(task=task.name, method=run.method.params(), optimizer=settings.optimizer.model_dump(),
+                        models=models, train_ids=[i.id for i in train], dev_ids=[i.id for i in dev],
+                        variant=run.variant, seed=run.seed)
+    checkpoint = Checkpoint.open(out_dir, identity)
+    return Prepared(settings, out_dir, task, train, dev, roles, proposer, start, program, checkpoint)
+
+
+def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
+    """Run (or resume) the optimisation the folder holds; never raises for a provider fault or the cap."""
+    s = p.settings
+    if p.checkpoint.progress.status == "finished":
+        echo(f"{p.out_dir} holds a finished optimisation; nothing to do (use another hydra.run.dir to start again)")
+        report = json.loads((p.out_dir / "optimize.json").read_text())
+        return Outcome(status="finished", dev_before=report["dev_before"], dev_after=report["dev_after"],
+                       program=report["program"], text=(p.out_dir / "optimize.md").read_text())
+    threads = int(s.run.runner.concurrency)
+    lms = {role: build_lm(c, task=p.task, instances=p.train + p.dev) for role, c in p.roles.items()}
+    for role, lm in lms.items():
+        lm.role = role  # the ledger's role, and the role named in a fault
+    proposer_lm, proposer_label, proposer_config = _proposer(s, p)
+    for name, predictor in p.program.named_predictors():
+        predictor.lm = lms[role_of(p.program, name)]
+    halt = Halt()
+    session = Session(p.task, halt, Scoreboard.load(p.out_dir))
+    built = build_optimizer(s.optimizer, p.task, lms["task"], proposer_lm, threads, p.out_dir)
+    guess = estimate(s.optimizer, built.optimizer, p.program,
+                     {name: role_of(p.program, name) for name, _ in p.program.named_predictors()}, p.roles,
+                     proposer_config, [p.task.prompt(i) for i in p.train + p.dev], len(p.train), len(p.dev),
+                     reply_tokens=s.options.reply_tokens, max_rounds=s.run.method.params().get("max_rounds"))
+    echo(guess.line())
+    if s.options.estimate:
+        return Outcome(status="estimate", estimate=guess, line=guess.line())
+    cap = CostCap(s.options.max_cost_usd, halt, spent_before=p.checkpoint.progress.spent())
+    if halt.stop is not None:
+        line = (f"stopped: the budget of ${cap.cap:.4f} was spent by earlier attempts (${cap.spent:.4f}); raise "
+                f"optimize.max_cost_usd and re-run with hydra.run.dir={p.out_dir} to continue")
+        echo(line)
+        return Outcome(status="stopped", stop=halt.stop, line=line, estimate=guess)
+    echo(f"optimising {s.run.method.name} on {p.task.name}: {len(p.train)} train, {len(p.dev)} dev instances, "
+         f"optimizer {s.optimizer.name}, model {s.run.model.id}, proposer {proposer_label} -> {p.out_dir}")
+    ledger = Ledger(optimizer=s.optimizer.name, dev_ids={i.id for i in p.dev}, cap=cap, halt=halt)
+    attempt = p.checkpoint.begin()
+    started = time.perf_counter()
+    wrapped = OnInstance(p.program, session)
+    devset = examples(p.task, p.dev)
+    before, after, compiled = p.checkpoint.progress.before, None, None
+    with dspy.context(lm=lms["task"], adapter=ChatAdapter(), callbacks=[CallGate(halt), ledger]):
+        try:
+            if before is None:
+                before = evaluate(wrapped, devset, p.task, threads)
+                p.checkpoint.progress.before = before
+                p.checkpoint.save()
+            ledger.stage = "compile"
+            compiled = built.optimizer.compile(wrapped, trainset=examples(p.task, p.train),
+                                               **compile_kwargs(s.optimizer, p.task, p.dev))
+            if halt.stop is None:
+                _serve(compiled, lms)
+                ledger.stage = "dev_after"
+                after = evaluate(compiled, devset, p.task, threads)
+        except Halted:
+            pass
+        except Exception as exc:
+            fault = classify(exc)
+            # A failure after a stop is the stop's doing; any other that is not the provider's is a bug.
+            if halt.stop is None and not fault.is_infrastructure:
+                raise
+            halt.fault(fault)
+    seconds = time.perf_counter() - started
+    stop = halt.stop
+    kept, kept_what = _kept(p, session, compiled, stop)
+    if stop is not None and kept is not None and compiled is None:
+        after = _best_result(session, p)  # measured on dev while it was compiled
+    session.scoreboard.save(p.out_dir)
+    attempt.usage, attempt.seconds, attempt.ended = ledger.table, seconds, datetime.now(UTC)
+    attempt.status, attempt.stop = ("stopped", stop) if stop else ("finished", None)
+    p.checkpoint.save()
+    provenance = _provenance(p, proposer_label, before, after)
+    path = _write_program(p.out_dir, kept, provenance, stop) if kept is not None else None
+    ending = _ending(p, stop, kept_what, path)
+    usage = p.checkpoint.progress.usage()
+    text = markdown(provenance, n_train=len(p.train), n_dev=len(p.dev), before=before.success if before else None,
+                    after=after.success if after else None, seconds=p.checkpoint.progress.seconds(),
+                    program_path=path, ending=ending, progress=p.checkpoint.progress, usage=usage, estimate=guess)
+    write(p.out_dir, text, report_json(settings=s, provenance=provenance, train=[i.id for i in p.train],
+                                       dev=[i.id for i in p.dev], before=before, after=after, program_path=path,
+                                       seconds=p.checkpoint.progress.seconds(), ending=ending,
+                                       progress=p.checkpoint.progress, usage=usage, estimate=guess))
+    if built.stop_rule is not None and built.stop_rule.stopped_by_rule:
+        echo("gepa stopped early: a candidate scored perfect on every train instance (nothing left to reflect on)")
+    code = 0 if stop is None or stop.reason == "budget" else 2 if stop.fatal else 1
+    return Outcome(status="stopped" if stop else "finished", exit_code=code, line=ending.line(), stop=stop,
+                   dev_before=before.success if before else None, dev_after=after.success if after else None,
+                   program=str(path) if path else None, text=text, estimate=guess)
+
+
+def _proposer(s: OptimizeSettings, p: Prepared) -> tuple[dspy.LM, str, ModelConfig]:
+    """The LM that proposes instructions (MIPRO) or reflects (GEPA), how provenance names it, and the config
+    that prices it: the `optimize.proposer` model, else the task model; the oracle, which cannot write
+    prompts, gets a proposer with one fixed, neutral proposal."""
+    if s.optimizer.name == "bootstrap":
+        lm, label, config = oracle_proposer(), "none", ORACLE  # never called: bootstrap proposes nothing
+    elif p.proposer.is_oracle:
+        lm, label, config = oracle_proposer(), ORACLE_PROPOSER, ORACLE
+    else:
+        lm, label, config = build_lm(p.proposer, task=p.task, instances=p.train + p.dev), p.proposer.id, p.proposer
+    lm.role = "proposer"
+    return lm, label, config
+
+
+def _serve(compiled: dspy.Module, lms: dict[str, dspy.LM]) -> None:
+    """Give each predictor of the compiled program its role's LM again: BootstrapFewShot's student is a
+    reset copy, whose predictors would all fall back to the task model."""
+    inner = compiled.program if isinstance(compiled, OnInstance) else compiled
+    for name, predictor in inner.named_predictors():
+        predictor.lm = lms[role_of(inner, name)]
+
+
+def _kept(p: Prepared, session: Session, compiled: dspy.Module | None, stop: Stop | None
+          ) -> tuple[dspy.Module | None, str]:
+    """The program to write and what it is: the compiled one, the demos bootstrapped before a stop, or
+    the best program on dev found so far."""
+    if compiled is not None:
+        inner = compiled.program if isinstance(compiled, OnInstance) else compiled
+        return inner, ("the demos bootstrapped before the stop (dev not measured)" if stop else "")
+    best = session.scoreboard.best([i.id for i in p.dev])
+    if best is None:
+        return None, "nothing to keep yet (no program answered the whole dev set)"
+    program = build_method(p.settings.run.method.params(), p.task)
+    program.load_state(best.state)
+    return program, f"the best program found so far (dev {100 * best.dev_success:.1f}%)"
+
+
+def _best_result(session: Session, p: Prepared) -> DevResult | None:
+    best = session.scoreboard.best([i.id for i in p.dev])
+    return DevResult(success=best.dev_success, rows=best.rows) if best else None
+
+
+def _provenance(p: Prepared, proposer_label: str, before: DevResult | None, after: DevResult | None
+                ) -> ProgramProvenance:
+    run = p.settings.run
+    return ProgramProvenance(
+        task=p.task.name, method=method_label(run.method.params(), program_tag=p.start.tag if p.start else None),
+        split="train", dev_split="dev", train_ids=[i.id for i in p.train], dev_ids=[i.id for i in p.dev],
+        roles=role_models(p.roles), proposer=proposer_label, optimizer=p.settings.optimizer.name,
+        optimizer_config=p.settings.optimizer.model_dump(), created=datetime.now(UTC),
+        dev_before=before.success if before else None, dev_after=after.success if after else None,
+        started_from=p.start)
+
+
+def _write_program(out_dir: Path, program: dspy.Module, provenance: ProgramProvenance, stop: Stop | None) -> Path:
+    """program.json: DSPy's state of the program, its provenance, and the stop when one ended the optimisation."""
+    path = out_dir / "program.json"
+    # Saved without LMs: the program is independent of the model, and no client settings (keys)
+    # can reach the file; a later run sets each role's LM again.
+    portable = program.deepcopy()
+    for _name, predictor in portable.named_predictors():
+        predictor.lm = None
+    portable.save(str(path))
+    state = json.loads(path.read_text())
+    state["provenance"] = provenance.model_dump(mode="json")
+    if stop is not None:
+        state["stopped"] = {"reason": stop.reason, "line": stop.line()}
+    write_json_atomic(path, state)
+    return path
+
+
+def _ending(p: Prepared, stop: Stop | None, kept: str, path: Path | None) -> Ending:
+    if stop is None:
+        return Ending(status="finished")
+    where = f"kept {kept}" + (f" in {path}" if path else "")
+    if stop.reason == "budget":
+        resume = f"raise optimize.max_cost_usd and re-run with hydra.run.dir={p.out_dir} to continue"
+    elif stop.fatal:
+        resume = f"fix it, then re-run with hydra.run.dir={p.out_dir} to continue"
+    else:
+        resume = f"re-run with hydra.run.dir={p.out_dir} to resume"
+    if p.settings.optimizer.name == "gepa" and (p.out_dir / "gepa").exists():
+        resume += " (GEPA resumes from its checkpoint in gepa/)"
+    return Ending(status="stopped", stop=stop, kept=where if not kept.startswith("nothing") else kept, resume=resume)
+
+
+__all__ = ["Built", "Outcome", "Prepared", "optimise", "prepare"]
