@@ -17,6 +17,8 @@ from __future__ import annotations
 import socket
 import ssl
 from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import TYPE_CHECKING, Literal, get_args
 
 from pydantic import BaseModel, Field
@@ -101,6 +103,26 @@ class CallOrigin(BaseModel):
 
 
 ORIGIN_ATTR = "csp_call_origin"
+# The latest LM call of the evaluation in progress: an adapter's parse error is raised after the LM
+# returned, so it carries no origin of its own; the call it failed to read is the latest one.
+_LATEST_CALL: ContextVar[list[CallOrigin] | None] = ContextVar("latest_call", default=None)
+
+
+@contextmanager
+def tracking_calls() -> Iterator[None]:
+    """Remember, inside the block, which role's model made the latest call (for faults that carry no origin)."""
+    token = _LATEST_CALL.set([])
+    try:
+        yield
+    finally:
+        _LATEST_CALL.reset(token)
+
+
+def note_call(origin: CallOrigin) -> None:
+    """An LM call is being made by `origin` (kept only inside `tracking_calls`)."""
+    latest = _LATEST_CALL.get()
+    if latest is not None:
+        latest[:] = [origin]
 
 
 def attach_origin(exc: BaseException, origin: CallOrigin) -> None:
@@ -165,6 +187,8 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
     origin = origin or getattr(exc, ORIGIN_ATTR, None)
     if origin is None:
         origin = next((o for e in chain(exc) if (o := getattr(e, ORIGIN_ATTR, None)) is not None), None)
+    if origin is None and (latest := _LATEST_CALL.get()):
+        origin = latest[0]
     names, text, status = _names(exc), _text(exc), _status(exc)
     detail = " <- ".join(_first_line(e) for e in chain(exc))[:4000]
     where = origin.address if origin else "the provider"

@@ -17,7 +17,7 @@ from typing import Any, Literal
 import dspy
 from pydantic import BaseModel, ConfigDict, Field
 
-from csp.faults import CallOrigin, TruncatedReply, attach_origin
+from csp.faults import CallOrigin, TruncatedReply, attach_origin, note_call
 from csp.lm_usage import CallSettings, Usage
 from csp.oracle.engine import ORACLE_NAME, OracleEngine
 from csp.tasks.base import Instance, Task
@@ -198,6 +198,8 @@ class AccountedLM(dspy.LM):
         super().update_history(entry)
 
     def __call__(self, prompt: Any = None, *, messages: Any = None, **kwargs: Any) -> Any:
+        origin = self._origin()
+        note_call(origin)
         try:
             before = len(self.history)
             outputs = super().__call__(prompt, messages=messages, **kwargs)
@@ -214,8 +216,15 @@ class AccountedLM(dspy.LM):
                 raise TruncatedReply(doubled, retried=True)
             raise TruncatedReply(limit)
         except Exception as exc:
-            attach_origin(exc, CallOrigin.of(self.config, self.role))
+            attach_origin(exc, origin)
             raise
+
+    def _origin(self) -> CallOrigin:
+        """Who makes this LM's calls, worked out once per role (it names the provider through LiteLLM)."""
+        cached: CallOrigin | None = getattr(self, "_origin_cache", None)
+        if cached is None or cached.role != self.role:
+            cached = self._origin_cache = CallOrigin.of(self.config, self.role)
+        return cached
 
     def _truncated(self, since: int) -> bool:
         """Whether a reply recorded since history entry `since` was cut at the output limit."""

@@ -20,7 +20,7 @@ from pydantic import BaseModel
 
 from csp import sandbox
 from csp.context import evaluating
-from csp.faults import Fault, classify
+from csp.faults import Fault, classify, tracking_calls
 from csp.lm import (
     ROLES,
     ModelConfig,
@@ -160,7 +160,7 @@ class Evaluator:
                     lms: dict[str, dspy.LM]) -> MethodRun:
         """The method on one instance; a fault ends it with every step done so far kept."""
         trial: ClosedLoop | None = None
-        with recording() as opened:
+        with recording() as opened, tracking_calls():
             try:
                 with dspy.context(lm=lms["task"], adapter=ChatAdapter()), evaluating(instance), self._sandbox_bound():
                     if isinstance(self.task, ClosedLoopTask) and self.trial_options is not None:

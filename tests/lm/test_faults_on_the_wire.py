@@ -183,6 +183,7 @@ def test_a_reply_in_prose_is_unparseable_and_keeps_both_adapters_errors(tmp_path
         _, [record] = run(wire, server, tmp_path)
     assert len(server.requests) == 2  # the chat adapter's call, then its JSON fallback's
     assert record.fault.kind == "model" and record.fault.reason == "unparseable" and record.evaluated
+    assert record.fault.role == "task" and "task model's reply" in record.error
     assert "ChatAdapter" in record.error and "JSONAdapter" in record.error
     assert record.lm_calls == 2 and record.cost_usd == pytest.approx(2 * wire.call_cost(PROMPT, COMPLETION))
 
