@@ -102,7 +102,8 @@ def rollouts(config: OptimizerConfig, optimizer: Any, program: dspy.Module, n_tr
         train = max(n - 2, 0) * n_train
         # MIPRO's own estimate of its proposer's calls (MIPROv2._estimate_lm_calls): data summaries,
         # candidates per predictor, the program-aware proposer.
-        proposer = 10 + instruct * n_predictors + (n_predictors + 1)
+        data_aware, program_aware = kwargs.get("data_aware_proposer", True), kwargs.get("program_aware_proposer", True)
+        proposer = 10 * bool(data_aware) + instruct * n_predictors + (n_predictors + 1) * bool(program_aware)
         how = f"({'auto=' + optimizer.auto if optimizer.auto else 'set by hand'}: {trials} trials, {n} candidates)"
         return Rollouts(train=train, dev=dev, around=around, proposer_calls=proposer, how=how)
     if config.name == "gepa":
