@@ -14,6 +14,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
+from csp.methods.base import method_label
 from csp.optimize.job import Prepared
 from csp.run.evaluation import Evaluation
 from csp.run.results import ResultRecord
@@ -76,7 +77,10 @@ def plain_folder(p: Prepared, sweep_dir: Path | None) -> Path:
     if sweep_dir is None:
         return p.out_dir / "test_plain"
     variant = "" if run.variant == "plain" else f"_{run.variant}"
-    return sweep_dir / "plain" / f"{run.task.name}_{run.method.name}_{run.model.id}{variant}"
+    # The method's label names every setting that differs from its defaults: jobs share a folder only
+    # when they run the same plain method.
+    label = method_label({**run.method.params(), "program": None})
+    return sweep_dir / "plain" / f"{run.task.name}_{label}_{run.model.id}{variant}"
 
 
 def compare_on_test(p: Prepared, program: Path, sweep_dir: Path | None = None) -> str:

@@ -1,4 +1,4 @@
-"""Prompt optimisation plumbing: the validator as metric, compile/save/reload, disjoint splits."""
+"""Prompt optimisation plumbing: the validator as metric, compile/save/reload, calls counted, disjoint splits."""
 
 import json
 import subprocess
@@ -41,6 +41,12 @@ def test_bootstrap_with_the_oracle_compiles_saves_and_reloads_to_the_same_answer
     report = json.loads((tmp_path / "optimize.json").read_text())
     assert report["is_oracle"] and report["dev_after"] == 1.0 and len(report["dev"]) == 2
     assert "oracle" in (tmp_path / "optimize.md").read_text()
+    # The oracle's calls are counted (each role, each phase) and cost nothing.
+    usage = report["usage"]
+    assert report["status"] == "finished" and usage["total"]["calls"] > 0 and usage["total"]["cost_usd"] == 0
+    assert set(usage["by_role"]) == {"task", "check", "steer"}
+    assert set(usage["by_phase"]) == {"dev_before", "bootstrapping", "dev_after"}
+    assert proc.stderr.index("estimate: bootstrap") < proc.stderr.index("optimising csp on gridworld")
     saved = json.loads((tmp_path / "program.json").read_text())
     assert saved["task_llm"]["demos"], "bootstrap kept no demonstrations"
     provenance = ProgramProvenance.model_validate(saved["provenance"])
