@@ -92,12 +92,32 @@ class Ledger(BaseCallback):
         self._lms: dict[str, Any] = {}
         self._counted: set[str] = set()
         self._lock = threading.Lock()
+        self._drained = threading.Condition()
 
     def on_lm_start(self, call_id: str, instance: Any, inputs: dict[str, Any]) -> None:
-        self._lms[call_id] = instance
+        with self._drained:
+            self._lms[call_id] = instance
 
     def on_lm_end(self, call_id: str, outputs: Any, exception: BaseException | None = None) -> None:
-        lm = self._lms.pop(call_id, None)
+        try:
+            self._end(call_id, outputs, exception)
+        finally:
+            with self._drained:
+                self._lms.pop(call_id, None)
+                self._drained.notify_all()
+
+    def in_flight(self) -> int:
+        return len(self._lms)
+
+    def drain(self, timeout_s: float) -> int:
+        """Wait for the calls still in flight (an optimiser's other threads after a stop) to end and be
+        counted; the number still in flight after `timeout_s`."""
+        with self._drained:
+            self._drained.wait_for(lambda: not self._lms, timeout=timeout_s)
+            return len(self._lms)
+
+    def _end(self, call_id: str, outputs: Any, exception: BaseException | None) -> None:
+        lm = self._lms.get(call_id)
         if lm is None:
             return
         role = str(getattr(lm, "role", None) or "task")

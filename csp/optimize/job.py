@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import sys
 import time
+import traceback
 from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime
@@ -45,6 +46,8 @@ from csp.tasks.store import load_instances
 Echo = Callable[[str], None]
 ORACLE_PROPOSER = "oracle/proposer (fixed proposal; not an LLM)"
 ORACLE = ModelConfig(id="oracle", provider="oracle", name="oracle")
+TRACEBACK_FILE = "traceback.txt"
+DRAIN_S = 30.0  # how long a stop waits for the calls in flight to end
 
 
 def _stderr(line: str) -> None:
@@ -169,11 +172,14 @@ def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
         except Halted:
             pass
         except Exception as exc:
-            fault = classify(exc)
-            # A failure after a stop is the stop's doing; any other that is not the provider's is a bug.
-            if halt.stop is None and not fault.is_infrastructure:
-                raise
-            halt.fault(fault)
+            # A failure after a stop is the stop's doing (the latch keeps the first reason). Any other ends
+            # the optimisation too, in one line: a model fault the optimiser gave up on, or an error of the
+            # harness, whose traceback is kept in the folder.
+            halt.fault(classify(exc))
+            (p.out_dir / TRACEBACK_FILE).write_text(traceback.format_exc())
+    # The optimiser's other threads may still be finishing calls that started before the stop: they
+    # are counted before the usage is written (at most the calls that were in flight).
+    uncounted = ledger.drain(DRAIN_S) if halt.stop is not None else 0
     seconds = time.perf_counter() - started
     stop = halt.stop
     kept, kept_what = _kept(p, session, compiled, stop)
@@ -185,7 +191,7 @@ def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
     p.checkpoint.save()
     provenance = _provenance(p, proposer_label, before, after)
     path = _write_program(p.out_dir, kept, provenance, stop) if kept is not None else None
-    ending = _ending(p, stop, kept_what, path)
+    ending = _ending(p, stop, kept_what, path, uncounted)
     usage = p.checkpoint.progress.usage()
     text = markdown(provenance, n_train=len(p.train), n_dev=len(p.dev), before=before.success if before else None,
                     after=after.success if after else None, seconds=p.checkpoint.progress.seconds(),
@@ -273,10 +279,14 @@ def _write_program(out_dir: Path, program: dspy.Module, provenance: ProgramProve
     return path
 
 
-def _ending(p: Prepared, stop: Stop | None, kept: str, path: Path | None) -> Ending:
+def _ending(p: Prepared, stop: Stop | None, kept: str, path: Path | None, uncounted: int) -> Ending:
     if stop is None:
         return Ending(status="finished")
     where = f"kept {kept}" + (f" in {path}" if path else "")
+    if uncounted:
+        where += f" ({uncounted} calls still in flight after {DRAIN_S:.0f} s are not counted)"
+    if stop.fault is not None and stop.fault.reason == "harness_error":
+        where += f"; traceback in {p.out_dir / TRACEBACK_FILE}"
     if stop.reason == "budget":
         resume = f"raise optimize.max_cost_usd and re-run with hydra.run.dir={p.out_dir} to continue"
     elif stop.fatal:

@@ -15,7 +15,8 @@ from csp.optimize.program import examples, feedback_metric, success_metric
 from csp.optimize.settings import OPTIMIZERS, OptimizerConfig
 from csp.tasks.base import Instance, Task
 
-GEPA_LOG_DIR = "gepa"  # GEPA's own checkpoint folder inside the run folder: the same command resumes from it
+GEPA_LOG_DIR = "gepa"
+MAX_ERRORS = 1_000_000  # GEPA's own checkpoint folder inside the run folder: the same command resumes from it
 
 
 class StoppableBootstrap(dspy.BootstrapFewShot):
@@ -45,6 +46,11 @@ def build_optimizer(config: OptimizerConfig, task: Task, task_lm: dspy.LM, propo
     """The DSPy optimiser the `optimizer/` config names, with the validator as its metric."""
     name = config.name
     params = config.params()
+    if name in ("bootstrap", "mipro"):
+        # DSPy gives up on compiling after max_errors failed examples (10 by default). A provider fault now
+        # stops optimisation on its own (program.OnInstance), so what fails here is the model's reply: a
+        # wrong answer like any other, counted by the metric, not a reason to abandon the run.
+        params.setdefault("max_errors", MAX_ERRORS)
     if name == "bootstrap":
         return Built(StoppableBootstrap(metric=success_metric(task), **params))
     if name == "mipro":

@@ -128,3 +128,29 @@ def test_a_rejected_key_stops_at_once(tmp_path, monkeypatch, optimizer, config):
     assert len(server.requests) == 5 and model.failed == 1  # the 401 was the last request
     assert outcome.exit_code == 2 and outcome.stop.fatal and outcome.stop.fault.reason == "auth"
     assert "rejected the API key (401)" in outcome.line and wire.key_env in outcome.line
+
+
+def test_with_calls_in_parallel_only_those_in_flight_finish_past_the_cap(tmp_path, monkeypatch):
+    wire = WIRES["gpt4o"]
+    monkeypatch.setenv(wire.key_env, SECRET)
+    price = wire.call_cost(PROMPT, COMPLETION)
+    model = Model()
+    slow = model.prompts["dev_t2_00"]
+    respond = model.oracle
+
+    def staggered(body):
+        # dev_t2_00's first call is still in flight when dev_t1_00's has ended, reached the cap, and its
+        # thread's next call (CheckLLM's) was refused.
+        reply = respond(body)
+        reply.delay_s = 1.0 if any(slow in str(m.get("content")) for m in body["messages"]) else 0.1
+        return reply
+
+    model.oracle = staggered
+    with wire.server(model) as server:
+        outcome = run(tmp_path / "out", *overrides("gepa", "gpt4o", server.base_url, "tiers=[1,2]",
+                                                   "method.max_rounds=3", "runner.concurrency=2",
+                                                   f"optimize.max_cost_usd={0.5 * price}"))
+    assert outcome.stop.reason == "budget" and server.max_in_flight == 2
+    assert len(server.requests) == model.answered == 2  # the one that reached the cap, and the one in flight
+    # The one in flight ended after the stop, and was waited for and counted before the report.
+    assert report(tmp_path / "out")["usage"]["total"]["calls"] == 2
