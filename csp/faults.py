@@ -19,12 +19,9 @@ import ssl
 from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
-from typing import TYPE_CHECKING, Literal, get_args
+from typing import Literal, get_args
 
 from pydantic import BaseModel, Field
-
-if TYPE_CHECKING:
-    from csp.lm import ModelConfig
 
 FaultKind = Literal["model", "infrastructure"]
 ModelReason = Literal["truncated", "unparseable", "refused", "context_length"]
@@ -85,14 +82,6 @@ class CallOrigin(BaseModel):
     provider: str | None = None
     num_retries: int = 0
     timeout_s: float | None = None
-
-    @classmethod
-    def of(cls, config: ModelConfig, role: str | None) -> CallOrigin:
-        from csp.lm import wire_name
-
-        sent, provider = wire_name(config.name)
-        return cls(role=role, model_id=config.id, api_base=config.api_base, key_env=config.api_key_env,
-                   sent_model=sent, provider=provider, num_retries=config.num_retries, timeout_s=config.timeout_s)
 
     @property
     def address(self) -> str:

@@ -170,6 +170,13 @@ def model_max_output_tokens(config: ModelConfig) -> int | None:
     return int(value) if value else None
 
 
+def call_origin(config: ModelConfig, role: str | None) -> CallOrigin:
+    """Who makes a role's calls, and where they go, as faults name it."""
+    sent, provider = wire_name(config.name)
+    return CallOrigin(role=role, model_id=config.id, api_base=config.api_base, key_env=config.api_key_env,
+                      sent_model=sent, provider=provider, num_retries=config.num_retries, timeout_s=config.timeout_s)
+
+
 class AccountedLM(dspy.LM):
     """dspy.LM that keeps each reply's token counts where DSPy's cache keeps them, records why each reply
     stopped, acts on truncated replies, and marks its failures with the role and address they came from.
@@ -223,7 +230,7 @@ class AccountedLM(dspy.LM):
         """Who makes this LM's calls, worked out once per role (it names the provider through LiteLLM)."""
         cached: CallOrigin | None = getattr(self, "_origin_cache", None)
         if cached is None or cached.role != self.role:
-            cached = self._origin_cache = CallOrigin.of(self.config, self.role)
+            cached = self._origin_cache = call_origin(self.config, self.role)
         return cached
 
     def _truncated(self, since: int) -> bool:

@@ -17,8 +17,8 @@ from dspy.utils.callback import BaseCallback
 from pydantic import BaseModel, Field
 
 from csp.context import evaluated_instance
-from csp.faults import CallOrigin, classify
-from csp.lm import usage_of
+from csp.faults import classify
+from csp.lm import call_origin, usage_of
 from csp.lm_usage import Usage
 from csp.optimize.budget import CostCap
 from csp.optimize.halt import Halt
@@ -123,7 +123,7 @@ class Ledger(BaseCallback):
         role = str(getattr(lm, "role", None) or "task")
         if exception is not None and isinstance(exception, Exception):
             config = getattr(lm, "config", None)
-            fault = classify(exception, CallOrigin.of(config, role) if config is not None else None)
+            fault = classify(exception, call_origin(config, role) if config is not None else None)
             if fault.is_infrastructure:
                 self.halt.fault(fault)
         entries = self._own_entries(lm, outputs)
