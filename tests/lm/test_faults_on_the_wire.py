@@ -14,6 +14,7 @@ from wire_support import WIRES, settings_for
 from csp.lm import ModelConfig, build_lm, model_max_output_tokens
 from csp.run.evaluation import Evaluation
 from csp.run.results import ResultsFile
+from csp.run.summary import summary_markdown
 from csp.testing.fake_openai import FakeOpenAIServer, Reply, oracle_responder
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -163,8 +164,11 @@ def test_an_outage_mid_run_is_not_a_result_and_resume_runs_exactly_what_is_left(
     assert len(faulted) == 4 and {r.fault.reason for r in faulted} <= {"connection_refused", "connection"}
     assert all(f"127.0.0.1:{port}" in r.error for r in faulted)
     assert sum(evaluation.end.not_evaluated.values()) == 4
-    summary = (tmp_path / "results.jsonl").read_text()
-    assert summary.count('"instance_id"') == 6
+    assert (tmp_path / "results.jsonl").read_text().count('"instance_id"') == 6
+    # The summary rates the two results only, and counts the four apart, by reason.
+    summary = summary_markdown(records, title="t", oracle=False, end=evaluation.end)
+    assert "| **all** | 2 | 2 (100.0%) | 2 (100.0%) |" in summary and "| 4 (connection" in summary
+    assert "Not evaluated: 4 (connection" in summary
     # Back on the same address: resume evaluates the four and nothing already finished.
     messages = []
     with wire.server(scripted(wire, {}), port=port) as back:
@@ -227,6 +231,8 @@ def test_the_budget_holds_at_any_concurrency(tmp_path, concurrency):
     # Never past the cap by more than one instance's cost (the first wave reserves an estimate each).
     assert cap <= spent <= cap + per_call + 1e-12, (concurrency, spent / per_call)
     assert evaluation.end.budget_reached and evaluation.end.not_started == 20 - len(records)
+    summary = summary_markdown(records, title="t", oracle=False, end=evaluation.end)
+    assert f"Budget: cap ${cap:.2f} reached; spent ${spent:.4f}" in summary
     print(f"concurrency {concurrency}: {len(records)} instances, spent ${spent:.4f} of ${cap:.4f} "
           f"({spent / cap:.2f}x)")
 
