@@ -31,6 +31,7 @@ def run(cfg: Any) -> float:
     if outcome.status == "estimate":
         return 0.0
     if outcome.stop is not None:
+        _close_progress_bars()  # an optimiser's bar left open by the stop would run into the line
         print(outcome.line, file=sys.stderr)
         if outcome.stop.reason == "fault":  # the one line is all: the files keep the rest
             raise SystemExit(outcome.exit_code)
@@ -44,3 +45,10 @@ def run(cfg: Any) -> float:
         sweep = Path(hydra.sweep.dir) if hydra.mode == RunMode.MULTIRUN else None
         print(compare_on_test(prepared, Path(outcome.program), sweep))
     return outcome.dev_after or 0.0
+
+
+def _close_progress_bars() -> None:
+    import tqdm
+
+    for bar in list(getattr(tqdm.tqdm, "_instances", [])):
+        bar.close()

@@ -117,6 +117,27 @@ def prepare(settings: OptimizeSettings, out_dir: Path, *, echo: Echo = _stderr) 
     return Prepared(settings, out_dir, task, train, dev, roles, proposer, start, program, checkpoint)
 
 
+@dataclass
+class Wired:
+    """The LMs, optimiser and shared state of one attempt, built before its first call."""
+
+    lms: dict[str, dspy.LM]
+    proposer_label: str
+    halt: Halt
+    session: Session
+    built: Built
+    estimate: Estimate
+
+
+@dataclass
+class Stages:
+    """What the attempt measured and compiled before it ended (normally or by a stop)."""
+
+    before: DevResult | None = None
+    after: DevResult | None = None
+    compiled: dspy.Module | None = None
+
+
 def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
     """Run (or resume) the optimisation the folder holds; never raises for a provider fault or the cap."""
     s = p.settings
@@ -125,7 +146,38 @@ def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
         report = json.loads((p.out_dir / "optimize.json").read_text())
         return Outcome(status="finished", dev_before=report["dev_before"], dev_after=report["dev_after"],
                        program=report["program"], text=(p.out_dir / "optimize.md").read_text())
-    threads = int(s.run.runner.concurrency)
+    w = _wire(p)
+    echo(w.estimate.line())
+    if s.options.estimate:
+        return Outcome(status="estimate", estimate=w.estimate, line=w.estimate.line())
+    cap = CostCap(s.options.max_cost_usd, w.halt, spent_before=p.checkpoint.progress.spent())
+    if w.halt.stop is not None:
+        line = (f"stopped: the budget of ${cap.cap:.4f} was spent by earlier attempts (${cap.spent:.4f}); raise "
+                f"optimize.max_cost_usd and re-run with hydra.run.dir={p.out_dir} to continue")
+        echo(line)
+        return Outcome(status="stopped", stop=w.halt.stop, line=line, estimate=w.estimate)
+    echo(f"optimising {s.run.method.name} on {p.task.name}: {len(p.train)} train, {len(p.dev)} dev instances, "
+         f"optimizer {s.optimizer.name}, model {s.run.model.id}, proposer {w.proposer_label} -> {p.out_dir}")
+    ledger = Ledger(optimizer=s.optimizer.name, dev_ids={i.id for i in p.dev}, cap=cap, halt=w.halt)
+    attempt = p.checkpoint.begin()
+    started = time.perf_counter()
+    stages = _run_stages(p, w, ledger)
+    # The optimiser's other threads may still be finishing calls that started before the stop: they
+    # are counted before the usage is written (at most the calls that were in flight).
+    uncounted = ledger.drain(DRAIN_S) if w.halt.stop is not None else 0
+    attempt.usage, attempt.seconds, attempt.ended = ledger.table, time.perf_counter() - started, datetime.now(UTC)
+    stop = w.halt.stop
+    attempt.status, attempt.stop = ("stopped", stop) if stop else ("finished", None)
+    p.checkpoint.save()
+    w.session.scoreboard.save(p.out_dir)
+    if w.built.stop_rule is not None and w.built.stop_rule.stopped_by_rule:
+        echo("gepa stopped early: a candidate scored perfect on every train instance (nothing left to reflect on)")
+    return _conclude(p, w, stages, stop, uncounted)
+
+
+def _wire(p: Prepared) -> Wired:
+    """Each role's LM, the proposer, the halt latch, the scoreboard, the optimiser, and the estimate."""
+    s = p.settings
     lms = {role: build_lm(c, task=p.task, instances=p.train + p.dev) for role, c in p.roles.items()}
     for role, lm in lms.items():
         lm.role = role  # the ledger's role, and the role named in a fault
@@ -134,78 +186,66 @@ def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
         predictor.lm = lms[role_of(p.program, name)]
     halt = Halt()
     session = Session(p.task, halt, Scoreboard.load(p.out_dir))
-    built = build_optimizer(s.optimizer, p.task, lms["task"], proposer_lm, threads, p.out_dir)
-    guess = estimate(s.optimizer, built.optimizer, p.program,
-                     {name: role_of(p.program, name) for name, _ in p.program.named_predictors()}, p.roles,
-                     proposer_config, [p.task.prompt(i) for i in p.train + p.dev], len(p.train), len(p.dev),
+    built = build_optimizer(s.optimizer, p.task, lms["task"], proposer_lm, int(s.run.runner.concurrency), p.out_dir)
+    roles_of: dict[str, str] = {name: role_of(p.program, name) for name, _ in p.program.named_predictors()}
+    guess = estimate(s.optimizer, built.optimizer, p.program, roles_of, p.roles, proposer_config,
+                     [p.task.prompt(i) for i in p.train + p.dev], len(p.train), len(p.dev),
                      reply_tokens=s.options.reply_tokens, max_rounds=s.run.method.params().get("max_rounds"))
-    echo(guess.line())
-    if s.options.estimate:
-        return Outcome(status="estimate", estimate=guess, line=guess.line())
-    cap = CostCap(s.options.max_cost_usd, halt, spent_before=p.checkpoint.progress.spent())
-    if halt.stop is not None:
-        line = (f"stopped: the budget of ${cap.cap:.4f} was spent by earlier attempts (${cap.spent:.4f}); raise "
-                f"optimize.max_cost_usd and re-run with hydra.run.dir={p.out_dir} to continue")
-        echo(line)
-        return Outcome(status="stopped", stop=halt.stop, line=line, estimate=guess)
-    echo(f"optimising {s.run.method.name} on {p.task.name}: {len(p.train)} train, {len(p.dev)} dev instances, "
-         f"optimizer {s.optimizer.name}, model {s.run.model.id}, proposer {proposer_label} -> {p.out_dir}")
-    ledger = Ledger(optimizer=s.optimizer.name, dev_ids={i.id for i in p.dev}, cap=cap, halt=halt)
-    attempt = p.checkpoint.begin()
-    started = time.perf_counter()
-    wrapped = OnInstance(p.program, session)
+    return Wired(lms, proposer_label, halt, session, built, guess)
+
+
+def _run_stages(p: Prepared, w: Wired, ledger: Ledger) -> Stages:
+    """Dev before (unless an earlier attempt measured it), compilation, dev after; a stop ends them early."""
+    s, threads = p.settings, int(p.settings.run.runner.concurrency)
+    wrapped = OnInstance(p.program, w.session)
     devset = examples(p.task, p.dev)
-    before, after, compiled = p.checkpoint.progress.before, None, None
-    with dspy.context(lm=lms["task"], adapter=ChatAdapter(), callbacks=[CallGate(halt), ledger]):
+    stages = Stages(before=p.checkpoint.progress.before)
+    with dspy.context(lm=w.lms["task"], adapter=ChatAdapter(), callbacks=[CallGate(w.halt), ledger]):
         try:
-            if before is None:
-                before = evaluate(wrapped, devset, p.task, threads)
-                p.checkpoint.progress.before = before
+            if stages.before is None:
+                stages.before = evaluate(wrapped, devset, p.task, threads)
+                p.checkpoint.progress.before = stages.before
                 p.checkpoint.save()
             ledger.stage = "compile"
-            compiled = built.optimizer.compile(wrapped, trainset=examples(p.task, p.train),
-                                               **compile_kwargs(s.optimizer, p.task, p.dev))
-            if halt.stop is None:
-                _serve(compiled, lms)
+            stages.compiled = w.built.optimizer.compile(wrapped, trainset=examples(p.task, p.train),
+                                                        **compile_kwargs(s.optimizer, p.task, p.dev))
+            if w.halt.stop is None:
+                _serve(stages.compiled, w.lms)
                 ledger.stage = "dev_after"
-                after = evaluate(compiled, devset, p.task, threads)
+                stages.after = evaluate(stages.compiled, devset, p.task, threads)
         except Halted:
             pass
         except Exception as exc:
             # A failure after a stop is the stop's doing (the latch keeps the first reason). Any other ends
             # the optimisation too, in one line: a model fault the optimiser gave up on, or an error of the
             # harness, whose traceback is kept in the folder.
-            halt.fault(classify(exc))
+            w.halt.fault(classify(exc))
             (p.out_dir / TRACEBACK_FILE).write_text(traceback.format_exc())
-    # The optimiser's other threads may still be finishing calls that started before the stop: they
-    # are counted before the usage is written (at most the calls that were in flight).
-    uncounted = ledger.drain(DRAIN_S) if halt.stop is not None else 0
-    seconds = time.perf_counter() - started
-    stop = halt.stop
-    kept, kept_what = _kept(p, session, compiled, stop)
-    if stop is not None and kept is not None and compiled is None:
-        after = _best_result(session, p)  # measured on dev while it was compiled
-    session.scoreboard.save(p.out_dir)
-    attempt.usage, attempt.seconds, attempt.ended = ledger.table, seconds, datetime.now(UTC)
-    attempt.status, attempt.stop = ("stopped", stop) if stop else ("finished", None)
-    p.checkpoint.save()
-    provenance = _provenance(p, proposer_label, before, after)
+    return stages
+
+
+def _conclude(p: Prepared, w: Wired, stages: Stages, stop: Stop | None, uncounted: int) -> Outcome:
+    """Keep the program (the compiled one, or after a stop what was done), write the reports, say how it ended."""
+    kept, kept_what = _kept(p, w.session, stages.compiled, stop)
+    after = stages.after
+    if stop is not None and kept is not None and stages.compiled is None:
+        after = _best_result(w.session, p)  # measured on dev while it was compiled
+    before = stages.before
+    provenance = _provenance(p, w.proposer_label, before, after)
     path = _write_program(p.out_dir, kept, provenance, stop) if kept is not None else None
     ending = _ending(p, stop, kept_what, path, uncounted)
-    usage = p.checkpoint.progress.usage()
+    progress, usage = p.checkpoint.progress, p.checkpoint.progress.usage()
     text = markdown(provenance, n_train=len(p.train), n_dev=len(p.dev), before=before.success if before else None,
-                    after=after.success if after else None, seconds=p.checkpoint.progress.seconds(),
-                    program_path=path, ending=ending, progress=p.checkpoint.progress, usage=usage, estimate=guess)
-    write(p.out_dir, text, report_json(settings=s, provenance=provenance, train=[i.id for i in p.train],
+                    after=after.success if after else None, seconds=progress.seconds(), program_path=path,
+                    ending=ending, progress=progress, usage=usage, estimate=w.estimate)
+    write(p.out_dir, text, report_json(settings=p.settings, provenance=provenance, train=[i.id for i in p.train],
                                        dev=[i.id for i in p.dev], before=before, after=after, program_path=path,
-                                       seconds=p.checkpoint.progress.seconds(), ending=ending,
-                                       progress=p.checkpoint.progress, usage=usage, estimate=guess))
-    if built.stop_rule is not None and built.stop_rule.stopped_by_rule:
-        echo("gepa stopped early: a candidate scored perfect on every train instance (nothing left to reflect on)")
+                                       seconds=progress.seconds(), ending=ending, progress=progress, usage=usage,
+                                       estimate=w.estimate))
     code = 0 if stop is None or stop.reason == "budget" else 2 if stop.fatal else 1
     return Outcome(status="stopped" if stop else "finished", exit_code=code, line=ending.line(), stop=stop,
                    dev_before=before.success if before else None, dev_after=after.success if after else None,
-                   program=str(path) if path else None, text=text, estimate=guess)
+                   program=str(path) if path else None, text=text, estimate=w.estimate)
 
 
 def _proposer(s: OptimizeSettings, p: Prepared) -> tuple[dspy.LM, str, ModelConfig]:
@@ -236,7 +276,11 @@ def _kept(p: Prepared, session: Session, compiled: dspy.Module | None, stop: Sto
     the best program on dev found so far."""
     if compiled is not None:
         inner = compiled.program if isinstance(compiled, OnInstance) else compiled
-        return inner, ("the demos bootstrapped before the stop (dev not measured)" if stop else "")
+        if stop is None:
+            return inner, ""
+        made = ("the demos bootstrapped before the stop" if p.settings.optimizer.name == "bootstrap"
+                else "the program compiled before the stop")
+        return inner, f"{made} (dev not measured)"
     best = session.scoreboard.best([i.id for i in p.dev])
     if best is None:
         return None, "nothing to keep yet (no program answered the whole dev set)"
