@@ -24,7 +24,7 @@ from dspy.adapters.chat_adapter import ChatAdapter
 from pydantic import BaseModel
 
 from csp.faults import classify
-from csp.lm import ModelConfig, build_lm, check_credentials
+from csp.lm import ModelConfig, build_lm, check_credentials, describe
 from csp.lm_check import check_model, check_run_models
 from csp.methods import build_method, role_of
 from csp.methods.base import method_label
@@ -157,7 +157,8 @@ def optimise(p: Prepared, *, echo: Echo = _stderr) -> Outcome:
         echo(line)
         return Outcome(status="stopped", stop=w.halt.stop, line=line, estimate=w.estimate)
     echo(f"optimising {s.run.method.name} on {p.task.name}: {len(p.train)} train, {len(p.dev)} dev instances, "
-         f"optimizer {s.optimizer.name}, model {s.run.model.id}, proposer {w.proposer_label} -> {p.out_dir}")
+         f"optimizer {s.optimizer.name}, model {s.run.model.id} ({describe(s.run.model)}), proposer {w.proposer_label} "
+         f"-> {p.out_dir}")
     ledger = Ledger(optimizer=s.optimizer.name, dev_ids={i.id for i in p.dev}, cap=cap, halt=w.halt)
     attempt = p.checkpoint.begin()
     started = time.perf_counter()
