@@ -125,7 +125,12 @@ class Servers:
             process = context.Process(target=serve, args=(name, task, delay_s, theirs), daemon=True)
             process.start()
             self.links[name] = (ours, process)
-        for name, (conn, _) in self.links.items():
+        for name, (conn, process) in self.links.items():
+            deadline = time.monotonic() + 120
+            while not conn.poll(0.5):  # a server that died (or never started) must not hang the benchmark
+                if not process.is_alive() or time.monotonic() > deadline:
+                    self.close()
+                    raise RuntimeError(f"the {name} loopback server did not start (exit code {process.exitcode})")
             self.urls[name] = conn.recv()
 
     def stats(self, name: str) -> dict[str, Any]:
@@ -136,8 +141,11 @@ class Servers:
 
     def close(self) -> None:
         for conn, process in self.links.values():
-            conn.send("stop")
-            process.join(timeout=10)
+            if process.is_alive():
+                conn.send("stop")
+                process.join(timeout=10)
+            if process.is_alive():
+                process.terminate()
 
 
 # -- the run side: stamps per instance --------------------------------------------------------------
