@@ -104,6 +104,30 @@ def offline_litellm() -> ModuleType:
     return litellm
 
 
+# What `warm_litellm` passes on of an LM's settings: enough for LiteLLM to pick the provider's path.
+_WARM_KWARGS = ("temperature", "max_tokens", "api_base", "api_key")
+
+
+def warm_litellm(lm: dspy.LM) -> None:
+    """Load now, in this thread, what LiteLLM loads lazily at its first completion for `lm`'s provider.
+
+    Beyond its import, LiteLLM's first completion imports some ninety modules (provider configs, its
+    proxy's types, cost-map helpers), builds pydantic models and, for Anthropic, loads a tokenizer.
+    Worker threads starting together all queue on those import locks: on 2 cores the first wave of a
+    run at concurrency 8 or 16 spent 1.0-1.4 s per instance (quiet; up to 2.9 s at load 6) before its
+    first request left, against 0.01-0.03 s for later instances. One offline completion
+    (`mock_response`: no request is sent, nothing is charged) loads it all once, here.
+    """
+    litellm = offline_litellm()
+    kwargs = {key: lm.kwargs[key] for key in _WARM_KWARGS if key in lm.kwargs}
+    try:
+        litellm.completion(model=lm.model, messages=[{"role": "user", "content": "warm-up"}],
+                           mock_response="ok", num_retries=0, **kwargs)
+        getattr(litellm, "encoding", None)  # the tokenizer its Anthropic path counts tokens with
+    except Exception:  # only a warm-up: a real problem is reported by the first real call
+        pass
+
+
 def check_credentials(configs: list[ModelConfig]) -> None:
     """Fail before the first instance when any configured model lacks its key."""
     for config in configs:

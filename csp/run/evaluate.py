@@ -28,8 +28,8 @@ from csp.lm import (
     call_settings,
     check_credentials,
     keep_litellm_offline,
-    offline_litellm,
     usage_of,
+    warm_litellm,
 )
 from csp.methods import MethodResult, build_method, role_of
 from csp.methods.base import method_label
@@ -106,10 +106,11 @@ class Evaluator:
         self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances,
                                          variant=settings.variant)
                           for role, cfg in self.roles.items()}
-        if any(not cfg.is_oracle for cfg in self.roles.values()):
-            # LiteLLM loads lazily at the first call; loading it here spares every worker thread
-            # from queueing on that import (seconds on a busy machine) when the run starts.
-            offline_litellm()
+        # LiteLLM loads lazily: the module at the first call, more modules at its first completion.
+        # Loading both here, once per model, spares every worker thread from queueing on those imports
+        # (seconds per instance of the first wave on a busy machine) when the run starts.
+        for lm in {lm.model: lm for role, lm in self._base_lms.items() if not self.roles[role].is_oracle}.values():
+            warm_litellm(lm)
 
     @property
     def model_label(self) -> str:
