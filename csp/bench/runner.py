@@ -142,8 +142,9 @@ def throughput(task: str, latency_s: float, concurrency: int, sandbox_slots: int
     mode = "light programs" if write_code else "no programs (LM path alone)"
     print(f"runner throughput ({mode}): {task}, method=csp, {len(records)} instances, concurrency {concurrency}, "
           f"{latency_s * 1000:.0f} ms per call; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    print(f"  solved {sum(r.success_strict for r in records)}/{len(records)}; LM faults "
-          f"{sum(1 for r in records if r.error)}")
+    print(f"  solved {sum(r.success_strict for r in records)}/{len(records)}; model faults "
+          f"{sum(1 for r in records if r.evaluated and r.error)}; not evaluated (infrastructure faults) "
+          f"{sum(1 for r in records if not r.evaluated)}")
     print(f"  calls {calls}; ideal {ideal:.2f} s; measured {measured:.2f} s; ratio {measured / ideal:.2f} (goal <= 1.25)")
     print(f"  runner CPU {cpu:.2f} s ({cpu / max(calls, 1) * 1000:.1f} ms per call, one interpreter)")
     if programs:
