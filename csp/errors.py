@@ -1,4 +1,8 @@
-"""UsageError: a user's mistake, for every layer that reads user input (command lines report it in one line)."""
+"""UsageError: a user's mistake, for every layer that reads user input (command lines report it in one line);
+and the exit codes the commands share."""
+
+EXIT_USAGE = 2          # a usage error, or a fatal fault (a rejected key, an exhausted quota) halted the work
+EXIT_NOT_EVALUATED = 3  # infrastructure faults left work undone; the same command resumes it
 
 
 class UsageError(Exception):

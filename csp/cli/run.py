@@ -16,12 +16,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from csp.errors import UsageError
+from csp.errors import EXIT_NOT_EVALUATED, EXIT_USAGE, UsageError
 from csp.run.compose import CONF_DIR, group_options, settings_from
 
 GROUPS = ("task", "model", "method", "experiment", "optimizer")
-EXIT_USAGE = 2          # a usage error, or a fatal fault halted the run
-EXIT_NOT_EVALUATED = 3  # infrastructure faults left instances without a result; resume to try them again
 
 # The exit code of each Hydra job of this process (a sweep runs several), read by `hydra_command`.
 _job_exit_codes: list[int] = []

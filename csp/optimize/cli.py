@@ -1,6 +1,7 @@
 """The Hydra job of `python -m csp.optimize`: settings in, one optimisation (and, with `optimize.test`,
 its test-split comparison) out; a usage mistake is one line and exit 2, a provider fault one line and
-exit 1 (2 when every further call would fail the same way), never a traceback."""
+exit 3, as for runs: the same command resumes (2 when every further call would fail the same way), never
+a traceback."""
 
 from __future__ import annotations
 

@@ -23,6 +23,7 @@ import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 from pydantic import BaseModel
 
+from csp.errors import EXIT_NOT_EVALUATED, EXIT_USAGE
 from csp.faults import classify
 from csp.lm import ModelConfig, build_lm, check_credentials, describe
 from csp.lm_check import check_model, check_run_models
@@ -243,7 +244,8 @@ def _conclude(p: Prepared, w: Wired, stages: Stages, stop: Stop | None, uncounte
                                        dev=[i.id for i in p.dev], before=before, after=after, program_path=path,
                                        seconds=progress.seconds(), ending=ending, progress=progress, usage=usage,
                                        estimate=w.estimate))
-    code = 0 if stop is None or stop.reason == "budget" else 2 if stop.fatal else 1
+    # The run command's codes: 2 when every further call would fail the same way, 3 when resuming can finish it.
+    code = 0 if stop is None or stop.reason == "budget" else EXIT_USAGE if stop.fatal else EXIT_NOT_EVALUATED
     return Outcome(status="stopped" if stop else "finished", exit_code=code, line=ending.line(), stop=stop,
                    dev_before=before.success if before else None, dev_after=after.success if after else None,
                    program=str(path) if path else None, text=text, estimate=w.estimate)

@@ -1,5 +1,5 @@
 """`python -m csp.optimize` as a user meets it: a dead provider or a rejected key end the command in one
-line (exit 1 and 2), never a traceback; the estimate comes first and alone with `optimize.estimate=true`;
+line (exit 3 and 2), never a traceback; the estimate comes first and alone with `optimize.estimate=true`;
 GEPA stops once the train set is perfect; a folder holds one optimisation and a finished one is not redone."""
 
 import json
@@ -64,9 +64,9 @@ def free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def test_an_unreachable_provider_ends_the_command_in_one_line_and_exit_1(tmp_path, capfd, monkeypatch):
+def test_an_unreachable_provider_ends_the_command_in_one_line_and_exit_3(tmp_path, capfd, monkeypatch):
     proc = command(capfd, monkeypatch, tmp_path / "out", *overrides("bootstrap", "gpt4o", f"http://127.0.0.1:{free_port()}/v1"))
-    assert proc.returncode == 1, proc.stderr
+    assert proc.returncode == 3, proc.stderr
     said = stderr_lines(proc)
     assert said[-1].startswith("stopped: connection_refused fault: connection refused by http://127.0.0.1:")
     assert f"hydra.run.dir={tmp_path / 'out'}" in said[-1]

@@ -84,7 +84,7 @@ def test_an_outage_stops_in_one_line_then_the_cap_holds_then_the_folder_finishes
         stopped = run(out, *args)
         assert model.failed == 1  # the failed call ended it: nothing was sent after it
         # A 5xx after the retries is the provider's fault, never a wrong answer scored 0.
-        assert stopped.status == "stopped" and stopped.exit_code == 1 and stopped.stop.fault.reason == "server_error"
+        assert stopped.status == "stopped" and stopped.exit_code == 3 and stopped.stop.fault.reason == "server_error"
         assert "\n" not in stopped.line and server.base_url in stopped.line and f"hydra.run.dir={out}" in stopped.line
         assert [a["status"] for a in report(out)["attempts"]] == ["stopped"]
 
