@@ -198,21 +198,34 @@ def cli(args, env_extra=None):
                           timeout=300)
 
 
-@pytest.mark.parametrize("config", PROTOCOLS)
-def test_a_rejected_key_halts_the_run_at_once_in_one_line_with_exit_2(tmp_path, config):
-    wire = WIRES[config]
-    rejected = Reply(status=401, error_type="authentication_error", content="invalid x-api-key")
+def test_a_rejected_key_halts_the_command_at_once_in_one_line_with_exit_2(tmp_path):
+    wire = WIRES["gpt4o"]
+    rejected = Reply(status=401, error_type="invalid_api_key", content="Incorrect API key provided")
     with wire.server(scripted(wire, {"task": rejected})) as server:
         proc = cli([*overrides(wire, server, "runner.concurrency=1", ids="[t1_00,t1_01,t1_02,t1_03]"),
                     f"hydra.run.dir={tmp_path}"], {wire.key_env: KEY})
     assert proc.returncode == 2, proc.stderr
     assert len(server.requests) == 1  # not retried, and no other instance started
     last = proc.stderr.strip().splitlines()[-1]
-    assert last.startswith("error: run halted:") and "(401)" in last and f"model config {config!r}" in last
+    assert last.startswith("error: run halted:") and "(401)" in last and "model config 'gpt4o'" in last
     assert server.base_url in last and f"${wire.key_env}" in last and "resume with: python -m csp" in last
     assert "Traceback" not in proc.stderr and KEY not in proc.stderr
     records = ResultsFile(tmp_path / "results.jsonl")
     assert [r.fault.reason for r in records.read()] == ["auth"] and records.finished_ids() == set()
+
+
+@pytest.mark.parametrize("config", PROTOCOLS)
+@pytest.mark.parametrize("concurrency", [1, 4])
+def test_a_rejected_key_halts_the_run_and_records_no_result(tmp_path, config, concurrency):
+    wire = WIRES[config]
+    rejected = Reply(status=401, error_type="authentication_error", content="invalid x-api-key")
+    with wire.server(scripted(wire, {"task": rejected})) as server:
+        evaluation, records = run(wire, server, tmp_path, f"runner.concurrency={concurrency}",
+                                  ids="[t1_00,t1_01,t1_02,t1_03,t1_04,t1_05,t1_06,t1_07]")
+    # Only the instances already in flight when the first 401 came back were sent; none started after it.
+    assert len(server.requests) == len(records) <= concurrency
+    assert evaluation.end.halted_by.reason == "auth" and f"model config {config!r}" in evaluation.end.halted_by.message
+    assert evaluation.end.not_started == 8 - len(records) and not any(r.evaluated for r in records)
 
 
 @pytest.mark.parametrize("concurrency", [1, 8, 16])
@@ -240,7 +253,7 @@ def test_the_budget_holds_at_any_concurrency(tmp_path, concurrency):
 CLOSED_PORT = "http://127.0.0.1:9/v1"
 
 
-def fault_of(config, api_base, queue=(), **settings):
+def fault_of(config, api_base, **settings):
     """The fault one call of the shipped config meets at `api_base`."""
     from csp.faults import classify
 
@@ -275,11 +288,12 @@ def test_http_faults_read_as_one_line_naming_the_address(config, status, error_t
 @pytest.mark.parametrize("config", PROTOCOLS)
 def test_network_faults_read_as_one_line_naming_the_address(config):
     refused = fault_of(config, CLOSED_PORT)
-    assert refused.reason == "connection_refused" and "connection refused by http://127.0.0.1:9/v1" in refused.message
-    dns = fault_of(config, "http://no-such-host.invalid/v1")
+    assert refused.reason == "connection_refused"
+    assert "connection refused by http://127.0.0.1:9/v1 after 1 retry" in refused.message
+    dns = fault_of(config, "http://no-such-host.invalid/v1", num_retries=0)
     assert dns.reason == "dns" and "no-such-host.invalid" in dns.message
     with FakeOpenAIServer(queue=[Reply(content="x")] * 4) as plain:
-        tls = fault_of(config, plain.base_url.replace("http:", "https:"))
+        tls = fault_of(config, plain.base_url.replace("http:", "https:"), num_retries=0)
     assert tls.reason == "tls" and "https://127.0.0.1" in tls.message
     with FakeOpenAIServer(queue=[Reply(content="late", delay_s=2)] * 2) as slow:
         timeout = fault_of(config, slow.base_url, timeout_s=0.3)
