@@ -141,20 +141,35 @@ def _first_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text.splitlines()[0] if text else ''}".strip()
 
 
-def _status(exc: BaseException) -> int | None:
-    for error in chain(exc):
+# Where the errors of the road to a model come from: the LM clients, HTTP and the operating system's network.
+_ROAD_MODULES = ("dspy._vendor.lm15", "litellm", "openai", "anthropic", "httpx", "httpcore")
+
+
+def on_the_road(error: BaseException) -> bool:
+    """Whether an error was raised by the LM client, the HTTP stack or the network, not by the harness.
+
+    Only these are read for an infrastructure fault: any other exception's message may quote a model's
+    reply, and a reply that says "connection refused" must not pass for an outage (and go unscored)."""
+    kind = type(error)
+    return (isinstance(error, OSError) or kind.__module__.startswith(_ROAD_MODULES)
+            or (kind.__module__ == "dspy.utils.exceptions"
+                and (kind.__name__.startswith("LM") or kind.__name__ == "ContextWindowExceededError")))
+
+
+def _status(errors: list[BaseException]) -> int | None:
+    for error in errors:
         status = getattr(error, "status", None) or getattr(error, "status_code", None)
         if isinstance(status, int) and 100 <= status <= 599:
             return status
     return None
 
 
-def _names(exc: BaseException) -> set[str]:
-    return {type(error).__name__ for error in chain(exc)}
+def _names(errors: list[BaseException]) -> set[str]:
+    return {type(error).__name__ for error in errors}
 
 
-def _text(exc: BaseException) -> str:
-    return " ".join(str(error) for error in chain(exc)).lower()
+def _text(errors: list[BaseException]) -> str:
+    return " ".join(str(error) for error in errors).lower()
 
 
 def _parse_failures(exc: BaseException) -> list[str]:
@@ -178,7 +193,8 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
         origin = next((o for e in chain(exc) if (o := getattr(e, ORIGIN_ATTR, None)) is not None), None)
     if origin is None and (latest := _LATEST_CALL.get()):
         origin = latest[0]
-    names, text, status = _names(exc), _text(exc), _status(exc)
+    errors = [e for e in chain(exc) if on_the_road(e)]
+    names, text, status = _names(errors), _text(errors), _status(errors)
     detail = " <- ".join(_first_line(e) for e in chain(exc))[:4000]
     where = origin.address if origin else "the provider"
     who = f"model config {origin.model_id!r}" if origin else "the model"
@@ -197,7 +213,7 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
         cut = next(e for e in chain(exc) if isinstance(e, TruncatedReply))
         return fault("model", "truncated", f"the {role}'s reply was {cut}; raise model.max_tokens "
                      "or set model.on_truncation=retry")
-    if "AdapterParseError" in names:
+    if "AdapterParseError" in _names(list(chain(exc))):
         failures = _parse_failures(exc)
         return fault("model", "unparseable", f"the {role}'s reply could not be read as the signature's fields: "
                      + "; then ".join(failures))
@@ -206,7 +222,9 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
     if "ContentPolicyViolationError" in names or "content_filter" in text or "content management policy" in text:
         return fault("model", "refused", f"{where} refused to answer (content policy) for {who}")
     # -- the road to the model -----------------------------------------------------------------------
-    errors = list(chain(exc))
+    if not errors:
+        return fault("infrastructure", "harness_error", "the evaluation failed outside the model's reply: "
+                     f"{_first_line(exc)}")
     if any(isinstance(e, ConnectionRefusedError) for e in errors) or "connection refused" in text:
         return fault("infrastructure", "connection_refused", f"connection refused by {where}{after}: is the server "
                      f"running and listening there? (model.api_base of {who})")
