@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import socket
 import ssl
-from collections.abc import Iterator
+from collections import Counter
+from collections.abc import Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from contextvars import ContextVar
 from typing import Literal, get_args
@@ -266,6 +267,15 @@ def classify(exc: BaseException, origin: CallOrigin | None = None) -> Fault:
     return fault("infrastructure", "harness_error", f"the evaluation failed outside the model's reply: {_first_line(exc)}")
 
 
+def _most_frequent_first(counts: Mapping[str, int]) -> dict[str, int]:
+    return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+def count_reasons(reasons: Iterable[str]) -> dict[str, int]:
+    """How often each reason occurs, most frequent first (ties by name)."""
+    return _most_frequent_first(Counter(reasons))
+
+
 def describe_counts(counts: dict[str, int]) -> str:
     """`timeout 2, server_error 1`: fault reasons by count, most frequent first."""
-    return ", ".join(f"{reason} {n}" for reason, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+    return ", ".join(f"{reason} {n}" for reason, n in _most_frequent_first(counts).items())

@@ -185,6 +185,21 @@ def model_facts(config: ModelConfig) -> dict[str, Any]:
     return dict(entry) if isinstance(entry, dict) else {}
 
 
+def token_price(config: ModelConfig, tokens_in: int, tokens_out: int) -> float | None:
+    """Dollars for the tokens at the model's prices (the config's own, else LiteLLM's map); None when unpriced."""
+    if config.is_oracle:
+        return 0.0
+    if config.input_cost_per_token is not None and config.output_cost_per_token is not None:
+        return tokens_in * config.input_cost_per_token + tokens_out * config.output_cost_per_token
+    litellm = offline_litellm()
+    try:
+        cost_in, cost_out = litellm.cost_per_token(model=config.name, prompt_tokens=tokens_in,
+                                                   completion_tokens=tokens_out)
+    except Exception:  # LiteLLM raises for a model its map does not price
+        return None
+    return float(cost_in) + float(cost_out)
+
+
 def model_max_output_tokens(config: ModelConfig) -> int | None:
     """The model's output-token maximum: the config's own, else LiteLLM's model map (None when unknown)."""
     if config.max_output_tokens is not None:

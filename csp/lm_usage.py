@@ -5,6 +5,10 @@ from __future__ import annotations
 
 from pydantic import BaseModel, Field
 
+# Text per token, as a rough rule for English and code where no tokenizer is at hand (none is fetched
+# offline): the oracle's token counts, and the cost estimates made before any call, use it.
+CHARS_PER_TOKEN = 4
+
 
 class CallSettings(BaseModel):
     """The settings one role's calls were actually made with."""

@@ -16,10 +16,10 @@ import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 from pydantic import BaseModel
 
-from csp.lm import ModelConfig, offline_litellm
+from csp.lm import ModelConfig, token_price
+from csp.lm_usage import CHARS_PER_TOKEN
 from csp.optimize.settings import OptimizerConfig
 
-CHARS_PER_TOKEN = 4  # the rule of thumb the oracle's token counts use too (csp.oracle.engine)
 REFLECTION_EXAMPLES = 3  # examples a reflection or proposal prompt shows (GEPA's default minibatch)
 
 
@@ -134,21 +134,6 @@ def prompt_chars(predictor: dspy.Predict, question: str) -> int:
     return sum(len(str(m.get("content") or "")) for m in messages)
 
 
-def price(config: ModelConfig, tokens_in: int, tokens_out: int) -> float | None:
-    """Dollars for the tokens at the model's prices (config's own, else LiteLLM's map); None when unpriced."""
-    if config.is_oracle:
-        return 0.0
-    if config.input_cost_per_token is not None and config.output_cost_per_token is not None:
-        return tokens_in * config.input_cost_per_token + tokens_out * config.output_cost_per_token
-    litellm = offline_litellm()
-    try:
-        cost_in, cost_out = litellm.cost_per_token(model=config.name, prompt_tokens=tokens_in,
-                                                   completion_tokens=tokens_out)
-    except Exception:  # LiteLLM raises for a model its map does not price
-        return None
-    return float(cost_in) + float(cost_out)
-
-
 def estimate(config: OptimizerConfig, optimizer: Any, program: dspy.Module, roles_of: dict[str, str],
              models: dict[str, ModelConfig], proposer: ModelConfig, questions: list[str], n_train: int, n_dev: int,
              *, reply_tokens: int, max_rounds: int | None) -> Estimate:
@@ -169,13 +154,13 @@ def estimate(config: OptimizerConfig, optimizer: Any, program: dspy.Module, role
         t_in = int(calls * (size + demos * (question / CHARS_PER_TOKEN + reply_tokens)))
         t_out = calls * min(reply_tokens, model.max_tokens)
         tokens_in, tokens_out, per_rollout = tokens_in + t_in, tokens_out + t_out, per_rollout + 1
-        dollars = price(model, t_in, t_out)
+        dollars = token_price(model, t_in, t_out)
         priced, cost = priced and dollars is not None, cost + (dollars or 0.0)
     instructions = sum(len(p.signature.instructions) for p in program.predictors()) / max(per_rollout, 1)
     p_in = int(plan.proposer_calls * ((instructions + REFLECTION_EXAMPLES * question) / CHARS_PER_TOKEN
                                       + REFLECTION_EXAMPLES * reply_tokens))
     p_out = plan.proposer_calls * min(reply_tokens, proposer.max_tokens)
-    dollars = price(proposer, p_in, p_out)
+    dollars = token_price(proposer, p_in, p_out)
     priced, proposer_cost = priced and dollars is not None, dollars or 0.0
     calls = plan.total * per_rollout + plan.proposer_calls
     return Estimate(optimizer=config.name, rollouts=plan, calls_per_rollout=per_rollout, rounds_factor=factor,

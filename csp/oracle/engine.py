@@ -28,6 +28,7 @@ from dspy.signatures.field import OutputField
 from pydantic import BaseModel, ConfigDict, Field
 
 from csp.context import PredictorCall, current_call, current_instance, evaluated_instance
+from csp.lm_usage import CHARS_PER_TOKEN
 from csp.oracle import roles, steps  # noqa: F401  (registers the responders)
 from csp.oracle.registry import OracleError, responder_for
 from csp.oracle.roles import fence
@@ -97,8 +98,8 @@ class OracleEngine:
             self.calls += 1
         # Token counts are those of the text exchanged (4 characters a token), so transcripts show
         # sizes; the oracle has no price and reports none.
-        usage = Usage(input_tokens=(len(system) + len(user)) // 4, output_tokens=len(text) // 4,
-                      total_tokens=(len(system) + len(user) + len(text)) // 4)
+        usage = Usage(input_tokens=(len(system) + len(user)) // CHARS_PER_TOKEN, output_tokens=len(text) // CHARS_PER_TOKEN,
+                      total_tokens=(len(system) + len(user) + len(text)) // CHARS_PER_TOKEN)
         return Response(id=None, model=ORACLE_NAME, message=Message.assistant([TextPart(text)]),
                         finish_reason="stop", usage=usage)
 

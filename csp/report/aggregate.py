@@ -9,6 +9,7 @@ from typing import TypeVar
 
 from pydantic import BaseModel, Field
 
+from csp.faults import count_reasons, describe_counts
 from csp.methods.base import method_label
 from csp.provenance import assignment
 from csp.report.load import Run
@@ -49,19 +50,6 @@ class Entry:
 
 
 UNCLASSIFIED = "unclassified"  # an older result's error, written before faults had a class
-
-
-def reason_counts(reasons: Iterable[str]) -> dict[str, int]:
-    """How often each reason occurs, most frequent first (ties by name)."""
-    counts: dict[str, int] = defaultdict(int)
-    for reason in reasons:
-        counts[reason] += 1
-    return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
-
-
-def format_reasons(counts: dict[str, int]) -> str:
-    """`timeout 3, server_error 1` ('' for none)."""
-    return ", ".join(f"{reason} {count}" for reason, count in counts.items())
 
 
 def model_fault_reason(record: ResultRecord) -> str | None:
@@ -112,7 +100,7 @@ class Stats(BaseModel):
         ratios = [r.ratio for r in records if r.success_strict and r.ratio is not None]
         tokens = sum(r.tokens_in + r.tokens_out for r in every)
         cost = sum(r.cost_usd for r in every)
-        faults = reason_counts(reason for r in records if (reason := model_fault_reason(r)) is not None)
+        faults = count_reasons(reason for r in records if (reason := model_fault_reason(r)) is not None)
         return cls(n=n, solved_strict=strict, solved_paper=paper, pct_strict=100 * strict / n if n else 0.0,
                    pct_paper=100 * paper / n if n else 0.0,
                    mean_ratio=sum(ratios) / len(ratios) if ratios else None, ratio_n=len(ratios),
@@ -124,15 +112,15 @@ class Stats(BaseModel):
                    cost_per_solved=cost / strict if strict else None,
                    model_faults=sum(faults.values()), model_fault_reasons=faults, truncated=faults.get("truncated", 0),
                    not_evaluated=len(skipped),
-                   not_evaluated_reasons=reason_counts(r.fault.reason if r.fault else "?" for r in skipped))
+                   not_evaluated_reasons=count_reasons(r.fault.reason if r.fault else "?" for r in skipped))
 
     def faults_cell(self) -> str:
         """The model faults, by reason: `3 (truncated 2, unparseable 1)`, or `0`."""
-        return f"{self.model_faults} ({format_reasons(self.model_fault_reasons)})" if self.model_faults else "0"
+        return f"{self.model_faults} ({describe_counts(self.model_fault_reasons)})" if self.model_faults else "0"
 
     def not_evaluated_cell(self) -> str:
         """The infrastructure faults, by reason: `4 (timeout 3, server_error 1)`, or `0`."""
-        return f"{self.not_evaluated} ({format_reasons(self.not_evaluated_reasons)})" if self.not_evaluated else "0"
+        return f"{self.not_evaluated} ({describe_counts(self.not_evaluated_reasons)})" if self.not_evaluated else "0"
 
 
 def _mtime(run: Run) -> float:

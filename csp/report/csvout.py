@@ -6,9 +6,10 @@ import csv
 from pathlib import Path
 from typing import Any
 
+from csp.faults import describe_counts
 from csp.provenance import oracle_roles
 from csp.report import published as pub
-from csp.report.aggregate import UNCLASSIFIED, Entry, format_reasons, group, stats
+from csp.report.aggregate import UNCLASSIFIED, Entry, group, stats
 
 RUN_KEYS = ["run", "path", "task", "method", "method_name", "model", "roles", "oracle_roles", "is_oracle", "split",
             "max_rounds", "program"]
@@ -38,7 +39,7 @@ def _stats_fields(members: list[Entry]) -> dict[str, Any]:
     fields = stats(members).model_dump()
     for key, value in fields.items():
         if isinstance(value, dict):
-            fields[key] = format_reasons(value).replace(", ", "; ")
+            fields[key] = describe_counts(value).replace(", ", "; ")
     return fields
 
 

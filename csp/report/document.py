@@ -5,9 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from csp.faults import count_reasons, describe_counts
 from csp.methods.base import UPPER_BOUND
 from csp.provenance import assignment, oracle_roles
-from csp.report.aggregate import COUNT_ONCE_RULE, Entry, format_reasons, model_label, reason_counts
+from csp.report.aggregate import COUNT_ONCE_RULE, Entry, model_label
 from csp.report.load import Run
 from csp.report.plots import Plot, plots_for
 from csp.report.published import SOURCE
@@ -78,12 +79,12 @@ def _fault_note(items: list[Entry]) -> list[str]:
     faulted = [e.record for e in items if e.record.evaluated and e.record.fault is not None]
     lines = []
     if skipped:
-        reasons = format_reasons(reason_counts(r.fault.reason if r.fault else "?" for r in skipped))
+        reasons = describe_counts(count_reasons(r.fault.reason if r.fault else "?" for r in skipped))
         lines.append(f"Not evaluated: {len(skipped)} ({reasons}). An infrastructure fault is not a result: these "
                      "instances are left out of every success rate and its instance count; resuming the run tries "
                      "them again.")
     if faulted:
-        reasons = format_reasons(reason_counts(r.fault.reason for r in faulted if r.fault))
+        reasons = describe_counts(count_reasons(r.fault.reason for r in faulted if r.fault))
         lines.append(f"Model faults: {len(faulted)} ({reasons}). The model's own reply ended these instances; "
                      "they are evaluated and failed.")
     return lines

@@ -94,14 +94,15 @@ class Evaluation(Evaluator):
     def run(self) -> list[ResultRecord]:
         """Evaluate every selected instance not already finished; `self.end` says how the run ended."""
         selected = {i.id for i in self.instances}
-        done = self.results.finished_ids() & selected
+        before = [r for r in self.results.read() if r.instance_id in selected]  # one read of the file at start
+        done = {r.instance_id for r in before if r.evaluated}
         todo = [inst for inst in self.instances if inst.id not in done]
         # Every attempt was paid for, those that met an infrastructure fault too.
         self.budget.spent = self.results.spent_usd(selected)
         if self.budget.cap is not None and todo:
             self.budget.first_estimate = first_instance_estimate(self.roles, self.program,
                                                                  self.task.prompt(todo[0]))
-        retried = [r.instance_id for r in self.results.read() if r.instance_id in selected and not r.evaluated]
+        retried = [r.instance_id for r in before if not r.evaluated]
         if done or retried:
             again = f" ({len(retried)} of them again after infrastructure faults)" if retried else ""
             self.echo(f"resuming: {len(done)} instances already finished, {len(todo)} to go{again}")

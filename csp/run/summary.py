@@ -6,11 +6,11 @@ infrastructure fault has no result, and is counted apart as not evaluated, with 
 
 from __future__ import annotations
 
-from collections import Counter, defaultdict
+from collections import defaultdict
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from csp.faults import describe_counts
+from csp.faults import count_reasons, describe_counts
 from csp.provenance import LoadedProgram, RoleModel, oracle_roles
 from csp.run.results import ResultRecord
 
@@ -102,7 +102,7 @@ def _reasons(records: list[ResultRecord]) -> str:
     """`3 (timeout 2, auth 1)`: how many records, by fault reason; `-` for none."""
     if not records:
         return "-"
-    return f"{len(records)} ({describe_counts(Counter(r.fault.reason if r.fault else 'lm_error' for r in records))})"
+    return f"{len(records)} ({describe_counts(count_reasons(r.fault.reason if r.fault else 'lm_error' for r in records))})"
 
 
 def write_summary(out_dir: Path, records: list[ResultRecord], *, title: str, oracle: bool,
