@@ -1,4 +1,4 @@
-"""`python -m csp.tasks`: list, show, solve, validate, generate, verify and render instances; import families; create one.
+"""`python -m csp.tasks`: list, show, solve, validate, generate, verify, render and export instances; import families; create one.
 
 Every command works for any registered task through the Task contract and the instance store.
 Commands live in `COMMANDS`; add one with the `@command(name, help, *arguments)` decorator.
@@ -417,6 +417,8 @@ def cmd_import_pddl(args: argparse.Namespace) -> int:
         raise UsageError(f"{args.name!r} is a built-in task; choose another --name")
     if not Path(args.domain).is_file():
         raise UsageError(f"domain file not found: {args.domain}")
+    if not args.budget > 0:
+        raise UsageError(f"--budget must be a positive number of seconds, got {args.budget:g}")
     try:
         report = import_pddl(Path(args.domain), args.problems, args.name, args.budget, skip_bad=args.skip_bad,
                              progress=progress)
@@ -424,6 +426,35 @@ def cmd_import_pddl(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from exc
     print(report.summary())
     return EXIT_OK if report.imported else EXIT_FAIL
+
+
+# -- export -----------------------------------------------------------------------------------
+@command(
+    "export",
+    "write a task's instances (prompt, id, tier, problem) for other harnesses, and their references as a "
+    "separate file; prints both paths",
+    TASK,
+    arg("--format", dest="fmt", choices=["jsonl", "parquet"], default="jsonl", help="file format (default jsonl)"),
+    arg("--split", default="test", help="which split (default test)"),
+    arg("--out", default="exports", metavar="DIR", help="folder to write into (default exports/)"),
+)
+def cmd_export(args: argparse.Namespace) -> int:
+    from csp.tasks.export import export_instances
+
+    task = get_task(args.task)
+    try:
+        instances = store.load_instances(args.task, args.split)
+    except KeyError as exc:  # an unknown split
+        raise UsageError(str(exc.args[0])) from exc
+    if not instances:
+        raise UsageError(f"{args.task} has no instances in split {args.split!r}")
+    try:
+        files = export_instances(task, instances, args.split, Path(args.out), args.fmt)
+    except ImportError as exc:  # parquet without pyarrow
+        raise UsageError(str(exc)) from exc
+    print(f"{files.count} instances -> {files.instances}")
+    print(f"{files.with_reference} references -> {files.references}")
+    return EXIT_OK
 
 
 # -- new --------------------------------------------------------------------------------------
