@@ -72,7 +72,7 @@ def import_pddl(domain: Path, problems: list[str], name: str, budget_s: float, *
                 progress: Callable[[list, str], Iterable] = lambda items, desc: items) -> ImportReport:
     """Read, check and solve every problem, then write the family (an existing one is replaced)."""
     from csp.tasks.pddl.family import PddlTask
-    from csp.tasks.pddl.references import solve
+    from csp.tasks.pddl.references import NoPlan, solve
 
     if not name.isidentifier():
         raise PddlError(f"--name {name!r} must be an identifier (letters, digits, underscores)")
@@ -95,7 +95,9 @@ def import_pddl(domain: Path, problems: list[str], name: str, budget_s: float, *
     for (path, text, n), tier in progress(list(zip(read, tiers, strict=True)), f"import {name}"):
         try:
             reference, _steps = solve(domain_text, text, budget_s)
-        except RuntimeError as exc:
+        except NoPlan as exc:
+            if not skip_bad:
+                raise PddlError(f"{path}: {exc}") from exc
             report.rejected.append(f"{path}: {exc}")
             continue
         index = counters.get(tier, 0)

@@ -13,6 +13,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+from csp.tasks.pddl import up_text
 from csp.tasks.pddl.models import Domain, Fact, Literal, Parameter, Predicate, Problem, Schema
 
 # unified-planning problem-kind features a domain may have, and the requirement behind the others.
@@ -76,7 +77,20 @@ def _reader() -> Any:
     return PDDLReader()
 
 
+def _checked(text: str, file: str) -> None:
+    """One line naming what unified-planning's reader would misreport: an unmatched parenthesis, an unreadable
+    requirement."""
+    found = up_text.balance_problem(text)
+    if found is not None:
+        raise PddlError(f"{file}: line {found.line}: {found.message}")
+    found = up_text.requirement_problem(text)
+    if found is not None:
+        raise UnsupportedPddl(f"{file}: line {found.line}: {found.message}; supported is {SUPPORTED}")
+
+
 def _parse(domain_text: str, problem_text: str | None) -> Any:
+    if problem_text is not None:
+        problem_text = up_text.rename_clashing_objects(domain_text, up_text.goal_after_init(problem_text))
     with _LOCK, warnings.catch_warnings():  # the reader keeps state while it parses
         warnings.simplefilter("ignore")  # its notes (reused names, deprecations) are not the user's errors
         return _reader().parse_problem_string(domain_text, problem_text)
@@ -84,6 +98,7 @@ def _parse(domain_text: str, problem_text: str | None) -> Any:
 
 @functools.lru_cache(maxsize=16)
 def _domain_only(domain_text: str, domain_file: str) -> Any:
+    _checked(domain_text, domain_file)
     try:
         domain = _parse(domain_text, None)
     except Exception as exc:  # pyparsing and the reader's own errors: one line for the user
@@ -99,6 +114,7 @@ def up_problem(domain_text: str, problem_text: str | None, domain_file: str = "d
     domain = _domain_only(domain_text, domain_file)
     if problem_text is None:
         return domain
+    _checked(problem_text, problem_file)
     try:
         problem = _parse(domain_text, problem_text)
     except Exception as exc:
@@ -142,7 +158,7 @@ def _term(node: Any) -> str:
     if node.is_parameter_exp():
         return "?" + node.parameter().name.lower()
     if node.is_object_exp():
-        return node.object().name.lower()
+        return up_text.csp_name(node.object().name)
     raise UnsupportedPddl(f"term {node} is neither a parameter nor an object; supported is {SUPPORTED}")
 
 
@@ -175,7 +191,7 @@ def domain_model(problem: Any) -> Domain:
 
 def problem_model(problem: Any) -> Problem:
     """The problem part (objects, true initial facts, goal literals) of a unified-planning Problem."""
-    objects = {o.name.lower(): _type_name(o.type) for o in problem.all_objects}
+    objects = {up_text.csp_name(o.name): _type_name(o.type) for o in problem.all_objects}
     init: set[Fact] = set()
     for fluent, value in problem.explicit_initial_values.items():
         if value.is_bool_constant() and value.bool_constant_value():

@@ -16,17 +16,32 @@ from pydantic import BaseModel
 from csp.tasks.base import Reference
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.reader import up_problem
+from csp.tasks.pddl.up_text import csp_name
 
 _F_LAYER = re.compile(r"\bf = (\d+)")
 _INITIAL_H = re.compile(r"Initial heuristic value for lmcut: (\d+)")
 DEFAULT_BUDGET_S = 2.0
 
 
+class NoPlan(RuntimeError):
+    """Fast Downward returned no plan: `Unsolvable` when it proved there is none, `OutOfBudget` otherwise."""
+
+
+class Unsolvable(NoPlan):
+    """The search space was exhausted: no plan exists."""
+
+
+class OutOfBudget(NoPlan):
+    """No plan within the time budget: a larger budget may find one."""
+
+
 class FdRun(BaseModel):
-    """One Fast Downward run: its plan (if any), whether it finished, and the bound its log shows."""
+    """One Fast Downward run: its plan (if any), whether it finished, whether it proved that no plan
+    exists, and the bound its log shows."""
 
     steps: list[GroundAction] | None
     finished: bool
+    unsolvable: bool = False
     bound: int
     seconds: float
 
@@ -49,15 +64,16 @@ def _run(domain_text: str, problem_text: str, *, search: str | None, alias: str 
     bound = max([0, *map(int, _F_LAYER.findall(log)), *map(int, _INITIAL_H.findall(log))])
     steps = None
     if result.plan is not None:
-        steps = [GroundAction(name=a.action.name.lower(), args=tuple(str(p).lower() for p in a.actual_parameters))
+        steps = [GroundAction(name=a.action.name.lower(), args=tuple(csp_name(str(p)) for p in a.actual_parameters))
                  for a in result.plan.actions]
     finished = result.status.name in {"SOLVED_SATISFICING", "SOLVED_OPTIMALLY"} and "Solution found" in log
-    return FdRun(steps=steps, finished=finished, bound=bound, seconds=seconds)
+    return FdRun(steps=steps, finished=finished, unsolvable=result.status.name == "UNSOLVABLE_PROVEN", bound=bound,
+                 seconds=seconds)
 
 
 def solve(domain_text: str, problem_text: str, budget_s: float | None = None,
           fallback: tuple[str, float] | None = None) -> tuple[Reference, list[GroundAction]]:
-    """The reference of a problem and its plan; RuntimeError when no planner finds a plan.
+    """The reference of a problem and its plan; Unsolvable or OutOfBudget when no planner finds a plan.
 
     `fallback` is a second optimal search (an A* configuration and its budget) tried when LM-cut
     does not finish in time, for families whose spec asks every instance to be proven."""
@@ -70,6 +86,9 @@ def solve(domain_text: str, problem_text: str, budget_s: float | None = None,
     seconds, bound = 0.0, 0
     for search, limit, label in runs:
         run = _run(domain_text, problem_text, search=search, alias=None, budget_s=limit)
+        if run.unsolvable:
+            raise Unsolvable(f"Fast Downward proved the problem unsolvable: A* with {label} exhausted the search "
+                             f"space in {run.seconds:.1f} s")
         seconds += run.seconds
         bound = max(bound, run.bound)
         if run.finished and run.steps is not None:
@@ -77,9 +96,15 @@ def solve(domain_text: str, problem_text: str, budget_s: float | None = None,
             return Reference(answer=plan_text(run.steps), cost=cost, lower_bound=cost, proven=True,
                              bound_method=f"A* with {label} (admissible) completed: the plan is optimal",
                              solver=f"fast-downward {search}", seconds=round(seconds, 3)), run.steps
-    lama = _run(domain_text, problem_text, search=None, alias="lama-first", budget_s=max(budget, 30.0))
+    lama_budget = max(budget, 30.0)
+    lama = _run(domain_text, problem_text, search=None, alias="lama-first", budget_s=lama_budget)
+    if lama.unsolvable:
+        raise Unsolvable(f"Fast Downward proved the problem unsolvable: LAMA exhausted the search space in "
+                         f"{lama.seconds:.1f} s")
     if lama.steps is None:
-        raise RuntimeError("Fast Downward found no plan (A* and LAMA)")
+        tried = ", ".join(f"A* with {r[2]} {r[1]:g} s" for r in runs)
+        raise OutOfBudget(f"Fast Downward found no plan within its budget ({tried}, LAMA {lama_budget:g} s); "
+                          f"the problem may still be solvable with a larger --budget")
     cost = float(len(lama.steps))
     low = min(float(bound), cost)
     return Reference(answer=plan_text(lama.steps), cost=cost, lower_bound=low, proven=low >= cost,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.reader import up_problem
+from csp.tasks.pddl.up_text import csp_name
 
 
 def up_valid(domain_text: str, problem_text: str, steps: list[GroundAction]) -> bool:
@@ -14,7 +15,7 @@ def up_valid(domain_text: str, problem_text: str, steps: list[GroundAction]) -> 
     get_environment().credits_stream = None
     problem = up_problem(domain_text, problem_text)
     actions = {a.name.lower(): a for a in problem.actions}
-    objects = {o.name.lower(): o for o in problem.all_objects}
+    objects = {csp_name(o.name): o for o in problem.all_objects}
     try:
         plan = SequentialPlan([ActionInstance(actions[s.name], tuple(objects[o] for o in s.args)) for s in steps])
     except Exception:  # an unknown action or object, a wrong arity or type: no such plan exists
