@@ -20,6 +20,12 @@ def build_method(config: dict[str, Any], task: Task) -> dspy.Module:
     """Instantiate the method a `conf/method` config names, rejecting parameters it does not take."""
     kind = config.get("kind") or config["name"]
     cls = method_class(kind)
+    refusal = getattr(cls, "refusal", None)  # a method that needs what not every task has says so first
+    reason = refusal(task) if refusal is not None else None
+    if reason:
+        from csp.methods.planning import MethodDoesNotApply
+
+        raise MethodDoesNotApply(reason)
     params = {k: v for k, v in config.items() if k not in RUN_KEYS}
     accepted = inspect.signature(cls.__init__).parameters
     unknown = sorted(set(params) - set(accepted))

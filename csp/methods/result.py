@@ -115,6 +115,17 @@ class ProgramWrite(ProgramStep):
     kind: Literal["write_program"] = "write_program"
 
 
+class PlannerStep(ProgramStep):
+    """One sandboxed run of a code-planning method (LLM+P, ToS, AutoToS, generalized planning): what the model
+    wrote (a program, or a PDDL problem as `program`), the run, its reason code and the feedback it led to."""
+
+    kind: Literal["planner"] = "planner"
+    phase: str = ""
+    reason: str | None = None
+    feedback: str = ""
+    instance_id: str | None = None  # the instance the run was on, when not the one evaluated (a training problem)
+
+
 class CheckRun(Step):
     """One CheckLLM attempt: its checking program and that program's run on the answer, or why there was none."""
 
@@ -212,7 +223,7 @@ class FaultStep(Step):
     _DATA_FIELD: ClassVar[str | None] = "fault"
 
 
-AnyStep = Annotated[ProgramRun | ProgramWrite | CheckRun | ValidatorCheck | ComplexityCheck | SteerDecision | ToolCall
+AnyStep = Annotated[ProgramRun | ProgramWrite | PlannerStep | CheckRun | ValidatorCheck | ComplexityCheck | SteerDecision | ToolCall
                     | FinalAnswer | DirectAnswer | StepChoice | StepProposal | StepReview | FaultStep,
                     Field(discriminator="kind")]
 

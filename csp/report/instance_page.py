@@ -76,6 +76,7 @@ def instance_html(entry: Entry, transcript: InstanceTranscript | None, *, plan_i
                f"{r.cached_tokens_in}/{r.cached_tokens_out}, ${r.cached_cost_usd:.4f}</td></tr>"]
               if r.cached_calls else []),
             f"<tr><td>tier, split, run</td><td>{r.tier}, {escape(r.split)}, {escape(str(entry.run.path))}</td></tr>",
+            *([f"<tr><td>source file</td><td class=\"source\">{escape(r.source)}</td></tr>"] if r.source else []),
             "<tr><td>roles</td><td>" + escape("; ".join(f"{role}: {m.tag} ({m.name})" for role, m in r.roles.items()))
             + "</td></tr>",
             *([f"<tr><td>program</td><td>{escape(r.program.describe())}</td></tr>"] if r.program else [])]

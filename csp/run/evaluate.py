@@ -209,7 +209,7 @@ class Evaluator:
         usage = usage_of([e for lm in lms.values() for e in lm.history])
         record = ResultRecord(
             instance_id=instance.id, task=self.task.name, tier=instance.tier, split=self.settings.split,
-            variant=self.settings.variant,
+            source=instance.origin(), variant=self.settings.variant,
             method=self.settings.method.name, model=self.model_label, is_oracle=self.is_oracle,
             roles=self.role_models, method_label=self.method_label, program=self.loaded_program,
             finished_at=datetime.now(UTC),

@@ -28,6 +28,7 @@ class ResultRecord(BaseModel):
     task: str
     tier: int
     split: str
+    source: str | None = Field(default=None, description="the file an imported instance came from (instance-17.pddl)")
     variant: str = Field(default="plain", description="the prompt vocabulary: plain, or mystery (renamed words)")
     method: str
     model: str

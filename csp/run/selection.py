@@ -8,13 +8,18 @@ from csp.tasks.base import Instance
 def select(instances: list[Instance], *, n: int | None, tiers: list[int] | None, ids: list[str] | None) -> list[Instance]:
     """The instances a run evaluates, in stored order; unknown ids and tiers are errors."""
     chosen = instances
+    # An empty list selects nothing; running everything instead would be a surprise (and, with a real model, a bill).
+    for name, given in (("ids", ids), ("tiers", tiers)):
+        if given is not None and not given:
+            raise ValueError(f"{name}=[] selects no instance: name some (e.g. ids=[t1_00] or tiers=[1,2]), "
+                             f"or leave {name} out to run every instance")
     if ids:
-        known = {inst.id for inst in instances}
+        known = {name for inst in instances for name in inst.names()}  # an id, or an imported file's name
         missing = [i for i in ids if i not in known]
         if missing:
             raise ValueError(f"unknown instance ids: {', '.join(missing)}")
         wanted = set(ids)
-        chosen = [inst for inst in chosen if inst.id in wanted]
+        chosen = [inst for inst in chosen if wanted.intersection(inst.names())]
     if tiers:
         present = {inst.tier for inst in instances}
         missing_tiers = [t for t in tiers if t not in present]

@@ -76,9 +76,17 @@ class Instance(BaseModel):
     seed: int
     reference: Reference | None = None
 
+    def origin(self) -> str | None:
+        """The file the instance was imported from, if it was imported (PDDL families keep it)."""
+        return None
+
+    def names(self) -> tuple[str, ...]:
+        """What a user may call the instance by: its id (imported families add their source file's name)."""
+        return (self.id,)
+
     def content_key(self) -> str:
-        """A canonical text of the problem alone (no id, seed or reference), for distinctness."""
-        data = self.model_dump(mode="json", exclude={"id", "seed", "tier", "reference"})
+        """A canonical text of the problem alone (no id, seed, source or reference), for distinctness."""
+        data = self.model_dump(mode="json", exclude={"id", "seed", "tier", "reference", "source"})
         return repr(sorted(data.items()))
 
 

@@ -134,6 +134,9 @@ def find_instance(task_name: str, ref: str, split: str = "test") -> Instance:
     for candidate in (instances_dir(task_name, split) / f"{ref}.yaml",):
         if candidate.exists():
             return read_instance(task, candidate)
+    named = [inst for inst in load_instances(task_name, split) if ref in inst.names()]  # an imported file's name
+    if named:
+        return named[0]
     raise SpecError(f"no instance {ref!r} for task {task_name!r} (give an id such as t1_00 or a YAML path)")
 
 

@@ -124,3 +124,24 @@ def test_a_search_out_of_time_is_not_called_unsolvable(monkeypatch):
     monkeypatch.setattr(references, "_run", lambda *a, **k: FdRun(steps=None, finished=False, bound=3, seconds=1.0))
     with pytest.raises(OutOfBudget, match=r"no plan within its budget \(A\* with LM-cut 1 s, LAMA 30 s\).*larger --budget"):
         solve(GRIPPER, PROBLEM, budget_s=1)
+
+
+def test_imported_problems_keep_their_file_names_and_answer_to_them(family_dirs):
+    from csp.run.selection import select
+    from csp.tasks.store import find_instance, instances_hash
+
+    (family_dirs / "domain.pddl").write_text(GRIPPER)
+    folder = family_dirs / "problems"
+    folder.mkdir()
+    (folder / "instance-17.pddl").write_text(PROBLEM)
+    (folder / "instance-3.pddl").write_text(PROBLEM.replace("b1 - ball", "b1 b2 - ball").replace("(at b1 r1))", "(at b1 r1) (at b2 r2))"))
+    assert cli.main(["import-pddl", str(family_dirs / "domain.pddl"), str(folder), "--name", "mine"]) == 0
+    instances = load_instances("mine")
+    assert sorted(i.source for i in instances) == ["instance-17.pddl", "instance-3.pddl"]
+    by_name = find_instance("mine", "instance-17")
+    assert by_name.source == "instance-17.pddl" and find_instance("mine", "instance-17.pddl") == by_name
+    assert [i.id for i in select(instances, n=None, tiers=None, ids=["instance-3"])] == [
+        next(i.id for i in instances if i.source == "instance-3.pddl")]
+    unnamed = [i.model_copy(update={"source": None}) for i in instances]
+    assert "source" not in unnamed[0].model_dump()  # instances made before names were kept hash as they did
+    assert instances_hash(unnamed) != instances_hash(instances)

@@ -8,7 +8,7 @@ import re
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, RootModel
+from pydantic import BaseModel, ConfigDict, Field, RootModel, SerializerFunctionWrapHandler, model_serializer
 
 from csp.tasks.base import (
     Action,
@@ -64,10 +64,29 @@ class PddlLimits(BaseModel):
 
 
 class PddlInstance(Instance):
-    """One problem of a PDDL family: its problem text and how many objects it has (the tier measure)."""
+    """One problem of a PDDL family: its problem text, how many objects it has (the tier measure) and, when
+    imported, the file it came from."""
 
     problem: str
     objects: int
+    source: str | None = Field(default=None, description="the imported problem file's name (instance-17.pddl)")
+
+    def origin(self) -> str | None:
+        return self.source
+
+    def names(self) -> tuple[str, ...]:
+        """The id, and for an imported problem its file's name with and without `.pddl`."""
+        if self.source is None:
+            return (self.id,)
+        return (self.id, self.source, self.source.removesuffix(".pddl"))
+
+    @model_serializer(mode="wrap")
+    def _source_only_when_known(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        # Instances made before sources were kept serialise as they did, so their benchmark hash holds.
+        data: dict[str, Any] = handler(self)
+        if self.source is None:
+            data.pop("source", None)
+        return data
 
 
 def domain_file(task_name: str) -> Path:

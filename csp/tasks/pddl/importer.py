@@ -103,7 +103,7 @@ def import_pddl(domain: Path, problems: list[str], name: str, budget_s: float, *
         index = counters.get(tier, 0)
         counters[tier] = index + 1
         instances.append(PddlInstance(task=name, id=instance_id(tier, index), tier=tier, seed=0, problem=text,
-                                      objects=n, reference=reference))
+                                      objects=n, reference=reference, source=path.name))
         report.seconds.append(reference.seconds)
     _write(name, domain_text, instances, budget_s, sorted(counters))
     PddlTask(name)  # the family now resolves by name
