@@ -1,9 +1,10 @@
 """The first process of every sandboxed program: drops privileges, runs main.py, reports how it ended.
 
-Run as `python -s -B -c <this source> STATUS_FD UID BPF_FD REAPER`. It forks once: the child
+Run as `python -s -B -c <this source> STATUS_FD UID BPF_FD REAPER CPU_S`. It forks once: the child
 becomes the program (uid UID when >= 0, the seccomp filter from BPF_FD when >= 0, then main.py run as
 `__main__` in the same, already started interpreter, so no second start-up is paid); the parent
-waits, and writes the child's own wait status and rusage as JSON to STATUS_FD, a pipe the
+waits, and writes the child's own wait status, rusage and its waited-for children's CPU time (apart
+from its own) as a Python literal to STATUS_FD, a pipe the
 program cannot reach (it is closed in the child, and the parent is another uid or not dumpable).
 Under bubblewrap the parent is pid 1, so everything the program started dies when it returns;
 elsewhere (REAPER=1) it is a child subreaper and kills every descendant left before it reports.
@@ -11,6 +12,7 @@ elsewhere (REAPER=1) it is a child subreaper and kills every descendant left bef
 
 import os
 import sys
+import time
 
 
 def _libc():
@@ -79,15 +81,68 @@ def _kill_descendants() -> None:
                 return
 
 
+def _cpu_clock(pid: int) -> int:
+    """The clock id of process `pid`'s CPU time (MAKE_PROCESS_CPUCLOCK(pid, CPUCLOCK_SCHED) of the kernel)."""
+    return ((~pid) << 3) | 2
+
+
+def _children_cpu(pid: int) -> float:
+    """CPU seconds of the children the exited, unreaped program waited for (cutime + cstime, proc(5) 16-17)."""
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as handle:
+            fields = handle.read().rpartition(b")")[2].split()
+    except OSError:
+        return 0.0
+    return (int(fields[13]) + int(fields[14])) / os.sysconf("SC_CLK_TCK")
+
+
+def _wait(pid: int, cpu_limit: float) -> dict:
+    """Reap until the program is gone, killing it once its own CPU time (children's apart) reaches `cpu_limit`.
+
+    The scheduler's exact runtime of the program's threads is read from its CPU clock; RLIMIT_CPU, a
+    second higher, only backs this up (the kernel checks it against tick samples, which ran 10% ahead
+    of the exact figure with three busy threads)."""
+    import signal
+
+    clock, cpus = _cpu_clock(pid), max(1, len(os.sched_getaffinity(0)))
+    status, usage, own, children, cpu_killed = None, None, 0.0, 0.0, False
+    while status is None:
+        try:
+            # WNOWAIT: an exited program stays a zombie a moment, so its CPU figures can still be read.
+            got = os.waitid(os.P_ALL, 0, os.WEXITED | os.WNOWAIT | os.WNOHANG)
+        except ChildProcessError:
+            break
+        if got is None:
+            used = time.clock_gettime(clock)
+            if used >= cpu_limit and not cpu_killed:
+                os.kill(pid, signal.SIGKILL)
+                cpu_killed = True
+            # Its threads cannot burn the rest in less wall time than this; SIGCHLD (blocked) wakes us sooner.
+            signal.sigtimedwait([signal.SIGCHLD], max(0.01, (cpu_limit - used) / cpus))
+            continue
+        if got.si_pid == pid:
+            own, children = time.clock_gettime(clock), _children_cpu(pid)
+        _, code, rusage = os.wait4(got.si_pid, 0)
+        if got.si_pid == pid:
+            status, usage = code, rusage
+    return {"status": status, "cpu": own, "children_cpu": children, "cpu_killed": cpu_killed,
+            "maxrss": usage.ru_maxrss if usage else 0}
+
+
 def _supervise() -> None:
     status_fd, uid, bpf_fd, reaper = (int(a) for a in sys.argv[1:5])
+    cpu_limit = float(sys.argv[5])
     if reaper:
         _libc().prctl(36, 1, 0, 0, 0)  # PR_SET_CHILD_SUBREAPER: orphans (setsid daemons) come to us
     if uid < 0:
         _libc().prctl(4, 0, 0, 0, 0)  # PR_SET_DUMPABLE 0: same uid, so keep /proc/<us>/fd closed to it
     sys.stdout.flush()
+    import signal
+
+    signal.pthread_sigmask(signal.SIG_BLOCK, [signal.SIGCHLD])  # for sigtimedwait in _wait
     pid = os.fork()
     if pid == 0:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGCHLD])
         os.close(status_fd)
         if uid >= 0:
             os.setgroups([])
@@ -101,19 +156,11 @@ def _supervise() -> None:
         os.close(bpf_fd)
     for fd in (0, 1, 2):
         os.close(fd)  # the program's pipes close when the program (not we) is done with them
-    status, usage = None, None
-    while status is None:
-        try:
-            got, code, rusage = os.wait4(-1, 0)
-        except ChildProcessError:
-            break
-        if got == pid:
-            status, usage = code, rusage
+    report = _wait(pid, cpu_limit)
     if reaper:
         _kill_descendants()
-    report = {"status": status, "cpu": usage.ru_utime + usage.ru_stime if usage else 0.0,
-              "maxrss": usage.ru_maxrss if usage else 0}
     os.write(status_fd, repr(report).encode())
+    status = report["status"]
     code = os.waitstatus_to_exitcode(status) if status is not None else 125
     os._exit(code if code >= 0 else 128 - code)
 

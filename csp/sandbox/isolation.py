@@ -203,7 +203,7 @@ def _safe_name(name: str) -> str:
 
 def rlimits(cfg: SandboxConfig, cgroup: bool) -> list[tuple[int, int, int]]:
     """(resource, soft, hard) limits set in the launched process just before exec."""
-    cpu = cfg.cpu_limit()
+    cpu = cfg.cpu_limit() + 1  # a backstop: the supervisor kills the program at cpu_seconds() exactly
     # With a cgroup the kernel bounds the whole tree; the per-process limits then only back it up
     # (an address-space limit would turn memory use into MemoryError instead of a counted kill).
     nproc = cfg.max_processes + (16 if cgroup else 0)
@@ -212,7 +212,7 @@ def rlimits(cfg: SandboxConfig, cgroup: bool) -> list[tuple[int, int, int]]:
         nproc += len(_processes(os.getuid()))
     mem = resource.RLIM_INFINITY if cgroup else cfg.memory_mb << 20
     fsize = cfg.max_file_mb << 20
-    # Soft = hard for CPU: the kernel then kills with SIGKILL at the limit, which the supervisor sees.
+    # Soft = hard for CPU: the kernel then kills with SIGKILL at the limit.
     return [(resource.RLIMIT_CPU, cpu, cpu), (resource.RLIMIT_AS, mem, mem), (resource.RLIMIT_NPROC, nproc, nproc),
             (resource.RLIMIT_NOFILE, cfg.max_open_files, cfg.max_open_files),
             (resource.RLIMIT_FSIZE, fsize, fsize), (resource.RLIMIT_CORE, 0, 0)]
@@ -251,10 +251,10 @@ def _processes(uid: int) -> list[int]:
     return found
 
 
-def _supervisor(python: str, uid: int | None, bpf_in_child: bool, reaper: bool) -> list[str]:
+def _supervisor(python: str, cfg: SandboxConfig, uid: int | None, bpf_in_child: bool, reaper: bool) -> list[str]:
     uid_arg = -1 if uid is None else uid
     return [python, "-s", "-B", "-c", SUPERVISOR, str(STATUS_FD), str(uid_arg),
-            str(SECCOMP_FD if bpf_in_child else -1), "1" if reaper else "0"]
+            str(SECCOMP_FD if bpf_in_child else -1), "1" if reaper else "0", repr(cfg.cpu_seconds())]
 
 
 def _readonly_names(cfg: SandboxConfig) -> list[tuple[str, str]]:
@@ -309,7 +309,7 @@ def _build_fallback(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], 
         for host, name in readonly:
             (links / name).symlink_to(host)
         extra["PYTHONPATH"] = str(links)
-    argv = [*prefix, *_supervisor(str(venv / "bin" / "python"), uid, has_bpf, reaper=True)]
+    argv = [*prefix, *_supervisor(str(venv / "bin" / "python"), cfg, uid, has_bpf, reaper=True)]
     setup: dict = {}
     if os.geteuid() == 0:
         view = _fallback_view()
@@ -463,8 +463,9 @@ def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], uid: int | None, fds
     if has_bpf:
         argv += ["--seccomp", str(SECCOMP_FD)]
     if uid is not None:
-        argv += ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID"]
-    argv += ["--", *_supervisor(python, uid, False, reaper=False)]
+        # CAP_KILL: the supervisor kills the program (another uid) at its CPU limit; it is lost with the uid change.
+        argv += ["--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "--cap-add", "CAP_KILL"]
+    argv += ["--", *_supervisor(python, cfg, uid, False, reaper=False)]
     return Launch(argv, scrubbed_env(WORKDIR, str(Path(python).parent), env), None, fds, setup=setup, uid=uid)
 
 

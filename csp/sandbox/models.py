@@ -28,10 +28,13 @@ class SandboxConfig(BaseModel):
     output_cap_bytes: int = Field(1 << 20, gt=0, description="kept bytes of stdout and of stderr")
     max_output_mb: int = Field(64, gt=0, description="total output after which the run is killed")
 
+    def cpu_seconds(self) -> float:
+        """CPU seconds the program itself gets (its children each have their own RLIMIT_CPU)."""
+        return self.cpu_s if self.cpu_s is not None else self.timeout_s + 1
+
     def cpu_limit(self) -> int:
-        """Whole seconds of CPU the program gets (rlimits are integral)."""
-        seconds = self.cpu_s if self.cpu_s is not None else self.timeout_s + 1
-        return max(1, int(-(-seconds // 1)))
+        """cpu_seconds() rounded up to whole seconds (rlimits are integral)."""
+        return max(1, int(-(-self.cpu_seconds() // 1)))
 
 
 class Execution(BaseModel):
@@ -42,10 +45,12 @@ class Execution(BaseModel):
     exit_code: int | None = Field(description="exit status; -N when killed by signal N (the supervisor's wait status)")
     timed_out: bool = False
     killed_reason: str | None = Field(
-        None, description="None, 'timeout', 'output' (we killed it), 'cpu', 'memory', 'processes' (a kernel "
-        "limit, from the wait status and the cgroup's counters), 'signal:N', 'launcher' or 'start'")
+        None, description="None, 'timeout', 'output' (we killed it), 'cpu' (RLIMIT_CPU on the program "
+        "itself), 'memory' (the program SIGKILLed with the cgroup's OOM counter up), 'processes' (the cgroup "
+        "refused a fork), 'signal:N', 'launcher' or 'start'")
     wall_s: float
-    cpu_s: float
+    cpu_s: float = Field(description="CPU seconds (user + system) of the program itself, its threads included")
+    children_cpu_s: float = Field(0.0, description="CPU seconds of the child processes the program waited for")
     peak_memory_mb: float
     stdout_truncated: bool = False
     stderr_truncated: bool = False

@@ -121,16 +121,18 @@ def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str 
     wall = time.monotonic() - start
     stderr = err.text("stderr")
     code: int | None = None
+    children_cpu, cpu_killed = 0.0, False
     if report is not None and report.get("status") is not None:
         code = os.waitstatus_to_exitcode(report["status"])
-        cpu, maxrss_kib = report["cpu"], report["maxrss"]
+        cpu, children_cpu, maxrss_kib = report["cpu"], report["children_cpu"], report["maxrss"]
+        cpu_killed = report["cpu_killed"] is True
     elif killed is None:
         killed = "memory" if usage and usage.oom_kills else "launcher"
         stderr += "\n[csp.sandbox: the program's supervisor did not report; exit status unknown]\n"
     peak = usage.peak_bytes / (1 << 20) if usage and usage.peak_bytes else maxrss_kib / 1024
     return Execution(
         stdout=out.text("stdout"), stderr=stderr, exit_code=code, timed_out=killed == "timeout",
-        killed_reason=killed or _reason(code, cpu, cfg, usage), wall_s=wall, cpu_s=cpu,
+        killed_reason=killed or _reason(code, cpu, cpu_killed, cfg, usage), wall_s=wall, cpu_s=cpu, children_cpu_s=children_cpu,
         peak_memory_mb=peak, stdout_truncated=out.truncated, stderr_truncated=err.truncated,
         isolation=mode, cgroup=group.mode if group else "none", seccomp=seccomp.bpf() is not None,
     )
@@ -213,17 +215,19 @@ def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig,
     return out, err, killed
 
 
-def _reason(code: int | None, cpu: float, cfg: SandboxConfig, usage: Usage | None) -> str | None:
+def _reason(code: int | None, cpu: float, cpu_killed: bool, cfg: SandboxConfig, usage: Usage | None) -> str | None:
     """Why a program that we did not kill ended badly, from facts only: its wait status and the kernel's counters.
 
-    What the program printed is never evidence: printing "MemoryError" or exiting with 137 is what it did."""
+    A limit is named only when its enforcement is what ended the program itself. What the program printed,
+    its exit status and its children's CPU are never evidence: printing "MemoryError", exiting with 137,
+    or waiting for children that burnt the CPU limit between them and then killing itself are what it did."""
     if code is None or code == 0:
         return None
-    if usage and usage.oom_kills:
-        return "memory"  # the kernel killed a process of this run at the memory limit
     signum = -code if code < 0 else 0
-    if signum in (signal.SIGXCPU, signal.SIGKILL) and cpu >= cfg.cpu_limit() - 0.1:
-        return "cpu"
+    if signum == signal.SIGKILL and usage and usage.oom_kills:
+        return "memory"  # the kernel's OOM killer, at the run's cgroup limit, is what sends SIGKILL here
+    if cpu_killed or (signum in (signal.SIGXCPU, signal.SIGKILL) and cpu >= cfg.cpu_seconds()):
+        return "cpu"  # the supervisor's kill at the limit, or RLIMIT_CPU's (its backstop) past it
     if usage and usage.pids_refused:
         return "processes"  # a fork or thread was refused at the cgroup's limit
     return f"signal:{signum}" if signum else None

@@ -11,8 +11,9 @@ import pytest
 from csp import sandbox
 from csp.sandbox import SandboxConfig, SlotPool, bounded_by, current_pool
 
-# The program reports the CPU-time limit it runs under.
-PROBE = "import resource; print(resource.getrlimit(resource.RLIMIT_CPU)[0])"
+# The program reports the CPU-time limit it runs under: its supervisor kills it at the limit, and
+# RLIMIT_CPU, the kernel's backstop, is one second above it.
+PROBE = "import resource; print(resource.getrlimit(resource.RLIMIT_CPU)[0] - 1)"
 
 
 def test_the_config_gives_the_limits_when_no_keyword_does():
