@@ -23,16 +23,12 @@ from __future__ import annotations
 
 from typing import Any, ClassVar
 
-import dspy
-
-from csp import sandbox
 from csp.episode import by_text, try_step
 from csp.methods import planning
 from csp.methods.base import extract_code
 from csp.methods.registry import register_method
 from csp.methods.result import MethodResult, PlannerStep, Transcript
-from csp.methods.tos import SearchSettings, WriteSearchFunctions, search_plan
-from csp.provenance import Role
+from csp.methods.tos import ThoughtOfSearch, search_plan
 from csp.tasks.base import Instance, StepwiseTask, Task
 
 TEST_SOURCE = "step-wise simulator on states reached from the initial state"
@@ -70,28 +66,19 @@ def check_walk(task: StepwiseTask[Any], instance: Instance, visits: list[plannin
 
 
 @register_method("autotos")
-class AutoToS(dspy.Module):
+class AutoToS(ThoughtOfSearch):
     """Rounds of WriteSearchFunctions (served by the task model), each tested against the simulator before the search."""
 
-    ROLES: ClassVar[dict[str, Role]] = {"write": "task"}
+    KIND: ClassVar[str] = "autotos"
     TEST_TRANSITIONS: ClassVar[str] = TEST_SOURCE  # where AutoToS's soundness and completeness tests come from
 
     def __init__(self, task: Task, *, max_rounds: int = 5, probe_depth: int = 4, max_nodes: int = 200_000,
                  search_s: float = 40.0, timeout_s: float = 50.0, memory_mb: int = 4096):
-        super().__init__()
+        super().__init__(task, max_nodes=max_nodes, search_s=search_s, timeout_s=timeout_s, memory_mb=memory_mb)
         if max_rounds < 1 or probe_depth < 0:
             raise ValueError("max_rounds must be at least 1 and probe_depth at least 0")
-        self.task = task
         self.max_rounds = max_rounds
         self.probe_depth = probe_depth
-        self.limits = SearchSettings(max_nodes=max_nodes, search_s=search_s,
-                                     config=sandbox.SandboxConfig(timeout_s=timeout_s, memory_mb=memory_mb))
-        self.write = dspy.Predict(WriteSearchFunctions)
-
-    @classmethod
-    def refusal(cls, task: Task) -> str | None:
-        """Why the method cannot run on `task` (None: it can)."""
-        return planning.discrete_stepwise_refusal("autotos", task)
 
     def _probe(self, instance: Instance, code: str, trace: Transcript, round_no: int,
                reasoning: str | None) -> tuple[str, str] | None:

@@ -96,6 +96,7 @@ class ThoughtOfSearch(dspy.Module):
     """One WriteSearchFunctions call (served by the task model), then csp's search on the functions."""
 
     ROLES: ClassVar[dict[str, Role]] = {"write": "task"}
+    KIND: ClassVar[str] = "tos"
 
     def __init__(self, task: Task, *, max_nodes: int = 200_000, search_s: float = 40.0, timeout_s: float = 50.0,
                  memory_mb: int = 4096):
@@ -108,7 +109,7 @@ class ThoughtOfSearch(dspy.Module):
     @classmethod
     def refusal(cls, task: Task) -> str | None:
         """Why the method cannot run on `task` (None: it can)."""
-        return planning.discrete_stepwise_refusal("tos", task)
+        return planning.discrete_stepwise_refusal(cls.KIND, task)
 
     def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
         if problem is None:
