@@ -20,6 +20,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from csp.faults import CallOrigin, TruncatedReply, attach_origin, note_call
 from csp.lm_usage import CallSettings, Usage
 from csp.oracle.engine import ORACLE_NAME, OracleEngine
+from csp.prompt_cache import marks_breakpoints, with_breakpoints
 from csp.tasks.base import Instance, Task
 
 # The per-token prices a model config may set, named as LiteLLM's model map names them.
@@ -49,6 +50,9 @@ class ModelConfig(BaseModel):
     num_retries: int = 4
     timeout_s: float = 600.0
     cache: bool = True
+    # Provider prompt caching (csp.prompt_cache): breakpoints after each role's stable prefix where the
+    # protocol asks for them (Anthropic); OpenAI caches long prefixes by itself.
+    prompt_cache: bool = True
     logprobs: bool = False
     # Prices in dollars per token; unset ones come from LiteLLM's model map.
     input_cost_per_token: float | None = Field(default=None, ge=0)
@@ -246,6 +250,8 @@ class AccountedLM(dspy.LM):
     def __call__(self, prompt: Any = None, *, messages: Any = None, **kwargs: Any) -> Any:
         origin = self._origin()
         note_call(origin)
+        if messages and self.config.prompt_cache and marks_breakpoints(origin.provider):
+            messages = with_breakpoints(messages)
         try:
             before = len(self.history)
             outputs = super().__call__(prompt, messages=messages, **kwargs)
@@ -323,7 +329,8 @@ def call_settings(config: ModelConfig, lm: dspy.LM | None = None) -> CallSetting
     return CallSettings(model=config.name, sent_model=sent, provider=provider, served_models=served,
                         temperature=kwargs.get("temperature", config.temperature),
                         max_tokens=kwargs.get("max_tokens", config.max_tokens),
-                        logprobs=bool(kwargs.get("logprobs", config.logprobs)), on_truncation=config.on_truncation)
+                        logprobs=bool(kwargs.get("logprobs", config.logprobs)), on_truncation=config.on_truncation,
+                        prompt_cache=config.prompt_cache if marks_breakpoints(provider) else None)
 
 
 def is_cached(entry: dict[str, Any]) -> bool:

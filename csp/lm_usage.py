@@ -22,6 +22,8 @@ class CallSettings(BaseModel):
     logprobs: bool = False
     on_truncation: str | None = Field(default=None, description="record | retry: what a reply cut at max_tokens "
                                       "led to (None for the oracle and in results written before it was recorded)")
+    prompt_cache: bool | None = Field(default=None, description="whether requests marked the provider's prompt-cache "
+                                      "breakpoints (None for the oracle and for providers that cache by themselves)")
 
 
 class Usage(BaseModel):

@@ -1,0 +1,115 @@
+"""`python -m csp.bench cache_share`: the share of the CSP loop's input tokens a provider's prompt cache would serve,
+per task and protocol, read from the requests as they reach a loopback server.
+
+Each task's first instance of its lowest and of its highest tier runs through `method=csp` with `model=claude`
+(Anthropic Messages) and `model=gpt4o` (OpenAI chat) against the scripted servers, which answer as the oracle but
+always steer to `continue`, so every instance makes all its rounds. The requests are replayed through a cache
+holding every earlier request's prefixes (csp.bench._wire_prefixes). The oracle writes short programs, so later
+rounds carry less of them than a model's would: the figures are an upper side of what a real run sees.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from pydantic import BaseModel, Field
+
+from csp.bench._wire_prefixes import MIN_CACHEABLE_TOKENS, CacheShare, Protocol, cache_share, replay
+from csp.testing.fake_anthropic import FakeAnthropicServer
+from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
+from csp.testing.multiround import always_continue
+
+GOAL_LATER_SHARE = 0.5  # at least half of the input tokens of rounds 2 and later
+CONFIG_OF: dict[Protocol, str] = {"anthropic": "claude", "openai": "gpt4o"}
+KEY_ENV = "CSP_BENCH_CACHE_KEY"  # a made-up key for the loopback servers, set in this process only
+
+
+class TaskShare(BaseModel):
+    """One task's figures on one protocol."""
+
+    task: str
+    protocol: Protocol
+    instances: list[str]
+    share: CacheShare = Field(description="prefixes cached from the provider's minimum length on")
+    stable: CacheShare = Field(description="every stable prefix cached whatever its length: what the ordering allows")
+
+
+def picked_ids(task: str) -> list[str]:
+    """The first instance of the lowest and of the highest tier."""
+    from csp.tasks.store import load_instances
+
+    instances = load_instances(task)
+    tiers = sorted({i.tier for i in instances})
+    return list(dict.fromkeys(next(i.id for i in instances if i.tier == t) for t in (tiers[0], tiers[-1])))
+
+
+def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds: int = 3) -> TaskShare:
+    """Run the CSP loop on `ids` against the protocol's loopback server and replay its requests."""
+    from csp.lm import offline_litellm
+    from csp.run.compose import compose_settings
+    from csp.run.evaluation import Evaluation
+
+    server_class = FakeAnthropicServer if protocol == "anthropic" else FakeOpenAIServer
+    os.environ.setdefault(KEY_ENV, "loopback-only")
+    with server_class(always_continue(oracle_responder(task))) as server:
+        settings = compose_settings(f"+task={task}", f"model={CONFIG_OF[protocol]}", f"model.api_base={server.base_url}",
+                                    f"model.api_key_env={KEY_ENV}", "model.cache=false", "method=csp",
+                                    f"method.max_rounds={max_rounds}", f"ids=[{','.join(ids)}]",
+                                    "runner.concurrency=1", "runner.progress=false")
+        Evaluation(settings, out, echo=lambda _: None).run()
+        bodies = list(server.requests)
+    litellm = offline_litellm()
+    model = settings.model.name
+
+    def count(text: str) -> int:
+        return int(litellm.token_counter(model=model, text=text)) if text else 0
+
+    return TaskShare(task=task, protocol=protocol, instances=ids, share=cache_share(replay(bodies, protocol, count)),
+                     stable=cache_share(replay(bodies, protocol, count, min_tokens=1)))
+
+
+def table(rows: list[TaskShare]) -> str:
+    """The figures as a Markdown table."""
+    lines = ["| task | protocol | instances | calls | input tokens | cacheable | rounds 2+ input | rounds 2+ cacheable "
+             "| goal | rounds 2+ stable, any length |",
+             "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |"]
+    for r in rows:
+        s = r.share
+        goal = "met" if s.later_share >= GOAL_LATER_SHARE else "not met"
+        lines.append(f"| {r.task} | {r.protocol} | {' '.join(r.instances)} | {s.calls} | {s.input_tokens} | "
+                     f"{s.share:.0%} | {s.later_input_tokens} | {s.later_share:.0%} | {goal} | {r.stable.later_share:.0%} |")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from csp.tasks.base import task_names
+
+    parser = argparse.ArgumentParser(prog="python -m csp.bench cache_share", description=__doc__.splitlines()[0])
+    parser.add_argument("--tasks", nargs="+", default=None, help="tasks to measure (default: every task)")
+    parser.add_argument("--protocols", nargs="+", choices=list(CONFIG_OF), default=list(CONFIG_OF))
+    parser.add_argument("--rounds", type=int, default=3, help="the CSP loop's max_rounds (default 3)")
+    args = parser.parse_args(argv)
+    tasks = args.tasks or task_names()
+    unknown = sorted(set(tasks) - set(task_names()))
+    if unknown:
+        print(f"error: unknown task {unknown[0]!r}; known: {', '.join(task_names())}", file=sys.stderr)
+        return 2
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="csp-cache-share-") as tmp:
+        for task in tasks:
+            ids = picked_ids(task)
+            for protocol in args.protocols:
+                print(f"{task} on {protocol}: {' '.join(ids)} ...", file=sys.stderr, flush=True)
+                rows.append(measure(task, protocol, ids, Path(tmp) / f"{task}-{protocol}", args.rounds))
+    print(f"Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; goal: at least {GOAL_LATER_SHARE:.0%} of the input "
+          "tokens of rounds 2 and later.")
+    print(table(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
