@@ -26,3 +26,5 @@ limits:
   reference_budget_s: 2
   # LM-cut alone does not prove the larger instances in time; iPDB's A* does (every instance proven).
   proof_fallback: {search: astar(ipdb()), budget_s: 45}
+splits:
+  train: {seed: 7000000, per_tier: 10}

@@ -12,7 +12,7 @@ from csp.tasks.base import get_task
 
 TASK = get_task("gridworld")
 KINDS = ["autotos", "code_answer", "code_answer_toolkit", "code_interpreter", "csp", "csp_toolkit", "hmas2",
-         "only_question", "saycan", "tos"]
+         "llm_pddl", "only_question", "saycan", "tos"]
 
 
 def test_every_method_registers_its_kind():

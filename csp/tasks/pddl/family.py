@@ -145,7 +145,15 @@ class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPl
             from csp.tasks.pddl.generators.blocksworld import from_native
             from csp.tasks.store import find_instance_of
 
-            native = find_instance_of(BlocksworldInstance, "blocksworld", instance_id)
+            if instance_id.startswith(("train_", "dev_")):
+                # A generated split: a fresh native problem from this split's seed (distinct from the test
+                # instances up to symmetry, as every generated split is), in PDDL.
+                from csp.tasks.base import get_task
+                from csp.tasks.store import load_spec
+
+                native = get_task("blocksworld").generate(load_spec("blocksworld"), tier, seed, instance_id)
+            else:
+                native = find_instance_of(BlocksworldInstance, "blocksworld", instance_id)
             seed, text = native.seed, from_native(native)
         elif name in GENERATORS:
             text = GENERATORS[name](dict(spec.tier_params(tier, PddlTier).root), random.Random(seed))

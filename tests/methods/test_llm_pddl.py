@@ -1,0 +1,91 @@
+"""LLM+P: the oracle on every task with a PDDL encoding, its refusals, each failure mode from a scripted model's
+PDDL (with the planner's own message), and what the planner's sandbox is shown."""
+
+from __future__ import annotations
+
+import re
+
+import dspy
+import pytest
+from dspy.adapters.chat_adapter import ChatAdapter
+from dspy.utils.dummies import DummyLM
+
+from csp import sandbox
+from csp.context import evaluating
+from csp.lm import ModelConfig, build_lm
+from csp.methods import build_method
+from csp.methods.llm_pddl import LlmPlusP, planner_dir
+from csp.methods.planning import MethodDoesNotApply
+from csp.tasks.base import all_task_names, get_task
+from csp.tasks.gridworld.encoding import ENCODING as GRID_ENCODING
+from csp.tasks.pddl.encoding import encoding_of
+from csp.tasks.store import load_instances
+
+ORACLE = ModelConfig(id="oracle", provider="oracle", name="oracle")
+ENCODED = [t for t in all_task_names() if encoding_of(get_task(t)) is not None]
+NOT_ENCODED = [t for t in all_task_names() if t not in ENCODED]
+GRID = get_task("gridworld")
+GRID_I = load_instances("gridworld")[0]
+GOOD = GRID_ENCODING.problem(GRID_I)
+
+
+def test_the_encoded_tasks_are_the_pddl_families_blocksworld_and_gridworld():
+    assert {"blocksworld", "gridworld"} <= set(ENCODED) and all(
+        t in ENCODED for t in all_task_names() if t.startswith("pddl_"))
+
+
+@pytest.mark.parametrize("task_name", ENCODED)
+def test_the_oracle_solves_every_encoded_task(task_name):
+    task, instance = get_task(task_name), load_instances(task_name)[0]
+    program = build_method({"name": "llm_pddl"}, task)
+    with dspy.context(lm=build_lm(ORACLE, task=task, instances=[]), adapter=ChatAdapter()), evaluating(instance):
+        result = program(question=task.prompt(instance), problem=instance)
+    verdict = task.check(instance, result.answer)
+    assert result.stop_reason == "goal" and verdict.valid and verdict.metrics["cost"] == instance.reference.cost
+
+
+@pytest.mark.parametrize("task_name", NOT_ENCODED)
+def test_a_task_without_an_encoding_is_refused_in_one_line(task_name):
+    with pytest.raises(MethodDoesNotApply, match=f"llm_pddl needs a PDDL encoding of the task; {task_name} ships none"):
+        build_method({"name": "llm_pddl"}, get_task(task_name))
+
+
+def scripted(pddl: str, **settings):
+    with dspy.context(lm=DummyLM([{"problem_pddl": pddl}]), adapter=ChatAdapter()):
+        return LlmPlusP(GRID, **settings)(question=GRID.prompt(GRID_I), problem=GRID_I)
+
+
+def test_a_correct_problem_gives_an_optimal_plan_through_the_encoding():
+    result = scripted(f"```pddl\n{GOOD}```")
+    assert result.stop_reason == "goal" and GRID.check(GRID_I, result.answer).metrics["cost"] == GRID_I.reference.cost
+
+
+@pytest.mark.parametrize(("pddl", "settings", "reason", "says"), [
+    ("I cannot write PDDL.", {}, "no_problem", None),
+    (GOOD.replace("(:init", "(:init (at)", 1), {}, "pddl_parse_error", "at"),
+    (GOOD.replace("(visited c2_4)", "(visited c2_4) (nonsense c2_4)", 1), {}, "pddl_parse_error", "nonsense"),
+    (re.sub(r"\(adjacent [^)]*\)", "", GOOD), {}, "unsolvable", None),
+    (GOOD.replace("(at c2_4)", "(at c2_4)\n    (adjacent c2_4 c3_1) (adjacent c3_1 c2_4)", 1), {}, "wrong_encoding", None),
+    (GOOD, {"timeout_s": 0.2}, "planner_limit", None),
+])
+def test_each_failure_of_the_problem_is_a_reason_code(pddl, settings, reason, says):
+    result = scripted(pddl, **settings)
+    assert result.stop_reason == reason and not GRID.check(GRID_I, result.answer).valid
+    if says:
+        assert says in result.extra["planner_message"], result.extra
+
+
+def test_a_plan_outside_the_encoding_is_a_wrong_encoding(monkeypatch):
+    monkeypatch.setattr(type(GRID_ENCODING), "answer", lambda *_: (_ for _ in ()).throw(
+        __import__("csp.tasks.pddl.encoding", fromlist=["EncodingError"]).EncodingError("not a cell")))
+    assert scripted(GOOD).stop_reason == "wrong_encoding"
+
+
+def test_the_planners_sandbox_is_shown_fast_downward_alone(monkeypatch):
+    seen = []
+    real = sandbox.run
+    monkeypatch.setattr(sandbox, "run", lambda code, **kw: seen.append(kw) or real(code, **kw))
+    scripted(GOOD)
+    (call,) = seen
+    assert call["config"].readonly_paths == [planner_dir()] and planner_dir().parts[-2:] == ("up_fast_downward", "downward")
+    assert set(call["files"]) == {"domain.pddl", "problem.pddl", "search.json"}
