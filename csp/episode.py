@@ -60,13 +60,20 @@ def replay(task: StepwiseTask[Any], instance: Instance, steps: list[list[str]]) 
     state = task.initial_state(instance)
     done: list[list[Action]] = []
     for texts in steps:
-        legal = by_text(task.legal_actions(instance, state))
-        if any(t not in legal for t in texts):
+        executed = execute_texts(task, instance, state, by_text(task.legal_actions(instance, state)), texts)
+        if executed is None:
             return None
-        actions = [legal[t] for t in texts]
-        state, error = try_step(task, instance, state, actions)
-        if error is not None:
-            return None
+        state, actions = executed
         done.append(actions)
     return state, done
 
+
+def execute_texts(task: StepwiseTask[Any], instance: Instance, state: Any, legal: dict[str, Action],
+                  texts: list[str]) -> tuple[Any, list[Action]] | None:
+    """One step given as action texts, executed from `state` whose legal actions (by text) are `legal`:
+    the state after it and its actions, or None if a text is not legal there or the step is illegal."""
+    if any(t not in legal for t in texts):
+        return None
+    actions = [legal[t] for t in texts]
+    after, error = try_step(task, instance, state, actions)
+    return None if error is not None else (after, actions)

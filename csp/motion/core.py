@@ -38,7 +38,7 @@ import math
 import re
 import time
 import unicodedata
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from typing import Any, Literal
 
 import numpy as np
@@ -46,7 +46,7 @@ import shapely
 from pydantic import BaseModel, ConfigDict, Field
 
 from csp.geometry import first_contact, first_separation_violation, segment_index_at
-from csp.geometry.trajectory import least_separation
+from csp.geometry.trajectory import Waypoint, least_separation
 from csp.geometry.visibility import closest_point_in_rect, rect_distance
 from csp.motion import skills as _motion_skills
 from csp.motion.exact import ExactPlanner, plan_exact
@@ -305,13 +305,15 @@ def _rect(values: Sequence[float]) -> tuple[float, float, float, float]:
     return (x0, y0, x1, y1)
 
 
-def _check_obstacles(instance: MotionInstance, trajs) -> Verdict | None:
-    polys = {n: shapely.Polygon(p) for n, p in instance.obstacles.items()}
-    if not polys:
+def _check_obstacles(instance: MotionInstance, trajs, moved: Collection[str] | None = None) -> Verdict | None:
+    """The earliest obstacle contact of any robot (of the `moved` ones only, when given)."""
+    if not instance.obstacles:
         return None
-    names, shapes = list(polys), list(polys.values())
+    names, shapes = list(instance.obstacles), list(_motion_skills.obstacle_polygons(instance))
     worst: tuple[float, str, str, int] | None = None
     for rname, robot in instance.robots.items():
+        if moved is not None and rname not in moved:
+            continue
         limit = robot.radius + instance.clearance - GEOM_TOL
         segs = _segments(trajs[rname])
         lines = [shapely.LineString([a[:2], b[:2]]) if a[:2] != b[:2] else shapely.Point(a[:2]) for a, b in segs]
@@ -337,11 +339,14 @@ def _check_obstacles(instance: MotionInstance, trajs) -> Verdict | None:
                         step=k, robot=rname, time=t)
 
 
-def _check_separation(instance: MotionInstance, trajs) -> Verdict | None:
+def _check_separation(instance: MotionInstance, trajs, moved: Collection[str] | None = None) -> Verdict | None:
+    """The earliest loss of separation between any two robots (pairs with a `moved` robot only, when given)."""
     names = list(instance.robots)
     worst: tuple[float, str, str, float] | None = None
     for i, a in enumerate(names):
         for b in names[i + 1:]:
+            if moved is not None and a not in moved and b not in moved:
+                continue
             # The vectorised closed form clears most pairs; the exact walk names the earliest violation.
             if least_separation(trajs[a], trajs[b]) >= instance.separation - GEOM_TOL + 1e-12:
                 continue
@@ -354,6 +359,31 @@ def _check_separation(instance: MotionInstance, trajs) -> Verdict | None:
     k = segment_index_at(trajs[a], t)
     return Verdict.fail("robot_collision", f"{a} (segment {k}) and {b} come closer than {instance.separation:g} m at "
                         f"t={t:.3f} s (least distance {d:.3f} m)", step=k, robot=a, time=t)
+
+
+def _new_segments_clear(instance: MotionInstance, before: Mapping[str, Sequence[Waypoint]],
+                        trajs: Mapping[str, Sequence[Waypoint]], moved: Collection[str]) -> bool:
+    """Whether a step's new segments break neither the obstacle nor the separation rule, checked where they
+    can only break them: each moved robot's new segment against the obstacles, and each pair with a moved robot
+    from the earliest time one of them moved. True means `_check_obstacles` and `_check_separation` pass on the
+    moved robots (the state before was legal, so nothing earlier changed); False sends the step to them, which
+    name the violation."""
+    if instance.obstacles:
+        polys = _motion_skills.obstacle_polygons(instance)
+        for name in moved:
+            a, b = trajs[name][-2], trajs[name][-1]
+            seg = shapely.LineString([a[:2], b[:2]]) if a[:2] != b[:2] else shapely.Point(a[:2])
+            limit = instance.robots[name].radius + instance.clearance - GEOM_TOL
+            if float(shapely.distance(seg, polys).min()) < limit:
+                return False
+    names = list(instance.robots)
+    for i, a_name in enumerate(names):
+        for b_name in names[i + 1:]:
+            starts = [before[n][-1][2] for n in (a_name, b_name) if n in moved]
+            if starts and first_separation_violation(trajs[a_name], trajs[b_name], instance.separation,
+                                                     t_from=min(starts), tol=GEOM_TOL) is not None:
+                return False
+    return True
 
 
 # -- reference solving -----------------------------------------------------------------------------
@@ -620,13 +650,17 @@ class MotionTask(Task[MotionInstance, MotionPlan], ReplayableTask[MotionInstance
             except (KeyError, TypeError, ValueError) as exc:
                 raise IllegalAction("malformed", f"unreadable action {act.text!r}") from exc
             new[act.robot] = tuple(state[act.robot]) + (wp,)
-        plan = MotionPlan(trajectories={n: list(t) for n, t in new.items()})
+        trajs = {n: list(t) for n, t in new.items()}
         for check in (_check_time_limit, _check_speed, _check_workspace):
             for name in seen:
-                verdict = check(instance, name, instance.robots[name], plan.trajectories[name])
+                verdict = check(instance, name, instance.robots[name], trajs[name])
                 if verdict is not None:
                     raise IllegalAction(verdict.code, verdict.message)
-        for verdict in (_check_obstacles(instance, plan.trajectories), _check_separation(instance, plan.trajectories)):
+        if _new_segments_clear(instance, state, trajs, seen):
+            return new
+        # The state came from the initial state through legal steps, so only what moved can break a rule now:
+        # the robots that did not act keep their checked trajectories, and so do the pairs of them.
+        for verdict in (_check_obstacles(instance, trajs, seen), _check_separation(instance, trajs, seen)):
             if verdict is not None:
                 raise IllegalAction(verdict.code, verdict.message)
         return new

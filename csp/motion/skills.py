@@ -101,13 +101,38 @@ def _static_points(workspace: tuple[float, ...], obstacles: tuple[tuple[tuple[fl
     return tuple(dict.fromkeys(kept))
 
 
+Obstacles = tuple[tuple[tuple[float, float], ...], ...]
+
+
+def _obstacles(instance) -> Obstacles:
+    """The instance's obstacles as hashable vertex tuples (the key of the caches below)."""
+    return tuple(tuple((float(x), float(y)) for x, y in poly) for poly in instance.obstacles.values())
+
+
+@lru_cache(maxsize=256)
+def _polygons(obstacles: Obstacles) -> np.ndarray:
+    """The obstacles as shapely polygons, built once per scene rather than at every check."""
+    return np.asarray([shapely.Polygon(p) for p in obstacles], dtype=object)
+
+
+def obstacle_polygons(instance) -> np.ndarray:
+    """The instance's obstacles as shapely polygons, in the instance's order (built once per scene)."""
+    return _polygons(_obstacles(instance))
+
+
 def library(instance, robot: str, here: XY) -> list[Skill]:
     """Every skill of `robot` standing at `here`, before the state's rules are applied."""
     spec = instance.robots[robot]
-    obstacles = tuple(tuple((float(x), float(y)) for x, y in poly) for poly in instance.obstacles.values())
-    static = _static_points(tuple(instance.workspace), obstacles, spec.radius, instance.clearance)
-    gx0, gy0, gx1, gy1 = spec.goal
-    goal = [((gx0 + gx1) / 2, (gy0 + gy1) / 2), tuple(closest_point_in_rect(here, spec.goal))]
+    return list(_library(tuple(instance.workspace), _obstacles(instance), spec.radius, instance.clearance,
+                         tuple(spec.goal), here))
+
+
+@lru_cache(maxsize=4096)
+def _library(workspace: tuple[float, ...], obstacles: Obstacles, radius: float, clearance: float,
+             goal_rect: tuple[float, ...], here: XY) -> tuple[Skill, ...]:
+    static = _static_points(workspace, obstacles, radius, clearance)
+    gx0, gy0, gx1, gy1 = goal_rect
+    goal = [((gx0 + gx1) / 2, (gy0 + gy1) / 2), tuple(closest_point_in_rect(here, list(goal_rect)))]
     skills = [Skill(kind="wait")]
     seen = {(round(here[0], 4), round(here[1], 4))}
     for p, source in [*((g, "goal") for g in goal), *static]:
@@ -115,42 +140,83 @@ def library(instance, robot: str, here: XY) -> list[Skill]:
         if q not in seen:
             seen.add(q)
             skills.append(Skill(kind="move", to=q, source=source))
-    return skills
+    return tuple(skills)
+
+
+@lru_cache(maxsize=8192)
+def _static_moves(workspace: tuple[float, ...], obstacles: Obstacles, radius: float, clearance: float,
+                  goal_rect: tuple[float, ...], here: XY) -> tuple[tuple[Skill, bool], ...]:
+    """Each skill from `here` with whether its segment keeps the disk in the workspace and clear of
+    every obstacle: the rules that hold whatever the other robots do, decided once per point."""
+    skills = _library(workspace, obstacles, radius, clearance, goal_rect, here)
+    inside = [s.to is None or disk_in_workspace(here, s.to, radius, list(workspace), tol=-TOL) for s in skills]
+    clear = [True] * len(skills)
+    moves = [i for i, s in enumerate(skills) if s.kind == "move" and inside[i]]
+    if obstacles and moves:
+        segs = np.asarray([shapely.LineString([here, skills[i].to]) for i in moves], dtype=object)
+        # One vectorised distance matrix (segments x obstacles) instead of a polygon build per check.
+        near = shapely.distance(segs[:, None], _polygons(obstacles)[None, :]).min(axis=1)
+        for i, d in zip(moves, near, strict=True):
+            clear[i] = float(d) >= radius + clearance + TOL
+    return tuple((s, inside[i] and clear[i]) for i, s in enumerate(skills))
+
+
+def _waypoint(instance, last: tuple[float, float, float], skill: Skill) -> tuple[float, float, float]:
+    """Where and when the skill ends, from the robot's last waypoint."""
+    if skill.kind == "wait":
+        return (last[0], last[1], last[2] + WAIT_STEP)
+    assert skill.to is not None  # a move skill always names its point
+    x, y = skill.to
+    return (x, y, last[2] + max(math.dist((x, y), last[:2]) / instance.v_max, 1e-6))
+
+
+def _timely(instance, state: dict, robot: str, wp: tuple[float, float, float]) -> bool:
+    """The rules that depend on the state: the waypoint is reached by t_max and the move keeps
+    `separation` from the other robots' trajectories so far."""
+    if wp[2] > instance.t_max + TOL:
+        return False
+    mine = [*state[robot], wp]
+    last_t = state[robot][-1][2]
+    return all(other == robot or first_separation_violation(mine, traj, instance.separation + TOL,
+                                                             t_from=last_t) is None
+               for other, traj in state.items())
 
 
 def allowed(instance, state: dict, robot: str, skill: Skill) -> tuple[float, float, float] | None:
     """The waypoint the skill appends when the task's rules allow it in `state`, else None."""
     spec = instance.robots[robot]
     last = state[robot][-1]
-    if skill.kind == "wait":
-        wp = (last[0], last[1], last[2] + WAIT_STEP)
-    else:
-        assert skill.to is not None  # a move skill always names its point
-        x, y = skill.to
-        wp = (x, y, last[2] + max(math.dist((x, y), last[:2]) / instance.v_max, 1e-6))
-        if not disk_in_workspace(last[:2], wp[:2], spec.radius, instance.workspace, tol=-TOL):
+    static = dict(_static_moves(tuple(instance.workspace), _obstacles(instance), spec.radius, instance.clearance,
+                                tuple(spec.goal), (last[0], last[1])))
+    wp = _waypoint(instance, last, skill)
+    if skill.kind == "move":
+        ok = static.get(skill)
+        if not (ok if ok is not None else _statically_allowed(instance, robot, last, skill)):
             return None
-        if instance.obstacles:
-            seg = shapely.LineString([last[:2], wp[:2]])
-            polys = [shapely.Polygon(p) for p in instance.obstacles.values()]
-            if float(np.min(shapely.distance(seg, polys))) < spec.radius + instance.clearance + TOL:
-                return None
-    if wp[2] > instance.t_max + TOL:
-        return None
-    mine = [*state[robot], wp]
-    for other, traj in state.items():
-        if other != robot and first_separation_violation(mine, traj, instance.separation + TOL,
-                                                         t_from=last[2]) is not None:
-            return None
-    return wp
+    return wp if _timely(instance, state, robot, wp) else None
+
+
+def _statically_allowed(instance, robot: str, last: tuple[float, float, float], skill: Skill) -> bool:
+    """The static rules for a move outside the robot's library at `last` (checked directly)."""
+    spec = instance.robots[robot]
+    assert skill.to is not None
+    if not disk_in_workspace(last[:2], skill.to, spec.radius, instance.workspace, tol=-TOL):
+        return False
+    if not instance.obstacles:
+        return True
+    seg = shapely.LineString([last[:2], skill.to])
+    near = float(np.min(shapely.distance(seg, obstacle_polygons(instance))))
+    return near >= spec.radius + instance.clearance + TOL
 
 
 def offered(instance, state: dict) -> list[tuple[str, Skill]]:
     """Every (robot, skill) the rules allow in `state`, robots in the instance's order."""
     out = []
-    for robot in instance.robots:
+    workspace, obstacles = tuple(instance.workspace), _obstacles(instance)
+    for robot, spec in instance.robots.items():
         last = state[robot][-1]
-        for skill in library(instance, robot, (last[0], last[1])):
-            if allowed(instance, state, robot, skill) is not None:
+        for skill, static_ok in _static_moves(workspace, obstacles, spec.radius, instance.clearance,
+                                              tuple(spec.goal), (last[0], last[1])):
+            if static_ok and _timely(instance, state, robot, _waypoint(instance, last, skill)):
                 out.append((robot, skill))
     return out

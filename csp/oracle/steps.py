@@ -27,15 +27,15 @@ legal step and object to an illegal one.
 from __future__ import annotations
 
 import math
-import pickle
 from collections.abc import Callable
 from typing import Any, Protocol
 
-from csp.episode import END_STEP, by_text, read_history, replay, try_step
+from csp.episode import END_STEP, read_history, try_step
 from csp.geometry import VisibilityGraph
 from csp.geometry.visibility import rect_distance
 from csp.motion.core import MotionInstance
 from csp.oracle.registry import responds_to
+from csp.oracle.replays import replayed, state_key
 from csp.signatures import ProposeStep, RankActions, ReviewStep
 from csp.tasks.base import Action, Instance, ReplayableTask, StepwiseTask
 from csp.tasks.parsing import first_json_value
@@ -60,21 +60,16 @@ class SteppedTask(StepwiseTask[Any], Protocol):
 
 
 class _Situation:
-    """Where a request stands: the state, the states passed, the executed and partial steps."""
+    """Where a request stands: the state, the states passed, the executed and partial steps, the legal actions."""
 
     def __init__(self, task: SteppedTask, instance: Instance, history: str):
         done_texts, partial_texts = read_history(history)
-        replayed = replay(task, instance, done_texts)
-        if replayed is None:
+        known = replayed(task, instance, done_texts)
+        if known is None:
             raise ValueError("the history does not replay through the task's incremental interface")
-        self.state, self.done = replayed
-        self.seen = {_key(task.initial_state(instance))}
-        state = task.initial_state(instance)
-        for step in self.done:
-            state = task.apply_step(instance, state, step)
-            self.seen.add(_key(state))
-        legal = by_text(task.legal_actions(instance, self.state))
-        self.partial = [legal[t] for t in partial_texts if t in legal]
+        self.state, self.seen, self.legal = known.state, known.seen, known.legal
+        self.done = [list(step) for step in known.done]
+        self.partial = [self.legal[t] for t in partial_texts if t in self.legal]
 
 
 @responds_to(RankActions)
@@ -139,7 +134,7 @@ def _after(task: SteppedTask, instance: Instance, situation: _Situation, legal: 
 def _lookahead(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
     """Unseen states first, then lower `distance_to_goal`."""
     def key(_text: str, after: Any) -> Key:
-        return (0.0, float(_key(after) in situation.seen), task.distance_to_goal(instance, after))
+        return (0.0, float(state_key(after) in situation.seen), task.distance_to_goal(instance, after))
     return key
 
 
@@ -222,7 +217,7 @@ def _rule(task: SteppedTask, instance: Instance, situation: _Situation) -> Calla
 # -- the roles ---------------------------------------------------------------------------------
 def rank(task: SteppedTask, instance: Instance, situation: _Situation, candidates: list[str]) -> list[int]:
     """Candidate indices best first by the task's rule (the module docstring)."""
-    legal = by_text(task.legal_actions(instance, situation.state))
+    legal = situation.legal
     key = _rule(task, instance, situation)
 
     def ordered(i: int) -> tuple[Key, int]:
@@ -243,7 +238,7 @@ def rank(task: SteppedTask, instance: Instance, situation: _Situation, candidate
 
 def propose(task: SteppedTask, instance: Instance, situation: _Situation, legal_texts: list[str]) -> list[str]:
     """The reference's next step when it is all offered and legal, else a step built by `rank`."""
-    legal = by_text(task.legal_actions(instance, situation.state))
+    legal = situation.legal
     planned = reference_next(task, instance, situation) if not isinstance(instance, _OWN_RULE) else None
     if planned is not None and all(a.text in legal and a.text in legal_texts for a in planned):
         if try_step(task, instance, situation.state, [legal[a.text] for a in planned])[1] is None:
@@ -268,13 +263,10 @@ def propose(task: SteppedTask, instance: Instance, situation: _Situation, legal_
 
 def review(task: SteppedTask, instance: Instance, situation: _Situation, proposed: list[str]) -> str:
     """`I Agree` for a legal step, else the rule it breaks."""
-    legal = by_text(task.legal_actions(instance, situation.state))
+    legal = situation.legal
     unknown = [t for t in proposed if t not in legal]
     if unknown:
         return f"I object: {unknown[0]!r} is not a legal action."
     _, error = try_step(task, instance, situation.state, [legal[t] for t in proposed])
     return AGREE if error is None else f"I object: {error.message}"
 
-
-def _key(state: Any) -> bytes:
-    return pickle.dumps(state)
