@@ -11,7 +11,7 @@ from csp.methods.csp import CodeAsSymbolicPlanner
 from csp.tasks.base import get_task
 
 TASK = get_task("gridworld")
-KINDS = ["autotos", "code_answer", "code_answer_toolkit", "code_interpreter", "csp", "csp_toolkit", "hmas2",
+KINDS = ["autotos", "code_answer", "code_answer_toolkit", "code_interpreter", "csp", "csp_toolkit", "genplan", "hmas2",
          "llm_pddl", "only_question", "saycan", "tos"]
 
 
