@@ -21,6 +21,9 @@ runner:
   ray_address: null  # ray.init(address=...) for an existing cluster; null: a fresh local instance
   progress: true
 
+sandbox:
+  allow_unsafe_mode: null   # unshare | subprocess: run generated programs so anyway where that mode leaves the harness open (README, Sandbox)
+
 hydra:
   run:
     dir: outputs/${task.name}/${method.name}/${model.id}/${now:%Y-%m-%d_%H-%M-%S}

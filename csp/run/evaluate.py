@@ -101,6 +101,9 @@ class Evaluator:
         # The run's own bound on programs running at once (runner.sandbox_concurrency); None: the process's.
         slots = settings.runner.sandbox_concurrency
         self.sandbox_pool = sandbox.SlotPool(slots) if slots else None
+        # A mode that leaves the harness open is refused here, in one line, unless opted into by name.
+        sandbox.allow_unsafe_mode(settings.sandbox.allow_unsafe_mode)
+        sandbox.checked_mode()
         self.timer = CallTimer()
         self.callbacks: list[BaseCallback] = [self.timer, *(callbacks or [])]
         self._base_lms = {role: build_lm(cfg, task=self.task, instances=self.all_instances,

@@ -7,6 +7,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from csp.lm import ModelConfig
+from csp.sandbox.models import SandboxSettings
 
 
 class TaskConfig(BaseModel):
@@ -62,6 +63,7 @@ class RunSettings(BaseModel):
     seed: int = 0
     variant: Literal["plain", "mystery"] = Field(default="plain", description="the prompt vocabulary (csp.variants)")
     runner: RunnerConfig = RunnerConfig()
+    sandbox: SandboxSettings = SandboxSettings()
     roles: dict[str, ModelConfig] = Field(default_factory=dict, description="resolved per-role models")
 
     @field_validator("tiers", "ids", mode="before")

@@ -33,14 +33,21 @@ Force a backend with ``CSP_SANDBOX=bwrap|unshare|subprocess``.
 
 from typing import Any
 
-from csp.sandbox.isolation import isolation_label, isolation_mode
-from csp.sandbox.models import Execution, SandboxConfig
+from csp.sandbox.isolation import (
+    UnsafeSandbox,
+    allow_unsafe_mode,
+    checked_mode,
+    isolation_label,
+    isolation_mode,
+    unsafe_reason,
+)
+from csp.sandbox.models import Execution, SandboxConfig, SandboxSettings
 from csp.sandbox.runner import concurrency, run, run_async, set_concurrency
 from csp.sandbox.slots import SlotPool, bounded_by, current_pool
 
-__all__ = ["Execution", "SandboxConfig", "SandboxInterpreter", "SlotPool", "bounded_by", "concurrency",
-           "current_pool", "isolation_label", "isolation_mode", "python_tool", "run", "run_async",
-           "set_concurrency"]
+__all__ = ["Execution", "SandboxConfig", "SandboxInterpreter", "SandboxSettings", "SlotPool", "UnsafeSandbox",
+           "allow_unsafe_mode", "bounded_by", "checked_mode", "concurrency", "current_pool", "isolation_label",
+           "isolation_mode", "python_tool", "run", "run_async", "set_concurrency", "unsafe_reason"]
 
 
 def __getattr__(name: str) -> Any:

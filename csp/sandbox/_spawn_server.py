@@ -7,7 +7,7 @@ this small server do not. Requests arrive on the SOCK_SEQPACKET socket whose fd 
 
 `setup` is what the child does, as root, before exec: join the run's cgroups, and in a mount namespace
 of its own (so nothing is mounted on the host) mount the run's tmpfs with a size and an inode limit,
-or hide the homes of the host (fallback backends) with the interpreter bound back.
+or (fallback backends) build the file system of `_fallback_root`.
 """
 
 import ctypes
@@ -59,32 +59,52 @@ def _prepare(setup: dict) -> None:
         os.mkdir(f"{at}/tmp/work", 0o700)
         os.chown(f"{at}/tmp/work", tmpfs["uid"], tmpfs["uid"])
     if view:
-        # Hold the folders to bind back before the masks hide them.
-        held = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path, True) for path in view["rebinds"]]
-        work = view.get("workdir")
-        work_fd = os.open(work["path"], os.O_PATH | os.O_CLOEXEC) if work else None
-        for mask in view["masks"]:
-            _mount("tmpfs", mask, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=1m")
-        limits = view.get("scratch_limits", {"size": 1 << 20, "inodes": 1024})
-        for folder in view.get("scratch", []):  # a private, bounded /tmp, /var/tmp and /dev/shm per run
-            _mount("tmpfs", folder, "tmpfs", MS_NOSUID | MS_NODEV,
-                   f"mode=1777,size={limits['size']},nr_inodes={limits['inodes']}")
-        for fd, path, readonly in sorted(held, key=lambda h: h[1]):  # outer folders first
-            if os.path.isdir(f"/proc/self/fd/{fd}"):
-                os.makedirs(path, exist_ok=True)
-            elif not os.path.exists(path):
-                os.makedirs(os.path.dirname(path), exist_ok=True)
-                open(path, "w").close()
-            _mount(f"/proc/self/fd/{fd}", path, None, MS_BIND | MS_REC, None)
-            if readonly:
-                _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY, None)
-        if work:
-            if any(work["path"].startswith(folder + "/") for folder in view.get("scratch", [])):
-                # A copy on the private, bounded tmpfs: the host folder is on the host's disk, where the
-                # program could write without a byte or inode limit.
-                _copy_tree(f"/proc/self/fd/{work_fd}", work["path"], work["uid"])
-            else:
-                _mount(f"/proc/self/fd/{work_fd}", work["path"], None, MS_BIND | MS_REC, None)
+        _fallback_root(view)
+
+
+def _fallback_root(view: dict) -> None:
+    """The fallbacks' file system, in the mount namespace just made: masks over the host, one bounded
+    tmpfs shown at /tmp, /var/tmp and /dev/shm with the run's files in /tmp/work, a few devices, and
+    the read-only folders the program needs bound back from under the masks."""
+    scratch, work = view["scratch"], view["workdir"]
+    at = scratch["at"]
+    _mount("tmpfs", at, "tmpfs", MS_NOSUID | MS_NODEV,
+           f"mode=0755,size={scratch['size']},nr_inodes={scratch['inodes']}")
+    for sub in scratch["shown"].values():
+        os.mkdir(f"{at}/{sub}")
+        os.chmod(f"{at}/{sub}", 0o1777)
+    _copy_tree(work["from"], f"{at}/tmp/work", work["uid"])
+    # Held before the masks hide them; bound back after.
+    shown = [(os.open(f"{at}/{sub}", os.O_PATH | os.O_CLOEXEC), path) for path, sub in scratch["shown"].items()]
+    held = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path) for path in view["rebinds"]]
+    devices = [(os.open(path, os.O_PATH | os.O_CLOEXEC), path) for path in view["devices"]]
+    devices += [(os.open("/dev/null", os.O_PATH | os.O_CLOEXEC), path) for path in view["covered"]]
+    for mask in view["masks"]:
+        _mount("tmpfs", mask, "tmpfs", MS_NOSUID | MS_NODEV, "mode=0755,size=1m,nr_inodes=4096")
+    for fd, path in shown:
+        _bind(fd, path, readonly=False)
+    for fd, path in sorted(held, key=lambda h: h[1]):  # outer folders first
+        _bind(fd, path, readonly=True)
+    for fd, path in devices:
+        _bind(fd, path, readonly=False)  # writes to a device node ignore a read-only mount anyway
+    if os.path.isdir("/dev"):
+        for name, target in (("fd", "/proc/self/fd"), ("stdin", "/proc/self/fd/0"),
+                             ("stdout", "/proc/self/fd/1"), ("stderr", "/proc/self/fd/2")):
+            if not os.path.lexists(f"/dev/{name}"):
+                os.symlink(target, f"/dev/{name}")
+
+
+def _bind(fd: int, path: str, readonly: bool) -> None:
+    """Bind what `fd` (an O_PATH handle) names onto `path`, made first as a folder or an empty file."""
+    if os.path.isdir(f"/proc/self/fd/{fd}"):
+        os.makedirs(path, exist_ok=True)
+    elif not os.path.exists(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        open(path, "w").close()
+    _mount(f"/proc/self/fd/{fd}", path, None, MS_BIND | MS_REC, None)
+    if readonly:
+        _mount(None, path, None, MS_BIND | MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV, None)
+    os.close(fd)
 
 
 def _copy_tree(src: str, dst: str, uid: int) -> None:

@@ -19,11 +19,16 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from csp.errors import UsageError
 from csp.sandbox import seccomp, site
-from csp.sandbox.models import Isolation, SandboxConfig
+from csp.sandbox.models import Isolation, SandboxConfig, UnsafeMode
 from csp.sandbox.spawner import SPAWNER
 
 log = logging.getLogger("csp.sandbox")
+
+
+class UnsafeSandbox(UsageError):
+    """Generated programs would run in a mode that leaves the harness open, and nobody opted into it by name."""
 
 WORKDIR = "/tmp/work"  # the program's cwd and HOME inside bubblewrap
 # A fresh uid per run (as root): leftovers of a killed run still being torn down cannot eat the next
@@ -98,18 +103,18 @@ def _choose() -> Isolation:
         why = _probe([unshare, *flags, "--net", "true"]) if unshare else "unshare not found"
         if why is None:
             _warn(
-                "csp.sandbox: using 'unshare' (no network, own pid and IPC namespaces) but the host "
-                "filesystem stays visible to the program"
-                + (" (except the checkout and its siblings, homes and /run; /tmp is private). " if os.geteuid() == 0
-                   else ", and writable. ") + " ".join(reasons)
+                "csp.sandbox: using 'unshare' (no network, own pid and IPC namespaces)"
+                + (", as root: another uid, only the host's system runtime in view, a private bounded /tmp. "
+                   if os.geteuid() == 0 else " but the host filesystem stays visible to the program, and writable. ")
+                + " ".join(reasons)
             )
             return "unshare"
         reasons.append(f"unshare unusable ({why})")
     _warn(
-        "csp.sandbox: NO ISOLATION - generated programs run as plain subprocesses (seccomp, cgroup or rlimits"
-        + (", another uid, no network, own IPC, private /tmp; the checkout, its siblings, homes and /run hidden); "
-           "they can read the host's other files. " if os.geteuid() == 0 else
-           "); they can use the network, read the host's files and write your files. ") + " ".join(reasons)
+        "csp.sandbox: NO ISOLATION of processes - generated programs run as plain subprocesses (seccomp, cgroup or "
+        "rlimits" + (", another uid, no network, own IPC, only the host's system runtime in view, a private bounded "
+                     "/tmp; they can list the host's processes). " if os.geteuid() == 0 else
+                     "); they can use the network, read the host's files and write your files. ") + " ".join(reasons)
     )
     return "subprocess"
 
@@ -144,6 +149,17 @@ def scrubbed_env(home: str, venv_bin: str, extra: dict[str, str] | None = None) 
     }
 
 
+# Top-level folders the fallbacks keep: the system runtime. Every other one is hidden behind an empty
+# tmpfs (a pathname socket of a host service anywhere in it is then out of reach; a network namespace
+# does not cover those); /etc and /dev are rebuilt from a few entries; /tmp is the run's own.
+_KEPT_TOP = {"usr", "bin", "sbin", "lib", "lib32", "lib64", "libx32", "proc", "sys"}
+_SYSTEM = {Path(p) for p in ("/", "/usr", "/bin", "/sbin", "/lib", "/lib64", "/etc", "/proc", "/sys", "/dev")}
+# The private scratch folders of a fallback run: one tmpfs bounded in bytes and inodes, shown at each.
+SCRATCH = {"/tmp": "tmp", "/var/tmp": "vartmp", "/dev/shm": "shm"}
+ETC_KEPT = ("ld.so.cache", "ld.so.conf", "ld.so.conf.d", "localtime", "alternatives")
+DEVICES = ("null", "zero", "full", "random", "urandom")
+
+
 def _homes() -> list[Path]:
     homes = {Path(pwd.getpwuid(os.getuid()).pw_dir), Path("/root")}
     if os.environ.get("HOME"):
@@ -151,13 +167,6 @@ def _homes() -> list[Path]:
     if Path("/home").is_dir():
         homes.add(Path("/home"))
     return [h for h in homes if h.is_dir() and h != Path("/")]
-
-
-# Folders a mask must never cover (the system runtime the fallbacks run from).
-_SYSTEM = {Path(p) for p in ("/", "/usr", "/bin", "/sbin", "/lib", "/lib64", "/etc", "/proc", "/sys", "/dev")}
-# World-writable host folders: in the fallbacks as root each run gets its own empty tmpfs there, so
-# nothing a program leaves is seen by a later one (and nothing lands on the host).
-SCRATCH = ("/tmp", "/var/tmp", "/dev/shm")
 
 
 def _benchmark_dirs() -> list[Path]:
@@ -173,18 +182,23 @@ def _benchmark_dirs() -> list[Path]:
 
 @functools.cache
 def _fallback_view() -> dict:
-    """Fallbacks as root: homes, /run and the benchmark's folders hidden behind empty tmpfs, private
-    scratch folders, and what the program needs bound back read-only."""
-    masks = [Path("/run"), *_homes(), *_benchmark_dirs()]
-    masks = [m for m in masks if m.is_dir() and not any(m != o and m.is_relative_to(o) for o in masks)]
-    scratch = [Path(s) for s in SCRATCH if Path(s).is_dir() and not any(Path(s).is_relative_to(m) for m in masks)]
+    """Fallbacks as root: every top-level folder but the system runtime's hidden behind an empty tmpfs,
+    /etc and /dev rebuilt from a few entries, and what the program needs bound back read-only."""
+    tops = [Path("/", e.name) for e in os.scandir("/") if e.is_dir(follow_symlinks=False) and e.name not in _KEPT_TOP]
+    masks = [m for m in (*tops, Path("/run"), *_homes(), *_benchmark_dirs()) if m.is_dir() and str(m) not in SCRATCH]
+    masks = sorted({m for m in masks if not any(m != o and m.is_relative_to(o) for o in masks)})
     needed = {site.base_prefix(), site.base_executable().parent, site.host_venv()}
     needed |= {Path(host).parent for host, _ in site.site_entries()}
-    hidden = [*masks, *scratch]
+    hidden = [*masks, *(Path(s) for s in SCRATCH)]
     rebinds = sorted({str(p.resolve()) for p in needed
                       if any(p.resolve().is_relative_to(m) and p.resolve() != m for m in hidden)})
     outer = [p for p in rebinds if not any(p != q and Path(p).is_relative_to(q) for q in rebinds)]
-    return {"masks": [str(m) for m in masks], "scratch": [str(s) for s in scratch], "rebinds": outer}
+    outer += [f"/etc/{name}" for name in ETC_KEPT if os.path.exists(f"/etc/{name}")]
+    # A socket (or device) left at the top level is covered by /dev/null: no host service there either.
+    covered = [f"/{e.name}" for e in os.scandir("/") if not e.is_dir(follow_symlinks=False)
+               and not e.is_file(follow_symlinks=False) and not e.is_symlink()]
+    return {"masks": [str(m) for m in masks], "rebinds": outer, "covered": covered,
+            "devices": [f"/dev/{name}" for name in DEVICES if os.path.exists(f"/dev/{name}")]}
 
 
 def _memfd(name: str, data: bytes) -> int:
@@ -310,15 +324,19 @@ def _build_fallback(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], 
             (links / name).symlink_to(host)
         extra["PYTHONPATH"] = str(links)
     argv = [*prefix, *_supervisor(str(venv / "bin" / "python"), cfg, uid, has_bpf, reaper=True)]
-    setup: dict = {}
-    if os.geteuid() == 0:
-        view = _fallback_view()
-        # The run's own folder comes back writable (copied onto the private /tmp); read-only paths come
-        # back from under the masks.
-        ro = sorted({h for h, _ in readonly} | set(view["rebinds"]))
-        setup = {"view": {**view, "rebinds": ro, "workdir": {"path": host_dir, "uid": uid},
-                          "scratch_limits": {"size": cfg.disk_mb << 20, "inodes": cfg.max_files}}}
-    return Launch(argv, scrubbed_env(host_dir, str(venv / "bin"), extra), host_dir, fds, setup=setup,
+    if os.geteuid() != 0:
+        return Launch(argv, scrubbed_env(host_dir, str(venv / "bin"), extra), host_dir, fds,
+                      host_dir=host_dir, uid=uid)
+    view = _fallback_view()
+    # The run's files are copied into WORKDIR on its own bounded tmpfs (wherever the harness's temp dir
+    # is); read-only paths come back from under the masks.
+    ro = sorted({h for h, _ in readonly} | set(view["rebinds"]))
+    if readonly:
+        extra["PYTHONPATH"] = f"{WORKDIR}/.readonly"
+    setup = {"view": {**view, "rebinds": ro, "workdir": {"from": host_dir, "uid": uid},
+                      "scratch": {"at": _mountpoint(), "size": cfg.disk_mb << 20, "inodes": cfg.max_files,
+                                  "shown": SCRATCH}}}
+    return Launch(argv, scrubbed_env(WORKDIR, str(venv / "bin"), extra), WORKDIR, fds, setup=setup,
                   host_dir=host_dir, uid=uid)
 
 
@@ -478,11 +496,56 @@ def _warn_once(message: str) -> None:
         _warn(message)
 
 
+_allowed_unsafe: list[str | None] = [os.environ.get("CSP_SANDBOX_ALLOW_UNSAFE") or None]
+
+
+def allow_unsafe_mode(mode: UnsafeMode | None) -> None:
+    """Let generated programs run under `mode` even where it leaves the harness open (see `unsafe_reason`).
+
+    The run's `sandbox.allow_unsafe_mode`, or CSP_SANDBOX_ALLOW_UNSAFE; None takes the consent back."""
+    if mode not in (None, "unshare", "subprocess"):
+        raise UnsafeSandbox(f"sandbox.allow_unsafe_mode must be unshare, subprocess or null, not {mode!r}")
+    _allowed_unsafe[0] = mode
+
+
+def unsafe_reason(mode: Isolation, euid: int) -> str | None:
+    """Why `mode` cannot keep programs away from the harness for a harness of uid `euid`, or None when it can.
+
+    As root every mode runs programs under a fresh uid with the host hidden (the fallbacks build their
+    own file system, see _fallback_view); bubblewrap needs no root for that. Without root the fallbacks
+    run programs under the harness's own uid, with the host's file system (and its unix sockets) in view."""
+    if mode == "bwrap" or euid == 0:
+        return None
+    if mode == "unshare":
+        return ("programs run as your uid with your files writable and every unix socket of the host "
+                "(ssh or docker agents included) reachable")
+    return ("programs run as your uid beside the harness: they can read its memory and environment (API keys) "
+            "in /proc, signal it, reach your files and the network")
+
+
+def checked_mode() -> Isolation:
+    """The mode programs run under, refusing (UnsafeSandbox, one line) an unsafe one not opted into by name."""
+    mode = isolation_mode()
+    reason = unsafe_reason(mode, os.geteuid())
+    if reason is None:
+        return mode
+    if _allowed_unsafe[0] != mode:
+        raise UnsafeSandbox(f"csp.sandbox refuses to run generated programs under '{mode}' here: {reason}; "
+                            f"install bubblewrap (or run as root), or accept it with sandbox.allow_unsafe_mode={mode}")
+    _warn_once(f"csp.sandbox: UNSAFE MODE '{mode}' accepted by sandbox.allow_unsafe_mode: {reason}; "
+               f"every result is labelled {mode}+unsafe")
+    return mode
+
+
 def isolation_label() -> str:
-    """The isolation programs get here, as results record it: backend, seccomp, cgroup (e.g. bwrap+seccomp+cgroup-v1)."""
+    """The isolation programs get here, as results record it: backend, 'unsafe' when it is one opted into,
+    seccomp, cgroup (e.g. bwrap+seccomp+cgroup-v1, subprocess+unsafe+seccomp+cgroup-none)."""
     from csp.sandbox import cgroups
 
-    parts: list[str] = [isolation_mode()]
+    mode = isolation_mode()
+    parts: list[str] = [mode]
+    if unsafe_reason(mode, os.geteuid()) is not None:
+        parts.append("unsafe")
     if seccomp.bpf() is not None:
         parts.append("seccomp")
     parts.append(f"cgroup-{cgroups.mode()[0]}")

@@ -5,9 +5,20 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 Isolation = Literal["bwrap", "unshare", "subprocess"]
+UnsafeMode = Literal["unshare", "subprocess"]
+
+
+class SandboxSettings(BaseModel):
+    """The `sandbox:` section of a run's config."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    allow_unsafe_mode: UnsafeMode | None = Field(
+        None, description="run generated programs under this weaker mode even where it leaves the harness open "
+        "(a non-root harness without bubblewrap); every result is then labelled '<mode>+unsafe'")
 
 
 class SandboxConfig(BaseModel):

@@ -15,7 +15,7 @@ from typing import Any
 from csp.sandbox import cgroups, seccomp
 from csp.sandbox.capture import BoundedBuffer
 from csp.sandbox.cgroups import RunGroup, Usage
-from csp.sandbox.isolation import Launch, _memfd, build, isolation_mode, kill_uid
+from csp.sandbox.isolation import Launch, _memfd, build, checked_mode, kill_uid
 from csp.sandbox.models import Execution, Isolation, SandboxConfig
 from csp.sandbox.slots import POOL, current_pool
 from csp.sandbox.spawner import SPAWNER
@@ -54,7 +54,7 @@ def run(
     cfg = (config or SandboxConfig()).model_copy(update={k: v for k, v in given.items() if v is not None})
     SandboxConfig.model_validate(cfg.model_dump())
     all_files = {**(files or {}), "main.py": code}
-    mode = isolation_mode()
+    mode = checked_mode()
     with current_pool().slot():
         return _run(mode, cfg, all_files, stdin)
 

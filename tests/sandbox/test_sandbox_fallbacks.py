@@ -42,7 +42,8 @@ def test_fallback_warns_and_runs_ordinary_programs(forced):
         assert "NO ISOLATION" in warning
     result = run("import numpy, os; print(numpy.arange(4).sum(), os.path.basename(os.getcwd())[:12])", timeout_s=20)
     assert result.ok and result.isolation == mode, result.stderr
-    assert result.stdout.startswith("6 csp-sandbox-")
+    # As root the program works in /tmp/work on its own bounded tmpfs; otherwise in a host temp dir.
+    assert result.stdout.startswith("6 work" if os.geteuid() == 0 else "6 csp-sandbox-")
 
 
 def test_fallback_scrubs_environment_and_removes_its_dir(forced, monkeypatch):

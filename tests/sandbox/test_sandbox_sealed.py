@@ -117,7 +117,8 @@ def test_children_together_cannot_exceed_the_memory_limit():
         failed = sum(os.waitpid(k, 0)[1] != 0 for k in kids)
         raise SystemExit(failed)
     """, memory_mb=200)
-    assert result.killed_reason == "memory", result
+    # Children were OOM-killed at the tree's limit; the program itself was not, so its exit is its own.
+    assert result.exit_code and result.exit_code >= 3 and result.killed_reason is None, result
     assert result.peak_memory_mb <= 201  # the kernel's own peak for the whole tree
 
 
