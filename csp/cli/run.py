@@ -126,6 +126,9 @@ def run(cfg: Any) -> float:
     print(f"{settings.task.name}: {len(evaluation.instances)} instances, method {evaluation.method_label}, "
           f"model {describe(settings.model)}, roles {assignment(evaluation.role_models)} -> {out_dir}",
           file=sys.stderr)
+    if evaluation.loaded_s:
+        print("loaded once before the first instance: "
+              + ", ".join(f"{what} {seconds:.2f} s" for what, seconds in evaluation.loaded_s.items()), file=sys.stderr)
     records = evaluation.run()
     end = evaluation.end
     title = f"{settings.task.name} · {evaluation.method_label} · {assignment(evaluation.role_models)} ({settings.split})"

@@ -35,6 +35,7 @@ from csp.methods import MethodResult, build_method, role_of
 from csp.methods.base import method_label
 from csp.methods.result import recording
 from csp.provenance import LoadedProgram, check_program_roles, read_program, role_models
+from csp.published.paper.reading import load_token_count
 from csp.run.closed_loop import ClosedLoop
 from csp.run.limits import CallTimer
 from csp.run.reading import paper_verdict, sandbox_seconds
@@ -112,8 +113,15 @@ class Evaluator:
         # LiteLLM loads lazily: the module at the first call, more modules at its first completion.
         # Loading both here, once per model, spares every worker thread from queueing on those imports
         # (seconds per instance of the first wave on a busy machine) when the run starts.
+        # What every instance would otherwise load at its first use, loaded once per process before the first
+        # instance, with the seconds each took (the run's start line shows them apart from any instance's time).
+        self.loaded_s: dict[str, float] = {}
         for lm in {lm.model: lm for role, lm in self._base_lms.items() if not self.roles[role].is_oracle}.values():
+            t0 = time.perf_counter()
             warm_litellm(lm)
+            self.loaded_s[f"LiteLLM for {lm.model}"] = time.perf_counter() - t0
+        if getattr(self.task, "paper_reading", None) is not None:  # its too-long rule counts tokens
+            self.loaded_s["paper token count"] = load_token_count()
 
     @property
     def model_label(self) -> str:

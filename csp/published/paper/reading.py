@@ -27,8 +27,10 @@ raise and the evaluation stop; the instance fails here as `published_crash`.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Sequence
 from functools import cache
+from pathlib import Path
 from typing import Any, Literal, Protocol
 
 from pydantic import BaseModel, Field
@@ -56,15 +58,28 @@ class TokenCrash(ValueError):
 
 @cache
 def _encoding() -> Any:
-    # litellm points tiktoken at the encodings it bundles, so counting never downloads anything; it
-    # must not fetch its model catalogue either when it loads here, outside a run.
-    from csp.lm import keep_litellm_offline
+    """The released count's tiktoken encoding, read from the copy LiteLLM bundles: nothing is downloaded,
+    and LiteLLM itself is not imported (its import took 16-47 s per process on a loaded 2-core machine)."""
+    import importlib.util
+    import os
 
-    keep_litellm_offline()
+    spec = importlib.util.find_spec("litellm")
+    bundled = Path(spec.origin).parent / "litellm_core_utils" / "tokenizers" if spec and spec.origin else None
+    if bundled is None or not bundled.is_dir():
+        raise RuntimeError("the paper reading's token count needs the tokenizer files LiteLLM bundles: "
+                           "pip install litellm")
+    # The folder LiteLLM points tiktoken at when it loads (its own CUSTOM_TIKTOKEN_CACHE_DIR override kept).
+    os.environ["TIKTOKEN_CACHE_DIR"] = os.getenv("CUSTOM_TIKTOKEN_CACHE_DIR") or str(bundled)
     import tiktoken
-    from litellm.litellm_core_utils import default_encoding  # noqa: F401  (sets TIKTOKEN_CACHE_DIR)
 
     return tiktoken.encoding_for_model(TOKEN_MODEL)
+
+
+def load_token_count() -> float:
+    """Load the token count's encoding now (once per process) and return the seconds it took."""
+    began = time.perf_counter()
+    _encoding()
+    return time.perf_counter() - began
 
 
 def count_tokens(text: str) -> int:

@@ -1,0 +1,1 @@
+"""csp inside other evaluation harnesses (each an optional extra)."""
