@@ -4,7 +4,7 @@ per task and protocol, read from the requests as they reach a loopback server.
 Each task's first instance of its lowest and of its highest tier runs through `method=csp` with `model=claude`
 (Anthropic Messages) and `model=gpt4o` (OpenAI chat) against the scripted servers, which answer as the oracle but
 always steer to `continue`, so every instance makes all its rounds. The requests are replayed through a cache
-holding every earlier request's prefixes (csp.bench._wire_prefixes). The oracle writes short programs, so later
+holding every earlier request's prefixes (csp.prompt_cache_replay). The oracle writes short programs, so later
 rounds carry less of them than a model's would: the figures are an upper side of what a real run sees.
 """
 
@@ -18,7 +18,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, Field
 
-from csp.bench._wire_prefixes import MIN_CACHEABLE_TOKENS, CacheShare, Protocol, cache_share, replay
+from csp.prompt_cache_replay import MIN_CACHEABLE_TOKENS, CacheShare, Protocol, cache_share, replay
 from csp.testing.fake_anthropic import FakeAnthropicServer
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
 from csp.testing.multiround import always_continue
@@ -72,17 +72,16 @@ def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds
                      stable=cache_share(replay(bodies, protocol, count, min_tokens=1)))
 
 
-def table(rows: list[TaskShare]) -> str:
-    """The figures as a Markdown table."""
-    lines = ["| task | protocol | instances | calls | input tokens | cacheable | rounds 2+ input | rounds 2+ cacheable "
-             "| goal | rounds 2+ stable, any length |",
-             "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |"]
-    for r in rows:
-        s = r.share
-        goal = "met" if s.later_share >= GOAL_LATER_SHARE else "not met"
-        lines.append(f"| {r.task} | {r.protocol} | {' '.join(r.instances)} | {s.calls} | {s.input_tokens} | "
-                     f"{s.share:.0%} | {s.later_input_tokens} | {s.later_share:.0%} | {goal} | {r.stable.later_share:.0%} |")
-    return "\n".join(lines)
+HEADER = ("| task | protocol | instances | calls | input tokens | cacheable | rounds 2+ input | rounds 2+ cacheable "
+          "| goal | rounds 2+ stable, any length |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |")
+
+
+def row(r: TaskShare) -> str:
+    """One task's figures as a Markdown table row."""
+    s = r.share
+    goal = "met" if s.later_share >= GOAL_LATER_SHARE else "not met"
+    return (f"| {r.task} | {r.protocol} | {' '.join(r.instances)} | {s.calls} | {s.input_tokens} | {s.share:.0%} | "
+            f"{s.later_input_tokens} | {s.later_share:.0%} | {goal} | {r.stable.later_share:.0%} |")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -98,16 +97,15 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"error: unknown task {unknown[0]!r}; known: {', '.join(task_names())}", file=sys.stderr)
         return 2
-    rows = []
+    print(f"Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; goal: at least {GOAL_LATER_SHARE:.0%} of the input "
+          "tokens of rounds 2 and later.")
+    print(HEADER, flush=True)
     with tempfile.TemporaryDirectory(prefix="csp-cache-share-") as tmp:
         for task in tasks:
             ids = picked_ids(task)
             for protocol in args.protocols:
                 print(f"{task} on {protocol}: {' '.join(ids)} ...", file=sys.stderr, flush=True)
-                rows.append(measure(task, protocol, ids, Path(tmp) / f"{task}-{protocol}", args.rounds))
-    print(f"Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; goal: at least {GOAL_LATER_SHARE:.0%} of the input "
-          "tokens of rounds 2 and later.")
-    print(table(rows))
+                print(row(measure(task, protocol, ids, Path(tmp) / f"{task}-{protocol}", args.rounds)), flush=True)
     return 0
 
 

@@ -1,5 +1,6 @@
-"""What a provider's prompt cache would serve of requests captured on the wire: the prefixes each request offers
-for caching, and the input tokens a cache holding every earlier request's prefixes would answer.
+"""What a provider's prompt cache would serve of a run's requests: the prefixes each request offers for caching,
+and the input tokens a cache holding every earlier request's prefixes would answer (requests as captured on the
+wire, or as an estimate builds them).
 
 Anthropic caches the prefix ending at each `cache_control` breakpoint a request marks; OpenAI caches any long
 enough prefix by itself, so its requests are cut where csp's stable parts end (after the system prompt and after
@@ -44,6 +45,8 @@ class WireCall(BaseModel):
     input_tokens: int
     prefixes: list[Prefix]
     cached_tokens: int = 0
+    written_tokens: int = Field(default=0, description="tokens this request adds to the cache (Anthropic charges "
+                                "them at its cache-write price)")
 
 
 class CacheShare(BaseModel):
@@ -138,9 +141,23 @@ def replay(bodies: list[dict[str, Any]], protocol: Protocol, count: TokenCounter
         call.round = rounds[(call.role, call.question)]
         eligible = [p for p in call.prefixes if p.tokens >= min_tokens]
         call.cached_tokens = max((p.tokens for p in eligible if p.wire in seen), default=0)
+        call.written_tokens = max(max((p.tokens for p in eligible if p.wire not in seen), default=0) - call.cached_tokens, 0)
         seen.update(p.wire for p in eligible)
         calls.append(call)
     return calls
+
+
+def body_of(messages: list[dict[str, Any]], protocol: Protocol) -> dict[str, Any]:
+    """A request body as the protocol sends chat messages: Anthropic takes the system prompt apart, with its
+    breakpoints (csp.prompt_cache); OpenAI sends the messages as they are."""
+    if protocol == "openai":
+        return {"messages": messages}
+    from csp.prompt_cache import with_breakpoints
+
+    marked = with_breakpoints(messages)
+    system = [block for m in marked if m.get("role") == "system" for block in
+              (m["content"] if isinstance(m["content"], list) else [{"type": "text", "text": m["content"]}])]
+    return {"system": system, "messages": [m for m in marked if m.get("role") != "system"]}
 
 
 def cache_share(calls: list[WireCall]) -> CacheShare:
