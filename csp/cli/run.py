@@ -103,11 +103,13 @@ def compose_check(parsed: list[Any], config_name: str = "config") -> None:
 def run(cfg: Any) -> float:
     """The Hydra job: evaluate, write the summary, print it; returns the strict success rate."""
     from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
 
     from csp.faults import describe_counts
     from csp.lm import MissingAPIKey, describe
     from csp.lm_check import check_run_models
     from csp.methods import UnknownMethod
+    from csp.methods.planning import MethodDoesNotApply, method_refusal
     from csp.provenance import assignment
     from csp.run.evaluation import Evaluation
     from csp.run.summary import write_summary
@@ -116,19 +118,28 @@ def run(cfg: Any) -> float:
 
     try:
         settings = settings_from(cfg)
+        refused = method_refusal(settings.method.params(), settings.task.name, settings.variant)
+        if refused:
+            raise MethodDoesNotApply(refused)
         for line in check_run_models(settings):  # before any instance: parameters, names, prices
             print(line, file=sys.stderr)
         out_dir = Path(HydraConfig.get().runtime.output_dir)
         evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))
+    except MethodDoesNotApply as exc:
+        undo_start(out_dir)
+        if HydraConfig.get().mode == RunMode.MULTIRUN:
+            # A sweep crosses every task with every method; a cell whose method needs what its task lacks is
+            # skipped with the reason, where a single run of it is a usage error.
+            print(f"skipped: {exc}", file=sys.stderr)
+            return float("nan")
+        print(f"error: {exc}", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE) from None
     except (UsageError, MissingAPIKey, SpecError, UnknownTask, UnknownMethod, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         raise SystemExit(2) from None
     print(f"{settings.task.name}: {len(evaluation.instances)} instances, method {evaluation.method_label}, "
           f"model {describe(settings.model)}, roles {assignment(evaluation.role_models)} -> {out_dir}",
           file=sys.stderr)
-    if evaluation.loaded_s:
-        print("loaded once before the first instance: "
-              + ", ".join(f"{what} {seconds:.2f} s" for what, seconds in evaluation.loaded_s.items()), file=sys.stderr)
     records = evaluation.run()
     end = evaluation.end
     title = f"{settings.task.name} · {evaluation.method_label} · {assignment(evaluation.role_models)} ({settings.split})"

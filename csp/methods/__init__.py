@@ -20,11 +20,10 @@ def build_method(config: dict[str, Any], task: Task) -> dspy.Module:
     """Instantiate the method a `conf/method` config names, rejecting parameters it does not take."""
     kind = config.get("kind") or config["name"]
     cls = method_class(kind)
-    refusal = getattr(cls, "refusal", None)  # a method that needs what not every task has says so first
-    reason = refusal(task) if refusal is not None else None
-    if reason:
-        from csp.methods.planning import MethodDoesNotApply
+    from csp.methods.planning import MethodDoesNotApply, method_refusal
 
+    reason = method_refusal(config, task.name)  # a method that needs what not every task has says so first
+    if reason:
         raise MethodDoesNotApply(reason)
     params = {k: v for k, v in config.items() if k not in RUN_KEYS}
     accepted = inspect.signature(cls.__init__).parameters

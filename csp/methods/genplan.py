@@ -88,6 +88,7 @@ class GeneralizedPlanning(dspy.Module):
     """Rounds of WriteGeneralPlanner (served by the task model) debugged on train, then the program on each instance."""
 
     ROLES: ClassVar[dict[str, Role]] = {"write": "task"}
+    PLAIN_ONLY: ClassVar[str] = ("its one program for the family is written from training problems in the plain vocabulary, where a variant renames each instance's words apart")
 
     def __init__(self, task: Task, *, max_rounds: int = 5, timeout_s: float = 50.0, memory_mb: int = 4096):
         super().__init__()

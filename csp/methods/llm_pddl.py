@@ -101,6 +101,7 @@ class LlmPlusP(dspy.Module):
     """One WritePddlProblem call (served by the task model), then Fast Downward on the problem in the sandbox."""
 
     ROLES: ClassVar[dict[str, Role]] = {"write": "task"}
+    PLAIN_ONLY: ClassVar[str] = ("its domain and worked example are in the plain vocabulary, where a variant renames each instance's words apart")
 
     def __init__(self, task: Task, *, search: str = "astar(lmcut())", planner_s: float = 40.0,
                  timeout_s: float = 50.0, memory_mb: int = 4096):

@@ -34,6 +34,24 @@ def discrete_stepwise_refusal(method: str, task: Task) -> str | None:
     return None
 
 
+def method_refusal(config: dict[str, Any], task_name: str, variant: str = "plain") -> str | None:
+    """Why the method a config names cannot run on the task under the variant (None: it can), before anything is built.
+
+    A method declares what it needs of a task with `refusal(task)`; one written for the plain vocabulary
+    says why in `PLAIN_ONLY`."""
+    from csp.methods.registry import method_class
+    from csp.tasks.base import get_task
+
+    kind = str(config.get("kind") or config["name"])
+    cls = method_class(kind)
+    refusal = getattr(cls, "refusal", None)
+    reason = refusal(get_task(task_name)) if refusal is not None else None
+    plain_only = getattr(cls, "PLAIN_ONLY", None)
+    if not reason and variant != "plain" and plain_only:
+        reason = f"{kind} runs with the plain prompt only: {plain_only}"
+    return reason
+
+
 class SearchOutcome(BaseModel):
     """What csp's search printed: how it ended, the plan it found (steps of action texts) and nodes expanded."""
 

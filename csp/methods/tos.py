@@ -96,6 +96,7 @@ class ThoughtOfSearch(dspy.Module):
     """One WriteSearchFunctions call (served by the task model), then csp's search on the functions."""
 
     ROLES: ClassVar[dict[str, Role]] = {"write": "task"}
+    PLAIN_ONLY: ClassVar[str] = ("it plans through the step-wise protocol, which speaks the task's own action texts (csp.variants renames question and answer only)")
     KIND: ClassVar[str] = "tos"
 
     def __init__(self, task: Task, *, max_nodes: int = 200_000, search_s: float = 40.0, timeout_s: float = 50.0,
