@@ -126,7 +126,6 @@ def run(cfg: Any) -> float:
         out_dir = Path(HydraConfig.get().runtime.output_dir)
         evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))
     except MethodDoesNotApply as exc:
-        undo_start(out_dir)
         if HydraConfig.get().mode == RunMode.MULTIRUN:
             # A sweep crosses every task with every method; a cell whose method needs what its task lacks is
             # skipped with the reason, where a single run of it is a usage error.
