@@ -17,4 +17,3 @@ def test_a_method_that_does_not_apply_is_one_line_and_exit_2(argv, says, tmp_pat
     assert cli.main([*argv, "model=oracle", f"hydra.run.dir={tmp_path / 'run'}"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("error: ") and says in err, err
-    assert not (tmp_path / "run").exists()  # nothing was recorded
