@@ -457,6 +457,35 @@ def cmd_export(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# -- import-planbench -------------------------------------------------------------------------
+@command(
+    "import-planbench",
+    "PlanBench's sets as PDDL families (planbench_<set>, problem file names kept, references by Fast Downward) "
+    "and each of its result files as a recorded run judged by csp beside VAL's label",
+    arg("root", metavar="DIR", help="a folder in PlanBench's llm_planning_analysis layout, e.g. ../shared/planbench"),
+    arg("--sets", nargs="+", default=None, metavar="SET", help="only these sets (default: every set found)"),
+    arg("--budget", type=float, default=2.0, metavar="S", help="A* with LM-cut budget per problem (default 2)"),
+    arg("--runs", default="outputs/recorded/planbench", metavar="DIR",
+        help="where the recorded runs go (default outputs/recorded/planbench)"),
+    arg("--reuse", action="store_true", help="keep a family already imported from the same files (no re-solving)"),
+)
+def cmd_import_planbench(args: argparse.Namespace) -> int:
+    from csp.recorded.agreement import agreement_lines
+    from csp.recorded.planbench_import import import_planbench
+    from csp.tasks.pddl.reader import PddlError
+
+    if not args.budget > 0:
+        raise UsageError(f"--budget must be a positive number of seconds, got {args.budget:g}")
+    try:
+        imports, runs = import_planbench(Path(args.root), args.sets, args.budget, Path(args.runs), progress,
+                                         echo=print, reuse=args.reuse)
+    except PddlError as exc:
+        raise UsageError(str(exc)) from exc
+    for line in agreement_lines(r.folder for r in runs):
+        print(line)
+    return EXIT_OK if any(i.report and i.report.imported for i in imports) else EXIT_FAIL
+
+
 # -- new --------------------------------------------------------------------------------------
 @command(
     "new",

@@ -15,6 +15,7 @@ from pydantic import BaseModel, Field
 from csp.faults import Fault
 from csp.lm_usage import CallSettings
 from csp.provenance import LoadedProgram, RoleModel
+from csp.run.external import RecordedOrigin
 from csp.tasks.base import Verdict
 from csp.tasks.store import BenchmarkId
 
@@ -65,6 +66,8 @@ class ResultRecord(BaseModel):
     instances_hash: str | None = Field(default=None, description="hash of the split's instance set")
     isolation: str | None = Field(default=None, description="how its programs were isolated (csp.sandbox."
                                   "isolation_label, e.g. bwrap+seccomp+cgroup-v1); None before it was recorded")
+    recorded: RecordedOrigin | None = Field(default=None, description="an answer recorded elsewhere and judged "
+                                            "here (not run here: no tokens, no cost); None for runs made here")
     extra: dict[str, Any] = Field(default_factory=dict)
 
     @property
