@@ -2,11 +2,11 @@
 
 import sys
 
-from csp.cli.run import main
+from csp.cli.run import exit_process, main
 
 if __name__ == "__main__":
     if sys.argv[1:2] == ["score"]:  # answers recorded elsewhere, judged here: no Hydra job
         from csp.cli.score import main as score
 
         raise SystemExit(score(sys.argv[2:]))
-    raise SystemExit(main())
+    exit_process(main())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
@@ -24,6 +25,8 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    # The report's warnings (unreadable result lines or transcripts) as one `warning:` line each on stderr.
+    logging.basicConfig(format="warning: %(message)s", level=logging.WARNING, stream=sys.stderr)
     out = args.out or (args.paths[0] if len(args.paths) == 1 else Path("report"))
     try:
         written = write_report(args.paths, out, with_published=args.published, draw_plans=not args.no_plans)

@@ -6,23 +6,30 @@ model or method, a malformed override, a missing API key) end in one line and ex
 Exit codes: 0 every selected instance has a result (or the budget cap stopped the run as asked);
 2 a usage error, or a fatal fault (a rejected key, an exhausted quota, an unknown model) halted the
 run; 3 some instances met infrastructure faults and have no result: the last line gives the
-command that resumes the run (in a multirun sweep, the highest code of its jobs).
+command that resumes the run (in a multirun sweep, the highest code of its jobs); 130 Ctrl-C stopped
+it: one line says what finished and gives the command that resumes it.
 """
 
 from __future__ import annotations
 
 import logging
+import os
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
-from csp.errors import EXIT_NOT_EVALUATED, EXIT_USAGE, UsageError
+from csp.errors import EXIT_INTERRUPTED, EXIT_NOT_EVALUATED, EXIT_USAGE, UsageError
 from csp.run.compose import CONF_DIR, group_options, settings_from
+from csp.run.folder import FolderRecord, check_writable, discard, folder_of
 
 GROUPS = ("task", "model", "method", "experiment", "optimizer")
 
 # The exit code of each Hydra job of this process (a sweep runs several), read by `hydra_command`.
 _job_exit_codes: list[int] = []
+# The bill of each job under runner.estimate=true, totalled by `hydra_command` after a sweep.
+_bills: list[Any] = []
+# The run folder as it was before Hydra wrote into it (single runs), so a run failing at start leaves it so.
+_folder_before: list[FolderRecord] = []
 
 
 # Hydra's own flags that take the next word as their value (`--cfg hydra`, `-cn other`).
@@ -70,7 +77,39 @@ def preflight(argv: list[str], config_name: str = "config") -> None:
                 raise UsageError(f"unknown {key} {value!r}; choose one of: {', '.join(options)}")
     if "task" not in chosen and "experiment" not in chosen:
         raise UsageError(f"no task chosen: add +task=NAME, one of: {', '.join(group_options('task'))}")
+    launcher_check(parsed)
     compose_check(parsed, config_name)
+    multirun = any(a in {"-m", "--multirun"} for a in argv)
+    folder = folder_of(overrides, multirun=multirun)
+    check_writable(folder, "hydra.sweep.dir" if multirun else "hydra.run.dir")
+    _folder_before.clear()
+    if not multirun and folder_is_exact(overrides):
+        _folder_before.append(FolderRecord.of(folder))
+
+
+def folder_is_exact(overrides: list[str]) -> bool:
+    """Whether `hydra.run.dir` is given without interpolations, so the folder is known before Hydra starts."""
+    given = [o.split("=", 1)[1] for o in overrides if o.split("=", 1)[0] == "hydra.run.dir"]
+    return bool(given) and "${" not in given[-1]
+
+
+def launcher_check(parsed: list[Any]) -> None:
+    """A launcher config whose Hydra plugin is not installed: the extra to install, in one line."""
+    import importlib.util
+
+    plugins = {"slurm": ("hydra_plugins.hydra_submitit_launcher", "slurm", "hydra-submitit-launcher")}
+    for override in parsed:
+        if override.key_or_group != "hydra/launcher":
+            continue
+        value = str(override.value())
+        if value in plugins:
+            module, extra, package = plugins[value]
+            try:
+                found = importlib.util.find_spec(module) is not None
+            except ModuleNotFoundError:  # the hydra_plugins namespace itself is absent
+                found = False
+            if not found:
+                raise UsageError(f"hydra/launcher={value} needs {package}: pip install -e '.[{extra}]'")
 
 
 def compose_check(parsed: list[Any], config_name: str = "config") -> None:
@@ -111,21 +150,24 @@ def run(cfg: Any) -> float:
     from csp.methods import UnknownMethod
     from csp.methods.planning import MethodDoesNotApply, method_refusal
     from csp.provenance import assignment
-    from csp.run.evaluation import Evaluation
+    from csp.run.evaluation import Evaluation, RunInterrupted
     from csp.run.summary import write_summary
     from csp.tasks.base import UnknownTask
     from csp.tasks.store import SpecError
 
+    out_dir = Path(HydraConfig.get().runtime.output_dir)
     try:
         settings = settings_from(cfg)
         refused = method_refusal(settings.method.params(), settings.task.name, settings.variant)
         if refused:
             raise MethodDoesNotApply(refused)
+        if settings.runner.estimate or settings.runner.estimate_from:
+            return estimate(settings)
         for line in check_run_models(settings):  # before any instance: parameters, names, prices
             print(line, file=sys.stderr)
-        out_dir = Path(HydraConfig.get().runtime.output_dir)
         evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))
     except MethodDoesNotApply as exc:
+        undo_start(out_dir)
         if HydraConfig.get().mode == RunMode.MULTIRUN:
             # A sweep crosses every task with every method; a cell whose method needs what its task lacks is
             # skipped with the reason, where a single run of it is a usage error.
@@ -134,12 +176,29 @@ def run(cfg: Any) -> float:
         print(f"error: {exc}", file=sys.stderr)
         raise SystemExit(EXIT_USAGE) from None
     except (UsageError, MissingAPIKey, SpecError, UnknownTask, UnknownMethod, ValueError) as exc:
+        undo_start(out_dir)
         print(f"error: {exc}", file=sys.stderr)
-        raise SystemExit(2) from None
+        raise SystemExit(EXIT_USAGE) from None
+    except KeyboardInterrupt:
+        undo_start(out_dir)
+        print("interrupted before the first instance started: nothing was recorded", file=sys.stderr)
+        raise SystemExit(EXIT_INTERRUPTED) from None
     print(f"{settings.task.name}: {len(evaluation.instances)} instances, method {evaluation.method_label}, "
           f"model {describe(settings.model)}, roles {assignment(evaluation.role_models)} -> {out_dir}",
           file=sys.stderr)
-    records = evaluation.run()
+    if evaluation.loaded_s:
+        print("loaded once before the first instance: "
+              + ", ".join(f"{what} {seconds:.2f} s" for what, seconds in evaluation.loaded_s.items()), file=sys.stderr)
+    try:
+        records = evaluation.run()
+    except RunInterrupted as stop:
+        print(f"interrupted: {stop.describe()}, recorded in {out_dir}; resume with: {resume_command(out_dir)}",
+              file=sys.stderr)
+        raise SystemExit(EXIT_INTERRUPTED) from None
+    except OSError as exc:  # the folder turned unwritable (full disk, read-only): what was recorded stays
+        print(f"error: cannot write {exc.filename or out_dir}: {exc.strerror}; what was recorded stays in "
+              f"{out_dir}, resume with: {resume_command(out_dir)}", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE) from None
     end = evaluation.end
     title = f"{settings.task.name} · {evaluation.method_label} · {assignment(evaluation.role_models)} ({settings.split})"
     text = write_summary(out_dir, records, title=title, oracle=evaluation.is_oracle, program=settings.method.program,
@@ -158,6 +217,26 @@ def run(cfg: Any) -> float:
         _job_exit_codes.append(EXIT_NOT_EVALUATED)
     evaluated = [r for r in records if r.evaluated]
     return sum(r.success_strict for r in evaluated) / max(len(evaluated), 1)
+
+
+def undo_start(out_dir: Path) -> None:
+    """A run that failed before its first instance leaves its folder as it found it."""
+    record = next((r for r in _folder_before if r.path == out_dir.absolute()), None)
+    if record is not None:
+        record.restore()
+    else:  # a folder named with an interpolation (the default): removed when it holds nothing of a run
+        discard(out_dir)
+
+
+def estimate(settings: Any) -> float:
+    """`runner.estimate=true`: print this run's bill and call no model (a sweep's total follows its last cell)."""
+    from csp.methods.base import method_label
+    from csp.run.bill import estimate_run
+
+    bill = estimate_run(settings, f"{settings.task.name} · {method_label(settings.method.params())} · {settings.model.id}")
+    print("\n".join(bill.lines()))
+    _bills.append(bill)
+    return 0.0
 
 
 def resume_command(out_dir: Path) -> str:
@@ -183,6 +262,14 @@ def main(argv: list[str] | None = None) -> int:
 def hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
     """Check the command line, then run `job` as the Hydra app of `conf/<config_name>.yaml`."""
     try:
+        return _hydra_command(job, config_name, argv)
+    except KeyboardInterrupt:  # before the job began (the job reports its own): nothing was recorded
+        print("\ninterrupted before the run started: nothing was recorded", file=sys.stderr)
+        return EXIT_INTERRUPTED
+
+
+def _hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
+    try:
         preflight(argv, config_name=config_name)
     except UsageError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -198,9 +285,30 @@ def hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
     entry = hydra.main(config_path=str(CONF_DIR), config_name=config_name, version_base="1.3")(job)
     sys.argv = [sys.argv[0], *argv]
     _job_exit_codes.clear()
-    entry()
+    _bills.clear()
+    try:
+        entry()
+    except SystemExit as stop:  # a job's one-line refusal (2) or an interrupt (130): the code is the answer
+        if isinstance(stop.code, int) and stop.code:
+            return stop.code
+        raise
+    if len(_bills) > 1:
+        from csp.run.bill import total_lines
+
+        print("\n".join(total_lines(_bills)))
     return max(_job_exit_codes, default=0)
 
 
+def exit_process(code: int) -> NoReturn:
+    """Leave the process with `code`; after Ctrl-C at once, since worker threads may still be inside LM calls
+    (their instances are not recorded and run again on resume) and the interpreter would wait for them."""
+    if code == EXIT_INTERRUPTED:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        logging.shutdown()
+        os._exit(code)
+    raise SystemExit(code)
+
+
 if __name__ == "__main__":
-    raise SystemExit(main())
+    exit_process(main())

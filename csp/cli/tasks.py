@@ -350,7 +350,13 @@ def cmd_render(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise UsageError(str(exc)) from exc
     answer = read_text(args.answer_file) if args.answer_file else None
-    out = csp.report.render.render(task.name, instance, answer, Path(args.out), gif=args.gif, frames=max(args.frames, 1))
+    try:
+        out = csp.report.render.render(task.name, instance, answer, Path(args.out), gif=args.gif,
+                                       frames=max(args.frames, 1))
+    except csp.report.render.UnreadableAnswer as exc:
+        raise UsageError(f"{args.answer_file}: {exc}; leave the answer file out to draw the instance alone") from None
+    except csp.report.render.RenderError as exc:
+        raise UsageError(str(exc)) from None
     print(out)
     return EXIT_OK
 

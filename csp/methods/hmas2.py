@@ -44,6 +44,7 @@ class HMAS2(dspy.Module):
     """Central planner plus per-robot reviewers (`planner` and `reviewer` are both served by the task model)."""
 
     ROLES: ClassVar[dict[str, Role]] = {"planner": "task", "reviewer": "task"}
+    STEPWISE: ClassVar[bool] = True  # plans through the task's own action texts: no variant renames them
 
     def __init__(self, task: Task, *, max_steps: dict[str, int] | int | None = None, syntax_retries: int = 2):
         super().__init__()

@@ -51,6 +51,7 @@ class SayCan(dspy.Module):
     """SayCan over the incremental interface (its `rank` predictor is served by the task model)."""
 
     ROLES: ClassVar[dict[str, Role]] = {"rank": "task"}
+    STEPWISE: ClassVar[bool] = True  # plans through the task's own action texts: no variant renames them
 
     def __init__(self, task: Task, *, k: int = 5, scoring: LikelihoodSource = "ranking",
                  max_steps: dict[str, int] | int | None = None, rank_decay: float = 0.25, revisit_factor: float = 0.5):

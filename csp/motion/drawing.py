@@ -34,7 +34,13 @@ def draw(ax: Axes, instance: MotionInstance, plan: MotionPlan | None, verdict: V
             ax.add_patch(PolygonPatch(list(ring), closed=True, fill=False, ls="--", lw=0.7, color="0.3"))
         cx = sum(v[0] for v in poly) / len(poly)
         cy = sum(v[1] for v in poly) / len(poly)
-        ax.text(cx, cy, name.replace("obstacle_", "o"), ha="center", va="center", fontsize=6, color="white")
+        width = max(v[0] for v in poly) - min(v[0] for v in poly)
+        height = max(v[1] for v in poly) - min(v[1] for v in poly)
+        # Dark on a pale box, upright along a tall thin obstacle (a wall): a label wider than its obstacle
+        # is read whole instead of white letters vanishing on the white floor beside it.
+        ax.text(cx, cy, name.replace("obstacle_", "o"), ha="center", va="center", fontsize=6, color="black",
+                rotation=90 if height > 2 * width else 0,
+                bbox={"boxstyle": "round,pad=0.15", "facecolor": "white", "alpha": 0.75, "edgecolor": "none"})
     bad_robot, bad_step, bad_time = _violation(verdict)
     trajs = plan.trajectories if plan is not None else {}
     for k, (name, robot) in enumerate(instance.robots.items()):

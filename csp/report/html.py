@@ -8,7 +8,7 @@ from pathlib import Path
 
 from csp.report.aggregate import UNCLASSIFIED, Entry, group, model_label
 from csp.report.document import Report
-from csp.report.htmlbase import page, table_html, verdict_badge
+from csp.report.htmlbase import inline, page, table_html, verdict_badge
 from csp.report.instance_page import page_path, write_instance_page
 
 
@@ -60,7 +60,7 @@ def write_html(report: Report, out: Path, *, draw_plans: bool = True) -> Path:
     for section in report.sections:
         level = min(section.level, 6)
         body.append(f"<h{level}>{escape(section.title)}</h{level}>")
-        body += [f"<p>{escape(text)}</p>" for text in section.text]
+        body += [f"<p>{inline(text)}</p>" for text in section.text]
         body += [table_html(table) for table in section.tables]
         body += [_img(plot.path, plot.title) for plot in section.plots]
     body.append(_instances_section(report.entries, report.superseded))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from html import escape
 from typing import Any
 
@@ -24,7 +25,19 @@ img.plot{max-width:100%;border:1px solid #ddd;margin:.5rem 0}
 tr.truncated td,tr.not-evaluated td{background:#fff4e0}
 table.fault td{text-align:left}
 section.round{border-left:3px solid #ccd;padding-left:1rem;margin:1rem 0}
+table.facts td,table.facts th{text-align:left;vertical-align:top}
+td.added{color:#1d5e2b}
+td.deleted{color:#8a1c16}
+code{background:#f0f0f0;padding:0 .2rem;border-radius:.2rem;font-size:.9em}
 """
+
+# Markdown's inline code (`csp[max_rounds=1]`), which the report's texts share with report.md.
+_INLINE_CODE = re.compile(r"`([^`]+)`")
+
+
+def inline(text: str) -> str:
+    """Escaped text with markdown's inline code as <code>, so no literal backticks reach the page."""
+    return _INLINE_CODE.sub(r"<code>\1</code>", escape(text))
 
 
 def page(title: str, body: str) -> str:
@@ -41,16 +54,16 @@ def verdict_badge(verdict: dict[str, Any] | Any) -> str:
 
 
 def table_html(table: Table) -> str:
-    head = "".join(f"<th>{escape(c)}</th>" for c in table.columns)
+    head = "".join(f"<th>{inline(c)}</th>" for c in table.columns)
     rows = []
     for row in table.rows:
-        cells = [escape(c) for c in row.cells]
+        cells = [inline(c) for c in row.cells]
         if row.published:
             cells[0] += " <span class=\"badge published-badge\">published</span>"
         css = " class=\"published\"" if row.published else ""
         rows.append(f"<tr{css}>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
-    note = f"<p class=\"note\">{escape(table.note)}</p>" if table.note else ""
-    return (f"<h5>{escape(table.title)}</h5><table><thead><tr>{head}</tr></thead><tbody>"
+    note = f"<p class=\"note\">{inline(table.note)}</p>" if table.note else ""
+    return (f"<h5>{inline(table.title)}</h5><table><thead><tr>{head}</tr></thead><tbody>"
             + "".join(rows) + f"</tbody></table>{note}")
 
 

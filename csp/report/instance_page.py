@@ -25,21 +25,26 @@ def page_path(entry: Entry) -> Path:
 
 def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
     """The drawn plan of a motion task as an <img> (relative), or a note saying why there is none."""
-    from csp.report.render import render
+    from csp.report.render import UnreadableAnswer, render
     from csp.tasks.store import find_instance
 
     r = entry.record
+    note = ""
     try:
         instance = find_instance(r.task, r.instance_id, r.split)
-        render(r.task, instance, answer, out_png)
+        try:
+            render(r.task, instance, answer, out_png)
+        except UnreadableAnswer as exc:  # no plan to draw: the instance alone, saying why
+            render(r.task, instance, None, out_png)
+            note = f"<p class=\"note\">No plan drawn: {escape(str(exc))}; the instance alone:</p>"
     except Exception as exc:  # a missing instance or a drawing fault must not stop the report
         log.warning("no drawing for %s/%s: %s", r.task, r.instance_id, exc)
         return f"<p class=\"note\">The plan could not be drawn: {escape(str(exc).splitlines()[0] if str(exc) else '')}</p>"
-    return f"<img class=\"plot\" alt=\"rendered plan\" src=\"{escape(out_png.name)}\">"
+    return f"{note}<img class=\"plot\" alt=\"rendered plan\" src=\"{escape(out_png.name)}\">"
 
 
 def _fact_states(entry: Entry, answer: str | None) -> str:
-    """A PDDL family's plan as the true facts per step (csp.tasks.pddl.drawing); other tasks: none."""
+    """A PDDL family's plan as its facts: static ones once, then each step's changes (csp.report.facts)."""
     from csp.tasks.base import get_task
     from csp.tasks.store import find_instance_of
 
@@ -50,9 +55,10 @@ def _fact_states(entry: Entry, answer: str | None) -> str:
         task = get_task(r.task)
         if not isinstance(task, PddlTask):
             return ""
-        from csp.tasks.pddl.drawing import facts_html
+        from csp.report.facts import fact_changes, fact_changes_html
 
-        return facts_html(task, find_instance_of(PddlInstance, r.task, r.instance_id, r.split), answer)
+        return fact_changes_html(fact_changes(task, find_instance_of(PddlInstance, r.task, r.instance_id, r.split),
+                                              answer))
     except Exception as exc:  # a missing instance must not stop the report
         log.warning("no fact list for %s/%s: %s", r.task, r.instance_id, exc)
         return ""

@@ -87,7 +87,11 @@ def load_runs(paths: list[Path]) -> list[Run]:
     runs: list[Run] = []
     names: set[str] = set()
     for folder in folders:
-        records = ResultsFile(folder / RESULTS_FILE).read()
+        results = ResultsFile(folder / RESULTS_FILE)
+        records = results.read()
+        warning = results.unreadable_warning()
+        if warning:
+            log.warning(warning)
         name = folder.name
         if name in names:
             name = f"{folder.parent.name}_{folder.name}"

@@ -46,11 +46,26 @@ def _integer_ticks(ax: plt.Axes, values: set[int]) -> None:
         ax.set_xlim(min(values) - 1, min(values) + 1)
 
 
+# Each method its own marker, drawn hollow and a little smaller than the one before, so methods at the same
+# value (several at 100%) stay visible inside one another instead of the last drawn hiding the rest.
+MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*", "<", ">")
+
+
+def _dodge(index: int, count: int, width: float = 0.3) -> float:
+    """A method's horizontal offset within a tier, so equal values side by side do not sit on one point."""
+    return 0.0 if count < 2 else width * (index / (count - 1) - 0.5)
+
+
+def _legend_below(ax: plt.Axes, entries: int) -> None:
+    """The legend under the panel, where it covers no line (the lines fill the panel at 0% and 100%)."""
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=min(entries, 3), frameon=False)
+
+
 def _save(fig: plt.Figure, path: Path, title: str) -> Plot:
     fig.suptitle(title)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
+    fig.savefig(path, bbox_inches="tight")  # legends placed outside the axes are kept
     plt.close(fig)
     return Plot(path=path, title=title)
 
@@ -61,14 +76,17 @@ def success_by_tier(items: list[Entry], out: Path, who: str, stem: str) -> Plot:
     fig, axes = _grid(len(tasks))
     for ax, task in zip(axes, tasks, strict=True):
         mine = [e for e in items if e.record.task == task]
-        for method in method_order(e.method for e in mine):
+        methods = method_order(e.method for e in mine)
+        for i, method in enumerate(methods):
             by_tier = group((e for e in mine if e.method == method), lambda e: e.record.tier)
             tiers = sorted(by_tier)
-            ax.plot(tiers, [stats(by_tier[t]).pct_strict for t in tiers], marker="o", label=method)
+            ax.plot([t + _dodge(i, len(methods)) for t in tiers], [stats(by_tier[t]).pct_strict for t in tiers],
+                    marker=MARKERS[i % len(MARKERS)], markersize=7 - 3 * i / max(len(methods), 1),
+                    markerfacecolor="none", markeredgewidth=1.4, linewidth=1.2, alpha=0.9, label=method)
         ax.set(title=task, xlabel="tier (complexity)", ylabel="success % (strict)", ylim=(-5, 105))
         _integer_ticks(ax, {e.record.tier for e in mine})
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        _legend_below(ax, len(methods))
     return _save(fig, out / f"success_by_tier_{stem}.png", f"Success against tier: {who}")
 
 
@@ -97,7 +115,7 @@ def success_by_rounds(items: list[Entry], out: Path, who: str, stem: str) -> Plo
     ax.set(xlabel="max rounds", ylabel="success %", ylim=(-5, 105))
     _integer_ticks(ax, {x for by_rounds in sweeps.values() for x in by_rounds})
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    _legend_below(ax, 2 * len(sweeps))
     return _save(fig, out / f"success_by_rounds_{stem}.png", f"Success against max rounds: {who}")
 
 
@@ -115,8 +133,9 @@ def ratio_distributions(items: list[Entry], out: Path, who: str, stem: str) -> P
         ax.boxplot(data, showmeans=True)
         for i, values in enumerate(data, start=1):
             ax.scatter([i] * len(values), values, s=8, alpha=0.5, color="black", zorder=3)
-        ax.set_xticks(range(1, len(methods) + 1), [f"{m}\n(n={len(d)})" for m, d in zip(methods, data, strict=True)],
-                      fontsize=7)
+        # Slanted, right-aligned labels: six method labels side by side would run into one another.
+        ax.set_xticks(range(1, len(methods) + 1), [f"{m} (n={len(d)})" for m, d in zip(methods, data, strict=True)],
+                      fontsize=7, rotation=30, ha="right", rotation_mode="anchor")
         ax.set(title=task, ylabel="cost / reference cost")
         ax.grid(alpha=0.3, axis="y")
     return _save(fig, out / f"ratio_{stem}.png", f"Optimality ratio among strict successes: {who}")

@@ -26,9 +26,33 @@ def drawer(task_name: str) -> ModuleType:
     return module
 
 
+# What matplotlib writes a still picture as, by the output's suffix; `.gif` is the animation.
+STILL_FORMATS = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
+
+
+class RenderError(ValueError):
+    """An answer that cannot be drawn, or an output name that does not fit the picture; one line."""
+
+
+class UnreadableAnswer(RenderError):
+    """The answer does not parse as a plan of the task: there is no plan to draw."""
+
+
+def output_kind(out: Path, gif: bool) -> bool:
+    """Whether `out` is to be an animation: a `.gif` name is one; `--gif` under another name is refused."""
+    suffix = out.suffix.lower()
+    if gif and suffix != ".gif":
+        raise RenderError(f"--gif writes an animated GIF: name the output {out.with_suffix('.gif')}")
+    if suffix != ".gif" and suffix not in STILL_FORMATS:
+        raise RenderError(f"cannot write a picture named {out}: use one of {', '.join(STILL_FORMATS)} or .gif")
+    return suffix == ".gif"
+
+
 def render(task_name: str, instance: Instance, answer: str | None, out: Path, gif: bool = False,
            frames: int = 60) -> Path:
     """Draw `instance` (and the plan in `answer`, first violation marked) to `out` (PNG or GIF)."""
+    out = Path(out)
+    gif = output_kind(out, gif)
     import matplotlib
 
     matplotlib.use("Agg")
@@ -40,10 +64,10 @@ def render(task_name: str, instance: Instance, answer: str | None, out: Path, gi
     plan = verdict = None
     if answer is not None:
         parsed = task.parse(answer)
-        if not isinstance(parsed, ParseError):
-            plan = parsed
-            verdict = task.check(instance, answer, Scoring.STRICT)
-    out = Path(out)
+        if isinstance(parsed, ParseError):  # drawing the instance alone would pass for a drawing of the plan
+            raise UnreadableAnswer(f"the answer is not a {task_name} plan ({parsed.code}: {parsed.message})")
+        plan = parsed
+        verdict = task.check(instance, answer, Scoring.STRICT)
     out.parent.mkdir(parents=True, exist_ok=True)
     if not gif:
         fig, ax = plt.subplots(figsize=(9, 6), dpi=110)

@@ -20,6 +20,7 @@ from pydantic import BaseModel
 
 from csp import sandbox
 from csp.context import evaluating
+from csp.errors import UsageError
 from csp.faults import Fault, classify, tracking_calls
 from csp.lm import (
     ROLES,
@@ -34,7 +35,7 @@ from csp.lm import (
 from csp.methods import MethodResult, build_method, role_of
 from csp.methods.base import method_label
 from csp.methods.result import recording
-from csp.provenance import LoadedProgram, check_program_roles, read_program, role_models
+from csp.provenance import LoadedProgram, ProgramError, check_program_roles, read_program, role_models
 from csp.published.paper.reading import load_token_count
 from csp.run.closed_loop import ClosedLoop
 from csp.run.limits import CallTimer
@@ -97,6 +98,10 @@ class Evaluator:
         self.role_models = role_models(self.roles)
         self.loaded_program = self._read_program()
         self.program = build_method(settings.method.params(), self.task)
+        if settings.variant != "plain" and getattr(self.program, "STEPWISE", False):
+            # Refused here rather than failing every instance: the step-wise interface is never renamed.
+            raise UsageError(f"method {settings.method.name} plans step by step through the task's own action "
+                             f"texts, which variant={settings.variant} does not rename; run it with variant=plain")
         self.method_label = method_label(settings.method.params(),
                                          program_tag=self.loaded_program.tag if self.loaded_program else None)
         # The run's own bound on programs running at once (runner.sandbox_concurrency); None: the process's.
@@ -137,6 +142,12 @@ class Evaluator:
         if not self.settings.method.program:
             return None
         loaded, _state = read_program(self.settings.method.program)
+        made_for = loaded.provenance.task if loaded.provenance else None
+        if made_for is not None and made_for != self.settings.task.name:
+            # Its demos and instructions speak of another task's problems: loading it would mislabel a run.
+            raise ProgramError(f"method.program: {loaded.path} was compiled for task {made_for}, this run is "
+                               f"{self.settings.task.name}: compile one for it with python -m csp.optimize "
+                               f"+task={self.settings.task.name}")
         check_program_roles(loaded, self.role_models, allow=self.settings.method.allow_oracle_program)
         return loaded
 

@@ -22,6 +22,7 @@ from csp.run.estimate import first_instance_estimate
 from csp.run.evaluate import Evaluator, InstanceOutcome
 from csp.run.identity import check_same_run
 from csp.run.limits import Budget, CostMeter, RateLimiter, SlotGate
+from csp.run.lock import RunLock
 from csp.run.progress import RunProgress
 from csp.run.results import RESULTS_FILE, ResultRecord, ResultsFile, write_json_atomic
 from csp.run.scheduler import Backend, Scheduler, ThreadBackend
@@ -60,6 +61,18 @@ class RunEnd(BaseModel):
         return out
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """Ctrl-C stopped the run: how many selected instances have a result, and how many in flight were dropped."""
+
+    def __init__(self, *, recorded: int, selected: int, dropped: int):
+        super().__init__(f"{recorded} of {selected} instances finished")
+        self.recorded, self.selected, self.dropped = recorded, selected, dropped
+
+    def describe(self) -> str:
+        dropped = f" ({self.dropped} in flight were dropped and run again on resume)" if self.dropped else ""
+        return f"{self.recorded} of {self.selected} instances finished{dropped}"
+
+
 class Evaluation(Evaluator):
     """One run: a method and model over the selected instances of one task, into `out_dir`."""
 
@@ -70,7 +83,13 @@ class Evaluation(Evaluator):
         self.out_dir = Path(out_dir)
         self.echo = echo
         self.results = ResultsFile(self.out_dir / RESULTS_FILE)
-        check_same_run(self.out_dir, settings, self.benchmark)
+        # Held until the run ends: a second run on this folder would evaluate (and pay for) everything again.
+        self.lock = RunLock(self.out_dir).acquire()
+        try:
+            check_same_run(self.out_dir, settings, self.benchmark)
+        except BaseException:
+            self.lock.release()
+            raise
         self.halted_by: Fault | None = None
         self.end = RunEnd(cap_usd=settings.runner.max_cost_usd)
 
@@ -92,9 +111,20 @@ class Evaluation(Evaluator):
         return ThreadBackend(self, self.settings.runner.concurrency)
 
     def run(self) -> list[ResultRecord]:
-        """Evaluate every selected instance not already finished; `self.end` says how the run ended."""
+        """Evaluate every selected instance not already finished; `self.end` says how the run ended.
+
+        The folder's lock is released when it returns, however it ends (an interrupt included)."""
+        try:
+            return self._run()
+        finally:
+            self.lock.release()
+
+    def _run(self) -> list[ResultRecord]:
         selected = {i.id for i in self.instances}
         before = [r for r in self.results.read() if r.instance_id in selected]  # one read of the file at start
+        warning = self.results.unreadable_warning()
+        if warning:
+            self.echo(f"warning: {warning}")
         done = {r.instance_id for r in before if r.evaluated}
         todo = [inst for inst in self.instances if inst.id not in done]
         # Every attempt was paid for, those that met an infrastructure fault too.
@@ -117,7 +147,12 @@ class Evaluation(Evaluator):
                     self.halted_by = fault
                 progress.advance(outcome.record, self.budget.spent)
 
-            left = scheduler.run(todo, finished)
+            try:
+                left = scheduler.run(todo, finished)
+            except KeyboardInterrupt:
+                recorded = {r.instance_id for r in self.results.read() if r.evaluated} & selected
+                raise RunInterrupted(recorded=len(recorded), selected=len(selected),
+                                     dropped=scheduler.dropped) from None
         records = [r for r in self.results.read() if r.instance_id in selected]
         self.end = RunEnd(cap_usd=self.budget.cap, spent_usd=self.budget.spent, not_started=left,
                           budget_reached=self.budget.exhausted or (bool(left) and self.halted_by is None),

@@ -38,6 +38,23 @@ def run_identity(settings: RunSettings) -> dict[str, Any]:
     return data
 
 
+# What a user chose by name, in the order a refusal names them: the task, the method, the model, the split.
+_NAMED_CHOICES = (("task", "name", "+task"), ("method", "name", "method"), ("model", "id", "model"))
+
+
+def _named_difference(old: dict[str, Any], new: dict[str, Any]) -> str | None:
+    """`method csp there, saycan now (resume with method=csp)`: a choice made by name that differs, or None."""
+    for group, key, override in _NAMED_CHOICES:
+        before, now = (old.get(group) or {}).get(key), (new.get(group) or {}).get(key)
+        if before != now:
+            return f"{group} {before} there, {now} now; resume it with {override}={before}"
+    for key, default in (("split", "test"), ("variant", "plain"), ("seed", 0)):
+        before, now = old.get(key, default), new.get(key, default)
+        if before != now:
+            return f"{key} {before} there, {now} now; resume it with {key}={before}"
+    return None
+
+
 def _first_difference(old: Any, new: Any, path: str = "") -> str:
     """The first key (dotted) at which two stored identities differ, with both values."""
     if isinstance(old, dict) and isinstance(new, dict):
@@ -75,6 +92,9 @@ def check_same_run(out_dir: Path, settings: RunSettings, benchmark: BenchmarkId 
         if "isolation" not in old:
             identity.pop("isolation")  # a folder written before the isolation was recorded
         if old != identity:
+            named = _named_difference(old, identity)
+            if named is not None:
+                raise ValueError(f"{out_dir} holds results of another run ({named}), or choose another hydra.run.dir")
             raise ValueError(f"{out_dir} holds results of another run ({_first_difference(old, identity)}); "
                              "choose another hydra.run.dir")
     else:

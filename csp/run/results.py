@@ -92,22 +92,36 @@ class ResultsFile:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._lock = threading.Lock()
+        self.unreadable: list[int] = []  # line numbers (1-based) the latest read could not read as a result
 
     def lines(self) -> list[ResultRecord]:
         """Every complete line, in order: an instance appears once per attempt that ended."""
+        self.unreadable = []
         if not self.path.exists():
             return []
         records: list[ResultRecord] = []
         seen: set[str] = set()
-        for line in self.path.read_text().splitlines():
-            if line in seen:
+        for number, line in enumerate(self.path.read_text(errors="replace").splitlines(), start=1):
+            if line in seen or not line.strip():
                 continue  # the same line twice is one attempt
             seen.add(line)
             try:
                 records.append(ResultRecord.model_validate_json(line))
             except ValueError:
-                continue  # a partial line from a killed run
+                # A partial line from a killed run, or an edit: left in the file as it is (nothing is
+                # rewritten), counted so the user is told; its instance is not finished and runs again.
+                self.unreadable.append(number)
         return records
+
+    def unreadable_warning(self) -> str | None:
+        """One warning line naming the lines the latest read skipped, or None when every line was read."""
+        if not self.unreadable:
+            return None
+        count = len(self.unreadable)
+        numbers = ", ".join(map(str, self.unreadable[:10])) + (" ..." if count > 10 else "")
+        lines = f"line {numbers}" if count == 1 else f"{count} lines ({numbers})"
+        return (f"{self.path}: skipped unreadable {lines}: cut by a killed run or not a result line; "
+                "the file is left as it is")
 
     def read(self) -> list[ResultRecord]:
         """One record per instance: its first evaluated result, else (only infrastructure faults) its latest fault."""

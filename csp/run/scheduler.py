@@ -43,6 +43,10 @@ class ThreadBackend:
     def close(self) -> None:
         self.pool.shutdown(wait=True)
 
+    def abandon(self) -> None:
+        """Stop at once (an interrupt): nothing more starts and the instances in flight are not waited for."""
+        self.pool.shutdown(wait=False, cancel_futures=True)
+
 
 class Scheduler:
     """Feeds a backend the instances to evaluate, within the concurrency limit and the budget."""
@@ -53,6 +57,7 @@ class Scheduler:
         self.concurrency = concurrency
         self.budget = budget
         self.halted = halted  # a fault every further call would meet too (a rejected key): start nothing more
+        self.dropped = 0  # instances in flight when an interrupt stopped the run: not recorded, run again on resume
 
     def run(self, todo: list[Instance], on_finished: Callable[[InstanceOutcome], None]) -> int:
         """Evaluate `todo`, calling `on_finished` for each outcome in the order they finish; returns how
@@ -70,6 +75,15 @@ class Scheduler:
                 for outcome in finished:
                     self.budget.finish(outcome.record.cost_usd)
                     on_finished(outcome)
-        finally:
+        except KeyboardInterrupt:
+            self.dropped = len(pending)
+            if isinstance(self.backend, ThreadBackend):
+                self.backend.abandon()  # waiting for the instances in flight would make Ctrl-C wait for LM calls
+            else:
+                self.backend.close()
+            raise
+        except BaseException:
             self.backend.close()
+            raise
+        self.backend.close()
         return len(queue)

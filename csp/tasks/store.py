@@ -79,7 +79,11 @@ def read_instance(task: Task, path: Path) -> Instance:
         return task.load_instance(data)
     except FileNotFoundError as exc:
         raise SpecError(f"instance file not found: {path}") from exc
-    except (yaml.YAMLError, ValidationError, TypeError) as exc:
+    except ValidationError as exc:  # pydantic's first line names the model, not the field: name the field
+        first = exc.errors()[0]
+        where = ".".join(map(str, first["loc"]))
+        raise SpecError(f"unreadable instance {path}: {f'{where}: ' if where else ''}{first['msg']}") from exc
+    except (yaml.YAMLError, TypeError) as exc:
         raise SpecError(f"unreadable instance {path}: {str(exc).splitlines()[0]}") from exc
 
 
@@ -102,7 +106,11 @@ def load_instances(task_name: str, split: str = "test", per_tier: int | None = N
                 f"`python -m csp.tasks import-published PATH/TO/dataset_gather`"
             )
         if split != "test":
-            return list(generate_instances(task, load_spec(task_name), split, per_tier=per_tier))
+            spec = load_spec(task_name)
+            if split not in spec.splits:
+                raise SpecError(f"task {task_name!r} has no split {split!r}; choose one of: "
+                                f"{', '.join(['test', *spec.splits, 'published'])} (published after importing it)")
+            return list(generate_instances(task, spec, split, per_tier=per_tier))
         raise SpecError(f"no instances for task {task_name!r} in {directory}; run `python -m csp.tasks generate {task_name}`")
     instances = [read_instance(task, p) for p in sorted(directory.glob("*.yaml"))]
     return sorted(instances, key=lambda inst: (inst.tier, inst.id))
