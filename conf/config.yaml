@@ -20,6 +20,8 @@ runner:
   backend: thread    # thread | ray
   ray_address: null  # ray.init(address=...) for an existing cluster; null: a fresh local instance
   progress: true
+  estimate: false    # true: print the bill (calls, tokens, dollars with and without prompt caching), call no model
+  estimate_from: null  # an earlier run folder: the estimate assumes its rounds and reply lengths
 
 sandbox:
   allow_unsafe_mode: null   # unshare | subprocess: run generated programs so anyway where that mode leaves the harness open (README, Sandbox)

@@ -46,6 +46,10 @@ class RunnerConfig(BaseModel):
     backend: Literal["thread", "ray"] = "thread"
     ray_address: str | None = Field(default=None, description="a Ray cluster to join; None: a fresh local instance")
     progress: bool = True
+    estimate: bool = Field(default=False, description="print the run's bill (calls, tokens, dollars) and stop before "
+                           "any model is called")
+    estimate_from: str | None = Field(default=None, description="an earlier run folder whose rounds and reply lengths "
+                                      "the estimate assumes (implies estimate)")
 
 
 class RunSettings(BaseModel):
