@@ -28,8 +28,6 @@ GROUPS = ("task", "model", "method", "experiment", "optimizer")
 _job_exit_codes: list[int] = []
 # The bill of each job under runner.estimate=true, totalled by `hydra_command` after a sweep.
 _bills: list[Any] = []
-# The bill of each job under runner.estimate=true, totalled by `hydra_command` after a sweep.
-_bills: list[Any] = []
 # The run folder as it was before Hydra wrote into it (single runs), so a run failing at start leaves it so.
 _folder_before: list[FolderRecord] = []
 
@@ -165,8 +163,6 @@ def run(cfg: Any) -> float:
             raise MethodDoesNotApply(refused)
         if settings.runner.estimate or settings.runner.estimate_from:
             return estimate(settings)
-        if settings.runner.estimate or settings.runner.estimate_from:
-            return estimate(settings)
         for line in check_run_models(settings):  # before any instance: parameters, names, prices
             print(line, file=sys.stderr)
         evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))
@@ -243,17 +239,6 @@ def estimate(settings: Any) -> float:
     return 0.0
 
 
-def estimate(settings: Any) -> float:
-    """`runner.estimate=true`: print this run's bill and call no model (a sweep's total follows its last cell)."""
-    from csp.methods.base import method_label
-    from csp.run.bill import estimate_run
-
-    bill = estimate_run(settings, f"{settings.task.name} · {method_label(settings.method.params())} · {settings.model.id}")
-    print("\n".join(bill.lines()))
-    _bills.append(bill)
-    return 0.0
-
-
 def resume_command(out_dir: Path) -> str:
     """The command that continues this job in its own folder."""
     import shlex
@@ -301,17 +286,12 @@ def _hydra_command(job: Any, config_name: str, argv: list[str]) -> int:
     sys.argv = [sys.argv[0], *argv]
     _job_exit_codes.clear()
     _bills.clear()
-    _bills.clear()
     try:
         entry()
     except SystemExit as stop:  # a job's one-line refusal (2) or an interrupt (130): the code is the answer
         if isinstance(stop.code, int) and stop.code:
             return stop.code
         raise
-    if len(_bills) > 1:
-        from csp.run.bill import total_lines
-
-        print("\n".join(total_lines(_bills)))
     if len(_bills) > 1:
         from csp.run.bill import total_lines
 
