@@ -8,15 +8,12 @@ import pytest
 from dspy.adapters.chat_adapter import ChatAdapter
 from dspy.utils.dummies import DummyLM
 
-from csp.context import evaluating
-from csp.lm import ModelConfig, build_lm
 from csp.methods import build_method
 from csp.methods.genplan import GeneralizedPlanning, training_problems
 from csp.methods.planning import MethodDoesNotApply
 from csp.tasks.base import all_task_names, get_task
 from csp.tasks.store import load_instances, load_spec
 
-ORACLE = ModelConfig(id="oracle", provider="oracle", name="oracle")
 DISCRETE = [t for t in all_task_names() if not get_task(t).motion]
 MOTION = [t for t in all_task_names() if get_task(t).motion]
 GRID = get_task("gridworld")
@@ -74,13 +71,12 @@ def test_the_train_split_is_new_and_distinct_from_the_test_instances():
     assert all(p.id.startswith("train_") and GRID.symmetry_key(p) not in test_keys for p in TRAIN)
 
 
-@pytest.mark.parametrize("task_name", DISCRETE)
-def test_the_oracle_solves_every_discrete_task(task_name):
-    task, instance = get_task(task_name), load_instances(task_name)[0]
-    program = build_method({"name": "genplan"}, task)
-    with dspy.context(lm=build_lm(ORACLE, task=task, instances=[]), adapter=ChatAdapter()), evaluating(instance):
-        result = program(question=task.prompt(instance), problem=instance)
-    verdict = task.check(instance, result.answer)
+# The oracle's table prompts all 140 test instances of a family; a PDDL family's prompt reads its problem
+# through unified-planning, seconds a family, so those cells run with the slow set.
+@pytest.mark.parametrize("task_name", [pytest.param(t, marks=pytest.mark.slow) if t.startswith("pddl_") else t
+                                       for t in DISCRETE])
+def test_the_oracle_solves_every_discrete_task(task_name, oracle_verdict):
+    result, verdict, instance = oracle_verdict("genplan", task_name)
     assert result.stop_reason == "answered" and verdict.valid and verdict.metrics["cost"] == instance.reference.cost
 
 
@@ -126,3 +122,11 @@ def test_no_program_after_every_round():
     (result,), lm = evaluate(GeneralizedPlanning(GRID, max_rounds=2), GRID_TEST[:1],
                              [{"reasoning": "hmm", "program": "no code"}] * 2)
     assert result.stop_reason == "no_program" and len(lm.history) == 2
+
+
+def test_the_program_sees_no_more_of_the_benchmark_than_csp_programs():
+    peek = ("import importlib.util, os\nfound = [m for m in ('csp', 'hydra', 'up_fast_downward') if importlib.util.find_spec(m)]\n"
+            "print('PEEK', found, sorted(os.listdir('.')), os.path.exists('/readonly'))\n")
+    (result,), _ = evaluate(GeneralizedPlanning(GRID, max_rounds=1), GRID_TEST[:1], [reply(peek)])
+    runs = [s.execution.stdout.strip() for s in result.trace if s.execution is not None]
+    assert runs == ["PEEK [] ['main.py'] False"] * 2, runs  # the first training problem (it fails there) and the test

@@ -11,8 +11,6 @@ from dspy.adapters.chat_adapter import ChatAdapter
 from dspy.utils.dummies import DummyLM
 
 from csp import sandbox
-from csp.context import evaluating
-from csp.lm import ModelConfig, build_lm
 from csp.methods import build_method
 from csp.methods.llm_pddl import LlmPlusP, planner_dir
 from csp.methods.planning import MethodDoesNotApply
@@ -21,7 +19,6 @@ from csp.tasks.gridworld.encoding import ENCODING as GRID_ENCODING
 from csp.tasks.pddl.encoding import encoding_of
 from csp.tasks.store import load_instances
 
-ORACLE = ModelConfig(id="oracle", provider="oracle", name="oracle")
 ENCODED = [t for t in all_task_names() if encoding_of(get_task(t)) is not None]
 NOT_ENCODED = [t for t in all_task_names() if t not in ENCODED]
 GRID = get_task("gridworld")
@@ -35,12 +32,8 @@ def test_the_encoded_tasks_are_the_pddl_families_blocksworld_and_gridworld():
 
 
 @pytest.mark.parametrize("task_name", ENCODED)
-def test_the_oracle_solves_every_encoded_task(task_name):
-    task, instance = get_task(task_name), load_instances(task_name)[0]
-    program = build_method({"name": "llm_pddl"}, task)
-    with dspy.context(lm=build_lm(ORACLE, task=task, instances=[]), adapter=ChatAdapter()), evaluating(instance):
-        result = program(question=task.prompt(instance), problem=instance)
-    verdict = task.check(instance, result.answer)
+def test_the_oracle_solves_every_encoded_task(task_name, oracle_verdict):
+    result, verdict, instance = oracle_verdict("llm_pddl", task_name)
     assert result.stop_reason == "goal" and verdict.valid and verdict.metrics["cost"] == instance.reference.cost
 
 

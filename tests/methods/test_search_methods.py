@@ -8,8 +8,6 @@ import pytest
 from dspy.adapters.chat_adapter import ChatAdapter
 from dspy.utils.dummies import DummyLM
 
-from csp.context import evaluating
-from csp.lm import ModelConfig, build_lm
 from csp.methods import build_method
 from csp.methods.autotos import TEST_SOURCE, AutoToS
 from csp.methods.planning import MethodDoesNotApply
@@ -17,7 +15,6 @@ from csp.methods.tos import ThoughtOfSearch
 from csp.tasks.base import all_task_names, get_task
 from csp.tasks.store import load_instances
 
-ORACLE = ModelConfig(id="oracle", provider="oracle", name="oracle")
 GRID = get_task("gridworld")
 GRID_I = load_instances("gridworld")[0]
 DISCRETE = [t for t in all_task_names() if not get_task(t).motion]
@@ -61,12 +58,8 @@ def scripted(method: dspy.Module, replies: list[dict[str, str]]):
 
 @pytest.mark.parametrize("kind", ["tos", "autotos"])
 @pytest.mark.parametrize("task_name", DISCRETE)
-def test_the_oracle_solves_every_discrete_task(kind, task_name):
-    task, instance = get_task(task_name), load_instances(task_name)[0]
-    program = build_method({"name": kind}, task)
-    with dspy.context(lm=build_lm(ORACLE, task=task, instances=[]), adapter=ChatAdapter()), evaluating(instance):
-        result = program(question=task.prompt(instance), problem=instance)
-    verdict = task.check(instance, result.answer)
+def test_the_oracle_solves_every_discrete_task(kind, task_name, oracle_verdict):
+    result, verdict, instance = oracle_verdict(kind, task_name)
     assert result.stop_reason == "goal" and verdict.valid and verdict.metrics["cost"] == instance.reference.cost
 
 
