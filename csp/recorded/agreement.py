@@ -42,6 +42,7 @@ class Disagreement(BaseModel):
     csp_message: str
     external: bool | None
     cause: str
+    independent: bool | None = Field(default=None, description="unified-planning's validator on the same actions")
 
     @property
     def kind(self) -> str:
@@ -76,8 +77,17 @@ class Agreement(BaseModel):
         """Disagreements on legality on the extracted plan (the goal: none)."""
         return sum(d.kind == "legality" for d in self.disagreements)
 
+    @property
+    def legality_confirmed(self) -> int:
+        """Legality disagreements where unified-planning's validator judges as csp does: the label is not the
+        stored plan's, not a fault of csp's validator."""
+        return sum(d.kind == "legality" and d.independent == (d.csp == "ok") for d in self.disagreements)
 
-def _cause(reading: Reading, code: str) -> str:
+
+def _cause(reading: Reading, code: str, independent: bool | None) -> str:
+    if independent is not None and independent == (code == "ok"):
+        return ("the label does not fit the stored plan: unified-planning's validator judges these actions as csp "
+                "does")
     key = "csp accepts" if code == "ok" else code
     return _CAUSES.get((reading, key), f"csp rejects the {reading} reading ({code}) where VAL accepts")
 
@@ -106,7 +116,9 @@ def agreement_of(folder: Path, records: list[ResultRecord]) -> Agreement | None:
                 continue
             out.append(Disagreement(instance_id=record.instance_id, source=record.source, reading=verdict_of.reading,
                                     csp=verdict_of.verdict.code, csp_message=verdict_of.verdict.message,
-                                    external=origin.external_label, cause=_cause(verdict_of.reading, verdict_of.verdict.code)))
+                                    external=origin.external_label, cause=_cause(verdict_of.reading, verdict_of.verdict.code,
+                                                 verdict_of.independent_valid),
+                                    independent=verdict_of.independent_valid))
     comparable, why = first.comparable, first.why_not_comparable
     # Content decides too: a stored plan naming what the problem lacks, where VAL accepted, is not VAL's plan.
     accepted = [r.recorded.reading("extracted") for r in recorded if r.recorded and r.recorded.external_label]
@@ -143,8 +155,8 @@ def agreement_lines(folders: Iterable[Path]) -> list[str]:
         lines.append(f"{t.file}: {t.answers} answers, VAL accepts {t.external_accepts}; extracted: csp accepts "
                      f"{t.csp_accepts.get('extracted', 0)}, agrees {t.agree.get('extracted', 0)}/{t.judged.get('extracted', 0)}; "
                      f"raw: csp accepts {t.csp_accepts.get('raw', 0)}, agrees {t.agree.get('raw', 0)}/"
-                     f"{t.judged.get('raw', 0)}; "
-                     f"legality disagreements {t.legality}{note}")
+                     f"{t.judged.get('raw', 0)}; legality disagreements {t.legality}"
+                     f"{f' (unified-planning sides with csp on {t.legality_confirmed})' if t.legality else ''}{note}")
     compared = [t for t in tables if t.comparable]
     lines.append(f"{len(tables)} recorded runs ({len(compared)} compared): {sum(t.answers for t in compared)} answers, "
                  f"extracted agrees on {sum(t.agree.get('extracted', 0) for t in compared)}, raw on "

@@ -20,6 +20,20 @@ def judge_extracted(task: PddlTask, instance: PddlInstance, lines: list[str]) ->
     return ReadingVerdict(reading="extracted", verdict=verdict, steps=len(lines) if lines else None)
 
 
+def with_second_opinion(task: PddlTask, instance: PddlInstance, judged: ReadingVerdict, lines: list[str],
+                        label: bool | None) -> ReadingVerdict:
+    """The verdict with unified-planning's validator's on the same actions, where csp and the label differ on
+    legality (a validator fault would show as the two validators disagreeing)."""
+    from csp.tasks.pddl.answer import parse_plan
+    from csp.tasks.pddl.up_check import up_valid
+
+    legality = judged.verdict.valid or judged.verdict.code in {"precondition_unsatisfied", "goal_not_reached"}
+    plan = parse_plan("<<<\n" + "\n".join(lines) + "\n>>>")
+    if label is None or judged.verdict.valid == label or not legality or isinstance(plan, ParseError):
+        return judged
+    return judged.model_copy(update={"independent_valid": up_valid(task.domain_text, instance.problem, plan.steps)})
+
+
 def judge_raw(task: PddlTask, instance: PddlInstance, response: str, actions: dict[str, str],
               encoded_objects: dict[str, str]) -> ReadingVerdict:
     """csp's verdict on the whole response, read by csp.recorded.reading through the set's words."""

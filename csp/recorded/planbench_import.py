@@ -9,7 +9,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, Field
 
-from csp.recorded.judge import judge_extracted, judge_raw
+from csp.recorded.judge import judge_extracted, judge_raw, with_second_opinion
 from csp.recorded.planbench import PlanbenchSet, ResultFile, find_sets, read_result_file, result_files
 from csp.recorded.runs import RecordedRun, recorded_record
 from csp.run.external import RecordedOrigin
@@ -108,7 +108,8 @@ def write_run(found: PlanbenchSet, file: ResultFile, root: Path, out: Path) -> R
             continue
         readings = []
         if answer.extracted is not None:
-            readings.append(judge_extracted(task, instance, answer.extracted))
+            readings.append(with_second_opinion(task, instance, judge_extracted(task, instance, answer.extracted),
+                                                answer.extracted, answer.label))
         if answer.raw is not None:
             readings.append(judge_raw(task, instance, answer.raw, found.config.actions, found.config.encoded_objects))
         origin = RecordedOrigin(source="planbench", file=written.file, prompt=file.prompt, external_label=answer.label,

@@ -20,6 +20,8 @@ class ReadingVerdict(BaseModel):
                              "extracted_llm_plan); raw: the model's whole response read by csp's reading")
     verdict: Verdict
     steps: int | None = Field(default=None, description="actions read (None when the reading failed)")
+    independent_valid: bool | None = Field(default=None, description="unified-planning's plan validator on the "
+                                           "same actions, asked where csp and the external judge differ on legality")
 
 
 class RecordedOrigin(BaseModel):

@@ -58,9 +58,9 @@ FILES = {
     "bw/model-x/task_1_plan_generation.json": _result("model-x", "task_1_plan_generation", [
         {"instance_id": 1, "llm_raw_response": WORDS_1, "extracted_llm_plan": "\n".join(PLAN_1) + "\n",
          "llm_correct": "True"},
-        # "from the table" is not the set's sentence: csp does not read it, PlanBench's translation did
-        {"instance_id": 2, "llm_raw_response": "pick up the red block from the table\nstack the red block on top of "
-         "the blue block", "extracted_llm_plan": "(pick-up a)\n(stack a b)\n", "llm_correct": True},
+        # picking up names two blocks: csp does not guess which is meant, PlanBench's translation did
+        {"instance_id": 2, "llm_raw_response": "pick up the red block from on top of the blue block\nstack the red "
+         "block on top of the blue block", "extracted_llm_plan": "(pick-up a)\n(stack a b)\n", "llm_correct": True},
     ]),
     # older spelling: plans as lists, the verdict as correct; PDDL-style raw answers
     "bw/model-y/task_1_plan_generation_pddl.json": _result("model-y", "t1", [

@@ -49,8 +49,8 @@ def test_natural_language_answers_are_read_through_the_configs_words(imported):
     assert first.reading("raw").verdict.valid and first.reading("raw").steps == 4  # one sentence per action
     assert first.reading("extracted").verdict.valid
     second = by_source["instance-2.pddl"].recorded
-    assert second.reading("raw").verdict.code == "malformed"  # "pick up ... from the table" is no sentence of the set
-    assert "from the table" in second.reading("raw").verdict.message
+    assert second.reading("raw").verdict.code == "malformed"
+    assert "names 2 objects where 'pick up' takes 1" in second.reading("raw").verdict.message
     assert second.reading("extracted").verdict.valid
 
 
@@ -72,7 +72,8 @@ def test_agreement_counts_and_explains_every_disagreement(imported):
     y = _agreement(imported[1], "model-y")
     assert y.legality == 1  # the label that is wrong on purpose
     [bad] = [d for d in y.disagreements if d.reading == "extracted"]
-    assert bad.csp == "precondition_unsatisfied" and bad.cause.startswith("validator fault")
+    assert bad.csp == "precondition_unsatisfied" and bad.independent is False  # unified-planning's validator agrees
+    assert "label does not fit the stored plan" in bad.cause and y.legality_confirmed == 1
 
 
 def test_logs_whose_plan_is_not_what_val_judged_are_set_apart(imported):
