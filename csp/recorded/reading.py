@@ -84,8 +84,8 @@ def vocabulary(problem: Problem, actions: dict[str, str], encoded: dict[str, str
             words.pop()
         templates.append(Template(action=action.lower(), verb=" ".join(words) or action.lower(),
                                   arity=text.count("{}")))
-    words = object_words(problem, encoded)
-    return Vocabulary(templates=templates, objects={**short_names(words), **words})
+    names = object_words(problem, encoded)
+    return Vocabulary(templates=templates, objects={**short_names(names), **names})
 
 
 def short_names(words: dict[str, str]) -> dict[str, str]:
