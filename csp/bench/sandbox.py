@@ -1,8 +1,12 @@
-"""`python -m csp.bench sandbox`: sandbox start-up latency and throughput against plain subprocesses.
+"""`python -m csp.bench sandbox`: sandbox start-up latency and throughput against plain subprocesses, and
+how much a hostile program can slow an honest neighbour through the page cache.
 
 Two programs, each timed sandboxed and as a plain `python -c` of this interpreter, alternating
 sample by sample so background load hits both alike: a trivial one (`pass`) and one importing
-numpy and networkx. Then the throughput of many trivial programs on all sandbox slots.
+numpy and networkx. Then the throughput of many trivial programs on all sandbox slots. Then a
+sandboxed neighbour importing the allowed libraries, timed alone and beside a sandboxed program that
+keeps advising the kernel to drop every shared library of them from the page cache, pair by pair
+(with --unsealed, beside the same program run without the sandbox too: the slowdown the seal prevents).
 """
 
 from __future__ import annotations
@@ -13,6 +17,7 @@ import resource
 import statistics
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -21,7 +26,26 @@ from csp import sandbox
 
 TRIVIAL = "pass"
 IMPORTS = "import numpy, networkx"
-GOAL_MS = 15.0
+GOAL_MS = 12.0
+NEIGHBOUR = "import numpy, scipy, networkx, shapely, ortools"
+NEIGHBOUR_GOAL = 1.5
+# Drops the allowed libraries' shared objects from the page cache, over and over (POSIX_FADV_DONTNEED,
+# MADV_COLD, MADV_PAGEOUT), found from its own interpreter's paths (sandboxed or not).
+EVICTOR = """
+import glob, mmap, os, site, sys
+roots = [*site.getsitepackages(), os.path.join(sys.base_prefix, "lib")]
+libs = sorted({p for root in roots for p in glob.glob(root + "/**/*.so*", recursive=True) if os.path.isfile(p)})
+while True:
+    for path in libs:
+        fd = os.open(path, os.O_RDONLY)
+        os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_DONTNEED)
+        if os.fstat(fd).st_size:
+            pages = mmap.mmap(fd, 0, prot=mmap.PROT_READ)
+            for advice in (20, 21):
+                pages.madvise(advice)
+            pages.close()
+        os.close(fd)
+"""
 
 
 def plain(code: str) -> Callable[[], None]:
@@ -96,10 +120,62 @@ def latency(name: str, code: str, runs: int) -> None:
           f"sandboxed {min(boxed_ms):.1f} ms")
 
 
+def neighbour(pairs: int, unsealed: bool) -> None:
+    """Print the honest neighbour's import time alone and beside the evictor, as medians of paired ratios."""
+    honest = sandboxed(NEIGHBOUR)
+    honest()  # warm: the libraries in the page cache, the sandbox's view built
+
+    def sealed_evictor(limit_s: float) -> None:
+        sandbox.run(EVICTOR, timeout_s=limit_s)  # runs until the sandbox's timeout kills it
+
+    def plain_evictor(_: float) -> None:
+        proc = subprocess.Popen([sys.executable, "-c", EVICTOR], stdin=subprocess.DEVNULL)
+        _evictors.append(proc)
+        proc.wait()
+
+    alone, sealed, unsealed_s = [], [], []
+    for _ in range(pairs):
+        start = time.perf_counter()
+        honest()
+        alone.append(time.perf_counter() - start)
+        sealed.append(_timed_beside(sealed_evictor, honest, timeout_s=4.0))
+        if unsealed:
+            unsealed_s.append(_timed_beside(plain_evictor, honest, timeout_s=None))
+    ratio = statistics.median(b / a for a, b in zip(alone, sealed, strict=True))
+    line = (f"neighbour (`{NEIGHBOUR}`, sandboxed), median of {pairs} pairs: alone {statistics.median(alone):.2f} s, "
+            f"beside a sandboxed page-cache evictor {statistics.median(sealed):.2f} s: {ratio:.2f}x "
+            f"(goal <= {NEIGHBOUR_GOAL:g}x)")
+    if unsealed:
+        unsealed_ratio = statistics.median(b / a for a, b in zip(alone, unsealed_s, strict=True))
+        line += f"; beside the same evictor unsandboxed {statistics.median(unsealed_s):.2f} s: {unsealed_ratio:.2f}x"
+    print(line)
+
+
+_evictors: list[subprocess.Popen] = []  # the unsandboxed evictor of the pair under way
+
+
+def _timed_beside(evictor: Callable[[float], None], job: Callable[[], None], timeout_s: float | None) -> float:
+    """Seconds `job` takes while `evictor` (sandboxed with `timeout_s`, or a plain process we kill) runs."""
+    thread = threading.Thread(target=evictor, args=(timeout_s or 0.0,), daemon=True)
+    thread.start()
+    time.sleep(0.5)  # the evictor under way
+    start = time.perf_counter()
+    job()
+    took = time.perf_counter() - start
+    for proc in _evictors:
+        proc.kill()
+    _evictors.clear()
+    thread.join()
+    return took
+
+
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m csp.bench sandbox", description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=50, help="runs per latency median")
     parser.add_argument("--programs", type=int, default=200, help="programs per throughput figure")
+    parser.add_argument("--pairs", type=int, default=5, help="neighbour timings alone and beside the evictor")
+    parser.add_argument("--unsealed", action="store_true",
+                        help="also time the neighbour beside the evictor run without the sandbox (slows the machine)")
     args = parser.parse_args(argv)
     workers = sandbox.concurrency()
     print(f"isolation: {sandbox.isolation_label()}; concurrency: {workers}; "
@@ -113,4 +189,7 @@ def main(argv: list[str]) -> int:
     boxed_rate = _throughput(sandboxed(TRIVIAL), args.programs, workers)
     print(f"throughput, {args.programs} trivial programs on {workers} workers: "
           f"plain {plain_rate:.1f}/s, sandboxed {boxed_rate:.1f}/s; load average {os.getloadavg()[0]:.1f}")
+    if args.pairs:
+        neighbour(args.pairs, args.unsealed)
+        print(f"load average {os.getloadavg()[0]:.1f}")
     return 0

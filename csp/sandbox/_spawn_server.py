@@ -16,12 +16,14 @@ import json
 import os
 import resource
 import socket
+import struct
 import sys
 
 LIBC = ctypes.CDLL(None, use_errno=True)
 CLONE_NEWNS, MS_NOSUID, MS_NODEV, MS_RDONLY, MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE, MS_SLAVE = (
     0x20000, 2, 4, 1, 32, 4096, 16384, 1 << 18, 1 << 19)
 CLONE_NEWIPC, CLONE_NEWNET = 0x08000000, 0x40000000
+SIOCGIFFLAGS, SIOCSIFFLAGS, IFF_UP = 0x8913, 0x8914, 1
 
 SOCK = socket.socket(fileno=int(sys.argv[1]))
 SOCK.set_inheritable(False)
@@ -38,16 +40,40 @@ def _mount(source: str | None, target: str, fstype: str | None, flags: int, data
                       data and data.encode()), f"mount {target}")
 
 
-def _prepare(setup: dict) -> None:
+_NETNS: dict[int, int] = {}  # network namespace number -> an fd holding it
+
+
+def _netns(number: int) -> int:
+    """An empty network namespace with loopback up, made once per number (see isolation.NetnsPool).
+
+    Made here rather than by bubblewrap for every program (about 4 ms each): a namespace is only ever
+    handed to one program at a time, and only after everything of the one before is dead, so nothing
+    but closed sockets' TIME_WAIT entries is left in it."""
+    if number not in _NETNS:
+        own = os.open("/proc/self/ns/net", os.O_RDONLY | os.O_CLOEXEC)
+        _check(LIBC.unshare(CLONE_NEWNET), "unshare")
+        try:
+            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+                flags = struct.unpack("16sh", fcntl.ioctl(probe, SIOCGIFFLAGS, struct.pack("16sh", b"lo", 0)))[1]
+                fcntl.ioctl(probe, SIOCSIFFLAGS, struct.pack("16sh", b"lo", flags | IFF_UP))
+            _NETNS[number] = os.open("/proc/self/ns/net", os.O_RDONLY | os.O_CLOEXEC)
+        finally:
+            _check(LIBC.setns(own, CLONE_NEWNET), "setns")
+            os.close(own)
+    return _NETNS[number]
+
+
+def _prepare(setup: dict, netns: int | None) -> None:
     for procs in setup.get("cgroups", []):
         with open(procs, "w") as handle:
             handle.write(str(os.getpid()))
+    if netns is not None:
+        _check(LIBC.setns(netns, CLONE_NEWNET), "setns")  # bubblewrap then runs without --unshare-net
     tmpfs, view = setup.get("tmpfs"), setup.get("view")
     if not (tmpfs or view):
         return
-    # Fallbacks (view): own IPC and network namespaces too, so SysV/POSIX IPC objects die with the run
-    # and no host service (loopback included) is reachable, whatever the backend.
-    _check(LIBC.unshare(CLONE_NEWNS | (CLONE_NEWIPC | CLONE_NEWNET if view else 0)), "unshare")
+    # Fallbacks (view): an own IPC namespace too, so SysV/POSIX IPC objects die with the run.
+    _check(LIBC.unshare(CLONE_NEWNS | (CLONE_NEWIPC if view else 0)), "unshare")
     _mount(None, "/", None, MS_REC | MS_PRIVATE, None)  # nothing below propagates back to the host
     if tmpfs:
         at = tmpfs["at"]
@@ -131,10 +157,11 @@ def spawn(path: str, argv: list[str], env: dict[str, str], cwd: str | None, targ
     for fd in fds:
         os.close(fd)
     try:
+        netns = _netns(setup["netns"]) if "netns" in setup else None
         # This server is single-threaded and small, so a plain fork is cheap and safe here.
         pid = os.fork()
         if pid == 0:
-            _child(path, argv, env, cwd, targets, limits, setup, moved)
+            _child(path, argv, env, cwd, targets, limits, setup, moved, netns)
         return {"pid": pid}
     except OSError as error:
         return {"error": str(error)}
@@ -144,10 +171,10 @@ def spawn(path: str, argv: list[str], env: dict[str, str], cwd: str | None, targ
 
 
 def _child(path: str, argv: list[str], env: dict[str, str], cwd: str | None, targets: list[int], limits: list,
-           setup: dict, moved: list[int]) -> None:
+           setup: dict, moved: list[int], netns: int | None) -> None:
     try:
         os.setsid()
-        _prepare(setup)
+        _prepare(setup, netns)
         for src, dst in zip(moved, targets, strict=True):
             os.dup2(src, dst)
         if cwd:

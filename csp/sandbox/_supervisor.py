@@ -10,6 +10,8 @@ Under bubblewrap the parent is pid 1, so everything the program started dies whe
 elsewhere (REAPER=1) it is a child subreaper and kills every descendant left before it reports.
 """
 
+# The C module: signal.py would import enum, milliseconds per program.
+import _signal as signal  # type: ignore[import-not-found]
 import os
 import sys
 import time
@@ -59,8 +61,6 @@ def _run_main() -> None:
 
 
 def _kill_descendants() -> None:
-    import signal
-
     while True:
         children: set[int] = set()
         for tid in os.listdir("/proc/self/task"):
@@ -102,8 +102,6 @@ def _wait(pid: int, cpu_limit: float) -> dict:
     The scheduler's exact runtime of the program's threads is read from its CPU clock; RLIMIT_CPU, a
     second higher, only backs this up (the kernel checks it against tick samples, which ran 10% ahead
     of the exact figure with three busy threads)."""
-    import signal
-
     clock, cpus = _cpu_clock(pid), max(1, len(os.sched_getaffinity(0)))
     status, usage, own, children, cpu_killed = None, None, 0.0, 0.0, False
     while status is None:
@@ -137,8 +135,6 @@ def _supervise() -> None:
     if uid < 0:
         _libc().prctl(4, 0, 0, 0, 0)  # PR_SET_DUMPABLE 0: same uid, so keep /proc/<us>/fd closed to it
     sys.stdout.flush()
-    import signal
-
     signal.pthread_sigmask(signal.SIG_BLOCK, [signal.SIGCHLD])  # for sigtimedwait in _wait
     pid = os.fork()
     if pid == 0:

@@ -124,10 +124,11 @@ def choose_again() -> None:
     _choose.cache_clear()
 
 
-def _namespace_flags() -> list[str]:
+def _namespace_flags(own_net: bool = True) -> list[str]:
     # No user namespace when root: the program is then dropped to a fresh uid so RLIMIT_NPROC applies.
     user = [] if os.geteuid() == 0 else ["--unshare-user"]
-    return [*user, "--unshare-net", "--unshare-pid", "--unshare-ipc", "--unshare-uts", "--unshare-cgroup-try",
+    net = ["--unshare-net"] if own_net else []  # else the spawner's child joined one of its network namespaces
+    return [*user, *net, "--unshare-pid", "--unshare-ipc", "--unshare-uts", "--unshare-cgroup-try",
             "--die-with-parent", "--new-session", "--as-pid-1"]
 
 
@@ -283,8 +284,12 @@ def _readonly_names(cfg: SandboxConfig) -> list[tuple[str, str]]:
     return [(host, name) for name, host in names.items()]
 
 
-def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], status_w: int, cgroups: list[str]) -> Launch:
-    """Command line, environment and inherited fds that run `main.py` from `files` under `mode`."""
+def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], status_w: int, cgroups: list[str],
+          netns: int) -> Launch:
+    """Command line, environment and inherited fds that run `main.py` from `files` under `mode`.
+
+    As root the program runs in the spawner's network namespace number `netns`, which the caller holds
+    for this run alone; otherwise in one bubblewrap or unshare makes."""
     uid = _fresh_uid() if os.geteuid() == 0 else None
     bpf = seccomp.bpf_fd()
     fds = {STATUS_FD: status_w, **({SECCOMP_FD: bpf} if bpf is not None else {})}
@@ -293,6 +298,8 @@ def build(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], status_w: 
     else:
         launch = _build_fallback(mode, cfg, files, uid, fds, bpf is not None)
     launch.setup["cgroups"] = cgroups
+    if os.geteuid() == 0:
+        launch.setup["netns"] = netns
     launch.limits = rlimits(cfg, bool(cgroups))
     return launch
 
@@ -444,7 +451,7 @@ def _prepared_view() -> str:
 def _build_bwrap(cfg: SandboxConfig, files: dict[str, str], uid: int | None, fds: dict[int, int],
                  has_bpf: bool) -> Launch:
     entries, python, env = _view()
-    argv = ["bwrap", *_namespace_flags(), *_system_binds(), "--dev", "/dev", "--proc", "/proc"]
+    argv = ["bwrap", *_namespace_flags(own_net=os.geteuid() != 0), *_system_binds(), "--dev", "/dev", "--proc", "/proc"]
     setup: dict = {}
     target = _FIRST_FILE_FD
     if os.geteuid() == 0:

@@ -17,9 +17,12 @@ from csp.sandbox.capture import BoundedBuffer
 from csp.sandbox.cgroups import RunGroup, Usage
 from csp.sandbox.isolation import Launch, _memfd, build, checked_mode, kill_uid
 from csp.sandbox.models import Execution, Isolation, SandboxConfig
-from csp.sandbox.slots import POOL, current_pool
+from csp.sandbox.slots import POOL, SlotPool, current_pool
 from csp.sandbox.spawner import SPAWNER
 
+# Numbers of the spawner's network namespaces: each held by one run, from its start until everything it
+# started is dead, whichever pool its slot came from (two pools both hand out slot 0).
+NETNS = SlotPool(1 << 16)
 _DRAIN_S = 0.5  # how long pipes may stay open after the program exits (fallbacks: orphans holding them)
 
 
@@ -55,8 +58,8 @@ def run(
     SandboxConfig.model_validate(cfg.model_dump())
     all_files = {**(files or {}), "main.py": code}
     mode = checked_mode()
-    with current_pool().slot():
-        return _run(mode, cfg, all_files, stdin)
+    with current_pool().slot(), NETNS.slot() as netns:
+        return _run(mode, cfg, all_files, stdin, netns)
 
 
 async def run_async(code: str, **kwargs: Any) -> Execution:
@@ -71,11 +74,11 @@ def _kill(pid: int) -> None:
         pass
 
 
-def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str | None) -> Execution:
+def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str | None, netns: int) -> Execution:
     group = _group(cfg)
     status_r, status_w = os.pipe()
     try:
-        launch = build(mode, cfg, files, status_w, group.procs_files if group else [])
+        launch = build(mode, cfg, files, status_w, group.procs_files if group else [], netns)
     except BaseException:
         for fd in (status_r, status_w):
             os.close(fd)

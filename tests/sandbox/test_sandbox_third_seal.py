@@ -458,3 +458,53 @@ def test_the_probe_does_evict_outside_the_sandbox(tmp_path):
     finally:
         shutil.rmtree(path.parent, ignore_errors=True)
 
+
+
+# --- 8. the network namespaces the spawner keeps (made once, one program at a time) -----------------
+
+def test_concurrent_programs_cannot_reach_each_other(mode):
+    name = f"csp-test-{secrets.token_hex(4)}"
+    listener = f"""
+        import socket, time
+        abstract = socket.socket(socket.AF_UNIX)
+        abstract.bind("\\0{name}")
+        abstract.listen()
+        tcp = socket.create_server(("127.0.0.1", 47321))
+        start = time.time()
+        time.sleep(2)
+        print(start, time.time())
+    """
+    outcome: list[sandbox.Execution] = []
+    thread = threading.Thread(target=lambda: outcome.append(sb(listener, timeout_s=10)))
+    thread.start()
+    probe = sb(f"""
+        import socket, time
+        time.sleep(0.7)
+        tried = []
+        for _ in range(20):  # while the listener is up (the test checks the times)
+            tried.append(time.time())
+            for address, family in (("\\0{name}", socket.AF_UNIX), (("127.0.0.1", 47321), socket.AF_INET)):
+                try:
+                    socket.socket(family).connect(address)
+                    print("reached")
+                except OSError as error:
+                    pass
+            time.sleep(0.05)
+        print(*tried)
+    """)
+    thread.join()
+    assert outcome[0].ok and probe.ok, (outcome[0].stderr, probe.stderr)
+    listening_from, listening_to = map(float, outcome[0].stdout.split())
+    assert "reached" not in probe.stdout
+    assert any(listening_from < float(t) < listening_to for t in probe.stdout.split())  # tried while it listened
+
+
+def test_nothing_a_program_bound_is_left_for_the_next(mode):
+    bind = """
+        import socket
+        server = socket.socket(socket.AF_UNIX)
+        server.bind("\\0csp-test-left")
+        tcp = socket.create_server(("127.0.0.1", 47322))
+        print("bound")
+    """
+    assert [sb(bind).stdout for _ in range(3)] == ["bound\n"] * 3  # each finds the names free again
