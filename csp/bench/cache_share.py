@@ -85,7 +85,7 @@ def row(r: TaskShare) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from csp.tasks.base import task_names
+    from csp.tasks.base import ClosedLoopTask, get_task, task_names
 
     parser = argparse.ArgumentParser(prog="python -m csp.bench cache_share", description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", nargs="+", default=None, help="tasks to measure (default: every task)")
@@ -102,6 +102,10 @@ def main(argv: list[str] | None = None) -> int:
     print(HEADER, flush=True)
     with tempfile.TemporaryDirectory(prefix="csp-cache-share-") as tmp:
         for task in tasks:
+            if isinstance(get_task(task), ClosedLoopTask):
+                # A trial's requests speak of the scene as it is now, which the loopback oracle cannot read back.
+                print(f"| {task} | (closed loop: not measured) |", flush=True)
+                continue
             ids = picked_ids(task)
             for protocol in args.protocols:
                 print(f"{task} on {protocol}: {' '.join(ids)} ...", file=sys.stderr, flush=True)
