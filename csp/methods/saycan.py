@@ -75,8 +75,9 @@ class SayCan(dspy.Module):
 
         def next_step(state: Any, steps: list[list[Action]], step_no: int) -> list[Action]:
             partial: list[Action] = []
+            legal = incremental(task).legal_actions(instance, state)  # the state's, for every decision of the step
             while True:
-                chosen = self._decide(question, instance, state, steps, partial, visited, trace, step_no)
+                chosen = self._decide(question, instance, state, steps, partial, visited, trace, step_no, legal)
                 if chosen is None:
                     break
                 partial.append(chosen)
@@ -89,10 +90,13 @@ class SayCan(dspy.Module):
         return episode(task, instance, self.max_steps, next_step, trace, no_step="no_feasible_action")
 
     # -- one decision ------------------------------------------------------------------------
-    def _candidates(self, instance: Instance, state: Any, partial: list[Action]) -> list[Action]:
-        """Every legal action of a robot not yet acting in the step, plus `end step` once a step has an action."""
+    def _candidates(self, instance: Instance, state: Any, partial: list[Action],
+                    legal: list[Action] | None = None) -> list[Action]:
+        """Every legal action (`legal`: the state's, when already listed) of a robot not yet acting in the step,
+        plus `end step` once a step has an action."""
         busy = {a.robot for a in partial}
-        pool = [a for a in incremental(self.task).legal_actions(instance, state) if a.robot not in busy]
+        listed = incremental(self.task).legal_actions(instance, state) if legal is None else legal
+        pool = [a for a in listed if a.robot not in busy]
         if partial and self.task.multi_robot:
             pool.append(Action(text=END_STEP, robot="", data=None))
         return pool
@@ -107,8 +111,9 @@ class SayCan(dspy.Module):
         return self.revisit_factor if _key(after) in visited else 1.0
 
     def _decide(self, question: str, instance: Instance, state: Any, steps: list[list[Action]],
-                partial: list[Action], visited: set[bytes], trace: Transcript, step_no: int) -> Action | None:
-        candidates = self._candidates(instance, state, partial)
+                partial: list[Action], visited: set[bytes], trace: Transcript, step_no: int,
+                legal: list[Action] | None = None) -> Action | None:
+        candidates = self._candidates(instance, state, partial, legal)
         if not candidates or (len(candidates) == 1 and candidates[0].text == END_STEP):
             return None
         texts = [a.text for a in candidates]

@@ -133,3 +133,19 @@ def test_the_library_offers_exactly_what_the_rules_allow_skill_by_skill(drones_w
             direct = skill.kind == "wait" or skills._statically_allowed(instance, robot, last, skill)
             timely = skills._timely(instance, state, robot, skills._waypoint(instance, last, skill))
             assert ((robot, skill) in offered) == (direct and timely)
+
+
+def test_saycan_lists_the_legal_actions_once_per_joint_step():
+    """A joint step is built decision by decision from one listing of the state's legal actions."""
+    import dspy
+    from dspy.adapters.chat_adapter import ChatAdapter
+    from dspy.utils.dummies import DummyLM
+
+    from csp.methods.saycan import SayCan
+
+    lift, instance = get_task("boxlift"), load_instances("boxlift")[-1]
+    counting = CountingTask(lift)
+    method = SayCan(counting, max_steps=1)
+    with dspy.context(lm=DummyLM([{"ranking": list(range(400))}] * 20), adapter=ChatAdapter()):
+        pred = method(question=lift.prompt(instance), problem=instance)
+    assert len(pred.trace) >= 2 and counting.calls == 1  # two decisions or more, one listing
