@@ -122,7 +122,7 @@ class GeneralizedPlanning(dspy.Module):
         answer = step.execution.stdout
         if isinstance(parse_safely(self.task, answer), ParseError):
             return None, "no_answer"
-        step.answer, step.answer_source = answer, "program_output"
+        step.answer = answer
         return answer, "answered"
 
     def _train_feedback(self, code: str, problems: list[Instance], trace: Transcript, round_no: int,
@@ -185,8 +185,10 @@ class GeneralizedPlanning(dspy.Module):
         step = PlannerStep(phase="test", program=general.code, instance_id=problem.id)
         trace.append(step)
         answer, reason = self.run_on(general.code, question, step)
+        if answer is not None:
+            step.answer_source = "program_output"  # the test run's answer, never a training problem's
         if answer is not None and not self.task.check(problem, answer).valid:
             reason = "wrong_plan"
         step.reason = reason
         return planning.result(answer or "", trace, stop_reason=reason, rounds=general.rounds if wrote_it else 0,
-                               extra=extra)
+                               extra=extra, program_output=step.execution.stdout if step.execution else None)

@@ -172,7 +172,7 @@ class LlmPlusP(dspy.Module):
                 except EncodingError as exc:
                     step.reason, step.feedback = "wrong_encoding", str(exc)
                 else:
-                    step.answer, step.answer_source = answer, "program_output"
+                    step.answer = answer  # mapped back by csp from the planner's plan
                     valid = self.task.check(problem, answer).valid
                     step.reason = "goal" if valid else "wrong_encoding"
         return planning.result(answer, trace, stop_reason=step.reason or "planner_error", extra=extra)

@@ -144,10 +144,14 @@ def action_examples(task: StepwiseTask[Any], instance: Instance, limit: int = 6)
     return "\n".join(texts) or "(no action is legal in the initial state)"
 
 
-def result(answer: str, trace: Transcript, *, stop_reason: str, rounds: int = 1,
-           extra: dict[str, Any] | None = None) -> MethodResult:
-    """A code-planning method's result: its answer, trace and reason code."""
+def result(answer: str, trace: Transcript, *, stop_reason: str, rounds: int = 1, extra: dict[str, Any] | None = None,
+           program_output: str | None = None) -> MethodResult:
+    """A code-planning method's result: its answer, trace and reason code.
+
+    `program_output` is what a released evaluation reads as the program's output (csp.published.paper): the
+    program's own stdout where it prints the answer (genplan); where csp assembles the answer from a search's
+    or a planner's plan, the answer itself (the default), since their stdout is csp's outcome line."""
     last = next((s for s in reversed(trace.root) if isinstance(s, PlannerStep)), None)
     return MethodResult(answer=answer, response_text=(last.reasoning or "") if last else "",
-                        program_output=last.execution.stdout if last and last.execution else None,
+                        program_output=program_output if program_output is not None else (answer or None),
                         trace=trace, rounds=rounds, stop_reason=stop_reason, extra=extra or {})

@@ -86,7 +86,7 @@ def search_plan(task: Task, instance: Instance, code: str | None, limits: Search
         else:
             reason = "goal"
             answer = stepper.assemble(instance, replayed.steps)
-            step.answer, step.answer_source = answer, "program_output"
+            step.answer = answer  # assembled by csp from the plan: the step printed no answer itself
     step.reason, step.feedback = reason, feedback
     return answer, reason, feedback
 
