@@ -145,7 +145,7 @@ def run(cfg: Any) -> float:
     from hydra.types import RunMode
 
     from csp.faults import describe_counts
-    from csp.lm import MissingAPIKey, describe
+    from csp.lm import MissingAPIKey, check_credentials, describe
     from csp.lm_check import check_run_models
     from csp.methods import UnknownMethod
     from csp.methods.planning import MethodDoesNotApply, method_refusal
@@ -163,6 +163,8 @@ def run(cfg: Any) -> float:
             raise MethodDoesNotApply(refused)
         if settings.runner.estimate or settings.runner.estimate_from:
             return estimate(settings)
+        # A missing key first: it needs no look into LiteLLM's model map (seconds to load on a busy machine).
+        check_credentials([settings.model, *settings.roles.values()])
         for line in check_run_models(settings):  # before any instance: parameters, names, prices
             print(line, file=sys.stderr)
         evaluation = Evaluation(settings, out_dir, echo=lambda m: print(m, file=sys.stderr))

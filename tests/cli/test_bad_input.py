@@ -131,6 +131,10 @@ def interrupt_at_start(_: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(run_cli, "preflight", stop)
 
 
+def in_tmp(tmp: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp)  # the default folder, outputs/<task>/<method>/<model>/<time>, lands here
+
+
 def hold_the_lock(tmp: Path, _: pytest.MonkeyPatch) -> None:
     HELD.append(hold_lock(tmp / "run"))
 
@@ -173,6 +177,8 @@ CASES = [
     Case("n=0", "run", [*NEW, "n=0"], "invalid config: n: Input should be greater than or equal to 1"),
     Case("ids=[]", "run", [*NEW, "ids=[]"], "ids=[] selects no instance"),
     Case("tiers=[]", "run", [*NEW, "tiers=[]"], "tiers=[] selects no instance"),
+    Case("ids=[] in the default folder", "run", ["+task=gridworld", "ids=[]"], "ids=[] selects no instance",
+         setup=in_tmp),
     Case("unknown instance id", "run", [*NEW, "ids=[t9_99]"], "unknown instance ids: t9_99"),
     Case("unknown tier", "run", [*NEW, "tiers=[99]"], "unknown tiers: [99]"),
     Case("unknown split", "run", [*NEW, "split=validation"], "has no split 'validation'; choose one of: test"),
@@ -245,7 +251,7 @@ def test_bad_input_is_one_line_and_loses_nothing(case: Case, recorded: Path, tmp
                                                  capsys: pytest.CaptureFixture[str]) -> None:
     run = tmp_path / "run"
     shutil.copytree(recorded, run)
-    new = tmp_path / "outputs" / "new"
+    new = tmp_path / "new"
     for key, value in case.env.items():
         monkeypatch.setenv(key, value)
     if case.setup is not None:
@@ -276,4 +282,4 @@ def test_bad_input_is_one_line_and_loses_nothing(case: Case, recorded: Path, tmp
     else:
         assert after == before
     assert not new.exists(), "a command that failed at start left a folder behind"
-    assert not (tmp_path / "outputs").exists() or not any((tmp_path / "outputs").iterdir())
+    assert not (tmp_path / "outputs").exists(), "a run that failed at start left its default folder behind"
