@@ -70,11 +70,15 @@ def csp_scorer() -> Scorer:
             paper = paper_verdict(task, instance, MethodResult.model_validate(stored))
         else:
             paper = task.check(instance, answer, Scoring.PAPER)
-        return Score(value={"strict": _value(strict), "paper": _value(paper)}, answer=answer,
-                     explanation=f"strict {strict.code}: {strict.message}; paper {paper.code}: {paper.message}",
-                     metadata={"strict_code": strict.code, "strict_message": strict.message,
-                               "paper_code": paper.code, "paper_message": paper.message,
-                               "ratio": strict.metrics.get("ratio"), "cost": strict.metrics.get("cost"),
-                               "tier": instance.tier})
+        return verdict_score(strict, paper, answer, instance.tier)
 
     return score
+
+
+def verdict_score(strict: Verdict, paper: Verdict, answer: str, tier: int) -> Score:
+    """Both verdicts as one inspect Score: C/I per scoring, the broken rule's code and message, the cost ratio."""
+    return Score(value={"strict": _value(strict), "paper": _value(paper)}, answer=answer,
+                 explanation=f"strict {strict.code}: {strict.message}; paper {paper.code}: {paper.message}",
+                 metadata={"strict_code": strict.code, "strict_message": strict.message,
+                           "paper_code": paper.code, "paper_message": paper.message,
+                           "ratio": strict.metrics.get("ratio"), "cost": strict.metrics.get("cost"), "tier": tier})
