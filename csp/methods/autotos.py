@@ -102,6 +102,7 @@ class AutoToS(ThoughtOfSearch):
     def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
         if problem is None:
             raise ValueError("autotos needs the instance (problem=...) to test and execute its functions")
+        problem = planning.scene(problem)  # a closed loop re-plans from where things are now
         trace = Transcript()
         syntax = planning.action_examples(self.task, problem)  # type: ignore[arg-type]  # refused unless step-wise
         feedback, reason, answer = "", "no_code", None

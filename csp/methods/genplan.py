@@ -31,7 +31,7 @@ from csp.methods.base import extract_code, parse_safely, short
 from csp.methods.registry import register_method
 from csp.methods.result import ExecutionRecord, MethodResult, PlannerStep, Transcript
 from csp.provenance import Role
-from csp.tasks.base import Instance, ParseError, Task
+from csp.tasks.base import ClosedLoopTask, Instance, ParseError, Task
 
 
 class WriteGeneralPlanner(dspy.Signature):
@@ -107,6 +107,9 @@ class GeneralizedPlanning(dspy.Module):
 
         if task.motion:
             return f"genplan needs a discrete task; {task.name}'s plans are continuous motions"
+        if isinstance(task, ClosedLoopTask):
+            return (f"genplan runs its one program on each test instance as given; {task.name} is evaluated in a closed "
+                    "loop that re-plans from perceived scenes mid-trial")
         if "train" not in load_spec(task.name).splits:
             return f"genplan needs the task's train split, which {task.name} does not have"
         return None

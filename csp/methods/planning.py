@@ -52,6 +52,13 @@ def method_refusal(config: dict[str, Any], task_name: str, variant: str = "plain
     return reason
 
 
+def scene(problem: Instance) -> Instance:
+    """The instance to plan from: a closed loop's scene as it is now (csp.context), else the instance evaluated."""
+    from csp.context import current_instance
+
+    return current_instance() or problem
+
+
 class SearchOutcome(BaseModel):
     """What csp's search printed: how it ended, the plan it found (steps of action texts) and nodes expanded."""
 

@@ -115,6 +115,7 @@ class ThoughtOfSearch(dspy.Module):
     def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
         if problem is None:
             raise ValueError("tos needs the instance (problem=...) to execute its plan")
+        problem = planning.scene(problem)  # a closed loop re-plans from where things are now
         trace = Transcript()
         syntax = planning.action_examples(self.task, problem)  # type: ignore[arg-type]  # refused unless step-wise
         written = self.write(question=question, action_syntax=syntax, feedback="")

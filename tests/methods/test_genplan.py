@@ -11,11 +11,12 @@ from dspy.utils.dummies import DummyLM
 from csp.methods import build_method
 from csp.methods.genplan import GeneralizedPlanning, training_problems
 from csp.methods.planning import MethodDoesNotApply
-from csp.tasks.base import all_task_names, get_task
+from csp.tasks.base import ClosedLoopTask, all_task_names, get_task
 from csp.tasks.store import load_instances, load_spec
 
-DISCRETE = [t for t in all_task_names() if not get_task(t).motion]
+DISCRETE = [t for t in all_task_names() if not get_task(t).motion and not isinstance(get_task(t), ClosedLoopTask)]
 MOTION = [t for t in all_task_names() if get_task(t).motion]
+CLOSED_LOOP = [t for t in all_task_names() if isinstance(get_task(t), ClosedLoopTask) and not get_task(t).motion]
 GRID = get_task("gridworld")
 GRID_TEST = load_instances("gridworld")[:2]
 TRAIN = training_problems(GRID)
@@ -83,6 +84,12 @@ def test_the_oracle_solves_every_discrete_task(task_name, oracle_verdict):
 @pytest.mark.parametrize("task_name", MOTION)
 def test_a_motion_task_is_refused_in_one_line(task_name):
     with pytest.raises(MethodDoesNotApply, match=f"genplan needs a discrete task; {task_name}'s plans"):
+        build_method({"name": "genplan"}, get_task(task_name))
+
+
+@pytest.mark.parametrize("task_name", CLOSED_LOOP)
+def test_a_closed_loop_task_is_refused_in_one_line(task_name):
+    with pytest.raises(MethodDoesNotApply, match=f"{task_name} is evaluated in a closed loop"):
         build_method({"name": "genplan"}, get_task(task_name))
 
 
