@@ -101,9 +101,14 @@ def write_planbench(root: Path) -> Path:
     return root
 
 
-@pytest.fixture(scope="module")
-def imported(tmp_path_factory):
-    """The folder imported once for the module: (its root, the runs folder, the command's output)."""
+def _env(mp: pytest.MonkeyPatch, base: Path) -> None:
+    mp.setenv("CSP_TASKS_DIR", str(base / "tasks"))
+    mp.setenv("CSP_CONF_DIR", str(base / "conf"))
+
+
+@pytest.fixture(scope="session")
+def _imported_once(tmp_path_factory):
+    """The folder imported once for the session (the families' references cost a Fast Downward run each)."""
     import contextlib
     import io
 
@@ -112,9 +117,17 @@ def imported(tmp_path_factory):
     base = tmp_path_factory.mktemp("planbench")
     root = write_planbench(base / "planbench")
     with pytest.MonkeyPatch.context() as mp:
-        mp.setenv("CSP_TASKS_DIR", str(base / "tasks"))
-        mp.setenv("CSP_CONF_DIR", str(base / "conf"))
+        _env(mp, base)
         out = io.StringIO()
         with contextlib.redirect_stdout(out):
             code = cli.main(["import-planbench", str(root), "--runs", str(base / "runs"), "--budget", "1"])
-        yield root, base / "runs", out.getvalue(), code, base
+    return root, base / "runs", out.getvalue(), code, base
+
+
+@pytest.fixture(scope="module")
+def imported(_imported_once):
+    """(the folder, the runs folder, the command's output, its exit code, the base folder), with the module's
+    commands pointed at the imported families."""
+    with pytest.MonkeyPatch.context() as mp:
+        _env(mp, _imported_once[4])
+        yield _imported_once

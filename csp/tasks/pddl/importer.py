@@ -105,7 +105,7 @@ def import_pddl(domain: Path, problems: list[str], name: str, budget_s: float, *
         instances.append(PddlInstance(task=name, id=instance_id(tier, index), tier=tier, seed=0, problem=text,
                                       objects=n, reference=reference, source=path.name))
         report.seconds.append(reference.seconds)
-    _write(name, domain_text, instances, budget_s, sorted(counters))
+    write_family(name, domain_text, instances, budget_s, sorted(counters))
     PddlTask(name)  # the family now resolves by name
     report.imported = len(instances)
     report.proven = sum(bool(i.reference and i.reference.proven) for i in instances)
@@ -113,7 +113,8 @@ def import_pddl(domain: Path, problems: list[str], name: str, budget_s: float, *
     return report
 
 
-def _write(name: str, domain_text: str, instances: list[PddlInstance], budget_s: float, tiers: list[int]) -> None:
+def write_family(name: str, domain_text: str, instances: list[PddlInstance], budget_s: float, tiers: list[int]) -> None:
+    """The family's files: domain, instances (an existing family's replaced), spec and run config."""
     directory = instances_dir(name)
     if directory.is_dir():
         shutil.rmtree(directory)
