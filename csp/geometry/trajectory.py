@@ -13,11 +13,15 @@ Waypoint = Sequence[float]  # (x, y, t)
 
 def position_at(traj: Sequence[Waypoint], t: float) -> tuple[float, float]:
     """Position at time t: linear between waypoints, resting at the first before it and at the last after."""
-    if t <= traj[0][2]:
+    return _position(traj, [w[2] for w in traj], t)
+
+
+def _position(traj: Sequence[Waypoint], times: Sequence[float], t: float) -> tuple[float, float]:
+    """`position_at` with the waypoints' times listed once by the caller (`times[k] == traj[k][2]`)."""
+    if t <= times[0]:
         return (traj[0][0], traj[0][1])
-    if t >= traj[-1][2]:
+    if t >= times[-1]:
         return (traj[-1][0], traj[-1][1])
-    times = [w[2] for w in traj]
     k = bisect.bisect_right(times, t) - 1
     a, b = traj[k], traj[k + 1]
     s = (t - a[2]) / (b[2] - a[2])
@@ -51,13 +55,14 @@ def first_separation_violation(a: Sequence[Waypoint], b: Sequence[Waypoint], lim
     Returns (time, distance) or None when they stay at least `limit` apart.
     """
     end = min(t_to, max(a[-1][2], b[-1][2]))
-    times = sorted({t_from, max(t_from, min(end, t_to))} | {w[2] for w in a if t_from < w[2] < end}
-                   | {w[2] for w in b if t_from < w[2] < end})
+    ta, tb = [w[2] for w in a], [w[2] for w in b]  # listed once: every position below is looked up in them
+    times = sorted({t_from, max(t_from, min(end, t_to))} | {t for t in ta if t_from < t < end}
+                   | {t for t in tb if t_from < t < end})
     if len(times) == 1:
         times.append(times[0])
     for t0, t1 in zip(times, times[1:], strict=False):
-        pa0, pa1 = position_at(a, t0), position_at(a, t1)
-        pb0, pb1 = position_at(b, t0), position_at(b, t1)
+        pa0, pa1 = _position(a, ta, t0), _position(a, ta, t1)
+        pb0, pb1 = _position(b, tb, t0), _position(b, tb, t1)
         dist, _t = moving_disks_min_distance(pa0, pa1, pb0, pb1, t0, t1)
         if dist < limit - tol:
             return _first_time_below(pa0, pa1, pb0, pb1, t0, t1, limit), dist
