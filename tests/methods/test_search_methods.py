@@ -118,5 +118,5 @@ def test_the_functions_see_no_more_of_the_benchmark_than_csp_programs():
     probe = ("import importlib.util, os\nPEEK = [m for m in ('csp', 'hydra', 'up_fast_downward') if importlib.util.find_spec(m)]\n"
              "print('PEEK', PEEK, sorted(os.listdir('.')), os.path.exists('/readonly'))\n")
     result, _ = scripted(ThoughtOfSearch(GRID), [functions(extra=probe)])
-    line = next(ln for ln in result.program_output.splitlines() if ln.startswith("PEEK"))
+    line = next(ln for ln in result.trace[0].execution.stdout.splitlines() if ln.startswith("PEEK"))
     assert line == "PEEK [] ['csp_search.py', 'main.py'] False", line
