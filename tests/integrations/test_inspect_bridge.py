@@ -116,3 +116,15 @@ def test_closed_loop_and_unknown_methods_are_refused_in_one_line():
 def test_the_oracle_is_the_only_model_of_the_provider():
     with pytest.raises(ValueError, match="one model, csp/oracle"):
         get_model("csp/gpt", memoize=False)
+
+
+def test_every_baseline_solver_runs_on_inspects_model(tmp_path):
+    from csp.integrations.inspect_ai.solver import OPEN_LOOP_KINDS
+
+    kinds = [k for k in OPEN_LOOP_KINDS if k != "csp"]
+    logs = inspect_eval([benchmark(task="gridworld", ids="t1_00", method=k) for k in kinds], model="csp/oracle",
+                        log_dir=str(tmp_path), display="none")
+    assert sorted(log.eval.metadata["method_label"] for log in logs) == sorted(kinds)
+    for log in logs:
+        [sample] = log.samples
+        assert log.status == "success" and sample.scores["csp_scorer"].value == {"strict": "C", "paper": "C"}
