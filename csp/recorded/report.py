@@ -107,7 +107,8 @@ def disagreement_lines(tables: list[Agreement]) -> list[str]:
 
 
 def plan_length_plot(task: str, recorded: dict[Path, list[ResultRecord]], out: Path) -> Path:
-    """Success (csp, raw response) by optimal plan length, one line per model, one panel per prompt file."""
+    """Success (csp, raw response) by optimal plan length, one line per model (one colour for a model in every
+    panel, one legend), one panel per prompt file; each point's instance count in the legend's note."""
     cost = {i.id: i.reference.cost for i in load_instances(task) if i.reference is not None}
     by_prompt: dict[str, dict[str, list[ResultRecord]]] = defaultdict(dict)
     for records in recorded.values():
@@ -115,8 +116,14 @@ def plan_length_plot(task: str, recorded: dict[Path, list[ResultRecord]], out: P
         assert first.recorded is not None
         by_prompt[first.recorded.prompt][first.model] = records
     prompts = sorted(by_prompt)
-    fig, axes = plt.subplots(1, len(prompts), figsize=(5.2 * len(prompts), 3.8), squeeze=False, dpi=100)
-    for ax, prompt in zip(axes[0], prompts, strict=True):
+    models = sorted({m for per in by_prompt.values() for m in per})
+    colour = {m: plt.get_cmap("tab10")(k % 10) for k, m in enumerate(models)}
+    cols = min(2, len(prompts))
+    rows = -(-len(prompts) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.4 * cols, 3.6 * rows + 0.9), squeeze=False, dpi=100)
+    for ax in list(axes.flat)[len(prompts):]:
+        ax.set_visible(False)
+    for ax, prompt in zip(axes.flat, prompts, strict=False):
         for model, records in sorted(by_prompt[prompt].items()):
             by_length: dict[int, list[bool]] = defaultdict(list)
             for r in records:
@@ -124,15 +131,19 @@ def plan_length_plot(task: str, recorded: dict[Path, list[ResultRecord]], out: P
                     by_length[int(cost[r.instance_id])].append(r.success_strict)
             xs = sorted(by_length)
             ax.plot(xs, [100 * sum(by_length[x]) / len(by_length[x]) for x in xs], marker="o", markersize=3,
-                    label=model, alpha=0.85)
+                    color=colour[model], alpha=0.85)
         ax.set_title(prompt, fontsize=9)
-        ax.set_xlabel("optimal plan length (csp's reference)")
-        ax.set_ylabel("success, % (csp, raw response)")
+        ax.set_xlabel("optimal plan length (csp's reference)", fontsize=8)
+        ax.set_ylabel("success, % (csp, raw response)", fontsize=8)
         ax.set_ylim(-3, 103)
         ax.grid(alpha=0.3)
-    axes[0][-1].legend(fontsize=7, loc="upper right")
-    fig.suptitle(f"{task}: success by plan length (recorded answers)", fontsize=10)
-    fig.tight_layout()
+    handles = [plt.Line2D([], [], color=colour[m], marker="o", markersize=3, label=m) for m in models]
+    fig.legend(handles=handles, loc="lower center", ncol=min(5, len(models)), fontsize=8, frameon=False)
+    lengths = sorted({int(c) for c in cost.values()})
+    counts = ", ".join(f"{n}: {sum(int(c) == n for c in cost.values())}" for n in lengths)
+    fig.suptitle(f"{task}: success by optimal plan length (recorded answers; instances per length {counts})",
+                 fontsize=9)
+    fig.tight_layout(rect=(0, 0.9 / (3.6 * rows + 0.9), 1, 1))
     path = out / f"plan_length_{slug(task)}.png"
     fig.savefig(path)
     plt.close(fig)

@@ -31,6 +31,8 @@ class Entry:
         """The role assignment (one model, or each role's model): runs are grouped by all of it. Results on
         another split than `test` are other instances, so the split is part of the row (`gpt4o · split=dev`)."""
         roles = assignment(self.record.roles) if self.record.roles else self.record.model
+        if self.record.recorded is not None:  # answered elsewhere: never pooled with the same model's runs here
+            roles = f"{roles} · recorded by {self.record.recorded.source}"
         return roles if self.record.split == "test" else f"{roles} · split={self.record.split}"
 
     @property

@@ -58,3 +58,13 @@ def test_bad_command_lines_are_one_line_and_exit_2(imported, tmp_path, capsys):
         assert score(argv) == 2
         err = capsys.readouterr().err.strip()
         assert expected in err and "\n" not in err and "Traceback" not in err
+
+
+def test_reports_keep_recorded_answers_apart_from_runs_made_here(imported, tmp_path):
+    from csp.report.aggregate import entries
+    from csp.report.load import load_runs
+
+    answers = _lines(tmp_path / "a.jsonl", [{"instance": "instance-1", "answer": PLAN_1, "model": "gpt4o"}])
+    assert score(["+task=planbench_bw", f"answers={answers}", f"out={tmp_path / 'o'}"]) == 0
+    [entry] = entries(load_runs([tmp_path / "o"]))
+    assert entry.model.startswith("gpt4o") and entry.model.endswith(" · recorded by answers") and not entry.is_oracle
