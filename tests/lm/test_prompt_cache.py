@@ -128,3 +128,15 @@ def test_messages_already_in_blocks_are_left_alone():
                 {"role": "user", "content": [{"type": "image_url", "image_url": {"url": "x"}}]}]
     assert with_breakpoints(messages) == messages
 
+
+
+def test_the_cache_share_benchmark_prints_a_row_per_task_and_protocol(capsys):
+    from csp.bench.cache_share import main
+
+    assert main(["--tasks", "gridworld", "boxnet3d", "--protocols", "openai", "--rounds", "2"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("Prefixes cached from 1024 tokens on")
+    [row] = [line for line in lines if line.startswith("| gridworld | openai |")]
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[3] == "8" and cells[8] in ("met", "not met") and cells[9].endswith("%")  # 2 instances x 4 calls
+    assert "| boxnet3d | (closed loop: not measured) |" in lines
