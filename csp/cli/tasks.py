@@ -487,8 +487,14 @@ def cmd_import_planbench(args: argparse.Namespace) -> int:
                                          echo=print, reuse=args.reuse)
     except PddlError as exc:
         raise UsageError(str(exc)) from exc
-    for line in agreement_lines(r.folder for r in runs):
+    for line in agreement_lines(r.folder for r in runs if r.written or r.kept):
         print(line)
+    for r in runs:
+        if not (r.written or r.kept):
+            print(f"{r.file}: {r.answers} records, none storing a response or an extracted plan: nothing to judge")
+        elif r.no_instance:
+            print(f"{r.file}: {len(r.no_instance)} answers to instances the set's problems lack "
+                  f"({', '.join(map(str, r.no_instance[:5]))}{' ...' if len(r.no_instance) > 5 else ''}), left out")
     return EXIT_OK if any(i.report and i.report.imported for i in imports) else EXIT_FAIL
 
 

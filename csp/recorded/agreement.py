@@ -23,7 +23,9 @@ _CAUSES = {
     ("extracted", "csp accepts"): "validator fault: csp accepts a plan VAL rejects",
     ("extracted", "precondition_unsatisfied"): "validator fault: csp finds a precondition VAL does not",
     ("extracted", "goal_not_reached"): "validator fault: csp finds the goal unmet, VAL met",
-    ("raw", "csp accepts"): "PlanBench's translation lost or changed actions of a response csp reads as a valid plan",
+    ("raw", "csp accepts"): "csp reads a valid plan where PlanBench's translation does not: mostly a response "
+                            "stating its plan twice (the translation joins both statements, csp reads the last), "
+                            "else a line the translation drops",
     ("raw", "malformed"): "the response words an action other than the set's sentence; csp does not guess, "
                           "PlanBench's translation repairs or drops the line",
     ("raw", "precondition_unsatisfied"): "csp reads a line PlanBench's translation drops or reads otherwise, "

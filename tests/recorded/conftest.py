@@ -74,6 +74,8 @@ FILES = {
     "bw/model-z/task_1_plan_generation_backprompting.json": _result("model-z", "task_1_plan_generation", [
         {"instance_id": 1, "llm_raw_response": WORDS_1, "extracted_llm_plan": "(unstack red blue)\n(put-down red)\n",
          "llm_correct": True}]),
+    "bw/model-v/task_1_plan_generation.json": _result("model-v", "task_1_plan_generation", [
+        {"instance_id": 1, "query": "the prompt alone: this file stores no answer"}]),
     "bw/model-w/task_1_plan_generation.json": _result("model-w", "task_1_plan_generation", [
         {"instance_id": i, "llm_raw_response": "", "extracted_llm_plan": "(pick-up red)\n(stack red blue)\n",
          "llm_correct": True} for i in (1, 2)]),

@@ -111,3 +111,9 @@ def test_the_report_puts_planbench_figure_beside_csp_and_plots_plan_length(impor
     assert "| model-x | task_1_plan_generation | 2 | 100.0% (2/2) | 100.0% (2/2) | 50.0% (1/2) |" in text
     assert "Valmeekam" in text and "| instance-2.pddl | raw | malformed" in text
     assert (base / "report" / "plan_length_planbench_bw.png").stat().st_size > 1000
+
+
+def test_files_without_answers_and_answers_without_problems_are_said_so(imported):
+    out = imported[2]
+    assert "model-v/task_1_plan_generation.json: 1 records, none storing a response or an extracted plan" in out
+    assert "task_1_plan_generation_pddl.json: 1 answers to instances the set's problems lack (9), left out" in out
