@@ -6,8 +6,10 @@ run at the grid's concurrency, in this process, cells one after another as Hydra
 them. A cell's estimate is its set-up time (building the run: task, instances, method, LMs) plus
 its instances' seconds summed tier by tier (each tier's sampled mean x its number of instances),
 divided by the parallelism the sample run reached (its instances' seconds over its wall time).
-Per cell it prints the seconds per instance (the estimate's mean over all tiers, and the top tier's
-sampled mean) and the cell's estimated wall time; then the whole grid's estimate. With `--full`
+Per cell it prints the seconds per instance, each instance's share of the wall time (its own seconds
+over that parallelism: at concurrency 8 an instance's own seconds include the others it ran beside),
+as the mean over all tiers and the top tier's sampled mean, and the cell's estimated wall time;
+then the whole grid's estimate. With `--full`
 every cell then runs on all its instances and its measured wall time is printed beside its
 estimate, and the whole grid's beside the grid's. Run folders go under `--out` (outputs/ by default,
 which git ignores).
@@ -61,9 +63,9 @@ class CellEstimate(BaseModel):
 
     cell: str
     instances: int
-    mean_s: float = Field(description="seconds per instance over all tiers (sampled tier means, weighted)")
+    mean_s: float = Field(description="wall seconds per instance over all tiers (sampled tier means, weighted)")
     top_tier: int
-    top_tier_s: float = Field(description="sampled mean seconds per instance of the top tier")
+    top_tier_s: float = Field(description="wall seconds per instance of the top tier (its sampled mean)")
     wall_s: float = Field(description="estimated wall time of the whole cell")
 
 
@@ -124,9 +126,9 @@ def estimate(cell: Cell, sample: CellRun, instances: list[Instance]) -> CellEsti
     if missing:
         raise ValueError(f"{cell.name}: the sample has no instance of tier(s) {missing}")
     serial = sum(counts[t] * statistics.mean(by_tier[t]) for t in counts)
-    top = max(counts)
-    return CellEstimate(cell=cell.name, instances=len(instances), mean_s=serial / len(instances), top_tier=top,
-                        top_tier_s=statistics.mean(by_tier[top]), wall_s=sample.setup_s + serial / sample.parallelism)
+    top, share = max(counts), 1 / sample.parallelism
+    return CellEstimate(cell=cell.name, instances=len(instances), mean_s=serial * share / len(instances), top_tier=top,
+                        top_tier_s=statistics.mean(by_tier[top]) * share, wall_s=sample.setup_s + serial * share)
 
 
 def _minutes(seconds: float) -> str:

@@ -35,7 +35,8 @@ def test_the_estimate_weights_each_tiers_mean_by_its_instances_and_divides_by_th
                           tiers={f"t{t}_00": t for t in range(1, 15)}, solved=14)
     est = grid.estimate(grid.Cell(name="boxlift x", overrides=[]), sample, instances)
     serial = 10 * sum(range(1, 15))
-    assert est.mean_s == pytest.approx(serial / 140) and est.top_tier == 14 and est.top_tier_s == 14.0
+    # Each instance's share of the wall: its own seconds over the two the sample kept busy at once.
+    assert est.mean_s == pytest.approx(serial / 2 / 140) and est.top_tier == 14 and est.top_tier_s == 7.0
     assert est.wall_s == pytest.approx(3.0 + serial / 2)  # the sample kept two instances busy at once
     partial = sample.model_copy(update={"seconds": {"t1_00": 1.0}, "tiers": {"t1_00": 1}})
     with pytest.raises(ValueError, match="tier"):
