@@ -5,7 +5,8 @@ The method runs once, on the run's first instance, against a stand-in model that
 reply of the assumed length (SteerLLM always continuing, so every round is made); its programs run in the
 sandbox as in a real run. Each of those requests is then rebuilt for every selected instance, with that
 instance's question in place of the first's, and counted. The reply lengths and rounds are stated
-assumptions, or the figures of an earlier run folder (`runner.estimate_from=FOLDER`).
+assumptions, or the figures of an earlier run folder (`runner.estimate_from=FOLDER`). A closed-loop task's
+trial plans again after each step; its estimate counts the calls of one plan per instance.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from csp.run.selection import select
 from csp.run.settings import RunSettings
 from csp.tasks.base import get_task
 from csp.tasks.store import load_instances
+from csp.variants import view_of
 
 # Fields whose replies are programs: the stand-in writes a program that runs and prints an answer-shaped line.
 _PROGRAM_FIELDS = ("program", "check_program", "code")
@@ -55,10 +57,11 @@ class Assumptions(BaseModel):
     replies: ReplyLengths = ReplyLengths()
     source: str = "stated assumptions"
 
-    def describe(self, rounds: int | None) -> str:
-        made = f"{rounds} rounds" if rounds else "one call per predictor"
+    def describe(self, rounds: int | None, steered: bool) -> str:
+        made = f"{rounds} round{'s' if rounds != 1 else ''}" if rounds else "one call per predictor"
+        steering = " (SteerLLM always continues)" if steered else ""
         lengths = f"replies of {self.replies.task}/{self.replies.check}/{self.replies.steer} tokens (task/check/steer)"
-        return f"every instance makes {made} (SteerLLM always continues), {lengths} ({self.source})"
+        return f"every instance makes {made}{steering}, {lengths} ({self.source})"
 
 
 class RoleBill(BaseModel):
@@ -269,14 +272,17 @@ def estimate_run(settings: RunSettings, label: str) -> Bill:
                        ids=settings.ids)
     assumptions = assumptions_from(settings.runner.estimate_from)
     roles: dict[str, ModelConfig] = {role: settings.roles.get(role, settings.model) for role in ROLES}
-    first_question = task.prompt(instances[0])
+    def prompt(instance: Any) -> str:  # in the run's vocabulary (plain, or a variant's renaming)
+        return view_of(task, instance, settings.variant).prompt(instance)
+
+    first_question = prompt(instances[0])
     sent, rounds = _dry_run(settings, assumptions, first_question, instances[0])
     litellm = offline_litellm()
     bills: dict[str, RoleBill] = {role: RoleBill(role=role, model=roles[role].name) for role in ROLES}
     bodies: dict[str, list[dict[str, Any]]] = defaultdict(list)
     out_tokens = [int(litellm.token_counter(model=roles[s.role].name, text=s.reply)) for s in sent]
     for instance in instances:
-        question = task.prompt(instance)
+        question = prompt(instance)
         for call, tokens_out in zip(sent, out_tokens, strict=True):
             messages = [{**m, "content": m["content"].replace(first_question, question)} for m in call.messages]
             bill = bills[call.role]
@@ -296,5 +302,6 @@ def estimate_run(settings: RunSettings, label: str) -> Bill:
             bill.written_tokens = sum(c.written_tokens for c in calls) if protocol == "anthropic" else 0
         bill.usd = token_price(config, bill.tokens_in, bill.tokens_out)
         bill.usd_cached = _cached_price(config, bill) if protocol is not None else bill.usd
-    return Bill(label=label, instances=len(instances), rounds=rounds, assumptions=assumptions.describe(rounds),
-                roles=[b for b in bills.values() if b.calls])
+    billed = [b for b in bills.values() if b.calls]
+    return Bill(label=label, instances=len(instances), rounds=rounds, roles=billed,
+                assumptions=assumptions.describe(rounds, steered=any(b.role == "steer" for b in billed)))
