@@ -30,21 +30,10 @@ from csp.methods import planning
 from csp.methods.base import extract_code, parse_safely, short
 from csp.methods.registry import register_method
 from csp.methods.result import ExecutionRecord, MethodResult, PlannerStep, Transcript
+from csp.planner_signatures import WriteGeneralPlanner
 from csp.provenance import Role
 from csp.tasks.base import ClosedLoopTask, Instance, ParseError, Task
-
-
-class WriteGeneralPlanner(dspy.Signature):
-    """Write one Python program that solves every problem of this planning domain, not only the examples: it
-    reads one problem's question from standard input and prints the answer in the exact format the question
-    asks for, wrapped in <<< and >>>. First summarise the domain and a general strategy, then implement it.
-    Fix the program when feedback from the training problems is given."""
-
-    domain: str = dspy.InputField(desc="the planning domain")
-    training_problems: str = dspy.InputField(desc="two training problems of the domain, as questions")
-    feedback: str = dspy.InputField(desc="what went wrong on a training problem with your last program; empty at first")
-    reasoning: str = dspy.OutputField(desc="the domain's summary and the general strategy")
-    program: str = dspy.OutputField(desc="the complete Python program, in a ```python fenced block")
+from csp.tasks.store import training_problems
 
 
 class GeneralProgram(BaseModel):
@@ -64,13 +53,6 @@ class SharedProgram:
 
     def __deepcopy__(self, memo: dict[int, Any]) -> SharedProgram:
         return self  # the evaluator copies the method per instance: the program is the run's, not the copy's
-
-
-def training_problems(task: Task[Any, Any]) -> list[Instance]:
-    """The first two problems of the task's train split (its smallest tiers first)."""
-    from csp.tasks.store import load_instances
-
-    return load_instances(task.name, "train", per_tier=1)[:2]
 
 
 def domain_text(task: Task[Any, Any]) -> str:
@@ -157,7 +139,7 @@ class GeneralizedPlanning(dspy.Module):
 
     def general_program(self) -> GeneralProgram:
         """Write and debug the family's program on the training problems."""
-        problems = training_problems(getattr(self.task, "task", self.task))
+        problems = training_problems(self.task.name)
         shown = "\n\n".join(f"Training problem {k + 1}:\n{self.task.prompt(p)}" for k, p in enumerate(problems))
         trace, feedback, code = Transcript(), "", None
         for round_no in range(self.max_rounds):

@@ -29,6 +29,7 @@ from csp import sandbox
 from csp.methods import fd_driver, planning
 from csp.methods.registry import register_method
 from csp.methods.result import ExecutionRecord, MethodResult, PlannerStep, Transcript
+from csp.planner_signatures import WritePddlProblem
 from csp.provenance import Role
 from csp.tasks.base import Instance, Task
 from csp.tasks.pddl.answer import read_action
@@ -38,18 +39,6 @@ from csp.tasks.pddl.encoding import EncodingError, encoding_of
 _REASONS = {10: "unsolvable", 11: "unsolvable", 12: "unsolvable", 20: "planner_limit", 21: "planner_limit",
             22: "planner_limit", 23: "planner_limit", 24: "planner_limit", 30: "pddl_parse_error",
             31: "pddl_parse_error", 33: "pddl_parse_error", 34: "pddl_parse_error", 36: "pddl_parse_error"}
-
-
-class WritePddlProblem(dspy.Signature):
-    """Translate a planning question into a PDDL problem for the given domain, as in the example. Use only the
-    domain's types, predicates and constants; name the objects of the question; state its initial state and
-    goal completely. Reply with the problem only, starting with `(define (problem`."""
-
-    domain: str = dspy.InputField(desc="the PDDL domain")
-    example_question: str = dspy.InputField(desc="an example question of the same domain")
-    example_problem: str = dspy.InputField(desc="the PDDL problem of the example question")
-    question: str = dspy.InputField(desc="the question to translate")
-    problem_pddl: str = dspy.OutputField(desc="the PDDL problem of the question")
 
 
 class PlannerOutcome(BaseModel):
@@ -73,11 +62,11 @@ def planner_dir() -> Path | None:
 @functools.cache
 def worked_example(task: Task[Any, Any]) -> tuple[str, str]:
     """The first problem of the task's train split: its question and its PDDL problem."""
-    from csp.tasks.store import load_instances
+    from csp.tasks.store import training_problems
 
     encoding = encoding_of(task)
     assert encoding is not None
-    example = load_instances(task.name, "train", per_tier=1)[0]
+    example = training_problems(task.name, 1)[0]
     return task.prompt(example), encoding.problem(example)
 
 

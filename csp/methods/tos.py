@@ -23,24 +23,9 @@ from csp.methods import planning
 from csp.methods.base import extract_code
 from csp.methods.registry import register_method
 from csp.methods.result import MethodResult, PlannerStep, Transcript
+from csp.planner_signatures import WriteSearchFunctions
 from csp.provenance import Role
 from csp.tasks.base import Instance, StepwiseTask, Task
-
-
-class WriteSearchFunctions(dspy.Signature):
-    """Write Python functions that let a generic search solve the planning question: `initial_state()`
-    returning the start state in a representation of your choice (built from the question), `successors(state)`
-    returning a list of `(step, next_state)` pairs for every step possible in `state`, and `is_goal(state)`
-    returning True exactly on goal states; optionally `heuristic(state)`, an admissible estimate of the steps
-    left (then A* is used, else breadth-first search). A step is one action text written exactly in the syntax
-    of the examples, or, when several robots act at once, a list of such texts. Do not change the state given
-    to `successors`; do not search yourself, and do not print the plan: the search does."""
-
-    question: str = dspy.InputField(desc="the planning task")
-    action_syntax: str = dspy.InputField(desc="examples of action texts (the actions legal in the initial state)")
-    feedback: str = dspy.InputField(desc="what was wrong with your previous functions; empty at first")
-    reasoning: str = dspy.OutputField(desc="the state representation and how steps change it")
-    program: str = dspy.OutputField(desc="the functions, in a ```python fenced block")
 
 
 class SearchSettings(BaseModel):

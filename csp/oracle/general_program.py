@@ -15,10 +15,11 @@ from __future__ import annotations
 import hashlib
 from typing import Any
 
-from csp.methods.genplan import WriteGeneralPlanner, training_problems
 from csp.oracle.registry import responds_to
 from csp.oracle.roles import fence, reference_answer
+from csp.planner_signatures import WriteGeneralPlanner
 from csp.tasks.base import Instance, Task
+from csp.tasks.store import training_problems
 
 
 def question_key(question: str) -> str:
@@ -31,7 +32,7 @@ def table_program(task: Task[Any, Any]) -> str:
     from csp.tasks.store import load_instances
 
     answers = {question_key(task.prompt(inst)): reference_answer(task, inst)
-               for inst in [*training_problems(task), *load_instances(task.name)]}
+               for inst in [*training_problems(task.name), *load_instances(task.name)]}
     return ("# Oracle program: reference answers by question, computed outside the sandbox.\n"
             "import hashlib, sys\n"
             f"ANSWERS = {answers!r}\n"

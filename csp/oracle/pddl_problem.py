@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from csp.methods.llm_pddl import WritePddlProblem
 from csp.oracle.registry import OracleError, responds_to
+from csp.planner_signatures import WritePddlProblem
 from csp.tasks.base import Instance, Task
 from csp.tasks.pddl.encoding import encoding_of
 

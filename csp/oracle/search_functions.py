@@ -17,9 +17,9 @@ from __future__ import annotations
 from typing import Any
 
 from csp.episode import by_text, try_step
-from csp.methods.tos import WriteSearchFunctions
 from csp.oracle.registry import responds_to
 from csp.oracle.roles import fence
+from csp.planner_signatures import WriteSearchFunctions
 from csp.tasks.base import Action, Instance, ReplayableTask, StepwiseTask
 
 
@@ -27,7 +27,7 @@ def reference_steps(task: StepwiseTask[Any], instance: Instance) -> list[list[Ac
     """The reference plan (stored, else the task's solver's) as steps of the simulator's actions."""
     reference = instance.reference or task.solve(instance)  # type: ignore[attr-defined]  # every task solves
     if isinstance(task, ReplayableTask):
-        return task.plan_steps(instance, task.parse(reference.answer))  # type: ignore[attr-defined]
+        return task.plan_steps(instance, task.parse(reference.answer))  # type: ignore[attr-defined]  # every task parses
     state, steps = task.initial_state(instance), []
     for line in (ln.strip() for ln in reference.answer.splitlines()):
         if line:

@@ -116,6 +116,11 @@ def load_instances(task_name: str, split: str = "test", per_tier: int | None = N
     return sorted(instances, key=lambda inst: (inst.tier, inst.id))
 
 
+def training_problems(task_name: str, count: int = 2) -> list[Instance]:
+    """The first `count` problems of the task's train split, one per tier from the smallest (generalized planning's)."""
+    return load_instances(task_name, "train", per_tier=1)[:count]
+
+
 def instances_of(model: type[InstanceT], task_name: str, split: str = "test") -> list[InstanceT]:
     """`load_instances` as the task's own instance model (for code that reads the family's fields)."""
     return [_as(model, inst) for inst in load_instances(task_name, split)]

@@ -9,17 +9,17 @@ from dspy.adapters.chat_adapter import ChatAdapter
 from dspy.utils.dummies import DummyLM
 
 from csp.methods import build_method
-from csp.methods.genplan import GeneralizedPlanning, training_problems
+from csp.methods.genplan import GeneralizedPlanning
 from csp.methods.planning import MethodDoesNotApply
 from csp.tasks.base import ClosedLoopTask, all_task_names, get_task
-from csp.tasks.store import load_instances, load_spec
+from csp.tasks.store import load_instances, load_spec, training_problems
 
 DISCRETE = [t for t in all_task_names() if not get_task(t).motion and not isinstance(get_task(t), ClosedLoopTask)]
 MOTION = [t for t in all_task_names() if get_task(t).motion]
 CLOSED_LOOP = [t for t in all_task_names() if isinstance(get_task(t), ClosedLoopTask) and not get_task(t).motion]
 GRID = get_task("gridworld")
 GRID_TEST = load_instances("gridworld")[:2]
-TRAIN = training_problems(GRID)
+TRAIN = training_problems("gridworld")
 
 # A general Gridworld planner, as a model would write it from the questions: BFS over (cell, goals visited).
 GENERAL = r'''

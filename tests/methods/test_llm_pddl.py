@@ -15,8 +15,8 @@ from csp.methods import build_method
 from csp.methods.llm_pddl import LlmPlusP, planner_dir
 from csp.methods.planning import MethodDoesNotApply
 from csp.tasks.base import all_task_names, get_task
-from csp.tasks.gridworld.encoding import ENCODING as GRID_ENCODING
 from csp.tasks.pddl.encoding import encoding_of
+from csp.tasks.pddl.encodings.gridworld import ENCODING as GRID_ENCODING
 from csp.tasks.store import load_instances
 
 ENCODED = [t for t in all_task_names() if encoding_of(get_task(t)) is not None]

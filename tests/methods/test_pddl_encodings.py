@@ -9,9 +9,9 @@ import json
 import pytest
 
 from csp.tasks.base import get_task
-from csp.tasks.blocksworld.encoding import ENCODING as BLOCKS
-from csp.tasks.gridworld.encoding import ENCODING as GRID
-from csp.tasks.gridworld.encoding import cell_object
+from csp.tasks.pddl.encodings.blocksworld import ENCODING as BLOCKS
+from csp.tasks.pddl.encodings.gridworld import ENCODING as GRID
+from csp.tasks.pddl.encodings.gridworld import cell_object
 from csp.tasks.pddl.generators.blocksworld import pddl_steps
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.reader import read

@@ -1,5 +1,5 @@
 """A task family's PDDL encoding, as LLM+P reads it: the domain, an instance's problem, and a plan mapped back to the
-task's answer. PDDL families are their own encoding; a native family ships one in `csp/tasks/<name>/encoding.py`
+task's answer. PDDL families are their own encoding; a native family has one in `csp/tasks/pddl/encodings/<name>.py`
 (an `ENCODING` object) where the encoding is faithful: every plan of the PDDL problem is a valid answer at the same
 cost, and every valid answer a plan."""
 
@@ -58,7 +58,7 @@ def encoding_of(task: Task[Any, Any]) -> PddlEncoding | None:
     if isinstance(base, PddlTask):
         return FamilyEncoding(base)
     try:
-        module = importlib.import_module(f"csp.tasks.{base.name}.encoding")
+        module = importlib.import_module(f"csp.tasks.pddl.encodings.{base.name}")
     except ModuleNotFoundError:
         return None
     encoding = getattr(module, "ENCODING", None)
