@@ -27,8 +27,11 @@ def run_identity(settings: RunSettings) -> dict[str, Any]:
     for model in [data["model"], *data["roles"].values()]:
         for key in _TRANSPORT:
             model.pop(key, None)
+        # Defaults of settings added later are left out, so folders written before they existed resume.
         if model.get("on_truncation") == "record":
-            model.pop("on_truncation")  # the default: folders written before the setting existed resume
+            model.pop("on_truncation")
+        if model.get("prompt_cache") is True:
+            model.pop("prompt_cache")
     if settings.method.program:
         # The same path may hold another program by now: the content is what the results depend on.
         try:
