@@ -12,6 +12,7 @@ trial plans again after each step; its estimate counts the calls of one plan per
 from __future__ import annotations
 
 import json
+import re
 import statistics
 from collections import defaultdict
 from pathlib import Path
@@ -86,6 +87,8 @@ class Bill(BaseModel):
     rounds: int | None
     assumptions: str
     roles: list[RoleBill]
+    unavailable: str | None = Field(default=None, description="why no estimate could be made (the stand-in's "
+                                    "replies did not satisfy the method)")
 
     @property
     def calls(self) -> int:
@@ -109,6 +112,8 @@ class Bill(BaseModel):
 
     def lines(self) -> list[str]:
         """The estimate as printed: the cell, each role, and the assumptions."""
+        if self.unavailable:
+            return [f"estimate: {self.label}: not available: {self.unavailable}"]
         out = [f"estimate: {self.label}: {self.instances} instances, {self.calls} calls, {self.tokens_in:,} input and "
                f"{self.tokens_out:,} output tokens, {_usd(self.usd)} without prompt caching, "
                f"{_usd(self.usd_cached)} with it"]
@@ -129,7 +134,10 @@ def _usd(value: float | None) -> str:
 
 def total_lines(bills: list[Bill]) -> list[str]:
     """The grid's total over its cells."""
-    return [f"estimate total over {len(bills)} runs: {sum(b.calls for b in bills)} calls, "
+    missing = [b for b in bills if b.unavailable]
+    bills = [b for b in bills if not b.unavailable]
+    apart = f" ({len(missing)} more without an estimate)" if missing else ""
+    return [f"estimate total over {len(bills)} runs{apart}: {sum(b.calls for b in bills)} calls, "
             f"{sum(b.tokens_in for b in bills):,} input and {sum(b.tokens_out for b in bills):,} output tokens, "
             f"{_usd(_total([b.usd for b in bills]))} without prompt caching, "
             f"{_usd(_total([b.usd_cached for b in bills]))} with it"]
@@ -149,20 +157,39 @@ def _filler(tokens: int) -> str:
     return " ".join(["plan"] * max(tokens, 1))
 
 
+# A field's type as the chat adapter's system prompt states it: "1. `next_tool_name` (Literal['python', 'finish'])".
+_TYPED_FIELD = re.compile(r"^\s*\d+\.\s*`(\w+)`\s*\(([^)]*)\)", re.MULTILINE)
+# Choices that end a method's loop early; the stand-in picks another, so every round or step is made.
+_STOPPING = {"return", "terminate", "finish", "done", "stop"}
+
+
+def _field_types(system: str) -> dict[str, str]:
+    outputs = system[system.find("Your output fields are:"):]
+    return dict(_TYPED_FIELD.findall(outputs))
+
+
+def _value(name: str, kind: str, share: int) -> str:
+    """A value of the field's type: a long enough text or program for strings, the smallest valid value else."""
+    if kind.startswith("Literal"):
+        options = re.findall(r"'([^']*)'", kind)
+        going = [o for o in options if o not in _STOPPING]
+        return "continue" if "continue" in options else (going or options or [""])[0]
+    if kind.startswith("list[int"):
+        return "[0]"
+    if kind.startswith(("list", "dict", "int", "float", "bool")):
+        return {"list": "[]", "dict": "{}", "int": "0", "float": "0.0", "bool": "False"}[re.split(r"\W", kind)[0]]
+    if name in _PROGRAM_FIELDS:
+        return "```python\n" + "# plan step\n" * max(share // 4, 1) + "print('<<<>>>')\n```"  # 4 tokens a line
+    return _filler(share)
+
+
 def stand_in_reply(system: str, tokens: int) -> str:
-    """A reply in the chat adapter's fields, about `tokens` long: programs that run, `continue` as the decision."""
+    """A reply in the chat adapter's fields, about `tokens` long: programs that run, choices that keep the loop going."""
     fields = output_fields(system)
-    free = [f for f in fields if f != "decision"]
+    kinds = _field_types(system)
+    free = [f for f in fields if kinds.get(f, "str") == "str"]
     share = max(tokens // max(len(free), 1), 1)
-    parts = []
-    for name in fields:
-        if name == "decision":
-            value = "continue"
-        elif name in _PROGRAM_FIELDS:
-            value = "```python\n" + "# plan step\n" * max(share // 4, 1) + "print('<<<>>>')\n```"  # 4 tokens a line
-        else:
-            value = _filler(share)
-        parts.append(f"[[ ## {name} ## ]]\n{value}")
+    parts = [f"[[ ## {name} ## ]]\n{_value(name, kinds.get(name, 'str'), share)}" for name in fields]
     return "\n\n".join([*parts, "[[ ## completed ## ]]"])
 
 
@@ -276,7 +303,11 @@ def estimate_run(settings: RunSettings, label: str) -> Bill:
         return view_of(task, instance, settings.variant).prompt(instance)
 
     first_question = prompt(instances[0])
-    sent, rounds = _dry_run(settings, assumptions, first_question, instances[0])
+    try:
+        sent, rounds = _dry_run(settings, assumptions, first_question, instances[0])
+    except Exception as exc:  # a method whose replies the stand-in cannot imitate: said, and the sweep goes on
+        reason = f"{type(exc).__name__}: {(str(exc).strip().splitlines() or [''])[0][:200]}"
+        return Bill(label=label, instances=len(instances), rounds=None, assumptions="", roles=[], unavailable=reason)
     litellm = offline_litellm()
     bills: dict[str, RoleBill] = {role: RoleBill(role=role, model=roles[role].name) for role in ROLES}
     bodies: dict[str, list[dict[str, Any]]] = defaultdict(list)

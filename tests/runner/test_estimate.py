@@ -96,3 +96,26 @@ def test_an_estimate_from_a_folder_without_results_is_one_line(tmp_path, capsys)
     code = main(["+task=gridworld", "model=claude", f"runner.estimate_from={tmp_path}", f"hydra.run.dir={tmp_path}/run"])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and err[-1].startswith("error: runner.estimate_from: no finished run in")
+
+
+def test_the_stand_in_keeps_every_loop_going_with_values_of_each_fields_type():
+    from csp.run.bill import stand_in_reply
+
+    system = ("Your input fields are:\n1. `question` (str): q\nYour output fields are:\n"
+              "1. `next_thought` (str): t\n2. `next_tool_name` (Literal['python', 'finish']): n\n"
+              "3. `next_tool_args` (dict[str, Any]): a\n4. `ranking` (list[int]): r\nAll interactions will be")
+    reply = stand_in_reply(system, 100)
+    assert "[[ ## next_tool_name ## ]]\npython" in reply and "[[ ## next_tool_args ## ]]\n{}" in reply
+    assert "[[ ## ranking ## ]]\n[0]" in reply and reply.count("plan") >= 90
+
+
+def test_a_cell_without_an_estimate_is_said_and_left_out_of_the_total():
+    from csp.run.bill import Bill, total_lines
+
+    done = Bill(label="a", instances=1, rounds=1, assumptions="x", roles=[RoleBill(role="task", model=MODEL, calls=2,
+                                                                                 tokens_in=10, tokens_out=5, usd=1.0,
+                                                                                 usd_cached=0.5)])
+    missing = Bill(label="b", instances=1, rounds=None, assumptions="", roles=[], unavailable="AdapterParseError: x")
+    assert missing.lines() == ["estimate: b: not available: AdapterParseError: x"]
+    assert total_lines([done, missing]) == ["estimate total over 1 runs (1 more without an estimate): 2 calls, 10 input "
+                                            "and 5 output tokens, $1.00 without prompt caching, $0.50 with it"]
