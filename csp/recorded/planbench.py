@@ -44,6 +44,7 @@ class RecordedAnswer(BaseModel):
     raw: str | None = Field(description="the model's whole response (llm_raw_response); None when not stored")
     extracted: list[str] | None = Field(description="PlanBench's translation into PDDL actions, one per item")
     label: bool | None = Field(description="VAL's verdict on the extracted plan; None when not stored")
+    ground_truth: list[str] | None = Field(default=None, description="PlanBench's own plan for the instance")
 
 
 class ResultFile(BaseModel):
@@ -78,7 +79,8 @@ def _plan_lines(value: Any) -> list[str] | None:
     if value is None:
         return None
     items = value if isinstance(value, list) else str(value).splitlines()
-    return [str(x).strip() for x in items if str(x).strip()]
+    # a PDDL plan file's comments (Fast Downward's "; cost = 24 (unit cost)") are not actions
+    return [str(x).strip() for x in items if str(x).strip() and not str(x).strip().startswith(";")]
 
 
 def read_config(path: Path) -> SetConfig:
@@ -116,7 +118,8 @@ def read_result_file(path: Path, set_name: str) -> ResultFile:
             continue
         label = item.get("llm_correct", item.get("correct"))
         answers.append(RecordedAnswer(instance=int(item["instance_id"]), raw=item.get("llm_raw_response"),
-                                      extracted=_plan_lines(item.get("extracted_llm_plan")), label=_label(label)))
+                                      extracted=_plan_lines(item.get("extracted_llm_plan")), label=_label(label),
+                                      ground_truth=_plan_lines(item.get("ground_truth_plan"))))
     kind = " ".join(str(data.get(k, "")) for k in ("task", "prompt_type")) + " " + path.stem
     not_val = _NOT_VAL_PLAN.search(kind)
     return ResultFile(path=path, set=set_name, model=str(data.get("engine") or path.parent.name), prompt=path.stem,

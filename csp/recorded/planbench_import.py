@@ -121,6 +121,42 @@ def write_run(found: PlanbenchSet, file: ResultFile, root: Path, out: Path) -> R
     return written
 
 
+class GroundTruthCheck(BaseModel):
+    """PlanBench's own plans of a set against csp's validator and references."""
+
+    plans: int = 0
+    valid: int = 0
+    shorter_than_bound: list[str] = Field(default_factory=list, description="sources whose plan beats csp's bound")
+    longer_than_reference: int = 0
+
+    def summary(self, set_name: str) -> str:
+        """One line for the command's output."""
+        return (f"{set_name}: PlanBench's ground-truth plans: {self.valid} of {self.plans} valid by csp, "
+                f"{len(self.shorter_than_bound)} shorter than csp's lower bound"
+                f"{' (' + ', '.join(self.shorter_than_bound[:5]) + ')' if self.shorter_than_bound else ''}, "
+                f"{self.longer_than_reference} longer than csp's reference")
+
+
+def check_ground_truths(found: PlanbenchSet, files: list[ResultFile]) -> GroundTruthCheck:
+    """Each instance's ground-truth plan (the first file storing one) judged by csp and set against the bound."""
+    task, instances = PddlTask(family_name(found.config.name)), _by_source(family_name(found.config.name))
+    plans: dict[str, list[str]] = {}
+    for file in files:
+        for answer in file.answers:
+            source = found.config.instances_template.format(answer.instance)
+            if answer.ground_truth and source in instances:
+                plans.setdefault(source, answer.ground_truth)
+    check = GroundTruthCheck(plans=len(plans))
+    for source, lines in sorted(plans.items()):
+        instance = instances[source]
+        check.valid += judge_extracted(task, instance, lines).verdict.valid
+        if instance.reference is not None:
+            if len(lines) < instance.reference.lower_bound:
+                check.shorter_than_bound.append(source)
+            check.longer_than_reference += len(lines) > instance.reference.cost
+    return check
+
+
 def import_planbench(root: Path, sets: list[str] | None, budget_s: float, out: Path, progress: Progress,
                      echo: Callable[[str], None], *, reuse: bool = False) -> tuple[list[SetImport], list[RunWritten]]:
     """Every set found (or those named) as a family, then every result file of each imported set as a run folder."""
@@ -139,6 +175,8 @@ def import_planbench(root: Path, sets: list[str] | None, budget_s: float, out: P
         assert done.report is not None
         echo(f"{done.report.summary()} ({'kept from an earlier import' if done.reused else f'{done.seconds:.1f} s'})")
         _by_source.cache_clear()
-        for path in progress(result_files(root, name), f"judge {name}"):
-            runs.append(write_run(found[name], read_result_file(path, name), root, out))
+        files = [read_result_file(path, name) for path in result_files(root, name)]
+        for file in progress(files, f"judge {name}"):
+            runs.append(write_run(found[name], file, root, out))
+        echo(check_ground_truths(found[name], files).summary(name))
     return imports, runs

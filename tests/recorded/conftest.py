@@ -57,10 +57,11 @@ FILES = {
     # newer spelling: plans as text, the verdict as llm_correct (bool or string)
     "bw/model-x/task_1_plan_generation.json": _result("model-x", "task_1_plan_generation", [
         {"instance_id": 1, "llm_raw_response": WORDS_1, "extracted_llm_plan": "\n".join(PLAN_1) + "\n",
-         "llm_correct": "True"},
+         "llm_correct": "True", "ground_truth_plan": "\n".join(PLAN_1) + "\n; cost = 4 (unit cost)\n"},
         # picking up names two blocks: csp does not guess which is meant, PlanBench's translation did
         {"instance_id": 2, "llm_raw_response": "pick up the red block from on top of the blue block\nstack the red "
-         "block on top of the blue block", "extracted_llm_plan": "(pick-up a)\n(stack a b)\n", "llm_correct": True},
+         "block on top of the blue block", "extracted_llm_plan": "(pick-up a)\n(stack a b)\n", "llm_correct": True,
+         "ground_truth_plan": ["(pick-up a)", "(stack a b)"]},
     ]),
     # older spelling: plans as lists, the verdict as correct; PDDL-style raw answers
     "bw/model-y/task_1_plan_generation_pddl.json": _result("model-y", "t1", [

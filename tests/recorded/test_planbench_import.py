@@ -117,3 +117,8 @@ def test_files_without_answers_and_answers_without_problems_are_said_so(imported
     out = imported[2]
     assert "model-v/task_1_plan_generation.json: 1 records, none storing a response or an extracted plan" in out
     assert "task_1_plan_generation_pddl.json: 1 answers to instances the set's problems lack (9), left out" in out
+
+
+def test_planbench_ground_truths_are_judged_and_set_against_csp_bounds(imported):
+    assert ("bw: PlanBench's ground-truth plans: 2 of 2 valid by csp, 0 shorter than csp's lower bound, "
+            "0 longer than csp's reference") in imported[2]  # a plan file's comment line is not an action
