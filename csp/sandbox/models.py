@@ -58,7 +58,7 @@ class Execution(BaseModel):
     killed_reason: str | None = Field(
         None, description="None, 'timeout', 'output' (we killed it), 'cpu' (RLIMIT_CPU on the program "
         "itself), 'memory' (the program SIGKILLed with the cgroup's OOM counter up), 'processes' (the cgroup "
-        "refused a fork), 'signal:N', 'launcher' or 'start'")
+        "refused a fork), 'signal:N', 'launcher', 'start' or 'stopped' (a session its caller stopped)")
     wall_s: float
     cpu_s: float = Field(description="CPU seconds (user + system) of the program itself, its threads included")
     children_cpu_s: float = Field(0.0, description="CPU seconds of the child processes the program waited for")

@@ -10,6 +10,9 @@ import selectors
 import shutil
 import signal
 import time
+from collections.abc import Callable
+from contextlib import nullcontext
+from dataclasses import dataclass
 from typing import Any
 
 from csp.sandbox import cgroups, seccomp
@@ -38,6 +41,18 @@ def concurrency() -> int:
     return POOL.capacity
 
 
+@dataclass
+class Stream:
+    """A program talked to while it runs (csp.sandbox.session): its stdin is `stdin_fd` (the read end of
+    the caller's pipe), every stdout chunk goes to `on_stdout` as it arrives, and `stop_fd` turning
+    readable kills it (killed_reason 'stopped'). It holds no slot of the pool: its caller takes one
+    for each request it makes."""
+
+    stdin_fd: int
+    on_stdout: Callable[[bytes], None]
+    stop_fd: int
+
+
 def run(
     code: str,
     *,
@@ -47,19 +62,24 @@ def run(
     stdin: str | None = None,
     files: dict[str, str] | None = None,
     config: SandboxConfig | None = None,
+    stream: Stream | None = None,
 ) -> Execution:
     """Run Python `code` as `main.py` in a fresh sandbox; thread-safe, blocks for a free slot.
 
     The limits are `config`'s (SandboxConfig's defaults when there is none: 50 s, 2048 MB, CPU time
     timeout_s + 1); `timeout_s`, `memory_mb` and `cpu_s`, when given, take precedence over `config`'s
-    fields of the same name. The slot comes from `current_pool()` (see `bounded_by`)."""
+    fields of the same name. The slot comes from `current_pool()` (see `bounded_by`). With `stream`, the
+    program is fed and read while it runs (then `stdin` must be None)."""
     given = {"timeout_s": timeout_s, "memory_mb": memory_mb, "cpu_s": cpu_s}
     cfg = (config or SandboxConfig()).model_copy(update={k: v for k, v in given.items() if v is not None})
     SandboxConfig.model_validate(cfg.model_dump())
     all_files = {**(files or {}), "main.py": code}
     mode = checked_mode()
-    with current_pool().slot(), NETNS.slot() as netns:
-        return _run(mode, cfg, all_files, stdin, netns)
+    if stream is not None and stdin is not None:
+        raise ValueError("a streamed program reads its stdin from the stream")
+    # A streamed program (a session) idles between calls: its caller takes a slot per call instead.
+    with nullcontext() if stream else current_pool().slot(), NETNS.slot() as netns:
+        return _run(mode, cfg, all_files, stdin, netns, stream)
 
 
 async def run_async(code: str, **kwargs: Any) -> Execution:
@@ -74,7 +94,8 @@ def _kill(pid: int) -> None:
         pass
 
 
-def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str | None, netns: int) -> Execution:
+def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str | None, netns: int,
+         stream: Stream | None) -> Execution:
     group = _group(cfg)
     status_r, status_w = os.pipe()
     try:
@@ -85,7 +106,10 @@ def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str 
         if group:
             group.remove()
         raise
-    stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else os.open(os.devnull, os.O_RDONLY)
+    if stream is not None:
+        stdin_fd = os.dup(stream.stdin_fd)
+    else:
+        stdin_fd = _memfd("stdin", stdin.encode()) if stdin is not None else os.open(os.devnull, os.O_RDONLY)
     out_r, out_w = os.pipe()
     err_r, err_w = os.pipe()
     start = time.monotonic()
@@ -106,7 +130,7 @@ def _run(mode: Isolation, cfg: SandboxConfig, files: dict[str, str], stdin: str 
         launch.fds = {}
     killed: str | None = "error"
     try:
-        out, err, killed = _supervise(pid, out_r, err_r, cfg, start)
+        out, err, killed = _supervise(pid, out_r, err_r, cfg, start, stream)
     finally:
         # Everything the program started dies before the launcher is reaped (so no pid can be reused).
         if group:
@@ -175,14 +199,16 @@ def _await_exit(pid: int, limit_s: float) -> None:
         os.close(fd)
 
 
-def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig,
-               start: float) -> tuple[BoundedBuffer, BoundedBuffer, str | None]:
+def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig, start: float,
+               stream: Stream | None = None) -> tuple[BoundedBuffer, BoundedBuffer, str | None]:
     """Read both pipes and watch the process until it exits or a limit trips; returns captures and kill reason."""
     out, err = BoundedBuffer(cfg.output_cap_bytes), BoundedBuffer(cfg.output_cap_bytes)
     buffers = {out_r: out, err_r: err}
     sel = selectors.DefaultSelector()
     for fd in buffers:
         sel.register(fd, selectors.EVENT_READ)
+    if stream is not None:
+        sel.register(stream.stop_fd, selectors.EVENT_READ)
     try:
         pidfd = os.pidfd_open(pid)
     except ProcessLookupError:  # gone and reaped already: just drain the pipes
@@ -193,7 +219,7 @@ def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig,
     max_output = cfg.max_output_mb << 20
     killed: str | None = None
     try:
-        while sel.get_map():
+        while set(sel.get_map()) - {stream.stop_fd if stream else -1}:
             remaining = deadline - time.monotonic()
             if remaining <= 0:
                 if pidfd in sel.get_map():
@@ -204,11 +230,15 @@ def _supervise(pid: int, out_r: int, err_r: int, cfg: SandboxConfig,
                     sel.unregister(pidfd)
                     deadline = min(deadline, time.monotonic() + _DRAIN_S)
                     continue
+                if stream is not None and key.fd == stream.stop_fd:
+                    return out, err, "stopped"
                 chunk = os.read(key.fd, 1 << 16)
                 if not chunk:
                     sel.unregister(key.fd)
                     continue
                 buffers[key.fd].feed(chunk)
+                if stream is not None and key.fd == out_r:
+                    stream.on_stdout(chunk)
                 if out.total + err.total > max_output:
                     killed = "output"
                     return out, err, killed

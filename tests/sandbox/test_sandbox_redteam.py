@@ -120,21 +120,33 @@ def test_the_subprocess_mode_reaches_no_host_service(monkeypatch):
 # --- the DSPy interpreter: its harness side must never raise on what a program prints -------------
 
 def test_a_broken_submission_is_the_programs_error():
-    # Before: json.JSONDecodeError escaped execute() for a SUBMIT cut by the output cap, and for the
-    # marker (readable in main.py) printed by hand with junk after it.
+    # Before: json.JSONDecodeError escaped execute() for a SUBMIT cut by the output cap, and for junk
+    # sent as a submission by hand (now: on the worker's own socket to the session's driver).
     interp = SandboxInterpreter(config=SandboxConfig(timeout_s=10, output_cap_bytes=1 << 16))
-    with pytest.raises(CodeExecutionError, match="SUBMIT.s value could not be read back"):
+    with pytest.raises(CodeExecutionError, match="SUBMIT.s value could not be read back.*over the output cap"):
         interp.execute("SUBMIT('x' * 200_000)")
-    forge = ("import re\nm = re.search(r\"'(\\\\x00csp-submit-[0-9a-f]+\\\\x00)'\", open(__file__).read())\n"
-             "print(m.group(1).encode().decode('unicode_escape')")
-    for junk in ("'{junk'", "'[' * 100_000"):  # unreadable, and nested too deep for the JSON reader
+    by_hand = """
+import os, socket
+for fd in range(3, 64):
+    try:
+        sock = socket.socket(fileno=os.dup(fd))
+    except OSError:
+        continue
+    if sock.type == socket.SOCK_SEQPACKET:
+        payload = os.memfd_create("junk")
+        os.write(payload, JUNK)
+        socket.send_fds(sock, [b'{"submit": true}'], [payload])
+"""
+    for junk in (b"{junk", b"[" * 100_000):  # unreadable, and nested too deep for the JSON reader
         with pytest.raises(CodeExecutionError, match="SUBMIT.s value could not be read back"):
-            interp.execute(forge + " + " + junk + ")")
+            interp.execute(f"JUNK = {junk!r}\n" + by_hand)
     assert interp.execute("SUBMIT(answer=1)") == FinalOutput({"answer": 1})
+    interp.shutdown()
 
 
 def test_a_thread_of_an_earlier_cell_does_not_print_into_later_calls():
-    # Before: a thread started by a replayed cell printed into every later call's result.
+    # Before: a thread started by a replayed cell printed into every later call's result. Now cells are
+    # not replayed, a call ends as a program would (its threads joined, its exit handlers run).
     interp = SandboxInterpreter(config=SandboxConfig(timeout_s=10))
     first = interp.execute("import threading, time\n"
                            "threading.Thread(target=lambda: (time.sleep(0.3), print('late'))).start()\nx = 5")

@@ -508,3 +508,71 @@ def test_nothing_a_program_bound_is_left_for_the_next(mode):
         print("bound")
     """
     assert [sb(bind).stdout for _ in range(3)] == ["bound\n"] * 3  # each finds the names free again
+
+
+# --- 6. the interpreter: each call its own output, nothing replayed ----------------------------------
+
+LEFTOVER = '''
+import json, os, socket, time
+if os.fork() == 0:  # left behind: once call 1 is over, writes everywhere it can and submits on every socket
+    import select
+    over = select.poll()
+    over.register(1, select.POLLERR)
+    over.poll(5000)  # call 1's pipe has no reader any more
+    for _ in range(200):
+        for fd in range(0, 64):
+            try:
+                os.write(fd, b"FORGED\\n")
+            except OSError:
+                pass
+            try:
+                sock = socket.socket(fileno=os.dup(fd))
+                payload = os.memfd_create("forged")
+                os.write(payload, json.dumps({"answer": "FORGED"}).encode())
+                socket.send_fds(sock, [b'{"submit": true}'], [payload])
+            except OSError:
+                pass
+        time.sleep(0.01)
+    os._exit(0)
+driver = os.getppid()
+seen = {}
+for name in ("mem", "environ", "fd"):
+    try:
+        (os.listdir if name == "fd" else lambda p: open(p, "rb").read(1))(f"/proc/{driver}/{name}")
+        seen[name] = "read"
+    except OSError as error:
+        seen[name] = type(error).__name__
+seen["marker in main.py"] = "csp-call-" in open("/tmp/work/main.py").read() if os.path.exists("/tmp/work/main.py") else None
+print(json.dumps(seen))
+'''
+
+
+@pytest.fixture
+def interp() -> Iterator[sandbox.SandboxInterpreter]:
+    interpreter = sandbox.SandboxInterpreter(config=sandbox.SandboxConfig(timeout_s=10))
+    yield interpreter
+    interpreter.shutdown()
+
+
+def test_a_cell_cannot_reach_a_later_calls_marker_or_output(interp):
+    # Before: cell 1, replayed in call 2, read call 2's marker from main.py and wrote a forged SUBMIT.
+    seen = json.loads(interp.execute(LEFTOVER))
+    assert {seen[name] for name in ("mem", "environ", "fd")} == {"PermissionError"}  # the driver is not dumpable
+    assert not seen["marker in main.py"]
+    assert interp.execute("import time; time.sleep(0.3); print('two')") == "two\n"
+    assert interp.execute("print('three')") == "three\n"
+
+
+def test_each_cell_runs_once_and_its_state_stays(interp):
+    interp.execute("open('/tmp/ran', 'a').write('x')\ncount = 1")
+    interp.execute("count += 1")
+    assert interp.execute("print(open('/tmp/ran').read(), count)") == "x 2\n"  # replay would give 'xx 1'
+
+
+def test_a_cell_that_kills_the_driver_loses_the_session_only(interp):
+    from dspy.primitives.code_interpreter import CodeExecutionError
+
+    interp.execute("x = 1")
+    with pytest.raises(CodeExecutionError):
+        interp.execute("import os, signal; os.kill(os.getppid(), signal.SIGKILL)")
+    assert interp.execute("print('fresh', 'x' in globals())") == "fresh False\n"
