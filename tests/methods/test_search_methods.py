@@ -86,7 +86,7 @@ def test_a_correct_model_is_searched_to_an_optimal_plan():
     (functions(), {"max_nodes": 3}, "node_limit"),
     (functions(extra="import time\n_s = successors\ndef successors(state):\n    time.sleep(0.05)\n"
                      "    return _s(state)\n"), {"search_s": 0.2}, "time_limit"),
-    (functions(extra="def successors(state):\n    while True:\n        pass\n"), {"timeout_s": 1.5}, "time_limit"),
+    (functions(extra="def successors(state):\n    while True:\n        pass\n"), {"timeout_s": 0.5}, "time_limit"),
 ])
 def test_each_failure_of_the_functions_is_a_reason_code(reply, settings, reason):
     result, _ = scripted(ThoughtOfSearch(GRID, **settings), [reply])
