@@ -70,6 +70,7 @@ class _Situation:
         self.state, self.seen, self.legal = known.state, known.seen, known.legal
         self.done = [list(step) for step in known.done]
         self.partial = [self.legal[t] for t in partial_texts if t in self.legal]
+        self.partial_state: tuple[list[str], Any] | None = None  # the partial's texts and its state (motion)
 
 
 @responds_to(RankActions)
@@ -127,8 +128,27 @@ def _after(task: SteppedTask, instance: Instance, situation: _Situation, legal: 
         actions = [*situation.partial, legal[text]]
     else:
         return None
+    partial = _partial_state(task, instance, situation) if text != END_STEP and situation.partial else None
+    if partial is not None:
+        # A motion step is legal exactly when its partial is and the candidate is from the partial's state:
+        # a pair with the candidate's robot is checked from where either moved, and before the candidate's
+        # robot moves it is where the partial's check saw it. Checked once for the partial, not per candidate.
+        if legal[text].robot in {a.robot for a in situation.partial}:
+            return None
+        after, error = try_step(task, instance, partial, [legal[text]])
+        return None if error is not None else after
     after, error = try_step(task, instance, situation.state, actions)
     return None if error is not None else after
+
+
+def _partial_state(task: SteppedTask, instance: Instance, situation: _Situation) -> Any | None:
+    """On a motion instance, the state after the partial step when it is legal (None otherwise, and elsewhere)."""
+    if not isinstance(instance, MotionInstance):
+        return None
+    if situation.partial_state is None or situation.partial_state[0] != [a.text for a in situation.partial]:
+        after, error = try_step(task, instance, situation.state, list(situation.partial))
+        situation.partial_state = ([a.text for a in situation.partial], None if error is not None else after)
+    return situation.partial_state[1]
 
 
 def _lookahead(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
