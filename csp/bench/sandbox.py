@@ -4,9 +4,10 @@ how much a hostile program can slow an honest neighbour through the page cache.
 Two programs, each timed sandboxed and as a plain `python -c` of this interpreter, alternating
 sample by sample so background load hits both alike: a trivial one (`pass`) and one importing
 numpy and networkx. Then the throughput of many trivial programs on all sandbox slots. Then a
-sandboxed neighbour importing the allowed libraries, timed alone and beside a sandboxed program that
-keeps advising the kernel to drop every shared library of them from the page cache, pair by pair
-(with --unsealed, beside the same program run without the sandbox too: the slowdown the seal prevents).
+sandboxed neighbour importing the allowed libraries, timed beside a sandboxed program that keeps
+advising the kernel to drop every shared library of them from the page cache and beside the same loop
+without the advice, pair by pair (with --unsealed, both run without the sandbox too: the slowdown the
+seal prevents).
 """
 
 from __future__ import annotations
@@ -30,7 +31,8 @@ GOAL_MS = 12.0
 NEIGHBOUR = "import numpy, scipy, networkx, shapely, ortools"
 NEIGHBOUR_GOAL = 1.5
 # Drops the allowed libraries' shared objects from the page cache, over and over (POSIX_FADV_DONTNEED,
-# MADV_COLD, MADV_PAGEOUT), found from its own interpreter's paths (sandboxed or not).
+# MADV_COLD, MADV_PAGEOUT), found from its own interpreter's paths (sandboxed or not). With ADVISE
+# False it does the same work without the advice: the CPU and the opens alone, the control.
 EVICTOR = """
 import glob, mmap, os, site, sys
 roots = [*site.getsitepackages(), os.path.join(sys.base_prefix, "lib")]
@@ -38,11 +40,13 @@ libs = sorted({p for root in roots for p in glob.glob(root + "/**/*.so*", recurs
 while True:
     for path in libs:
         fd = os.open(path, os.O_RDONLY)
-        os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_DONTNEED)
+        if ADVISE:
+            os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_DONTNEED)
         if os.fstat(fd).st_size:
             pages = mmap.mmap(fd, 0, prot=mmap.PROT_READ)
             for advice in (20, 21):
-                pages.madvise(advice)
+                if ADVISE:
+                    pages.madvise(advice)
             pages.close()
         os.close(fd)
 """
@@ -121,34 +125,39 @@ def latency(name: str, code: str, runs: int) -> None:
 
 
 def neighbour(pairs: int, unsealed: bool) -> None:
-    """Print the honest neighbour's import time alone and beside the evictor, as medians of paired ratios."""
+    """Print the honest neighbour's import time beside the evictor against beside its control (the same
+    loop without the advice: the CPU it takes from the neighbour is not the page cache's doing), as
+    medians of paired ratios; with `unsealed`, the same pair run outside the sandbox too."""
     honest = sandboxed(NEIGHBOUR)
     honest()  # warm: the libraries in the page cache, the sandbox's view built
 
-    def sealed_evictor(limit_s: float) -> None:
-        sandbox.run(EVICTOR, timeout_s=limit_s)  # runs until the sandbox's timeout kills it
+    def sealed(advise: bool) -> Callable[[float], None]:
+        def evictor(limit_s: float) -> None:
+            sandbox.run(f"ADVISE = {advise}\n" + EVICTOR, timeout_s=limit_s)  # until the sandbox's timeout
 
-    def plain_evictor(_: float) -> None:
-        proc = subprocess.Popen([sys.executable, "-c", EVICTOR], stdin=subprocess.DEVNULL)
-        _evictors.append(proc)
-        proc.wait()
+        return evictor
 
-    alone, sealed, unsealed_s = [], [], []
+    def plain(advise: bool) -> Callable[[float], None]:
+        def evictor(_: float) -> None:
+            proc = subprocess.Popen([sys.executable, "-c", f"ADVISE = {advise}\n" + EVICTOR], stdin=subprocess.DEVNULL)
+            _evictors.append(proc)
+            proc.wait()
+
+        return evictor
+
+    kinds = {"sandboxed": sealed, **({"unsandboxed": plain} if unsealed else {})}
+    times: dict[str, list[tuple[float, float]]] = {kind: [] for kind in kinds}
     for _ in range(pairs):
-        start = time.perf_counter()
-        honest()
-        alone.append(time.perf_counter() - start)
-        sealed.append(_timed_beside(sealed_evictor, honest, timeout_s=4.0))
-        if unsealed:
-            unsealed_s.append(_timed_beside(plain_evictor, honest, timeout_s=None))
-    ratio = statistics.median(b / a for a, b in zip(alone, sealed, strict=True))
-    line = (f"neighbour (`{NEIGHBOUR}`, sandboxed), median of {pairs} pairs: alone {statistics.median(alone):.2f} s, "
-            f"beside a sandboxed page-cache evictor {statistics.median(sealed):.2f} s: {ratio:.2f}x "
-            f"(goal <= {NEIGHBOUR_GOAL:g}x)")
-    if unsealed:
-        unsealed_ratio = statistics.median(b / a for a, b in zip(alone, unsealed_s, strict=True))
-        line += f"; beside the same evictor unsandboxed {statistics.median(unsealed_s):.2f} s: {unsealed_ratio:.2f}x"
-    print(line)
+        for kind, make in kinds.items():
+            control = _timed_beside(make(False), honest, timeout_s=4.0)
+            evicting = _timed_beside(make(True), honest, timeout_s=4.0)
+            times[kind].append((control, evicting))
+    for kind, samples in times.items():
+        ratio = statistics.median(b / a for a, b in samples)
+        goal = f" (goal <= {NEIGHBOUR_GOAL:g}x)" if kind == "sandboxed" else ""
+        print(f"neighbour (`{NEIGHBOUR}`, sandboxed) beside a {kind} page-cache evictor, median of {pairs} pairs: "
+              f"{statistics.median(b for _, b in samples):.2f} s against {statistics.median(a for a, _ in samples):.2f} s "
+              f"beside the same loop without the advice: {ratio:.2f}x{goal}")
 
 
 _evictors: list[subprocess.Popen] = []  # the unsandboxed evictor of the pair under way
@@ -173,7 +182,7 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m csp.bench sandbox", description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=50, help="runs per latency median")
     parser.add_argument("--programs", type=int, default=200, help="programs per throughput figure")
-    parser.add_argument("--pairs", type=int, default=5, help="neighbour timings alone and beside the evictor")
+    parser.add_argument("--pairs", type=int, default=5, help="neighbour timings beside the evictor and beside its control (0: none)")
     parser.add_argument("--unsealed", action="store_true",
                         help="also time the neighbour beside the evictor run without the sandbox (slows the machine)")
     args = parser.parse_args(argv)

@@ -8,13 +8,16 @@ what results record):
   programs' venv at /opt/venv with the allow-listed libraries of `site.ALLOWED`); never the checkout,
   this project's virtualenv, homes or `/`. /tmp and /dev/shm are one private tmpfs bounded in bytes
   and inodes. Root: a fresh unprivileged uid per program.
-* ``unshare`` (util-linux): no network, own pid and IPC namespaces, but the host filesystem stays
-  visible. A loud warning is logged.
-* ``subprocess``: no namespaces of its own. A loud warning is logged.
+* ``unshare`` (util-linux): no network, own pid and IPC namespaces.
+* ``subprocess``: no namespaces of its own.
 
-In both fallbacks as root the spawner adds a mount, IPC and network namespace: the checkout, the
-folder beside it, the harness's cwd, homes and /run are hidden, and /tmp, /var/tmp and /dev/shm are
-private per run.
+As root both fallbacks run the program under a fresh uid in a file system the spawner builds in a
+mount namespace of its own (every top-level folder but the system runtime's hidden, /etc and /dev
+rebuilt, one bounded tmpfs at /tmp, /var/tmp and /dev/shm holding the work dir), with their own network
+and IPC namespaces; a loud warning is logged. Without root they leave the harness open (same uid, the
+host's files and unix sockets in view), so `checked_mode()` refuses them unless accepted by name
+(`allow_unsafe_mode`, the run's ``sandbox.allow_unsafe_mode``), and `isolation_label()` then says
+``unsafe``.
 
 Every backend: a per-program cgroup where the host allows one (`cgroups`: memory including shared
 pages, and processes, for the whole tree); the seccomp filter of `seccomp`; a minimal environment
@@ -23,7 +26,8 @@ under a supervisor (``_supervisor.py``) that reports the program's own wait stat
 kills everything it started; rlimits on CPU time, open files and file size (and on memory and
 processes per process when there is no cgroup); a wall-clock timeout; stdout and stderr captured
 without deadlock, each capped (head and tail kept, with an explicit truncation marker); stdin empty
-(EOF) unless given. `killed_reason` is read from the wait status and the cgroup's counters only.
+(EOF) unless given. `killed_reason` names a limit only when the sandbox's own enforcement ended the
+program (see runner._reason). Sockets of families outside the seccomp allow-list cannot be made.
 
 How many programs run at once is bounded by a `SlotPool`: the process's (`set_concurrency`, default
 the CPU count), or, inside `bounded_by(pool)`, a pool the caller owns (an evaluator's, per run).
