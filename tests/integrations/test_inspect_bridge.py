@@ -11,19 +11,25 @@ import pytest
 inspect_ai = pytest.importorskip("inspect_ai", reason="the inspect_ai bridge needs the csp[inspect] extra")
 
 
-def _without_source_metadata() -> None:
-    """Drop the source folder from sys.path, as it is for `inspect eval` itself.
+def _import_as_installed() -> None:
+    """Import the bridge with the source folder off sys.path, as it is for `inspect eval` itself; then put it back.
 
     `python -m pytest` puts the source folder first on sys.path, where setuptools leaves a csp.egg-info that
     lacks the editable install's record; inspect names an installed package's tasks by the package (csp/...)
-    only when it reads that record, so the bridge is imported as an installed csp is."""
+    when they are registered, at import, only if it reads that record."""
+    import importlib
     import sys
 
     source = Path(__file__).resolve().parents[2]
+    saved = list(sys.path)
     sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != source]
+    try:
+        importlib.import_module("csp.integrations.inspect_ai.registry")
+    finally:
+        sys.path[:] = saved
 
 
-_without_source_metadata()
+_import_as_installed()
 
 from inspect_ai import eval as inspect_eval  # noqa: E402
 from inspect_ai.log import read_eval_log  # noqa: E402
