@@ -149,3 +149,23 @@ def test_saycan_lists_the_legal_actions_once_per_joint_step():
     with dspy.context(lm=DummyLM([{"ranking": list(range(400))}] * 20), adapter=ChatAdapter()):
         pred = method(question=lift.prompt(instance), problem=instance)
     assert len(pred.trace) >= 2 and counting.calls == 1  # two decisions or more, one listing
+
+
+def test_a_candidate_checked_from_the_partials_state_is_legal_exactly_when_the_joint_step_is(drones_walk):
+    """The oracle's ranking checks each candidate from the partial step's state; the joint step decides the same."""
+    from csp.episode import history_text, try_step
+    from csp.oracle import steps
+
+    instance, texts = drones_walk
+    known = replays.replayed(DRONES, instance, texts[:2])
+    rng = random.Random(7)
+    legal, checked, refused = list(known.legal.values()), 0, 0
+    for _ in range(6):
+        first = rng.choice(legal)
+        situation = steps._Situation(DRONES, instance, history_text([list(s) for s in known.done], [first]))
+        for action in legal:
+            joint, error = try_step(DRONES, instance, known.state, [first, action])
+            quick = steps._after(DRONES, instance, situation, known.legal, action.text)
+            assert (quick is None) == (error is not None) and (quick is None or quick == joint)
+            checked, refused = checked + 1, refused + (error is not None)
+    assert checked > 50 and 0 < refused < checked
