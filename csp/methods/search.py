@@ -58,6 +58,9 @@ def search(space: dict[str, Any], max_nodes: int, max_seconds: float) -> None:
         start = space["initial_state"]()
         counter = itertools.count()
         parents: dict[Hashable, tuple[Hashable | None, list[str]]] = {freeze(start): (None, [])}
+        # Steps to each state by the best path found so far: A* reopens a state reached again more cheaply, so
+        # its plan is optimal with an admissible heuristic (BFS reaches every state first by a shortest path).
+        depth_of: dict[Hashable, int] = {freeze(start): 0}
         frontier: Any = ([(float(heuristic(start)), next(counter), 0, start)] if heuristic else deque([(0, start)]))
         while frontier:
             if heuristic:
@@ -65,6 +68,8 @@ def search(space: dict[str, Any], max_nodes: int, max_seconds: float) -> None:
             else:
                 depth, state = frontier.popleft()
             key = freeze(state)
+            if depth > depth_of[key]:
+                continue  # a stale entry: the state was queued again by a shorter path
             if is_goal(state):
                 plan: list[list[str]] = []
                 while parents[key][0] is not None:
@@ -82,8 +87,9 @@ def search(space: dict[str, Any], max_nodes: int, max_seconds: float) -> None:
                 return
             for step, after in successors(state):
                 after_key = freeze(after)
-                if after_key in parents:
+                if depth + 1 >= depth_of.get(after_key, depth + 2):
                     continue
+                depth_of[after_key] = depth + 1
                 parents[after_key] = (key, step_texts(step))
                 if heuristic:
                     heapq.heappush(frontier, (depth + 1 + float(heuristic(after)), next(counter), depth + 1, after))

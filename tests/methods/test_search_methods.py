@@ -71,8 +71,13 @@ def test_a_motion_task_is_refused_in_one_line(kind, task_name):
     assert "\n" not in str(refused.value)
 
 
-def test_a_correct_model_is_searched_to_an_optimal_plan():
-    result, _ = scripted(ThoughtOfSearch(GRID), [functions()])
+@pytest.mark.parametrize("extra", [
+    "",  # breadth-first search
+    # A* with an admissible heuristic: every goal left needs a move of its own
+    "def heuristic(state):\n    return len(GOALS - state[1])\n",
+])
+def test_a_correct_model_is_searched_to_an_optimal_plan(extra):
+    result, _ = scripted(ThoughtOfSearch(GRID), [functions(extra=extra)])
     verdict = GRID.check(GRID_I, result.answer)
     assert result.stop_reason == "goal" and verdict.valid and verdict.metrics["cost"] == GRID_I.reference.cost
 
