@@ -17,3 +17,14 @@ def test_a_method_that_does_not_apply_is_one_line_and_exit_2(argv, says, tmp_pat
     assert cli.main([*argv, "model=oracle", f"hydra.run.dir={tmp_path / 'run'}"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("error: ") and says in err, err
+
+
+def test_a_sweep_skips_the_cell_that_does_not_apply_and_runs_the_rest(tmp_path, capsys):
+    sweep = tmp_path / "sweep"
+    argv = ["-m", "+task=path_racecars", "method=tos,only_question", "model=oracle", "n=1", "runner.progress=false",
+            f"hydra.sweep.dir={sweep}", "hydra.sweep.subdir=${method.name}"]
+    assert cli.main(argv) == 0
+    err = capsys.readouterr().err
+    assert "skipped: tos needs a finite set of actions per state; path_racecars's" in err
+    assert not (sweep / "tos" / "results.jsonl").exists()  # nothing of the skipped cell was evaluated
+    assert (sweep / "only_question" / "results.jsonl").read_text().count("\n") == 1
