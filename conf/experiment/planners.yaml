@@ -5,7 +5,7 @@
 #   python -m csp.report <hydra.sweep.dir>      # success strict and paper, ratio, calls, tokens and $ per solve
 # A cell whose method needs what its task lacks is skipped with its one-line reason: llm_pddl a PDDL encoding
 # (PDDL families, blocksworld, gridworld), tos and autotos a finite step-wise action set (no motion tasks), genplan
-# a discrete task with a train split; the four run with the plain prompt only. genplan writes one program per
+# a discrete open-loop task with a train split; the four run with the plain prompt only. genplan writes one program per
 # run, so its cost per solved instance is the family's, amortised.
 hydra:
   sweeper:

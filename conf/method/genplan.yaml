@@ -3,7 +3,7 @@
 # two with four kinds of feedback (exception, timeout, plan syntax, plan semantics from the validator on the
 # training problem); the program then runs on every test instance in the sandbox with no model call. Written once
 # per run, by the first instance evaluated: the family's cost is paid once and amortised over its instances.
-# Discrete and PDDL families with a train split.
+# Discrete and PDDL families with a train split, evaluated open-loop (not boxnet3d's closed loop).
 name: genplan
 kind: genplan
 max_rounds: 5           # writes of the program, the first included
