@@ -16,12 +16,13 @@ from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import BaseModel, Field, ValidationError
 
+from csp.conf import CONF_DIR
+
 if TYPE_CHECKING:  # this module stays light: reports and the sandbox's callers read it without DSPy
     import dspy
 
     from csp.lm import ModelConfig
 
-CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 # The model roles a method's predictors are served by (each method declares which predictor plays which).
 Role = Literal["task", "check", "steer"]
 ROLE_NAMES: tuple[Role, ...] = ("task", "check", "steer")

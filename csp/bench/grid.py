@@ -30,7 +30,8 @@ from pathlib import Path
 import yaml
 from pydantic import BaseModel, Field
 
-from csp.run.compose import CONF_DIR, group_options
+from csp.conf import CONF_DIR
+from csp.run.compose import group_options
 from csp.tasks.base import Instance
 
 

@@ -18,8 +18,9 @@ import sys
 from pathlib import Path
 from typing import Any, NoReturn
 
+from csp.conf import CONF_DIR
 from csp.errors import EXIT_INTERRUPTED, EXIT_NOT_EVALUATED, EXIT_USAGE, UsageError
-from csp.run.compose import CONF_DIR, group_options, settings_from
+from csp.run.compose import group_options, settings_from
 from csp.run.folder import FolderRecord, check_writable, discard, folder_of
 
 GROUPS = ("task", "model", "method", "experiment", "optimizer")
@@ -232,8 +233,8 @@ def undo_start(out_dir: Path) -> None:
 
 def estimate(settings: Any) -> float:
     """`runner.estimate=true`: print this run's bill and call no model (a sweep's total follows its last cell)."""
-    from csp.methods.base import method_label
     from csp.run.bill import estimate_run
+    from csp.run.labels import method_label
 
     bill = estimate_run(settings, f"{settings.task.name} · {method_label(settings.method.params())} · {settings.model.id}")
     print("\n".join(bill.lines()))

@@ -74,7 +74,7 @@ def destinations(name: str, root: Path, conf_dir: Path) -> dict[str, Path]:
 
 def scaffold(name: str, title: str | None = None, root: Path | None = None, conf_dir: Path | None = None) -> Created:
     """Write the family `name` from the template; refuses a name already taken, writing nothing."""
-    from csp.run.compose import CONF_DIR
+    from csp.conf import CONF_DIR
 
     family = family_of(name, title)
     root = root or project_root()

@@ -5,7 +5,8 @@ from __future__ import annotations
 import inspect
 from typing import TYPE_CHECKING, Any
 
-from csp.methods.base import RUN_KEYS, role_of
+from csp.conf import RUN_KEYS
+from csp.methods.base import role_of
 from csp.methods.registry import UnknownMethod, method_class, method_names, register_method
 from csp.methods.result import MethodResult, Transcript
 from csp.tasks.base import Task

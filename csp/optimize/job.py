@@ -28,7 +28,6 @@ from csp.faults import classify
 from csp.lm import ModelConfig, build_lm, check_credentials, describe
 from csp.lm_check import check_model, check_run_models
 from csp.methods import build_method, role_of
-from csp.methods.base import method_label
 from csp.optimize.accounting import Ledger
 from csp.optimize.budget import CostCap, check_priced
 from csp.optimize.checkpoint import Checkpoint, DevResult, Identity
@@ -40,6 +39,7 @@ from csp.optimize.report import Ending, markdown, report_json, write
 from csp.optimize.scoreboard import Scoreboard
 from csp.optimize.settings import OptimizeSettings
 from csp.provenance import LoadedProgram, ProgramProvenance, check_program_roles, read_program, role_models
+from csp.run.labels import method_label
 from csp.run.results import write_json_atomic
 from csp.tasks.base import Instance, Task, get_task
 from csp.tasks.store import load_instances

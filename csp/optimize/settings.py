@@ -8,9 +8,10 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from csp.conf import CONF_DIR
 from csp.errors import UsageError
 from csp.lm import ModelConfig
-from csp.run.compose import CONF_DIR, load_model_config, settings_from
+from csp.run.compose import load_model_config, settings_from
 from csp.run.settings import RunSettings
 
 OPTIMIZERS = ("bootstrap", "mipro", "gepa")

@@ -14,9 +14,9 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from csp.methods.base import method_label
 from csp.optimize.job import Prepared
 from csp.run.evaluation import Evaluation
+from csp.run.labels import method_label
 from csp.run.results import ResultRecord
 
 TEST_FILE = "test.json"

@@ -10,10 +10,10 @@ from typing import TypeVar
 from pydantic import BaseModel, Field
 
 from csp.faults import count_reasons, describe_counts
-from csp.methods.base import method_label
 from csp.provenance import assignment
 from csp.report.load import Run
 from csp.report.published import METHODS, PAPER_TASKS
+from csp.run.labels import method_label
 from csp.run.results import RESULTS_FILE, ResultRecord
 
 

@@ -6,13 +6,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from csp.faults import count_reasons, describe_counts
-from csp.methods.base import UPPER_BOUND
 from csp.provenance import assignment, oracle_roles
 from csp.report.aggregate import COUNT_ONCE_RULE, Entry, model_label
 from csp.report.load import Run
 from csp.report.plots import Plot, plots_for
 from csp.report.published import SOURCE
 from csp.report.tables import Table, details_table, models_table, published_table, table_one, variants_table
+from csp.run.labels import UPPER_BOUND
 from csp.tasks.base import Scoring
 
 ORACLE_NOTE = ("In these runs at least one role (task, check or steer) was the oracle: its answers come from the "

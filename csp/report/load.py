@@ -115,8 +115,8 @@ def complete_labels(records: list[ResultRecord], config: dict[str, Any]) -> list
     from the config's `model.task/check/steer`, so such a run with an oracle role is an oracle run
     here too. The method label is derived from the config's method settings as a new run derives it.
     """
-    from csp.methods.base import method_label
     from csp.provenance import ProgramError, read_program, roles_from_config
+    from csp.run.labels import method_label
 
     method: dict[str, Any] | None = config["method"] if isinstance(config.get("method"), dict) else None
     model: dict[str, Any] = config["model"] if isinstance(config.get("model"), dict) else {}

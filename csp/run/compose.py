@@ -2,15 +2,21 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+import functools
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
 
+from csp.conf import CONF_DIR
 from csp.errors import UsageError
 
 if TYPE_CHECKING:  # the settings model loads DSPy; command lines import this module before they need it
     from csp.run.settings import RunSettings
 
-CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
+__all__ = ["CONF_DIR", "compose_settings", "group_options", "load_model_config", "method_entry", "settings_from"]
+# Hydra's compose API keeps its state in one process-wide object; one composition at a time.
+_COMPOSING = threading.Lock()
 
 
 def group_options(group: str) -> list[str]:
@@ -57,16 +63,51 @@ def settings_from(cfg: Any) -> RunSettings:
 
 def compose_settings(*overrides: str, config_name: str = "config") -> RunSettings:
     """RunSettings for command-line overrides, composed as `python -m csp` composes them; Hydra is left cleared."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
+    from hydra import compose
 
     from csp.run.schema import register
 
     register()
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            cfg = compose(config_name=config_name, overrides=list(overrides))
-    finally:
-        GlobalHydra.instance().clear()
+    with _conf_composer():
+        cfg = compose(config_name=config_name, overrides=list(overrides))
     return settings_from(cfg)
+
+
+@contextmanager
+def _conf_composer() -> Iterator[None]:
+    """Hydra's compose API over `conf/`, leaving a running Hydra job (a sweep calling this) as it was."""
+    from hydra import initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    with _COMPOSING:
+        outer = GlobalHydra.instance().hydra if GlobalHydra.instance().is_initialized() else None
+        GlobalHydra.instance().clear()
+        try:
+            with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+                yield
+        finally:
+            GlobalHydra.instance().clear()
+            if outer is not None:
+                GlobalHydra.instance().initialize(outer)
+
+
+@functools.cache
+def _method_entries() -> dict[str, dict[str, Any]]:
+    """Every `conf/method/<name>.yaml` as Hydra composes it (its defaults list applied), read once per process."""
+    from hydra import compose
+    from omegaconf import OmegaConf
+
+    entries: dict[str, dict[str, Any]] = {}
+    with _conf_composer():
+        for name in group_options("method"):
+            composed = OmegaConf.to_container(compose(config_name=f"method/{name}").method, resolve=True)
+            assert isinstance(composed, dict)  # a conf/method file is a mapping
+            entries[name] = {str(k): v for k, v in composed.items()}
+    return entries
+
+
+def method_entry(name: str) -> dict[str, Any]:
+    """A conf/method entry with its defaults list applied, a copy the caller may change ({} when there is none)."""
+    import copy
+
+    return copy.deepcopy(_method_entries().get(name, {}))

@@ -33,11 +33,11 @@ from csp.lm import (
     warm_litellm,
 )
 from csp.methods import MethodResult, build_method, role_of
-from csp.methods.base import method_label
 from csp.methods.result import recording
 from csp.provenance import LoadedProgram, ProgramError, check_program_roles, read_program, role_models
 from csp.published.paper.reading import load_token_count
 from csp.run.closed_loop import ClosedLoop
+from csp.run.labels import method_label
 from csp.run.limits import CallTimer
 from csp.run.reading import paper_verdict, sandbox_seconds
 from csp.run.results import ResultRecord

@@ -5,9 +5,9 @@ from hydra import compose, initialize_config_dir
 
 from csp.cli.run import CONF_DIR, settings_from
 from csp.methods import build_method
-from csp.methods.base import UPPER_BOUND, method_label
 from csp.methods.csp import CodeAsSymbolicPlanner
 from csp.run import schema
+from csp.run.labels import UPPER_BOUND, method_label
 from csp.tasks.base import get_task
 
 BASELINES = {"only_question": "OnlyQuestion", "code_answer": "CodeAnswer", "code_interpreter": "CodeInterpreter",

@@ -7,12 +7,12 @@ from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 from optimize_support import OPTIMIZER_OVERRIDES
 
+from csp.conf import CONF_DIR
 from csp.optimize import compare
 from csp.optimize.job import optimise, prepare
 from csp.optimize.settings import OPTIMIZERS
 from csp.optimize.settings import compose as compose_settings
 from csp.optimize.testsplit import compare_on_test
-from csp.run.compose import CONF_DIR
 
 ORACLE = ["+task=gridworld", "model=oracle", "tiers=[1]", "train_per_tier=1", "dev_per_tier=1",
           "runner.concurrency=2", "runner.progress=false", "n=2", "optimize.test=true"]

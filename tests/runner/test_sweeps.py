@@ -12,10 +12,10 @@ import yaml
 from runner_support import settings_for
 
 from csp.methods import method_names
-from csp.methods.base import method_label
 from csp.report.build import write_report
 from csp.run.compose import group_options
 from csp.run.evaluation import Evaluation
+from csp.run.labels import method_label
 from csp.run.results import ResultRecord
 
 ROOT = Path(__file__).resolve().parents[2]

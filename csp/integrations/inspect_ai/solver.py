@@ -22,8 +22,8 @@ from csp.integrations.inspect_ai.engine import inspect_lm
 from csp.integrations.inspect_ai.samples import origin_of, resolve
 from csp.integrations.inspect_ai.scorer import RESULT_KEY
 from csp.methods import build_method, role_of
-from csp.methods.base import method_label
 from csp.methods.result import MethodResult
+from csp.run.labels import method_label
 
 # The methods that plan from the question alone; the closed-loop ones need csp's runner and are left to it.
 OPEN_LOOP_KINDS = ("csp", "csp_toolkit", "only_question", "code_answer", "code_answer_toolkit", "code_interpreter",
@@ -32,9 +32,9 @@ OPEN_LOOP_KINDS = ("csp", "csp_toolkit", "only_question", "code_answer", "code_a
 
 def method_config(method: str, settings: dict[str, Any]) -> dict[str, Any]:
     """A conf/method entry's settings with the solver's own over them."""
-    from csp.methods.base import _method_yaml
+    from csp.run.compose import method_entry
 
-    config = {**_method_yaml(method), **settings}
+    config = {**method_entry(method), **settings}
     config.setdefault("name", method)
     if str(config.get("kind") or config["name"]) not in OPEN_LOOP_KINDS:
         raise ValueError(f"method {method!r} does not run as an inspect solver; choose one of: {', '.join(OPEN_LOOP_KINDS)}")

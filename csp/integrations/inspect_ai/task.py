@@ -12,7 +12,7 @@ from csp.integrations.inspect_ai.oracle_model import note_task
 from csp.integrations.inspect_ai.samples import samples_of
 from csp.integrations.inspect_ai.scorer import csp_scorer
 from csp.integrations.inspect_ai.solver import csp_method_solver, method_config
-from csp.methods.base import method_label
+from csp.run.labels import method_label
 from csp.run.selection import select
 from csp.tasks.base import get_task
 from csp.tasks.store import benchmark_id, load_instances

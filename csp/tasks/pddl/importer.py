@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import os
 import shutil
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
 from pydantic import BaseModel, Field
 
+from csp.conf import conf_root
 from csp.tasks.pddl.family import PddlInstance, domain_file
 from csp.tasks.pddl.reader import PddlError, read_files
 from csp.tasks.store import dump_yaml, instance_id, instances_dir, spec_path, tasks_root, write_instance
@@ -60,12 +60,6 @@ def tiers_by_objects(counts: list[int], max_tiers: int = MAX_TIERS) -> list[int]
     order = sorted(counts)
     cut = [order[min(len(order) - 1, (k * len(order)) // max_tiers)] for k in range(1, max_tiers)]
     return [1 + sum(c > edge for edge in cut) for c in counts]
-
-
-def conf_root() -> Path:
-    """The Hydra `conf/` folder a run reads `task/<name>.yaml` from: `$CSP_CONF_DIR`, else the project's."""
-    env = os.environ.get("CSP_CONF_DIR")
-    return Path(env) if env else Path(__file__).resolve().parents[3] / "conf"
 
 
 def import_pddl(domain: Path, problems: list[str], name: str, budget_s: float, *, skip_bad: bool = False,
