@@ -228,7 +228,7 @@ def test_a_non_root_harness_is_refused_for_real():
     """The same rule from a real unprivileged uid, where this machine lets one start this interpreter."""
     if not ROOT or not shutil.which("setpriv"):
         pytest.skip("needs root and setpriv to drop to another uid")
-    drop = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", "--"]
+    drop = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", "--inh-caps=-all", "--bounding-set=-all", "--"]
     probe = subprocess.run([*drop, sys.executable, "-c", "import csp.sandbox"], capture_output=True,
                            cwd=Path(__file__).parents[2])
     if probe.returncode != 0:
