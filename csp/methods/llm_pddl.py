@@ -41,6 +41,14 @@ _REASONS = {10: "unsolvable", 11: "unsolvable", 12: "unsolvable", 20: "planner_l
             31: "pddl_parse_error", 33: "pddl_parse_error", 34: "pddl_parse_error", 36: "pddl_parse_error"}
 
 
+def planner_reason(exit_code: int) -> str:
+    """The reason code of Fast Downward's exit code; a component it stopped at its CPU limit (SIGXCPU) or killed
+    (SIGKILL) exits with 256 minus the signal."""
+    if exit_code > 128 and 256 - exit_code in (9, 24):
+        return "planner_limit"
+    return _REASONS.get(exit_code, "planner_error")
+
+
 class PlannerOutcome(BaseModel):
     """What the sandboxed planner printed: its exit code, its log's tail and the plan it wrote."""
 
@@ -151,7 +159,7 @@ class LlmPlusP(dspy.Module):
             if outcome is None:
                 step.reason = "planner_limit" if planning.killed_reason(step.execution) else "planner_error"
             elif outcome.plan is None:
-                step.reason = _REASONS.get(outcome.exit_code, "planner_error")
+                step.reason = planner_reason(outcome.exit_code)
                 step.feedback = planner_message(outcome.log)
                 extra["planner_message"] = step.feedback
             else:

@@ -12,7 +12,7 @@ from dspy.utils.dummies import DummyLM
 
 from csp import sandbox
 from csp.methods import build_method
-from csp.methods.llm_pddl import LlmPlusP, planner_dir
+from csp.methods.llm_pddl import LlmPlusP, planner_dir, planner_reason
 from csp.methods.planning import MethodDoesNotApply
 from csp.tasks.base import all_task_names, get_task
 from csp.tasks.pddl.encoding import encoding_of
@@ -24,6 +24,10 @@ NOT_ENCODED = [t for t in all_task_names() if t not in ENCODED]
 GRID = get_task("gridworld")
 GRID_I = load_instances("gridworld")[0]
 GOOD = GRID_ENCODING.problem(GRID_I)
+BIG = GRID_ENCODING.problem(GRID_I.model_copy(update={
+    "rows": 20, "cols": 20, "obstacles": [], "start": "C1,1",
+    "goals": [f"C{r},{c}" for r, c in [(20, 20), (1, 20), (20, 1), (10, 10), (3, 17), (17, 3), (5, 2), (2, 9), (12, 12),
+                                       (9, 5), (15, 8), (8, 15), (18, 11), (6, 13)]]}))
 
 
 def test_the_encoded_tasks_are_the_pddl_families_blocksworld_and_gridworld():
@@ -59,11 +63,13 @@ def test_a_correct_problem_gives_an_optimal_plan_through_the_encoding():
     (GOOD.replace("(visited c2_4)", "(visited c2_4) (nonsense c2_4)", 1), {}, "pddl_parse_error", "nonsense"),
     (re.sub(r"\(adjacent [^)]*\)", "", GOOD), {}, "unsolvable", None),
     (GOOD.replace("(at c2_4)", "(at c2_4)\n    (adjacent c2_4 c3_1) (adjacent c3_1 c2_4)", 1), {}, "wrong_encoding", None),
-    (GOOD, {"timeout_s": 0.2}, "planner_limit", None),
+    (GOOD, {"timeout_s": 0.2}, "planner_limit", None),  # the sandbox's wall clock
+    (BIG, {"planner_s": 1}, "planner_limit", None),  # the planner's own limit: 20 x 20 cells, 14 goals
 ])
 def test_each_failure_of_the_problem_is_a_reason_code(pddl, settings, reason, says):
     result = scripted(pddl, **settings)
-    assert result.stop_reason == reason and not GRID.check(GRID_I, result.answer).valid
+    step = result.trace[0]
+    assert result.stop_reason == reason and not GRID.check(GRID_I, result.answer).valid, (step.reason, step.execution)
     if says:
         assert says in result.extra["planner_message"], result.extra
 
@@ -82,3 +88,9 @@ def test_the_planners_sandbox_is_shown_fast_downward_alone(monkeypatch):
     (call,) = seen
     assert call["config"].readonly_paths == [planner_dir()] and planner_dir().parts[-2:] == ("up_fast_downward", "downward")
     assert set(call["files"]) == {"domain.pddl", "problem.pddl", "search.json"}
+
+
+@pytest.mark.parametrize(("exit_code", "reason"), [(23, "planner_limit"), (232, "planner_limit"), (247, "planner_limit"),
+                                                   (31, "pddl_parse_error"), (11, "unsolvable"), (35, "planner_error")])
+def test_fast_downwards_exit_codes_are_read_as_reasons(exit_code, reason):
+    assert planner_reason(exit_code) == reason  # 232 and 247: a component killed by SIGXCPU or SIGKILL
