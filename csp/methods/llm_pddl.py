@@ -7,7 +7,7 @@ task's `train` split, as question and PDDL problem. The planner is Fast Downward
 shown read-only inside the sandbox; `search` is its search, A* with LM-cut by default), run with the model's
 PDDL in the sandbox under the same limits as CSP programs. Reason codes: `goal` (the mapped plan is valid),
 `no_problem` (the reply holds no `(define`), `pddl_parse_error` (the planner's translator or search refused
-the PDDL; its message is kept), `unsolvable` (the planner proved the problem has no plan, or its search is
+the PDDL; its message is kept), `pddl_unsupported` (it parses, but uses what the planner's search does not support), `unsolvable` (the planner proved the problem has no plan, or its search is
 incomplete and found none), `planner_limit` (time or memory), `planner_error`, `wrong_encoding` (the plan
 does not map back to the task's answer, or maps to an answer the task rejects: valid in the model's PDDL,
 invalid in the task; this label is read from the task's verdict after the method's work is done and changes
@@ -38,7 +38,7 @@ from csp.tasks.pddl.encoding import EncodingError, encoding_of
 # Fast Downward's driver exit codes (driver/returncodes.py) by the reason they are.
 _REASONS = {10: "unsolvable", 11: "unsolvable", 12: "unsolvable", 20: "planner_limit", 21: "planner_limit",
             22: "planner_limit", 23: "planner_limit", 24: "planner_limit", 30: "pddl_parse_error",
-            31: "pddl_parse_error", 33: "pddl_parse_error", 34: "pddl_parse_error", 36: "pddl_parse_error"}
+            31: "pddl_parse_error", 33: "pddl_parse_error", 34: "pddl_unsupported"}
 
 
 def planner_reason(exit_code: int) -> str:
@@ -131,7 +131,9 @@ class LlmPlusP(dspy.Module):
         config = sandbox.SandboxConfig(timeout_s=self.timeout_s, memory_mb=self.memory_mb,
                                        readonly_paths=[folder] if folder else [])
         files = {"domain.pddl": encoding.domain(), "problem.pddl": pddl,
-                 "search.json": json.dumps({"search": self.search, "time_s": self.planner_s})}
+                 # The planner's own limit stays under the sandbox's CPU limit, which its driver refuses to exceed.
+                 "search.json": json.dumps({"search": self.search,
+                                            "time_s": max(1.0, min(self.planner_s, config.cpu_limit() - 1))})}
         execution = ExecutionRecord.from_execution(sandbox.run(Path(fd_driver.__file__).read_text(), files=files,
                                                                config=config))
         for line in reversed(execution.stdout.splitlines()):

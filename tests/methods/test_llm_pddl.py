@@ -63,7 +63,7 @@ def test_a_correct_problem_gives_an_optimal_plan_through_the_encoding():
     (GOOD.replace("(visited c2_4)", "(visited c2_4) (nonsense c2_4)", 1), {}, "pddl_parse_error", "nonsense"),
     (re.sub(r"\(adjacent [^)]*\)", "", GOOD), {}, "unsolvable", None),
     (GOOD.replace("(at c2_4)", "(at c2_4)\n    (adjacent c2_4 c3_1) (adjacent c3_1 c2_4)", 1), {}, "wrong_encoding", None),
-    (GOOD, {"timeout_s": 0.2}, "planner_limit", None),  # the sandbox's wall clock
+    (BIG, {"timeout_s": 1.0}, "planner_limit", None),  # a short sandbox: the planner's limit is cut to fit in it
     (BIG, {"planner_s": 1}, "planner_limit", None),  # the planner's own limit: 20 x 20 cells, 14 goals
 ])
 def test_each_failure_of_the_problem_is_a_reason_code(pddl, settings, reason, says):
@@ -91,6 +91,7 @@ def test_the_planners_sandbox_is_shown_fast_downward_alone(monkeypatch):
 
 
 @pytest.mark.parametrize(("exit_code", "reason"), [(23, "planner_limit"), (232, "planner_limit"), (247, "planner_limit"),
-                                                   (31, "pddl_parse_error"), (11, "unsolvable"), (35, "planner_error")])
+                                                   (31, "pddl_parse_error"), (34, "pddl_unsupported"), (11, "unsolvable"),
+                                                   (36, "planner_error")])
 def test_fast_downwards_exit_codes_are_read_as_reasons(exit_code, reason):
     assert planner_reason(exit_code) == reason  # 232 and 247: a component killed by SIGXCPU or SIGKILL
