@@ -12,7 +12,7 @@ from pydantic import BaseModel, Field
 from csp.faults import count_reasons, describe_counts
 from csp.provenance import assignment
 from csp.report.load import Run
-from csp.report.published import METHODS, PAPER_TASKS
+from csp.report.published import METHODS, paper_tasks
 from csp.run.labels import method_label
 from csp.run.results import RESULTS_FILE, ResultRecord
 
@@ -207,7 +207,7 @@ def stats(items: Iterable[Entry]) -> Stats:
 
 def task_order(tasks: Iterable[str]) -> list[str]:
     """Tasks in the paper's row order, others after them alphabetically."""
-    paper = list(PAPER_TASKS)
+    paper = list(paper_tasks())
     return sorted(set(tasks), key=lambda t: (paper.index(t) if t in paper else len(paper), t))
 
 

@@ -44,24 +44,21 @@ def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
 
 
 def _fact_states(entry: Entry, answer: str | None) -> str:
-    """A PDDL family's plan as its facts: static ones once, then each step's changes (csp.report.facts)."""
-    from csp.tasks.base import get_task
-    from csp.tasks.store import find_instance_of
+    """The plan as its facts, when the task offers them (`Task.plan_facts`): static ones once, then each step's changes."""
+    from csp.report.facts import fact_changes_html
+    from csp.tasks.base import Task, get_task
+    from csp.tasks.store import find_instance
 
     r = entry.record
+    task = get_task(r.task)
+    if type(task).plan_facts is Task.plan_facts:  # the family offers no facts: no instance to read
+        return ""
     try:
-        from csp.tasks.pddl.family import PddlInstance, PddlTask
-
-        task = get_task(r.task)
-        if not isinstance(task, PddlTask):
-            return ""
-        from csp.report.facts import fact_changes, fact_changes_html
-
-        return fact_changes_html(fact_changes(task, find_instance_of(PddlInstance, r.task, r.instance_id, r.split),
-                                              answer))
+        facts = task.plan_facts(find_instance(r.task, r.instance_id, r.split), answer)
     except Exception as exc:  # a missing instance must not stop the report
         log.warning("no fact list for %s/%s: %s", r.task, r.instance_id, exc)
         return ""
+    return fact_changes_html(facts) if facts is not None else ""
 
 
 def instance_html(entry: Entry, transcript: InstanceTranscript | None, *, plan_img: str, index_href: str) -> str:

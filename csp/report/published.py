@@ -1,4 +1,7 @@
-"""The published success rates of Code-as-Symbolic-Planner, as data, keyed by our task and method names.
+"""The published success rates of Code-as-Symbolic-Planner, keyed by our task and method names.
+
+Each family declares its own row of Table I (`published_figures` on its task class); the per-model
+averages, which belong to no family, are data here.
 
 Source: Y. Chen, Y. Hao, Y. Zhang, C. Fan, "Code-as-Symbolic-Planner: Foundation Model-Based Robot
 Planning via Symbolic Code Generation", Table I (GPT-4o) and the per-model averages reported
@@ -8,7 +11,13 @@ either the program's output or the response text passes the ground-truth checker
 
 from __future__ import annotations
 
+import functools
+from typing import TYPE_CHECKING
+
 from pydantic import BaseModel
+
+if TYPE_CHECKING:
+    from csp.tasks.base import PublishedFigures
 
 SOURCE = ("Chen, Hao, Zhang, Fan: Code-as-Symbolic-Planner: Foundation Model-Based Robot Planning "
           "via Symbolic Code Generation (Table I and per-model averages)")
@@ -24,18 +33,7 @@ METHOD_TITLES: dict[str, str] = {
 # Our model config ids for the models the paper evaluated.
 MODEL_TITLES: dict[str, str] = {"gpt4o": "GPT-4o", "claude35": "Claude-3.5-Sonnet", "mistral_large": "Mistral-Large"}
 
-# GPT-4o, Table I: task -> one value per entry of METHODS.
-_TABLE_I: dict[str, tuple[float, ...]] = {
-    "boxnet": (74.2, 27.5, 68.3, 76.7, 42.9, 50.7, 70.0, 71.4),
-    "blocksworld": (48.2, 0.7, 0.4, 0.0, 0.7, 1.4, 41.4, 39.3),
-    "boxlift": (17.6, 6.4, 9.3, 19.6, 6.8, 8.2, 14.3, 13.2),
-    "gridworld": (63.6, 20.0, 46.7, 30.8, 17.9, 26.4, 55.0, 58.6),
-    "path_racecars": (59.3, 18.6, 37.9, 30.0, 17.1, 20.0, 53.6, 52.1),
-    "shape_formation": (41.4, 8.6, 11.4, 37.1, 7.9, 12.9, 7.1, 10.0),
-    "path_drones": (62.1, 15.7, 39.3, 45.7, 17.1, 20.7, 47.9, 54.3),
-}
-# The tasks the paper reports, in its row order (a task's title is its class's `title`).
-PAPER_TASKS: tuple[str, ...] = tuple(_TABLE_I)
+# GPT-4o, Table I: each family declares its own row (`published_figures` on its task class).
 _GPT4O_AVERAGE: tuple[float, ...] = (52.3, 13.9, 30.5, 34.3, 15.8, 20.0, 41.3, 42.7)
 
 # Averages over the seven tasks for the other models (only these methods were reported).
@@ -54,12 +52,26 @@ class PublishedValue(BaseModel):
     success_pct: float
 
 
+@functools.cache
+def _table_i() -> dict[str, PublishedFigures]:
+    """Each built-in task's declared row of Table I, in the paper's row order."""
+    from csp.tasks.base import get_task, task_names
+
+    rows = {name: figures for name in task_names() if (figures := get_task(name).published_figures) is not None}
+    return dict(sorted(rows.items(), key=lambda item: item[1].row))
+
+
+def paper_tasks() -> tuple[str, ...]:
+    """The tasks the paper reports, in its row order (a task's title is its class's `title`)."""
+    return tuple(_table_i())
+
+
 def table_i(task: str, method: str) -> float | None:
     """GPT-4o's published success percent for a task and method, or None when not published."""
-    row = _TABLE_I.get(task)
-    if row is None or method not in METHODS:
+    figures = _table_i().get(task)
+    if figures is None or method not in METHODS:
         return None
-    return row[METHODS.index(method)]
+    return figures.success_pct.get(method)
 
 
 def average(model: str, method: str) -> float | None:
@@ -71,8 +83,8 @@ def average(model: str, method: str) -> float | None:
 
 def all_values() -> list[PublishedValue]:
     """Every published number, as tidy rows."""
-    values = [PublishedValue(model="gpt4o", task=task, method=method, success_pct=row[i])
-              for task, row in _TABLE_I.items() for i, method in enumerate(METHODS)]
+    values = [PublishedValue(model="gpt4o", task=task, method=method, success_pct=figures.success_pct[method])
+              for task, figures in _table_i().items() for method in METHODS]
     for model in MODEL_TITLES:
         for method in METHODS:
             pct = average(model, method)

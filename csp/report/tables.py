@@ -59,7 +59,7 @@ def table_one(items: list[Entry], scoring: Scoring, *, title: str, with_publishe
     for task in tasks:
         table.rows.append(TableRow([task, *(percent_cell(cells[(task, m)], scoring) if (task, m) in cells else "-"
                                             for m in methods)]))
-        if with_published and task in pub.PAPER_TASKS:
+        if with_published and task in pub.paper_tasks():
             table.rows.append(TableRow([f"{task}: published GPT-4o", *(
                 _fmt(pub.table_i(task, m.split(" (", 1)[0]), 1) for m in methods)], published=True))
     averages = []
@@ -144,7 +144,7 @@ def published_table() -> Table:
     """The published GPT-4o Table I and averages, in our task and method names."""
     table = Table(title="Published results (GPT-4o, Table I; percent solved under the paper's scoring)",
                   columns=["task", *pub.METHODS], note=f"Source: {pub.SOURCE}.")
-    for task in pub.PAPER_TASKS:
+    for task in pub.paper_tasks():
         table.rows.append(TableRow([f"{task}: published", *(_fmt(pub.table_i(task, m), 1) for m in pub.METHODS)],
                                    published=True))
     for model in pub.MODEL_TITLES:

@@ -8,8 +8,9 @@ from typing import Any
 import dspy
 from pydantic import BaseModel
 
+from csp.context import evaluating
 from csp.methods.result import MethodResult
-from csp.tasks.base import ClosedLoopTask, Instance, Task, TrialRecord, Verdict
+from csp.tasks.base import ClosedLoopTask, Instance, PlanRequest, Task, TrialRecord, Verdict
 from csp.variants.view import VariantTask
 
 
@@ -26,14 +27,15 @@ class ClosedLoop:
         self.plans: list[MethodResult] = []
         self.result: TrialRecord | None = None
 
-    def plan(self, prompt: str) -> str:
-        """The planner the simulator calls: the method's answer text for this prompt.
+    def plan(self, request: PlanRequest) -> str:
+        """The planner the simulator calls: the method's answer text for the scene it hands over.
 
-        The simulator marks the scene as it is now (csp.context) around this call, so the oracle
-        plans from where the boxes are, not from where they started.
+        The scene as it is now is marked as the instance under evaluation (csp.context) around the call,
+        so the oracle plans from where the boxes are, not from where they started.
         """
-        question = self.view.prompt(self.instance, prompt) if self.view else prompt
-        pred = self.program(question=question, problem=self.instance)
+        question = self.view.prompt(self.instance, request.prompt) if self.view else request.prompt
+        with evaluating(request.scene):
+            pred = self.program(question=question, problem=self.instance)
         self.plans.append(pred)
         return self.view.to_plain(pred.answer) if self.view else pred.answer
 

@@ -11,6 +11,8 @@ from typing import Any, ClassVar, Generic, Literal, Protocol, TypeVar, cast, run
 
 from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, model_validator
 
+from csp.tasks.facts import FactChanges
+
 
 class Scoring(StrEnum):
     """How strictly a plan is judged.
@@ -114,6 +116,16 @@ class PaperReading(BaseModel):
     token_limit: int = Field(gt=0, description="program stdout + stderr over this many tokens becomes TOO_LONG")
     on_timeout: Literal["empty", "response"] = Field(
         description="the program text when the program was stopped at the time limit")
+
+
+class PublishedFigures(BaseModel):
+    """A family's row of Table I of Code-as-Symbolic-Planner (Chen, Hao, Zhang, Fan; GPT-4o): success
+    percent by method, under the paper's own scoring."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    row: int = Field(ge=1, description="the row's place in Table I (1 = first)")
+    success_pct: dict[str, float] = Field(description="our method name -> published percent of samples solved")
 
 
 class SplitSpec(BaseModel):
@@ -253,6 +265,8 @@ class Task(ABC, Generic[InstanceT, PlanT]):
     motion: ClassVar[bool] = False  # plans are timed trajectories, drawn as paths in the instance pages
     # Which texts the paper's released evaluation hands its checker; None for a task it never published.
     paper_reading: ClassVar[PaperReading | None] = None
+    # The family's row of the paper's Table I; None for a task the paper did not report.
+    published_figures: ClassVar[PublishedFigures | None] = None
 
     # -- the core -----------------------------------------------------------------------
     @abstractmethod
@@ -320,6 +334,10 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         """An instance of this task from its stored (YAML) fields."""
         return cast(InstanceT, self.instance_model.model_validate(data))
 
+    def plan_facts(self, instance: InstanceT, answer: str | None) -> FactChanges | None:
+        """The answer's plan told as facts for an instance page, or None: a family of facts (PDDL) offers them."""
+        return None
+
 
 # The optional interfaces are runtime-checkable Protocols that families also subclass explicitly: the
 # subclassing makes a family say what it offers (and a missing method fails at instantiation, since
@@ -371,7 +389,17 @@ class ReplayableTask(StepwiseTask[InstanceIn], Protocol[InstanceIn, PlanIn]):
         """A parsed plan as the joint steps of the incremental interface."""
 
 
-Planner = Callable[[str], str]  # a closed-loop planner: the scene's prompt text in, answer text out
+class PlanRequest(BaseModel):
+    """What a closed loop asks its planner: the scene as perceived now (with no reference plan) and its prompt.
+
+    The loop hands the scene over instead of publishing it itself: the caller decides who may know it
+    (the runner marks it as the instance under evaluation, so the oracle plans from where things are)."""
+
+    scene: SerializeAsAny[Instance]
+    prompt: str
+
+
+Planner = Callable[[PlanRequest], str]  # a closed-loop planner: the scene and its prompt in, answer text out
 
 
 class TrialRecord(BaseModel):

@@ -14,7 +14,7 @@ from report_fixtures import Inst, write_run
 
 from csp.report import plots
 from csp.report.aggregate import entries
-from csp.report.facts import fact_changes, fact_changes_html
+from csp.report.facts import fact_changes_html
 from csp.report.htmlbase import inline
 from csp.report.load import load_runs
 from csp.tasks.base import get_task
@@ -100,7 +100,7 @@ def hanoi() -> tuple[PddlTask, PddlInstance]:
 def test_pddl_facts_are_static_once_then_each_steps_changes(hanoi) -> None:
     task, instance = hanoi
     answer = instance.reference.answer
-    changes = fact_changes(task, instance, answer)
+    changes = task.plan_facts(instance, answer)
     domain, problem = task.model(instance)
     assert "smaller(d1, d2)" in changes.static and "smaller(d1, d2)" not in changes.initial
     assert set(changes.static) | set(changes.initial) == {fact(a) for a in problem.init}
@@ -118,7 +118,7 @@ def test_pddl_facts_are_static_once_then_each_steps_changes(hanoi) -> None:
 
 def test_pddl_facts_stop_at_the_first_illegal_step(hanoi) -> None:
     task, instance = hanoi
-    changes = fact_changes(task, instance, "(move d1 d2 d3)")
+    changes = task.plan_facts(instance, "(move d1 d2 d3)")
     [step] = changes.steps
     assert "illegal" in step.heading and step.note and not step.added and not step.deleted
 

@@ -51,7 +51,7 @@ def test_published_data_keyed_by_our_names() -> None:
     assert pub.average("gpt4o", "csp") == 52.3 and pub.average("mistral_large", "saycan") is None
     # The published averages are the means of the published Table I rows (to the paper's rounding).
     for i, method in enumerate(pub.METHODS):
-        mean = sum(pub.table_i(t, method) or 0.0 for t in pub.PAPER_TASKS) / len(pub.PAPER_TASKS)
+        mean = sum(pub.table_i(t, method) or 0.0 for t in pub.paper_tasks()) / len(pub.paper_tasks())
         assert abs(mean - pub.average("gpt4o", method)) < 0.15, (method, i)
 
 

@@ -41,9 +41,9 @@ def test_a_trial_whose_planner_always_fails_is_a_failed_verdict(tmp_path):
     assert [s["code"] for s in record.extra["trial_log"]] == ["planner_error", "planner_error"]
 
 
-def test_each_replan_is_asked_inside_the_scene_as_it_is_now():
+def test_each_replan_is_handed_the_scene_as_it_is_now_and_the_loop_marks_nothing():
     from csp.context import current_instance
-    from csp.tasks.base import get_task
+    from csp.tasks.base import PlanRequest, get_task
     from csp.tasks.boxnet3d.sim.loop import run_trial
     from csp.tasks.store import load_instances
 
@@ -51,10 +51,11 @@ def test_each_replan_is_asked_inside_the_scene_as_it_is_now():
     start = next(i for i in load_instances("boxnet3d") if i.id == "t1_00")
     scenes = []
 
-    def planner(_prompt: str) -> str:
-        scene = current_instance()  # what the oracle reads: the perceived scene, not the start
-        scenes.append(scene)
-        return task.solve(scene).answer
+    def planner(request: PlanRequest) -> str:
+        assert current_instance() is None  # the family leaves the oracle's context to its caller
+        assert request.prompt == task.prompt(request.scene)
+        scenes.append(request.scene)
+        return task.solve(request.scene).answer
 
     result = run_trial(start, planner, slip_prob=0.0, forced_slips=(0,))
     assert result.success and len(scenes) == 2 and current_instance() is None
@@ -69,3 +70,26 @@ def test_an_unknown_trial_option_is_refused_before_any_trial(tmp_path):
     with pytest.raises(ValueError, match="slip"):
         Evaluation(settings, tmp_path)
     assert not (tmp_path / "results.jsonl").exists()
+
+
+def test_the_runner_marks_the_handed_scene_for_the_oracle_around_each_plan():
+    from types import SimpleNamespace
+
+    from csp.context import current_instance, evaluating
+    from csp.run.closed_loop import ClosedLoop
+    from csp.tasks.base import PlanRequest, get_task
+    from csp.tasks.store import load_instances
+
+    task = get_task("boxnet3d")
+    start, moved = load_instances("boxnet3d")[:2]
+    seen = []
+
+    def program(question, problem):
+        seen.append((current_instance(), problem, question))
+        return SimpleNamespace(answer="ANSWER")
+
+    loop = ClosedLoop(task, start, program, task.trial_options_model())
+    with evaluating(start):
+        answer = loop.plan(PlanRequest(scene=moved, prompt="the moved scene's prompt"))
+        assert current_instance() is start  # the mark ends with the call
+    assert answer == "ANSWER" and seen == [(moved, start, "the moved scene's prompt")]

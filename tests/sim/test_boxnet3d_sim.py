@@ -8,7 +8,7 @@ import random
 import pytest
 from PIL import Image
 
-from csp.tasks.base import ClosedLoopTask, get_task
+from csp.tasks.base import ClosedLoopTask, PlanRequest, get_task
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.executor import Executor
 from csp.tasks.boxnet3d.sim.frames import FRAME_SIZE
@@ -22,7 +22,7 @@ from csp.tasks.boxnet3d.task import (
     box_zone,
     problem_of,
     reference_actions,
-    solve_text,
+    solve_request,
 )
 from csp.tasks.store import load_instances
 
@@ -78,7 +78,7 @@ def test_pick_outside_the_workspace_is_refused_with_a_reason():
 
 def test_forced_slip_is_replanned_and_still_succeeds():
     inst = FROZEN["t2_01"]
-    result = run_trial(inst, solve_text, slip_prob=0.0, forced_slips=(0,))
+    result = run_trial(inst, solve_request, slip_prob=0.0, forced_slips=(0,))
     assert result.success, result.reason
     assert result.slips == 1 and result.replans >= 1
     assert result.log[1].status == "slipped" and result.log[2].kind == "plan"
@@ -88,7 +88,7 @@ def test_forced_slip_is_replanned_and_still_succeeds():
 @pytest.mark.parametrize("instance_id", ["t1_00", "t1_01", "t1_02", "t2_00", "t2_01", "t2_02", "t3_00", "t3_01", "t3_02"])
 def test_reference_planner_succeeds_in_closed_loop(instance_id):
     inst = FROZEN[instance_id]
-    result = run_trial(inst, solve_text, slip_prob=0.1)
+    result = run_trial(inst, solve_request, slip_prob=0.1)
     assert result.success, result.reason
     assert result.actions_used >= inst.reference.cost
     if result.slips == 0:
@@ -112,12 +112,12 @@ def test_camera_perception_matches_the_true_poses():
 
 
 def test_camera_trial_succeeds_with_the_reference_planner():
-    result = run_trial(FROZEN["t1_04"], solve_text, perception="camera", slip_prob=0.0, forced_slips=(1,))
+    result = run_trial(FROZEN["t1_04"], solve_request, perception="camera", slip_prob=0.0, forced_slips=(1,))
     assert result.success and result.perception == "camera" and result.slips == 1
 
 
 def test_frames_are_written(tmp_path):
-    result = run_trial(FROZEN["t1_05"], solve_text, slip_prob=0.0, frames_dir=tmp_path, frame_every=240)
+    result = run_trial(FROZEN["t1_05"], solve_request, slip_prob=0.0, frames_dir=tmp_path, frame_every=240)
     assert result.success and len(result.frames) >= 3 and result.gif
     first = Image.open(result.frames[0])
     assert first.size == FRAME_SIZE and len(first.getcolors(maxcolors=1 << 20)) > 20
@@ -126,24 +126,24 @@ def test_frames_are_written(tmp_path):
 
 def test_bad_arguments_are_one_line_errors():
     with pytest.raises(ValueError, match="unknown perception"):
-        run_trial(FROZEN["t1_00"], solve_text, perception="lidar")
+        run_trial(FROZEN["t1_00"], solve_request, perception="lidar")
 
 
 def test_task_delegates_the_closed_loop():
     task = get_task("boxnet3d")
     assert isinstance(task, ClosedLoopTask)
-    result = task.run_trial(FROZEN["t1_06"], solve_text, TrialOptions(slip_prob=0.0))
+    result = task.run_trial(FROZEN["t1_06"], solve_request, TrialOptions(slip_prob=0.0))
     assert result.success and result.actions_used == FROZEN["t1_06"].reference.cost and result.replans == 0
 
 
 def test_planner_failures_end_the_trial_with_a_reason():
-    def broken(_text: str) -> str:
+    def broken(_request: PlanRequest) -> str:
         raise RuntimeError("no model")
 
     result = run_trial(FROZEN["t1_00"], broken, max_plans=2)
     assert not result.success and result.actions_used == 0 and "planning limit" in result.reason
     assert [e.code for e in result.log] == ["planner_error", "planner_error"]
-    result = run_trial(FROZEN["t1_00"], lambda _t: "pick_place(arm_2, box_red, region_1)", max_plans=2)
+    result = run_trial(FROZEN["t1_00"], lambda _request: "pick_place(arm_2, box_red, region_1)", max_plans=2)
     assert not result.success and result.refusals == 2 and result.log[1].code == "not_a_destination"
 
 

@@ -43,6 +43,7 @@ from csp.tasks.base import (
     PaperReading,
     ParseError,
     Plan,
+    PublishedFigures,
     Reference,
     RejectedInstance,
     ReplayableTask,
@@ -198,6 +199,10 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
 
     name = "blocksworld"
     title = "Blocksworld"
+    # Table I of the paper (GPT-4o), this family's row.
+    published_figures = PublishedFigures(row=2, success_pct={
+        "csp": 48.2, "only_question": 0.7, "code_answer": 0.4, "code_interpreter": 0.0,
+        "saycan": 0.7, "hmas2": 1.4, "csp_no_complexity": 41.4, "csp_no_checker": 39.3})
     instance_model = BlocksworldInstance
     plan_model = BlocksworldPlan
     tier_model = BlocksworldTier

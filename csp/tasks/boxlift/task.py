@@ -44,6 +44,7 @@ from csp.tasks.base import (
     PaperReading,
     ParseError,
     Plan,
+    PublishedFigures,
     Reference,
     RejectedInstance,
     ReplayableTask,
@@ -110,6 +111,10 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
 
     name = "boxlift"
     title = "BoxLift"
+    # Table I of the paper (GPT-4o), this family's row.
+    published_figures = PublishedFigures(row=3, success_pct={
+        "csp": 17.6, "only_question": 6.4, "code_answer": 9.3, "code_interpreter": 19.6,
+        "saycan": 6.8, "hmas2": 8.2, "csp_no_complexity": 14.3, "csp_no_checker": 13.2})
     instance_model = BoxLiftInstance
     plan_model = BoxLiftPlan
     tier_model = BoxLiftTier

@@ -62,6 +62,7 @@ from csp.tasks.base import (
     PaperReading,
     ParseError,
     Plan,
+    PublishedFigures,
     Reference,
     ReplayableTask,
     Scoring,
@@ -339,6 +340,10 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, Bo
 
     name = "boxnet"
     title = "BoxNet"
+    # Table I of the paper (GPT-4o), this family's row.
+    published_figures = PublishedFigures(row=1, success_pct={
+        "csp": 74.2, "only_question": 27.5, "code_answer": 68.3, "code_interpreter": 76.7,
+        "saycan": 42.9, "hmas2": 50.7, "csp_no_complexity": 70.0, "csp_no_checker": 71.4})
     instance_model = BoxnetInstance
     plan_model = BoxnetPlan
     tier_model = BoxnetTier

@@ -13,7 +13,7 @@ import argparse
 import time
 
 from csp.tasks.boxnet3d.sim.loop import run_trial
-from csp.tasks.boxnet3d.task import Boxnet3dInstance, Boxnet3dLimits, Boxnet3dTier, solve_text
+from csp.tasks.boxnet3d.task import Boxnet3dInstance, Boxnet3dLimits, Boxnet3dTier, solve_request
 from csp.tasks.store import instances_of, load_spec
 
 
@@ -37,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
         ok = actions = ref = replans = slips = 0
         for inst in chosen:
             c0 = time.process_time()
-            r = run_trial(inst, solve_text, perception=args.perception, slip_prob=slip,
+            r = run_trial(inst, solve_request, perception=args.perception, slip_prob=slip,
                           max_steps=limits.max_steps)
             cpu += time.process_time() - c0
             wall += r.wall_seconds

@@ -53,6 +53,7 @@ from csp.tasks.base import (
     ParseError,
     Plan,
     Planner,
+    PlanRequest,
     Reference,
     RejectedInstance,
     Scoring,
@@ -345,6 +346,11 @@ def solve_text(prompt_text: str) -> str:
     """The reference answer for any BoxNet-3D prompt (also a re-planning prompt), wrapped in <<< >>>."""
     actions, _ = reference_actions(problem_from_text(prompt_text))
     return f"<<<\n{format_actions(actions)}\n>>>"
+
+
+def solve_request(request: PlanRequest) -> str:
+    """The reference planner of a closed loop: the reference answer for the prompt of the scene it hands over."""
+    return solve_text(request.prompt)
 
 
 PROMPT_HEAD = """Robot arms stand in a row behind a table. Each arm can pick and place only inside its own \

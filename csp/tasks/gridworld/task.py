@@ -54,6 +54,7 @@ from csp.tasks.base import (
     PaperReading,
     ParseError,
     Plan,
+    PublishedFigures,
     Reference,
     RejectedInstance,
     ReplayableTask,
@@ -157,6 +158,10 @@ class Gridworld(Task[GridworldInstance, GridworldPlan], ReplayableTask[Gridworld
 
     name = "gridworld"
     title = "Gridworld"
+    # Table I of the paper (GPT-4o), this family's row.
+    published_figures = PublishedFigures(row=4, success_pct={
+        "csp": 63.6, "only_question": 20.0, "code_answer": 46.7, "code_interpreter": 30.8,
+        "saycan": 17.9, "hmas2": 26.4, "csp_no_complexity": 55.0, "csp_no_checker": 58.6})
     instance_model = GridworldInstance
     plan_model = GridworldPlan
     tier_model = GridworldTier

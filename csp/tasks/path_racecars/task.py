@@ -18,7 +18,7 @@ from pydantic import BaseModel, ConfigDict
 
 from csp.motion.core import MotionInstance, MotionRobot, MotionTask, bind_time_limit
 from csp.motion.scene import place_obstacles, spaced_values
-from csp.tasks.base import RejectedInstance, TaskSpec, register
+from csp.tasks.base import PublishedFigures, RejectedInstance, TaskSpec, register
 
 WORKSPACE = [0.0, 0.0, 20.0, 10.0]
 RADIUS = 0.3
@@ -46,6 +46,10 @@ class PathRacecars(MotionTask):
 
     name = "path_racecars"
     title = "Path-Racecars"
+    # Table I of the paper (GPT-4o), this family's row.
+    published_figures = PublishedFigures(row=5, success_pct={
+        "csp": 59.3, "only_question": 18.6, "code_answer": 37.9, "code_interpreter": 30.0,
+        "saycan": 17.1, "hmas2": 20.0, "csp_no_complexity": 53.6, "csp_no_checker": 52.1})
     tier_model = RacecarTier
     instance_model = MotionInstance
     robot_word = "car"

@@ -23,6 +23,7 @@ from csp.tasks.base import (
     TaskSpec,
     Verdict,
 )
+from csp.tasks.facts import FactChanges
 from csp.tasks.pddl import grounding, prompt, references
 from csp.tasks.pddl.answer import PddlPlan, parse_plan, plan_text, read_action
 from csp.tasks.pddl.grounding import Illegal, State
@@ -233,6 +234,11 @@ class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPl
 
     def describe_state(self, instance: PddlInstance, state: State) -> str:
         return "true facts: " + ", ".join(prompt.fact(a) for a in sorted(state))
+
+    def plan_facts(self, instance: PddlInstance, answer: str | None) -> FactChanges:
+        from csp.tasks.pddl.facts import fact_changes  # it reads the drawing, which imports this module
+
+        return fact_changes(self, instance, answer)
 
     def plan_steps(self, instance: PddlInstance, plan: PddlPlan) -> list[list[Action]]:
         return [[Action(text=a.text(), data=(a.name, *a.args))] for a in plan.steps]

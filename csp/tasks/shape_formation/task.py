@@ -76,6 +76,7 @@ from csp.tasks.base import (
     Instance,
     ParseError,
     Plan,
+    PublishedFigures,
     Reference,
     RejectedInstance,
     ReplayableTask,
@@ -606,6 +607,10 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan],
 
     name = "shape_formation"
     title = "Shape Formation"
+    # Table I of the paper (GPT-4o), this family's row.
+    published_figures = PublishedFigures(row=6, success_pct={
+        "csp": 41.4, "only_question": 8.6, "code_answer": 11.4, "code_interpreter": 37.1,
+        "saycan": 7.9, "hmas2": 12.9, "csp_no_complexity": 7.1, "csp_no_checker": 10.0})
     instance_model = ShapeFormationInstance
     plan_model = ShapeFormationPlan
     tier_model = ShapeFormationTier

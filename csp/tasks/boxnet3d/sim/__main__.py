@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     from csp.tasks.boxnet3d.sim.loop import run_trial
-    from csp.tasks.boxnet3d.task import solve_text
+    from csp.tasks.boxnet3d.task import solve_request
 
     if args.still:
         from csp.tasks.boxnet3d.sim.frames import render_still
@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
 
         with Scene(inst) as scene:
             print(f"still: {render_still(scene, args.still)}", file=sys.stderr)
-    result = run_trial(inst, solve_text, perception=args.perception, slip_prob=args.slip_prob, seed=args.seed,
+    result = run_trial(inst, solve_request, perception=args.perception, slip_prob=args.slip_prob, seed=args.seed,
                        max_steps=args.max_steps, frames_dir=args.frames, frame_every=args.frame_every, gui=args.gui)
     print(result.model_dump_json(indent=2, exclude={"frames"}))
     return 0 if result.success else 1

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import random
 import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Literal
 
 from pydantic import BaseModel
 
-from csp.context import evaluating
-from csp.tasks.base import ParseError, TrialRecord, get_task
+from csp.tasks.base import ParseError, Planner, PlanRequest, TrialRecord, get_task
 from csp.tasks.boxnet3d.sim.executor import Executor
 from csp.tasks.boxnet3d.sim.frames import FrameRecorder
 from csp.tasks.boxnet3d.sim.perception import Perception, observe, perceived_instance
@@ -52,11 +50,11 @@ def all_in_bowls(instance: Boxnet3dInstance) -> bool:
     return all(z == DONE for z in problem_of(instance).start.values())
 
 
-def run_trial(instance: Boxnet3dInstance, plan_fn: Callable[[str], str], *, perception: Perception = "state",
+def run_trial(instance: Boxnet3dInstance, plan_fn: Planner, *, perception: Perception = "state",
               slip_prob: float = 0.1, max_steps: int = 60, max_plans: int | None = None, seed: int | None = None,
               forced_slips: tuple[int, ...] = (), frames_dir: Path | str | None = None, frame_every: int = 24,
               gui: bool = False) -> TrialResult:
-    """Run `plan_fn` (prompt text -> answer text) in closed loop on the PyBullet scene of `instance`.
+    """Run `plan_fn` (the scene and its prompt -> answer text) in closed loop on the PyBullet scene of `instance`.
 
     Actions run in order; after a slip or a refused action the scene is perceived again and
     `plan_fn` asked anew. Success is judged on the true simulator poses. `max_steps` bounds the
@@ -96,10 +94,9 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Callable[[str], str], *, perc
             seen = perceived_instance(instance, observe(scene, perception))
             plans += 1
             try:
-                # The planner is asked about the scene as it is now: whoever looks up the instance under
-                # evaluation (the oracle) finds the moved scene, with no reference plan from the start.
-                with evaluating(seen.model_copy(update={"reference": None})):
-                    answer = plan_fn(task.prompt(seen))
+                # The planner is asked about the scene as it is now, with no reference plan from the start;
+                # the caller marks it for whoever looks up the instance under evaluation (the oracle).
+                answer = plan_fn(PlanRequest(scene=seen.model_copy(update={"reference": None}), prompt=task.prompt(seen)))
             except Exception as exc:  # a planner's failure is a failed planning round, not a crashed trial
                 log.append(StepLog(kind="plan", text="", status="error", code="planner_error",
                                    reason=f"{type(exc).__name__}: {exc}", sim_time=scene.sim_seconds))
