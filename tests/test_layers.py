@@ -116,3 +116,45 @@ def test_no_import_cycle_between_packages():
                        if _unit(a) != _unit(b))
     cycles = [sorted(component) for component in nx.strongly_connected_components(graph) if len(component) > 1]
     assert cycles == []
+
+
+def _family(module: str) -> str | None:
+    """The task family (csp.tasks.<family>) a module belongs to, or None for a module of no family."""
+    unit = _unit(module)
+    return unit if unit.startswith("csp.tasks.") else None
+
+
+# The places that still import a family from outside it, each with why; the rule below fails on any other
+# and on an entry no longer needed, so this list only shrinks.
+FAMILY_IMPORTS_ALLOWED: dict[tuple[str, str], str] = {
+    ("csp.cli.tasks", "csp.tasks.pddl"): "`import-pddl` is the PDDL family's own command line",
+    ("csp.methods.genplan", "csp.tasks.pddl"): "GenPlan writes its planner over the task's PDDL encoding",
+    ("csp.methods.llm_pddl", "csp.tasks.pddl"): "LLM+P writes a PDDL problem and reads the planner's plan",
+    ("csp.oracle.pddl_problem", "csp.tasks.pddl"): "the oracle's PDDL problem for LLM+P is the task's encoding",
+    ("csp.oracle.steps", "csp.tasks.shape_formation"): "the step-wise oracle's ranking rule for shape formation",
+    ("csp.recorded.judge", "csp.tasks.pddl"): "PlanBench's recorded plans are judged as PDDL plans",
+    ("csp.recorded.planbench_import", "csp.tasks.pddl"): "PlanBench's problems are imported as a PDDL family",
+    ("csp.recorded.reading", "csp.tasks.pddl"): "PlanBench's recorded answers are read as PDDL actions",
+    ("csp.tasks.boxnet_v2", "csp.tasks.boxnet"): "BoxNet v2 is BoxNet's rules with its own grid",
+    ("csp.tasks.boxnet_v2", "csp.tasks.gridworld"): "BoxNet v2 reads its grid and paper checker as Gridworld's",
+    ("csp.tasks.pddl", "csp.tasks.blocksworld"): "the PDDL encoding, generator and cross-check of Blocksworld",
+    ("csp.tasks.pddl", "csp.tasks.gridworld"): "the PDDL encoding of Gridworld",
+}
+
+
+def _family_imports() -> set[tuple[str, str]]:
+    """(importer, family) for every import of a family from outside it (a family's importer by its family)."""
+    found = set()
+    for module, targets in imports().items():
+        for target in targets:
+            family = _family(target)
+            if family is not None and not _within(module, family):
+                found.add((_family(module) or module, family))
+    return found
+
+
+def test_no_module_outside_a_family_imports_it_but_the_listed_places():
+    """A family is reached through the Task contract and the registry, never by importing its package."""
+    found = _family_imports()
+    assert sorted(found - set(FAMILY_IMPORTS_ALLOWED)) == []
+    assert sorted(set(FAMILY_IMPORTS_ALLOWED) - found) == []  # a place that no longer imports it leaves the list
