@@ -11,7 +11,9 @@ paper: an exception (its traceback), a timeout, plan syntax (the answer does not
 
 The program is written once per run: the first instance evaluated writes it (its LM calls are that
 instance's), every other instance of the run reuses it with no call, so the family's cost is paid once
-and a report's cost per solved instance is the amortised one. Reason codes per test instance: `answered`,
+and a report's cost per solved instance is the amortised one. A run spread over worker processes writes
+it once per worker; a resumed run writes it again at its first new instance, from DSPy's response cache
+when that is on (the default), so at no new cost. Reason codes per test instance: `answered`,
 `wrong_plan` (the answer the task rejects; read from the task's verdict after the method's work is done,
 changing nothing it does), `program_error`, `time_limit`, `sandbox_<limit>`, `no_answer` (nothing
 parseable printed), `no_program` (no round wrote code).
