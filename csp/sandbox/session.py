@@ -12,6 +12,7 @@ from typing import Any
 
 from pydantic import BaseModel, Field
 
+from csp.sandbox.isolation import checked_mode, isolation_mode
 from csp.sandbox.models import Execution, SandboxConfig
 from csp.sandbox.runner import Stream, run
 from csp.sandbox.slots import current_pool
@@ -42,6 +43,7 @@ class Session:
     SUBMIT's value); memory_mb and max_processes hold for the whole session."""
 
     def __init__(self, config: SandboxConfig) -> None:
+        checked_mode()  # an unsafe mode nobody accepted is refused here, in the caller, not in the session's thread
         self.config = config
         self._lock = threading.Lock()  # one call at a time
         self._cond = threading.Condition()
@@ -59,6 +61,10 @@ class Session:
     def _serve(self, session: SandboxConfig, stream: Stream) -> None:
         try:
             ended = run(_DRIVER, files=_FILES, config=session, stream=stream)
+        except Exception as error:  # noqa: BLE001 - reported to the waiting call as a start failure
+            ended = Execution(stdout="", stderr=f"sandbox session failed to start: {error}", exit_code=None,
+                              killed_reason="start", wall_s=0.0, cpu_s=0.0, peak_memory_mb=0.0,
+                              isolation=isolation_mode())
         finally:
             os.close(self._requests_r)
         with self._cond:

@@ -190,6 +190,12 @@ def test_a_weak_mode_without_root_is_refused_in_one_line(as_user, monkeypatch, w
     assert "\n" not in message and f"sandbox.allow_unsafe_mode={weak}" in message
 
 
+def test_the_interpreter_is_refused_at_once_in_a_weak_mode(as_user, monkeypatch):
+    monkeypatch.setattr(isolation, "isolation_mode", lambda: "subprocess")
+    with pytest.raises(sandbox.UnsafeSandbox):
+        sandbox.SandboxInterpreter().execute("print('ran')")  # in the caller, not after a call's deadline
+
+
 def test_consent_to_one_unsafe_mode_does_not_cover_another(as_user, monkeypatch):
     monkeypatch.setattr(isolation, "isolation_mode", lambda: "subprocess")
     sandbox.allow_unsafe_mode("unshare")
