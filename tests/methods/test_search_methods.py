@@ -44,6 +44,15 @@ def is_goal(state):
     return GOALS <= state[1]
 """
 FOUR = "[(-1, 0), (1, 0), (0, -1), (0, 1)]"
+# Functions whose successors change the (mutable) state they are given, which AutoToS's generic check catches.
+MUTATING = """
+_successors = successors
+def initial_state():
+    return [START, set({START} & GOALS)]
+def successors(state):
+    state[1].add((0, 0))
+    return _successors((state[0], frozenset(state[1])))
+"""
 
 
 def functions(moves: str = FOUR, extra: str = "") -> dict[str, str]:
@@ -103,7 +112,7 @@ def test_each_failure_of_the_functions_is_a_reason_code(reply, settings, reason)
     (functions(moves="[(-1, 0), (1, 0), (0, -1), (0, 1), (2, 0)]"), "unsound_successors", "not a legal action"),
     (functions(extra="def is_goal(state):\n    return True\n"), "wrong_goal_test", "not a goal state"),
     (functions(extra="def is_goal(state):\n    return 1\n"), "program_error", "not bool"),
-    (functions(extra="def successors(state):\n    state[1].add(1)\n    return []\n"), "program_error", "AttributeError"),
+    (functions(extra=MUTATING), "program_error", "successors changed the state it was given"),
 ])
 def test_autotos_feeds_back_each_failed_unit_test_and_repairs(reply, reason, says):
     result, lm = scripted(AutoToS(GRID, max_rounds=2), [reply, functions()])
