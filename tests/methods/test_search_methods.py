@@ -113,6 +113,8 @@ def test_each_failure_of_the_functions_is_a_reason_code(reply, settings, reason)
     (functions(extra="def is_goal(state):\n    return True\n"), "wrong_goal_test", "not a goal state"),
     (functions(extra="def is_goal(state):\n    return 1\n"), "program_error", "not bool"),
     (functions(extra=MUTATING), "program_error", "successors changed the state it was given"),
+    (functions(extra="_s = successors\ndef successors(state):\n    return [step for step, _ in _s(state)]\n"),
+     "program_error", "successors must yield (step, next_state) pairs"),
 ])
 def test_autotos_feeds_back_each_failed_unit_test_and_repairs(reply, reason, says):
     result, lm = scripted(AutoToS(GRID, max_rounds=2), [reply, functions()])
