@@ -115,9 +115,9 @@ def launcher_check(parsed: list[Any]) -> None:
 
 def compose_check(parsed: list[Any], config_name: str = "config") -> None:
     """Compose the config once (first value of each sweep) so bad keys fail here, in one line."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
+    from hydra import compose
 
+    from csp.run.compose import conf_composer
     from csp.run.schema import register
 
     register()
@@ -130,14 +130,11 @@ def compose_check(parsed: list[Any], config_name: str = "config") -> None:
             first = next(iter(override.sweep_string_iterator()))
             text = f"{override.get_key_element()}={first}"
         single.append(text)
-    GlobalHydra.instance().clear()
     try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        with conf_composer():
             compose(config_name=config_name, overrides=single)
     except Exception as exc:  # Hydra's composition errors are several lines; keep the first
         raise UsageError(f"bad override: {str(exc).splitlines()[0]}") from None
-    finally:
-        GlobalHydra.instance().clear()
 
 
 def run(cfg: Any) -> float:

@@ -8,7 +8,6 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from csp.conf import CONF_DIR
 from csp.errors import UsageError
 from csp.lm import ModelConfig
 from csp.run.compose import load_model_config, settings_from
@@ -93,16 +92,11 @@ def optimize_settings_from(cfg: Any) -> OptimizeSettings:
 def compose(*overrides: str) -> OptimizeSettings:
     """OptimizeSettings for command-line overrides, composed as `python -m csp.optimize` composes them."""
     from hydra import compose as hydra_compose
-    from hydra import initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
 
+    from csp.run.compose import conf_composer
     from csp.run.schema import register
 
     register()
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            cfg = hydra_compose(config_name="optimize", overrides=list(overrides))
-    finally:
-        GlobalHydra.instance().clear()
+    with conf_composer():
+        cfg = hydra_compose(config_name="optimize", overrides=list(overrides))
     return optimize_settings_from(cfg)

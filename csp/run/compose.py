@@ -14,7 +14,7 @@ from csp.errors import UsageError
 if TYPE_CHECKING:  # the settings model loads DSPy; command lines import this module before they need it
     from csp.run.settings import RunSettings
 
-__all__ = ["CONF_DIR", "compose_settings", "group_options", "load_model_config", "method_entry", "settings_from"]
+__all__ = ["compose_settings", "conf_composer", "group_options", "load_model_config", "method_entry", "settings_from"]
 # Hydra's compose API keeps its state in one process-wide object; one composition at a time.
 _COMPOSING = threading.Lock()
 
@@ -68,13 +68,13 @@ def compose_settings(*overrides: str, config_name: str = "config") -> RunSetting
     from csp.run.schema import register
 
     register()
-    with _conf_composer():
+    with conf_composer():
         cfg = compose(config_name=config_name, overrides=list(overrides))
     return settings_from(cfg)
 
 
 @contextmanager
-def _conf_composer() -> Iterator[None]:
+def conf_composer() -> Iterator[None]:
     """Hydra's compose API over `conf/`, leaving a running Hydra job (a sweep calling this) as it was."""
     from hydra import initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
@@ -98,7 +98,7 @@ def _method_entries() -> dict[str, dict[str, Any]]:
     from omegaconf import OmegaConf
 
     entries: dict[str, dict[str, Any]] = {}
-    with _conf_composer():
+    with conf_composer():
         for name in group_options("method"):
             composed = OmegaConf.to_container(compose(config_name=f"method/{name}").method, resolve=True)
             assert isinstance(composed, dict)  # a conf/method file is a mapping

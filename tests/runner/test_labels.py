@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
+import yaml
 
 from csp.conf import CONF_DIR, RUN_KEYS
 from csp.run.compose import compose_settings, method_entry
@@ -15,14 +16,15 @@ from csp.run.labels import changed_settings, method_label
 RECORDED = json.loads((Path(__file__).parent / "data" / "method_labels.json").read_text())
 
 
+def _digest(path: Path) -> str:
+    """A conf/method file's content, comments and layout aside."""
+    return hashlib.sha256(json.dumps(yaml.safe_load(path.read_text()), sort_keys=True).encode()).hexdigest()
+
+
 def _unchanged() -> list[str]:
-    """The conf/method entries whose file is byte for byte the one the labels were recorded from."""
-    same = []
-    for name, digest in RECORDED["files"].items():
-        path = CONF_DIR / "method" / f"{name}.yaml"
-        if path.is_file() and hashlib.sha256(path.read_bytes()).hexdigest() == digest:
-            same.append(name)
-    return same
+    """The conf/method entries whose file says what it said when the labels were recorded."""
+    return [name for name, digest in RECORDED["files"].items()
+            if (path := CONF_DIR / "method" / f"{name}.yaml").is_file() and _digest(path) == digest]
 
 
 def _cases(name: str, entry: dict) -> dict[str, str]:
@@ -65,3 +67,18 @@ def test_an_unknown_entry_is_empty_and_a_copy_is_the_callers():
     mine = method_entry("csp")
     mine["max_rounds"] = 99
     assert method_entry("csp")["max_rounds"] == 3
+
+
+def test_composing_inside_a_running_hydra_leaves_it_as_it_was(tmp_path):
+    """A sweep's job names its method while Hydra runs it: the composition must not clear the sweep's Hydra."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from csp.run.compose import conf_composer
+
+    (tmp_path / "outer.yaml").write_text("outer: 1\n")
+    with initialize_config_dir(config_dir=str(tmp_path), version_base="1.3"):
+        outer = GlobalHydra.instance().hydra
+        with conf_composer():
+            assert compose(config_name="method/csp_no_checker").method.use_checker is False
+        assert GlobalHydra.instance().hydra is outer and compose(config_name="outer").outer == 1
