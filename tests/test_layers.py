@@ -75,10 +75,23 @@ def test_the_scan_sees_the_tree():
     assert "csp.tasks.base" in graph["csp.tasks.gridworld.task"]
 
 
-@pytest.mark.parametrize("leaf", ["csp.geometry", "csp.sandbox", "csp_toolkit"])
+# The user-error vocabulary (UsageError, the exit codes) imports nothing, so every layer may raise it.
+SHARED_LEAVES = {
+    "csp_toolkit": (),  # runs inside the sandbox, where csp is not
+    "csp.geometry": ("csp.errors",),
+    "csp.sandbox": ("csp.errors",),
+}
+
+
+def test_the_error_vocabulary_imports_nothing_of_the_project():
+    assert imports()["csp.errors"] == frozenset()
+
+
+@pytest.mark.parametrize("leaf", sorted(SHARED_LEAVES))
 def test_leaf_packages_import_nothing_of_the_project_but_themselves(leaf):
     """Geometry and the sandbox serve every layer; csp_toolkit runs inside the sandbox, where csp is not."""
-    outside = [line for line in _offending(leaf, SOURCES) if not _within(line.split(" -> ")[1], leaf)]
+    outside = [line for line in _offending(leaf, SOURCES)
+               if not _within(target := line.split(" -> ")[1], leaf) and target not in SHARED_LEAVES[leaf]]
     assert outside == []
 
 

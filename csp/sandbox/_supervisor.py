@@ -11,7 +11,7 @@ elsewhere (REAPER=1) it is a child subreaper and kills every descendant left bef
 """
 
 # The C module: signal.py would import enum, milliseconds per program.
-import _signal as signal  # type: ignore[import-not-found]
+import _signal as signal  # type: ignore[import-not-found]  # the C module under signal.py has no stubs
 import os
 import sys
 import time

@@ -227,7 +227,7 @@ def test_the_run_config_names_the_consent_and_takes_only_a_weak_mode():
     with pytest.raises(ValueError):
         RunSettings.model_validate({**base, "sandbox": {"allow_unsafe_mode": "bwrap"}})
     with pytest.raises(sandbox.UnsafeSandbox):
-        sandbox.allow_unsafe_mode("none")  # type: ignore[arg-type]
+        sandbox.allow_unsafe_mode("none")  # type: ignore[arg-type]  # a mode the type does not name, on purpose
 
 
 def test_a_non_root_harness_is_refused_for_real():
