@@ -7,14 +7,13 @@ uses (one subprocess per cell would spend most of the time starting Python).
 from pathlib import Path
 
 import pytest
-import yaml
 
 from csp.lm import ModelConfig
+from csp.run.compose import method_entry
 from csp.run.evaluation import Evaluation
 from csp.run.settings import RunSettings
 from csp.tasks.base import ClosedLoopTask, ReplayableTask, get_task, task_names
 
-CONF = Path(__file__).resolve().parents[2] / "conf"
 TASKS = task_names()
 SINGLE_CALL = ["csp", "only_question", "code_answer", "code_interpreter"]
 STEPWISE = ["saycan", "hmas2"]
@@ -25,16 +24,9 @@ REPLAYED = {t for t in TASKS if isinstance(get_task(t), ReplayableTask) and not 
             and not get_task(t).motion}
 
 
-def method_config(name: str) -> dict:
-    data = yaml.safe_load((CONF / "method" / f"{name}.yaml").read_text())
-    for parent in [d for d in data.pop("defaults", []) if d != "_self_"]:
-        data = {**method_config(parent), **data}
-    return data
-
-
 def evaluate(task: str, method: str, out: Path):
     settings = RunSettings(task={"name": task}, model=ModelConfig(id="oracle", provider="oracle", name="oracle"),
-                           method=method_config(method), n=2, runner={"progress": False, "concurrency": 2})
+                           method=method_entry(method), n=2, runner={"progress": False, "concurrency": 2})
     records = Evaluation(settings, out, echo=lambda _m: None).run()
     assert len(records) == 2 and all(r.method == method and r.is_oracle and r.error is None for r in records), \
         [r.error for r in records]
