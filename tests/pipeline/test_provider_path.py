@@ -96,7 +96,8 @@ def test_no_secret_is_written_anywhere(tmp_path):
      "model.temperature=0.5 is not accepted by anthropic/claude-sonnet-5-5"),
 ])
 def test_bad_input_is_one_line_and_exit_code_2(tmp_path, args, message):
-    proc = run_csp([*args, f"hydra.run.dir={tmp_path}"], timeout=120)
+    # A key is set, so the check a case is about is reached (a missing key is refused before the preflight).
+    proc = run_csp([*args, f"hydra.run.dir={tmp_path}"], env_extra={"ANTHROPIC_API_KEY": "sk-unused"}, timeout=120)
     assert proc.returncode == 2, proc.stderr
     lines = [line for line in proc.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and message in lines[0], proc.stderr

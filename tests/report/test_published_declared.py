@@ -29,7 +29,7 @@ def test_the_report_names_no_task() -> None:
 def test_a_family_that_declares_a_row_is_in_the_table(monkeypatch: pytest.MonkeyPatch) -> None:
     gridworld = type(get_task("gridworld"))
 
-    class Declared(gridworld):  # type: ignore[misc, valid-type]
+    class Declared(gridworld):  # type: ignore[misc, valid-type]  # a class read at run time from the registry
         published_figures = PublishedFigures(row=1, success_pct=dict.fromkeys(pub.METHODS, 12.5))
 
     monkeypatch.setattr("csp.tasks.base.task_names", lambda: ["gridworld"])

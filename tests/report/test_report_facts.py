@@ -28,7 +28,7 @@ def test_a_pddl_plan_is_shown_as_its_facts() -> None:
 def test_any_family_offering_facts_gets_them_on_its_page(monkeypatch: pytest.MonkeyPatch) -> None:
     gridworld = type(get_task("gridworld"))
 
-    class WithFacts(gridworld):  # type: ignore[misc, valid-type]
+    class WithFacts(gridworld):  # type: ignore[misc, valid-type]  # a class read at run time from the registry
         def plan_facts(self, instance: Any, answer: str | None) -> FactChanges:
             return FactChanges(static=[f"grid({instance.id})"], initial=[],
                                steps=[StepChange(heading=f"step 1: {answer}", added=["at(r1)"], deleted=[])])

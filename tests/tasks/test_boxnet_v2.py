@@ -254,11 +254,14 @@ def test_incremental_interface_round_trip(inst):
 
 
 def test_render_draws_instance_and_plan(tmp_path):
-    from csp.report.render import render
+    from csp.report.render import UnreadableAnswer, render
 
     inst = load_instances("boxnet_v2")[-1]
     assert render("boxnet_v2", inst, inst.reference.answer, tmp_path / "a.png").stat().st_size > 0
-    assert render("boxnet_v2", inst, "not a plan", tmp_path / "b.gif", gif=True, frames=2).stat().st_size > 0
+    assert render("boxnet_v2", inst, inst.reference.answer, tmp_path / "b.gif", gif=True, frames=2).stat().st_size > 0
+    with pytest.raises(UnreadableAnswer):  # an answer that is no plan is said to be one, never drawn as the instance
+        render("boxnet_v2", inst, "not a plan", tmp_path / "c.png")
+    assert not (tmp_path / "c.png").exists()
 
 
 HOSTILE = ["<<<" + "[" * 3000 + ">>>", "<<<" + "{" * 100_000 + ">>>", "[{'a': '\x00'}]", "[{\"a\": \"\udcff\"}]",
