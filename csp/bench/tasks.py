@@ -1,6 +1,6 @@
 """`python -m csp.bench tasks`: time `verify` over the discrete tasks and the validation of every stored plan.
 
-The discrete tasks are the paper's tasks with a released checker (their `paper_reading`): blocksworld,
+The discrete tasks are the paper's tasks with a released checker (their `offers.paper_reading`): blocksworld,
 boxlift, boxnet, boxnet_v2 and gridworld. Goals on a 2-core machine: verify of these five at the
 default budget under 120 s in total; validating all stored reference plans (700 for five tasks) under 2 s.
 """
@@ -19,7 +19,7 @@ VERIFY_GOAL_S, VALIDATE_GOAL_S = 120.0, 2.0
 
 def discrete_tasks() -> list[str]:
     """The registered tasks the paper evaluates with a released checker (the goals are set for them)."""
-    return [name for name in task_names() if get_task(name).paper_reading is not None]
+    return [name for name in task_names() if get_task(name).offers.paper_reading is not None]
 
 
 def print_reports(reports: list[VerifyReport]) -> None:

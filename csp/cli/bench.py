@@ -1,24 +1,30 @@
-"""`python -m csp.bench TOPIC [ARGS]`: run a benchmark: a module of `csp.bench`, `motion`, or a family's `bench` module."""
+"""`python -m csp.bench TOPIC [ARGS]`: run a benchmark: a module of `csp.bench`, `motion`, or a family's declared one."""
 
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import pkgutil
 import sys
+from collections.abc import Callable
+from typing import cast
 
 import csp.bench as package
+from csp.tasks.offers import Bench
 
 
-def topic_modules() -> dict[str, str]:
-    """Topic name -> module: the shared benchmarks of csp.bench, the motion planners, each family's own."""
-    import csp.tasks as tasks
+def _module(name: str) -> Callable[[], Bench]:
+    """A loader of the benchmark module `name` (imported only when its topic runs)."""
+    return lambda: cast(Bench, importlib.import_module(name))
 
-    found = {m.name: f"csp.bench.{m.name}" for m in pkgutil.iter_modules(package.__path__) if not m.name.startswith("_")}
-    found["motion"] = "csp.motion.bench"
-    for info in pkgutil.iter_modules(tasks.__path__):
-        if info.ispkg and importlib.util.find_spec(f"csp.tasks.{info.name}.bench") is not None:
-            found[info.name] = f"csp.tasks.{info.name}.bench"
+
+def topic_modules() -> dict[str, Callable[[], Bench]]:
+    """Topic name -> its benchmark's loader: the shared ones of csp.bench, the motion planners, each family's declared one."""
+    from csp.tasks.base import get_task, task_names
+
+    found = {m.name: _module(f"csp.bench.{m.name}") for m in pkgutil.iter_modules(package.__path__)
+             if not m.name.startswith("_")}
+    found["motion"] = _module("csp.motion.bench")
+    found.update({name: load for name in task_names() if (load := get_task(name).offers.bench) is not None})
     return found
 
 
@@ -31,8 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     if not argv or argv[0] in {"-h", "--help"} or argv[0] not in topics():
         print(f"usage: python -m csp.bench {{{','.join(topics())}}} [ARGS]", file=sys.stderr)
         return 0 if argv and argv[0] in {"-h", "--help"} else 2
-    module = importlib.import_module(topic_modules()[argv[0]])
-    return int(module.main(argv[1:]) or 0)
+    return int(topic_modules()[argv[0]]().main(argv[1:]) or 0)
 
 
 if __name__ == "__main__":

@@ -22,7 +22,7 @@ from typing import Any, NoReturn
 
 from csp.errors import UsageError
 from csp.tasks import store
-from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, task_names
+from csp.tasks.base import Instance, Scoring, Task, UnknownTask, all_task_names, get_task, offered, task_names
 from csp.tasks.store import SpecError
 from csp.tasks.verify import VERIFY_HEADERS, VerifyReport, verify_task
 
@@ -174,17 +174,18 @@ def resolve_tasks(name: str) -> list[str]:
 
 
 # -- list -------------------------------------------------------------------------------------
-@command("list", "tasks and their frozen instance counts per tier")
+@command("list", "tasks, their frozen instance counts per tier and what each family offers beyond the core")
 def cmd_list(args: argparse.Namespace) -> int:
     rows = []
     for name in all_task_names():
+        offers = " ".join(offered(get_task(name)))
         try:
             tiers = _tier_counts(name)
         except SpecError as exc:
-            rows.append([name, 0, f"({_first_line(exc)})"])
+            rows.append([name, 0, f"({_first_line(exc)})", offers])
             continue
-        rows.append([name, sum(tiers.values()), " ".join(f"t{t}:{n}" for t, n in sorted(tiers.items()))])
-    print(format_table(["task", "instances", "per tier"], rows))
+        rows.append([name, sum(tiers.values()), " ".join(f"t{t}:{n}" for t, n in sorted(tiers.items())), offers])
+    print(format_table(["task", "instances", "per tier", "offers"], rows))
     return EXIT_OK
 
 

@@ -3,33 +3,26 @@
 from __future__ import annotations
 
 import functools
-import importlib
-import importlib.util
 import time
 from collections import Counter
 from pathlib import Path
-from types import ModuleType
 
 from pydantic import BaseModel
 
-from csp.published.common import Found
+from csp.published.common import Found, Reading
 from csp.tasks import store
 from csp.tasks.base import get_task, task_names
 from csp.tasks.freeze import Progress, freeze
+from csp.tasks.offers import PublishedReader
 
 SPLIT = "published"
 DEFAULT_BUDGET_S = 0.2  # per instance; unproven references keep their lower bound
 
 
 @functools.cache
-def formats() -> dict[str, ModuleType]:
-    """Each family's reader of the paper's published data (its `published` module), by task name."""
-    found: dict[str, ModuleType] = {}
-    for name in task_names():
-        package = type(get_task(name)).__module__.rpartition(".")[0]
-        if importlib.util.find_spec(f"{package}.published") is not None:
-            found[name] = importlib.import_module(f"{package}.published")
-    return found
+def formats() -> dict[str, PublishedReader]:
+    """Each family's reader of the paper's published data (`offers.published`), by task name."""
+    return {name: load() for name in task_names() if (load := get_task(name).offers.published) is not None}
 
 
 class TaskImport(BaseModel):
@@ -80,7 +73,7 @@ def import_task(task_name: str, root: Path, out_dir: Path, budget_s: float | Non
     task = get_task(task_name)
     report = TaskImport(task=task_name, folder=fmt.FOLDER)
     spec = store.load_spec(task_name)
-    reading = fmt.read(root, spec)
+    reading: Reading = fmt.read(root, spec)
     report.errors += reading.errors
     report.notes += reading.notes
     kept_items, report.duplicates = distinct(reading.found)

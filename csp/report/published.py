@@ -1,6 +1,6 @@
 """The published success rates of Code-as-Symbolic-Planner, keyed by our task and method names.
 
-Each family declares its own row of Table I (`published_figures` on its task class); the per-model
+Each family declares its own row of Table I (`offers.published_figures` on its task class); the per-model
 averages, which belong to no family, are data here.
 
 Source: Y. Chen, Y. Hao, Y. Zhang, C. Fan, "Code-as-Symbolic-Planner: Foundation Model-Based Robot
@@ -33,7 +33,7 @@ METHOD_TITLES: dict[str, str] = {
 # Our model config ids for the models the paper evaluated.
 MODEL_TITLES: dict[str, str] = {"gpt4o": "GPT-4o", "claude35": "Claude-3.5-Sonnet", "mistral_large": "Mistral-Large"}
 
-# GPT-4o, Table I: each family declares its own row (`published_figures` on its task class).
+# GPT-4o, Table I: each family declares its own row (`offers.published_figures` on its task class).
 _GPT4O_AVERAGE: tuple[float, ...] = (52.3, 13.9, 30.5, 34.3, 15.8, 20.0, 41.3, 42.7)
 
 # Averages over the seven tasks for the other models (only these methods were reported).
@@ -57,7 +57,7 @@ def _table_i() -> dict[str, PublishedFigures]:
     """Each built-in task's declared row of Table I, in the paper's row order."""
     from csp.tasks.base import get_task, task_names
 
-    rows = {name: figures for name in task_names() if (figures := get_task(name).published_figures) is not None}
+    rows = {name: figures for name in task_names() if (figures := get_task(name).offers.published_figures) is not None}
     return dict(sorted(rows.items(), key=lambda item: item[1].row))
 
 

@@ -1,29 +1,24 @@
 """Pictures of instances and plans: `render(task, instance, answer, out)` to PNG, or a GIF over time.
 
-Each task family that can be drawn has a module `csp.report.render.<task>` with
-`draw(ax, instance, plan, verdict, t)` (plan and verdict may be None; t is a time in seconds or
-None for the whole plan) and `duration(instance, plan) -> float` for animations.
+A family that can be drawn declares its drawing module (`offers.drawing` on its task class, a
+`csp.tasks.offers.Drawing`): `draw(ax, instance, plan, verdict, t)` (plan and verdict may be None; t is
+a time in seconds or None for the whole plan) and `duration(instance, plan) -> float` for animations.
 """
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
-from types import ModuleType
 
 from csp.tasks.base import Instance, ParseError, Scoring, get_task
+from csp.tasks.offers import Drawing
 
 
-def drawer(task_name: str) -> ModuleType:
+def drawer(task_name: str) -> Drawing:
     """The drawing module of a task, with a one-line error when the task cannot be drawn."""
-    package = type(get_task(task_name)).__module__.rsplit(".", 1)[0]
-    try:
-        module = importlib.import_module(f"{package}.drawing")
-    except ModuleNotFoundError as exc:
-        raise ValueError(f"task {task_name!r} has no renderer") from exc
-    if not hasattr(module, "draw"):
+    load = get_task(task_name).offers.drawing
+    if load is None:
         raise ValueError(f"task {task_name!r} has no renderer")
-    return module
+    return load()
 
 
 # What matplotlib writes a still picture as, by the output's suffix; `.gif` is the animation.

@@ -32,7 +32,7 @@ from csp.prompt_cache_replay import Protocol, body_of, replay
 from csp.run.results import RESULTS_FILE, ResultsFile
 from csp.run.selection import select
 from csp.run.settings import RunSettings
-from csp.tasks.base import get_task
+from csp.tasks.base import ConfigurableTask, get_task
 from csp.tasks.store import load_instances
 from csp.variants import view_of
 
@@ -292,9 +292,8 @@ def assumptions_from(folder: str | None) -> Assumptions:
 def estimate_run(settings: RunSettings, label: str) -> Bill:
     """The bill of the run the settings describe, no model called."""
     task = get_task(settings.task.name)
-    configure = getattr(task, "configure", None)
-    if configure is not None and settings.task.model_extra:
-        task = configure(**settings.task.model_extra)
+    if isinstance(task, ConfigurableTask) and settings.task.model_extra:
+        task = task.configure(**settings.task.model_extra)
     instances = select(load_instances(settings.task.name, settings.split), n=settings.n, tiers=settings.tiers,
                        ids=settings.ids)
     assumptions = assumptions_from(settings.runner.estimate_from)

@@ -44,7 +44,7 @@ from csp.run.results import ResultRecord
 from csp.run.selection import select
 from csp.run.settings import RunSettings
 from csp.run.transcript import InstanceTranscript, LMCall
-from csp.tasks.base import ClosedLoopTask, Instance, Scoring, Task, Verdict, get_task
+from csp.tasks.base import ClosedLoopTask, ConfigurableTask, Instance, Scoring, Task, Verdict, get_task
 from csp.tasks.store import benchmark_id, load_instances
 from csp.variants import VariantTask, view_of
 
@@ -81,10 +81,10 @@ class Evaluator:
         self.task = get_task(settings.task.name)
         # Options of conf/task that change the question (e.g. pddl_in_prompt) are applied by tasks that
         # take them, and recorded with every result of such a task.
-        configure = getattr(self.task, "configure", None)
-        self.task_options = dict(settings.task.model_extra or {}) if configure is not None else {}
-        if configure is not None and self.task_options:
-            self.task = configure(**self.task_options)
+        configurable = isinstance(self.task, ConfigurableTask)
+        self.task_options = dict(settings.task.model_extra or {}) if configurable else {}
+        if isinstance(self.task, ConfigurableTask) and self.task_options:
+            self.task = self.task.configure(**self.task_options)
         self.all_instances = load_instances(settings.task.name, settings.split)
         self.benchmark = benchmark_id(settings.task.name, self.all_instances)
         self.instances = select(self.all_instances, n=settings.n, tiers=settings.tiers, ids=settings.ids)
@@ -125,7 +125,7 @@ class Evaluator:
             t0 = time.perf_counter()
             warm_litellm(lm)
             self.loaded_s[f"LiteLLM for {lm.model}"] = time.perf_counter() - t0
-        if getattr(self.task, "paper_reading", None) is not None:  # its too-long rule counts tokens
+        if self.task.offers.paper_reading is not None:  # its too-long rule counts tokens
             self.loaded_s["paper token count"] = load_token_count()
 
     @property

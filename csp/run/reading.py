@@ -11,12 +11,12 @@ from csp.variants.view import VariantTask
 def paper_verdict(task: Task | VariantTask, instance: Instance, result: MethodResult) -> Verdict:
     """The published evaluation of a method's result under `paper` scoring.
 
-    A task with a released checker declares (`paper_reading`) which texts its released evaluation
+    A task with a released checker declares (`offers.paper_reading`) which texts its released evaluation
     judges: the program's output after the too-long rule, and for most tasks the last response
     too (csp.published.paper.reading). A task without one is solved when any of the final answer,
     the program output or the response text passes.
     """
-    reading = task.paper_reading
+    reading = task.offers.paper_reading
     if reading is not None:
         return released_verdict(reading, result, lambda text: task.check(instance, text, Scoring.PAPER))
     first: Verdict | None = None

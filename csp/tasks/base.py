@@ -7,11 +7,14 @@ import pkgutil
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from enum import StrEnum
-from typing import Any, ClassVar, Generic, Literal, Protocol, TypeVar, cast, runtime_checkable
+from typing import Any, ClassVar, Generic, Protocol, TypeVar, cast, runtime_checkable
 
 from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, model_validator
 
 from csp.tasks.facts import FactChanges
+from csp.tasks.offers import FamilyOffers
+from csp.tasks.offers import PaperReading as PaperReading  # re-exported: families declare them from here
+from csp.tasks.offers import PublishedFigures as PublishedFigures
 
 
 class Scoring(StrEnum):
@@ -103,29 +106,6 @@ class ParseError(BaseModel):
 
     code: str = "malformed"
     message: str
-
-
-class PaperReading(BaseModel):
-    """A task's released evaluation, as far as it chooses the texts its checker reads
-    (csp.published.paper.reading applies it)."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-    script: str = Field(description="the released evaluation script these facts come from")
-    judges_response: bool = Field(description="the raw last response is judged too; either passing solves it")
-    token_limit: int = Field(gt=0, description="program stdout + stderr over this many tokens becomes TOO_LONG")
-    on_timeout: Literal["empty", "response"] = Field(
-        description="the program text when the program was stopped at the time limit")
-
-
-class PublishedFigures(BaseModel):
-    """A family's row of Table I of Code-as-Symbolic-Planner (Chen, Hao, Zhang, Fan; GPT-4o): success
-    percent by method, under the paper's own scoring."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-    row: int = Field(ge=1, description="the row's place in Table I (1 = first)")
-    success_pct: dict[str, float] = Field(description="our method name -> published percent of samples solved")
 
 
 class SplitSpec(BaseModel):
@@ -250,9 +230,10 @@ PlanIn = TypeVar("PlanIn", bound=Plan, contravariant=True)
 class Task(ABC, Generic[InstanceT, PlanT]):
     """A benchmark family's core: generate, prompt, parse, validate, solve and format answers.
 
-    What a family offers beyond the core it declares by also subclassing `StepwiseTask`,
-    `ReplayableTask` or `ClosedLoopTask`; everything else about the family that other layers need
-    (its report title, whether plans are motions) is a class attribute read through the registry.
+    What a family offers beyond the core it declares in its class statement: the interfaces its task
+    implements by also subclassing `StepwiseTask`, `ReplayableTask`, `ClosedLoopTask`, `MysteryTask` or
+    `ConfigurableTask`, and its optional modules and published facts in `offers` (a `FamilyOffers`).
+    `offered(task)` reads both.
     """
 
     name: ClassVar[str]
@@ -263,10 +244,8 @@ class Task(ABC, Generic[InstanceT, PlanT]):
     limits_model: ClassVar[type[BaseModel]] = NoLimits
     multi_robot: ClassVar[bool] = False
     motion: ClassVar[bool] = False  # plans are timed trajectories, drawn as paths in the instance pages
-    # Which texts the paper's released evaluation hands its checker; None for a task it never published.
-    paper_reading: ClassVar[PaperReading | None] = None
-    # The family's row of the paper's Table I; None for a task the paper did not report.
-    published_figures: ClassVar[PublishedFigures | None] = None
+    # The family's optional parts (drawing, mutations, published reader, benchmark, the paper's facts).
+    offers: ClassVar[FamilyOffers] = FamilyOffers()
 
     # -- the core -----------------------------------------------------------------------
     @abstractmethod
@@ -425,6 +404,24 @@ class ClosedLoopTask(Protocol[InstanceIn]):
         """The verdict of a finished trial (valid verdicts carry metrics['cost'])."""
 
 
+@runtime_checkable
+class MysteryTask(Protocol[InstanceIn]):
+    """A task the mystery variant can rename: it names the words of an instance's question to disguise."""
+
+    @abstractmethod
+    def mystery_vocabulary(self, instance: InstanceIn) -> list[str]:
+        """The task's own words in `instance` (objects, actions, predicates) that the variant renames."""
+
+
+@runtime_checkable
+class ConfigurableTask(Protocol):
+    """A task with options of `conf/task` that change its questions (recorded with every result)."""
+
+    @abstractmethod
+    def configure(self, **options: Any) -> Task[Any, Any]:
+        """A task like this one with `options` applied."""
+
+
 # -- registry ------------------------------------------------------------------------------
 TaskClassT = TypeVar("TaskClassT", bound=type[Task[Any, Any]])
 _REGISTRY: dict[str, type[Task[Any, Any]]] = {}
@@ -515,3 +512,14 @@ def _build(name: str) -> Task[Any, Any]:
             return task
         raise UnknownTask(f"unknown task {name!r}; known tasks: {', '.join(all_task_names())}")
     return _REGISTRY[name]()
+
+
+# What `offered` names for each interface a task class implements, in the order it lists them.
+_INTERFACES: tuple[tuple[str, type], ...] = (
+    ("stepwise", StepwiseTask), ("replay", ReplayableTask), ("closed_loop", ClosedLoopTask),
+    ("mystery", MysteryTask), ("configure", ConfigurableTask))
+
+
+def offered(task: Task[Any, Any]) -> list[str]:
+    """Everything `task` offers beyond the core: the interfaces its class implements, then its filled `offers` slots."""
+    return [name for name, protocol in _INTERFACES if isinstance(task, protocol)] + task.offers.slots()

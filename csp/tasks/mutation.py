@@ -1,19 +1,18 @@
-"""Canonical mutations: a family's own ways of breaking one rule of a valid answer, and where to find them.
+"""Canonical mutations: a family's own ways of breaking one rule of a valid answer, and how to get them.
 
-A family offers them in a module `mutations` of its package with a function
-`canonical_mutations(instance, plan) -> list[Mutation]` (the drawing module is found the same way), so
-the contract test over every registered task checks a new family's rules without a list kept elsewhere.
+A family offers them in its declaration (`offers.mutations`, a loader of its
+`canonical_mutations(instance, plan) -> list[Mutation]`), so the contract test over every registered
+task checks a new family's rules without a list kept elsewhere.
 """
 
 from __future__ import annotations
 
-import importlib
-from collections.abc import Callable
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from csp.tasks.base import Instance, Plan, Task
+from csp.tasks.offers import MutationHook
 
 
 class Mutation(BaseModel):
@@ -29,20 +28,10 @@ class Mutation(BaseModel):
     time: float | None = Field(default=None, description="the time (s) the verdict must name, when the mutation knows it")
 
 
-MutationHook = Callable[[Any, Any], list[Mutation]]
-
-
 def mutation_hook(task: Task[Any, Any]) -> MutationHook | None:
-    """The family's `canonical_mutations`, or None when its package offers none."""
-    package = type(task).__module__.rsplit(".", 1)[0]
-    try:
-        module = importlib.import_module(f"{package}.mutations")
-    except ModuleNotFoundError as exc:
-        if exc.name != f"{package}.mutations":
-            raise
-        return None
-    hook: MutationHook | None = getattr(module, "canonical_mutations", None)
-    return hook
+    """The family's `canonical_mutations`, or None when its declaration offers none."""
+    load = task.offers.mutations
+    return None if load is None else load()
 
 
 def mutations_of(task: Task[Any, Any], instance: Instance, plan: Plan) -> list[Mutation]:

@@ -6,7 +6,7 @@ import functools
 import re
 from typing import Literal
 
-from csp.tasks.base import Instance, Task
+from csp.tasks.base import Instance, MysteryTask, Task
 from csp.variants.lexicon import Lexicon
 
 VariantName = Literal["plain", "mystery"]
@@ -64,10 +64,9 @@ class Mystery(Variant):
 
 def vocabulary(task: Task, instance: Instance) -> list[str]:
     """The words a task renames in `instance` (its `mystery_vocabulary`), or NoVocabulary."""
-    declare = getattr(task, "mystery_vocabulary", None)
-    if declare is None:
-        raise NoVocabulary(f"task {task.name!r} declares no mystery vocabulary (Task.mystery_vocabulary)")
-    return list(declare(instance))
+    if not isinstance(task, MysteryTask):
+        raise NoVocabulary(f"task {task.name!r} declares no mystery vocabulary (MysteryTask)")
+    return list(task.mystery_vocabulary(instance))
 
 
 @functools.lru_cache(maxsize=4096)

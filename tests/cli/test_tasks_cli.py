@@ -46,6 +46,17 @@ def test_list_counts_instances_per_tier(capsys, tasks_dir: Path) -> None:
     assert code == 0 and " 140 " in row and "t1:20" in row and "t7:20" in row
 
 
+def test_list_prints_what_each_family_declares_it_offers(capsys) -> None:  # the shipped tasks, PDDL ones too
+    code, out, _ = run(capsys, "list")
+    rows = {line.split()[0]: line.split() for line in out.splitlines()[1:]}
+    # gridworld declares a drawing, a published reader and the paper's facts; boxlift no drawing;
+    # a PDDL task is configurable; only boxnet3d runs closed-loop trials.
+    assert code == 0 and {"drawing", "published", "paper_reading", "mystery", "replay"} <= set(rows["gridworld"])
+    assert "drawing" not in rows["boxlift"] and "bench" in rows["boxlift"]
+    assert "configure" in rows["pddl_gripper"] and "configure" not in rows["gridworld"]
+    assert [name for name, row in rows.items() if "closed_loop" in row] == ["boxnet3d"]
+
+
 def test_show_yaml_json_and_prompt(capsys, tasks_dir: Path) -> None:
     code, out, _ = run(capsys, "show", "gridworld", "t2_03")
     data = yaml.safe_load(out)

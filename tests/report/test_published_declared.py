@@ -1,4 +1,4 @@
-"""The paper's Table I comes from each family's declaration (`published_figures`), never from a list of task names in the report."""
+"""The paper's Table I comes from each family's declaration (`offers.published_figures`), never from a list of task names in the report."""
 
 from __future__ import annotations
 
@@ -8,11 +8,11 @@ from pathlib import Path
 import pytest
 
 from csp.report import published as pub
-from csp.tasks.base import PublishedFigures, all_task_names, get_task, task_names
+from csp.tasks.base import FamilyOffers, PublishedFigures, all_task_names, get_task, task_names
 
 
 def test_each_declared_row_has_every_method_and_its_own_place() -> None:
-    rows = {name: get_task(name).published_figures for name in task_names()}
+    rows = {name: get_task(name).offers.published_figures for name in task_names()}
     declared = {name: figures for name, figures in rows.items() if figures is not None}
     assert sorted(f.row for f in declared.values()) == list(range(1, len(declared) + 1))
     for figures in declared.values():
@@ -30,7 +30,7 @@ def test_a_family_that_declares_a_row_is_in_the_table(monkeypatch: pytest.Monkey
     gridworld = type(get_task("gridworld"))
 
     class Declared(gridworld):  # type: ignore[misc, valid-type]  # a class read at run time from the registry
-        published_figures = PublishedFigures(row=1, success_pct=dict.fromkeys(pub.METHODS, 12.5))
+        offers = FamilyOffers(published_figures=PublishedFigures(row=1, success_pct=dict.fromkeys(pub.METHODS, 12.5)))
 
     monkeypatch.setattr("csp.tasks.base.task_names", lambda: ["gridworld"])
     monkeypatch.setattr("csp.tasks.base.get_task", lambda name: Declared())

@@ -11,7 +11,7 @@ from csp.run.reading import paper_verdict
 from csp.tasks import store
 from csp.tasks.base import get_task, task_names
 
-RELEASED = [name for name in task_names() if get_task(name).paper_reading is not None]
+RELEASED = [name for name in task_names() if get_task(name).offers.paper_reading is not None]
 # What the released scripts do, written out here rather than read from the declarations under test.
 JUDGES_RESPONSE = {"blocksworld": True, "boxlift": False, "boxnet": True, "boxnet_v2": True, "gridworld": True}
 TOKEN_LIMIT = {"blocksworld": 2000, "boxlift": 2000, "boxnet": 2000, "boxnet_v2": 8000, "gridworld": 8000}
@@ -131,7 +131,7 @@ def test_a_timed_out_program_leaves_the_response_as_the_program_text(name):
     task, instance = get_task(name), store.load_instances(name)[0]
     right = f"<<<{instance.reference.answer}>>>"
     partial = padded(WRONG, TOKEN_LIMIT[name] + 1)  # never counted: the released code keeps the response
-    texts = released_texts(task.paper_reading, csp_run((right, execution(partial, timed_out=True))))
+    texts = released_texts(task.offers.paper_reading, csp_run((right, execution(partial, timed_out=True))))
     assert [(t.source, t.text) for t in texts] == [("timeout", right), ("response_text", right)]
     assert paper_verdict(task, instance, csp_run((right, execution(partial, timed_out=True)))).valid
 
@@ -145,7 +145,7 @@ def test_a_special_token_in_the_output_fails_as_the_released_crash():
 
 def test_a_task_without_a_released_checker_accepts_either_text():
     task, instance = get_task("path_drones"), store.load_instances("path_drones")[0]
-    assert getattr(task, "paper_reading", None) is None
+    assert task.offers.paper_reading is None
     right = instance.reference.answer
     assert paper_verdict(task, instance, csp_run((WRONG, execution(right)))).valid
     assert paper_verdict(task, instance, csp_run((right, execution(WRONG)))).valid

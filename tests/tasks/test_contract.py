@@ -1,7 +1,8 @@
 """The contract every registered task keeps, checked over `all_task_names()` (built-in and PDDL families alike,
 so a new family is covered the moment it registers): generation is deterministic, every stored reference is
 valid, the family's canonical mutations are rejected with their rule codes and locations, no prompt holds its
-reference, drawing works, and a step-wise replay of the reference reaches the goal."""
+reference, drawing works, a step-wise replay of the reference reaches the goal, and what a family declares it
+offers (`Task.offers`, the contract's Protocols) is what it has."""
 
 from __future__ import annotations
 
@@ -12,10 +13,11 @@ from functools import cache
 import pytest
 from PIL import Image
 
-from csp.report.render import drawer, render
+from csp.report.render import render
 from csp.tasks import store
 from csp.tasks.base import (
     Instance,
+    MysteryTask,
     ParseError,
     ReplayableTask,
     Scoring,
@@ -23,7 +25,8 @@ from csp.tasks.base import (
     all_task_names,
     get_task,
 )
-from csp.tasks.mutation import mutation_hook, mutations_of
+from csp.tasks.mutation import mutations_of
+from csp.tasks.offers import Bench, Drawing, PublishedReader
 
 TASKS = all_task_names()
 
@@ -85,7 +88,7 @@ def _located_as_stated(verdict: Verdict, step: int | None, robot: str | None, ti
 @pytest.mark.parametrize("name", TASKS)
 def test_canonical_mutations_are_rejected_with_their_rule_codes_and_locations(name) -> None:
     task = get_task(name)
-    assert mutation_hook(task) is not None, f"{name}: the family offers no canonical_mutations"
+    assert task.offers.mutations is not None, f"{name}: the family declares no canonical mutations (offers.mutations)"
     codes: set[str] = set()
     for instance in per_tier(name):
         mutations = mutations_of(task, instance, reference_plan(name, instance))
@@ -115,15 +118,7 @@ def test_no_prompt_holds_its_reference_answer(name) -> None:
             assert _squeezed(answer) not in prompt, instance.id
 
 
-def _drawable(name: str) -> bool:
-    try:
-        drawer(name)
-    except ValueError:
-        return False
-    return True
-
-
-DRAWABLE = [name for name in TASKS if _drawable(name)]
+DRAWABLE = [name for name in TASKS if get_task(name).offers.drawing is not None]
 REPLAYABLE = [name for name in TASKS if isinstance(get_task(name), ReplayableTask)]
 
 
@@ -169,6 +164,25 @@ def test_stepwise_replay_of_the_reference_reaches_the_goal(name) -> None:
         # Step-wise answers are written at the answer format's precision: a motion waypoint's time to 1e-6 s,
         # so the cost may drift by that much per joint step (discrete costs are exact).
         assert verdict.metrics["cost"] == pytest.approx(instance.reference.cost, abs=1e-6 * len(steps)), instance.id
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_every_declared_module_keeps_the_protocol_of_its_slot(name) -> None:
+    # A loader that returns the wrong module (or one missing a function) fails here, not at the first drawing.
+    offers = get_task(name).offers
+    for load, protocol in ((offers.drawing, Drawing), (offers.published, PublishedReader), (offers.bench, Bench)):
+        if load is not None:
+            assert isinstance(load(), protocol), (name, protocol.__name__)
+    if offers.mutations is not None:
+        assert callable(offers.mutations())
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_every_family_names_the_words_the_mystery_variant_renames(name) -> None:
+    task, instance = get_task(name), per_tier(name)[0]
+    assert isinstance(task, MysteryTask), f"{name}: declares no mystery vocabulary"
+    words = task.mystery_vocabulary(instance)
+    assert words and all(isinstance(word, str) and word for word in words), words
 
 
 def test_a_verdict_recorded_before_it_had_a_robot_or_time_still_loads() -> None:

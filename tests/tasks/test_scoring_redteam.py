@@ -23,7 +23,7 @@ from csp.tasks.boxnet_v2.task import BoxnetV2Instance
 from csp.tasks.gridworld.task import GridworldInstance
 
 # Every task with a released checker (its class says how the paper's evaluation read answers).
-TASKS = tuple(name for name in task_names() if get_task(name).paper_reading is not None)
+TASKS = tuple(name for name in task_names() if get_task(name).offers.paper_reading is not None)
 STRICT, PAPER = Scoring.STRICT, Scoring.PAPER
 HUGE = "9" * 5000  # more digits than int() converts (4300) and than a float holds (it becomes inf)
 

@@ -38,8 +38,10 @@ from pydantic import BaseModel, ConfigDict
 
 from csp.tasks.base import (
     Action,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     PaperReading,
     ParseError,
     Plan,
@@ -54,6 +56,7 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.blocksworld import paper, search
+from csp.tasks.offers import Bench, Drawing, MutationHook, PublishedReader
 from csp.tasks.parsing import canonical_text, extract_answer, read_int
 
 Stacks = tuple[tuple[str, ...], ...]
@@ -193,23 +196,51 @@ def _move_text(block: str, src: int | str, dst: int | str) -> str:
     return f"Move {block} from {src} to {dst}"
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.blocksworld import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.blocksworld import mutations
+
+    return mutations.canonical_mutations
+
+
+def _published() -> PublishedReader:
+    from csp.tasks.blocksworld import published
+
+    return published
+
+
+def _bench() -> Bench:
+    from csp.tasks.blocksworld import bench
+
+    return bench
+
+
 @register
-class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[BlocksworldInstance, BlocksworldPlan]):
+class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[BlocksworldInstance, BlocksworldPlan],
+                  MysteryTask[BlocksworldInstance]):
     """The Blocksworld family: generator, prompt, parser, validator and optimal reference solver."""
 
     name = "blocksworld"
     title = "Blocksworld"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=2, success_pct={
-        "csp": 48.2, "only_question": 0.7, "code_answer": 0.4, "code_interpreter": 0.0,
-        "saycan": 0.7, "hmas2": 1.4, "csp_no_complexity": 41.4, "csp_no_checker": 39.3})
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations, published=_published, bench=_bench,
+        # The texts the released evaluation hands its checker (csp/tasks/blocksworld/README.md, `paper`).
+        paper_reading=PaperReading(script="run_Blocksworld_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="empty"),
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=2, success_pct={
+            "csp": 48.2, "only_question": 0.7, "code_answer": 0.4, "code_interpreter": 0.0,
+            "saycan": 0.7, "hmas2": 1.4, "csp_no_complexity": 41.4, "csp_no_checker": 39.3}))
     instance_model = BlocksworldInstance
     plan_model = BlocksworldPlan
     tier_model = BlocksworldTier
     limits_model = BlocksworldLimits
     step_limit = 40
-    # The texts the released evaluation hands its checker (csp/tasks/blocksworld/README.md, `paper`).
-    paper_reading = PaperReading(script="run_Blocksworld_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="empty")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BlocksworldInstance:
         """Blocks in random order on uniform initial stacks; alphabetical towers on uniform goal stacks."""

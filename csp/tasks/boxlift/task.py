@@ -39,8 +39,10 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from csp.tasks.base import (
     Action,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     PaperReading,
     ParseError,
     Plan,
@@ -57,6 +59,7 @@ from csp.tasks.base import (
 from csp.tasks.boxlift import paper
 from csp.tasks.boxlift.cpsat import solve_boxlift
 from csp.tasks.boxlift.greedy import greedy_estimate
+from csp.tasks.offers import Bench, MutationHook, PublishedReader
 from csp.tasks.parsing import bracket_groups, canonical_text, extract_answer, first_json_value
 
 _STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
@@ -105,23 +108,45 @@ class BoxLiftPlan(Plan):
     steps: list[LiftStep]
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _mutations() -> MutationHook:
+    from csp.tasks.boxlift import mutations
+
+    return mutations.canonical_mutations
+
+
+def _published() -> PublishedReader:
+    from csp.tasks.boxlift import published
+
+    return published
+
+
+def _bench() -> Bench:
+    from csp.tasks.boxlift import bench
+
+    return bench
+
+
 @register
-class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance, BoxLiftPlan]):
+class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance, BoxLiftPlan],
+              MysteryTask[BoxLiftInstance]):
     """Boxes of integer weight, lifters of integer capacity; fewest steps, within the greedy budget."""
 
     name = "boxlift"
     title = "BoxLift"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=3, success_pct={
-        "csp": 17.6, "only_question": 6.4, "code_answer": 9.3, "code_interpreter": 19.6,
-        "saycan": 6.8, "hmas2": 8.2, "csp_no_complexity": 14.3, "csp_no_checker": 13.2})
+    offers = FamilyOffers(
+        mutations=_mutations, published=_published, bench=_bench,
+        # The texts the released evaluation hands its checker (csp/tasks/boxlift/README.md, `paper`).
+        paper_reading=PaperReading(script="run_BoxLift_RoboSteer_test.py", judges_response=False, token_limit=2000, on_timeout="empty"),
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=3, success_pct={
+            "csp": 17.6, "only_question": 6.4, "code_answer": 9.3, "code_interpreter": 19.6,
+            "saycan": 6.8, "hmas2": 8.2, "csp_no_complexity": 14.3, "csp_no_checker": 13.2}))
     instance_model = BoxLiftInstance
     plan_model = BoxLiftPlan
     tier_model = BoxLiftTier
     multi_robot = True
     step_limit = 20
-    # The texts the released evaluation hands its checker (csp/tasks/boxlift/README.md, `paper`).
-    paper_reading = PaperReading(script="run_BoxLift_RoboSteer_test.py", judges_response=False, token_limit=2000, on_timeout="empty")
 
     # -- generate ---------------------------------------------------------------------------
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxLiftInstance:

@@ -57,8 +57,10 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from csp.tasks.base import (
     Action,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     PaperReading,
     ParseError,
     Plan,
@@ -73,6 +75,7 @@ from csp.tasks.base import (
 )
 from csp.tasks.boxnet import paper
 from csp.tasks.boxnet.search import GridProblem, solve_boxnet
+from csp.tasks.offers import Drawing, MutationHook, PublishedReader
 from csp.tasks.parsing import canonical_text, extract_answer, first_value, read_int
 
 COLOURS = ("blue", "red", "green")
@@ -334,23 +337,45 @@ class BoxnetTier(BaseModel):
     cols: int = Field(gt=0)
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.boxnet import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.boxnet import mutations
+
+    return mutations.canonical_mutations
+
+
+def _published() -> PublishedReader:
+    from csp.tasks.boxnet import published
+
+    return published
+
+
 @register
-class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, BoxnetPlan]):
+class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, BoxnetPlan],
+             MysteryTask[BoxnetInstance]):
     """BoxNet on a grid of unit squares, answers as JSON lists of per-step agent actions."""
 
     name = "boxnet"
     title = "BoxNet"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=1, success_pct={
-        "csp": 74.2, "only_question": 27.5, "code_answer": 68.3, "code_interpreter": 76.7,
-        "saycan": 42.9, "hmas2": 50.7, "csp_no_complexity": 70.0, "csp_no_checker": 71.4})
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations, published=_published,
+        # The texts the released evaluation hands its checker (csp/tasks/boxnet/README.md, `paper`).
+        paper_reading=PaperReading(script="run_BoxNet1_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="response"),
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=1, success_pct={
+            "csp": 74.2, "only_question": 27.5, "code_answer": 68.3, "code_interpreter": 76.7,
+            "saycan": 42.9, "hmas2": 50.7, "csp_no_complexity": 70.0, "csp_no_checker": 71.4}))
     instance_model = BoxnetInstance
     plan_model = BoxnetPlan
     tier_model = BoxnetTier
     multi_robot = True
     step_limit = 40
-    # The texts the released evaluation hands its checker (csp/tasks/boxnet/README.md, `paper`).
-    paper_reading = PaperReading(script="run_BoxNet1_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetInstance:
         params = spec.tier_params(tier, BoxnetTier)

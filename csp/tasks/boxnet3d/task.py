@@ -48,8 +48,10 @@ from pydantic import BaseModel, ConfigDict, Field
 from csp.tasks.base import (
     Action,
     ClosedLoopTask,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     ParseError,
     Plan,
     Planner,
@@ -65,6 +67,7 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.boxnet3d.sim import layout
+from csp.tasks.offers import Bench, Drawing, MutationHook
 from csp.tasks.parsing import DuplicateKey, canonical_text, extract_answer, first_json_value
 
 DONE = "done"  # zone marker of a box inside its own bowl
@@ -403,13 +406,34 @@ class TrialOptions(BaseModel):
     gui: bool = False
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.boxnet3d import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.boxnet3d import mutations
+
+    return mutations.canonical_mutations
+
+
+def _bench() -> Bench:
+    from csp.tasks.boxnet3d import bench
+
+    return bench
+
+
 @register
 class Boxnet3dTask(Task[Boxnet3dInstance, Boxnet3dPlan], StepwiseTask[Boxnet3dInstance],
-                   ClosedLoopTask[Boxnet3dInstance]):
+                   ClosedLoopTask[Boxnet3dInstance], MysteryTask[Boxnet3dInstance]):
     """BoxNet on a PyBullet table: generator, prompt, parser, region-graph validator, reference planner."""
 
     name: ClassVar[str] = "boxnet3d"
     title: ClassVar[str] = "BoxNet3D"
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations, bench=_bench)
     instance_model: ClassVar[type[Instance]] = Boxnet3dInstance
     plan_model: ClassVar[type[Plan]] = Boxnet3dPlan
     tier_model: ClassVar[type[BaseModel]] = Boxnet3dTier

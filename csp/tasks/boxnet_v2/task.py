@@ -48,8 +48,10 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from csp.tasks.base import (
     Action,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     PaperReading,
     ParseError,
     Plan,
@@ -66,6 +68,7 @@ from csp.tasks.boxnet.task import read_steps
 from csp.tasks.boxnet_v2 import paper
 from csp.tasks.boxnet_v2.cpsat import SlideProblem, manhattan, solve_slide
 from csp.tasks.gridworld.task import parse_cell as read_cell
+from csp.tasks.offers import Drawing, MutationHook, PublishedReader
 from csp.tasks.parsing import canonical_text
 
 _BOX = re.compile(r"^([a-z]+?)0*([0-9]+)$")
@@ -182,19 +185,41 @@ class BoxnetV2Tier(BaseModel):
     max_boxes: int = Field(gt=0)
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.boxnet_v2 import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.boxnet_v2 import mutations
+
+    return mutations.canonical_mutations
+
+
+def _published() -> PublishedReader:
+    from csp.tasks.boxnet_v2 import published
+
+    return published
+
+
 @register
-class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan], ReplayableTask[BoxnetV2Instance, BoxnetV2Plan]):
+class BoxnetV2(Task[BoxnetV2Instance, BoxnetV2Plan], ReplayableTask[BoxnetV2Instance, BoxnetV2Plan],
+               MysteryTask[BoxnetV2Instance]):
     """BoxNet with answers as sequences of box-to-cell states."""
 
     name = "boxnet_v2"
     title = "BoxNet-v2"
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations, published=_published,
+        # The texts the released evaluation hands its checker (csp/tasks/boxnet_v2/README.md, `paper`).
+        paper_reading=PaperReading(script="run_Boxnet_v2_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response"))
     instance_model = BoxnetV2Instance
     plan_model = BoxnetV2Plan
     tier_model = BoxnetV2Tier
     multi_robot = True
     step_limit = 40
-    # The texts the released evaluation hands its checker (csp/tasks/boxnet_v2/README.md, `paper`).
-    paper_reading = PaperReading(script="run_Boxnet_v2_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> BoxnetV2Instance:
         params = spec.tier_params(tier, BoxnetV2Tier)

@@ -49,8 +49,10 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from csp.tasks.base import (
     Action,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     PaperReading,
     ParseError,
     Plan,
@@ -65,6 +67,7 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.gridworld import paper
+from csp.tasks.offers import Drawing, MutationHook, PublishedReader
 from csp.tasks.parsing import canonical_text, first_json_value, read_int
 
 _CELL = re.compile(r"^\s*[Cc]\s*(-?[0-9]+)\s*,\s*(-?[0-9]+)\s*$")
@@ -152,22 +155,44 @@ def optimal_walk(instance: GridworldInstance) -> list[str]:
     return walk
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.gridworld import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.gridworld import mutations
+
+    return mutations.canonical_mutations
+
+
+def _published() -> PublishedReader:
+    from csp.tasks.gridworld import published
+
+    return published
+
+
 @register
-class Gridworld(Task[GridworldInstance, GridworldPlan], ReplayableTask[GridworldInstance, GridworldPlan]):
+class Gridworld(Task[GridworldInstance, GridworldPlan], ReplayableTask[GridworldInstance, GridworldPlan],
+                MysteryTask[GridworldInstance]):
     """Visit every goal cell of a grid with obstacles, in the fewest moves."""
 
     name = "gridworld"
     title = "Gridworld"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=4, success_pct={
-        "csp": 63.6, "only_question": 20.0, "code_answer": 46.7, "code_interpreter": 30.8,
-        "saycan": 17.9, "hmas2": 26.4, "csp_no_complexity": 55.0, "csp_no_checker": 58.6})
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations, published=_published,
+        # The texts the released evaluation hands its checker (csp/tasks/gridworld/README.md, `paper`).
+        paper_reading=PaperReading(script="run_Gridworld_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response"),
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=4, success_pct={
+            "csp": 63.6, "only_question": 20.0, "code_answer": 46.7, "code_interpreter": 30.8,
+            "saycan": 17.9, "hmas2": 26.4, "csp_no_complexity": 55.0, "csp_no_checker": 58.6}))
     instance_model = GridworldInstance
     plan_model = GridworldPlan
     tier_model = GridworldTier
     step_limit = 60
-    # The texts the released evaluation hands its checker (csp/tasks/gridworld/README.md, `paper`).
-    paper_reading = PaperReading(script="run_Gridworld_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response")
 
     def generate(self, spec: TaskSpec, tier: int, seed: int, instance_id: str) -> GridworldInstance:
         params = spec.tier_params(tier, GridworldTier)

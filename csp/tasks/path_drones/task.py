@@ -29,7 +29,8 @@ from csp.motion.core import (
 )
 from csp.motion.exact import ExactPlanner
 from csp.motion.scene import place_obstacles, spaced_points
-from csp.tasks.base import PublishedFigures, RejectedInstance, TaskSpec, register
+from csp.tasks.base import FamilyOffers, MysteryTask, PublishedFigures, RejectedInstance, TaskSpec, register
+from csp.tasks.offers import Drawing, MutationHook
 
 WORKSPACE = [0.0, 0.0, 10.0, 6.0]
 RADIUS = 0.15
@@ -52,16 +53,31 @@ class DroneTier(BaseModel):
     hole: tuple[float, float]
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.path_drones import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.path_drones import mutations
+
+    return mutations.canonical_mutations
+
+
 @register
-class PathDrones(MotionTask):
+class PathDrones(MotionTask, MysteryTask[MotionInstance]):
     """Drones passing one by one through the hole of a wall, keeping their margins."""
 
     name = "path_drones"
     title = "Path-Drones"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=7, success_pct={
-        "csp": 62.1, "only_question": 15.7, "code_answer": 39.3, "code_interpreter": 45.7,
-        "saycan": 17.1, "hmas2": 20.7, "csp_no_complexity": 47.9, "csp_no_checker": 54.3})
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations,
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=7, success_pct={
+            "csp": 62.1, "only_question": 15.7, "code_answer": 39.3, "code_interpreter": 45.7,
+            "saycan": 17.1, "hmas2": 20.7, "csp_no_complexity": 47.9, "csp_no_checker": 54.3}))
     tier_model = DroneTier
     instance_model = MotionInstance
     robot_word = "drone"

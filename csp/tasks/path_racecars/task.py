@@ -18,7 +18,8 @@ from pydantic import BaseModel, ConfigDict
 
 from csp.motion.core import MotionInstance, MotionRobot, MotionTask, bind_time_limit
 from csp.motion.scene import place_obstacles, spaced_values
-from csp.tasks.base import PublishedFigures, RejectedInstance, TaskSpec, register
+from csp.tasks.base import FamilyOffers, MysteryTask, PublishedFigures, RejectedInstance, TaskSpec, register
+from csp.tasks.offers import Drawing, MutationHook
 
 WORKSPACE = [0.0, 0.0, 20.0, 10.0]
 RADIUS = 0.3
@@ -40,16 +41,31 @@ class RacecarTier(BaseModel):
     gap: float
 
 
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.path_racecars import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.path_racecars import mutations
+
+    return mutations.canonical_mutations
+
+
 @register
-class PathRacecars(MotionTask):
+class PathRacecars(MotionTask, MysteryTask[MotionInstance]):
     """Racecars crossing a track of convex obstacles from the left edge to their goals on the right."""
 
     name = "path_racecars"
     title = "Path-Racecars"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=5, success_pct={
-        "csp": 59.3, "only_question": 18.6, "code_answer": 37.9, "code_interpreter": 30.0,
-        "saycan": 17.1, "hmas2": 20.0, "csp_no_complexity": 53.6, "csp_no_checker": 52.1})
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations,
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=5, success_pct={
+            "csp": 59.3, "only_question": 18.6, "code_answer": 37.9, "code_interpreter": 30.0,
+            "saycan": 17.1, "hmas2": 20.0, "csp_no_complexity": 53.6, "csp_no_checker": 52.1}))
     tier_model = RacecarTier
     instance_model = MotionInstance
     robot_word = "car"

@@ -12,8 +12,11 @@ from pydantic import BaseModel, ConfigDict, Field, RootModel, SerializerFunction
 
 from csp.tasks.base import (
     Action,
+    ConfigurableTask,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     ParseError,
     Reference,
     RejectedInstance,
@@ -24,6 +27,7 @@ from csp.tasks.base import (
     Verdict,
 )
 from csp.tasks.facts import FactChanges
+from csp.tasks.offers import MutationHook
 from csp.tasks.pddl import grounding, prompt, references
 from csp.tasks.pddl.answer import PddlPlan, parse_plan, plan_text, read_action
 from csp.tasks.pddl.grounding import Illegal, State
@@ -103,8 +107,18 @@ def _domain_text(path: str, mtime: float) -> str:
     return Path(path).read_text()
 
 
-class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPlan]):
+# The family's optional modules import this one, so `offers` names them by a loader that imports on first use.
+def _mutations() -> MutationHook:
+    from csp.tasks.pddl import mutations
+
+    return mutations.canonical_mutations
+
+
+class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPlan], MysteryTask[PddlInstance],
+               ConfigurableTask):
     """Any STRIPS domain with typing, negative preconditions and equality, as a task family."""
+
+    offers = FamilyOffers(mutations=_mutations)
 
     instance_model = PddlInstance
     plan_model = PddlPlan

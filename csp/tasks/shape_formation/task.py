@@ -72,8 +72,10 @@ from shapely.geometry.base import BaseGeometry
 
 from csp.tasks.base import (
     Action,
+    FamilyOffers,
     IllegalAction,
     Instance,
+    MysteryTask,
     ParseError,
     Plan,
     PublishedFigures,
@@ -86,6 +88,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
+from csp.tasks.offers import Bench, Drawing, MutationHook
 from csp.tasks.parsing import DuplicateKey, first_json_value
 from csp.tasks.shape_formation import exact as shape_exact
 from csp.tasks.shape_formation import plan as shape_plan
@@ -600,17 +603,38 @@ def _action(name: str, shape_index: int, slot: int, place: XY) -> Action:
 
 
 # -- the task ----------------------------------------------------------------------------------
+# The family's optional modules import this one, so `offers` names them by loaders that import on first use.
+def _drawing() -> Drawing:
+    from csp.tasks.shape_formation import drawing
+
+    return drawing
+
+
+def _mutations() -> MutationHook:
+    from csp.tasks.shape_formation import mutations
+
+    return mutations.canonical_mutations
+
+
+def _bench() -> Bench:
+    from csp.tasks.shape_formation import bench
+
+    return bench
+
+
 @register
 class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan],
-                     ReplayableTask[ShapeFormationInstance, ShapeFormationPlan]):
+                     ReplayableTask[ShapeFormationInstance, ShapeFormationPlan], MysteryTask[ShapeFormationInstance]):
     """Shape Formation (defined by this project; nothing was published)."""
 
     name = "shape_formation"
     title = "Shape Formation"
-    # Table I of the paper (GPT-4o), this family's row.
-    published_figures = PublishedFigures(row=6, success_pct={
-        "csp": 41.4, "only_question": 8.6, "code_answer": 11.4, "code_interpreter": 37.1,
-        "saycan": 7.9, "hmas2": 12.9, "csp_no_complexity": 7.1, "csp_no_checker": 10.0})
+    offers = FamilyOffers(
+        drawing=_drawing, mutations=_mutations, bench=_bench,
+        # Table I of the paper (GPT-4o), this family's row.
+        published_figures=PublishedFigures(row=6, success_pct={
+            "csp": 41.4, "only_question": 8.6, "code_answer": 11.4, "code_interpreter": 37.1,
+            "saycan": 7.9, "hmas2": 12.9, "csp_no_complexity": 7.1, "csp_no_checker": 10.0}))
     instance_model = ShapeFormationInstance
     plan_model = ShapeFormationPlan
     tier_model = ShapeFormationTier
