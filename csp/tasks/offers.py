@@ -83,7 +83,7 @@ class FamilyOffers:
 
     What a family offers through methods of its task class (the step-wise, replay, closed-loop,
     mystery-vocabulary and configuration interfaces) it declares by subclassing the contract's
-    Protocols in the same class statement; `csp.tasks.base.offered` reads both. A dataclass, not a
+    Protocols in the same class statement; `csp.tasks.registry.offered` reads both. A dataclass, not a
     pydantic model: its slots hold functions, and nothing reads it from a file.
     """
 

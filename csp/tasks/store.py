@@ -12,7 +12,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task
+from csp.tasks.base import Instance, RejectedInstance, Task, TaskSpec, get_task, validate_spec
 
 log = logging.getLogger(__name__)
 
@@ -53,7 +53,7 @@ def load_spec(task: str, path: Path | None = None) -> TaskSpec:
     if not isinstance(data, dict):
         raise SpecError(f"malformed task spec {path}: expected a mapping at the top level")
     try:
-        return TaskSpec.model_validate(data)
+        return validate_spec(data)
     except ValidationError as exc:
         first = exc.errors()[0]
         # A tier or limit the task's own models reject arrives as a ValueError that already names

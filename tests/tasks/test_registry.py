@@ -4,21 +4,27 @@ typed tiers and limits checked as the spec loads, and the one freeze that writes
 from __future__ import annotations
 
 import shutil
+from pathlib import Path
 
 import pytest
 import yaml
+from pydantic import ValidationError
 
 from csp.tasks import store
 from csp.tasks.base import (
     ClosedLoopTask,
+    FamilyOffers,
     NoLimits,
     ReplayableTask,
     StepwiseTask,
     Task,
+    TaskSpec,
     UnknownTask,
     all_task_names,
     get_task,
+    offered,
     task_names,
+    validate_spec,
 )
 from csp.tasks.freeze import freeze, read_frozen
 
@@ -124,3 +130,38 @@ def test_freeze_does_not_write_an_instance_whose_reference_fails(tmp_path, monke
     report = freeze(task, [broken], tmp_path)
     assert report.written == [] and report.errors and report.errors[0].startswith("t1_00: the reference plan fails")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_spec_is_typed_by_the_registry_and_refused_without_its_tasks_models():
+    data = yaml.safe_load(store.spec_path("gridworld").read_text())
+    spec = validate_spec(data)
+    assert type(spec.tiers[0]) is get_task("gridworld").tier_model
+    # The models module knows no task: validated on its own, the tiers would lose every parameter.
+    with pytest.raises(ValidationError, match="validated with its task's parameter models"):
+        TaskSpec.model_validate(data)
+    with pytest.raises(UnknownTask):
+        validate_spec({**data, "task": "no_such_task"})
+
+
+def test_the_data_models_import_neither_the_contract_nor_the_registry():
+    import ast
+
+    import csp.tasks.models as models
+
+    tree = ast.parse(Path(models.__file__).read_text())
+    named = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module}
+    named |= {alias.name for node in ast.walk(tree) if isinstance(node, ast.Import) for alias in node.names}
+    assert not named & {"csp.tasks.contract", "csp.tasks.registry", "csp.tasks.base"}, named
+
+
+def test_what_a_family_offers_is_what_it_declares_not_the_modules_its_package_holds(monkeypatch):
+    from csp.report import render
+
+    class Undeclared(type(get_task("gridworld"))):  # type: ignore[misc]  # gridworld's package still holds drawing.py
+        offers = FamilyOffers()
+
+    monkeypatch.setattr(render, "get_task", lambda name: Undeclared())
+    with pytest.raises(ValueError, match="^task 'gridworld' has no renderer$"):
+        render.drawer("gridworld")
+    assert offered(Undeclared()) == [name for name in offered(get_task("gridworld")) if name in {
+        "stepwise", "replay", "closed_loop", "mystery", "configure"}]
