@@ -1,4 +1,4 @@
-"""A plan's facts on an instance page (a family offers them through `Task.plan_facts`) as HTML."""
+"""A plan's facts on an instance page (a family offers them as a `FactTask`) as HTML."""
 
 from __future__ import annotations
 

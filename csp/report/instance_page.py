@@ -44,14 +44,14 @@ def render_plan(entry: Entry, answer: str | None, out_png: Path) -> str:
 
 
 def _fact_states(entry: Entry, answer: str | None) -> str:
-    """The plan as its facts, when the task offers them (`Task.plan_facts`): static ones once, then each step's changes."""
+    """The plan as its facts, when the task offers them (`FactTask`): static ones once, then each step's changes."""
     from csp.report.facts import fact_changes_html
-    from csp.tasks.base import Task, get_task
+    from csp.tasks.base import FactTask, get_task
     from csp.tasks.store import find_instance
 
     r = entry.record
     task = get_task(r.task)
-    if type(task).plan_facts is Task.plan_facts:  # the family offers no facts: no instance to read
+    if not isinstance(task, FactTask):  # the family offers no facts: no instance to read
         return ""
     try:
         facts = task.plan_facts(find_instance(r.task, r.instance_id, r.split), answer)

@@ -8,6 +8,7 @@ by name, typing their specs); this module re-exports them.
 from csp.tasks.contract import (
     ClosedLoopTask,
     ConfigurableTask,
+    FactTask,
     IllegalAction,
     InstanceIn,
     InstanceT,
@@ -50,7 +51,7 @@ from csp.tasks.registry import (
 )
 
 __all__ = [
-    "Action", "ClosedLoopTask", "ConfigurableTask", "FamilyOffers", "IllegalAction", "Instance", "InstanceIn",
+    "Action", "ClosedLoopTask", "ConfigurableTask", "FactTask", "FamilyOffers", "IllegalAction", "Instance", "InstanceIn",
     "InstanceT", "MysteryTask", "NoLimits", "PaperReading", "ParameterModels", "ParamsT", "ParseError", "Plan",
     "PlanIn", "PlanRequest", "PlanT", "Planner", "PublishedFigures", "Reference", "RejectedInstance",
     "ReplayableTask", "Scoring", "SplitSpec", "StepwiseTask", "Task", "TaskClassT", "TaskSpec", "TrialRecord",

@@ -48,8 +48,8 @@ class Task(ABC, Generic[InstanceT, PlanT]):
     """A benchmark family's core: generate, prompt, parse, validate, solve and format answers.
 
     What a family offers beyond the core it declares in its class statement: the interfaces its task
-    implements by also subclassing `StepwiseTask`, `ReplayableTask`, `ClosedLoopTask`, `MysteryTask` or
-    `ConfigurableTask`, and its optional modules and published facts in `offers` (a `FamilyOffers`).
+    implements by also subclassing `StepwiseTask`, `ReplayableTask`, `ClosedLoopTask`, `MysteryTask`,
+    `FactTask` or `ConfigurableTask`, and its optional modules and published facts in `offers` (a `FamilyOffers`).
     `offered(task)` reads both.
     """
 
@@ -130,10 +130,6 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         """An instance of this task from its stored (YAML) fields."""
         return cast(InstanceT, self.instance_model.model_validate(data))
 
-    def plan_facts(self, instance: InstanceT, answer: str | None) -> FactChanges | None:
-        """The answer's plan told as facts for an instance page, or None: a family of facts (PDDL) offers them."""
-        return None
-
 
 # The optional interfaces are runtime-checkable Protocols that families also subclass explicitly: the
 # subclassing makes a family say what it offers (and a missing method fails at instantiation, since
@@ -208,6 +204,15 @@ class MysteryTask(Protocol[InstanceIn]):
     @abstractmethod
     def mystery_vocabulary(self, instance: InstanceIn) -> list[str]:
         """The task's own words in `instance` (objects, actions, predicates) that the variant renames."""
+
+
+@runtime_checkable
+class FactTask(Protocol[InstanceIn]):
+    """A task whose plans read best as facts (PDDL): an instance page lists them, static ones once, then per step."""
+
+    @abstractmethod
+    def plan_facts(self, instance: InstanceIn, answer: str | None) -> FactChanges | None:
+        """The answer's plan told as facts, or None when the answer holds no plan to tell."""
 
 
 @runtime_checkable

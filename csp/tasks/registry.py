@@ -11,6 +11,7 @@ from typing import Any, TypeVar
 from csp.tasks.contract import (
     ClosedLoopTask,
     ConfigurableTask,
+    FactTask,
     MysteryTask,
     ReplayableTask,
     StepwiseTask,
@@ -112,7 +113,7 @@ def _build(name: str) -> Task[Any, Any]:
 # What `offered` names for each interface a task class implements, in the order it lists them.
 _INTERFACES: tuple[tuple[str, type], ...] = (
     ("stepwise", StepwiseTask), ("replay", ReplayableTask), ("closed_loop", ClosedLoopTask),
-    ("mystery", MysteryTask), ("configure", ConfigurableTask))
+    ("mystery", MysteryTask), ("plan_facts", FactTask), ("configure", ConfigurableTask))
 
 
 def offered(task: Task[Any, Any]) -> list[str]:

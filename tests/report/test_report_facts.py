@@ -1,4 +1,4 @@
-"""An instance page shows a plan's facts when the task offers them through `Task.plan_facts`, and reads nothing otherwise."""
+"""An instance page shows a plan's facts when the task offers them (a `FactTask`), and reads nothing otherwise."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from typing import Any
 import pytest
 
 from csp.report.instance_page import _fact_states
-from csp.tasks.base import get_task
+from csp.tasks.base import FactTask, get_task
 from csp.tasks.facts import FactChanges, StepChange
 from csp.tasks.store import find_instance
 
@@ -43,5 +43,5 @@ def test_a_family_without_facts_shows_none_and_reads_no_instance(monkeypatch: py
         raise AssertionError("the instance was read for a task that offers no facts")
 
     monkeypatch.setattr("csp.tasks.store.find_instance", unreadable)
-    assert get_task("gridworld").plan_facts(None, "anything") is None
+    assert not isinstance(get_task("gridworld"), FactTask)
     assert _fact_states(_entry("gridworld", "t1_00"), "anything") == ""

@@ -13,6 +13,7 @@ from pydantic import BaseModel, ConfigDict, Field, RootModel, SerializerFunction
 from csp.tasks.base import (
     Action,
     ConfigurableTask,
+    FactTask,
     FamilyOffers,
     IllegalAction,
     Instance,
@@ -115,7 +116,7 @@ def _mutations() -> MutationHook:
 
 
 class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPlan], MysteryTask[PddlInstance],
-               ConfigurableTask):
+               FactTask[PddlInstance], ConfigurableTask):
     """Any STRIPS domain with typing, negative preconditions and equality, as a task family."""
 
     offers = FamilyOffers(mutations=_mutations)
