@@ -63,7 +63,10 @@ def _default_model_name(model_id: str) -> str | None:
 
 def role_models(roles: dict[str, ModelConfig]) -> dict[str, RoleModel]:
     """Each role's model from the run's resolved model configs (csp.lm.ModelConfig)."""
-    return {role: RoleModel(id=cfg.id, name=cfg.name, oracle=cfg.is_oracle) for role, cfg in roles.items()}
+    from csp.lm import provider_of  # here, not at the top: this module stays light
+
+    return {role: RoleModel(id=cfg.id, name=cfg.name, oracle=provider_of(cfg).answers_from_reference)
+            for role, cfg in roles.items()}
 
 
 def oracle_roles(roles: dict[str, RoleModel]) -> list[str]:

@@ -101,6 +101,7 @@ def test_leaf_packages_import_nothing_of_the_project_but_themselves(leaf):
     ("csp.published", UPPER),
     ("csp.variants", UPPER),
     ("csp.oracle", ("csp.methods", "csp.run", "csp.cli", "csp.report")),
+    ("csp.lm", ("csp.methods", "csp.run", "csp.optimize", "csp.cli", "csp.report")),
     ("csp.methods", ("csp.run", "csp.oracle", "csp.cli", "csp.report")),
     ("csp.run", ("csp.cli", "csp.report")),
     ("csp.report", ("csp.cli",)),

@@ -4,7 +4,7 @@ per task and protocol, read from the requests as they reach a loopback server.
 Each task's first instance of its lowest and of its highest tier runs through `method=csp` with `model=claude`
 (Anthropic Messages) and `model=gpt4o` (OpenAI chat) against the scripted servers, which answer as the oracle but
 always steer to `continue`, so every instance makes all its rounds. The requests are replayed through a cache
-holding every earlier request's prefixes (csp.prompt_cache_replay). The oracle writes short programs, so later
+holding every earlier request's prefixes (csp.lm.cache_replay). The oracle writes short programs, so later
 rounds carry less of them than a model's would: the figures are an upper side of what a real run sees.
 """
 
@@ -18,7 +18,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, Field
 
-from csp.prompt_cache_replay import MIN_CACHEABLE_TOKENS, CacheShare, Protocol, cache_share, replay
+from csp.lm.cache_replay import MIN_CACHEABLE_TOKENS, CacheShare, Protocol, cache_share, replay
 from csp.testing.fake_anthropic import FakeAnthropicServer
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
 from csp.testing.multiround import always_continue

@@ -144,7 +144,7 @@ def run(cfg: Any) -> float:
 
     from csp.faults import describe_counts
     from csp.lm import MissingAPIKey, check_credentials, describe
-    from csp.lm_check import check_run_models
+    from csp.lm.check import check_run_models
     from csp.methods import UnknownMethod
     from csp.methods.planning import MethodDoesNotApply, method_refusal
     from csp.provenance import assignment

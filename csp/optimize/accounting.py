@@ -19,7 +19,7 @@ from pydantic import BaseModel, Field
 from csp.context import evaluated_instance
 from csp.faults import classify
 from csp.lm import call_origin, usage_of
-from csp.lm_usage import Usage
+from csp.lm.usage import Usage
 from csp.optimize.budget import CostCap
 from csp.optimize.halt import Halt
 

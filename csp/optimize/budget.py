@@ -6,8 +6,8 @@ from __future__ import annotations
 import threading
 
 from csp.errors import UsageError
-from csp.lm import ModelConfig
-from csp.lm_check import facts
+from csp.lm import ModelConfig, provider_of
+from csp.lm.check import facts
 from csp.optimize.halt import Halt
 
 
@@ -40,7 +40,7 @@ def check_priced(cap_usd: float | None, models: dict[str, ModelConfig]) -> None:
     if cap_usd is None:
         return
     for role, config in models.items():
-        if config.is_oracle:
+        if not provider_of(config).costs_money:
             continue
         f = facts(config.name)  # after build_lm/check_model registered the config's own prices
         if not (f.known and f.priced) and not (config.input_cost_per_token is not None

@@ -16,9 +16,9 @@ import dspy
 from dspy.adapters.chat_adapter import ChatAdapter
 from pydantic import BaseModel
 
-from csp.lm import ModelConfig, token_price
-from csp.lm_usage import CHARS_PER_TOKEN
+from csp.lm import ModelConfig, provider_of, token_price
 from csp.optimize.settings import OptimizerConfig
+from csp.text_tokens import CHARS_PER_TOKEN
 
 REFLECTION_EXAMPLES = 3  # examples a reflection or proposal prompt shows (GEPA's default minibatch)
 
@@ -167,6 +167,6 @@ def estimate(config: OptimizerConfig, optimizer: Any, program: dspy.Module, role
                     calls=calls, calls_high=plan.total * per_rollout * factor + plan.proposer_calls,
                     tokens_in=tokens_in + p_in, tokens_out=tokens_out + p_out, cost_usd=cost + proposer_cost,
                     cost_usd_high=cost * factor + proposer_cost, priced=priced,
-                    oracle=all(m.is_oracle for m in models.values()) and proposer.is_oracle,
+                    oracle=all(provider_of(m).answers_from_reference for m in [*models.values(), proposer]),
                     reply_tokens=reply_tokens)
 

@@ -25,8 +25,8 @@ from pydantic import BaseModel
 
 from csp.errors import EXIT_NOT_EVALUATED, EXIT_USAGE
 from csp.faults import classify
-from csp.lm import ModelConfig, build_lm, check_credentials, describe
-from csp.lm_check import check_model, check_run_models
+from csp.lm import ModelConfig, build_lm, check_credentials, describe, provider_of
+from csp.lm.check import check_model, check_run_models
 from csp.methods import build_method, role_of
 from csp.optimize.accounting import Ledger
 from csp.optimize.budget import CostCap, check_priced
@@ -257,7 +257,7 @@ def _proposer(s: OptimizeSettings, p: Prepared) -> tuple[dspy.LM, str, ModelConf
     prompts, gets a proposer with one fixed, neutral proposal."""
     if s.optimizer.name == "bootstrap":
         lm, label, config = oracle_proposer(), "none", ORACLE  # never called: bootstrap proposes nothing
-    elif p.proposer.is_oracle:
+    elif provider_of(p.proposer).answers_from_reference:
         lm, label, config = oracle_proposer(), ORACLE_PROPOSER, ORACLE
     else:
         lm, label, config = build_lm(p.proposer, task=p.task, instances=p.train + p.dev), p.proposer.id, p.proposer

@@ -9,7 +9,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from csp.lm_usage import Usage
+from csp.lm.usage import Usage
 from csp.optimize.accounting import UsageTable
 from csp.optimize.checkpoint import Progress
 from csp.optimize.estimate import Estimate

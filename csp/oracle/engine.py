@@ -28,12 +28,12 @@ from dspy.signatures.field import OutputField
 from pydantic import BaseModel, ConfigDict, Field
 
 from csp.context import PredictorCall, current_call, current_instance, evaluated_instance
-from csp.lm_usage import CHARS_PER_TOKEN
 from csp.oracle import general_program, pddl_problem, roles, search_functions, steps  # noqa: F401  (registers the responders)
 from csp.oracle.registry import OracleError, responder_for
 from csp.oracle.roles import fence
 from csp.oracle.wire import instance_in, read_call
 from csp.tasks.base import Instance, Task
+from csp.text_tokens import CHARS_PER_TOKEN
 from csp.variants import get_variant
 
 ORACLE_NAME = "oracle"

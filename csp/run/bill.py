@@ -24,11 +24,11 @@ from dspy.lm15 import Message, Response, TextPart, Usage
 from pydantic import BaseModel, Field
 
 from csp.errors import UsageError
-from csp.lm import ROLES, ModelConfig, model_facts, offline_litellm, token_price, wire_name
+from csp.lm import ROLES, ModelConfig, model_facts, offline_litellm, provider_of, token_price, wire_name
+from csp.lm.cache import marks_breakpoints
+from csp.lm.cache_replay import Protocol, body_of, replay
 from csp.methods import build_method, role_of
 from csp.oracle.wire import output_fields
-from csp.prompt_cache import marks_breakpoints
-from csp.prompt_cache_replay import Protocol, body_of, replay
 from csp.run.results import RESULTS_FILE, ResultsFile
 from csp.run.selection import select
 from csp.run.settings import RunSettings
@@ -248,7 +248,7 @@ def _protocol(config: ModelConfig) -> Protocol | None:
 
 def _cached_price(config: ModelConfig, role: RoleBill) -> float | None:
     """Dollars with a prompt cache: cached input at the read price, written input at the write price."""
-    if config.is_oracle:
+    if not provider_of(config).costs_money:
         return 0.0
     facts = model_facts(config)
 

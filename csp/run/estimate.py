@@ -10,8 +10,8 @@ from __future__ import annotations
 import dspy
 
 from csp.lm import ModelConfig, token_price
-from csp.lm_usage import CHARS_PER_TOKEN
 from csp.methods import role_of
+from csp.text_tokens import CHARS_PER_TOKEN
 
 # The signature's instructions and DSPy's field framing around the question, in tokens.
 FRAMING_TOKENS = 600

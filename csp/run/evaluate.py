@@ -29,8 +29,8 @@ from csp.lm import (
     call_settings,
     check_credentials,
     keep_litellm_offline,
+    provider_of,
     usage_of,
-    warm_litellm,
 )
 from csp.methods import MethodResult, build_method, role_of
 from csp.methods.result import recording
@@ -121,10 +121,12 @@ class Evaluator:
         # What every instance would otherwise load at its first use, loaded once per process before the first
         # instance, with the seconds each took (the run's start line shows them apart from any instance's time).
         self.loaded_s: dict[str, float] = {}
-        for lm in {lm.model: lm for role, lm in self._base_lms.items() if not self.roles[role].is_oracle}.values():
+        warming = {lm.model: (provider_of(self.roles[role]), lm) for role, lm in self._base_lms.items()}
+        for provider, lm in warming.values():
             t0 = time.perf_counter()
-            warm_litellm(lm)
-            self.loaded_s[f"LiteLLM for {lm.model}"] = time.perf_counter() - t0
+            loaded = provider.warm(lm)
+            if loaded is not None:
+                self.loaded_s[loaded] = time.perf_counter() - t0
         if self.task.offers.paper_reading is not None:  # its too-long rule counts tokens
             self.loaded_s["paper token count"] = load_token_count()
 
@@ -135,7 +137,7 @@ class Evaluator:
     @property
     def is_oracle(self) -> bool:
         """An oracle run: any role (task, check or steer) is answered by the reference solver."""
-        return any(cfg.is_oracle for cfg in self.roles.values())
+        return any(provider_of(cfg).answers_from_reference for cfg in self.roles.values())
 
     def _read_program(self) -> LoadedProgram | None:
         """The compiled program the config names; refused when made with the oracle for a run of real models."""

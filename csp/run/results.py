@@ -13,7 +13,7 @@ from typing import Any
 from pydantic import BaseModel, Field
 
 from csp.faults import Fault
-from csp.lm_usage import CallSettings
+from csp.lm.usage import CallSettings
 from csp.provenance import LoadedProgram, RoleModel
 from csp.run.external import RecordedOrigin
 from csp.tasks.base import Verdict

@@ -3,7 +3,7 @@
 import pytest
 from wire_support import settings_for
 
-from csp.lm_check import ModelRejected, check_run_models
+from csp.lm.check import ModelRejected, check_run_models
 
 SHIPPED = ["claude", "claude35", "gpt4o", "local", "mistral_large", "oracle"]
 

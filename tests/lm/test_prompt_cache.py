@@ -9,8 +9,8 @@ from collections import defaultdict
 import pytest
 from wire_support import WIRES, settings_for, wire_overrides
 
-from csp.prompt_cache import stable_prefix_end, with_breakpoints
-from csp.prompt_cache_replay import _text, cache_share, replay
+from csp.lm.cache import stable_prefix_end, with_breakpoints
+from csp.lm.cache_replay import _text, cache_share, replay
 from csp.run.evaluation import Evaluation
 from csp.run.results import RESULTS_FILE, ResultsFile
 from csp.testing.fake_openai import oracle_responder

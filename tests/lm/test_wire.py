@@ -6,7 +6,7 @@ import json
 import pytest
 from wire_support import WIRES, settings_for, wire_overrides
 
-from csp.lm_check import check_run_models
+from csp.lm.check import check_run_models
 from csp.run.evaluation import Evaluation
 from csp.testing.fake_anthropic import invalid_request, overloaded, rate_limited
 from csp.testing.fake_openai import Reply, oracle_responder

@@ -7,7 +7,7 @@ import pytest
 
 from csp.cli.run import main
 from csp.lm import offline_litellm
-from csp.prompt_cache_replay import _text
+from csp.lm.cache_replay import _text
 from csp.run.bill import RoleBill, _cached_price, estimate_run
 from csp.run.compose import compose_settings
 from csp.run.evaluation import Evaluation

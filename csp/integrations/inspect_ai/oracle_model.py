@@ -17,13 +17,13 @@ from inspect_ai.model import ChatMessage, GenerateConfig, ModelAPI, ModelOutput,
 from inspect_ai.tool import ToolChoice, ToolInfo
 
 from csp.context import PredictorCall
-from csp.lm_usage import CHARS_PER_TOKEN
 from csp.oracle.engine import ORACLE_NAME, Asked, OracleEngine
 from csp.oracle.registry import OracleError
 from csp.oracle.wire import instance_in
 from csp.signatures import AnswerDirectly
 from csp.tasks.base import all_task_names, get_task
 from csp.tasks.store import load_instances
+from csp.text_tokens import CHARS_PER_TOKEN
 
 # The (task, split) pairs csp's inspect tasks were built for in this process, searched first for an instance.
 _BUILT_FOR: list[tuple[str, str]] = []

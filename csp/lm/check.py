@@ -11,7 +11,9 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from csp.lm import ModelConfig, offline_litellm, register_prices, wire_name
+from csp.lm.config import ModelConfig
+from csp.lm.model_map import offline_litellm, register_prices, wire_name
+from csp.lm.registry import provider_of
 
 # The log-probabilities SayCan's likelihood scoring asks for (csp/methods/saycan.py).
 SAYCAN_LOGPROBS = {"logprobs": True, "top_logprobs": 20}
@@ -56,14 +58,19 @@ def facts(name: str) -> ModelFacts:
 
 def check_model(config: ModelConfig, *, key: str = "model.", extra_params: dict[str, Any] | None = None,
                 asked_by: str = "") -> list[str]:
-    """Warnings for one model config; raises ModelRejected for a setting the model does not accept.
+    """Warnings for one model config, from its provider's preflight; raises ModelRejected for a setting the
+    model does not accept.
 
     `key` prefixes a setting as the user names it (`model.` for the run's model, `model.steer=gpt4o: `
     for a role's own config); `extra_params` are parameters a method adds to its calls (`asked_by`
     names that method setting).
     """
-    if config.is_oracle:
-        return []
+    return provider_of(config).preflight(config, key=key, extra_params=extra_params, asked_by=asked_by)
+
+
+def litellm_preflight(config: ModelConfig, *, key: str, extra_params: dict[str, Any] | None,
+                      asked_by: str) -> list[str]:
+    """The preflight of a model LiteLLM calls: its settings against LiteLLM's model metadata."""
     register_prices(config)
     f = facts(config.name)
     if f.provider is None:
@@ -130,7 +137,7 @@ def check_models(model: ModelConfig, roles: dict[str, ModelConfig], *, max_cost_
         for line in check_model(config, key=key, extra_params=extra, asked_by="method.scoring=logprobs"):
             if line not in warnings:
                 warnings.append(line)
-        if max_cost_usd is not None and not config.is_oracle and not _priced(config):
+        if max_cost_usd is not None and provider_of(config).costs_money and not _priced(config):
             raise ModelRejected(f"runner.max_cost_usd={max_cost_usd:g} cannot be enforced: model {config.id} "
                                 f"({config.name}) has no price; set {_prices_hint(key, config)}")
     return warnings

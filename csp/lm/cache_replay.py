@@ -4,7 +4,7 @@ wire, or as an estimate builds them).
 
 Anthropic caches the prefix ending at each `cache_control` breakpoint a request marks; OpenAI caches any long
 enough prefix by itself, so its requests are cut where csp's stable parts end (after the system prompt and after
-the question, csp.prompt_cache). A prefix is counted only from the provider's minimum cacheable length on.
+the question, csp.lm.cache). A prefix is counted only from the provider's minimum cacheable length on.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from csp.prompt_cache import stable_prefix_end
+from csp.lm.cache import stable_prefix_end
 
 Protocol = Literal["anthropic", "openai"]
 
@@ -149,10 +149,10 @@ def replay(bodies: list[dict[str, Any]], protocol: Protocol, count: TokenCounter
 
 def body_of(messages: list[dict[str, Any]], protocol: Protocol) -> dict[str, Any]:
     """A request body as the protocol sends chat messages: Anthropic takes the system prompt apart, with its
-    breakpoints (csp.prompt_cache); OpenAI sends the messages as they are."""
+    breakpoints (csp.lm.cache); OpenAI sends the messages as they are."""
     if protocol == "openai":
         return {"messages": messages}
-    from csp.prompt_cache import with_breakpoints
+    from csp.lm.cache import with_breakpoints
 
     marked = with_breakpoints(messages)
     system = [block for m in marked if m.get("role") == "system" for block in
