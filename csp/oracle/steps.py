@@ -13,15 +13,19 @@ sent by its own rule; it never changes what the methods offer. The rule, by the 
   reference gives the order and the target: candidates for the box earliest in the reference
   order that can be placed now come first, nearest the reference's place for that box first
   (the spacing rule then keeps that box's phase for its shape). Without a reference: lookahead.
-* Path tasks, motion instances (`cost to go`): the skill library does not hold the reference's waypoints, so the
-  oracle scores a move by the detour it costs, travel time + the shortest static path from its
-  target to the goal (the oracle's own visibility graph, obstacles inflated by radius +
-  clearance) - that path from the robot's position; moves that shorten the path come first (least
-  detour, then most progress), then `end step`, then waits, then moves that do not progress.
+* Path tasks, motion instances (`coordinated plan`, then `cost to go`): while the executed steps
+  follow the oracle's coordinated plan over the skill library (csp.oracle.coordination: searched
+  on the instance's first request, trusted only once it has passed the task's own step checks),
+  its next action comes first, as the reference's does on discrete tasks. Without a plan, or off
+  it: the library does not hold the reference's waypoints, so the oracle scores a move by the
+  detour it costs, travel time + the shortest static path from its target to the goal (the
+  oracle's own visibility graph, obstacles inflated by radius + clearance) - that path from the
+  robot's position; moves that shorten the path come first (least detour, then most progress),
+  then `end step`, then waits, then moves that do not progress.
 
-Proposals (HMAS-2) are the reference's next step when it is all offered and legal, else a step
-built from the rule one robot at a time until `end step` ranks first. Reviews agree with every
-legal step and object to an illegal one.
+Proposals (HMAS-2) are the reference's (or the coordinated plan's) next step when it is all
+offered and legal, else a step built from the rule one robot at a time until `end step` ranks
+first. Reviews agree with every legal step and object to an illegal one.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from csp.episode import END_STEP, read_history, try_step
 from csp.geometry import VisibilityGraph
 from csp.geometry.visibility import rect_distance
 from csp.motion.core import MotionInstance
+from csp.oracle.coordination import plan_for
 from csp.oracle.registry import responds_to
 from csp.oracle.replays import replayed, state_key
 from csp.signatures import ProposeStep, RankActions, ReviewStep
@@ -96,6 +101,18 @@ def review_step(task: SteppedTask, instance: Instance, *, history: str, proposed
     return {"reply": review(task, instance, situation, [str(t) for t in proposed_step])}
 
 
+def planned_next(task: SteppedTask, instance: Instance, situation: _Situation) -> list[Action] | None:
+    """The step the oracle follows next: on a path instance its coordinated plan's, on a discrete task the
+    reference's, while the executed steps follow that plan; None elsewhere and off the plan."""
+    if isinstance(instance, MotionInstance):
+        steps = plan_for(task, instance, lambda robot, p: _path_length(instance, robot, p) / instance.v_max,
+                         task.step_limit)
+        return None if steps is None else _next_of(steps, situation)
+    if isinstance(instance, _OWN_RULE):
+        return None
+    return reference_next(task, instance, situation)
+
+
 def reference_next(task: SteppedTask, instance: Instance, situation: _Situation) -> list[Action] | None:
     """The reference plan's next step while the executed steps follow it, else None."""
     if instance.reference is None:
@@ -106,6 +123,11 @@ def reference_next(task: SteppedTask, instance: Instance, situation: _Situation)
         steps = task.plan_steps(instance, task.parse(instance.reference.answer))
     except (NotImplementedError, AttributeError, TypeError):
         return None
+    return _next_of(steps, situation)
+
+
+def _next_of(steps: list[list[Action]], situation: _Situation) -> list[Action] | None:
+    """The plan's next step while the executed steps are its prefix, else None."""
     k = len(situation.done)
     if k >= len(steps):
         return None
@@ -245,7 +267,7 @@ def rank(task: SteppedTask, instance: Instance, situation: _Situation, candidate
         return (_ILLEGAL if after is None else key(candidates[i], after)), i
 
     order = sorted(range(len(candidates)), key=ordered)
-    planned = reference_next(task, instance, situation) if not isinstance(instance, _OWN_RULE) else None
+    planned = planned_next(task, instance, situation)
     if planned is not None:
         wanted = [a.text for a in planned if a.text not in {p.text for p in situation.partial}]
         if not wanted:
@@ -259,7 +281,7 @@ def rank(task: SteppedTask, instance: Instance, situation: _Situation, candidate
 def propose(task: SteppedTask, instance: Instance, situation: _Situation, legal_texts: list[str]) -> list[str]:
     """The reference's next step when it is all offered and legal, else a step built by `rank`."""
     legal = situation.legal
-    planned = reference_next(task, instance, situation) if not isinstance(instance, _OWN_RULE) else None
+    planned = planned_next(task, instance, situation)
     if planned is not None and all(a.text in legal and a.text in legal_texts for a in planned):
         if try_step(task, instance, situation.state, [legal[a.text] for a in planned])[1] is None:
             return [a.text for a in planned]
