@@ -34,7 +34,7 @@ Heuristic = Callable[[str, tuple[float, float]], float]  # a lower bound on the 
 
 MAX_EXPANSIONS = 4000  # search nodes per robot and order before the order is given up
 MAX_ORDERS = 40  # robot orders tried
-BUDGET_S = 4.0  # CPU seconds of search per instance before the greedy rule takes over
+BUDGET_S = 6.0  # CPU seconds of search per instance before the greedy rule takes over
 
 
 def action_text(robot: str, skill: skills.Skill) -> str:
@@ -124,11 +124,32 @@ def _clear(mine: Stepped, planned: dict[str, Stepped], waiting: list[Waypoint], 
         if later is not None:
             checks.append((other[k + 1], later))
         for traj, t_from in checks:
-            if first_separation_violation(mine[k], traj, sep, t_from=t_from) is not None:
+            if not _apart(mine[k], traj, sep, t_from) and \
+                    first_separation_violation(mine[k], traj, sep, t_from=t_from) is not None:
                 return False
     if k == 1 and own is not None:
         return all(first_separation_violation(mine[1], [start], sep) is None for start in waiting)
     return True
+
+
+def _apart(a: tuple[Waypoint, ...], b: tuple[Waypoint, ...], sep: float, t_from: float) -> bool:
+    """Whether the boxes around the two trajectories' waypoints from t_from on are `sep` apart (so no
+    separation check is needed: a robot stays inside the box of the waypoints it moves between)."""
+    ax0, ay0, ax1, ay1 = _tail_box(a, t_from)
+    bx0, by0, bx1, by1 = _tail_box(b, t_from)
+    dx, dy = max(bx0 - ax1, ax0 - bx1, 0.0), max(by0 - ay1, ay0 - by1, 0.0)
+    return dx * dx + dy * dy >= sep * sep
+
+
+def _tail_box(traj: tuple[Waypoint, ...], t_from: float) -> tuple[float, float, float, float]:
+    """The box around the waypoints from the last one before t_from to the end (time runs forward)."""
+    x0 = x1 = traj[-1][0]
+    y0 = y1 = traj[-1][1]
+    for x, y, t in reversed(traj[:-1]):
+        x0, x1, y0, y1 = min(x0, x), max(x1, x), min(y0, y), max(y1, y)
+        if t < t_from:
+            break
+    return x0, y0, x1, y1
 
 
 def _rests_clear(mine: Stepped, planned: dict[str, Stepped], sep: float) -> bool:
@@ -178,13 +199,22 @@ def _skill(before: Waypoint, after: Waypoint) -> skills.Skill:
     return skills.Skill(kind="move", to=(after[0], after[1]))
 
 
-def coordinated(task: StepwiseTask[Any], instance: MotionInstance, heuristic: Heuristic,
+def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heuristic,
                 max_steps: int) -> list[list[Action]] | None:
     """Joint steps that take every robot to its goal, checked step by step, or None when none was found.
 
     A robot whose route is not found goes first in the next order tried (adaptive priorities, after
     Bennewitz, Burgard & Thrun, 2002), an order tried before is replaced by a shuffle, for at most
     MAX_ORDERS orders or BUDGET_S CPU seconds."""
+    known: dict[tuple[str, float, float], float] = {}
+
+    def remembered(robot: str, p: tuple[float, float]) -> float:
+        key = (robot, round(p[0], 6), round(p[1], 6))
+        if key not in known:
+            known[key] = estimate(robot, p)
+        return known[key]
+
+    heuristic = remembered  # asked again for the same points by every order and every node
     order, tried = _first_order(instance, heuristic), set[tuple[str, ...]]()
     started = time.process_time()
     shuffled = random.Random(instance.id)  # a fixed sequence per instance, so a run repeats
