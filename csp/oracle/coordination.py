@@ -18,7 +18,6 @@ import itertools
 import math
 import random
 import threading
-import time
 from collections.abc import Callable
 from typing import Any
 
@@ -34,7 +33,7 @@ Heuristic = Callable[[str, tuple[float, float]], float]  # a lower bound on the 
 
 MAX_EXPANSIONS = 4000  # search nodes per robot and order before the order is given up
 MAX_ORDERS = 40  # robot orders tried
-BUDGET_S = 6.0  # CPU seconds of search per instance before the greedy rule takes over
+MAX_ROUTES = 80  # robot routes searched per instance (over all orders) before the greedy rule takes over
 
 
 def action_text(robot: str, skill: skills.Skill) -> str:
@@ -205,7 +204,7 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
 
     A robot whose route is not found goes first in the next order tried (adaptive priorities, after
     Bennewitz, Burgard & Thrun, 2002), an order tried before is replaced by a shuffle, for at most
-    MAX_ORDERS orders or BUDGET_S CPU seconds."""
+    MAX_ORDERS orders or MAX_ROUTES routes searched (a count, not a clock, so a run repeats)."""
     known: dict[tuple[str, float, float], float] = {}
 
     def remembered(robot: str, p: tuple[float, float]) -> float:
@@ -216,9 +215,9 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
 
     heuristic = remembered  # asked again for the same points by every order and every node
     order, tried = _first_order(instance, heuristic), set[tuple[str, ...]]()
-    started = time.process_time()
+    searched = 0
     shuffled = random.Random(instance.id)  # a fixed sequence per instance, so a run repeats
-    while len(tried) < MAX_ORDERS and time.process_time() - started < BUDGET_S:
+    while len(tried) < MAX_ORDERS and searched < MAX_ROUTES:
         if tuple(order) in tried:
             order = shuffled.sample(order, len(order))
             continue
@@ -228,6 +227,7 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
             waiting: list[Waypoint] = [(instance.robots[r].start[0], instance.robots[r].start[1], 0.0)
                                        for r in order if r != robot and r not in routes]
             route = _route(instance, robot, routes, waiting, max_steps, heuristic)
+            searched += 1
             if route is None:
                 order = [robot, *(r for r in order if r != robot)]
                 break
