@@ -33,7 +33,7 @@ Heuristic = Callable[[str, tuple[float, float]], float]  # a lower bound on the 
 
 MAX_EXPANSIONS = 4000  # search nodes per robot and order before the order is given up
 MAX_ORDERS = 40  # robot orders tried
-MAX_ROUTES = 80  # robot routes searched per instance (over all orders) before the greedy rule takes over
+MAX_ROUTES = 120  # robot routes searched per instance (over all orders) before the greedy rule takes over
 
 
 def action_text(robot: str, skill: skills.Skill) -> str:
