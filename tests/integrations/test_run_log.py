@@ -25,7 +25,8 @@ def oracle_run(tmp_path_factory):
     run = tmp_path_factory.mktemp("run")
     settings = compose_settings("+task=gridworld", "model=oracle", "ids=[t1_00,t2_00]", "method.max_rounds=2",
                                 "runner.progress=false")
-    return run, Evaluation(settings, run, echo=lambda _: None).run()
+    # In instance order: the run returns records as instances finish, which concurrency may reorder.
+    return run, sorted(Evaluation(settings, run, echo=lambda _: None).run(), key=lambda r: r.instance_id)
 
 
 def _log_of(run, tmp_path):
