@@ -100,11 +100,7 @@ class AutoToS(ThoughtOfSearch):
         return failure
 
     def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
-        if problem is None:
-            raise ValueError("autotos needs the instance (problem=...) to test and execute its functions")
-        problem = planning.scene(problem)  # a closed loop re-plans from where things are now
-        trace = Transcript()
-        syntax = planning.action_examples(self.task, problem)  # type: ignore[arg-type]  # refused unless step-wise
+        problem, trace, syntax = self._start(problem)
         feedback, reason, answer = "", "no_code", None
         for round_no in range(self.max_rounds):
             written = self.write(question=question, action_syntax=syntax, feedback=feedback)

@@ -97,12 +97,16 @@ class ThoughtOfSearch(dspy.Module):
         """Why the method cannot run on `task` (None: it can)."""
         return planning.discrete_stepwise_refusal(cls.KIND, task)
 
-    def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
+    def _start(self, problem: Instance | None) -> tuple[Instance, Transcript, str]:
+        """The instance to plan from, a fresh transcript and the task's action syntax for the prompt."""
         if problem is None:
-            raise ValueError("tos needs the instance (problem=...) to execute its plan")
+            raise ValueError(f"{self.KIND} needs the instance (problem=...) to test and execute its functions")
         problem = planning.scene(problem)  # a closed loop re-plans from where things are now
-        trace = Transcript()
         syntax = planning.action_examples(self.task, problem)  # type: ignore[arg-type]  # refused unless step-wise
+        return problem, Transcript(), syntax
+
+    def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
+        problem, trace, syntax = self._start(problem)
         written = self.write(question=question, action_syntax=syntax, feedback="")
         code = extract_code(written.program) or extract_code(written.reasoning)
         answer, reason, _feedback = search_plan(self.task, problem, code, self.limits, trace, round_no=0,
