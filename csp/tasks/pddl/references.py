@@ -9,6 +9,7 @@ value at the initial state.
 from __future__ import annotations
 
 import re
+import threading
 import time
 
 from pydantic import BaseModel
@@ -46,7 +47,19 @@ class FdRun(BaseModel):
     seconds: float
 
 
+# unified-planning's planner factory and its name mapping of a plan back to the problem share one global
+# environment: two threads solving at once read each other's names ("The name down does not correspond to
+# any item"), so one solve runs at a time.
+_SOLVING = threading.Lock()
+
+
 def _run(domain_text: str, problem_text: str, *, search: str | None, alias: str | None, budget_s: float) -> FdRun:
+    with _SOLVING:
+        return _run_alone(domain_text, problem_text, search=search, alias=alias, budget_s=budget_s)
+
+
+def _run_alone(domain_text: str, problem_text: str, *, search: str | None, alias: str | None,
+               budget_s: float) -> FdRun:
     from unified_planning.shortcuts import OneshotPlanner, get_environment
 
     get_environment().credits_stream = None
