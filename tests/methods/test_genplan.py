@@ -74,14 +74,7 @@ def test_the_train_split_is_new_and_distinct_from_the_test_instances():
 
 # The oracle's table prompts all 140 test instances of a family; a PDDL family's prompt reads its problem
 # through unified-planning, seconds a family, so those cells run with the slow set.
-# Known fault, open: when one process solves several PDDL families with Fast Downward, a family's plan can
-# be mapped back through another family's names ("The name pick does not correspond to any item" on
-# pddl_miconic after pddl_gripper), depending on which cells share a worker; not strict, so a pass stays a pass.
-_NAME_LEAK = pytest.mark.xfail(strict=False, reason="unified-planning names from another PDDL family solved "
-                                                    "in the same process")
-
-
-@pytest.mark.parametrize("task_name", [pytest.param(t, marks=[pytest.mark.slow, _NAME_LEAK])
+@pytest.mark.parametrize("task_name", [pytest.param(t, marks=pytest.mark.slow)
                                        if t.startswith("pddl_") else t for t in DISCRETE])
 def test_the_oracle_solves_every_discrete_task(task_name, oracle_verdict):
     result, verdict, instance = oracle_verdict("genplan", task_name)

@@ -10,7 +10,7 @@ import pytest
 from csp.cli import tasks as cli
 from csp.tasks.base import get_task
 from csp.tasks.pddl.crosscheck import crosscheck, crosscheck_native_blocksworld
-from csp.tasks.pddl.generators.blocksworld import from_native
+from csp.tasks.pddl.encoding import encoding_of
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.mutations import KINDS, mutate
 from csp.tasks.pddl.references import solve
@@ -58,7 +58,9 @@ def test_lm_cut_proves_small_problems_optimal():
 def test_without_a_proof_lama_plan_is_stored_with_an_admissible_bound():
     native = find_instance("blocksworld", "t13_00")  # optimum 24 (native proof); LM-cut needs far more than 1 s
     domain_text = (tasks_root() / "pddl_blocksworld" / "domain.pddl").read_text()
-    reference, steps = solve(domain_text, from_native(native), budget_s=1)
+    encoding = encoding_of(get_task("blocksworld"))
+    assert encoding is not None
+    reference, steps = solve(domain_text, encoding.problem(native), budget_s=1)
     assert not reference.proven and "lama" in reference.solver
     assert 1 <= reference.lower_bound <= native.reference.cost <= reference.cost == len(steps)
 
@@ -122,3 +124,28 @@ def test_import_pddl_refuses_bad_problems_in_one_line(tmp_path, monkeypatch, cap
     assert "\n" not in err
     import re
     assert re.search(expected, err), err
+
+
+def test_a_solve_keeps_fast_downwards_translation_out_of_the_working_directory(tmp_path, monkeypatch):
+    # Fast Downward's driver writes `output.sas` in its working directory by default, where another solve in
+    # the same directory reads it; a folder of that name there makes such a translation fail.
+    (tmp_path / "output.sas").mkdir()
+    monkeypatch.chdir(tmp_path)
+    instance = load_instances("pddl_gripper")[0]
+    reference, _steps = solve(get_task("pddl_gripper").domain_text, instance.problem)
+    assert reference.proven and get_task("pddl_gripper").check(instance, reference.answer).valid
+    assert [p.name for p in tmp_path.iterdir()] == ["output.sas"]
+
+
+@pytest.mark.slow
+def test_families_solved_at_once_in_one_directory_each_get_their_own_plans():
+    from concurrent.futures import ThreadPoolExecutor
+
+    def solve_all(family):
+        task = get_task(family)
+        return [task.check(i, solve(task.domain_text, i.problem)[0].answer).valid for i in load_instances(family)[:12]]
+
+    with ThreadPoolExecutor(3) as pool:
+        verdicts = dict(zip(("pddl_gripper", "pddl_miconic", "pddl_ferry"),
+                            pool.map(solve_all, ("pddl_gripper", "pddl_miconic", "pddl_ferry")), strict=True))
+    assert verdicts == {family: [True] * 12 for family in verdicts}

@@ -8,9 +8,11 @@ value at the initial state.
 
 from __future__ import annotations
 
+import functools
+import os
 import re
-import threading
 import time
+from typing import Any
 
 from pydantic import BaseModel
 
@@ -47,30 +49,32 @@ class FdRun(BaseModel):
     seconds: float
 
 
-# unified-planning's planner factory and its name mapping of a plan back to the problem share one global
-# environment: two threads solving at once read each other's names ("The name down does not correspond to
-# any item"), so one solve runs at a time.
-_SOLVING = threading.Lock()
+@functools.cache
+def _planner_class() -> Any:
+    """up-fast-downward's planner, with the translator's output kept in the solve's own folder."""
+    from up_fast_downward import FastDownwardPDDLPlanner
+
+    class PrivateSasPlanner(FastDownwardPDDLPlanner):
+        """Fast Downward's driver writes `output.sas` in the working directory unless told where: two solves
+        sharing a directory (threads of one run, test workers, a multirun's jobs) then read each other's
+        translation, and a plan comes back in another problem's names ("The name down does not correspond to
+        any item"). The file goes beside the plan file, in this solve's own temporary folder."""
+
+        def _base_cmd(self, plan_filename: str) -> list[str]:
+            sas_file = os.path.join(os.path.dirname(plan_filename), "output.sas")
+            return [*super()._base_cmd(plan_filename), "--sas-file", sas_file]
+
+    return PrivateSasPlanner
 
 
 def _run(domain_text: str, problem_text: str, *, search: str | None, alias: str | None, budget_s: float) -> FdRun:
-    with _SOLVING:
-        return _run_alone(domain_text, problem_text, search=search, alias=alias, budget_s=budget_s)
-
-
-def _run_alone(domain_text: str, problem_text: str, *, search: str | None, alias: str | None,
-               budget_s: float) -> FdRun:
-    from unified_planning.shortcuts import OneshotPlanner, get_environment
+    from unified_planning.shortcuts import get_environment
 
     get_environment().credits_stream = None
     problem = up_problem(domain_text, problem_text)
-    params: dict[str, str] = {"fast_downward_search_time_limit": f"{max(1, round(budget_s))}s"}
-    if search:
-        params["fast_downward_search_config"] = search
-    if alias:
-        params["fast_downward_alias"] = alias
     start = time.perf_counter()
-    with OneshotPlanner(name="fast-downward", params=params) as planner:
+    with _planner_class()(fast_downward_search_time_limit=f"{max(1, round(budget_s))}s",
+                          fast_downward_search_config=search or None, fast_downward_alias=alias or None) as planner:
         result = planner.solve(problem)
     seconds = time.perf_counter() - start
     log = "\n".join(m.message for m in result.log_messages or [])
