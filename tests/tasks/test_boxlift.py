@@ -12,7 +12,7 @@ from csp.tasks.boxlift.bounds import aggregate, lower_bound
 from csp.tasks.boxlift.colgen import config_bound, dive
 from csp.tasks.boxlift.cpsat import feasible_in, solve_boxlift
 from csp.tasks.boxlift.greedy import first_fit_plan, greedy_estimate, greedy_plan
-from csp.tasks.boxlift.task import BoxLiftInstance, BoxLiftTier
+from csp.tasks.boxlift.models import BoxLiftInstance, BoxLiftTier
 
 TASK = get_task("boxlift")
 SPEC = store.load_spec("boxlift")

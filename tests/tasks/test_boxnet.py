@@ -11,7 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.tasks.base import IllegalAction, Scoring, get_task
-from csp.tasks.boxnet.task import BoxnetInstance, load_pairs
+from csp.tasks.boxnet.answer import load_pairs
+from csp.tasks.boxnet.models import BoxnetInstance
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("boxnet")

@@ -10,7 +10,7 @@ from collections import Counter
 from pathlib import Path
 
 from csp.tasks.boxlift.cpsat import solve_boxlift
-from csp.tasks.boxlift.task import BoxLiftInstance
+from csp.tasks.boxlift.models import BoxLiftInstance
 from csp.tasks.store import SpecError, instances_of
 
 

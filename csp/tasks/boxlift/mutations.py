@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from csp.tasks.boxlift.task import Assignment, BoxLiftInstance, BoxLiftPlan, LiftStep
+from csp.tasks.boxlift.models import Assignment, BoxLiftInstance, BoxLiftPlan, LiftStep
 from csp.tasks.mutation import Mutation
 
 

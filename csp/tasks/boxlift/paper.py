@@ -21,13 +21,11 @@ Deliberate differences, each failing or skipping what the released code would re
 from __future__ import annotations
 
 import ast
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from csp.published.paper import extracted, too_long
 from csp.tasks.base import Verdict
-
-if TYPE_CHECKING:
-    from csp.tasks.boxlift.task import BoxLiftInstance
+from csp.tasks.boxlift.models import BoxLiftInstance
 
 
 class _Unreadable(Exception):

@@ -20,7 +20,7 @@ from csp.published.common import (
 )
 from csp.tasks.base import TaskSpec
 from csp.tasks.boxlift.greedy import greedy_estimate
-from csp.tasks.boxlift.task import BoxLiftInstance
+from csp.tasks.boxlift.models import BoxLiftInstance
 
 TASK = "boxlift"
 FOLDER = "BoxLift_dataset"

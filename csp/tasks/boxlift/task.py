@@ -27,25 +27,19 @@ both are skipped as illegal here. Nor is its `eval` (literal syntax only).
 
 from __future__ import annotations
 
-import ast
 import itertools
 import random
-import re
 from collections import Counter
-from decimal import Decimal, InvalidOperation
-from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import ValidationError
 
 from csp.tasks.base import (
     Action,
     FamilyOffers,
     IllegalAction,
-    Instance,
     MysteryTask,
     PaperReading,
     ParseError,
-    Plan,
     PublishedFigures,
     Reference,
     RejectedInstance,
@@ -57,55 +51,14 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.boxlift import paper
+from csp.tasks.boxlift.answer import format_assignments, format_steps, parse_step, read_plan
 from csp.tasks.boxlift.cpsat import solve_boxlift
 from csp.tasks.boxlift.greedy import greedy_estimate
+from csp.tasks.boxlift.models import Assignment, BoxLiftInstance, BoxLiftPlan, BoxLiftTier
+from csp.tasks.boxlift.rules import assignment_problem, validate_strict
 from csp.tasks.offers import Bench, MutationHook, PublishedReader
-from csp.tasks.parsing import bracket_groups, canonical_text, extract_answer, first_json_value
 
-_STEP = re.compile(r"step\s*(\d+)\s*:", re.IGNORECASE)
 _SOLVER = "boxlift_cpsat: counting, lifter-time LP and configuration LP bounds; LP diving; CP-SAT per step count (1 worker)"
-
-
-class BoxLiftTier(BaseModel):
-    """One BoxLift tier: counts and the inclusive ranges weights and capacities are drawn from."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    boxes: int = Field(gt=0)
-    lifters: int = Field(gt=0)
-    weight: tuple[int, int]
-    capacity: tuple[int, int]
-
-
-class BoxLiftInstance(Instance):
-    """Box weights, lifter capacities and the published greedy step budget."""
-
-    boxes: list[int]
-    lifters: list[int]
-    step_budget: int
-
-
-class Assignment(BaseModel):
-    """One box lifted by a group of lifters."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    weight: int
-    lifters: list[int]
-
-
-class LiftStep(BaseModel):
-    """One step's assignments, or the raw text and reason when the step could not be read."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    assignments: list[Assignment] | None = None
-    raw: str = ""
-    error: str | None = None
-
-
-class BoxLiftPlan(Plan):
-    steps: list[LiftStep]
 
 
 # The family's optional modules import this one, so `offers` names them by loaders that import on first use.
@@ -201,60 +154,13 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
 
     # -- parse ------------------------------------------------------------------------------
     def parse(self, text: str) -> BoxLiftPlan | ParseError:
-        try:
-            body = canonical_text(extract_answer(text))
-            marks = list(_STEP.finditer(body))
-            if not marks:
-                return ParseError(message="no 'Step k: [...]' line found in the answer")
-            steps = []
-            for mark, nxt in zip(marks, [*marks[1:], None], strict=True):
-                raw = body[mark.end() : nxt.start() if nxt else len(body)].strip()
-                steps.append(_parse_step(raw))
-            return BoxLiftPlan(steps=steps)
-        except Exception as exc:  # a parser turns any text into a verdict
-            return ParseError(message=f"unreadable answer: {type(exc).__name__}: {str(exc)[:80]}")
+        return read_plan(text)
 
     # -- validate ---------------------------------------------------------------------------
     def validate(self, instance: BoxLiftInstance, plan: BoxLiftPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
         if Scoring(scoring) is Scoring.PAPER:
             return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
-        remaining = Counter(instance.boxes)
-        known = set(instance.boxes)
-        counted = 0
-
-        def stats() -> dict[str, float]:
-            left = sum(remaining.values())
-            return {
-                "steps": float(len(plan.steps)),
-                "budget": float(instance.step_budget),
-                "lifted_fraction": 1 - left / len(instance.boxes),
-                "lifted_weight_fraction": 1
-                - sum(w * n for w, n in remaining.items()) / sum(instance.boxes),
-            }
-
-        for s, step in enumerate(plan.steps):
-            if s >= instance.step_budget:
-                # The constructor, not Verdict.fail: computed metrics come as a mapping, not as named floats.
-                return Verdict(valid=False, code="over_budget",
-                               message=f"the plan has {len(plan.steps)} steps, over the budget of {instance.step_budget}",
-                               step=s, metrics=stats())
-            counted = s + 1
-            if step.assignments is None:
-                return Verdict(valid=False, code="malformed", message=f"step {s + 1}: {step.error}", step=s,
-                               metrics=stats())
-            used: set[int] = set()
-            for a in step.assignments:
-                problem = _assignment_problem(instance, a, remaining, known, used)
-                if problem is not None:
-                    return Verdict(valid=False, code=problem[0], message=f"step {s + 1}: {problem[1]}", step=s,
-                                   metrics=stats())
-                remaining[a.weight] -= 1
-                used.update(a.lifters)
-        left = sorted((w for w, n in remaining.items() for _ in range(n)), reverse=True)
-        if left:
-            return Verdict(valid=False, code="boxes_left", message=f"{len(left)} boxes are never lifted: {left}",
-                           metrics=stats())
-        return Verdict.ok(f"all boxes lifted in {counted} steps", cost=float(counted), **stats())
+        return validate_strict(instance, plan)
 
     def check_paper(self, instance: BoxLiftInstance, text: str) -> Verdict:
         """The released checker on the raw response (csp.tasks.boxlift.paper)."""
@@ -264,7 +170,7 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
     def solve(self, instance: BoxLiftInstance, budget_s: float | None = None) -> Reference:
         result = solve_boxlift(instance.boxes, instance.lifters, budget_s)
         return Reference(
-            answer=_format_steps(result.plan),
+            answer=format_steps(result.plan),
             cost=float(result.steps),
             lower_bound=float(result.lower_bound),
             bound_method=result.bound_method,
@@ -279,7 +185,7 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
             if step.assignments is None:
                 lines.append(f"Step {k}: {step.raw}")
             else:
-                lines.append(f"Step {k}: " + _format_assignments([(a.weight, a.lifters) for a in step.assignments]))
+                lines.append(f"Step {k}: " + format_assignments([(a.weight, a.lifters) for a in step.assignments]))
         return "\n".join(lines)
 
     # -- incremental interface --------------------------------------------------------------
@@ -304,7 +210,7 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
         used: set[int] = set()
         for act in actions:
             a = _assignment_of(act)
-            problem = _assignment_problem(instance, a, remaining, set(instance.boxes), used)
+            problem = assignment_problem(instance, a, remaining, set(instance.boxes), used)
             if problem is not None:
                 raise IllegalAction(*problem)
             remaining[a.weight] -= 1
@@ -319,7 +225,7 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
         return sum(state) / sum(instance.lifters)
 
     def assemble(self, instance: BoxLiftInstance, steps: list[list[Action]]) -> str:
-        return _format_steps([[(a.weight, a.lifters) for a in map(_assignment_of, step)] for step in steps])
+        return format_steps([[(a.weight, a.lifters) for a in map(_assignment_of, step)] for step in steps])
 
     def describe_state(self, instance: BoxLiftInstance, state: tuple[int, ...]) -> str:
         return f"Remaining boxes: {list(state)}; lifter capacities: {instance.lifters}"
@@ -340,93 +246,6 @@ class BoxLift(Task[BoxLiftInstance, BoxLiftPlan], ReplayableTask[BoxLiftInstance
         return steps
 
 
-# -- helpers ----------------------------------------------------------------------------------
-def _assignment_problem(
-    instance: BoxLiftInstance, a: Assignment, remaining: Counter[int], known: set[int], used: set[int]
-) -> tuple[str, str] | None:
-    """The rule an assignment breaks (code, sentence), checked in the published checker's order."""
-    if a.weight not in known:
-        return "unknown_weight", f"no box weighs {a.weight}"
-    if remaining[a.weight] <= 0:
-        return "box_not_remaining", f"no box of weight {a.weight} is left to lift"
-    bad = [j for j in a.lifters if not 0 <= j < len(instance.lifters)]
-    if bad:
-        return "bad_lifter_index", f"lifter index {bad[0]} is not in 0..{len(instance.lifters) - 1}"
-    seen: set[int] = set()
-    for j in a.lifters:
-        if j in used or j in seen:
-            return "lifter_reused", f"lifter {j} lifts more than one box (or is listed twice) in this step"
-        seen.add(j)
-    total = sum(instance.lifters[j] for j in a.lifters)
-    if total < a.weight:
-        return "over_capacity", f"lifters {a.lifters} carry {total}, less than the box weight {a.weight}"
-    return None
-
-
-def _parse_step(raw: str) -> LiftStep:
-    """A step's assignment list from its text; errors are kept on the step, never raised."""
-    value: Any = None
-    body = raw.rstrip().rstrip(",;.").rstrip()  # a separator after the step's list is not part of it
-    try:
-        value = ast.literal_eval(body)
-    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
-        # Prose around the list is read past, but not a second list or a step label without its
-        # colon: reading only the first would drop lifts ("Step 3 [(30, [1])]" vanished into step 2).
-        if bracket_groups(body) > 1 or _UNMARKED_STEP.search(body):
-            return LiftStep(raw=raw, error="more than one list, or a step label without ':', in this step")
-        try:
-            value = first_json_value(body)
-        except Exception:
-            return LiftStep(raw=raw, error="no readable list of (weight, [lifters]) pairs")
-    # A lone pair such as `(50, [0, 1])` is one assignment, not a list of two.
-    if isinstance(value, tuple) and len(value) == 2 and _is_int(value[0]):
-        value = [value]
-    if not isinstance(value, (list, tuple)):
-        return LiftStep(raw=raw, error="expected a list of (weight, [lifters]) pairs")
-    assignments = []
-    for item in value:
-        if not (isinstance(item, (list, tuple)) and len(item) == 2):
-            return LiftStep(raw=raw, error=f"{item!r} is not a (weight, [lifters]) pair")
-        weight, lifters = item
-        if isinstance(weight, float) and weight.is_integer() and not _rounded_float(body):
-            weight = int(weight)  # `72.0` is a spelling of the box of 72
-        if not _is_int(weight):
-            exact = " (as written it is not exactly one)" if isinstance(weight, float) and weight.is_integer() else ""
-            return LiftStep(raw=raw, error=f"box weight {weight!r} is not an integer{exact}")
-        if not isinstance(lifters, (list, tuple)) or not all(_is_int(j) for j in lifters):
-            return LiftStep(raw=raw, error=f"lifters {lifters!r} is not a list of integer indices")
-        assignments.append(Assignment(weight=weight, lifters=list(lifters)))
-    return LiftStep(assignments=assignments, raw=raw)
-
-
-_UNMARKED_STEP = re.compile(r"\bstep\s*\d", re.IGNORECASE)
-_FLOAT = re.compile(r"(?<![\w.])(?:\d+\.\d*|\.\d+|\d+(?=[eE]))(?:[eE][+-]?\d+)?")
-
-
-def _rounded_float(text: str) -> bool:
-    """Whether a float numeral of the text is not exactly its float value (`72.00000000000000001`
-    reads as 72.0, but it is no spelling of the box of 72)."""
-    for match in _FLOAT.finditer(text):
-        try:
-            if Decimal(match[0]) != Decimal(float(match[0])):
-                return True
-        except (InvalidOperation, OverflowError, ValueError):
-            return True
-    return False
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
-
-
-def _format_assignments(pairs: list[tuple[int, list[int]]]) -> str:
-    return "[" + ", ".join(f"({w}, {list(ls)})" for w, ls in pairs) + "]"
-
-
-def _format_steps(steps: list[list[tuple[int, list[int]]]]) -> str:
-    return "\n".join(f"Step {k}: {_format_assignments(s)}" for k, s in enumerate(steps, start=1))
-
-
 def _action(weight: int, lifters: list[int]) -> Action:
     return Action(
         text=f"({weight}, {lifters})",
@@ -442,7 +261,7 @@ def _assignment_of(action: Action) -> Assignment:
             return Assignment.model_validate(action.data)
         except ValidationError as exc:
             raise IllegalAction("malformed", f"action {action.text!r} has unreadable data") from exc
-    step = _parse_step(action.text)
+    step = parse_step(action.text)
     if not step.assignments or len(step.assignments) != 1:
         raise IllegalAction("malformed", f"action {action.text!r} is not one (weight, [lifters]) pair")
     return step.assignments[0]

@@ -6,7 +6,8 @@ from matplotlib.axes import Axes
 from matplotlib.patches import Circle, Rectangle
 
 from csp.tasks.base import Action, IllegalAction, Verdict
-from csp.tasks.boxnet.task import COLOURS, Boxnet, BoxnetInstance, BoxnetPlan, agent_name, square_of
+from csp.tasks.boxnet.models import COLOURS, BoxnetInstance, BoxnetPlan, agent_name, square_of
+from csp.tasks.boxnet.task import Boxnet
 
 SECONDS_PER_STEP = 1.0
 _OFFSET = {"blue": -0.25, "red": 0.0, "green": 0.25}

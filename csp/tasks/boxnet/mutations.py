@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from csp.tasks.boxnet.task import BoxnetInstance, BoxnetPlan
+from csp.tasks.boxnet.models import BoxnetInstance, BoxnetPlan
 from csp.tasks.mutation import Mutation
 
 _MOVED_BOX = re.compile(r"move\(\s*box_(\w+)\s*,")

@@ -22,13 +22,11 @@ from __future__ import annotations
 
 import json
 import re
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from csp.published.paper import crash, extracted, too_long
 from csp.tasks.base import Verdict
-
-if TYPE_CHECKING:
-    from csp.tasks.boxnet.task import BoxnetInstance
+from csp.tasks.boxnet.models import BoxnetInstance
 
 _NUMBER = re.compile(r"\d+\.?\d*")
 _ACTION = re.compile(r"move\((.*?),\s(.*?)\)")

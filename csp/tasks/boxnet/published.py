@@ -20,7 +20,7 @@ from csp.published.common import (
     one_tier,
 )
 from csp.tasks.base import TaskSpec
-from csp.tasks.boxnet.task import COLOURS, BoxnetInstance
+from csp.tasks.boxnet.models import COLOURS, BoxnetInstance
 
 TASK = "boxnet"
 FOLDER = "BoxNet1_dataset"

@@ -46,24 +46,17 @@ Reference solver: csp.tasks.boxnet.search (lexicographic A*: fewest steps, then 
 
 from __future__ import annotations
 
-import ast
 import json
 import random
-import re
 import time
-from typing import Any
-
-from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from csp.tasks.base import (
     Action,
     FamilyOffers,
     IllegalAction,
-    Instance,
     MysteryTask,
     PaperReading,
     ParseError,
-    Plan,
     PublishedFigures,
     Reference,
     ReplayableTask,
@@ -74,150 +67,20 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.boxnet import paper
+from csp.tasks.boxnet.answer import read_steps
+from csp.tasks.boxnet.models import (
+    COLOURS,
+    BoxnetInstance,
+    BoxnetPlan,
+    BoxnetTier,
+    Square,
+    agent_name,
+    centre_text,
+    square_of,
+)
+from csp.tasks.boxnet.rules import State, action_text, strict_action, validate_strict
 from csp.tasks.boxnet.search import GridProblem, solve_boxnet
 from csp.tasks.offers import Drawing, MutationHook, PublishedReader
-from csp.tasks.parsing import canonical_text, extract_answer, first_value, read_int
-
-COLOURS = ("blue", "red", "green")
-_NUM = r"(-?\d+(?:\.\d*)?|-?\.\d+)"
-_AGENT = re.compile(rf"^\s*Agent\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]\s*$", re.IGNORECASE | re.ASCII)
-_MOVE = re.compile(r"^\s*move\s*\(\s*([A-Za-z0-9_]+)\s*,\s*(.*?)\s*\)\s*$", re.IGNORECASE | re.ASCII)
-_SQUARE = re.compile(rf"^square\s*\[\s*{_NUM}\s*,\s*{_NUM}\s*\]$", re.IGNORECASE | re.ASCII)
-_TARGET = re.compile(r"^target_([A-Za-z0-9_]+)$", re.IGNORECASE | re.ASCII)
-
-Square = tuple[int, int]
-
-
-# -- answer text with duplicate keys kept ---------------------------------------------------
-class Pairs(list):
-    """A JSON object read as its (key, value) pairs in order, duplicate keys kept."""
-
-
-def _from_ast(node: ast.AST) -> Any:
-    if isinstance(node, ast.Constant):
-        return node.value
-    if isinstance(node, ast.List | ast.Tuple):
-        return [_from_ast(n) for n in node.elts]
-    if isinstance(node, ast.Dict):
-        keys = [k for k in node.keys if k is not None]  # a None key is a `**` unpacking
-        if len(keys) != len(node.keys):
-            raise ValueError("dict unpacking is not a literal")
-        return Pairs((_from_ast(k), _from_ast(v)) for k, v in zip(keys, node.values, strict=True))
-    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.UAdd):
-        value = _from_ast(node.operand)
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            return -value if isinstance(node.op, ast.USub) else value
-    raise ValueError("not a literal")
-
-
-_DECODER = json.JSONDecoder(object_pairs_hook=Pairs)
-
-
-def _read_pairs(candidate: str) -> Any:
-    """One JSON or Python-literal value, objects as `Pairs`; raises ValueError."""
-    try:
-        return _DECODER.decode(candidate)
-    except (ValueError, RecursionError, MemoryError):
-        pass
-    # Python literals (single quotes) are common in LLM answers.
-    try:
-        return _from_ast(ast.parse(candidate.lstrip(" \t"), mode="eval").body)
-    except (SyntaxError, ValueError, TypeError, MemoryError, RecursionError) as exc:
-        raise ValueError(f"not a literal: {type(exc).__name__}") from None
-
-
-def _is_steps(value: Any) -> bool:
-    return isinstance(value, list) and not isinstance(value, Pairs) and all(isinstance(v, Pairs) for v in value)
-
-
-def load_pairs(text: str) -> Any:
-    """The first JSON (or Python-literal) list of objects in the answer, objects as `Pairs`.
-
-    Falls back to the first list or object read; raises ValueError when none can be read.
-    """
-    return first_value(extract_answer(text), _read_pairs, _is_steps)
-
-
-def read_steps(text: str, what: str) -> list[list[tuple[str, str]]] | ParseError:
-    """The answer as a list of objects of string keys and values, pairs kept in order."""
-    try:
-        value = load_pairs(text)
-    except Exception as exc:  # a parser turns any text into a verdict
-        return ParseError(message=f"unreadable answer: {str(exc)[:120] or type(exc).__name__}")
-    if isinstance(value, Pairs) or not isinstance(value, list):
-        return ParseError(message=f"the answer must be a JSON list of {what}")
-    steps: list[list[tuple[str, str]]] = []
-    for i, step in enumerate(value):
-        if not isinstance(step, Pairs):
-            return ParseError(message=f"entry {i} of the list is not a JSON object")
-        for key, val in step:
-            if not isinstance(key, str) or not isinstance(val, str):
-                return ParseError(message=f"entry {i}: keys and values must be strings, got {key!r}: {val!r}")
-        steps.append([(k, v) for k, v in step])
-    return steps
-
-
-# -- models ---------------------------------------------------------------------------------
-class BoxnetInstance(Instance):
-    """A rows x cols grid and, per colour, the centre [x, y] of its box's and its target's square."""
-
-    rows: int = Field(gt=0)
-    cols: int = Field(gt=0)
-    boxes: dict[str, tuple[float, float]]
-    targets: dict[str, tuple[float, float]]
-
-    @model_validator(mode="after")
-    def _check(self) -> BoxnetInstance:
-        if set(self.boxes) != set(self.targets) or not set(self.boxes) <= set(COLOURS):
-            raise ValueError(f"boxes and targets need the same colours among {', '.join(COLOURS)}")
-        for centre in [*self.boxes.values(), *self.targets.values()]:
-            if square_of(self, centre) is None:
-                raise ValueError(f"{list(centre)} is not a square centre of the {self.rows}x{self.cols} grid")
-        return self
-
-
-class BoxnetPlan(Plan):
-    """The answer's steps, each the (agent key, action) pairs in written order, duplicates kept."""
-
-    steps: list[list[tuple[str, str]]]
-
-
-# -- grid helpers ---------------------------------------------------------------------------
-def square_of(instance: BoxnetInstance, centre: tuple[float, float]) -> Square | None:
-    """The (row, col) of the square centred at `centre`, or None if no square has that centre."""
-    rc = []
-    for value, size in zip(centre, (instance.rows, instance.cols), strict=True):
-        index = value - 0.5
-        if index != int(index) or not 0 <= index < size:
-            return None
-        rc.append(int(index))
-    return rc[0], rc[1]
-
-
-def written_square(instance: BoxnetInstance, x: str, y: str) -> Square | None:
-    """The (row, col) whose centre the decimal numbers x, y (as matched by `_NUM`) name exactly, or None.
-
-    Read from the digits, not through float: `0.50000000000000001` is no centre (float would round
-    it to 0.5) and a 400-digit number is off the grid (float would make it inf, int(inf) raises).
-    """
-    rc = []
-    for text, size in ((x, instance.rows), (y, instance.cols)):
-        whole, _, fraction = text.partition(".")
-        if whole.startswith("-") or fraction.rstrip("0") != "5":
-            return None  # no centre: negative, or not exactly k + 0.5
-        index = read_int(whole or "0")
-        if not 0 <= index < size:
-            return None
-        rc.append(index)
-    return rc[0], rc[1]
-
-
-def centre_text(square: Square) -> str:
-    return f"[{square[0] + 0.5}, {square[1] + 0.5}]"
-
-
-def agent_name(square: Square) -> str:
-    return f"Agent{centre_text(square)}"
 
 
 def grid_problem(instance: BoxnetInstance) -> GridProblem:
@@ -238,103 +101,6 @@ def _square(instance: BoxnetInstance, centre: tuple[float, float]) -> Square:
     if square is None:
         raise ValueError(f"{list(centre)} is not a square centre of the {instance.rows}x{instance.cols} grid")
     return square
-
-
-def action_text(colour: str, dest: Square | None) -> str:
-    """`move(box_red, square[x, y])`, or `move(box_red, target_red)` when dest is None."""
-    where = f"target_{colour}" if dest is None else f"square{centre_text(dest)}"
-    return f"move(box_{colour}, {where})"
-
-
-# -- state: per colour the box's square, or None once it is in its target ---------------------
-State = tuple[Square | None, ...]
-
-
-def _adjacent(a: Square, b: Square) -> bool:
-    return abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1
-
-
-def _strict_action(
-    instance: BoxnetInstance, colours: list[str], state: State, key: str, value: str,
-    seen: set[Square], moved: dict[str, Square], step: int,
-) -> tuple[str, Square | None] | Verdict:
-    """Check one action against the start-of-step state: (colour, destination) or a failed verdict."""
-    key, value = canonical_text(key), canonical_text(value)
-    match = _AGENT.match(key)
-    if not match:
-        return Verdict.fail("bad_agent", f"step {step}: {key!r} is not an agent name like 'Agent[0.5, 0.5]'", step)
-    arm = written_square(instance, match[1], match[2])
-    if arm is None:
-        return Verdict.fail("agent_off_grid", f"step {step}: {key} is not the arm of a square of the grid", step)
-    if arm in seen:
-        return Verdict.fail("duplicate_agent", f"step {step}: {agent_name(arm)} is given two actions", step, robot=agent_name(arm))
-    seen.add(arm)
-    act = _MOVE.match(value)
-    if not act:
-        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: {value!r} is not 'move(box_colour, destination)'", step, robot=agent_name(arm))
-    item, dest_text = act[1].lower(), act[2]
-    colour = item[4:] if item.startswith("box_") else ""
-    if colour not in colours:
-        return Verdict.fail("unknown_box", f"step {step}: {agent_name(arm)}: {item!r} is not a box of this instance", step, robot=agent_name(arm))
-    if colour in moved:
-        return Verdict.fail("box_moved_twice", f"step {step}: {agent_name(arm)}: box_{colour} is already moved by {agent_name(moved[colour])} in this step", step, robot=agent_name(arm))
-    where = state[colours.index(colour)]
-    if where is None:
-        return Verdict.fail("box_gone", f"step {step}: {agent_name(arm)}: box_{colour} is already in its target", step, robot=agent_name(arm))
-    if where != arm:
-        return Verdict.fail("box_not_in_square", f"step {step}: {agent_name(arm)}: box_{colour} is in square{centre_text(where)}, not in the arm's square", step, robot=agent_name(arm))
-    moved[colour] = arm
-    square_match = _SQUARE.match(dest_text)
-    if square_match:
-        dest = written_square(instance, square_match[1], square_match[2])
-        if dest is None:
-            return Verdict.fail("destination_off_grid", f"step {step}: {agent_name(arm)}: {dest_text} is not a square of the grid", step, robot=agent_name(arm))
-        if not _adjacent(arm, dest):
-            return Verdict.fail("not_adjacent", f"step {step}: {agent_name(arm)}: {dest_text} is not a neighbour of square{centre_text(arm)}", step, robot=agent_name(arm))
-        return colour, dest
-    target = _TARGET.match(dest_text)
-    if not target:
-        return Verdict.fail("bad_action", f"step {step}: {agent_name(arm)}: destination {dest_text!r} is neither 'square[x, y]' nor 'target_colour'", step, robot=agent_name(arm))
-    if target[1].lower() != colour:
-        return Verdict.fail("wrong_target", f"step {step}: {agent_name(arm)}: box_{colour} cannot go into {dest_text}", step, robot=agent_name(arm))
-    if square_of(instance, instance.targets[colour]) != arm:
-        return Verdict.fail("target_not_here", f"step {step}: {agent_name(arm)}: target_{colour} is not in square{centre_text(arm)}", step, robot=agent_name(arm))
-    return colour, None
-
-
-def _validate_strict(instance: BoxnetInstance, plan: BoxnetPlan) -> Verdict:
-    colours = [c for c in COLOURS if c in instance.boxes]
-    state: State = tuple(square_of(instance, instance.boxes[c]) for c in colours)
-    actions = 0
-    for step, pairs in enumerate(plan.steps):
-        seen: set[Square] = set()
-        moved: dict[str, Square] = {}
-        result: list[tuple[str, Square | None]] = []
-        for key, value in pairs:
-            checked = _strict_action(instance, colours, state, key, value, seen, moved, step)
-            if isinstance(checked, Verdict):
-                return checked
-            result.append(checked)
-        new = list(state)
-        for colour, dest in result:
-            new[colours.index(colour)] = dest
-        state = tuple(new)
-        actions += len(result)
-    left = [f"box_{c}" for c, where in zip(colours, state, strict=True) if where is not None]
-    if left:
-        return Verdict.fail("boxes_left", f"after {len(plan.steps)} steps {', '.join(left)} not in their targets",
-                            None, boxes_left=len(left))
-    return Verdict.ok(f"all boxes in their targets in {len(plan.steps)} steps", cost=len(plan.steps), actions=actions)
-
-
-# -- the task --------------------------------------------------------------------------------
-class BoxnetTier(BaseModel):
-    """One tier of the spec: the grid's size."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    rows: int = Field(gt=0)
-    cols: int = Field(gt=0)
 
 
 # The family's optional modules import this one, so `offers` names them by loaders that import on first use.
@@ -441,7 +207,7 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, Bo
     def validate(self, instance: BoxnetInstance, plan: BoxnetPlan, scoring: Scoring = Scoring.STRICT) -> Verdict:
         if Scoring(scoring) is Scoring.PAPER:
             return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
-        return _validate_strict(instance, plan)
+        return validate_strict(instance, plan)
 
     def check_paper(self, instance: BoxnetInstance, text: str) -> Verdict:
         """The released checker on the raw response (csp.tasks.boxnet.paper)."""
@@ -487,7 +253,7 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, Bo
         moved: dict[str, Square] = {}
         new = list(state)
         for action in actions:
-            checked = _strict_action(instance, colours, state, action.robot, action.text, seen, moved, 0)
+            checked = strict_action(instance, colours, state, action.robot, action.text, seen, moved, 0)
             if isinstance(checked, Verdict):
                 raise IllegalAction(checked.code, checked.message.removeprefix("step 0: "))
             new[colours.index(checked[0])] = checked[1]
@@ -511,4 +277,3 @@ class Boxnet(Task[BoxnetInstance, BoxnetPlan], ReplayableTask[BoxnetInstance, Bo
     def plan_steps(self, instance: BoxnetInstance, plan: BoxnetPlan) -> list[list[Action]]:
         """Each answer step as its (agent, action) pairs."""
         return [[Action(text=text, robot=agent) for agent, text in step] for step in plan.steps]
-

@@ -64,7 +64,7 @@ from csp.tasks.base import (
     Verdict,
     register,
 )
-from csp.tasks.boxnet.task import read_steps
+from csp.tasks.boxnet.answer import read_steps
 from csp.tasks.boxnet_v2 import paper
 from csp.tasks.boxnet_v2.cpsat import SlideProblem, manhattan, solve_slide
 from csp.tasks.gridworld.task import parse_cell as read_cell
