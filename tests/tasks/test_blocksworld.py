@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from csp.tasks.base import Action, IllegalAction, ParseError, Scoring, get_task
 from csp.tasks.blocksworld import search
-from csp.tasks.blocksworld.task import BlocksworldInstance
+from csp.tasks.blocksworld.models import BlocksworldInstance
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("blocksworld")

@@ -16,9 +16,9 @@ from hypothesis import strategies as st
 from csp.published.paper import _SPAN, spans
 from csp.tasks import store
 from csp.tasks.base import Reference, Scoring, Verdict, get_task, task_names
-from csp.tasks.blocksworld.task import BlocksworldInstance
-from csp.tasks.boxlift.task import BoxLiftInstance
-from csp.tasks.boxnet.task import BoxnetInstance
+from csp.tasks.blocksworld.models import BlocksworldInstance
+from csp.tasks.boxlift.models import BoxLiftInstance
+from csp.tasks.boxnet.models import BoxnetInstance
 from csp.tasks.boxnet_v2.task import BoxnetV2Instance
 from csp.tasks.gridworld.task import GridworldInstance
 

@@ -22,7 +22,7 @@ from pathlib import Path
 from pydantic import BaseModel
 
 from csp.tasks.blocksworld import search
-from csp.tasks.blocksworld.task import BlocksworldInstance
+from csp.tasks.blocksworld.models import BlocksworldInstance
 from csp.tasks.store import instances_of
 
 DOMAIN = """(define (domain fixed-stacks)

@@ -5,7 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 from csp.tasks.base import IllegalAction, Verdict
-from csp.tasks.blocksworld.task import BlocksworldInstance, BlocksworldPlan, Stacks, apply_move
+from csp.tasks.blocksworld.models import BlocksworldInstance, BlocksworldPlan, Stacks
+from csp.tasks.blocksworld.rules import apply_move
 
 SECONDS_PER_MOVE = 1.0
 

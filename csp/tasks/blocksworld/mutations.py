@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import string
 
-from csp.tasks.blocksworld.task import BlockMove, BlocksworldInstance, BlocksworldPlan, _stack_index
+from csp.tasks.blocksworld.models import BlockMove, BlocksworldInstance, BlocksworldPlan
+from csp.tasks.blocksworld.rules import stack_index
 from csp.tasks.mutation import Mutation
 
 
@@ -35,7 +36,7 @@ def canonical_mutations(instance: BlocksworldInstance, plan: BlocksworldPlan) ->
                  step=len(plan.moves) - 2 if len(plan.moves) > 1 else None, answer=answer(plan.moves[:-1])),
     ]
     # A third stack, neither the block's nor the destination, so the move is no same-stack move either.
-    taken = {next(k for k, s in enumerate(instance.initial) if first.block in s), _stack_index(first.dest, n)}
+    taken = {next(k for k, s in enumerate(instance.initial) if first.block in s), stack_index(first.dest, n)}
     elsewhere = next((k for k in range(n) if k not in taken), None)
     if elsewhere is not None:
         out.append(Mutation(what="the first move takes its block from a stack it is not on", code="wrong_source",

@@ -12,13 +12,9 @@ lines between moves all fail, as they do in the released code. It never raises.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from csp.published.paper import extracted, too_long
 from csp.tasks.base import Verdict
-
-if TYPE_CHECKING:
-    from csp.tasks.blocksworld.task import BlocksworldInstance
+from csp.tasks.blocksworld.models import BlocksworldInstance
 
 
 def check(instance: BlocksworldInstance, text: str) -> Verdict:

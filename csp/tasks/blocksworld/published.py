@@ -19,7 +19,7 @@ from csp.published.common import (
     one_tier,
 )
 from csp.tasks.base import TaskSpec
-from csp.tasks.blocksworld.task import BlocksworldInstance, BlocksworldLimits
+from csp.tasks.blocksworld.models import BlocksworldInstance, BlocksworldLimits
 
 TASK = "blocksworld"
 FOLDER = "Blocksworld_dataset"

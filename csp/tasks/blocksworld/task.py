@@ -34,17 +34,13 @@ import random
 import re
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict
-
 from csp.tasks.base import (
     Action,
     FamilyOffers,
     IllegalAction,
-    Instance,
     MysteryTask,
     PaperReading,
     ParseError,
-    Plan,
     PublishedFigures,
     Reference,
     RejectedInstance,
@@ -56,10 +52,24 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.blocksworld import paper, search
+from csp.tasks.blocksworld.models import (
+    BlockMove,
+    BlocksworldInstance,
+    BlocksworldLimits,
+    BlocksworldPlan,
+    BlocksworldTier,
+    Stacks,
+)
+from csp.tasks.blocksworld.rules import (
+    apply_move,
+    canonical_block,
+    canonical_stack,
+    move_text,
+    stack_index,
+    validate_strict,
+)
 from csp.tasks.offers import Bench, Drawing, MutationHook, PublishedReader
-from csp.tasks.parsing import canonical_text, extract_answer, read_int
-
-Stacks = tuple[tuple[str, ...], ...]
+from csp.tasks.parsing import canonical_text, extract_answer
 
 _MOVE = re.compile(
     r"\bmove\s+(?:block\s+)?(?P<block>[^\s,;]+)\s+from\s+(?:stack\s*)?(?P<src>[^\s,;]+)\s+"
@@ -81,106 +91,6 @@ _STACK_NUMBER = re.compile(r"^(?:stack\s*)?[0-9]+$", re.IGNORECASE)
 _DEFAULT_OFFLINE_S = 600.0
 
 
-class BlocksworldTier(BaseModel):
-    """One tier of the spec: how many blocks on how many stacks."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    blocks: int
-    stacks: int
-
-
-class BlocksworldLimits(BaseModel):
-    """The spec's limits: how many goal towers every instance has."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    goal_stacks: int = 3
-
-
-class BlocksworldInstance(Instance):
-    """Stacks listed bottom to top; `goal` names the goal stacks, later initial stacks end empty."""
-
-    initial: list[list[str]]
-    goal: list[list[str]]
-
-    @property
-    def n_stacks(self) -> int:
-        """Number of stacks (goal stacks first, then those that must end empty)."""
-        return len(self.initial)
-
-    def blocks(self) -> list[str]:
-        """Every block name, sorted."""
-        return sorted(b for stack in self.initial for b in stack)
-
-    def goal_stacks(self) -> Stacks:
-        """The goal padded with empty stacks to the number of initial stacks."""
-        return tuple(tuple(self.goal[s]) if s < len(self.goal) else () for s in range(self.n_stacks))
-
-
-class BlockMove(BaseModel):
-    """One move as written: tokens are resolved (and judged) by the validator."""
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    block: str
-    source: str
-    dest: str
-
-
-class BlocksworldPlan(Plan):
-    """The moves of an answer, in order."""
-
-    moves: list[BlockMove]
-
-
-def canonical_block(token: str) -> str:
-    """A block name as the rules compare it: NFKC-normalised, upper case."""
-    text = canonical_text(token).strip()
-    # Only ASCII is upper-cased: `str.upper` maps other letters onto block names (dotless `ı` -> `I`).
-    return text.upper() if text.isascii() else text
-
-
-def canonical_stack(token: str) -> str:
-    """A stack token as the rules compare it: its number without prefix or padding (`stack 02` -> `2`),
-    or the token itself when it is no stack number (the validator reports it)."""
-    body = canonical_text(token).strip().lower().removeprefix("stack").strip()
-    return str(read_int(body)) if body.isascii() and body.isdigit() else token
-
-
-def _stack_index(token: str, n_stacks: int) -> int | None:
-    """0-based stack index of a stack token such as `2` or `stack2`, or None if not a stack."""
-    body = canonical_stack(token)
-    if not (body.isascii() and body.isdigit()):
-        return None
-    k = int(body)
-    return k - 1 if 1 <= k <= n_stacks else None
-
-
-def apply_move(state: Stacks, move: BlockMove, blocks: set[str]) -> Stacks:
-    """The state after one move; raises IllegalAction with the rule it breaks."""
-    n = len(state)
-    if move.block not in blocks:
-        raise IllegalAction("unknown_block", f"block {move.block!r} is not in this world")
-    src, dst = _stack_index(move.source, n), _stack_index(move.dest, n)
-    for token, index in ((move.source, src), (move.dest, dst)):
-        if index is None:
-            raise IllegalAction("unknown_stack", f"{token!r} is not a stack (stacks are 1..{n})")
-    assert src is not None and dst is not None
-    if src == dst:
-        raise IllegalAction("same_stack", f"source and destination are both stack{src + 1}")
-    stack = state[src]
-    if move.block not in stack:
-        where = next(k + 1 for k, s in enumerate(state) if move.block in s)
-        raise IllegalAction("wrong_source", f"block {move.block} is on stack{where}, not stack{src + 1}")
-    if stack[-1] != move.block:
-        raise IllegalAction("not_top_block", f"block {move.block} is under {stack[-1]} on stack{src + 1}")
-    new = list(state)
-    new[src] = stack[:-1]
-    new[dst] = state[dst] + (move.block,)
-    return tuple(new)
-
-
 def _show(stacks: Stacks | list[list[str]]) -> str:
     """Stacks as prompt lines `stack1: A B`."""
     return "\n".join(f"stack{k + 1}: {' '.join(s) if s else '(empty)'}" for k, s in enumerate(stacks))
@@ -189,11 +99,6 @@ def _show(stacks: Stacks | list[list[str]]) -> str:
 def _to_ints(stacks: Stacks | list[list[str]]) -> tuple[tuple[int, ...], ...]:
     """Letters to the small ints the search works on (A is 0)."""
     return tuple(tuple(ord(b) - ord("A") for b in s) for s in stacks)
-
-
-def _move_text(block: str, src: int | str, dst: int | str) -> str:
-    """One answer line."""
-    return f"Move {block} from {src} to {dst}"
 
 
 # The family's optional modules import this one, so `offers` names them by loaders that import on first use.
@@ -308,27 +213,7 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
                  scoring: Scoring = Scoring.STRICT) -> Verdict:
         if Scoring(scoring) is Scoring.PAPER:
             return paper.check(instance, f"<<<{self.format_answer(instance, plan)}>>>")
-        # Canonical values on both sides: block letters upper-cased, stack tokens as their numbers.
-        state: Stacks = tuple(tuple(canonical_block(b) for b in s) for s in instance.initial)
-        blocks = {canonical_block(b) for b in instance.blocks()}
-        for step, move in enumerate(plan.moves):
-            move = BlockMove(block=canonical_block(move.block), source=canonical_stack(move.source),
-                             dest=canonical_stack(move.dest))
-            try:
-                state = apply_move(state, move, blocks)
-            except IllegalAction as err:
-                return Verdict.fail(err.code, f"move {step + 1} ({_move_text(move.block, move.source, move.dest)}): "
-                                    f"{err.message}", step=step)
-        goal = tuple(tuple(canonical_block(b) for b in s) for s in instance.goal_stacks())
-        for k, (have, want) in enumerate(zip(state, goal, strict=True)):
-            if have != want:
-                return Verdict.fail(
-                    "goal_not_reached",
-                    f"after {len(plan.moves)} moves stack{k + 1} is {' '.join(have) or '(empty)'}, "
-                    f"the goal is {' '.join(want) or '(empty)'}",
-                    step=len(plan.moves) - 1 if plan.moves else None,
-                )
-        return Verdict.ok(f"goal reached in {len(plan.moves)} moves", cost=float(len(plan.moves)))
+        return validate_strict(instance, plan)
 
     def check_paper(self, instance: BlocksworldInstance, text: str) -> Verdict:
         """The released checker on the raw response (csp.tasks.blocksworld.paper)."""
@@ -338,7 +223,7 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
         budget = _DEFAULT_OFFLINE_S if budget_s is None else budget_s
         result = search.solve(_to_ints(instance.initial), _to_ints(instance.goal_stacks()), time_limit=budget)
         assert result.moves is not None and result.cost is not None
-        answer = "\n".join(_move_text(chr(ord("A") + b), s + 1, d + 1) for b, s, d in result.moves)
+        answer = "\n".join(move_text(chr(ord("A") + b), s + 1, d + 1) for b, s, d in result.moves)
         method = ("A* with an admissible bound (misplaced blocks, forced second moves, precedence "
                   "deadlock cycles): no open node below the plan length" if result.proven else
                   "admissible bound: least f-value left open by A* (misplaced blocks, forced second "
@@ -350,9 +235,9 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
     def format_answer(self, instance: BlocksworldInstance, plan: BlocksworldPlan) -> str:
         lines = []
         for m in plan.moves:
-            src = _stack_index(m.source, instance.n_stacks)
-            dst = _stack_index(m.dest, instance.n_stacks)
-            lines.append(_move_text(m.block, src + 1 if src is not None else m.source,
+            src = stack_index(m.source, instance.n_stacks)
+            dst = stack_index(m.dest, instance.n_stacks)
+            lines.append(move_text(m.block, src + 1 if src is not None else m.source,
                                     dst + 1 if dst is not None else m.dest))
         return "\n".join(lines)
 
@@ -367,7 +252,7 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
                 continue
             for d in range(len(state)):
                 if d != s:
-                    actions.append(Action(text=_move_text(stack[-1], s + 1, d + 1), data=(stack[-1], s + 1, d + 1)))
+                    actions.append(Action(text=move_text(stack[-1], s + 1, d + 1), data=(stack[-1], s + 1, d + 1)))
         return actions
 
     def apply_step(self, instance: BlocksworldInstance, state: Stacks, actions: list[Action]) -> Stacks:
@@ -395,10 +280,10 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
         n = len(instance.initial)
         steps = []
         for m in plan.moves:
-            src, dst = _stack_index(m.source, n), _stack_index(m.dest, n)
+            src, dst = stack_index(m.source, n), stack_index(m.dest, n)
             src_t = src + 1 if src is not None else m.source
             dst_t = dst + 1 if dst is not None else m.dest
-            steps.append([Action(text=_move_text(m.block, src_t, dst_t), data=(m.block, src_t, dst_t))])
+            steps.append([Action(text=move_text(m.block, src_t, dst_t), data=(m.block, src_t, dst_t))])
         return steps
 
 
