@@ -151,8 +151,6 @@ FAMILY_IMPORTS_ALLOWED: dict[tuple[str, str], str] = {
     ("csp.recorded.reading", "csp.tasks.pddl"): "PlanBench's recorded answers are read as PDDL actions",
     ("csp.tasks.boxnet_v2", "csp.tasks.boxnet"): "BoxNet v2 is BoxNet's rules with its own grid",
     ("csp.tasks.boxnet_v2", "csp.tasks.gridworld"): "BoxNet v2 reads its grid and paper checker as Gridworld's",
-    ("csp.tasks.pddl", "csp.tasks.blocksworld"): "the PDDL encoding, generator and cross-check of Blocksworld",
-    ("csp.tasks.pddl", "csp.tasks.gridworld"): "the PDDL encoding of Gridworld",
 }
 
 

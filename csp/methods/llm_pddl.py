@@ -32,8 +32,9 @@ from csp.methods.result import ExecutionRecord, MethodResult, PlannerStep, Trans
 from csp.planner_signatures import WritePddlProblem
 from csp.provenance import Role
 from csp.tasks.base import Instance, Task
+from csp.tasks.offers import EncodingError
 from csp.tasks.pddl.answer import read_action
-from csp.tasks.pddl.encoding import EncodingError, encoding_of
+from csp.tasks.pddl.encoding import encoding_of
 
 # Fast Downward's driver exit codes (driver/returncodes.py) by the reason they are.
 _REASONS = {10: "unsolvable", 11: "unsolvable", 12: "unsolvable", 20: "planner_limit", 21: "planner_limit",

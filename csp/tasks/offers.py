@@ -1,9 +1,9 @@
 """What a task family offers beyond the core contract, declared in one place: its task class's `offers`.
 
-The slots that are modules of the family (drawing, canonical mutations, published reader, benchmark)
-hold zero-argument loaders rather than the modules themselves: those modules import the family's task
-module (and a drawing imports matplotlib), so the task module names them without importing them, and
-the loader imports on first use. Each slot is typed by the Protocol its module keeps.
+The slots that are modules of the family (drawing, canonical mutations, published reader, benchmark,
+PDDL encoding) hold zero-argument loaders rather than the modules themselves: those modules import the
+family's task module (and a drawing imports matplotlib), so the task module names them without importing
+them, and the loader imports on first use. Each slot is typed by the Protocol its module keeps.
 """
 
 from __future__ import annotations
@@ -54,6 +54,44 @@ class Bench(Protocol):
 MutationHook = Callable[[Any, Any], "list[Mutation]"]  # (instance, valid plan) -> its canonical mutations
 
 
+PddlAtom = tuple[str, ...]  # a ground fact or action of PDDL: its name, then its objects
+
+
+class PddlProblem(BaseModel):
+    """One instance as a PDDL problem, in its parts (csp.tasks.pddl writes the problem file)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    name: str
+    domain: str
+    objects: dict[str, list[str]] = Field(description="type -> its objects, types and objects in written order")
+    init: list[PddlAtom]
+    goal: list[PddlAtom]
+
+
+class EncodingError(ValueError):
+    """A PDDL plan that does not map back to the family's answer (an action the encoding does not have)."""
+
+
+@runtime_checkable
+class PddlEncoding(Protocol):
+    """A family's faithful PDDL encoding (LLM+P plans over it): every plan of an instance's problem is a valid
+    answer at the same cost, and every valid answer a plan."""
+
+    def domain(self) -> str:
+        """The domain text."""
+
+    def problem(self, instance: Any) -> PddlProblem:
+        """The problem of one instance."""
+
+    def answer(self, instance: Any, plan: list[PddlAtom]) -> str:
+        """A plan of the domain as the family's answer text, wrapped in <<< >>> (EncodingError if it does not map)."""
+
+    def steps(self, instance: Any, plan: Any) -> list[PddlAtom]:
+        """A plan of the family as actions of the domain, legal in PDDL exactly where its steps are legal natively
+        (read step by step in the family's own state, up to the first illegal step)."""
+
+
 class PaperReading(BaseModel):
     """A task's released evaluation, as far as it chooses the texts its checker reads
     (csp.published.paper.reading applies it)."""
@@ -91,6 +129,7 @@ class FamilyOffers:
     mutations: Callable[[], MutationHook] | None = None  # loads the canonical mutations, for the contract test
     published: Callable[[], PublishedReader] | None = None  # loads the reader of the paper's published data set
     bench: Callable[[], Bench] | None = None  # loads the family's own benchmark
+    pddl_encoding: Callable[[], PddlEncoding] | None = None  # loads the family's faithful PDDL encoding
     paper_reading: PaperReading | None = None  # which texts the paper's released evaluation hands its checker
     published_figures: PublishedFigures | None = None  # the family's row of the paper's Table I
 

@@ -15,13 +15,15 @@ from csp.methods import build_method
 from csp.methods.llm_pddl import LlmPlusP, planner_dir, planner_reason
 from csp.methods.planning import MethodDoesNotApply
 from csp.tasks.base import all_task_names, get_task
+from csp.tasks.offers import EncodingError
 from csp.tasks.pddl.encoding import encoding_of
-from csp.tasks.pddl.encodings.gridworld import ENCODING as GRID_ENCODING
 from csp.tasks.store import load_instances
 
 ENCODED = [t for t in all_task_names() if encoding_of(get_task(t)) is not None]
 NOT_ENCODED = [t for t in all_task_names() if t not in ENCODED]
 GRID = get_task("gridworld")
+GRID_ENCODING = encoding_of(GRID)
+assert GRID_ENCODING is not None
 GRID_I = load_instances("gridworld")[0]
 GOOD = GRID_ENCODING.problem(GRID_I)
 BIG = GRID_ENCODING.problem(GRID_I.model_copy(update={
@@ -75,8 +77,7 @@ def test_each_failure_of_the_problem_is_a_reason_code(pddl, settings, reason, sa
 
 
 def test_a_plan_outside_the_encoding_is_a_wrong_encoding(monkeypatch):
-    monkeypatch.setattr(type(GRID_ENCODING), "answer", lambda *_: (_ for _ in ()).throw(
-        __import__("csp.tasks.pddl.encoding", fromlist=["EncodingError"]).EncodingError("not a cell")))
+    monkeypatch.setattr(type(GRID_ENCODING), "answer", lambda *_: (_ for _ in ()).throw(EncodingError("not a cell")))
     assert scripted(GOOD).stop_reason == "wrong_encoding"
 
 

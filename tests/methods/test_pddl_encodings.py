@@ -3,39 +3,30 @@ domain's actions, is a valid PDDL plan of the encoded problem, and maps back to 
 
 from __future__ import annotations
 
-import itertools
-import json
-
 import pytest
 
-from csp.tasks.base import get_task
-from csp.tasks.pddl.encodings.blocksworld import ENCODING as BLOCKS
-from csp.tasks.pddl.encodings.gridworld import ENCODING as GRID
-from csp.tasks.pddl.encodings.gridworld import cell_object
-from csp.tasks.pddl.generators.blocksworld import pddl_steps
-from csp.tasks.pddl.models import GroundAction
+from csp.tasks.base import all_task_names, get_task
+from csp.tasks.offers import PddlEncoding
+from csp.tasks.pddl.encoding import encoding_of
 from csp.tasks.pddl.reader import read
 from csp.tasks.pddl.validator import validate
 from csp.tasks.store import load_instances
 
 
-def grid_actions(instance) -> list[GroundAction]:
-    cells = json.loads(instance.reference.answer)
-    return [GroundAction(name="move", args=(cell_object(a), cell_object(b))) for a, b in itertools.pairwise(cells)]
-
-
-def blocks_actions(instance) -> list[GroundAction]:
-    plan = get_task("blocksworld").parse(instance.reference.answer)
-    return pddl_steps(instance, [(m.block, int(m.source), int(m.dest)) for m in plan.moves])
-
-
-@pytest.mark.parametrize(("name", "encoding", "actions"), [("gridworld", GRID, grid_actions),
-                                                          ("blocksworld", BLOCKS, blocks_actions)])
-def test_reference_plans_are_pddl_plans_and_map_back_at_the_same_cost(name, encoding, actions):
+@pytest.mark.parametrize("name", ["gridworld", "blocksworld"])
+def test_reference_plans_are_pddl_plans_and_map_back_at_the_same_cost(name):
     task = get_task(name)
+    encoding = encoding_of(task)
+    assert encoding is not None
     for instance in load_instances(name)[::35]:  # one instance of every fifth tier
         domain, problem = read(encoding.domain(), encoding.problem(instance))
-        steps = actions(instance)
+        steps = encoding.steps(instance, task.parse(instance.reference.answer))
         assert validate(domain, problem, steps).valid, instance.id
         verdict = task.check(instance, encoding.answer(instance, steps))
         assert verdict.valid and verdict.metrics["cost"] == instance.reference.cost == len(steps), instance.id
+
+
+def test_blocksworld_and_gridworld_offer_an_encoding_that_keeps_the_protocol_of_its_slot():
+    offering = {name: load for name in all_task_names() if (load := get_task(name).offers.pddl_encoding) is not None}
+    assert sorted(offering) == ["blocksworld", "gridworld"]
+    assert all(isinstance(load(), PddlEncoding) for load in offering.values())

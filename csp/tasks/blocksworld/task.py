@@ -68,7 +68,7 @@ from csp.tasks.blocksworld.rules import (
     stack_index,
     validate_strict,
 )
-from csp.tasks.offers import Bench, Drawing, MutationHook, PublishedReader
+from csp.tasks.offers import Bench, Drawing, MutationHook, PddlEncoding, PublishedReader
 from csp.tasks.parsing import canonical_text, extract_answer
 
 _MOVE = re.compile(
@@ -126,6 +126,12 @@ def _bench() -> Bench:
     return bench
 
 
+def _pddl_encoding() -> PddlEncoding:
+    from csp.tasks.blocksworld import pddl
+
+    return pddl.ENCODING
+
+
 @register
 class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[BlocksworldInstance, BlocksworldPlan],
                   MysteryTask[BlocksworldInstance]):
@@ -134,7 +140,7 @@ class Blocksworld(Task[BlocksworldInstance, BlocksworldPlan], ReplayableTask[Blo
     name = "blocksworld"
     title = "Blocksworld"
     offers = FamilyOffers(
-        drawing=_drawing, mutations=_mutations, published=_published, bench=_bench,
+        drawing=_drawing, mutations=_mutations, published=_published, bench=_bench, pddl_encoding=_pddl_encoding,
         # The texts the released evaluation hands its checker (csp/tasks/blocksworld/README.md, `paper`).
         paper_reading=PaperReading(script="run_Blocksworld_RoboSteer_test.py", judges_response=True, token_limit=2000, on_timeout="empty"),
         # Table I of the paper (GPT-4o), this family's row.

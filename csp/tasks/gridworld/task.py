@@ -67,7 +67,7 @@ from csp.tasks.base import (
     register,
 )
 from csp.tasks.gridworld import paper
-from csp.tasks.offers import Drawing, MutationHook, PublishedReader
+from csp.tasks.offers import Drawing, MutationHook, PddlEncoding, PublishedReader
 from csp.tasks.parsing import canonical_text, first_json_value, read_int
 
 _CELL = re.compile(r"^\s*[Cc]\s*(-?[0-9]+)\s*,\s*(-?[0-9]+)\s*$")
@@ -174,6 +174,12 @@ def _published() -> PublishedReader:
     return published
 
 
+def _pddl_encoding() -> PddlEncoding:
+    from csp.tasks.gridworld import pddl
+
+    return pddl.ENCODING
+
+
 @register
 class Gridworld(Task[GridworldInstance, GridworldPlan], ReplayableTask[GridworldInstance, GridworldPlan],
                 MysteryTask[GridworldInstance]):
@@ -182,7 +188,7 @@ class Gridworld(Task[GridworldInstance, GridworldPlan], ReplayableTask[Gridworld
     name = "gridworld"
     title = "Gridworld"
     offers = FamilyOffers(
-        drawing=_drawing, mutations=_mutations, published=_published,
+        drawing=_drawing, mutations=_mutations, published=_published, pddl_encoding=_pddl_encoding,
         # The texts the released evaluation hands its checker (csp/tasks/gridworld/README.md, `paper`).
         paper_reading=PaperReading(script="run_Gridworld_RoboSteer_test.py", judges_response=True, token_limit=8000, on_timeout="response"),
         # Table I of the paper (GPT-4o), this family's row.

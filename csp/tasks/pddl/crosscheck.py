@@ -7,11 +7,14 @@ from __future__ import annotations
 import argparse
 import random
 import sys
+from collections.abc import Sequence
+from typing import Protocol, runtime_checkable
 
 from pydantic import BaseModel, Field
 
-from csp.tasks.base import UnknownTask, get_task
+from csp.tasks.base import ParseError, Reference, UnknownTask, get_task
 from csp.tasks.pddl.answer import PddlPlan
+from csp.tasks.pddl.encoding import encoding_of
 from csp.tasks.pddl.family import PddlInstance, PddlTask
 from csp.tasks.pddl.models import GroundAction
 from csp.tasks.pddl.mutations import KINDS, mutate
@@ -73,29 +76,59 @@ def crosscheck(task: PddlTask, mutations_per_kind: int = 1, seed: int = 0, limit
     return report
 
 
+@runtime_checkable
+class _Move(Protocol):
+    """One move of a native Blocksworld plan, as the cross-check reads it."""
+
+    block: str
+    source: str
+    dest: str
+
+
+@runtime_checkable
+class _NativePlan(Protocol):
+    """A native Blocksworld plan, as the cross-check reads it (the family is reached through the registry)."""
+
+    @property
+    def moves(self) -> Sequence[_Move]: ...
+
+
+@runtime_checkable
+class _NativeInstance(Protocol):
+    """A native Blocksworld instance, as the cross-check reads it."""
+
+    reference: Reference | None
+
+    def blocks(self) -> list[str]: ...
+
+    def goal_stacks(self) -> tuple[tuple[str, ...], ...]: ...
+
+
 def crosscheck_native_blocksworld(mutations: int = 12, limit: int | None = None) -> Agreement:
     """Native Blocksworld's validator, the own PDDL validator and unified-planning's on each native
-    reference and its mutations (native moves translated step by step, `pddl_steps`)."""
-    from csp.tasks.blocksworld.task import BlocksworldInstance, BlocksworldPlan
-    from csp.tasks.pddl.generators.blocksworld import pddl_steps
+    reference and its mutations (native moves carried across step by step by the family's PDDL encoding)."""
     from csp.tasks.pddl.mutations import mutate_native_moves
 
     native_task, task = get_task("blocksworld"), get_task("pddl_blocksworld")
-    assert isinstance(task, PddlTask)
+    encoding = encoding_of(native_task)
+    assert isinstance(task, PddlTask) and encoding is not None
     report = Agreement(family="pddl_blocksworld vs native blocksworld")
     for inst in instances_of(PddlInstance, task.name)[:limit]:
-        native = find_instance_of(BlocksworldInstance, "blocksworld", inst.id)
-        assert native.reference is not None
+        native = find_instance_of(native_task.instance_model, native_task.name, inst.id)
+        assert isinstance(native, _NativeInstance) and native.reference is not None
         domain, problem = task.model(inst)
         native_plan = native_task.parse(native.reference.answer)
-        assert isinstance(native_plan, BlocksworldPlan), native_plan  # a stored reference always parses
+        assert isinstance(native_plan, _NativePlan), native_plan  # a stored reference always parses
         moves = [(m.block, int(m.source), int(m.dest)) for m in native_plan.moves]
         rng = random.Random(inst.id)
         goal = [list(s) for s in native.goal_stacks()]
         plans = [moves] + [mutate_native_moves(moves, native.blocks(), goal, rng) for _ in range(mutations)]
         for k, plan in enumerate(plans):
-            truth = native_task.check(native, "\n".join(f"Move {b} from {s} to {d}" for b, s, d in plan)).valid
-            steps = pddl_steps(native, plan)
+            answer = "\n".join(f"Move {b} from {s} to {d}" for b, s, d in plan)
+            truth = native_task.check(native, answer).valid
+            parsed = native_task.parse(answer)
+            # A mutation may drop a plan's only move: no moves, no steps.
+            steps = [] if isinstance(parsed, ParseError) else encoding.steps(native, parsed)
             mine, theirs = validate(domain, problem, steps).valid, up_valid(task.domain_text, inst.problem, steps)
             agree = truth == mine == theirs
             if k == 0:

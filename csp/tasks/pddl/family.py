@@ -40,6 +40,7 @@ from csp.tasks.store import SpecError
 _KEYWORDS = {"define", "domain", "problem", "action", "parameters", "precondition", "effect", "and", "not",
              "object", "either", "types", "objects", "init", "goal", "predicates", "requirements", "constants"}
 _WORD = re.compile(r"[A-Za-z]+")
+NATIVE = "native_"  # a generator `native_<family>`: that family's instances, through its PDDL encoding
 
 
 class UnknownGenerator(SpecError):
@@ -155,22 +156,8 @@ class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPl
         from csp.tasks.pddl.generators import GENERATORS
 
         name = spec.limits_as(PddlLimits).generator
-        if name == "native_blocksworld":
-            # The native instance of the same id, in PDDL: same problem, so the same optimal cost.
-            from csp.tasks.blocksworld.task import BlocksworldInstance
-            from csp.tasks.pddl.generators.blocksworld import from_native
-            from csp.tasks.store import find_instance_of
-
-            if instance_id.startswith(("train_", "dev_")):
-                # A generated split: a fresh native problem from this split's seed (distinct from the test
-                # instances up to symmetry, as every generated split is), in PDDL.
-                from csp.tasks.base import get_task
-                from csp.tasks.store import load_spec
-
-                native = get_task("blocksworld").generate(load_spec("blocksworld"), tier, seed, instance_id)
-            else:
-                native = find_instance_of(BlocksworldInstance, "blocksworld", instance_id)
-            seed, text = native.seed, from_native(native)
+        if name is not None and name.startswith(NATIVE):
+            seed, text = _native_problem(name.removeprefix(NATIVE), tier, seed, instance_id)
         elif name in GENERATORS:
             text = GENERATORS[name](dict(spec.tier_params(tier, PddlTier).root), random.Random(seed))
         else:
@@ -257,6 +244,26 @@ class PddlTask(Task[PddlInstance, PddlPlan], ReplayableTask[PddlInstance, PddlPl
 
     def plan_steps(self, instance: PddlInstance, plan: PddlPlan) -> list[list[Action]]:
         return [[Action(text=a.text(), data=(a.name, *a.args))] for a in plan.steps]
+
+
+def _native_problem(family: str, tier: int, seed: int, instance_id: str) -> tuple[int, str]:
+    """The seed and PDDL problem of the native family's instance of the same id, through its encoding: the same
+    problem, so the same optimal cost."""
+    from csp.tasks.base import get_task
+    from csp.tasks.pddl.encoding import encoding_of
+    from csp.tasks.store import find_instance_of, load_spec
+
+    native_task = get_task(family)
+    encoding = encoding_of(native_task)
+    if encoding is None:
+        raise UnknownGenerator(f"{family} offers no PDDL encoding to generate from")
+    if instance_id.startswith(("train_", "dev_")):
+        # A generated split: a fresh native problem from this split's seed (distinct from the test
+        # instances up to symmetry, as every generated split is), in PDDL.
+        native = native_task.generate(load_spec(family), tier, seed, instance_id)
+    else:
+        native = find_instance_of(native_task.instance_model, family, instance_id)
+    return native.seed, encoding.problem(native)
 
 
 def _ground(action: Action) -> GroundAction | None:
