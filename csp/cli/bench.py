@@ -1,4 +1,4 @@
-"""`python -m csp.bench TOPIC [ARGS]`: run a benchmark: a module of `csp.bench`, `motion`, or a family's declared one."""
+"""`python -m csp.bench TOPIC [ARGS]`: run a benchmark: a module of `csp.bench` or a family's declared one."""
 
 from __future__ import annotations
 
@@ -18,12 +18,11 @@ def _module(name: str) -> Callable[[], Bench]:
 
 
 def topic_modules() -> dict[str, Callable[[], Bench]]:
-    """Topic name -> its benchmark's loader: the shared ones of csp.bench, the motion planners, each family's declared one."""
+    """Topic name -> its benchmark's loader: the shared ones of csp.bench (the motion planners' too), each family's declared one."""
     from csp.tasks.base import get_task, task_names
 
     found = {m.name: _module(f"csp.bench.{m.name}") for m in pkgutil.iter_modules(package.__path__)
              if not m.name.startswith("_")}
-    found["motion"] = _module("csp.motion.bench")
     found.update({name: load for name in task_names() if (load := get_task(name).offers.bench) is not None})
     return found
 

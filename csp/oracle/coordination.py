@@ -25,8 +25,8 @@ from csp.episode import by_text, try_step
 from csp.geometry import first_separation_violation
 from csp.geometry.visibility import rect_distance
 from csp.motion import skills
-from csp.motion.core import GEOM_TOL, MotionInstance
 from csp.tasks.base import Action, StepwiseTask
+from csp.tasks.motion_rules import GEOM_TOL, MotionInstance
 
 Waypoint = tuple[float, float, float]
 Heuristic = Callable[[str, tuple[float, float]], float]  # a lower bound on the seconds left to the goal

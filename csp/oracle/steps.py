@@ -37,12 +37,12 @@ from typing import Any, Protocol
 from csp.episode import END_STEP, read_history, try_step
 from csp.geometry import VisibilityGraph
 from csp.geometry.visibility import rect_distance
-from csp.motion.core import MotionInstance
 from csp.oracle.coordination import plan_for
 from csp.oracle.registry import responds_to
 from csp.oracle.replays import replayed, state_key
 from csp.signatures import ProposeStep, RankActions, ReviewStep
 from csp.tasks.base import Action, Instance, ReplayableTask, StepwiseTask
+from csp.tasks.motion_rules import MotionInstance
 from csp.tasks.parsing import first_json_value
 from csp.tasks.shape_formation.task import ShapeFormationInstance
 

@@ -216,8 +216,8 @@ def _blind(monkeypatch, task):
             if hasattr(shape_plan, name):
                 _forbid(monkeypatch, shape_plan, name)
     if task.name.startswith("path_"):
-        from csp.motion import core as _motion
         from csp.motion.roadmap import VisibilityPlanner
+        from csp.tasks import motion_task as _motion
 
         _forbid(monkeypatch, VisibilityPlanner, "graph")
         _forbid(monkeypatch, _motion, "plan_visibility")

@@ -8,9 +8,9 @@ import random
 import pytest
 
 from csp.episode import by_text, replay
-from csp.motion import core as motion_core
 from csp.motion import skills
 from csp.oracle import replays
+from csp.tasks import motion_rules
 from csp.tasks.base import IllegalAction, get_task
 from csp.tasks.store import load_instances
 
@@ -110,7 +110,7 @@ def test_a_steps_quick_check_agrees_with_the_full_checks_of_every_robot(task, in
             trajs = {n: list(t) for n, t in state.items()}
             for a in step:
                 trajs[a.robot] = [*trajs[a.robot], task._target_waypoint(instance, state, a)]
-            full = (motion_core._check_obstacles(instance, trajs) or motion_core._check_separation(instance, trajs))
+            full = (motion_rules._check_obstacles(instance, trajs) or motion_rules._check_separation(instance, trajs))
             try:
                 task.apply_step(instance, state, step)
                 quick_ok = True

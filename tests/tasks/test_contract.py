@@ -202,8 +202,8 @@ def test_motion_drawings_mark_a_violation_where_the_verdict_fields_put_it_not_it
     from matplotlib.patches import Circle
 
     from csp.geometry import position_at
-    from csp.motion.core import MotionInstance, MotionPlan
-    from csp.motion.drawing import draw
+    from csp.tasks.motion_drawing import draw
+    from csp.tasks.motion_rules import MotionInstance, MotionPlan
 
     instance = per_tier("path_drones")[-1]
     plan = reference_plan("path_drones", instance)

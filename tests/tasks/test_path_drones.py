@@ -11,9 +11,9 @@ from hypothesis import strategies as st
 
 from csp.geometry import time_parameterise
 from csp.motion.bounds import gate_spacing, turn_taking_bound
-from csp.motion.core import MotionInstance, MotionRobot, motion_problem
 from csp.motion.exact import ExactPlanner
 from csp.tasks.base import Scoring, get_task
+from csp.tasks.motion_rules import MotionInstance, MotionRobot, motion_problem
 from csp.tasks.path_drones.task import DroneTier
 from csp.tasks.store import generate_instances, load_instances, load_spec
 

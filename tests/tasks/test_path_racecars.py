@@ -9,9 +9,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.geometry import position_at, segment_polygon_distance
-from csp.motion.core import MotionInstance, motion_problem
 from csp.motion.exact import ExactPlanner
 from csp.tasks.base import IllegalAction, Scoring, get_task
+from csp.tasks.motion_rules import MotionInstance, motion_problem
 from csp.tasks.path_racecars.task import RacecarTier
 from csp.tasks.store import generate_instances, load_instances, load_spec
 

@@ -1,12 +1,12 @@
 """Path-Drones: 2-8 disk drones cross a 10 x 6 m room through the single hole of a wall, which is too
 narrow for two at once, keeping d_wall from every obstacle and d_safe between drones, within T.
 
-Validator codes, parsing and scorings: see `csp.motion.core` (`obstacle_collision` covers the
+Validator codes, parsing and scorings: see `csp.tasks.motion_rules` (`obstacle_collision` covers the
 wall margin d_wall = `clearance`, `robot_collision` the drone margin d_safe = `separation`;
 `paper` equals `strict`). Cost: makespan clamped to the validated limits. Reference: exact
 tangent-graph shortest paths scheduled by prioritised space-time search (drones queue at the hole);
 lower bound: the larger of the slowest drone alone and the turn-taking bound at the hole
-(csp.motion.bounds). T and the generation rules: see `csp.motion.core.bind_time_limit`.
+(csp.motion.bounds). T and the generation rules: see `csp.tasks.motion_task.bind_time_limit`.
 """
 
 from __future__ import annotations
@@ -17,19 +17,11 @@ import shapely
 from pydantic import BaseModel, ConfigDict
 
 from csp.motion.bounds import gate_spacing, turn_taking_bound
-from csp.motion.core import (
-    GEOM_TOL,
-    SPEED_TOL,
-    TIME_TOL,
-    MotionInstance,
-    MotionRobot,
-    MotionTask,
-    bind_time_limit,
-    motion_problem,
-)
 from csp.motion.exact import ExactPlanner
 from csp.motion.scene import place_obstacles, spaced_points
 from csp.tasks.base import FamilyOffers, MysteryTask, PublishedFigures, RejectedInstance, TaskSpec, register
+from csp.tasks.motion_rules import GEOM_TOL, SPEED_TOL, TIME_TOL, MotionInstance, MotionRobot, motion_problem
+from csp.tasks.motion_task import MotionTask, bind_time_limit
 from csp.tasks.offers import Drawing, MutationHook
 
 WORKSPACE = [0.0, 0.0, 10.0, 6.0]

@@ -1,5 +1,5 @@
-"""Pictures of Path-racecars instances and plans (see `csp.motion.drawing`)."""
+"""Pictures of Path-racecars instances and plans (see `csp.tasks.motion_drawing`)."""
 
-from csp.motion.drawing import draw, duration
+from csp.tasks.motion_drawing import draw, duration
 
 __all__ = ["draw", "duration"]

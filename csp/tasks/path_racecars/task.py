@@ -1,13 +1,13 @@
 """Path-Racecars: 1-4 disk cars cross a 20 x 10 m track from the left edge to goal regions on the right
 edge, around convex obstacles in the middle band, within v_max and a time limit.
 
-Validator codes, parsing and scorings: see `csp.motion.core` (unknown_robot, missing_robot,
+Validator codes, parsing and scorings: see `csp.tasks.motion_rules` (unknown_robot, missing_robot,
 empty_trajectory, late_start, time_not_increasing, start_mismatch, goal_missed, time_limit,
 speed_limit, out_of_workspace, obstacle_collision, robot_collision; `paper` equals `strict`).
 Cost: makespan of the plan clamped to the validated limits. Reference: exact tangent-graph
 shortest paths (csp.geometry.tangent) scheduled by prioritised space-time search; lower bound:
 each car's exact shortest path / v_max, max over cars. T and the generation rules: see
-`csp.motion.core.bind_time_limit` and csp/tasks/path_racecars/README.md.
+`csp.tasks.motion_task.bind_time_limit` and csp/tasks/path_racecars/README.md.
 """
 
 from __future__ import annotations
@@ -16,9 +16,10 @@ import random
 
 from pydantic import BaseModel, ConfigDict
 
-from csp.motion.core import MotionInstance, MotionRobot, MotionTask, bind_time_limit
 from csp.motion.scene import place_obstacles, spaced_values
 from csp.tasks.base import FamilyOffers, MysteryTask, PublishedFigures, RejectedInstance, TaskSpec, register
+from csp.tasks.motion_rules import MotionInstance, MotionRobot
+from csp.tasks.motion_task import MotionTask, bind_time_limit
 from csp.tasks.offers import Drawing, MutationHook
 
 WORKSPACE = [0.0, 0.0, 20.0, 10.0]

@@ -22,7 +22,7 @@ def motion_tasks() -> list[str]:
 
 def path_tasks() -> list[str]:
     """The motion tasks of robots moving among obstacles (the shared MotionTask), which OMPL can plan too."""
-    from csp.motion.core import MotionTask
+    from csp.tasks.motion_task import MotionTask
 
     return [name for name in motion_tasks() if isinstance(get_task(name), MotionTask)]
 
@@ -55,9 +55,9 @@ def compare(names: list[str], sample: int | None, planner: str, budget: float) -
     """Exact tangent-graph paths and the full reference schedule against OMPL paths to the same goal
     points: time per instance and path length per robot."""
     from csp.geometry import path_length
-    from csp.motion.core import GEOM_TOL, MotionInstance, motion_problem
     from csp.motion.exact import ExactPlanner
     from csp.motion.ompl_planner import ompl_path
+    from csp.tasks.motion_rules import GEOM_TOL, MotionInstance, motion_problem
 
     scope = "every instance" if sample is None else f"{sample} instances per tier"
     print(f"\nexact tangent graph vs OMPL {planner} ({budget:g} s per robot), {scope}")

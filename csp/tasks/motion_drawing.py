@@ -9,8 +9,8 @@ from matplotlib.patches import Circle, Rectangle
 from matplotlib.patches import Polygon as PolygonPatch
 
 from csp.geometry import position_at
-from csp.motion.core import MotionInstance, MotionPlan
 from csp.tasks.base import Verdict
+from csp.tasks.motion_rules import MotionInstance, MotionPlan
 
 COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
 

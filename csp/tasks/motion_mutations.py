@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 
-from csp.motion.core import MotionInstance, MotionPlan
+from csp.tasks.motion_rules import MotionInstance, MotionPlan
 from csp.tasks.mutation import Mutation
 
 Trajectory = list[tuple[float, float, float]]
