@@ -145,7 +145,6 @@ FAMILY_IMPORTS_ALLOWED: dict[tuple[str, str], str] = {
     ("csp.methods.genplan", "csp.tasks.pddl"): "GenPlan writes its planner over the task's PDDL encoding",
     ("csp.methods.llm_pddl", "csp.tasks.pddl"): "LLM+P writes a PDDL problem and reads the planner's plan",
     ("csp.oracle.pddl_problem", "csp.tasks.pddl"): "the oracle's PDDL problem for LLM+P is the task's encoding",
-    ("csp.oracle.steps", "csp.tasks.shape_formation"): "the step-wise oracle's ranking rule for shape formation",
     ("csp.recorded.judge", "csp.tasks.pddl"): "PlanBench's recorded plans are judged as PDDL plans",
     ("csp.recorded.planbench_import", "csp.tasks.pddl"): "PlanBench's problems are imported as a PDDL family",
     ("csp.recorded.reading", "csp.tasks.pddl"): "PlanBench's recorded answers are read as PDDL actions",

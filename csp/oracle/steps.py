@@ -2,18 +2,19 @@
 
 Each responder gets the predictor's inputs. The oracle rebuilds the state by replaying the `history`
 input (csp.episode's text) through the task's incremental interface and ranks the candidates it is
-sent by its own rule; it never changes what the methods offer. The rule, by the instance's kind
-(lower key first; illegal candidates always last):
+sent by its own rule; it never changes what the methods offer. The rule, by the hint the task gives for the
+instance (`StepwiseTask.ranking_hint`; lower key first; illegal candidates always last):
 
-* discrete tasks (`reference prefix`): while the executed steps are a prefix of the reference plan
+* `FollowReference`, the default (`reference prefix`): while the executed steps are a prefix of the reference plan
   (`task.plan_steps` of the stored reference) its next action, or `end step` once that step is
   complete, comes first; the rest (and everything off the reference) by one-step lookahead: the
   candidate reaching no state seen before with the lowest `distance_to_goal`.
-* Shape Formation (`reference order`): the library's places are not the reference's, so the
-  reference gives the order and the target: candidates for the box earliest in the reference
+* `ReferenceOrder` (Shape Formation; `reference order`): the library's places are not the reference's,
+  so the reference gives the order and the target: candidates for the box earliest in the reference
   order that can be placed now come first, nearest the reference's place for that box first
-  (the spacing rule then keeps that box's phase for its shape). Without a reference: lookahead.
-* Path tasks, motion instances (`coordinated plan`, then `cost to go`): while the executed steps
+  (the spacing rule then keeps that box's phase for its shape). Without a reference the family
+  hints `FollowReference`, which is then lookahead.
+* `TimedPaths` (the path tasks; `coordinated plan`, then `cost to go`): while the executed steps
   follow the oracle's coordinated plan over the skill library (csp.oracle.coordination: searched
   on the instance's first request, trusted only once it has passed the task's own step checks),
   its next action comes first, as the reference's does on discrete tasks. Without a plan, or off
@@ -41,14 +42,11 @@ from csp.oracle.coordination import plan_for
 from csp.oracle.registry import responds_to
 from csp.oracle.replays import replayed, state_key
 from csp.signatures import ProposeStep, RankActions, ReviewStep
-from csp.tasks.base import Action, Instance, ReplayableTask, StepwiseTask
+from csp.tasks.base import Action, Instance, RankingHint, ReferenceOrder, ReplayableTask, StepwiseTask
 from csp.tasks.motion_rules import MotionInstance
-from csp.tasks.parsing import first_json_value
-from csp.tasks.shape_formation.task import ShapeFormationInstance
+from csp.tasks.motion_task import TimedPaths
 
 AGREE = "I Agree"
-# Instances of tasks whose library cannot hold the reference's actions: the oracle ranks by its own rule.
-_OWN_RULE = (MotionInstance, ShapeFormationInstance)
 _EPS = 1e-6
 
 
@@ -65,7 +63,8 @@ class SteppedTask(StepwiseTask[Any], Protocol):
 
 
 class _Situation:
-    """Where a request stands: the state, the states passed, the executed and partial steps, the legal actions."""
+    """Where a request stands: the state, the states passed, the executed and partial steps, the legal actions,
+    and the task's ranking hint for the instance."""
 
     def __init__(self, task: SteppedTask, instance: Instance, history: str):
         done_texts, partial_texts = read_history(history)
@@ -76,6 +75,7 @@ class _Situation:
         self.done = [list(step) for step in known.done]
         self.partial = [self.legal[t] for t in partial_texts if t in self.legal]
         self.partial_state: tuple[list[str], Any] | None = None  # the partial's texts and its state (motion)
+        self.hint: RankingHint = task.ranking_hint(instance)
 
 
 @responds_to(RankActions)
@@ -104,12 +104,13 @@ def review_step(task: SteppedTask, instance: Instance, *, history: str, proposed
 def planned_next(task: SteppedTask, instance: Instance, situation: _Situation) -> list[Action] | None:
     """The step the oracle follows next: on a path instance its coordinated plan's, on a discrete task the
     reference's, while the executed steps follow that plan; None elsewhere and off the plan."""
-    if isinstance(instance, MotionInstance):
-        steps = plan_for(task, instance, lambda robot, p: _path_length(instance, robot, p) / instance.v_max,
-                         task.step_limit)
-        return None if steps is None else _next_of(steps, situation)
-    if isinstance(instance, _OWN_RULE):
-        return None
+    match situation.hint:
+        case TimedPaths(scene=scene):
+            steps = plan_for(task, scene, lambda robot, p: _path_length(scene, robot, p) / scene.v_max,
+                             task.step_limit)
+            return None if steps is None else _next_of(steps, situation)
+        case ReferenceOrder():
+            return None
     return reference_next(task, instance, situation)
 
 
@@ -165,7 +166,7 @@ def _after(task: SteppedTask, instance: Instance, situation: _Situation, legal: 
 
 def _partial_state(task: SteppedTask, instance: Instance, situation: _Situation) -> Any | None:
     """On a motion instance, the state after the partial step when it is legal (None otherwise, and elsewhere)."""
-    if not isinstance(instance, MotionInstance):
+    if not isinstance(situation.hint, TimedPaths):
         return None
     if situation.partial_state is None or situation.partial_state[0] != [a.text for a in situation.partial]:
         after, error = try_step(task, instance, situation.state, list(situation.partial))
@@ -180,24 +181,19 @@ def _lookahead(task: SteppedTask, instance: Instance, situation: _Situation) -> 
     return key
 
 
-def _shape_order(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
-    """Shape Formation: the reference's order of boxes, then nearness to the reference's place."""
+def _reference_order(task: SteppedTask, instance: Instance, situation: _Situation,
+                     hint: ReferenceOrder) -> Callable[[str, Any], Key]:
+    """The reference's order of what a candidate moves, then nearness to the reference's place (`ReferenceOrder`)."""
     fallback = _lookahead(task, instance, situation)
-    plan = task.parse(instance.reference.answer) if instance.reference is not None else None
-    moves = getattr(plan, "moves", None)
-    if not moves:
-        return fallback
-    order = {m.box: i for i, m in enumerate(moves)}
-    place = {m.box: m.place for m in moves}
 
     def key(text: str, after: Any) -> Key:
         if text == END_STEP:
             return (1.0, 0.0, 0.0)
-        move = first_json_value(text)
-        box = move.get("box") if isinstance(move, dict) else None
-        if box not in order:
+        position = hint.position(situation.legal[text])  # a candidate judged here is legal
+        if position is None:
             return (0.5, *fallback(text, after)[1:])
-        return (0.0, float(order[box]), math.dist(move["place"], place[box]))
+        order, distance = position
+        return (0.0, float(order), distance)
     return key
 
 
@@ -248,11 +244,12 @@ def _path_length(instance: MotionInstance, robot: str, p: tuple[float, float]) -
 
 
 def _rule(task: SteppedTask, instance: Instance, situation: _Situation) -> Callable[[str, Any], Key]:
-    """The ranking key of the instance's task (the module docstring)."""
-    if isinstance(instance, MotionInstance):
-        return _cost_to_go(task, instance, situation)
-    if isinstance(instance, ShapeFormationInstance):
-        return _shape_order(task, instance, situation)
+    """The ranking key the task's hint for the instance names (the module docstring)."""
+    match situation.hint:
+        case TimedPaths(scene=scene):
+            return _cost_to_go(task, scene, situation)
+        case ReferenceOrder() as hint:
+            return _reference_order(task, instance, situation, hint)
     return _lookahead(task, instance, situation)
 
 

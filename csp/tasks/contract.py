@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, ClassVar, Generic, Protocol, TypeVar, cast, runtime_checkable
 
 from pydantic import BaseModel
@@ -131,6 +133,27 @@ class Task(ABC, Generic[InstanceT, PlanT]):
         return cast(InstanceT, self.instance_model.model_validate(data))
 
 
+# What a step-wise family tells a ranker of its candidates (the step-wise oracle asks `ranking_hint`).
+# Dataclasses, not pydantic models: a hint may hold a function of the family's, and nothing reads one from a file.
+@dataclass(frozen=True)
+class RankingHint:
+    """How a ranker of a family's step-wise candidates should judge them; each kind is a subclass."""
+
+
+@dataclass(frozen=True)
+class FollowReference(RankingHint):
+    """The library holds the reference plan's actions: follow its steps, and off them look one step ahead."""
+
+
+@dataclass(frozen=True)
+class ReferenceOrder(RankingHint):
+    """The library holds other actions than the reference's, so the reference gives an order and a target:
+    `position` is where the reference has an action's object, its place in the reference's order and how far
+    the action puts it from the reference's place (None: the reference does not move it)."""
+
+    position: Callable[[Action], tuple[int, float] | None]
+
+
 # The optional interfaces are runtime-checkable Protocols that families also subclass explicitly: the
 # subclassing makes a family say what it offers (and a missing method fails at instantiation, since
 # the methods are abstract), while the structural isinstance check also answers for wrappers that
@@ -170,6 +193,10 @@ class StepwiseTask(Protocol[InstanceIn]):
     def describe_state(self, instance: InstanceIn, state: Any) -> str:
         """A short text of the current state for step-wise prompts."""
         return repr(state)
+
+    def ranking_hint(self, instance: InstanceIn) -> RankingHint:
+        """How a ranker of this instance's candidates should judge them; by default, by the reference's steps."""
+        return FollowReference()
 
 
 @runtime_checkable

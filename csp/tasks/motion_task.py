@@ -7,6 +7,7 @@ import json
 import math
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import BaseModel
@@ -17,7 +18,7 @@ from csp.motion.exact import ExactPlanner, plan_exact
 from csp.motion.prioritised import candidate_orders, plan_prioritised, visibility_roadmap
 from csp.motion.problem import Trajectory
 from csp.motion.roadmap import VisibilityPlanner
-from csp.tasks.contract import IllegalAction, RejectedInstance, ReplayableTask, Task
+from csp.tasks.contract import IllegalAction, RankingHint, RejectedInstance, ReplayableTask, Task
 from csp.tasks.models import Action, ParseError, Reference, Scoring, Verdict
 from csp.tasks.motion_rules import (
     GEOM_TOL,
@@ -36,6 +37,14 @@ WAIT_STEP = 0.5
 PROVEN_REL = 1e-6  # a reference is proven when its cost is within this relative distance of the bound
 T_FACTOR = 1.25  # T is this factor times the lower bound, rounded down
 FIT_MARGIN = 1.05  # the generator's reference must fit T with this factor to spare
+
+
+@dataclass(frozen=True)
+class TimedPaths(RankingHint):
+    """The candidates are timed moves of disk robots among obstacles, from a library that cannot hold the
+    reference's waypoints: judge a move by the time it costs against the shortest static paths of `scene`."""
+
+    scene: MotionInstance
 
 
 # -- reference solving -----------------------------------------------------------------------------
@@ -325,6 +334,9 @@ class MotionTask(Task[MotionInstance, MotionPlan], ReplayableTask[MotionInstance
                         continue
         rounded = {n: round_trajectory(list(t), instance.v_max, t[0][:2], 6) for n, t in state.items()}
         return format_trajectories(rounded, 6)
+
+    def ranking_hint(self, instance: MotionInstance) -> TimedPaths:
+        return TimedPaths(scene=instance)
 
     def describe_state(self, instance: MotionInstance, state) -> str:
         lines = []

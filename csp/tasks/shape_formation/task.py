@@ -79,6 +79,7 @@ from csp.tasks.base import (
     ParseError,
     Plan,
     PublishedFigures,
+    RankingHint,
     Reference,
     RejectedInstance,
     ReplayableTask,
@@ -94,6 +95,7 @@ from csp.tasks.shape_formation import exact as shape_exact
 from csp.tasks.shape_formation import plan as shape_plan
 from csp.tasks.shape_formation import slots as _shape_slots
 from csp.tasks.shape_formation.outline import Outline
+from csp.tasks.shape_formation.ranking import reference_order
 
 XY = tuple[float, float]
 COLOURS = ["red", "blue", "green", "yellow"]
@@ -858,6 +860,9 @@ class ShapeFormation(Task[ShapeFormationInstance, ShapeFormationPlan],
         return (f"time {state.time:.2f} s of {instance.t_max:g} s; gripper at {_fmt(state.gripper)}; placed: "
                 + (", ".join(f"{n} at {_fmt(where[n])}" for n, _i, _k in state.placed) or "none")
                 + "; still to move: " + (", ".join(waiting) or "none"))
+
+    def ranking_hint(self, instance: ShapeFormationInstance) -> RankingHint:
+        return reference_order(self, instance)
 
     def plan_steps(self, instance: ShapeFormationInstance, plan: ShapeFormationPlan) -> list[list[Action]]:
         """One move per step, each place matched to the candidate slot at that point."""
