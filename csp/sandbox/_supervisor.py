@@ -2,7 +2,8 @@
 
 Run as `python -s -B -c <this source> STATUS_FD UID BPF_FD REAPER CPU_S`. It forks once: the child
 becomes the program (uid UID when >= 0, the seccomp filter from BPF_FD when >= 0, then main.py run as
-`__main__` in the same, already started interpreter, so no second start-up is paid); the parent
+`__main__` in the same, already started interpreter, so no second start-up is paid, and ended without
+the interpreter's teardown, see _finish); the parent
 waits, and writes the child's own wait status, rusage and its waited-for children's CPU time (apart
 from its own) as a Python literal to STATUS_FD, a pipe the
 program cannot reach (it is closed in the child, and the parent is another uid or not dumpable).
@@ -58,6 +59,58 @@ def _run_main() -> None:
         program_frames = error.__traceback__.tb_next if error.__traceback__ is not None else None
         sys.excepthook(type(error), error.with_traceback(program_frames), program_frames)
         sys.exit(1)
+
+
+def _exit_status(error: SystemExit) -> int:
+    """The status the interpreter exits with for a SystemExit (a code that is no number printed, status 1)."""
+    if error.code is None:
+        return 0
+    if isinstance(error.code, int):
+        return error.code & 0xFF  # as the kernel keeps it
+    print(error.code, file=sys.stderr)
+    return 1
+
+
+def _release_main_globals() -> None:
+    """Drop the program's globals as the interpreter's shutdown does (underscored names first, then the
+    rest but `__builtins__`), so finalisers of objects only they hold run, and print, as they would."""
+    main = sys.modules.get("__main__")
+    namespace = getattr(main, "__dict__", {})
+    for first in (True, False):
+        for name in [n for n in namespace if n != "__builtins__" and n.startswith("_") == first]:
+            namespace[name] = None
+
+
+def _flush_open_files() -> None:
+    """Flush every open file object, text layers before the buffers under them, as their finalisers would."""
+    import _io
+    import gc
+
+    files = [o for o in gc.get_objects() if isinstance(o, _io._IOBase)]
+    text, binary = [f for f in files if isinstance(f, _io._TextIOBase)], [f for f in files if not isinstance(f, _io._TextIOBase)]
+    for handle in (sys.stdout, sys.stderr, *text, *binary):  # sys.stdout may be any object with a flush
+        try:
+            handle.flush()
+        except Exception:  # closed, detached, or a broken pipe: what its finaliser would ignore too
+            pass
+
+
+def _finish(status: int) -> None:
+    """End the program as the interpreter's shutdown would for what it can observe (non-daemon threads
+    joined, atexit handlers run, the program's globals released, open files flushed), then exit without
+    tearing the interpreter down: freeing every object one by one cost a trivial program more than its start."""
+    threading = sys.modules.get("threading")
+    try:
+        if threading is not None:
+            threading._shutdown()
+        import atexit
+
+        atexit._run_exitfuncs()
+    except SystemExit as error:
+        status = _exit_status(error)
+    _release_main_globals()
+    _flush_open_files()
+    os._exit(status)
 
 
 def _kill_descendants() -> None:
@@ -146,8 +199,12 @@ def _supervise() -> None:
             os.setresuid(uid, uid, uid)
         if bpf_fd >= 0:
             _load_filter(bpf_fd)
-        _run_main()
-        return
+        try:
+            _run_main()
+            status = 0
+        except SystemExit as error:
+            status = _exit_status(error)
+        _finish(status)
     if bpf_fd >= 0:
         os.close(bpf_fd)
     for fd in (0, 1, 2):
