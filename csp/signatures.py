@@ -12,6 +12,9 @@ import dspy
 
 Decision = Literal["return", "terminate", "continue"]
 
+# The CSP roles' earlier rounds on this instance, sent as the conversation's earlier turns (not as a field).
+CONVERSATION = "earlier rounds of this instance, as earlier turns of the conversation"
+
 
 class WritePlanner(dspy.Signature):
     """You are TaskLLM. Solve the planning question by writing one complete, self-contained Python
@@ -23,6 +26,7 @@ class WritePlanner(dspy.Signature):
     question: str = dspy.InputField(desc="the planning task, with its answer format")
     guidance: str = dspy.InputField(desc="SteerLLM's guidance for this round; empty in the first round")
     prior_rounds: str = dspy.InputField(desc="what earlier rounds tried; empty in the first round")
+    conversation: dspy.History = dspy.InputField(desc=CONVERSATION)
     reasoning: str = dspy.OutputField(desc="brief reasoning about the approach before the code")
     program: str = dspy.OutputField(desc="the complete Python program, in a ```python fenced block")
 
@@ -36,6 +40,7 @@ class WriteChecker(dspy.Signature):
     question: str = dspy.InputField(desc="the planning task")
     answer: str = dspy.InputField(desc="the answer to check")
     execution_output: str = dspy.InputField(desc="what TaskLLM's program printed")
+    conversation: dspy.History = dspy.InputField(desc=CONVERSATION)
     check_program: str = dspy.OutputField(desc="the complete checking program, in a ```python fenced block")
 
 
@@ -51,6 +56,7 @@ class Steer(dspy.Signature):
     execution_output: str = dspy.InputField(desc="stdout and stderr of TaskLLM's program")
     checker_verdict: str = dspy.InputField(desc="CheckLLM's verdict on the answer, or 'no checker'")
     complexity_summary: str = dspy.InputField(desc="the Symbolic Complexity Checker's summary")
+    conversation: dspy.History = dspy.InputField(desc=CONVERSATION)
     decision: Decision = dspy.OutputField(desc="return, terminate or continue")
     guidance: str = dspy.OutputField(desc="guidance for the next TaskLLM round; empty unless continuing")
 

@@ -8,5 +8,6 @@ scorer: ast            # ast (syntax tree) | paper (the published regex formula)
 timeout_s: 50          # per program, the paper's limit
 checker_attempts: 3
 memory_mb: 4096
+history: append        # append: each role's rounds are one conversation (earlier requests are cacheable prefixes) | latest: each request stands alone
 program: null          # path of a compiled (optimised) program to load
 allow_oracle_program: false   # true: load a program compiled with the oracle into a run of real models

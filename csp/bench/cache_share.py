@@ -3,9 +3,11 @@ per task and protocol, read from the requests as they reach a loopback server.
 
 Each task's first instance of its lowest and of its highest tier runs through `method=csp` with `model=claude`
 (Anthropic Messages) and `model=gpt4o` (OpenAI chat) against the scripted servers, which answer as the oracle but
-always steer to `continue`, so every instance makes all its rounds. The requests are replayed through a cache
-holding every earlier request's prefixes (csp.lm.cache_replay). The oracle writes short programs, so later
-rounds carry less of them than a model's would: the figures are an upper side of what a real run sees.
+always steer to `continue`, so every instance makes all its rounds, in the layout `--history` names (the CSP
+loop's `method.history`). The requests are replayed through a cache holding every earlier request's prefixes
+(csp.lm.cache_replay). The oracle writes short programs and replies, where a model's are longer: under `latest`
+later rounds then carry more text that changes, so the figures are an upper side; under `append` a model's
+replies add text each round that is new, but also lengthen the earlier rounds that later ones find cached.
 """
 
 from __future__ import annotations
@@ -36,6 +38,9 @@ class TaskShare(BaseModel):
     instances: list[str]
     share: CacheShare = Field(description="prefixes cached from the provider's minimum length on")
     stable: CacheShare = Field(description="every stable prefix cached whatever its length: what the ordering allows")
+    usd: float | None = Field(default=None, description="the input tokens' price without a prompt cache")
+    usd_cached: float | None = Field(default=None, description="their price with one: reads and writes at the "
+                                     "model's cache prices")
 
 
 def picked_ids(task: str) -> list[str]:
@@ -47,7 +52,8 @@ def picked_ids(task: str) -> list[str]:
     return list(dict.fromkeys(next(i.id for i in instances if i.tier == t) for t in (tiers[0], tiers[-1])))
 
 
-def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds: int = 3) -> TaskShare:
+def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds: int = 3,
+            history: str = "append") -> TaskShare:
     """Run the CSP loop on `ids` against the protocol's loopback server and replay its requests."""
     from csp.lm import offline_litellm
     from csp.run.compose import compose_settings
@@ -58,7 +64,8 @@ def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds
     with server_class(always_continue(oracle_responder(task))) as server:
         settings = compose_settings(f"+task={task}", f"model={CONFIG_OF[protocol]}", f"model.api_base={server.base_url}",
                                     f"model.api_key_env={KEY_ENV}", "model.cache=false", "method=csp",
-                                    f"method.max_rounds={max_rounds}", f"ids=[{','.join(ids)}]",
+                                    f"method.max_rounds={max_rounds}", f"method.history={history}",
+                                    f"ids=[{','.join(ids)}]",
                                     "runner.concurrency=1", "runner.progress=false")
         Evaluation(settings, out, echo=lambda _: None).run()
         bodies = list(server.requests)
@@ -68,12 +75,21 @@ def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds
     def count(text: str) -> int:
         return int(litellm.token_counter(model=model, text=text)) if text else 0
 
-    return TaskShare(task=task, protocol=protocol, instances=ids, share=cache_share(replay(bodies, protocol, count)),
-                     stable=cache_share(replay(bodies, protocol, count, min_tokens=1)))
+    from csp.run.bill import RoleBill, _cached_price
+
+    calls = replay(bodies, protocol, count)
+    priced = RoleBill(role="all", model=model, tokens_in=sum(c.input_tokens for c in calls),
+                      cached_tokens=sum(c.cached_tokens for c in calls),
+                      written_tokens=sum(c.written_tokens for c in calls) if protocol == "anthropic" else 0)
+    return TaskShare(task=task, protocol=protocol, instances=ids, share=cache_share(calls),
+                     stable=cache_share(replay(bodies, protocol, count, min_tokens=1)),
+                     usd=_cached_price(settings.model, priced.model_copy(update={"cached_tokens": 0, "written_tokens": 0})),
+                     usd_cached=_cached_price(settings.model, priced))
 
 
 HEADER = ("| task | protocol | instances | calls | input tokens | cacheable | rounds 2+ input | rounds 2+ cacheable "
-          "| goal | rounds 2+ stable, any length |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |")
+          "| goal | rounds 2+ stable, any length | input $ without / with cache |\n"
+          "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: |")
 
 
 def row(r: TaskShare) -> str:
@@ -81,7 +97,12 @@ def row(r: TaskShare) -> str:
     s = r.share
     goal = "met" if s.later_share >= GOAL_LATER_SHARE else "not met"
     return (f"| {r.task} | {r.protocol} | {' '.join(r.instances)} | {s.calls} | {s.input_tokens} | {s.share:.0%} | "
-            f"{s.later_input_tokens} | {s.later_share:.0%} | {goal} | {r.stable.later_share:.0%} |")
+            f"{s.later_input_tokens} | {s.later_share:.0%} | {goal} | {r.stable.later_share:.0%} | "
+            f"{_usd(r.usd)} / {_usd(r.usd_cached)} |")
+
+
+def _usd(value: float | None) -> str:
+    return "unpriced" if value is None else f"${value:.4f}"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -91,14 +112,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tasks", nargs="+", default=None, help="tasks to measure (default: every task)")
     parser.add_argument("--protocols", nargs="+", choices=list(CONFIG_OF), default=list(CONFIG_OF))
     parser.add_argument("--rounds", type=int, default=3, help="the CSP loop's max_rounds (default 3)")
+    parser.add_argument("--history", choices=["append", "latest"], default="append",
+                        help="the CSP loop's method.history: one conversation per role (default) or standalone requests")
     args = parser.parse_args(argv)
     tasks = args.tasks or task_names()
     unknown = sorted(set(tasks) - set(task_names()))
     if unknown:
         print(f"error: unknown task {unknown[0]!r}; known: {', '.join(task_names())}", file=sys.stderr)
         return 2
-    print(f"Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; goal: at least {GOAL_LATER_SHARE:.0%} of the input "
-          "tokens of rounds 2 and later.")
+    print(f"method.history={args.history}, {args.rounds} rounds. Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; "
+          f"goal: at least {GOAL_LATER_SHARE:.0%} of the input tokens of rounds 2 and later.")
     print(HEADER, flush=True)
     with tempfile.TemporaryDirectory(prefix="csp-cache-share-") as tmp:
         for task in tasks:
@@ -109,7 +132,8 @@ def main(argv: list[str] | None = None) -> int:
             ids = picked_ids(task)
             for protocol in args.protocols:
                 print(f"{task} on {protocol}: {' '.join(ids)} ...", file=sys.stderr, flush=True)
-                print(row(measure(task, protocol, ids, Path(tmp) / f"{task}-{protocol}", args.rounds)), flush=True)
+                folder = Path(tmp) / f"{task}-{protocol}"
+                print(row(measure(task, protocol, ids, folder, args.rounds, args.history)), flush=True)
     return 0
 
 

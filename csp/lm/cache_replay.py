@@ -2,9 +2,13 @@
 and the input tokens a cache holding every earlier request's prefixes would answer (requests as captured on the
 wire, or as an estimate builds them).
 
-Anthropic caches the prefix ending at each `cache_control` breakpoint a request marks; OpenAI caches any long
+Anthropic caches the prefix ending at each `cache_control` breakpoint a request marks, known by its content (the
+markers themselves aside, since a conversation's marker moves on to its newest turn); OpenAI caches any long
 enough prefix by itself, so its requests are cut where csp's stable parts end (after the system prompt and after
-the question, csp.lm.cache). A prefix is counted only from the provider's minimum cacheable length on.
+the question, csp.lm.cache), after every earlier turn of a conversation, and at the request's end when a later
+request extends it (a conversation's next round; an identical repeat, which the oracle's same answer in every
+round makes and a model's would not, is not counted). A prefix is counted only from the provider's minimum
+cacheable length on.
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from csp.lm.cache import stable_prefix_end
+from csp.lm.cache import question_turn, stable_prefix_end
 
 Protocol = Literal["anthropic", "openai"]
 
@@ -24,7 +28,7 @@ Protocol = Literal["anthropic", "openai"]
 MIN_CACHEABLE_TOKENS = 1024
 
 # A role as its signature's first output field names it on the wire.
-ROLE_BY_OUTPUT = {"program": "task", "check_program": "check", "decision": "steer", "answer": "task"}
+ROLE_BY_OUTPUT = {"program": "task", "reasoning": "task", "check_program": "check", "decision": "steer", "answer": "task"}
 
 TokenCounter = Callable[[str], int]
 
@@ -73,8 +77,9 @@ def _text(content: Any) -> str:
     return content or ""
 
 
-def _segments(body: dict[str, Any], protocol: Protocol) -> list[tuple[Any, bool]]:
-    """The request's content in wire order, each piece with whether a prefix may end after it."""
+def _segments(body: dict[str, Any], protocol: Protocol, whole: bool = False) -> list[tuple[Any, bool]]:
+    """The request's content in wire order, each piece with whether a prefix may end after it (`whole`: also
+    after the last piece, for OpenAI)."""
     out: list[tuple[Any, bool]] = []
     if protocol == "anthropic":
         system = body.get("system")
@@ -86,17 +91,24 @@ def _segments(body: dict[str, Any], protocol: Protocol) -> list[tuple[Any, bool]
             out += [((message.get("role"), part), "cache_control" in part) for part in parts]
         return out
     messages = body.get("messages", [])
-    last_user = max((i for i, m in enumerate(messages) if m.get("role") == "user"), default=-1)
+    asked = question_turn([{**m, "content": _text(m.get("content"))} for m in messages])
     for i, message in enumerate(messages):
-        text = _text(message.get("content"))
-        if message.get("role") == "system":
-            out.append(((message.get("role"), text), True))
-        elif i == last_user and stable_prefix_end(text):
-            end = stable_prefix_end(text)
-            out += [((message.get("role"), text[:end]), True), ((message.get("role"), text[end:]), False)]
-        else:
-            out.append(((message.get("role"), text), False))
+        role, text = message.get("role"), _text(message.get("content"))
+        end = stable_prefix_end(text) if i == asked else 0
+        pieces = [text[:end], text[end:]] if 0 < end < len(text) else [text]
+        for j, piece in enumerate(pieces):
+            last = i == len(messages) - 1 and j == len(pieces) - 1
+            out.append(((role, piece), whole or not last or (i == asked and j == 0)))
     return out
+
+
+def _unmarked(piece: Any) -> Any:
+    """A piece of a request as the cache knows it: its content, without a breakpoint marker."""
+    if isinstance(piece, tuple):
+        return (piece[0], _unmarked(piece[1]))
+    if isinstance(piece, dict):
+        return {k: v for k, v in piece.items() if k != "cache_control"}
+    return piece
 
 
 def _piece_text(piece: Any) -> str:
@@ -113,19 +125,20 @@ def _role(body: dict[str, Any], protocol: Protocol) -> str:
     return ROLE_BY_OUTPUT.get(field, field or "unknown")
 
 
-def wire_call(body: dict[str, Any], protocol: Protocol, count: TokenCounter) -> WireCall:
+def wire_call(body: dict[str, Any], protocol: Protocol, count: TokenCounter, whole: bool = False) -> WireCall:
     """One captured request's role, question, input tokens and cacheable prefixes (round still unset)."""
-    segments = _segments(body, protocol)
+    segments = _segments(body, protocol, whole)
     prefixes: list[Prefix] = []
     text = ""
     for i, (piece, ends) in enumerate(segments):
         text += _piece_text(piece)
         if ends:
-            prefixes.append(Prefix(wire=json.dumps([p for p, _ in segments[: i + 1]], sort_keys=True),
+            prefixes.append(Prefix(wire=json.dumps([_unmarked(p) for p, _ in segments[: i + 1]], sort_keys=True),
                                    tokens=count(text)))
-    users = [m for m in body.get("messages", []) if m.get("role") == "user"]
-    last = _text(users[-1].get("content")) if users else ""
-    return WireCall(role=_role(body, protocol), question=last[: stable_prefix_end(last)], round=0,
+    messages = body.get("messages", [])
+    asked = question_turn([{**m, "content": _text(m.get("content"))} for m in messages])
+    turn = _text(messages[asked].get("content")) if asked is not None else ""
+    return WireCall(role=_role(body, protocol), question=turn[: stable_prefix_end(turn)], round=0,
                     input_tokens=count(text), prefixes=prefixes)
 
 
@@ -135,8 +148,8 @@ def replay(bodies: list[dict[str, Any]], protocol: Protocol, count: TokenCounter
     seen: set[str] = set()
     rounds: Counter[tuple[str, str]] = Counter()
     calls = []
-    for body in bodies:
-        call = wire_call(body, protocol, count)
+    for i, body in enumerate(bodies):
+        call = wire_call(body, protocol, count, whole=protocol == "openai" and _extended(bodies, i))
         rounds[(call.role, call.question)] += 1
         call.round = rounds[(call.role, call.question)]
         eligible = [p for p in call.prefixes if p.tokens >= min_tokens]
@@ -147,17 +160,35 @@ def replay(bodies: list[dict[str, Any]], protocol: Protocol, count: TokenCounter
     return calls
 
 
-def body_of(messages: list[dict[str, Any]], protocol: Protocol) -> dict[str, Any]:
+def _extends(later: list[Any], earlier: list[Any]) -> bool:
+    return len(later) > len(earlier) and later[: len(earlier)] == earlier
+
+
+def _extended(bodies: list[dict[str, Any]], i: int) -> bool:
+    """Whether a request after the i-th starts with its messages and adds more (the next round of a conversation)."""
+    mine = bodies[i].get("messages", [])
+    return any(_extends(later.get("messages", []), mine) for later in bodies[i + 1:])
+
+
+def body_of(messages: list[dict[str, Any]], protocol: Protocol, *, extends: bool = False) -> dict[str, Any]:
     """A request body as the protocol sends chat messages: Anthropic takes the system prompt apart, with its
-    breakpoints (csp.lm.cache); OpenAI sends the messages as they are."""
+    breakpoints (csp.lm.cache; `extends`: a conversation the next round extends); OpenAI sends the messages
+    as they are."""
     if protocol == "openai":
         return {"messages": messages}
     from csp.lm.cache import with_breakpoints
 
-    marked = with_breakpoints(messages)
+    marked = with_breakpoints(messages, extends=extends)
     system = [block for m in marked if m.get("role") == "system" for block in
               (m["content"] if isinstance(m["content"], list) else [{"type": "text", "text": m["content"]}])]
     return {"system": system, "messages": [m for m in marked if m.get("role") != "system"]}
+
+
+def bodies_of(requests: list[list[dict[str, Any]]], protocol: Protocol) -> list[dict[str, Any]]:
+    """Request bodies of a role's calls in the order made, each marked as a conversation when a later call
+    extends it (its messages start with this call's messages and add more)."""
+    return [body_of(messages, protocol, extends=any(_extends(later, messages) for later in requests[i + 1:]))
+            for i, messages in enumerate(requests)]
 
 
 def cache_share(calls: list[WireCall]) -> CacheShare:

@@ -10,6 +10,13 @@ guidance. In the last round nothing can change the outcome, so the answer is acc
 checking or steering (with `max_rounds=1` this is exactly the Code Answer baseline plus the
 sandbox).
 
+`history` is how each role sees earlier rounds. `append` (the default): each role holds one conversation
+per instance, and every round's request is the previous round's request followed by the role's reply
+(programs clipped as below) and the new round's material, so the previous request is a byte-identical
+prefix a provider's prompt cache serves; the question is sent once, in the first turn. `latest`: each
+request stands alone, TaskLLM reading earlier rounds as a clipped summary (`prior_rounds`), CheckLLM
+and SteerLLM this round only.
+
 `checker="validator"` is an upper-bound variant, never the method itself: SteerLLM is given the
 task's own validator verdict in place of CheckLLM's (it needs the instance, so it only runs
 where the runner passes `problem`).
@@ -17,12 +24,14 @@ where the runner passes `problem`).
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+import logging
+from typing import Any, ClassVar, Literal
 
 import dspy
 
 from csp import sandbox
 from csp.complexity import ScorerName, score_program
+from csp.lm.cache import extended_conversation, extending
 from csp.methods.base import answer_from, extract_code, short
 from csp.methods.registry import register_method
 from csp.methods.result import (
@@ -40,6 +49,40 @@ from csp.signatures import Steer, WriteChecker, WritePlanner
 from csp.tasks.base import Instance, Task
 
 NO_CHECKER = "no checker"
+HistoryLayout = Literal["append", "latest"]
+PROGRAM_CLIP, NOTE_CLIP = 1200, 600  # characters of an earlier round's program and of its reasoning or guidance
+
+
+class _AskedInConversation(logging.Filter):
+    """Drops DSPy's missing-input warning for a conversation's later turns: the question is in its first turn."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not (extending() and record.getMessage().startswith("Not all input fields were provided"))
+
+
+logging.getLogger("dspy.predict.predict").addFilter(_AskedInConversation())
+
+
+class Conversation:
+    """One role's requests on one instance: standing alone (`latest`), or one conversation that each call extends."""
+
+    def __init__(self, predictor: dspy.Predict, layout: HistoryLayout):
+        self.predictor, self.layout = predictor, layout
+        self.turns: list[dict[str, Any]] = []
+        self._asked: dict[str, Any] = {}
+
+    def ask(self, question: str, **inputs: Any) -> Any:
+        """The role's reply to this round's inputs (the question goes in a conversation's first turn only)."""
+        if self.layout == "latest":
+            return self.predictor(question=question, conversation=dspy.History(messages=[]), **inputs)
+        self._asked = inputs if self.turns else {"question": question, **inputs}
+        with extended_conversation():
+            return self.predictor(conversation=dspy.History(messages=list(self.turns)), **self._asked)
+
+    def keep(self, **reply: Any) -> None:
+        """The reply the next call shows as this call's (appended after what this call asked)."""
+        if self.layout == "append":
+            self.turns.append({**self._asked, **reply})
 
 
 @register_method("csp")
@@ -50,7 +93,8 @@ class CodeAsSymbolicPlanner(dspy.Module):
 
     def __init__(self, task: Task, *, max_rounds: int = 3, use_checker: bool = True, use_complexity: bool = True,
                  scorer: ScorerName = "ast", timeout_s: float = 50.0, checker_attempts: int = 3,
-                 memory_mb: int = 4096, checker: Literal["llm", "validator"] = "llm"):
+                 memory_mb: int = 4096, checker: Literal["llm", "validator"] = "llm",
+                 history: HistoryLayout = "append"):
         super().__init__()
         if max_rounds < 1:
             raise ValueError("max_rounds must be at least 1")
@@ -65,12 +109,17 @@ class CodeAsSymbolicPlanner(dspy.Module):
         if checker not in ("llm", "validator"):
             raise ValueError(f"checker must be 'llm' or 'validator', not {checker!r}")
         self.checker = checker
+        if history not in ("append", "latest"):
+            raise ValueError(f"history must be 'append' or 'latest', not {history!r}")
+        self.layout = history  # not `history`: dspy.Module keeps its calls there
         self.task_llm = dspy.Predict(self.planner_signature())
         self.check_llm = dspy.Predict(WriteChecker)
         self.steer_llm = dspy.Predict(Steer)
 
     def forward(self, question: str, problem: Instance | None = None, **_: object) -> MethodResult:
         trace = Transcript()
+        planner, steerer = Conversation(self.task_llm, self.layout), Conversation(self.steer_llm, self.layout)
+        checker = Conversation(self.check_llm, self.layout)
         guidance, prior = "", ""
         answer = response_text = ""
         program_output: str | None = None
@@ -78,7 +127,12 @@ class CodeAsSymbolicPlanner(dspy.Module):
         rounds = 0
         for rnd in range(self.max_rounds):
             rounds = rnd + 1
-            generated = self.task_llm(question=question, guidance=guidance, prior_rounds=prior)
+            if self.layout == "latest":
+                generated = planner.ask(question, guidance=guidance, prior_rounds=prior)
+            else:
+                generated = planner.ask(question, **({"guidance": guidance} if rnd else {}))
+            planner.keep(reasoning=short(generated.reasoning, NOTE_CLIP),
+                         program=short(generated.program, PROGRAM_CLIP) or "(no code)")
             response_text = f"{generated.reasoning or ''}\n{generated.program or ''}".strip()
             code = extract_code(generated.program) or extract_code(generated.reasoning)
             execution = None
@@ -101,14 +155,15 @@ class CodeAsSymbolicPlanner(dspy.Module):
             elif self.checker == "validator":
                 verdict = self._validator_verdict(problem, answer, trace, rnd)
             else:
-                verdict = self._check(question, answer, execution_text, trace, rnd)
+                verdict = self._check(checker, question, answer, execution_text, trace, rnd)
             complexity = "(complexity checker disabled)"
             if self.use_complexity:
                 report = score_program(code or "", self.scorer) if code else None
                 complexity = report.summary if report else "TaskLLM wrote no code. The answer was not computed."
                 trace.append(ComplexityCheck(round=rnd, report=report))
-            steer = self.steer_llm(question=question, answer=short(answer, 3000), execution_output=execution_text,
-                                   checker_verdict=verdict, complexity_summary=complexity)
+            steer = steerer.ask(question, answer=short(answer, 3000), execution_output=execution_text,
+                                checker_verdict=verdict, complexity_summary=complexity)
+            steerer.keep(decision=steer.decision, guidance=steer.guidance or "")
             decision = (steer.decision or "continue").strip().lower()
             trace.append(SteerDecision(round=rnd, decision=decision, guidance=steer.guidance))
             if decision == "return":
@@ -118,7 +173,8 @@ class CodeAsSymbolicPlanner(dspy.Module):
                 stop_reason = "terminated"
                 break
             guidance = steer.guidance or ""
-            prior += f"Round {rnd + 1} program:\n{short(code, 1200) or '(no code)'}\nGuidance given: {short(guidance, 600)}\n"
+            prior += (f"Round {rnd + 1} program:\n{short(code, PROGRAM_CLIP) or '(no code)'}\n"
+                      f"Guidance given: {short(guidance, NOTE_CLIP)}\n")
         return MethodResult(answer=answer, response_text=response_text, trace=trace, program_output=program_output,
                             rounds=rounds, stop_reason=stop_reason)
 
@@ -139,10 +195,14 @@ class CodeAsSymbolicPlanner(dspy.Module):
         trace.append(ValidatorCheck(round=rnd, verdict=verdict))
         return text
 
-    def _check(self, question: str, answer: str, execution_text: str, trace: Transcript, rnd: int) -> str:
-        """CheckLLM's verdict: its program's output, asking again when it writes no code or crashes."""
+    def _check(self, checker: Conversation, question: str, answer: str, execution_text: str, trace: Transcript,
+               rnd: int) -> str:
+        """CheckLLM's verdict: its program's output, asking again when it writes no code or crashes
+        (with the same request; a conversation goes on from the last reply)."""
+        verdict = f"CheckLLM failed to produce a working checking program in {self.checker_attempts} attempts."
+        reply = None
         for attempt in range(self.checker_attempts):
-            reply = self.check_llm(question=question, answer=short(answer, 3000), execution_output=execution_text)
+            reply = checker.ask(question, answer=short(answer, 3000), execution_output=execution_text)
             code = extract_code(reply.check_program)
             if code is None:
                 trace.append(CheckRun(round=rnd, attempt=attempt, program=code, failure="no code"))
@@ -151,5 +211,8 @@ class CodeAsSymbolicPlanner(dspy.Module):
                 sandbox.run(code, timeout_s=self.timeout_s, memory_mb=self.memory_mb, stdin=answer))
             trace.append(CheckRun(round=rnd, attempt=attempt, program=code, execution=run))
             if run.exit_code == 0 and not run.timed_out and run.stdout.strip():
-                return short(run.stdout.strip(), 2000)
-        return f"CheckLLM failed to produce a working checking program in {self.checker_attempts} attempts."
+                verdict = short(run.stdout.strip(), 2000)
+                break
+        if reply is not None:
+            checker.keep(check_program=short(reply.check_program, PROGRAM_CLIP) or "(no code)")
+        return verdict

@@ -26,7 +26,7 @@ from pydantic import BaseModel, Field
 from csp.errors import UsageError
 from csp.lm import ROLES, ModelConfig, model_facts, offline_litellm, provider_of, token_price, wire_name
 from csp.lm.cache import marks_breakpoints
-from csp.lm.cache_replay import Protocol, body_of, replay
+from csp.lm.cache_replay import Protocol, bodies_of, replay
 from csp.methods import build_method, role_of
 from csp.oracle.wire import output_fields
 from csp.run.results import RESULTS_FILE, ResultsFile
@@ -327,7 +327,7 @@ def estimate_run(settings: RunSettings, label: str) -> Bill:
             def count(text: str, model: str = config.name) -> int:
                 return int(litellm.token_counter(model=model, text=text)) if text else 0
 
-            calls = replay([body_of(b["messages"], protocol) for b in bodies[role]], protocol, count)
+            calls = replay(bodies_of([b["messages"] for b in bodies[role]], protocol), protocol, count)
             bill.cached_tokens = sum(c.cached_tokens for c in calls)
             bill.written_tokens = sum(c.written_tokens for c in calls) if protocol == "anthropic" else 0
         bill.usd = token_price(config, bill.tokens_in, bill.tokens_out)

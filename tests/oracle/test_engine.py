@@ -26,6 +26,7 @@ def inputs_for(signature, instance):
     values = {"question": TASK.prompt(instance), "history": history_text([]), "state": TASK.describe_state(instance, state),
               "candidates": legal, "legal_actions": "\n".join(legal), "feedback": "", "answer": "<<<[]>>>",
               "execution_output": "", "checker_verdict": "Incorrect: empty: no cells", "complexity_summary": "",
+              "conversation": dspy.History(messages=[]),  # the CSP roles' earlier rounds: none in the first
               # A ReAct trajectory after one tool call: its own field markers sit inside the field's text.
               "trajectory": "[[ ## thought_0 ## ]]\nRun it.\n\n[[ ## observation_0 ## ]]\n<<<[]>>>"}
     return {name: values[name] for name in signature.input_fields}
