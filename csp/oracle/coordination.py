@@ -9,10 +9,17 @@ keep `separation` from a higher robot's k skills, and, since it acts before that
 its k - 1 skills. A plan is trusted only after it has been executed through the task's own step checks
 (`legal_actions` and `apply_step` of every prefix of every step, as SayCan builds a step and HMAS-2 proposes
 it); else None, and the oracle ranks by its greedy rule.
+
+The search's cost is its checks (hundreds of thousands on an eight-drone instance), so each is read once:
+a planned robot's trajectories per route search (`_Planned`), a step's checks per node for all its skills
+(`_step_checks`), a robot's skills at a point per instance (`_Move`); a box test passes a planned robot far
+away, and the exact check keeps csp.geometry's arithmetic on the same intervals (`_violates`), so a faster
+search finds the same plan.
 """
 
 from __future__ import annotations
 
+import bisect
 import heapq
 import itertools
 import math
@@ -22,7 +29,6 @@ from collections.abc import Callable
 from typing import Any
 
 from csp.episode import by_text, try_step
-from csp.geometry import first_separation_violation
 from csp.geometry.visibility import rect_distance
 from csp.motion import skills
 from csp.tasks.base import Action, StepwiseTask
@@ -49,11 +55,6 @@ def action_text(robot: str, skill: skills.Skill) -> str:
 Stepped = list[tuple[Waypoint, ...]]
 
 
-def _at(route: Stepped, k: int) -> tuple[Waypoint, ...]:
-    """The trajectory after joint step k (it rests at the end)."""
-    return route[min(k, len(route) - 1)]
-
-
 def _moved_from(route: Stepped, k: int) -> float | None:
     """When the robot's skill of step k begins, None if it sits step k out."""
     if k >= len(route) or len(route[k]) == len(route[k - 1]):
@@ -61,13 +62,28 @@ def _moved_from(route: Stepped, k: int) -> float | None:
     return route[k - 1][-1][2]
 
 
+class _Move:
+    """A skill a robot may take from a point whatever the others do: where it ends, how long it takes, and the
+    cost-to-go estimate there (asked when first needed)."""
+
+    __slots__ = ("x", "y", "dt", "h")
+
+    def __init__(self, instance: MotionInstance, last: Waypoint, skill: skills.Skill):
+        self.x, self.y, t = skills._waypoint(instance, (last[0], last[1], 0.0), skill)
+        self.dt = t  # its duration: skills._waypoint adds it to the start time, here 0
+        self.h: float | None = None
+
+
 def _route(instance: MotionInstance, robot: str, planned: dict[str, Stepped], waiting: list[Waypoint],
-           max_steps: int, heuristic: Heuristic) -> Stepped | None:
-    """A* over (point, time, step) for `robot` against the planned robots' step checks (module docstring)."""
+           max_steps: int, heuristic: Heuristic, library: dict[tuple[str, float, float], list[_Move]]) -> Stepped | None:
+    """A* over (point, time, step) for `robot` against the planned robots' step checks (module docstring);
+    `library` keeps each robot's skills allowed at a point whatever the others do, for every search."""
     spec = instance.robots[robot]
     sep = instance.separation + skills.TOL
+    others = [_Planned(route) for route in planned.values()]
     start: tuple[Waypoint, ...] = ((spec.start[0], spec.start[1], 0.0),)
     workspace, obstacles = tuple(instance.workspace), skills._obstacles(instance)
+    limit = instance.t_max + skills.TOL
     counter = itertools.count()
     frontier: list[tuple[float, int, Stepped]] = [(heuristic(robot, (spec.start[0], spec.start[1])), next(counter), [start])]
     closed: set[tuple[float, float, int, int]] = set()
@@ -81,63 +97,192 @@ def _route(instance: MotionInstance, robot: str, planned: dict[str, Stepped], wa
             continue
         closed.add(node)
         expansions += 1
-        if rect_distance(last[:2], spec.goal) <= GEOM_TOL and _rests_clear(route, planned, sep):
+        if rect_distance(last[:2], spec.goal) <= GEOM_TOL and _rests_clear(route, others, sep):
             return route
         if k >= max_steps:
             continue
         h_here = heuristic(robot, (last[0], last[1]))
-        if any(_moved_from(other, k + 1) is not None for other in planned.values()):
+        if any(other.moved(k + 1) is not None for other in others):
             sat_out = [*route, traj]  # sit the step out while a planned robot acts in it
-            if _clear(sat_out, planned, waiting, sep, k + 1):
+            if _clear(traj, _step_checks(others, None, k + 1), waiting, sep, k + 1, None):
                 heapq.heappush(frontier, (last[2] + h_here + 1e-3, next(counter), sat_out))
-        for skill, ok in skills._static_moves(workspace, obstacles, spec.radius, instance.clearance,
-                                               tuple(spec.goal), (last[0], last[1])):
-            if not ok:
+        plan = _step_checks(others, last[2], k + 1)  # the same for every skill the robot may take in step k + 1
+        here = (robot, last[0], last[1])
+        if here not in library:
+            library[here] = [_Move(instance, last, skill) for skill, ok in skills._static_moves(
+                workspace, obstacles, spec.radius, instance.clearance, tuple(spec.goal), (last[0], last[1])) if ok]
+        for move in library[here]:
+            wp = (move.x, move.y, last[2] + move.dt)  # as skills._waypoint makes it
+            if wp[2] > limit:
                 continue
-            wp = skills._waypoint(instance, last, skill)
-            if wp[2] > instance.t_max + skills.TOL:
+            if move.h is None:  # asked when first needed, as every node asked before
+                move.h = heuristic(robot, (move.x, move.y))
+            h = move.h
+            if not (math.isfinite(h) and wp[2] + h <= limit):
                 continue
-            h = heuristic(robot, (wp[0], wp[1]))
-            if not (math.isfinite(h) and wp[2] + h <= instance.t_max + skills.TOL):
-                continue
-            moved = [*route, (*traj, wp)]
-            if _clear(moved, planned, waiting, sep, k + 1):
-                heapq.heappush(frontier, (wp[2] + h, next(counter), moved))
+            after = (*traj, wp)
+            if _clear(after, plan, waiting, sep, k + 1, last[2]):
+                heapq.heappush(frontier, (wp[2] + h, next(counter), [*route, after]))
     return None
 
 
-def _clear(mine: Stepped, planned: dict[str, Stepped], waiting: list[Waypoint], sep: float, k: int) -> bool:
-    """The checks of step k between the robot and each planned robot, the pair's trajectories resting after
-    their ends: the whole step's (both after step k, from the earlier of their skills' starts); the offer of
-    the robot's skill (against the other after step k - 1, from its start: the candidates are listed at the
-    step's start, and so is the step built the robot first); the offer of the other's next skill (against
-    the robot after step k). In step 1 the robot's skill is offered only clear of the robots not yet planned
-    (`waiting`), who rest at their starts."""
-    own = _moved_from(mine, k)
-    for other in planned.values():
-        theirs, later = _moved_from(other, k), _moved_from(other, k + 1)
-        checks = [(_at(other, k), min(t for t in (own, theirs) if t is not None))] if own is not None or \
-            theirs is not None else []
-        if own is not None:
-            checks.append((_at(other, k - 1), own))
+class _Track:
+    """A trajectory with what the checks read of it: its waypoints' times and (`boxed`) the box around each of
+    its tails, computed once for a planned robot's trajectory that thousands of nodes are checked against."""
+
+    __slots__ = ("traj", "times", "boxes", "asked")
+
+    def __init__(self, traj: tuple[Waypoint, ...], *, boxed: bool = True):
+        self.traj = traj
+        self.times = [w[2] for w in traj]
+        self.boxes: list[tuple[float, float, float, float]] = []
+        self.asked: dict[float, tuple[float, float, float, float]] = {}  # unboxed: the tails asked for so far
+        if boxed:
+            x0 = x1 = traj[-1][0]
+            y0 = y1 = traj[-1][1]
+            for x, y, _t in reversed(traj):
+                x0, x1, y0, y1 = min(x0, x), max(x1, x), min(y0, y), max(y1, y)
+                self.boxes.append((x0, y0, x1, y1))
+            self.boxes.reverse()
+
+    def tail_box(self, t_from: float) -> tuple[float, float, float, float]:
+        """The box around the waypoints from the last one before t_from (at least the last two) to the end."""
+        if not self.boxes:
+            if t_from not in self.asked:
+                self.asked[t_from] = _tail_box(self.traj, t_from)
+            return self.asked[t_from]
+        return self.boxes[max(0, min(bisect.bisect_left(self.times, t_from) - 1, len(self.times) - 2))]
+
+
+class _Planned:
+    """A planned robot's route as the checks read it: its trajectory after each step, when each step's skill
+    begins, and the box of its whole trajectory's waypoints (the last entry: every entry is a prefix of it)."""
+
+    __slots__ = ("tracks", "starts", "whole", "ends")
+
+    def __init__(self, route: Stepped):
+        made: dict[int, _Track] = {}
+        for traj in route:  # a step sat out repeats its trajectory: one track for both
+            if id(traj) not in made:
+                made[id(traj)] = _Track(traj)
+        self.tracks = [made[id(traj)] for traj in route]
+        self.starts = [None, *(_moved_from(route, k) for k in range(1, len(route)))]
+        self.whole = self.tracks[-1]
+        self.ends = [len(traj) - 1 for traj in route]  # the whole trajectory's index where entry k ends
+
+    def at(self, k: int) -> _Track:
+        """The trajectory after joint step k (it rests at the end)."""
+        return self.tracks[min(k, len(self.tracks) - 1)]
+
+    def moved(self, k: int) -> float | None:
+        """When the robot's skill of step k begins, None if it sits step k out."""
+        return self.starts[k] if k < len(self.starts) else None
+
+    def box(self, t_from: float, k: int) -> tuple[float, float, float, float]:
+        """The box of where the robot is from t_from until the end of step k (it rests after): around the
+        waypoints from the last one before t_from to the end of entry k."""
+        times, traj = self.whole.times, self.whole.traj
+        upto = self.ends[min(k, len(self.ends) - 1)]
+        first = min(upto, max(0, bisect.bisect_left(times, t_from) - 1))
+        x0 = x1 = traj[upto][0]
+        y0 = y1 = traj[upto][1]
+        for x, y, _t in traj[first:upto]:
+            x0, x1, y0, y1 = min(x0, x), max(x1, x), min(y0, y), max(y1, y)
+        return x0, y0, x1, y1
+
+
+# One planned robot's checks of a step: the box of where it is while they apply, the earliest time they read,
+# and each check's trajectory of it with the time it applies from.
+_Checks = tuple[tuple[float, float, float, float], float, list[tuple[_Track, float]]]
+
+
+def _step_checks(others: list[_Planned], own: float | None, k: int) -> list[_Checks]:
+    """The checks of step k between the robot and each planned robot, for a robot whose skill of step k begins
+    at `own` (None: it sits step k out), the pair's trajectories resting after their ends: the whole step's
+    (both after step k, from the earlier of their skills' starts); the offer of the robot's skill (against the
+    other after step k - 1, from its start: the candidates are listed at the step's start, and so is the step
+    built the robot first); the offer of the other's next skill (against the robot after step k)."""
+    found = []
+    for other in others:
+        theirs, later = other.moved(k), other.moved(k + 1)
+        checks: list[tuple[_Track, float]] = []
+        begun = [t for t in (own, theirs) if t is not None]
+        if begun:
+            checks.append((other.at(k), min(begun)))
+        if own is not None and (theirs is not None or other.at(k - 1) is not other.at(k)):
+            checks.append((other.at(k - 1), own))  # else the same check as the whole step's
         if later is not None:
-            checks.append((other[k + 1], later))
-        for traj, t_from in checks:
-            if not _apart(mine[k], traj, sep, t_from) and \
-                    first_separation_violation(mine[k], traj, sep, t_from=t_from) is not None:
+            checks.append((other.tracks[k + 1], later))
+        if checks:
+            t_min = min(t for _, t in checks)
+            found.append((other.box(t_min, k + 1), t_min, checks))
+    return found
+
+
+def _clear(mine: tuple[Waypoint, ...], checks: list[_Checks], waiting: list[Waypoint], sep: float, k: int,
+           own: float | None) -> bool:
+    """Whether the robot's trajectory after step k (`mine`, its skill begun at `own`) passes the step's
+    `checks` (`_step_checks`); in step 1 its skill is offered only clear of the robots not yet planned
+    (`waiting`), who rest at their starts. A planned robot whose check fails is asked first next time (the
+    robot's other skills of the step often fail the same way)."""
+    track = _Track(mine, boxed=False)
+    sep2 = sep * sep
+    for n, ((bx0, by0, bx1, by1), t_min, against) in enumerate(checks):
+        ax0, ay0, ax1, ay1 = track.tail_box(t_min)  # every check's positions lie in the two boxes
+        dx, dy = max(bx0 - ax1, ax0 - bx1, 0.0), max(by0 - ay1, ay0 - by1, 0.0)
+        if dx * dx + dy * dy >= sep2:
+            continue
+        for traj, t_from in against:
+            if _violates(track, traj, sep, t_from):
+                checks.insert(0, checks.pop(n))
                 return False
     if k == 1 and own is not None:
-        return all(first_separation_violation(mine[1], [start], sep) is None for start in waiting)
+        return not any(_violates(track, _Track((start,)), sep, 0.0) for start in waiting)
     return True
 
 
-def _apart(a: tuple[Waypoint, ...], b: tuple[Waypoint, ...], sep: float, t_from: float) -> bool:
-    """Whether the boxes around the two trajectories' waypoints from t_from on are `sep` apart (so no
-    separation check is needed: a robot stays inside the box of the waypoints it moves between)."""
-    ax0, ay0, ax1, ay1 = _tail_box(a, t_from)
-    bx0, by0, bx1, by1 = _tail_box(b, t_from)
-    dx, dy = max(bx0 - ax1, ax0 - bx1, 0.0), max(by0 - ay1, ay0 - by1, 0.0)
-    return dx * dx + dy * dy >= sep * sep
+def _violates(a: _Track, b: _Track, limit: float, t_from: float) -> bool:
+    """Whether the two come closer than `limit` from t_from on: `first_separation_violation(a, b, limit,
+X
+    moving_disks_min_distance, inlined: this is the search's innermost loop), the waypoints before t_from
+    skipped by bisection and each track's segment followed forward (a route's times strictly increase)."""
+    ta, tb = a.times, b.times
+    end = max(ta[-1], tb[-1])
+    ia, ib = bisect.bisect_right(ta, t_from), bisect.bisect_right(tb, t_from)
+    cuts = {t_from, max(t_from, end)}
+    cuts.update(ta[ia:bisect.bisect_left(ta, end)])
+    cuts.update(tb[ib:bisect.bisect_left(tb, end)])
+    times = sorted(cuts)
+    ia, ib = max(ia - 1, 0), max(ib - 1, 0)  # the segments t_from falls in
+    bound = limit - 1e-9
+    ax0 = ay0 = bx0 = by0 = 0.0
+    for n, t in enumerate(times if len(times) > 1 else times * 2):
+        ax, ay, ia = _followed(a, t, ia)
+        bx, by, ib = _followed(b, t, ib)
+        if n:
+            dx0, dy0 = ax0 - bx0, ay0 - by0
+            vx, vy = (ax - bx) - dx0, (ay - by) - dy0
+            vv = vx * vx + vy * vy
+            s = 0.0 if vv == 0.0 else min(1.0, max(0.0, -(dx0 * vx + dy0 * vy) / vv))
+            if math.hypot(dx0 + s * vx, dy0 + s * vy) < bound:
+                return True
+        ax0, ay0, bx0, by0 = ax, ay, bx, by
+    return False
+
+
+def _followed(track: _Track, t: float, i: int) -> tuple[float, float, int]:
+    """Where the track is at time t (csp.geometry.position_at's arithmetic) and the segment it is on, searched
+    forward from segment i (t never earlier than segment i's start)."""
+    times, traj = track.times, track.traj
+    if t <= times[0]:
+        return traj[0][0], traj[0][1], i
+    if t >= times[-1]:
+        return traj[-1][0], traj[-1][1], i
+    while times[i + 1] <= t:
+        i += 1
+    p, q = traj[i], traj[i + 1]
+    s = (t - p[2]) / (q[2] - p[2])
+    return p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), i
 
 
 def _tail_box(traj: tuple[Waypoint, ...], t_from: float) -> tuple[float, float, float, float]:
@@ -151,12 +296,13 @@ def _tail_box(traj: tuple[Waypoint, ...], t_from: float) -> tuple[float, float, 
     return x0, y0, x1, y1
 
 
-def _rests_clear(mine: Stepped, planned: dict[str, Stepped], sep: float) -> bool:
+def _rests_clear(mine: Stepped, others: list[_Planned], sep: float) -> bool:
     """Resting at its goal, the robot keeps `sep` from every step a planned robot takes after its last."""
-    for other in planned.values():
-        for j in range(len(mine), len(other)):
-            start = _moved_from(other, j)
-            if start is not None and first_separation_violation(mine[-1], other[j], sep, t_from=start) is not None:
+    track = _Track(mine[-1], boxed=False)
+    for other in others:
+        for j in range(len(mine), len(other.tracks)):
+            start = other.moved(j)
+            if start is not None and _violates(track, other.tracks[j], sep, start):
                 return False
     return True
 
@@ -214,6 +360,7 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
         return known[key]
 
     heuristic = remembered  # asked again for the same points by every order and every node
+    library: dict[tuple[str, float, float], list[_Move]] = {}
     order, tried = _first_order(instance, heuristic), set[tuple[str, ...]]()
     searched = 0
     shuffled = random.Random(instance.id)  # a fixed sequence per instance, so a run repeats
@@ -226,7 +373,7 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
         for robot in order:
             waiting: list[Waypoint] = [(instance.robots[r].start[0], instance.robots[r].start[1], 0.0)
                                        for r in order if r != robot and r not in routes]
-            route = _route(instance, robot, routes, waiting, max_steps, heuristic)
+            route = _route(instance, robot, routes, waiting, max_steps, heuristic, library)
             searched += 1
             if route is None:
                 order = [robot, *(r for r in order if r != robot)]

@@ -92,3 +92,25 @@ def test_the_ranking_puts_the_plans_action_first_and_without_a_plan_ranks_by_the
     first = texts[greedy[0]]
     after = DRONES.apply_step(CROWDED, state, [by_text(DRONES.legal_actions(CROWDED, state))[first]])
     assert sorted(greedy) == list(range(len(texts))) and key(first, after)[0] == 0.0  # a move that makes progress
+
+
+def test_the_searchs_separation_check_agrees_with_the_geometrys_on_random_trajectories():
+    import random
+
+    from csp.geometry import first_separation_violation
+
+    rng = random.Random(7)
+
+    def trajectory() -> tuple[tuple[float, float, float], ...]:
+        t, points = rng.choice([0.0, 0.5]), []
+        for _ in range(rng.randint(1, 6)):
+            points.append((round(rng.uniform(0, 4), 4), round(rng.uniform(0, 4), 4), t))
+            t += rng.choice([0.5, rng.uniform(0.1, 2.0)])
+        return tuple(points)
+
+    for _ in range(3000):
+        a, b = trajectory(), trajectory()
+        limit, t_from = rng.uniform(0.2, 1.5), rng.choice([0.0, rng.uniform(0, 6), a[-1][2], b[0][2]])
+        expected = first_separation_violation(a, b, limit, t_from=t_from) is not None
+        assert coordination._violates(coordination._Track(a), coordination._Track(b, boxed=False), limit,
+                                      t_from) is expected
