@@ -18,12 +18,14 @@ which git ignores).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import itertools
 import os
 import statistics
 import sys
 import time
 from collections import Counter, defaultdict
+from collections.abc import Iterator
 from datetime import datetime
 from pathlib import Path
 
@@ -99,8 +101,34 @@ def sample_ids(instances: list[Instance], per_tier: int) -> list[str]:
     return ids
 
 
+@contextlib.contextmanager
+def stdout_kept() -> Iterator[None]:
+    """File descriptor 1 points where it did before, however the code run inside left it.
+
+    A cell's code may swap fd 1 process-wide (boxnet3d's simulator sends pybullet's C banners to /dev/null
+    while it connects); two instances doing so in threads at once can leave fd 1 on /dev/null, and every
+    later row of the table would be lost without a word."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+    except OSError:  # no stdout to keep
+        yield
+        return
+    try:
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
 def run_cell(cell: Cell, out_dir: Path, extra: list[str]) -> tuple[CellRun, list[Instance]]:
     """Run one cell (its overrides plus `extra`) into `out_dir`; the timings and every instance of its split."""
+    with stdout_kept():
+        return _run_cell(cell, out_dir, extra)
+
+
+def _run_cell(cell: Cell, out_dir: Path, extra: list[str]) -> tuple[CellRun, list[Instance]]:
     from csp.run.compose import compose_settings
     from csp.run.evaluation import Evaluation
 

@@ -56,3 +56,14 @@ def test_the_command_samples_a_cell_and_prints_its_row_and_the_estimate(tmp_path
 def test_bad_arguments_exit_2_with_one_line(argv, capsys):
     assert grid.main(argv) == 2
     assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_a_cell_that_leaves_stdout_on_dev_null_does_not_silence_the_rows_after_it(capfd):
+    import os
+
+    with grid.stdout_kept():  # as two threads' interleaved pybullet silencers can leave it
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.close(null)
+    os.write(1, b"| the next row |\n")
+    assert capfd.readouterr().out == "| the next row |\n"
