@@ -88,9 +88,9 @@ def _block(text: str, *, mark: bool) -> dict[str, Any]:
 
 
 def with_breakpoints(messages: list[dict[str, Any]], *, extends: bool | None = None) -> list[dict[str, Any]]:
-    """The messages with a breakpoint after the system prompt and after the question; in a conversation
-    the next round extends (`extends`, by default what `extended_conversation` says), also at the end of
-    the previous round's request and at the end of this one.
+    """The messages with a breakpoint after the system prompt and after the question; in a conversation, also
+    at the end of the previous round's request; and at the end of this one when the next round extends it
+    (`extends`, by default what `extended_conversation` says).
 
     Text is only split, never changed: the concatenated text of every message is what it was. Messages already
     in content blocks (images, earlier marking) are left as they are."""
@@ -106,11 +106,11 @@ def with_breakpoints(messages: list[dict[str, Any]], *, extends: bool | None = N
         text = _text_of(out[asked]) or ""
         end = stable_prefix_end(text)
         out[asked]["content"] = [_block(text[:end], mark=True)] + ([_block(text[end:], mark=False)] if text[end:] else [])
-    if extends:
-        users = [i for i, m in enumerate(out) if m.get("role") == "user" and (asked is None or i >= asked)]
-        for i in users[-2:]:  # the previous round's request ended at the user turn before the last one
-            if i == asked or _text_of(out[i]):
-                _mark_end(out[i])
+    turns = [i for i, m in enumerate(out) if m.get("role") == "user" and i >= asked] if asked is not None else []
+    # In a conversation the previous round's request ended at the user turn before the last: read there.
+    for i in turns[-2:-1] + (turns[-1:] if extends else []):
+        if i == asked or _text_of(out[i]):
+            _mark_end(out[i])
     return out
 
 

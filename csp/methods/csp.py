@@ -25,13 +25,15 @@ where the runner passes `problem`).
 from __future__ import annotations
 
 import logging
+from contextlib import nullcontext
+from contextvars import ContextVar
 from typing import Any, ClassVar, Literal
 
 import dspy
 
 from csp import sandbox
 from csp.complexity import ScorerName, score_program
-from csp.lm.cache import extended_conversation, extending
+from csp.lm.cache import extended_conversation
 from csp.methods.base import answer_from, extract_code, short
 from csp.methods.registry import register_method
 from csp.methods.result import (
@@ -53,11 +55,14 @@ HistoryLayout = Literal["append", "latest"]
 PROGRAM_CLIP, NOTE_CLIP = 1200, 600  # characters of an earlier round's program and of its reasoning or guidance
 
 
+_CONVERSING: ContextVar[bool] = ContextVar("csp_conversing", default=False)
+
+
 class _AskedInConversation(logging.Filter):
-    """Drops DSPy's missing-input warning for a conversation's later turns: the question is in its first turn."""
+    """Drops DSPy's missing-input warning for a conversation's turns: each asks only what its round adds."""
 
     def filter(self, record: logging.LogRecord) -> bool:
-        return not (extending() and record.getMessage().startswith("Not all input fields were provided"))
+        return not (_CONVERSING.get() and record.getMessage().startswith("Not all input fields were provided"))
 
 
 logging.getLogger("dspy.predict.predict").addFilter(_AskedInConversation())
@@ -71,13 +76,18 @@ class Conversation:
         self.turns: list[dict[str, Any]] = []
         self._asked: dict[str, Any] = {}
 
-    def ask(self, question: str, **inputs: Any) -> Any:
-        """The role's reply to this round's inputs (the question goes in a conversation's first turn only)."""
+    def ask(self, question: str, *, last: bool = False, **inputs: Any) -> Any:
+        """The role's reply to this round's inputs (the question goes in a conversation's first turn only);
+        `last`: no later round extends this call, so nothing is written to the cache for one."""
         if self.layout == "latest":
             return self.predictor(question=question, conversation=dspy.History(messages=[]), **inputs)
         self._asked = inputs if self.turns else {"question": question, **inputs}
-        with extended_conversation():
-            return self.predictor(conversation=dspy.History(messages=list(self.turns)), **self._asked)
+        token = _CONVERSING.set(True)
+        try:
+            with extended_conversation() if not last else nullcontext():
+                return self.predictor(conversation=dspy.History(messages=list(self.turns)), **self._asked)
+        finally:
+            _CONVERSING.reset(token)
 
     def keep(self, **reply: Any) -> None:
         """The reply the next call shows as this call's (appended after what this call asked)."""
@@ -127,10 +137,11 @@ class CodeAsSymbolicPlanner(dspy.Module):
         rounds = 0
         for rnd in range(self.max_rounds):
             rounds = rnd + 1
+            last = rnd == self.max_rounds - 1  # CheckLLM and SteerLLM are last asked a round before
             if self.layout == "latest":
                 generated = planner.ask(question, guidance=guidance, prior_rounds=prior)
             else:
-                generated = planner.ask(question, **({"guidance": guidance} if rnd else {}))
+                generated = planner.ask(question, last=last, **({"guidance": guidance} if rnd else {}))
             planner.keep(reasoning=short(generated.reasoning, NOTE_CLIP),
                          program=short(generated.program, PROGRAM_CLIP) or "(no code)")
             response_text = f"{generated.reasoning or ''}\n{generated.program or ''}".strip()
@@ -147,7 +158,7 @@ class CodeAsSymbolicPlanner(dspy.Module):
             trace.append(ProgramRun(round=rnd, guidance=guidance, reasoning=generated.reasoning, program=code,
                                     no_code=code is None, execution=execution, answer=answer,
                                     answer_source=answer_source))
-            if rnd == self.max_rounds - 1:
+            if last:
                 break  # forced acceptance: the last round's answer stands
             execution_text = execution.as_text() if execution else "(TaskLLM wrote no code)"
             if not self.use_checker:
@@ -155,14 +166,15 @@ class CodeAsSymbolicPlanner(dspy.Module):
             elif self.checker == "validator":
                 verdict = self._validator_verdict(problem, answer, trace, rnd)
             else:
-                verdict = self._check(checker, question, answer, execution_text, trace, rnd)
+                verdict = self._check(checker, question, answer, execution_text, trace, rnd,
+                                      last=rnd == self.max_rounds - 2)
             complexity = "(complexity checker disabled)"
             if self.use_complexity:
                 report = score_program(code or "", self.scorer) if code else None
                 complexity = report.summary if report else "TaskLLM wrote no code. The answer was not computed."
                 trace.append(ComplexityCheck(round=rnd, report=report))
-            steer = steerer.ask(question, answer=short(answer, 3000), execution_output=execution_text,
-                                checker_verdict=verdict, complexity_summary=complexity)
+            steer = steerer.ask(question, last=rnd == self.max_rounds - 2, answer=short(answer, 3000),
+                                execution_output=execution_text, checker_verdict=verdict, complexity_summary=complexity)
             steerer.keep(decision=steer.decision, guidance=steer.guidance or "")
             decision = (steer.decision or "continue").strip().lower()
             trace.append(SteerDecision(round=rnd, decision=decision, guidance=steer.guidance))
@@ -196,13 +208,14 @@ class CodeAsSymbolicPlanner(dspy.Module):
         return text
 
     def _check(self, checker: Conversation, question: str, answer: str, execution_text: str, trace: Transcript,
-               rnd: int) -> str:
+               rnd: int, *, last: bool = False) -> str:
         """CheckLLM's verdict: its program's output, asking again when it writes no code or crashes
         (with the same request; a conversation goes on from the last reply)."""
         verdict = f"CheckLLM failed to produce a working checking program in {self.checker_attempts} attempts."
         reply = None
         for attempt in range(self.checker_attempts):
-            reply = checker.ask(question, answer=short(answer, 3000), execution_output=execution_text)
+            reply = checker.ask(question, last=last, answer=short(answer, 3000),
+                                execution_output=execution_text)
             code = extract_code(reply.check_program)
             if code is None:
                 trace.append(CheckRun(round=rnd, attempt=attempt, program=code, failure="no code"))

@@ -171,11 +171,17 @@ def _by_conversation(bodies, protocol):
     return groups
 
 
+def _blocks(message):
+    """A message's content blocks (a plain string is one text block to the provider)."""
+    content = message["content"]
+    return [{"type": "text", "text": content}] if isinstance(content, str) else content
+
+
 def _wire(body, protocol):
     """A request's content as sent, in order; Anthropic's breakpoint markers aside (they move to the newest turn)."""
     if protocol == "anthropic":
         return json.dumps([[_unmarked(b) for b in body["system"]],
-                           *([m["role"], [_unmarked(b) for b in m["content"]]] for m in body["messages"])])
+                           *([m["role"], [_unmarked(b) for b in _blocks(m)]] for m in body["messages"])])
     return json.dumps(body["messages"])
 
 
@@ -200,10 +206,12 @@ def test_a_conversation_marks_where_the_previous_round_ended_within_four_breakpo
         for i, body in enumerate(group):
             assert breakpoints([{"content": body["system"]}, *body["messages"]]) <= MAX_BREAKPOINTS
             assert "cache_control" in body["system"][-1] and "cache_control" in body["messages"][0]["content"][0]
-            assert "cache_control" in body["messages"][-1]["content"][-1]  # written for the next round
+            end = _blocks(body["messages"][-1])[-1]
+            # Written for the next round, except by the role's last call, which no round extends.
+            assert ("cache_control" in end) == (i < len(group) - 1) or len(body["messages"]) == 1
             if i:
                 ended = len(group[i - 1]["messages"]) - 1
-                assert "cache_control" in body["messages"][ended]["content"][-1]  # read: the previous request
+                assert "cache_control" in _blocks(body["messages"][ended])[-1]  # read: the previous request
 
 
 @pytest.mark.parametrize("config, protocol", [("claude", "anthropic"), ("gpt4o", "openai")])
