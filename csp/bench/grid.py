@@ -54,6 +54,8 @@ class CellRun(BaseModel):
     tiers: dict[str, int] = Field(description="each instance's tier, by instance id")
     solved: int
     unsolved: dict[str, int] = Field(default_factory=dict, description="strict failures by reason code")
+    why: dict[str, str] = Field(default_factory=dict, description="why the step-wise oracle left an instance "
+                                "unsolved (proven or not), by instance id")
 
     @property
     def parallelism(self) -> float:
@@ -142,7 +144,9 @@ def _run_cell(cell: Cell, out_dir: Path, extra: list[str]) -> tuple[CellRun, lis
     failed = Counter(r.strict.code or "failed" for r in records if not r.success_strict)
     return CellRun(instances=len(records), setup_s=setup, wall_s=wall,
                    seconds={r.instance_id: r.seconds for r in records}, tiers={r.instance_id: r.tier for r in records},
-                   solved=sum(r.success_strict for r in records), unsolved=dict(failed)), evaluation.all_instances
+                   solved=sum(r.success_strict for r in records), unsolved=dict(failed),
+                   why={r.instance_id: r.unsolved.line() for r in records if r.unsolved is not None}), \
+        evaluation.all_instances
 
 
 def estimate(cell: Cell, sample: CellRun, instances: list[Instance]) -> CellEstimate:
@@ -166,7 +170,8 @@ def _minutes(seconds: float) -> str:
 
 def _outcome(run: CellRun) -> str:
     failed = ", ".join(f"{n} {code}" for code, n in sorted(run.unsolved.items()))
-    return f"solved {run.solved}/{run.instances}" + (f" ({failed})" if failed else "")
+    why = "".join(f"; {instance_id} {line}" for instance_id, line in sorted(run.why.items()))
+    return f"solved {run.solved}/{run.instances}" + (f" ({failed}{why})" if failed else "")
 
 
 def main(argv: list[str]) -> int:

@@ -28,6 +28,8 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
+from pydantic import BaseModel, Field
+
 from csp.episode import by_text, try_step
 from csp.geometry.visibility import rect_distance
 from csp.motion import skills
@@ -344,9 +346,24 @@ def _skill(before: Waypoint, after: Waypoint) -> skills.Skill:
     return skills.Skill(kind="move", to=(after[0], after[1]))
 
 
+class PlanSearch(BaseModel):
+    """What the coordinated plan search of one instance did: its plan's length (None: none found), its effort."""
+
+    steps: int | None = Field(description="joint steps of the plan found, None when none was")
+    routes: int = Field(description="robot routes searched")
+    orders: int = Field(description="robot orders tried")
+    max_steps: int = Field(description="the step limit the plan was searched under")
+
+
 def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heuristic,
                 max_steps: int) -> list[list[Action]] | None:
-    """Joint steps that take every robot to its goal, checked step by step, or None when none was found.
+    """Joint steps that take every robot to its goal, checked step by step, or None when none was found."""
+    return _search(task, instance, estimate, max_steps)[0]
+
+
+def _search(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heuristic,
+            max_steps: int) -> tuple[list[list[Action]] | None, PlanSearch]:
+    """The coordinated plan (None when none was found) and what the search did.
 
     A robot whose route is not found goes first in the next order tried (adaptive priorities, after
     Bennewitz, Burgard & Thrun, 2002), an order tried before is replaced by a shuffle, for at most
@@ -364,6 +381,11 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
     order, tried = _first_order(instance, heuristic), set[tuple[str, ...]]()
     searched = 0
     shuffled = random.Random(instance.id)  # a fixed sequence per instance, so a run repeats
+
+    def effort(steps: list[list[Action]] | None) -> tuple[list[list[Action]] | None, PlanSearch]:
+        return steps, PlanSearch(steps=None if steps is None else len(steps), routes=searched, orders=len(tried),
+                                 max_steps=max_steps)
+
     while len(tried) < MAX_ORDERS and searched < MAX_ROUTES:
         if tuple(order) in tried:
             order = shuffled.sample(order, len(order))
@@ -382,12 +404,12 @@ def coordinated(task: StepwiseTask[Any], instance: MotionInstance, estimate: Heu
         else:
             steps = _steps(task, instance, routes, order)
             if steps is not None and len(steps) <= max_steps:
-                return steps
+                return effort(steps)
             order = order[1:] + order[:1]
-    return None
+    return effort(None)
 
 
-_PLANS: dict[tuple[int, int], tuple[Any, MotionInstance, list[list[Action]] | None]] = {}
+_PLANS: dict[tuple[int, int], tuple[Any, MotionInstance, list[list[Action]] | None, PlanSearch]] = {}
 _LOCK = threading.Lock()
 
 
@@ -399,9 +421,70 @@ def plan_for(task: StepwiseTask[Any], instance: MotionInstance, heuristic: Heuri
         kept = _PLANS.get(key)
     if kept is not None and kept[0] is task and kept[1] is instance:
         return kept[2]
-    steps = coordinated(task, instance, heuristic, max_steps)
+    steps, search = _search(task, instance, heuristic, max_steps)
     with _LOCK:
-        _PLANS[key] = (task, instance, steps)
+        _PLANS[key] = (task, instance, steps, search)
         while len(_PLANS) > 256:
             _PLANS.pop(next(iter(_PLANS)))
     return steps
+
+
+def search_of(task_name: str, instance: MotionInstance) -> PlanSearch | None:
+    """What the kept search of the instance did (None when it was not searched in this process, or was dropped)."""
+    with _LOCK:
+        kept = list(_PLANS.values())
+    found = [k[3] for k in kept if k[1] is instance] or \
+        [k[3] for k in kept if k[1].id == instance.id and getattr(k[0], "name", None) == task_name]
+    return found[-1] if found else None
+
+
+class LibraryBound(BaseModel):
+    """A robot's fewest moves and least travel time over its skill library to its goal, the others ignored:
+    lower bounds for any step-wise run (every move it makes is a library move from where it stands)."""
+
+    robot: str
+    moves: int | None = Field(description="fewest library moves into the goal; None: the library never reaches it")
+    seconds: float | None = Field(description="least travel time over library moves into the goal")
+
+
+def library_bounds(instance: MotionInstance) -> list[LibraryBound]:
+    """Each robot's `LibraryBound`: breadth-first (moves) and Dijkstra (seconds) over its library's points,
+    each point's moves the ones the static rules allow there (workspace and obstacles)."""
+    workspace, obstacles = tuple(instance.workspace), skills._obstacles(instance)
+    found = []
+    for robot, spec in instance.robots.items():
+        def moves_from(p: tuple[float, float], spec: Any = spec) -> list[tuple[float, float]]:
+            return [s.to for s, ok in skills._static_moves(workspace, obstacles, spec.radius, instance.clearance,
+                                                           tuple(spec.goal), p) if ok and s.to is not None]
+
+        start = (spec.start[0], spec.start[1])
+        best: dict[tuple[float, float], float] = {start: 0.0}
+        frontier: list[tuple[float, tuple[float, float]]] = [(0.0, start)]
+        fewest: int | None = None
+        fastest: float | None = None
+        while frontier:  # Dijkstra by travel time
+            t, p = heapq.heappop(frontier)
+            if t > best.get(p, math.inf):
+                continue
+            if rect_distance(p, spec.goal) <= GEOM_TOL:
+                fastest = t if fastest is None else min(fastest, t)
+                continue
+            for q in moves_from(p):
+                tq = t + max(math.dist(q, p) / instance.v_max, 1e-6)
+                if tq < best.get(q, math.inf):
+                    best[q] = tq
+                    heapq.heappush(frontier, (tq, q))
+        layer, seen, depth = [start], {start}, 0  # breadth-first by moves
+        while layer and fewest is None:
+            if any(rect_distance(p, spec.goal) <= GEOM_TOL for p in layer):
+                fewest = depth
+                break
+            nxt = []
+            for p in layer:
+                for q in moves_from(p):
+                    if q not in seen:
+                        seen.add(q)
+                        nxt.append(q)
+            layer, depth = nxt, depth + 1
+        found.append(LibraryBound(robot=robot, moves=fewest, seconds=fastest))
+    return found

@@ -34,6 +34,7 @@ from csp.lm import (
 )
 from csp.methods import MethodResult, build_method, role_of
 from csp.methods.result import recording
+from csp.oracle.shortfall import why_unsolved
 from csp.provenance import LoadedProgram, ProgramError, check_program_roles, read_program, role_models
 from csp.published.paper.reading import load_token_count
 from csp.run.closed_loop import ClosedLoop
@@ -44,7 +45,16 @@ from csp.run.results import ResultRecord
 from csp.run.selection import select
 from csp.run.settings import RunSettings
 from csp.run.transcript import InstanceTranscript, LMCall
-from csp.tasks.base import ClosedLoopTask, ConfigurableTask, Instance, Scoring, Task, Verdict, get_task
+from csp.tasks.base import (
+    ClosedLoopTask,
+    ConfigurableTask,
+    Instance,
+    Scoring,
+    StepwiseTask,
+    Task,
+    Verdict,
+    get_task,
+)
 from csp.tasks.store import benchmark_id, load_instances
 from csp.variants import VariantTask, view_of
 
@@ -229,6 +239,11 @@ class Evaluator:
             strict = view.check(instance, pred.answer, Scoring.STRICT)
             paper = paper_verdict(view, instance, pred)
         timing["validate_s"] = time.perf_counter() - t0
+        unsolved = None
+        if self.is_oracle and fault is None and trial is None and not strict.valid and \
+                getattr(self.program, "STEPWISE", False) and isinstance(self.task, StepwiseTask):
+            # Whether the limit made the instance impossible step-wise: for the results, never for the method.
+            unsolved = why_unsolved(self.task, instance, int(getattr(self.program, "max_steps", self.task.step_limit)))
         calls = [LMCall.of(role, entry) for role, lm in lms.items() for entry in lm.history]
         usage = usage_of([e for lm in lms.values() for e in lm.history])
         record = ResultRecord(
@@ -246,7 +261,7 @@ class Evaluator:
             seconds=0.0, timing=timing, error=fault.message if fault else None, fault=fault,
             benchmark_version=self.benchmark.version, instances_hash=self.benchmark.instances_hash,
             isolation=sandbox.isolation_label(),
-            extra={**pred.extra,
+            unsolved=unsolved, extra={**pred.extra,
                    **({"task_options": self.task_options} if self.task_options else {})})
         transcript = InstanceTranscript(
             instance_id=instance.id, task=self.task.name, method=self.settings.method.name,

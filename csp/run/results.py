@@ -14,6 +14,7 @@ from pydantic import BaseModel, Field
 
 from csp.faults import Fault
 from csp.lm.usage import CallSettings
+from csp.oracle.unsolved import Unsolved
 from csp.provenance import LoadedProgram, RoleModel
 from csp.run.external import RecordedOrigin
 from csp.tasks.base import Verdict
@@ -68,6 +69,8 @@ class ResultRecord(BaseModel):
                                   "isolation_label, e.g. bwrap+seccomp+cgroup-v1); None before it was recorded")
     recorded: RecordedOrigin | None = Field(default=None, description="an answer recorded elsewhere and judged "
                                             "here (not run here: no tokens, no cost); None for runs made here")
+    unsolved: Unsolved | None = Field(default=None, description="why the step-wise oracle did not solve it: "
+                                      "proven within the step limit or not (harness-side; None elsewhere)")
     extra: dict[str, Any] = Field(default_factory=dict)
 
     @property

@@ -93,6 +93,12 @@ def summary_markdown(records: list[ResultRecord], *, title: str, oracle: bool, p
             codes[record.strict.code] += 1
     if codes:
         lines += ["", "Failures by rule (strict): " + ", ".join(f"`{c}` {n}" for c, n in sorted(codes.items()))]
+    unsolved = [r for r in records if r.unsolved is not None]
+    if unsolved:  # the step-wise oracle's failures, each with whether the step limit makes it impossible
+        proven = sum(r.unsolved.proven for r in unsolved if r.unsolved is not None)
+        lines += ["", f"Unsolved by the step-wise oracle: {len(unsolved)} ({proven} proven impossible within the "
+                  "step limit):"]
+        lines += [f"- `{r.instance_id}`: {r.unsolved.line()}" for r in unsolved if r.unsolved is not None]
     if end is not None:
         lines += [line for text in end.lines() for line in ("", text)]
     return "\n".join(lines) + "\n"

@@ -67,3 +67,10 @@ def test_a_cell_that_leaves_stdout_on_dev_null_does_not_silence_the_rows_after_i
         os.close(null)
     os.write(1, b"| the next row |\n")
     assert capfd.readouterr().out == "| the next row |\n"
+
+
+def test_a_cells_outcome_says_why_the_oracle_left_an_instance_unsolved():
+    run = grid.CellRun(instances=2, setup_s=0.0, wall_s=1.0, seconds={"t7_00": 1.0, "t7_10": 1.0},
+                       tiers={"t7_00": 7, "t7_10": 7}, solved=1, unsolved={"goal_missed": 1},
+                       why={"t7_10": "not proven: no coordinated plan within 120 routes"})
+    assert grid._outcome(run) == "solved 1/2 (1 goal_missed; t7_10 not proven: no coordinated plan within 120 routes)"
