@@ -16,7 +16,9 @@ import argparse
 import os
 import sys
 import tempfile
+from collections import defaultdict
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, Field
 
@@ -24,6 +26,9 @@ from csp.lm.cache_replay import MIN_CACHEABLE_TOKENS, CacheShare, Protocol, cach
 from csp.testing.fake_anthropic import FakeAnthropicServer
 from csp.testing.fake_openai import FakeOpenAIServer, oracle_responder
 from csp.testing.multiround import always_continue
+
+if TYPE_CHECKING:
+    from csp.run.settings import RunSettings
 
 GOAL_LATER_SHARE = 0.5  # at least half of the input tokens of rounds 2 and later
 CONFIG_OF: dict[Protocol, str] = {"anthropic": "claude", "openai": "gpt4o"}
@@ -53,12 +58,16 @@ def picked_ids(task: str) -> list[str]:
 
 
 def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds: int = 3,
-            history: str = "append") -> TaskShare:
-    """Run the CSP loop on `ids` against the protocol's loopback server and replay its requests."""
-    from csp.lm import offline_litellm
+            history: str = "append", replies: str = "oracle") -> TaskShare:
+    """Run the CSP loop on `ids` and replay its requests: against the protocol's loopback server (`oracle`),
+    or against the bill's stand-in model, whose replies have the lengths the estimate assumes (`assumed`)."""
     from csp.run.compose import compose_settings
     from csp.run.evaluation import Evaluation
 
+    if replies == "assumed":
+        settings = compose_settings(f"+task={task}", f"model={CONFIG_OF[protocol]}", "method=csp",
+                                    f"method.max_rounds={max_rounds}", f"method.history={history}")
+        return _figures(task, protocol, ids, settings, _stand_in_bodies(settings, ids, protocol))
     server_class = FakeAnthropicServer if protocol == "anthropic" else FakeOpenAIServer
     os.environ.setdefault(KEY_ENV, "loopback-only")
     with server_class(always_continue(oracle_responder(task))) as server:
@@ -69,13 +78,37 @@ def measure(task: str, protocol: Protocol, ids: list[str], out: Path, max_rounds
                                     "runner.concurrency=1", "runner.progress=false")
         Evaluation(settings, out, echo=lambda _: None).run()
         bodies = list(server.requests)
+    return _figures(task, protocol, ids, settings, bodies)
+
+
+def _stand_in_bodies(settings: RunSettings, ids: list[str], protocol: Protocol) -> list[dict[str, Any]]:
+    """The request bodies the loop sends on `ids` when every reply has the estimate's assumed length (700/400/150
+    tokens for TaskLLM/CheckLLM/SteerLLM; SteerLLM always continuing), a role's calls together, in order."""
+    from csp.lm.cache_replay import bodies_of
+    from csp.run.bill import Assumptions, _dry_run
+    from csp.tasks.base import get_task
+    from csp.tasks.store import load_instances
+
+    task = get_task(settings.task.name)
+    by_id = {i.id: i for i in load_instances(settings.task.name)}
+    by_role: dict[str, list[list[dict[str, Any]]]] = defaultdict(list)
+    for instance in (by_id[i] for i in ids):
+        sent, _rounds = _dry_run(settings, Assumptions(), task.prompt(instance), instance)
+        for call in sent:
+            by_role[call.role].append([dict(m) for m in call.messages])
+    return [body for requests in by_role.values() for body in bodies_of(requests, protocol)]
+
+
+def _figures(task: str, protocol: Protocol, ids: list[str], settings: RunSettings, bodies: list[dict[str, Any]]) -> TaskShare:
+    """The replayed shares of one task's requests, and their input priced without and with the cache."""
+    from csp.lm import offline_litellm
+    from csp.run.bill import RoleBill, _cached_price
+
     litellm = offline_litellm()
     model = settings.model.name
 
     def count(text: str) -> int:
         return int(litellm.token_counter(model=model, text=text)) if text else 0
-
-    from csp.run.bill import RoleBill, _cached_price
 
     calls = replay(bodies, protocol, count)
     priced = RoleBill(role="all", model=model, tokens_in=sum(c.input_tokens for c in calls),
@@ -114,13 +147,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=3, help="the CSP loop's max_rounds (default 3)")
     parser.add_argument("--history", choices=["append", "latest"], default="append",
                         help="the CSP loop's method.history: one conversation per role (default) or standalone requests")
+    parser.add_argument("--replies", choices=["oracle", "assumed"], default="oracle",
+                        help="the oracle's short replies at the loopback servers (default), or replies of the lengths "
+                             "runner.estimate assumes (700/400/150 tokens), from its stand-in model")
     args = parser.parse_args(argv)
     tasks = args.tasks or task_names()
     unknown = sorted(set(tasks) - set(task_names()))
     if unknown:
         print(f"error: unknown task {unknown[0]!r}; known: {', '.join(task_names())}", file=sys.stderr)
         return 2
-    print(f"method.history={args.history}, {args.rounds} rounds. Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; "
+    print(f"method.history={args.history}, {args.rounds} rounds, {args.replies} replies. Prefixes cached from {MIN_CACHEABLE_TOKENS} tokens on; "
           f"goal: at least {GOAL_LATER_SHARE:.0%} of the input tokens of rounds 2 and later.")
     print(HEADER, flush=True)
     with tempfile.TemporaryDirectory(prefix="csp-cache-share-") as tmp:
@@ -133,7 +169,7 @@ def main(argv: list[str] | None = None) -> int:
             for protocol in args.protocols:
                 print(f"{task} on {protocol}: {' '.join(ids)} ...", file=sys.stderr, flush=True)
                 folder = Path(tmp) / f"{task}-{protocol}"
-                print(row(measure(task, protocol, ids, folder, args.rounds, args.history)), flush=True)
+                print(row(measure(task, protocol, ids, folder, args.rounds, args.history, args.replies)), flush=True)
     return 0
 
 

@@ -152,12 +152,21 @@ def test_the_cache_share_benchmark_prints_a_row_per_task_and_protocol(capsys):
 
     assert main(["--tasks", "gridworld", "boxnet3d", "--protocols", "openai", "--rounds", "2"]) == 0
     lines = capsys.readouterr().out.splitlines()
-    assert lines[0].startswith("method.history=append, 2 rounds. Prefixes cached from 1024 tokens on")
+    assert lines[0].startswith("method.history=append, 2 rounds, oracle replies. Prefixes cached from 1024 tokens on")
     [row] = [line for line in lines if line.startswith("| gridworld | openai |")]
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[3] == "8" and cells[8] in ("met", "not met") and cells[9].endswith("%")  # 2 instances x 4 calls
     assert cells[10].startswith("$") and " / $" in cells[10]  # the input tokens priced without and with a cache
     assert "| boxnet3d | (closed loop: not measured) |" in lines
+
+
+def test_the_benchmark_measures_replies_of_the_estimates_lengths_too(capsys):
+    from csp.bench.cache_share import main
+
+    assert main(["--tasks", "gridworld", "--protocols", "anthropic", "--rounds", "3", "--replies", "assumed"]) == 0
+    [row] = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| gridworld | anthropic |")]
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[3] == "14" and int(cells[7].rstrip("%")) > 0  # 2 instances x 7 calls; later rounds find a cache
 
 
 def _by_conversation(bodies, protocol):
