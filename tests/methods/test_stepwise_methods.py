@@ -272,7 +272,7 @@ def test_path_skill_libraries_hold_none_of_the_references_waypoints(name):
 
 
 def test_shape_formation_offers_more_than_the_references_places():
-    from csp.tasks.shape_formation.task import candidate_slots
+    from csp.tasks.shape_formation.stepwise import candidate_slots
 
     used = offered = richer = closed_instances = 0
     for inst in load_instances("shape_formation"):
@@ -314,7 +314,7 @@ def test_motion_corner_skills_keep_radius_plus_clearance_and_blocked_moves_are_n
 
 
 def test_shape_formation_keeps_one_phase_per_shape():
-    from csp.tasks.shape_formation.task import candidate_slots
+    from csp.tasks.shape_formation.stepwise import candidate_slots
 
     task = get_task("shape_formation")
     for inst in load_instances("shape_formation"):

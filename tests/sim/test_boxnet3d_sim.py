@@ -9,21 +9,15 @@ import pytest
 from PIL import Image
 
 from csp.tasks.base import ClosedLoopTask, PlanRequest, get_task
+from csp.tasks.boxnet3d.models import DONE, PickPlace, TrialOptions
+from csp.tasks.boxnet3d.rules import box_zone, problem_of
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.executor import Executor
 from csp.tasks.boxnet3d.sim.frames import FRAME_SIZE
 from csp.tasks.boxnet3d.sim.loop import run_trial
 from csp.tasks.boxnet3d.sim.perception import observe_camera, observe_state
 from csp.tasks.boxnet3d.sim.scene import Scene
-from csp.tasks.boxnet3d.task import (
-    DONE,
-    PickPlace,
-    TrialOptions,
-    box_zone,
-    problem_of,
-    reference_actions,
-    solve_request,
-)
+from csp.tasks.boxnet3d.solver import reference_actions, solve_request
 from csp.tasks.store import load_instances
 
 FROZEN = {i.id: i for i in load_instances("boxnet3d")}

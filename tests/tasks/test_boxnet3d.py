@@ -9,19 +9,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from csp.tasks.base import IllegalAction, ParseError, Scoring, get_task
+from csp.tasks.boxnet3d.models import DONE, OFF, Boxnet3dInstance, TableArm, TableBowl, TableBox, ZoneSpec
+from csp.tasks.boxnet3d.prompt import problem_from_text
+from csp.tasks.boxnet3d.rules import problem_of
 from csp.tasks.boxnet3d.sim import layout
-from csp.tasks.boxnet3d.task import (
-    DONE,
-    OFF,
-    Boxnet3dInstance,
-    TableArm,
-    TableBowl,
-    TableBox,
-    ZoneSpec,
-    problem_from_text,
-    problem_of,
-    solve_text,
-)
+from csp.tasks.boxnet3d.solver import solve_text
 from csp.tasks.store import generate_instances, load_instances, load_spec
 
 TASK = get_task("boxnet3d")

@@ -15,14 +15,8 @@ import yaml
 
 from csp.tasks.base import IllegalAction, Scoring, get_task
 from csp.tasks.shape_formation import plan as shape_plan
-from csp.tasks.shape_formation.task import (
-    ShapeFormationInstance,
-    ShapeFormationPlan,
-    ShapeFormationTier,
-    grids_of,
-    outline_of,
-    scene_of,
-)
+from csp.tasks.shape_formation.models import ShapeFormationInstance, ShapeFormationPlan, ShapeFormationTier
+from csp.tasks.shape_formation.rules import grids_of, outline_of, scene_of
 from csp.tasks.store import SpecError, load_instances, load_spec, spec_path
 
 TASK = get_task("shape_formation")

@@ -12,8 +12,9 @@ from __future__ import annotations
 import argparse
 import time
 
+from csp.tasks.boxnet3d.models import Boxnet3dInstance, Boxnet3dLimits, Boxnet3dTier
 from csp.tasks.boxnet3d.sim.loop import run_trial
-from csp.tasks.boxnet3d.task import Boxnet3dInstance, Boxnet3dLimits, Boxnet3dTier, solve_request
+from csp.tasks.boxnet3d.solver import solve_request
 from csp.tasks.store import instances_of, load_spec
 
 

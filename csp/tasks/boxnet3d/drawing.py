@@ -11,8 +11,9 @@ import math
 from matplotlib.patches import Circle, Rectangle
 
 from csp.tasks.base import Verdict
+from csp.tasks.boxnet3d.models import Boxnet3dInstance, Boxnet3dPlan
+from csp.tasks.boxnet3d.rules import apply_action, check_action, problem_of
 from csp.tasks.boxnet3d.sim import layout
-from csp.tasks.boxnet3d.task import Boxnet3dInstance, Boxnet3dPlan, apply_action, check_action, problem_of
 
 SECONDS_PER_ACTION = 1.0
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from csp.tasks.boxnet3d.task import Boxnet3dInstance, Boxnet3dPlan, PickPlace
+from csp.tasks.boxnet3d.models import Boxnet3dInstance, Boxnet3dPlan, PickPlace
 from csp.tasks.mutation import Mutation
 
 

@@ -7,15 +7,14 @@ import statistics
 import time
 
 from csp.tasks.base import Reference, Scoring, get_task
-from csp.tasks.shape_formation.task import ShapeFormationInstance, solve_reference
+from csp.tasks.shape_formation.models import ShapeFormationInstance
+from csp.tasks.shape_formation.solver import forget_solves, solve_reference
 from csp.tasks.store import instances_of
 
 
 def _solve_fresh(inst: ShapeFormationInstance) -> float:
     """Wall seconds of one reference solve, not served from the generator's cache."""
-    from csp.tasks.shape_formation import task as shape_formation
-
-    shape_formation._SOLVED.clear()
+    forget_solves()
     began = time.perf_counter()
     solve_reference(inst)
     return time.perf_counter() - began

@@ -5,16 +5,15 @@ from __future__ import annotations
 from matplotlib.patches import Circle, Polygon, Rectangle
 
 from csp.tasks.base import Verdict
-from csp.tasks.shape_formation.task import (
+from csp.tasks.shape_formation.models import (
     CircleShape,
     LineShape,
     Move,
     PolygonShape,
     ShapeFormationInstance,
     ShapeFormationPlan,
-    examine,
-    timeline,
 )
+from csp.tasks.shape_formation.rules import examine, timeline
 
 _COLOUR = {"red": "#d62728", "blue": "#1f77b4", "green": "#2ca02c", "yellow": "#e6b800"}
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from csp.tasks.mutation import Mutation
-from csp.tasks.shape_formation.task import Move, ShapeFormationInstance, ShapeFormationPlan
+from csp.tasks.shape_formation.models import Move, ShapeFormationInstance, ShapeFormationPlan
 
 
 def canonical_mutations(instance: ShapeFormationInstance, plan: ShapeFormationPlan) -> list[Mutation]:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from csp.tasks.boxnet3d.task import Boxnet3dInstance
+from csp.tasks.boxnet3d.models import Boxnet3dInstance
 from csp.tasks.store import SpecError, find_instance_of
 
 
@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     from csp.tasks.boxnet3d.sim.loop import run_trial
-    from csp.tasks.boxnet3d.task import solve_request
+    from csp.tasks.boxnet3d.solver import solve_request
 
     if args.still:
         from csp.tasks.boxnet3d.sim.frames import render_still

@@ -15,10 +15,11 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel
 
+from csp.tasks.boxnet3d.models import DONE, OFF, PickPlace, TableBox
+from csp.tasks.boxnet3d.rules import box_zone, check_action, problem_of
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.quiet import pybullet as p
 from csp.tasks.boxnet3d.sim.scene import EE_LINK, HOME, READY, Scene
-from csp.tasks.boxnet3d.task import DONE, OFF, PickPlace, TableBox, box_zone, check_action, problem_of
 
 LIFT_Z = 0.22  # carrying height of the end effector
 EE_ABOVE_TOP = 0.05  # end-effector frame sits this far above the top face it holds

@@ -5,16 +5,17 @@ from __future__ import annotations
 import random
 import time
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel
 
-from csp.tasks.base import ParseError, Planner, PlanRequest, TrialRecord, get_task
+from csp.tasks.base import ParseError, Planner, PlanRequest, Task, TrialRecord, get_task
+from csp.tasks.boxnet3d.models import DONE, OFF, Boxnet3dInstance, PickPlace
+from csp.tasks.boxnet3d.rules import problem_of
 from csp.tasks.boxnet3d.sim.executor import Executor
 from csp.tasks.boxnet3d.sim.frames import FrameRecorder
 from csp.tasks.boxnet3d.sim.perception import Perception, observe, perceived_instance
 from csp.tasks.boxnet3d.sim.scene import Scene
-from csp.tasks.boxnet3d.task import DONE, OFF, Boxnet3dInstance, problem_of
 
 
 class StepLog(BaseModel):
@@ -69,7 +70,6 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Planner, *, perception: Perce
     max_plans = max_steps if max_plans is None else max_plans
     log: list[StepLog] = []
     used = plans = slips = refusals = 0
-    reason = ""
     scene = Scene(instance, gui=gui)
     recorder = FrameRecorder(scene, Path(frames_dir), frame_every) if frames_dir is not None else None
     executor = Executor(scene, random.Random(instance.seed if seed is None else seed), slip_prob,
@@ -78,38 +78,14 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Planner, *, perception: Perce
         if recorder:
             recorder.capture()
         while True:
-            if all_in_bowls(executor.true_instance()):
-                reason = "every box is in its bowl"
+            reason = _stop_reason(executor, used, plans, max_steps, max_plans)
+            if reason is not None:
                 break
-            lost = sorted(b for b, z in problem_of(executor.true_instance()).start.items() if z == OFF)
-            if lost:
-                reason = f"{', '.join(lost)} lies outside every zone, out of every arm's reach (or was not seen)"
-                break
-            if used >= max_steps:
-                reason = f"step limit reached ({max_steps} actions)"
-                break
-            if plans >= max_plans:
-                reason = f"planning limit reached ({max_plans} planner calls)"
-                break
-            seen = perceived_instance(instance, observe(scene, perception))
             plans += 1
-            try:
-                # The planner is asked about the scene as it is now, with no reference plan from the start;
-                # the caller marks it for whoever looks up the instance under evaluation (the oracle).
-                answer = plan_fn(PlanRequest(scene=seen.model_copy(update={"reference": None}), prompt=task.prompt(seen)))
-            except Exception as exc:  # a planner's failure is a failed planning round, not a crashed trial
-                log.append(StepLog(kind="plan", text="", status="error", code="planner_error",
-                                   reason=f"{type(exc).__name__}: {exc}", sim_time=scene.sim_seconds))
+            actions = _ask(task, instance, scene, perception, plan_fn, log)
+            if actions is None:
                 continue
-            plan = task.parse(answer if isinstance(answer, str) else str(answer))
-            if isinstance(plan, ParseError) or not plan.actions:
-                msg = plan.message if isinstance(plan, ParseError) else "the plan has no actions"
-                log.append(StepLog(kind="plan", text="", status="unusable", code="malformed", reason=msg,
-                                   sim_time=scene.sim_seconds))
-                continue
-            log.append(StepLog(kind="plan", text="\n".join(a.text() for a in plan.actions), status="planned",
-                               sim_time=scene.sim_seconds))
-            for act in plan.actions:
+            for act in actions:
                 if used >= max_steps:
                     break
                 out = executor.pick_place(act)
@@ -133,3 +109,41 @@ def run_trial(instance: Boxnet3dInstance, plan_fn: Planner, *, perception: Perce
         )
     finally:
         scene.close()
+
+
+def _stop_reason(executor: Executor, used: int, plans: int, max_steps: int, max_plans: int) -> str | None:
+    """Why the trial ends before the next planner call (done, a box lost, a limit reached), or None to go on."""
+    if all_in_bowls(executor.true_instance()):
+        return "every box is in its bowl"
+    lost = sorted(b for b, z in problem_of(executor.true_instance()).start.items() if z == OFF)
+    if lost:
+        return f"{', '.join(lost)} lies outside every zone, out of every arm's reach (or was not seen)"
+    if used >= max_steps:
+        return f"step limit reached ({max_steps} actions)"
+    if plans >= max_plans:
+        return f"planning limit reached ({max_plans} planner calls)"
+    return None
+
+
+def _ask(task: Task[Any, Any], instance: Boxnet3dInstance, scene: Scene, perception: Perception, plan_fn: Planner,
+         log: list[StepLog]) -> list[PickPlace] | None:
+    """One planning round on the scene as perceived now: the plan's actions, or None (logged) when the planner
+    failed or its answer holds no action."""
+    seen = perceived_instance(instance, observe(scene, perception))
+    try:
+        # The planner is asked about the scene as it is now, with no reference plan from the start;
+        # the caller marks it for whoever looks up the instance under evaluation (the oracle).
+        answer = plan_fn(PlanRequest(scene=seen.model_copy(update={"reference": None}), prompt=task.prompt(seen)))
+    except Exception as exc:  # a planner's failure is a failed planning round, not a crashed trial
+        log.append(StepLog(kind="plan", text="", status="error", code="planner_error",
+                           reason=f"{type(exc).__name__}: {exc}", sim_time=scene.sim_seconds))
+        return None
+    plan = task.parse(answer if isinstance(answer, str) else str(answer))
+    if isinstance(plan, ParseError) or not plan.actions:
+        msg = plan.message if isinstance(plan, ParseError) else "the plan has no actions"
+        log.append(StepLog(kind="plan", text="", status="unusable", code="malformed", reason=msg,
+                           sim_time=scene.sim_seconds))
+        return None
+    log.append(StepLog(kind="plan", text="\n".join(a.text() for a in plan.actions), status="planned",
+                       sim_time=scene.sim_seconds))
+    return plan.actions

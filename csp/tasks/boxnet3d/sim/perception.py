@@ -13,10 +13,10 @@ import numpy as np
 from matplotlib.colors import rgb_to_hsv
 from pydantic import BaseModel
 
+from csp.tasks.boxnet3d.models import Boxnet3dInstance, TableBowl, TableBox
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.quiet import pybullet as p
 from csp.tasks.boxnet3d.sim.scene import Scene
-from csp.tasks.boxnet3d.task import Boxnet3dInstance, TableBowl, TableBox
 
 Perception = Literal["state", "camera"]
 CAMERA_FOV = 40.0  # vertical field of view in degrees

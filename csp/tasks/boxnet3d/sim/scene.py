@@ -7,10 +7,10 @@ import os
 import pybullet_data
 from pybullet_utils import bullet_client
 
+from csp.tasks.boxnet3d.models import Boxnet3dInstance
 from csp.tasks.boxnet3d.sim import layout
 from csp.tasks.boxnet3d.sim.quiet import pybullet as p
 from csp.tasks.boxnet3d.sim.quiet import silenced
-from csp.tasks.boxnet3d.task import Boxnet3dInstance
 
 DT = 1.0 / 240.0  # fixed physics step
 ARM_URDF = "kuka_iiwa/model.urdf"
