@@ -161,8 +161,9 @@ def main(argv: list[str] | None = None) -> int:
     print(HEADER, flush=True)
     with tempfile.TemporaryDirectory(prefix="csp-cache-share-") as tmp:
         for task in tasks:
-            if isinstance(get_task(task), ClosedLoopTask):
-                # A trial's requests speak of the scene as it is now, which the loopback oracle cannot read back.
+            if isinstance(get_task(task), ClosedLoopTask) and args.replies == "oracle":
+                # A trial's requests speak of the scene as it is now, which the loopback oracle cannot read back;
+                # the stand-in answers any scene, and its figures are those of the first plan (as the estimate's).
                 print(f"| {task} | (closed loop: not measured) |", flush=True)
                 continue
             ids = picked_ids(task)

@@ -163,10 +163,12 @@ def test_the_cache_share_benchmark_prints_a_row_per_task_and_protocol(capsys):
 def test_the_benchmark_measures_replies_of_the_estimates_lengths_too(capsys):
     from csp.bench.cache_share import main
 
-    assert main(["--tasks", "gridworld", "--protocols", "anthropic", "--rounds", "3", "--replies", "assumed"]) == 0
-    [row] = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| gridworld | anthropic |")]
-    cells = [c.strip() for c in row.strip("|").split("|")]
-    assert cells[3] == "14" and int(cells[7].rstrip("%")) > 0  # 2 instances x 7 calls; later rounds find a cache
+    assert main(["--tasks", "gridworld", "boxnet3d", "--protocols", "anthropic", "--replies", "assumed"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    for task in ("gridworld", "boxnet3d"):  # the closed loop's first plan too: the stand-in answers any scene
+        [row] = [line for line in lines if line.startswith(f"| {task} | anthropic |")]
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        assert cells[3] == "14" and int(cells[7].rstrip("%")) > 0  # 2 instances x 7 calls; later rounds find a cache
 
 
 def _by_conversation(bodies, protocol):
