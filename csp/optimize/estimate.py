@@ -127,9 +127,15 @@ def rollouts(config: OptimizerConfig, optimizer: Any, program: dspy.Module, n_tr
     raise ValueError(f"no estimate for optimizer {config.name!r}")
 
 
+def _empty(annotation: Any) -> Any:
+    """An input left empty: a conversation with no turns, else an empty text."""
+    return dspy.History(messages=[]) if annotation is dspy.History else ""
+
+
 def prompt_chars(predictor: dspy.Predict, question: str) -> int:
     """Characters of the prompt a predictor sends for a question (its other inputs empty), as ChatAdapter writes it."""
-    inputs = {name: (question if name == "question" else "") for name in predictor.signature.input_fields}
+    inputs = {name: question if name == "question" else _empty(field.annotation)
+              for name, field in predictor.signature.input_fields.items()}
     messages = ChatAdapter().format(predictor.signature, demos=[], inputs=inputs)
     return sum(len(str(m.get("content") or "")) for m in messages)
 
