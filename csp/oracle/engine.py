@@ -124,11 +124,20 @@ class OracleEngine:
         if call is None:
             call, toolkit = read_call(system, last_user), TOOLKIT_MARK in system
         if instance is None or owner is None:
-            instance = owner = instance_in(last_user or system, self._prompts)
+            instance = owner = self._instance_asked(request.messages, system)
         if owner is None or instance is None:
             raise OracleError("no instance of the oracle's task matches this request")
         inputs = {name: self._plain(owner, value) for name, value in call.inputs.items()}
         return Asked(call=call.model_copy(update={"inputs": inputs}), instance=instance, owner=owner, toolkit=toolkit)
+
+    def _instance_asked(self, messages: list[Any], system: str) -> Instance | None:
+        """The instance of the latest user turn that holds a question: a conversation asks it in its first turn
+        only, after any demos of other instances, so the search runs from the last turn back."""
+        for text in [m.text or "" for m in reversed(messages) if m.role == "user"] or [system]:
+            found = instance_in(text, self._prompts)
+            if found is not None:
+                return found
+        return None
 
     @functools.cached_property
     def _prompts(self) -> list[tuple[str, Instance]]:

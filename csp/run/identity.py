@@ -32,6 +32,8 @@ def run_identity(settings: RunSettings) -> dict[str, Any]:
             model.pop("on_truncation")
         if model.get("prompt_cache") is True:
             model.pop("prompt_cache")
+    if data["method"].get("history") == "latest":
+        data["method"].pop("history")  # the only layout before the setting existed: such folders resume with it
     if settings.method.program:
         # The same path may hold another program by now: the content is what the results depend on.
         try:

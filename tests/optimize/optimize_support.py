@@ -44,11 +44,14 @@ def _system(body: dict[str, Any]) -> str:
     return "\n".join(texts)
 
 
-def _last_user(body: dict[str, Any]) -> str:
-    users = [m for m in body.get("messages", []) if m.get("role") == "user"]
-    content = users[-1].get("content") if users else ""
+def _text(content: Any) -> str:
     return content if isinstance(content, str) else "".join(p.get("text", "") for p in content or []
                                                              if isinstance(p, dict))
+
+
+def _users(body: dict[str, Any]) -> str:
+    """Every user turn of a request, in order."""
+    return "\n".join(_text(m.get("content")) for m in body.get("messages", []) if m.get("role") == "user")
 
 
 def is_proposal(body: dict[str, Any]) -> bool:
@@ -97,7 +100,7 @@ class Model:
                 self.proposals += 1
             return self.reply({"content": _proposal(system)})
         if "`program`" in system and PROPOSAL not in system:
-            user = _last_user(body)
+            user = _users(body)  # a conversation asks its question in the first turn only
             if any(self.prompts[i] in user for i in self.hard):
                 return self.reply({"content": WRONG_PROGRAM})
         try:

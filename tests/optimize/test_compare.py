@@ -13,6 +13,7 @@ from csp.optimize.job import optimise, prepare
 from csp.optimize.settings import OPTIMIZERS
 from csp.optimize.settings import compose as compose_settings
 from csp.optimize.testsplit import compare_on_test
+from csp.run.schema import register
 
 ORACLE = ["+task=gridworld", "model=oracle", "tiers=[1]", "train_per_tier=1", "dev_per_tier=1",
           "runner.concurrency=2", "runner.progress=false", "n=2", "optimize.test=true"]
@@ -43,6 +44,7 @@ def test_each_optimiser_is_compared_with_the_plain_method_on_the_test_split(tmp_
 
 
 def test_the_experiment_sweeps_the_three_optimisers_with_the_test_split_and_writes_the_table():
+    register()  # the model schema every model config extends, whichever test of the worker ran before
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):

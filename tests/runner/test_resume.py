@@ -96,8 +96,11 @@ def test_a_folder_written_before_loads_and_resumes(tmp_path):
     shutil.copytree(Path(__file__).parent / "data" / "run_before", tmp_path, dirs_exist_ok=True)
     before = (tmp_path / "results.jsonl").read_text()
     messages: list[str] = []
-    records = Evaluation(settings_for("+task=gridworld", "model=oracle", "n=3", "runner.progress=false"), tmp_path,
-                         echo=messages.append).run()
+    # Written when each role's request stood alone: that layout resumes it, the conversation layout does not.
+    with pytest.raises(Exception, match="history"):
+        Evaluation(settings_for("+task=gridworld", "model=oracle", "n=3", "runner.progress=false"), tmp_path).run()
+    records = Evaluation(settings_for("+task=gridworld", "model=oracle", "n=3", "runner.progress=false",
+                                      "method.history=latest"), tmp_path, echo=messages.append).run()
     assert messages == ["resuming: 2 instances already finished, 1 to go"]
     assert [r.instance_id for r in records] == ["t1_00", "t1_01", "t1_02"] and all(r.success_strict for r in records)
     assert (tmp_path / "results.jsonl").read_text().startswith(before)  # the old lines stay as they were
