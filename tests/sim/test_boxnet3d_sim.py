@@ -155,3 +155,34 @@ def test_a_box_just_over_a_zone_edge_can_be_picked_from_the_neighbour():
             out = Executor(sc, random.Random(0)).pick_place(PickPlace(arm="arm_3", box=box, destination="border_2_3"))
             assert (out.status == "done") == allowed, out.reason
             assert allowed or out.code == "box_out_of_reach"
+
+
+
+def test_threads_silencing_pybullet_at_once_leave_stdout_where_it_was():
+    import os
+    import threading
+
+    from csp.tasks.boxnet3d.sim.quiet import silenced
+
+    before = os.stat(1)
+    first_in, second_in, first_out = threading.Event(), threading.Event(), threading.Event()
+
+    def first() -> None:
+        with silenced():
+            first_in.set()
+            second_in.wait(0.5)  # a silencer that lets the second in now makes it save this one's /dev/null
+        first_out.set()
+
+    def second() -> None:
+        first_in.wait(5)
+        with silenced():
+            second_in.set()
+            first_out.wait(5)  # and it leaves last, putting that /dev/null back on fd 1
+
+    threads = [threading.Thread(target=first), threading.Thread(target=second)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    after = os.stat(1)
+    assert (after.st_dev, after.st_ino) == (before.st_dev, before.st_ino)
