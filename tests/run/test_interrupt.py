@@ -17,13 +17,17 @@ from csp.run.results import ResultsFile
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def _as_in_a_terminal() -> None:
+    """SIGINT as a terminal's foreground job has it: a suite started in the background (`nohup ... &`) has it
+    ignored, and a child inherits that, so its Ctrl-C would never arrive."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.slow  # a real `python -m csp` in a subprocess, interrupted once it has recorded an instance
-# All 140 instances, so the run is still far from its end when the interrupt lands (an oracle instance takes
-# a few tens of milliseconds: 40 of them could end before a loaded machine delivered the signal).
 def test_ctrl_c_is_one_line_with_the_resume_command_and_exit_130(tmp_path: Path) -> None:
-    args = ["+task=gridworld", "n=140", "runner.concurrency=1", "runner.progress=false", f"hydra.run.dir={tmp_path}"]
+    args = ["+task=gridworld", "n=40", "runner.concurrency=1", "runner.progress=false", f"hydra.run.dir={tmp_path}"]
     proc = subprocess.Popen([sys.executable, "-m", "csp", *args], cwd=ROOT, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stderr=subprocess.PIPE, text=True, start_new_session=True, preexec_fn=_as_in_a_terminal)
     results = tmp_path / "results.jsonl"
     deadline = time.monotonic() + 240
     while (not results.exists() or not results.read_text().strip()) and proc.poll() is None \
@@ -37,5 +41,5 @@ def test_ctrl_c_is_one_line_with_the_resume_command_and_exit_130(tmp_path: Path)
     [line] = [line for line in err.splitlines() if line.startswith("interrupted")]
     assert err.rstrip().endswith(line)
     finished = len(ResultsFile(results).read())
-    assert 1 <= finished < 140 and f"interrupted: {finished} of 140 instances finished" in line
+    assert 1 <= finished < 40 and f"interrupted: {finished} of 40 instances finished" in line
     assert line.endswith(f"resume with: python -m csp {' '.join(args[:-1])} hydra.run.dir={tmp_path}")
